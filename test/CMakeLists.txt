@@ -50,3 +50,19 @@ add_test(NAME consumer.find_package
                  -DGENERATOR=${CMAKE_GENERATOR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(consumer.find_package PROPERTIES TIMEOUT 600)
+
+# ---- DMP allocation check ----
+# src/motion/dmp.cpp compiled together with its test under Eigen's malloc
+# check (EIGEN_RUNTIME_NO_MALLOC only checks in the translation units that
+# define it; the check is an assertion, so NDEBUG is removed here).
+if(EXISTS ${PROJECT_SOURCE_DIR}/src/motion/dmp.cpp)
+  add_executable(foon_dmp_no_malloc_check ${CMAKE_CURRENT_SOURCE_DIR}/motion/dmp_no_malloc_check.cpp
+                 ${PROJECT_SOURCE_DIR}/src/motion/dmp.cpp)
+  target_include_directories(foon_dmp_no_malloc_check PRIVATE ${PROJECT_SOURCE_DIR}/include)
+  target_compile_definitions(foon_dmp_no_malloc_check PRIVATE EIGEN_RUNTIME_NO_MALLOC)
+  target_compile_options(foon_dmp_no_malloc_check PRIVATE -UNDEBUG)
+  target_link_libraries(foon_dmp_no_malloc_check PRIVATE Eigen3::Eigen GTest::gtest GTest::gtest_main
+                        foon_warnings)
+  gtest_discover_tests(foon_dmp_no_malloc_check DISCOVERY_TIMEOUT 60)
+endif()
+# ---- end DMP allocation check ----

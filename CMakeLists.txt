@@ -70,7 +70,7 @@ target_include_directories(foon
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(foon PUBLIC Eigen3::Eigen urdfdom::urdfdom_model
-                      PRIVATE Threads::Threads $<BUILD_INTERFACE:foon_warnings>)
+                      PRIVATE Threads::Threads yaml-cpp $<BUILD_INTERFACE:foon_warnings>)
 target_compile_features(foon PUBLIC cxx_std_17)
 
 # ---- foon::bullet: layers 5-6 on Bullet (sim and the Bullet executor) ------

@@ -63,6 +63,8 @@ struct Options {
   // Modes.
   bool perceive = false;
   bool symbolic = false;
+  bool learn = false;
+  std::string contexts;
 };
 
 foon::sim::Scene load_scene(const Options& o) {
@@ -101,10 +103,10 @@ int run_perceive(const Options& o) {
 }
 
 int run_symbolic(const Options& o) {
-  if (o.recipe.empty()) throw ExecFailure{kExitBadInput, "--symbolic needs --recipe NAME"};
+  if (o.recipe.empty()) throw ExecFailure{kExitBadInput, "give --recipe NAME (or --perceive --scene FILE)"};
   if (o.trials < 1) throw ExecFailure{kExitBadInput, "--trials must be at least 1"};
   if (o.json && o.json_path.empty())
-    throw ExecFailure{kExitBadInput, "--symbolic writes its JSON to a file: --json OUT"};
+    throw ExecFailure{kExitBadInput, "trials write their JSON to a file: --json OUT"};
   foon_exec::SymbolicModeOptions s;
   s.recipe = o.recipe;
   s.scene_path = o.scene_file;
@@ -113,14 +115,17 @@ int run_symbolic(const Options& o) {
   s.partial = o.partial;
   s.json_path = o.json_path;
   s.keep_pddl_directory = o.keep_pddl;
+  s.physics = !o.symbolic;
+  s.learn = o.learn;
+  s.contexts_path = o.contexts;
   return foon_exec::run_symbolic_mode(s);
 }
 
 int run(const Options& o) {
-  const int modes = (o.perceive ? 1 : 0) + (o.symbolic ? 1 : 0);
-  if (modes != 1) throw ExecFailure{kExitBadInput, "give one mode: --perceive or --symbolic"};
+  if (o.perceive && o.symbolic)
+    throw ExecFailure{kExitBadInput, "give one mode: --perceive, --symbolic, or neither (Bullet)"};
   if (!(o.settle_s > 0.0)) throw ExecFailure{kExitBadInput, "--settle-s must be positive"};
-  if (o.symbolic) return run_symbolic(o);
+  if (!o.perceive) return run_symbolic(o);
   return run_perceive(o);
 }
 
@@ -147,6 +152,10 @@ int main(int argc, char** argv) {
   app.add_option("--trials", o.trials, "number of randomized trials (seeds S, S+1, ...)")
       ->capture_default_str();
   app.add_flag("--partial", o.partial, "leave out a random subset of the ingredients");
+  app.add_flag("--learn", o.learn,
+               "keep the action contexts learned from demonstrations and save them (--contexts)");
+  app.add_option("--contexts", o.contexts,
+                 "action-context library (YAML); default data/action_contexts/<recipe>.yaml");
   app.add_option("--keep-pddl", o.keep_pddl, "keep the macro and micro PDDL and plans here");
   try {
     app.parse(argc, argv);

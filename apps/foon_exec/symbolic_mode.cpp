@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "foon/error.hpp"
+#include "foon/exec/bullet_trial.hpp"
 #include "foon/sim/scene_loader.hpp"
 #include "foon/sim/symbolic_trial.hpp"
 
@@ -77,12 +78,26 @@ int run_symbolic_mode(const SymbolicModeOptions& options) {
       trial_options.problem_directory = options.keep_pddl_directory;
 
     const foon::sim::Scene scene = foon::sim::load_scene_file(scene_file.string());
+    const fs::path contexts_file = options.contexts_path.empty()
+                                       ? root / "data" / "action_contexts" / (recipe_name + ".yaml")
+                                       : fs::path(options.contexts_path);
+    foon::ActionContextLibrary library;
+    if (options.physics && fs::exists(contexts_file))
+      library = foon::ActionContextLibrary::load(contexts_file);
     nlohmann::json trials = nlohmann::json::array();
     int successes = 0;
     for (int k = 0; k < options.trials; ++k) {
       const std::uint64_t seed = options.seed + static_cast<std::uint64_t>(k);
+      foon::BulletTrial physical;
+      if (options.physics) {
+        foon::BulletTrialOptions bullet_options;
+        bullet_options.plan = trial_options;
+        bullet_options.executor.learn = options.learn;
+        physical = foon::run_bullet_trial(scene, bullet_options, seed, library);
+        if (options.learn) library.save(contexts_file);
+      }
       const foon::sim::SymbolicTrial trial =
-          foon::sim::run_symbolic_trial(scene, trial_options, seed);
+          options.physics ? physical.result : foon::sim::run_symbolic_trial(scene, trial_options, seed);
       successes += trial.success ? 1 : 0;
       std::cout << "seed " << seed << ": " << (trial.success ? "success" : "failure") << ", macro "
                 << trial.macro_length << " steps, micro " << trial.micro_length << " steps";
@@ -90,6 +105,9 @@ int run_symbolic_mode(const SymbolicModeOptions& options) {
         std::cout << ", left out:";
         for (const std::string& name : trial.left_out) std::cout << " " << name;
       }
+      if (options.physics)
+        std::cout << ", " << physical.demonstrations << " demonstrations, " << physical.sim_s
+                  << " s simulated in " << physical.wall_s << " s";
       if (trial.failure) std::cout << ": " << *trial.failure;
       std::cout << "\n";
       if (options.trials == 1) {
@@ -100,13 +118,21 @@ int run_symbolic_mode(const SymbolicModeOptions& options) {
             std::cout << "       " << micro.text() << "\n";
         }
       }
-      trials.push_back(
-          {{"seed", seed},
-           {"success", trial.success},
-           {"macro_length", trial.macro_length},
-           {"micro_length", trial.micro_length},
-           {"planning_s", trial.planning_s},
-           {"failure", trial.failure ? nlohmann::json(*trial.failure) : nlohmann::json(nullptr)}});
+      nlohmann::json entry{
+          {"seed", seed},
+          {"success", trial.success},
+          {"macro_length", trial.macro_length},
+          {"micro_length", trial.micro_length},
+          {"planning_s", trial.planning_s},
+          {"failure", trial.failure ? nlohmann::json(*trial.failure) : nlohmann::json(nullptr)}};
+      if (options.physics) {
+        entry["demonstrations"] = physical.demonstrations;
+        entry["exact_matches"] = physical.exact_matches;
+        entry["generalized_matches"] = physical.generalized_matches;
+        entry["sim_s"] = physical.sim_s;
+        entry["wall_s"] = physical.wall_s;
+      }
+      trials.push_back(entry);
     }
     const double rate = static_cast<double>(successes) / options.trials;
     std::cout << recipe_name << ": " << successes << "/" << options.trials << " trials succeeded\n";

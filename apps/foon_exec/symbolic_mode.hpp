@@ -34,6 +34,15 @@ struct SymbolicModeOptions {
   /// FOON_DATA_ROOT, then the ancestors of the executable and of the working
   /// directory (a source tree or an install's share/foon).
   std::string data_root;
+  /// Run on the simulated robot in Bullet (foon::run_bullet_trial) instead of
+  /// the symbolic world; the JSON then adds "demonstrations", "sim_s", "wall_s".
+  bool physics = false;
+  /// Action-context library (YAML); empty = data/action_contexts/<recipe>.yaml
+  /// under the data root. Loaded when it exists.
+  std::string contexts_path;
+  /// Keep the contexts learned in each trial for the next and save the
+  /// library to contexts_path after every trial.
+  bool learn = false;
 };
 
 int run_symbolic_mode(const SymbolicModeOptions& options);

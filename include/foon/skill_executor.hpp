@@ -8,6 +8,7 @@
 // throw foon::Error.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "foon/pddl/plan.hpp"
@@ -21,11 +22,25 @@ struct SkillResult {
   explicit operator bool() const { return success; }
 };
 
+/// Where an action stands in the run: the action executed before it (none at
+/// the start) and the one planned after it (none at the end of a micro plan).
+/// Executors that choose motions by action context use it.
+struct SkillContext {
+  std::optional<pddl::PlanStep> previous;
+  std::optional<pddl::PlanStep> next;
+};
+
 class SkillExecutor {
  public:
   virtual ~SkillExecutor() = default;
   /// Executes one ground action of the micro domain.
   virtual SkillResult execute(const pddl::PlanStep& action) = 0;
+  /// Executes it knowing its neighbours (the HierarchicalPlanner calls this);
+  /// by default the context is ignored.
+  virtual SkillResult execute_in_context(const pddl::PlanStep& action, const SkillContext& context) {
+    (void)context;
+    return execute(action);
+  }
 };
 
 }  // namespace foon

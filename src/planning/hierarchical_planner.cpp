@@ -143,6 +143,7 @@ HierarchicalResult HierarchicalPlanner::run(const MacroTranslation& macro, Perce
     return result;
   }
   result.macro_plan = macro_plan.steps;
+  std::optional<pddl::PlanStep> previous_micro;  // the last micro action executed
   for (std::size_t k = 0; k < macro_plan.steps.size(); ++k) {
     const pddl::PlanStep& macro_step = macro_plan.steps[k];
     const auto action =
@@ -181,8 +182,13 @@ HierarchicalResult HierarchicalPlanner::run(const MacroTranslation& macro, Perce
       pddl::write_text_file_atomically(
           *dir / ("step_" + std::to_string(k + 1) + "_" + macro_step.action + ".plan"), text);
     }
-    for (const pddl::PlanStep& micro_step : micro_plan.steps) {
-      const SkillResult done = executor.execute(micro_step);
+    for (std::size_t m = 0; m < micro_plan.steps.size(); ++m) {
+      const pddl::PlanStep& micro_step = micro_plan.steps[m];
+      SkillContext context;
+      context.previous = previous_micro;
+      if (m + 1 < micro_plan.steps.size()) context.next = micro_plan.steps[m + 1];
+      const SkillResult done = executor.execute_in_context(micro_step, context);
+      previous_micro = micro_step;
       if (!done.success) {
         result.failed_micro_action = micro_step;
         result.reason = done.reason;

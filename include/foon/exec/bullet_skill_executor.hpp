@@ -1,0 +1,137 @@
+// foon::BulletSkillExecutor: micro actions carried out by the simulated robot
+// in a BulletWorld, and the perception of their results.
+//
+// execute_in_context(a, {a_prev, a_next}):
+// 1. perceive; check a's precondition on the perceived state (a refused
+//    precondition is a failure naming the atom);
+// 2. plan_skill(): the keypoints of the skill from the perceived poses
+//    (foon/sim/skill_plan.hpp);
+// 3. the action context (a_prev, a, a_next) from the ActionContextLibrary
+//    (exact, else generalized); with none (or one whose segments do not fit
+//    the skill), the Demonstrator demonstrates it and a context is learned
+//    from the demonstration (learn_action_context) and added to the library;
+// 4. each segment's CartesianDmp, started at the commanded tcp pose and
+//    aimed at the segment's keypoint (both in the action's target frame),
+//    is integrated every 1 ms; the pose, in the world through the target
+//    frame, goes through IK (warm started) to joint position and velocity
+//    targets, and the world steps once (1 kHz). Gripper commands and holds
+//    follow the segments; a stir's rhythmic DMP runs after its segment;
+// 5. effects that physics cannot model are decided from geometry during the
+//    motion: a pour or sprinkle moves the ingredient only when the source's
+//    opening is above the receiver's opening with the source tilted past
+//    80 degrees for 0.5 s; a cut needs the knife's blade to pass through the
+//    food lying on the board (the knife and that food do not collide during
+//    the cut: the blade goes through it); a stir needs the spoon's end to
+//    travel 4 cm inside the container. Those states (ingredients in
+//    containers, is-sliced, is-mixed, ...) are kept in a ledger;
+// 6. perceive again: every atom the action adds must hold, and no object may
+//    have left the table.
+// A failure is a SkillResult with the reason: "IK unreachable", "grasp missed",
+// "object knocked off the workspace", "effect not achieved" (with details).
+//
+// perceive(): BulletPerceiver's atoms + the ledger + the MicroWorld's static
+// and helper facts (what the micro problem builder needs).
+//
+// Frames: world; units: metres, radians, seconds. The executor, world, robot,
+// library and demonstrator are used from one thread; the world, robot,
+// library and demonstrator must outlive the executor.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "foon/demonstrator.hpp"
+#include "foon/motion/action_context.hpp"
+#include "foon/motion/inverse_kinematics.hpp"
+#include "foon/pddl/model.hpp"
+#include "foon/perceiver.hpp"
+#include "foon/planning/micro_world.hpp"
+#include "foon/sim/bullet_perceiver.hpp"
+#include "foon/sim/bullet_robot.hpp"
+#include "foon/sim/bullet_world.hpp"
+#include "foon/sim/skill_plan.hpp"
+#include "foon/skill_executor.hpp"
+
+namespace foon {
+
+struct BulletSkillExecutorOptions {
+  /// Add the contexts learned from demonstrations to the library (else they
+  /// are used once and forgotten).
+  bool learn = true;
+  std::size_t basis_count = 30;
+  double settle_s = 0.15;          ///< after each segment's DMP duration
+  double reach_tolerance_m = 0.01; ///< commanded vs measured tcp at a segment's end
+  sim::SkillPlanOptions skills;
+  sim::PerceptionTolerances perception;
+  /// Called every `log_every_steps` world steps (trajectory logs, replays).
+  std::function<void(double time_s, const Eigen::Isometry3d& T_world_tcp, const Eigen::VectorXd& q,
+                     double gripper_opening_m)>
+      on_sample;
+  int log_every_steps = 20;
+};
+
+struct BulletExecutionCounts {
+  std::size_t actions = 0;
+  std::size_t demonstrations = 0;
+  std::size_t exact_matches = 0;
+  std::size_t generalized_matches = 0;
+  std::size_t ik_failures = 0;  ///< 1 ms steps whose IK did not converge
+};
+
+class BulletSkillExecutor : public SkillExecutor, public Perceiver {
+ public:
+  /// `initial` holds the symbolic atoms perception cannot see (ingredients
+  /// in containers, states such as is-sliced) in the micro vocabulary, e.g.
+  /// foon::sim::symbolic_scene(scene).initial_state (the atoms of other
+  /// kinds are ignored).
+  BulletSkillExecutor(sim::BulletWorld& world, sim::BulletRobot& robot, pddl::Domain micro_domain,
+                      MicroWorld micro_world, const PredicateSet& initial, ActionContextLibrary& library,
+                      Demonstrator& demonstrator, BulletSkillExecutorOptions options = {});
+  ~BulletSkillExecutor() override;
+
+  SkillResult execute(const pddl::PlanStep& action) override;
+  SkillResult execute_in_context(const pddl::PlanStep& action, const SkillContext& context) override;
+  PredicateSet perceive() override;
+
+  /// The commanded tcp pose (the start of the next motion).
+  const Eigen::Isometry3d& T_world_command() const { return T_world_command_; }
+  const BulletExecutionCounts& counts() const { return counts_; }
+  /// The non-perceivable atoms now.
+  const PredicateSet& ledger() const { return ledger_; }
+  /// Simulated seconds this executor has stepped the world.
+  double simulated_s() const { return simulated_s_; }
+
+ private:
+  struct Monitor;
+  SkillResult run(const pddl::PlanStep& action, const SkillContext& context);
+  bool play(const ActionContext& ac, const sim::SkillPlan& plan, Monitor& monitor, std::string& why);
+  void step_world(Monitor& monitor, const sim::SkillPlan& plan, sim::SegmentCheck check);
+  void hold(double seconds, Monitor& monitor, const sim::SkillPlan& plan, sim::SegmentCheck check);
+  bool track(const Eigen::Isometry3d& T_world_tcp, double dt_s);
+
+  sim::BulletWorld& world_;
+  sim::BulletRobot& robot_;
+  pddl::Domain domain_;
+  MicroWorld micro_world_;
+  std::vector<pddl::TypedName> objects_;
+  ActionContextLibrary& library_;
+  Demonstrator& demonstrator_;
+  BulletSkillExecutorOptions options_;
+  sim::BulletPerceiver perceiver_;
+  sim::BulletContextGeometry geometry_;
+  IkSolver ik_;
+  PredicateSet ledger_;
+  Eigen::VectorXd q_command_, q_previous_;
+  Eigen::Isometry3d T_world_command_ = Eigen::Isometry3d::Identity();
+  BulletExecutionCounts counts_;
+  double simulated_s_ = 0.0;
+  std::int64_t steps_ = 0;
+};
+
+}  // namespace foon

@@ -1,0 +1,367 @@
+// BulletSkillExecutor: action context -> DMPs at 1 kHz -> IK -> Bullet.
+#include "foon/exec/bullet_skill_executor.hpp"
+
+#include <BulletDynamics/Dynamics/btRigidBody.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <set>
+
+#include "foon/error.hpp"
+#include "foon/motion/forward_kinematics.hpp"
+#include "foon/pddl/plan_validator.hpp"
+#include "sim/shape_extent.hpp"
+
+namespace foon {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kPourTilt_rad = 60.0 * kPi / 180.0;
+constexpr double kPourNeeded_s = 0.5;
+constexpr double kStirNeeded_m = 0.04;
+
+bool ledger_atom(const pddl::Atom& atom, const MicroWorld& world) {
+  static const std::set<std::string> kStates = {"is-mixed", "is-sliced", "is-diced", "is-chopped"};
+  if (kStates.count(atom.predicate)) return true;
+  if ((atom.predicate == "in" || atom.predicate == "under") && atom.args.size() == 2) {
+    const std::vector<std::string> ingredients = world.ingredients();
+    for (const std::string& arg : atom.args)
+      if (std::find(ingredients.begin(), ingredients.end(), arg) != ingredients.end()) return true;
+  }
+  return false;
+}
+
+/// Is a world point inside a container's inner volume?
+bool inside(const sim::BulletWorld& world, const std::string& container, const Eigen::Vector3d& p_world) {
+  const sim::WorldObject* c = world.object(container);
+  if (!c || !c->spec.is_container()) return false;
+  const sim::InnerVolume inner = sim::inner_volume(c->spec);
+  const Eigen::Vector3d p = world.T_world_object(container).inverse() * p_world;
+  const bool within = inner.cylindrical ? p.head<2>().norm() <= 0.5 * inner.size_m.x()
+                                        : std::abs(p.x()) <= 0.5 * inner.size_m.x() &&
+                                              std::abs(p.y()) <= 0.5 * inner.size_m.y();
+  return within && p.z() >= inner.bottom_z_m - 0.002 && p.z() <= inner.top_z_m;
+}
+
+/// Is a world point inside an object's outer shape?
+bool inside_shape(const sim::BulletWorld& world, const std::string& name, const Eigen::Vector3d& p_world) {
+  const sim::WorldObject* o = world.object(name);
+  if (!o) return false;
+  const Eigen::Vector3d p = world.T_world_object(name).inverse() * p_world;
+  const sim::Shape& s = o->spec.shape;
+  if (s.kind == sim::Shape::Kind::Box) return (p.cwiseAbs() - 0.5 * s.box_size_m).maxCoeff() <= 0.0;
+  if (s.axis == sim::Shape::Axis::Z) return std::abs(p.z()) <= 0.5 * s.length_m && p.head<2>().norm() <= s.radius_m;
+  return std::abs(p.x()) <= 0.5 * s.length_m && p.tail<2>().norm() <= s.radius_m;
+}
+
+}  // namespace
+
+struct BulletSkillExecutor::Monitor {
+  double pour_s = 0.0;
+  double stir_m = 0.0;
+  std::optional<Eigen::Vector3d> last_tip;
+  int cuts = 0;
+  bool in_cut = false;
+};
+
+BulletSkillExecutor::BulletSkillExecutor(sim::BulletWorld& world, sim::BulletRobot& robot,
+                                         pddl::Domain micro_domain, MicroWorld micro_world,
+                                         const PredicateSet& initial, ActionContextLibrary& library,
+                                         Demonstrator& demonstrator, BulletSkillExecutorOptions options)
+    : world_(world),
+      robot_(robot),
+      domain_(std::move(micro_domain)),
+      micro_world_(std::move(micro_world)),
+      objects_(micro_world_.pddl_objects()),
+      library_(library),
+      demonstrator_(demonstrator),
+      options_(std::move(options)),
+      perceiver_(world, options_.perception),
+      geometry_(world),
+      ik_(robot.arm(), [] {
+        IkOptions o;
+        o.max_iterations = 20;
+        o.position_tolerance_m = 1e-4;
+        o.orientation_tolerance_rad = 1e-3;
+        return o;
+      }()) {
+  for (const pddl::Atom& atom : initial)
+    if (ledger_atom(atom, micro_world_)) ledger_.insert(atom);
+  q_command_ = robot_.arm_positions();
+  q_previous_ = q_command_;
+  T_world_command_ = robot_.T_world_base() * tip_pose(robot_.arm(), q_command_);
+}
+
+BulletSkillExecutor::~BulletSkillExecutor() = default;
+
+PredicateSet BulletSkillExecutor::perceive() {
+  PredicateSet state = perceiver_.perceive();
+  for (const pddl::Atom& atom : ledger_) state.insert(atom);
+  for (const pddl::Atom& atom : micro_world_.static_facts()) state.insert(atom);
+  for (const pddl::Atom& atom : micro_world_.helper_facts(state)) state.insert(atom);
+  return state;
+}
+
+SkillResult BulletSkillExecutor::execute(const pddl::PlanStep& action) { return run(action, {}); }
+
+SkillResult BulletSkillExecutor::execute_in_context(const pddl::PlanStep& action, const SkillContext& context) {
+  return run(action, context);
+}
+
+bool BulletSkillExecutor::track(const Eigen::Isometry3d& T_world_tcp, double dt_s) {
+  const IkResult r = ik_.solve(robot_.T_world_base().inverse() * T_world_tcp, q_command_);
+  if (!r.converged) ++counts_.ik_failures;
+  robot_.set_joint_targets(q_command_, (q_command_ - q_previous_) / dt_s);
+  q_previous_ = q_command_;
+  T_world_command_ = T_world_tcp;
+  return r.converged;
+}
+
+void BulletSkillExecutor::step_world(Monitor& monitor, const sim::SkillPlan& plan, sim::SegmentCheck check) {
+  world_.step();
+  simulated_s_ += sim::BulletWorld::kTimeStep_s;
+  ++steps_;
+  if (options_.on_sample && steps_ % std::max(1, options_.log_every_steps) == 0)
+    options_.on_sample(world_.time_s(), robot_.T_world_tcp(), robot_.arm_positions(), robot_.gripper_opening_m());
+  const double dt = sim::BulletWorld::kTimeStep_s;
+  switch (check) {
+    case sim::SegmentCheck::None:
+      break;
+    case sim::SegmentCheck::Pour: {
+      const sim::WorldObject* s = world_.object(plan.source);
+      const sim::WorldObject* t = world_.object(plan.receiver);
+      if (!s || !t || !t->spec.is_container()) break;
+      const Eigen::Isometry3d T_s = world_.T_world_object(plan.source);
+      const Eigen::Isometry3d T_t = world_.T_world_object(plan.receiver);
+      const double tilt = std::acos(std::clamp(T_s.linear().col(2).z(), -1.0, 1.0));
+      const Eigen::Vector3d opening = T_s * Eigen::Vector3d(0, 0, 0.5 * s->spec.shape.extents_m().z());
+      const Eigen::Vector3d t_open = T_t * Eigen::Vector3d(0, 0, 0.5 * t->spec.shape.extents_m().z());
+      const double radius = 0.5 * t->spec.container->opening_m.x();
+      const double horizontal = (opening - t_open).head<2>().norm();
+      const double above = opening.z() - t_open.z();
+      if (tilt > kPourTilt_rad && horizontal < radius + 0.01 && above > -0.005 && above < 0.15)
+        monitor.pour_s += dt;
+      break;
+    }
+    case sim::SegmentCheck::Stir: {
+      const sim::WorldObject* s = world_.object(plan.source);
+      if (!s) break;
+      const Eigen::Isometry3d T_s = world_.T_world_object(plan.source);
+      const double half = 0.5 * s->spec.shape.extents_m().x();
+      for (const double end : {half - 0.01, -(half - 0.01)}) {
+        const Eigen::Vector3d tip = T_s * Eigen::Vector3d(end, 0, 0);
+        if (!inside(world_, plan.receiver, tip)) continue;
+        if (monitor.last_tip) monitor.stir_m += (tip - *monitor.last_tip).norm();
+        monitor.last_tip = tip;
+        return;
+      }
+      monitor.last_tip.reset();
+      break;
+    }
+    case sim::SegmentCheck::Cut: {
+      const std::string knife = world_.held_object().value_or("");
+      const sim::WorldObject* k = world_.object(knife);
+      if (!k) break;
+      const Eigen::Isometry3d T_k = world_.T_world_object(knife);
+      const Eigen::Vector3d e = k->spec.shape.extents_m();
+      const Eigen::Vector3d food_c = world_.T_world_object(plan.receiver).translation();
+      bool through = false;
+      for (int i = 0; i <= 10 && !through; ++i) {
+        const double x = -0.5 * e.x() + e.x() * i / 10.0;
+        const Eigen::Vector3d p = T_k * Eigen::Vector3d(x, 0, -0.5 * e.z());
+        through = inside_shape(world_, plan.receiver, p) && p.z() < food_c.z();
+      }
+      if (through && !monitor.in_cut) ++monitor.cuts;
+      monitor.in_cut = through;
+      break;
+    }
+  }
+}
+
+void BulletSkillExecutor::hold(double seconds, Monitor& monitor, const sim::SkillPlan& plan,
+                               sim::SegmentCheck check) {
+  const int n = static_cast<int>(std::lround(seconds / sim::BulletWorld::kTimeStep_s));
+  for (int i = 0; i < n; ++i) {
+    track(T_world_command_, sim::BulletWorld::kTimeStep_s);
+    step_world(monitor, plan, check);
+  }
+}
+
+bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& plan, Monitor& monitor,
+                               std::string& why) {
+  const double dt = sim::BulletWorld::kTimeStep_s;
+  const Eigen::Isometry3d& T_world_target = plan.T_world_target;
+  const Eigen::Isometry3d T_target_world = T_world_target.inverse();
+  for (std::size_t i = 0; i < plan.keypoints.size(); ++i) {
+    const sim::SkillKeypoint& k = plan.keypoints[i];
+    CartesianDmp dmp(ac.segments[i].dmp);
+    const Eigen::Isometry3d start = T_target_world * T_world_command_;
+    const Eigen::Isometry3d goal = T_target_world * k.T_world_tcp;
+    Eigen::Quaterniond q_goal(goal.linear());
+    const Eigen::Quaterniond q_start(start.linear());
+    if (q_start.dot(q_goal) < 0) q_goal.coeffs() = -q_goal.coeffs();
+    dmp.reset(start.translation(), q_start, goal.translation(), q_goal, k.duration_s);
+    const int n = static_cast<int>(std::ceil((k.duration_s + options_.settle_s) / dt));
+    Eigen::Isometry3d T_target_tcp = Eigen::Isometry3d::Identity();
+    for (int s = 0; s < n; ++s) {
+      dmp.step(dt);
+      T_target_tcp.linear() = dmp.orientation().normalized().toRotationMatrix();
+      T_target_tcp.translation() = dmp.position_m();
+      track(T_world_target * T_target_tcp, dt);
+      step_world(monitor, plan, k.check);
+    }
+    const double error = (robot_.T_world_tcp().translation() - k.T_world_tcp.translation()).norm();
+    if (std::getenv("FOON_DEBUG_SKILLS"))
+      std::cerr << "  [" << k.label << "] goal " << k.T_world_tcp.translation().transpose() << " err " << error
+                << " cmd_err " << (T_world_command_.translation() - k.T_world_tcp.translation()).norm()
+                << " ik_fail " << counts_.ik_failures << "\n";
+    if (error > options_.reach_tolerance_m) {
+      why = "IK unreachable: the tcp is " + std::to_string(error) + " m off the '" + k.label + "' pose";
+      return false;
+    }
+    switch (k.gripper_after) {
+      case GripperCommand::None:
+        break;
+      case GripperCommand::Open:
+        robot_.open_gripper();
+        break;
+      case GripperCommand::Close:
+        robot_.close_gripper();
+        break;
+    }
+    hold(k.hold_s, monitor, plan, k.check);
+    if (k.gripper_after == GripperCommand::Close) {
+      const sim::GraspResult grasp = robot_.grasp();
+      if (!grasp.grasped() || grasp.object_name != plan.target) {
+        why = "grasp missed: " + (grasp.grasped() ? "grasped " + grasp.object_name + " instead" : grasp.message);
+        robot_.open_gripper();
+        return false;
+      }
+    }
+    if (ac.rhythm && ac.rhythm->after_segment == i && plan.rhythm) {
+      RhythmicDmp rhythm(ac.rhythm->dmp);
+      const Eigen::MatrixXd& samples_world = plan.rhythm->tcp_positions_world;
+      Eigen::Vector3d anchor_world = samples_world.colwise().mean().transpose();
+      const Eigen::Vector3d anchor = T_target_world * anchor_world;
+      const Eigen::Vector3d begin = T_target_world * T_world_command_.translation();
+      rhythm.reset(begin, anchor, 1.0, plan.rhythm->period_s);
+      const int m = static_cast<int>(std::ceil(plan.rhythm->duration_s / dt));
+      Eigen::Isometry3d T = T_target_world * T_world_command_;
+      for (int s = 0; s < m; ++s) {
+        rhythm.step(dt);
+        T.translation() = rhythm.position();
+        track(T_world_target * T, dt);
+        step_world(monitor, plan, sim::SegmentCheck::Stir);
+      }
+    }
+  }
+  return true;
+}
+
+SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillContext& context) {
+  ++counts_.actions;
+  // 1. The precondition on what is perceived, and the atoms the action adds.
+  const PredicateSet before = perceive();
+  pddl::Problem problem;
+  problem.name = "bullet-step";
+  problem.domain_name = domain_.name;
+  problem.objects = objects_;
+  problem.init.assign(before.begin(), before.end());
+  problem.goal = pddl::Condition::make_true();
+  const pddl::PlanValidation expected = pddl::validate_plan(domain_, problem, {action});
+  if (!expected.valid) return {false, "perceived state: " + expected.message};
+  const PredicateSet after_expected(expected.final_state.begin(), expected.final_state.end());
+
+  // 2. Keypoints.
+  std::string why;
+  const std::optional<sim::SkillPlan> plan =
+      sim::plan_skill(action, context, world_, robot_, T_world_command_, why, options_.skills);
+  if (!plan) return {false, why};
+
+  // 3. The action context, or a demonstration.
+  const ActionContext* ac = nullptr;
+  ActionContext learned;
+  const auto fits = [&](const ActionContext& c) {
+    return c.segments.size() == plan->keypoints.size() && c.rhythm.has_value() == plan->rhythm.has_value();
+  };
+  if (const auto found = library_.lookup(context.previous, action, context.next, geometry_);
+      found && fits(*found->context)) {
+    ac = found->context;
+    ++(found->match == ContextMatch::Exact ? counts_.exact_matches : counts_.generalized_matches);
+  } else {
+    const std::optional<Demonstration> demo = demonstrator_.demonstrate(action, context, why);
+    if (!demo) return {false, "no demonstration: " + why};
+    ++counts_.demonstrations;
+    learned = learn_action_context(context.previous, action, context.next, *demo, geometry_, options_.basis_count);
+    if (!fits(learned)) return {false, "the demonstration does not fit the skill's segments"};
+    if (options_.learn) {
+      library_.add(learned);
+      ac = &library_.contexts().back();
+    } else {
+      ac = &learned;
+    }
+  }
+  const ActionContext context_copy = *ac;  // the library may grow while it plays
+
+  // 4. and 5. Play it, checking the geometric effects.
+  Monitor monitor;
+  btRigidBody* pass_a = nullptr;
+  btRigidBody* pass_b = nullptr;
+  if (!plan->pass_through.empty() && world_.held_object()) {
+    pass_a = world_.body(*world_.held_object());
+    pass_b = world_.body(plan->pass_through);
+    if (pass_a && pass_b) {
+      pass_a->setIgnoreCollisionCheck(pass_b, true);
+      pass_b->setIgnoreCollisionCheck(pass_a, true);
+    }
+  }
+  const bool played = play(context_copy, *plan, monitor, why);
+  if (pass_a && pass_b) {
+    pass_a->setIgnoreCollisionCheck(pass_b, false);
+    pass_b->setIgnoreCollisionCheck(pass_a, false);
+  }
+  if (!played) return {false, why};
+
+  switch (plan->skill) {
+    case sim::Skill::Pour:
+    case sim::Skill::Sprinkle:
+      if (monitor.pour_s < kPourNeeded_s)
+        return {false, "effect not achieved: the opening of " + plan->source + " was above " + plan->receiver +
+                           " and tilted for " + std::to_string(monitor.pour_s) + " s (needs " +
+                           std::to_string(kPourNeeded_s) + " s)"};
+      break;
+    case sim::Skill::Stir:
+      if (monitor.stir_m < kStirNeeded_m)
+        return {false, "effect not achieved: the spoon moved " + std::to_string(monitor.stir_m) +
+                           " m inside " + plan->receiver};
+      break;
+    case sim::Skill::Slice:
+    case sim::Skill::Dice:
+    case sim::Skill::Chop:
+      if (monitor.cuts < 1)
+        return {false, "effect not achieved: the blade did not pass through " + plan->receiver};
+      break;
+    default:
+      break;
+  }
+  // The states physics does not model follow the action's effects.
+  for (const pddl::Atom& atom : before)
+    if (ledger_atom(atom, micro_world_) && !after_expected.count(atom)) ledger_.erase(atom);
+  for (const pddl::Atom& atom : after_expected)
+    if (ledger_atom(atom, micro_world_)) ledger_.insert(atom);
+
+  // 6. Perceive the result.
+  const PredicateSet after = perceive();
+  for (const sim::ObjectPercept& p : perceiver_.last_percepts())
+    if (p.support == sim::ObjectPercept::Support::Floor)
+      return {false, "object knocked off the workspace: " + p.name + " fell to the floor"};
+  for (const pddl::Atom& atom : after_expected) {
+    if (before.count(atom) || after.count(atom)) continue;
+    return {false, "effect not achieved: " + to_string(atom) + " is not perceived after " + action.text()};
+  }
+  return {true, ""};
+}
+
+}  // namespace foon

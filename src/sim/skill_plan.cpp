@@ -1,0 +1,836 @@
+// plan_skill(): keypoints of the micro skills from the Bullet world's geometry.
+#include "foon/sim/skill_plan.hpp"
+
+#include <BulletDynamics/Dynamics/btRigidBody.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "foon/motion/inverse_kinematics.hpp"
+#include "foon/sim/bullet_robot.hpp"
+#include "foon/sim/bullet_world.hpp"
+#include "sim/shape_extent.hpp"
+
+namespace foon::sim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kGripperHang_m = 0.045;    // tcp to the lowest point of the empty gripper
+constexpr double kMaxOpening_m = 0.080;     // widest object the fingers close on (0.085 - margin)
+constexpr double kPlaceGap_m = 0.004;       // bottom above the surface when released
+constexpr double kPadReach_m = 0.019;       // pads extend this far along the tool axis from the tcp
+constexpr double kTransportCap_m = 0.45;    // highest tcp above the table top
+
+using Keypoint = SkillKeypoint;
+
+Eigen::Vector3d up() { return Eigen::Vector3d::UnitZ(); }
+
+/// R with R * a1 = b1 and R * a2 = b2 (a1 ⟂ a2, b1 ⟂ b2, unit).
+Eigen::Matrix3d map_axes(const Eigen::Vector3d& a1, const Eigen::Vector3d& a2, const Eigen::Vector3d& b1,
+                         const Eigen::Vector3d& b2) {
+  Eigen::Matrix3d A, B;
+  A << a1, a2, a1.cross(a2);
+  B << b1, b2, b1.cross(b2);
+  return B * A.transpose();
+}
+
+Eigen::Vector3d horizontal(const Eigen::Vector3d& v) {
+  Eigen::Vector3d h(v.x(), v.y(), 0.0);
+  return h;
+}
+
+Eigen::Isometry3d pose(const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = R;
+  T.translation() = p;
+  return T;
+}
+
+double rotation_angle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
+  return Eigen::AngleAxisd(a.transpose() * b).angle();
+}
+
+bool is_tipped(const WorldObject& object, const Eigen::Isometry3d& T) {
+  const bool axis_x = object.spec.shape.kind == Shape::Kind::Cylinder &&
+                      object.spec.shape.axis == Shape::Axis::X;
+  const double z_up = T.linear().col(2).dot(up());
+  return !axis_x && std::abs(z_up) < 0.7;
+}
+
+struct Geometry {
+  const BulletWorld& world;
+  const BulletRobot& robot;
+  const SkillPlanOptions& options;
+  Eigen::Vector3d p_base;
+  double table_top_z;
+
+  const WorldObject* object(const std::string& name) const { return world.object(name); }
+  double top_z(const WorldObject& o) const { return support_point_world(*o.body, up()).z(); }
+  double bottom_z(const WorldObject& o) const { return support_point_world(*o.body, -up()).z(); }
+  Eigen::Isometry3d T(const std::string& name) const { return world.T_world_object(name); }
+  Eigen::Vector3d radial(const Eigen::Vector3d& p) const {
+    Eigen::Vector3d r = horizontal(p - p_base);
+    if (r.norm() < 1e-6) r = Eigen::Vector3d::UnitX();
+    return r.normalized();
+  }
+  /// Horizontal radius of an object's footprint (bounding circle).
+  double footprint_radius(const WorldObject& o) const {
+    const Eigen::AlignedBox3d box = world_aabb(*o.body);
+    return 0.5 * std::hypot(box.sizes().x(), box.sizes().y());
+  }
+  /// Highest top near the straight path a -> b (xy), other than the excluded objects.
+  double highest_near(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double corridor_m,
+                      const std::vector<std::string>& exclude) const {
+    double highest = table_top_z;
+    const Eigen::Vector2d a2 = a.head<2>(), b2 = b.head<2>();
+    for (const WorldObject& o : world.objects()) {
+      if (std::find(exclude.begin(), exclude.end(), o.spec.name) != exclude.end()) continue;
+      if (world.held_object() && *world.held_object() == o.spec.name) continue;
+      const Eigen::Vector2d c = T(o.spec.name).translation().head<2>();
+      const Eigen::Vector2d ab = b2 - a2;
+      const double s = ab.squaredNorm() > 1e-12 ? std::clamp((c - a2).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+      const double d = (a2 + s * ab - c).norm();
+      if (d < corridor_m + footprint_radius(o)) highest = std::max(highest, top_z(o));
+    }
+    return highest;
+  }
+  double duration(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to) const {
+    const double d = (to.translation() - from.translation()).norm();
+    const double a = rotation_angle(from.linear(), to.linear());
+    return std::max({options.min_duration_s, d / options.speed_m_s, a / options.turn_speed_rad_s});
+  }
+};
+
+/// Can the arm reach the tcp pose (IK from the current configuration, a few restarts)?
+bool reachable(const Geometry& g, const Eigen::Isometry3d& T_world_tcp) {
+  IkOptions options;
+  options.max_restarts = 6;
+  options.max_iterations = 60;
+  options.position_tolerance_m = 1e-4;
+  options.orientation_tolerance_rad = 1e-3;
+  IkSolver ik(g.robot.arm(), options);
+  Eigen::VectorXd q = g.robot.arm_positions();
+  return ik.solve(g.robot.T_world_base().inverse() * T_world_tcp, q).converged;
+}
+
+/// Appends a keypoint with a duration from the previous one's pose.
+void add(SkillPlan& plan, const Geometry& g, const Eigen::Isometry3d& from_if_first, std::string label,
+         const Eigen::Isometry3d& T, GripperCommand gripper = GripperCommand::None, double hold_s = 0.0,
+         SegmentCheck check = SegmentCheck::None, double min_duration_s = 0.0) {
+  const Eigen::Isometry3d& from = plan.keypoints.empty() ? from_if_first : plan.keypoints.back().T_world_tcp;
+  Keypoint k;
+  k.label = std::move(label);
+  k.T_world_tcp = T;
+  k.duration_s = std::max(g.duration(from, T), min_duration_s);
+  k.gripper_after = gripper;
+  k.hold_s = hold_s;
+  k.check = check;
+  plan.keypoints.push_back(k);
+}
+
+/// The current pose moved to height z (tcp), keeping orientation and xy.
+Eigen::Isometry3d at_height(const Eigen::Isometry3d& T, double z) {
+  Eigen::Isometry3d out = T;
+  out.translation().z() = z;
+  return out;
+}
+
+/// Transport height for the tcp between two tcp positions: clears what lies near the path.
+double transport_z(const Geometry& g, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+                   const Eigen::Isometry3d& T_world_tcp_now, const std::vector<std::string>& exclude) {
+  double hang = kGripperHang_m;
+  double corridor = 0.06;
+  if (g.world.held_object()) {
+    const WorldObject* held = g.object(*g.world.held_object());
+    if (held) {
+      hang = std::max(hang, T_world_tcp_now.translation().z() - g.bottom_z(*held));
+      corridor = std::max(corridor, g.footprint_radius(*held) + 0.03);
+    }
+  }
+  const double highest = g.highest_near(from, to, corridor, exclude);
+  return std::min(highest + g.options.clearance_m + hang, g.table_top_z + kTransportCap_m);
+}
+
+/// Opens with "rise" to the transport height and "transport" to above `goal` (same
+/// orientation as goal, at the transport height).
+void rise_and_transport(SkillPlan& plan, const Geometry& g, const Eigen::Isometry3d& now,
+                        const Eigen::Isometry3d& goal_above, const std::vector<std::string>& exclude,
+                        GripperCommand after_rise = GripperCommand::None) {
+  const double z = std::max(
+      transport_z(g, now.translation(), goal_above.translation(), now, exclude),
+      std::max(now.translation().z(), goal_above.translation().z()));
+  add(plan, g, now, "rise", at_height(now, z), after_rise, after_rise == GripperCommand::Open ? 0.3 : 0.0);
+  add(plan, g, now, "transport", at_height(goal_above, z));
+}
+
+/// Tool pointing down with the closing axis along `closing` (horizontal unit).
+Eigen::Matrix3d tool_down(const Eigen::Vector3d& closing) {
+  const Eigen::Vector3d z = -up();
+  const Eigen::Vector3d y = closing.normalized();
+  return (Eigen::Matrix3d() << y.cross(z), y, z).finished();
+}
+
+/// Tool horizontal along `approach` (unit, horizontal), closing axis horizontal.
+Eigen::Matrix3d tool_horizontal(const Eigen::Vector3d& approach) {
+  const Eigen::Vector3d z = approach.normalized();
+  const Eigen::Vector3d y = up().cross(z).normalized();
+  return (Eigen::Matrix3d() << y.cross(z), y, z).finished();
+}
+
+enum class Grasp { Top, Side, Rim };
+
+bool pours_next(const SkillContext& context, const std::string& item) {
+  if (!context.next) return false;
+  const auto next = skill_of(context.next->action);
+  return next && (*next == Skill::Pour || *next == Skill::Sprinkle) && !context.next->args.empty() &&
+         context.next->args[0] == item;
+}
+
+bool inserted_next(const SkillContext& context, const std::string& item) {
+  if (!context.next) return false;
+  const auto next = skill_of(context.next->action);
+  return next && *next == Skill::Insert && !context.next->args.empty() && context.next->args[0] == item;
+}
+
+std::optional<SkillPlan> plan_pick(const pddl::PlanStep& action, const SkillContext& context,
+                                   const Geometry& g, const Eigen::Isometry3d& now, std::string& why) {
+  const std::string& name = action.args[0];
+  const WorldObject* o = g.object(name);
+  if (!o) {
+    why = "no object " + name + " in the world";
+    return std::nullopt;
+  }
+  SkillPlan plan;
+  plan.target = name;
+  plan.T_world_target = *target_frame(g.world, name, g.p_base);
+  const Eigen::Isometry3d T_obj = g.T(name);
+  const Eigen::Vector3d c = T_obj.translation();
+  const Eigen::Vector3d x = plan.T_world_target.linear().col(0);
+  const Eigen::Vector3d y = plan.T_world_target.linear().col(1);
+  const double top = g.top_z(*o), bottom = g.bottom_z(*o);
+  const Shape& shape = o->spec.shape;
+  const bool cylinder_z = shape.kind == Shape::Kind::Cylinder && shape.axis == Shape::Axis::Z;
+  const double width = cylinder_z ? 2 * shape.radius_m : 0.0;
+  Grasp grasp = Grasp::Top;
+  if (o->spec.is_container() && cylinder_z && width > kMaxOpening_m) grasp = Grasp::Rim;
+  else if (o->spec.is_container() && cylinder_z && pours_next(context, name) && g.options.side_grasps)
+    grasp = Grasp::Side;
+
+  Eigen::Isometry3d T_grasp;
+  switch (grasp) {
+    case Grasp::Top: {
+      Eigen::Vector3d p(c.x(), c.y(), 0.0);
+      const bool long_item = o->spec.category == SizeCategory::Long;
+      if (long_item) {
+        const double half = 0.5 * (shape.kind == Shape::Kind::Box ? shape.box_size_m.x() : shape.length_m);
+        const double along = half - 0.035;
+        p += (inserted_next(context, name) ? along : -along) * x;
+      }
+      // Pads reach down to just above the support, and grip the upper part of tall objects.
+      const double grip_depth = std::min(0.03, 0.5 * (top - bottom));
+      p.z() = std::max(top - grip_depth, bottom + 0.002 + kPadReach_m);
+      T_grasp = pose(tool_down(y), p);
+      break;
+    }
+    case Grasp::Side: {
+      // Fingers around the body, the tool horizontal: first towards the robot's centre
+      // line, then the other way, then away from the robot; the first the arm reaches.
+      const double h = top - bottom;
+      const Eigen::Vector3d r = g.radial(c);
+      const double lateral = (c - g.p_base).dot(y) >= 0 ? -1.0 : 1.0;
+      bool found = false;
+      for (const Eigen::Vector3d& a : {Eigen::Vector3d(lateral * y), Eigen::Vector3d(-lateral * y), r}) {
+        Eigen::Vector3d p = c - 0.005 * a;
+        p.z() = bottom + std::min(h - 0.03, std::max(0.035, 0.55 * h));
+        const Eigen::Isometry3d candidate = pose(tool_horizontal(a), p);
+        Eigen::Isometry3d back = candidate;
+        back.translation() -= 0.08 * a;
+        if (reachable(g, candidate) && reachable(g, back)) {
+          T_grasp = candidate;
+          found = true;
+          break;
+        }
+      }
+      if (!found) {
+        Eigen::Vector3d p(c.x(), c.y(), top - std::min(0.03, 0.5 * h));
+        T_grasp = pose(tool_down(y), p);
+      }
+      break;
+    }
+    case Grasp::Rim: {
+      const Eigen::Vector3d r = g.radial(c);
+      const double wall = o->spec.container->wall_thickness_m;
+      Eigen::Vector3d p = c - (shape.radius_m - 0.5 * wall) * r;
+      p.z() = top - 0.012;
+      T_grasp = pose(tool_down(r), p);
+      break;
+    }
+  }
+  const Eigen::Isometry3d above = [&] {
+    Eigen::Isometry3d a = T_grasp;
+    a.translation() -= 0.08 * T_grasp.linear().col(2);  // back along the approach
+    return a;
+  }();
+  rise_and_transport(plan, g, now, above, {name}, GripperCommand::Open);
+  add(plan, g, now, "approach", above);
+  add(plan, g, now, "grasp", T_grasp, GripperCommand::Close, 0.6, SegmentCheck::None, 0.8);
+  // Lift until the object's bottom clears its neighbours.
+  const double hang = T_grasp.translation().z() - bottom;
+  const double neighbours = g.highest_near(c, c, g.footprint_radius(*o) + 0.04, {name});
+  const double lift_z = std::max(T_grasp.translation().z() + 0.08, neighbours + 0.03 + hang);
+  add(plan, g, now, "lift", at_height(T_grasp, std::min(lift_z, g.table_top_z + kTransportCap_m)));
+  return plan;
+}
+
+/// Where the tcp must be for the held object's origin to be at `p_object`, with tcp rotation R.
+Eigen::Vector3d tcp_for_object(const Eigen::Isometry3d& T_tcp_obj, const Eigen::Matrix3d& R,
+                               const Eigen::Vector3d& p_object) {
+  return p_object - R * T_tcp_obj.translation();
+}
+
+/// Rotation about world z that aligns a held long object's axis with `direction` (mod pi).
+Eigen::Matrix3d align_yaw(const WorldObject& held, const Eigen::Isometry3d& T_world_obj,
+                          const Eigen::Vector3d& direction) {
+  const Shape& s = held.spec.shape;
+  const bool symmetric = s.kind == Shape::Kind::Cylinder && s.axis == Shape::Axis::Z;
+  if (symmetric || direction.norm() < 1e-9) return Eigen::Matrix3d::Identity();
+  const Eigen::Vector3d a = horizontal(T_world_obj.linear().col(0));
+  if (a.norm() < 1e-6) return Eigen::Matrix3d::Identity();
+  double angle = std::atan2(a.normalized().cross(direction.normalized()).z(), a.normalized().dot(direction.normalized()));
+  if (angle > kPi / 2) angle -= kPi;
+  if (angle < -kPi / 2) angle += kPi;
+  return Eigen::AngleAxisd(angle, up()).toRotationMatrix();
+}
+
+/// Release at `p_object` (the held object's origin), then back off and up.
+void place_at(SkillPlan& plan, const Geometry& g, const Eigen::Isometry3d& now, const Eigen::Matrix3d& R_tcp,
+              const Eigen::Vector3d& p_tcp, const std::vector<std::string>& exclude, double hold_s = 0.5) {
+  const Eigen::Isometry3d T_release = pose(R_tcp, p_tcp);
+  Eigen::Isometry3d above = T_release;
+  above.translation().z() += 0.06;
+  rise_and_transport(plan, g, now, above, exclude);
+  add(plan, g, now, "lower", above);
+  add(plan, g, now, "release", T_release, GripperCommand::Open, hold_s, SegmentCheck::None, 0.6);
+  Eigen::Isometry3d back = T_release;
+  back.translation() -= 0.06 * R_tcp.col(2);
+  add(plan, g, now, "retreat", back);
+  Eigen::Isometry3d high = back;
+  high.translation().z() = std::max(back.translation().z() + 0.05,
+                                    g.highest_near(back.translation(), back.translation(), 0.06, {}) + 0.08);
+  add(plan, g, now, "clear", high);
+}
+
+std::optional<SkillPlan> plan_place(const pddl::PlanStep& action, Skill skill, const Geometry& g,
+                                    const Eigen::Isometry3d& now, std::string& why) {
+  const std::string& item = action.args[0];
+  const std::string& where = action.args[1];
+  const WorldObject* held = g.object(item);
+  if (!held || !g.world.held_object() || *g.world.held_object() != item) {
+    why = "the hand does not hold " + item;
+    return std::nullopt;
+  }
+  const auto frame = target_frame(g.world, where, g.p_base);
+  if (!frame) {
+    why = "no cell or object " + where + " in the world";
+    return std::nullopt;
+  }
+  SkillPlan plan;
+  plan.target = where;
+  plan.T_world_target = *frame;
+  const Eigen::Isometry3d T_world_obj = g.T(item);
+  const Eigen::Isometry3d T_tcp_obj = g.robot.T_world_tcp().inverse() * T_world_obj;
+  const double half_below = T_world_obj.translation().z() - g.bottom_z(*held);  // origin above its lowest point
+  const Eigen::Matrix3d R = align_yaw(*held, T_world_obj, frame->linear().col(0)) * now.linear();
+  Eigen::Vector3d p_obj = frame->translation();
+  switch (skill) {
+    case Skill::Place:
+      p_obj.z() = g.table_top_z + half_below + kPlaceGap_m;
+      break;
+    case Skill::PlaceOnBoard: {
+      const WorldObject* board = g.object(where);
+      const double board_top = g.top_z(*board);
+      // The free spot of the board farthest from what already lies on it.
+      const Eigen::Vector3d bx = frame->linear().col(0), by = frame->linear().col(1);
+      const Eigen::Vector3d board_size = board->spec.shape.extents_m();
+      double best = -1.0;
+      Eigen::Vector3d best_p = p_obj;
+      for (double u : {0.0, -0.3, 0.3}) {
+        for (double v : {0.0, -0.25, 0.25}) {
+          const Eigen::Vector3d p = frame->translation() + u * board_size.x() * bx + v * board_size.y() * by;
+          double nearest = 1.0;
+          for (const WorldObject& o : g.world.objects()) {
+            if (o.spec.name == item || o.spec.name == where) continue;
+            const Eigen::Vector3d c = g.T(o.spec.name).translation();
+            if (std::abs(c.z() - board_top) > 0.15) continue;
+            nearest = std::min(nearest, (horizontal(c - p)).norm() - g.footprint_radius(o));
+          }
+          if (nearest > best + 1e-9) {
+            best = nearest;
+            best_p = p;
+          }
+        }
+      }
+      p_obj = best_p;
+      p_obj.z() = board_top + half_below + kPlaceGap_m;
+      break;
+    }
+    case Skill::PlaceInContainer: {
+      const WorldObject* c = g.object(where);
+      p_obj.z() = g.top_z(*c) + half_below + 0.015;
+      break;
+    }
+    default:
+      break;
+  }
+  place_at(plan, g, now, R, tcp_for_object(T_tcp_obj, R, p_obj), {item, where});
+  return plan;
+}
+
+/// The world point of a held object's end farther from the tcp along its long axis.
+Eigen::Vector3d far_end_in_object(const WorldObject& held, const Eigen::Isometry3d& T_tcp_obj, double inset_m) {
+  const Shape& s = held.spec.shape;
+  const double half = 0.5 * (s.kind == Shape::Kind::Box ? s.box_size_m.x() : s.length_m);
+  const Eigen::Vector3d plus(half - inset_m, 0, 0), minus(-(half - inset_m), 0, 0);
+  return (T_tcp_obj * plus).norm() > (T_tcp_obj * minus).norm() ? plus : minus;
+}
+
+std::optional<SkillPlan> plan_insert(const pddl::PlanStep& action, const Geometry& g,
+                                     const Eigen::Isometry3d& now, std::string& why) {
+  const std::string& item = action.args[0];
+  const std::string& glass = action.args[1];
+  const WorldObject* held = g.object(item);
+  const WorldObject* c = g.object(glass);
+  if (!held || !c || !g.world.held_object() || *g.world.held_object() != item) {
+    why = "the hand does not hold " + item + " or there is no " + glass;
+    return std::nullopt;
+  }
+  SkillPlan plan;
+  plan.target = glass;
+  plan.T_world_target = *target_frame(g.world, glass, g.p_base);
+  const Eigen::Isometry3d T_tcp_obj = g.robot.T_world_tcp().inverse() * g.T(item);
+  const Eigen::Vector3d end_obj = far_end_in_object(*held, T_tcp_obj, 0.0);
+  const Eigen::Vector3d e_tcp = (T_tcp_obj.linear() * end_obj.normalized()).normalized();
+  const Eigen::Vector3d glass_c = g.T(glass).translation();
+  const Eigen::Vector3d u = g.radial(glass_c);
+  // Free end down, tool horizontal away from the robot.
+  Eigen::Vector3d e_perp = e_tcp - e_tcp.dot(Eigen::Vector3d::UnitZ()) * Eigen::Vector3d::UnitZ();
+  const Eigen::Matrix3d R = map_axes(e_perp.normalized(), Eigen::Vector3d::UnitZ(), -up(), u);
+  const Eigen::Vector3d end_tcp = T_tcp_obj * end_obj;  // the free end in the tcp frame
+  const double glass_top = g.top_z(*c);
+  const InnerVolume inner = inner_volume(c->spec);
+  const double inner_bottom = g.T(glass).translation().z() + inner.bottom_z_m;
+  const double hang = -(R * end_tcp).z();
+  // Turn free end down where it is, high enough that the end clears everything.
+  Eigen::Vector3d p_turn = now.translation();
+  p_turn.z() = std::min(std::max(g.highest_near(now.translation(), glass_c, 0.08, {item}) + 0.04 + hang,
+                                 now.translation().z()),
+                        g.table_top_z + kTransportCap_m + 0.05);
+  add(plan, g, now, "turn", pose(R, p_turn));
+  Eigen::Vector3d p_above = glass_c - R * end_tcp;
+  p_above.z() = glass_top + 0.03 + hang;
+  add(plan, g, now, "transport", pose(R, Eigen::Vector3d(p_above.x(), p_above.y(), p_turn.z())));
+  add(plan, g, now, "above", pose(R, p_above));
+  Eigen::Vector3d p_in = p_above;
+  p_in.z() = inner_bottom + 0.02 + hang;
+  add(plan, g, now, "insert", pose(R, p_in), GripperCommand::Open, 0.5, SegmentCheck::None, 1.0);
+  Eigen::Isometry3d back = pose(R, p_in - 0.10 * u);
+  add(plan, g, now, "retreat", back);
+  add(plan, g, now, "clear", at_height(back, std::max(back.translation().z(), glass_top + 0.10)));
+  return plan;
+}
+
+std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, const Geometry& g,
+                                   const Eigen::Isometry3d& now, std::string& why) {
+  const std::string& source = action.args[0];
+  const std::string& receiver = action.args[1];
+  const WorldObject* s = g.object(source);
+  const WorldObject* t = g.object(receiver);
+  if (!s || !t || !g.world.held_object() || *g.world.held_object() != source) {
+    why = "the hand does not hold " + source + " or there is no " + receiver;
+    return std::nullopt;
+  }
+  SkillPlan plan;
+  plan.target = receiver;
+  plan.source = source;
+  plan.receiver = receiver;
+  plan.T_world_target = *target_frame(g.world, receiver, g.p_base);
+  const Eigen::Vector3d tx = plan.T_world_target.linear().col(0);
+  const Eigen::Vector3d ty = plan.T_world_target.linear().col(1);
+  const Eigen::Isometry3d T_world_s = g.T(source);
+  const Eigen::Isometry3d T_tcp_obj = g.robot.T_world_tcp().inverse() * T_world_s;
+  const Eigen::Vector3d opening_obj(0, 0, 0.5 * s->spec.shape.extents_m().z());
+  const Eigen::Vector3d t_c = g.T(receiver).translation();
+  const double t_top = g.top_z(*t);
+  const double s_radius = g.footprint_radius(*s);
+  const double t_radius = g.footprint_radius(*t);
+  const double s_below = T_world_s.translation().z() - g.bottom_z(*s);
+  const Eigen::Matrix3d R_up = now.linear();
+  const Eigen::Vector3d tool_z = R_up.col(2);
+  const bool side_grasp = std::abs(tool_z.z()) < 0.5;
+  const double tilt = side_grasp ? g.options.pour_tilt_rad : g.options.pour_tilt_top_rad;
+  // Candidate places for the source beside the receiver (unit horizontal offsets from it).
+  std::vector<Eigen::Vector3d> sides;
+  if (side_grasp) {
+    const Eigen::Vector3d w = up().cross(tool_z).normalized();  // the tilt moves the top along +-w
+    sides = {w, -w};
+  } else {
+    sides = {ty, -ty, -tx, tx};
+  }
+  const double gap = s_radius + t_radius + 0.02;
+  bool found = false;
+  Eigen::Isometry3d T_pre, T_tilt;
+  for (const Eigen::Vector3d& v : sides) {
+    Eigen::Vector3d p_pre_obj = t_c + gap * v;
+    p_pre_obj.z() = t_top + 0.03 + s_below;
+    const Eigen::Vector3d axis = side_grasp ? tool_z : up().cross(-v).normalized();
+    // The angle whose rotation moves the source's top towards the receiver (-v).
+    const double sign = (Eigen::AngleAxisd(0.1, axis).toRotationMatrix() * up()).dot(-v) > 0 ? 1.0 : -1.0;
+    const Eigen::Matrix3d R_tilt = Eigen::AngleAxisd(sign * tilt, axis).toRotationMatrix() * R_up;
+    Eigen::Vector3d p_open = t_c;
+    p_open.z() = t_top + 0.035;
+    const Eigen::Isometry3d pre = pose(R_up, tcp_for_object(T_tcp_obj, R_up, p_pre_obj));
+    const Eigen::Isometry3d tilted = pose(R_tilt, p_open - R_tilt * (T_tcp_obj * opening_obj));
+    if (reachable(g, pre) && reachable(g, tilted)) {
+      T_pre = pre;
+      T_tilt = tilted;
+      found = true;
+      break;
+    }
+  }
+  if (!found) {
+    why = "IK unreachable: no place beside " + receiver + " from which the arm can tilt " + source;
+    return std::nullopt;
+  }
+  Eigen::Isometry3d pre_above = T_pre;
+  pre_above.translation().z() += 0.03;
+  rise_and_transport(plan, g, now, pre_above, {source, receiver});
+  add(plan, g, now, "approach", T_pre);
+  const double hold = skill == Skill::Sprinkle ? g.options.pour_hold_s + 0.3 : g.options.pour_hold_s;
+  add(plan, g, now, "tilt", T_tilt, GripperCommand::None, hold, SegmentCheck::Pour, 1.6);
+  add(plan, g, now, "untilt", T_pre, GripperCommand::None, 0.0, SegmentCheck::None, 1.2);
+  add(plan, g, now, "clear", at_height(T_pre, T_pre.translation().z() + 0.05));
+  return plan;
+}
+
+std::optional<SkillPlan> plan_stir(const pddl::PlanStep& action, const Geometry& g, const Eigen::Isometry3d& now,
+                                   std::string& why) {
+  const std::string& spoon = action.args[0];
+  const std::string& container = action.args[1];
+  const WorldObject* s = g.object(spoon);
+  const WorldObject* c = g.object(container);
+  if (!s || !c || !g.world.held_object() || *g.world.held_object() != spoon || !c->spec.is_container()) {
+    why = "the hand does not hold " + spoon + " or " + container + " is not a container";
+    return std::nullopt;
+  }
+  SkillPlan plan;
+  plan.target = container;
+  plan.receiver = container;
+  plan.source = spoon;
+  plan.T_world_target = *target_frame(g.world, container, g.p_base);
+  const Eigen::Isometry3d T_tcp_obj = g.robot.T_world_tcp().inverse() * g.T(spoon);
+  const Eigen::Vector3d tip_obj = far_end_in_object(*s, T_tcp_obj, 0.01);
+  const Eigen::Vector3d tip_now = now * (T_tcp_obj * tip_obj);
+  const Eigen::Vector3d d_now = (tip_now - now.translation()).normalized();
+  Eigen::Vector3d h = horizontal(d_now);
+  if (h.norm() < 1e-3) h = g.radial(g.T(container).translation());
+  h.normalize();
+  const InnerVolume inner = inner_volume(c->spec);
+  const bool narrow = inner.size_m.x() < 0.12;
+  const double angle = narrow ? 75.0 * kPi / 180 : 55.0 * kPi / 180;
+  const Eigen::Vector3d d_goal = std::cos(angle) * h - std::sin(angle) * up();
+  const Eigen::Matrix3d R = Eigen::Quaterniond::FromTwoVectors(d_now, d_goal).toRotationMatrix() * now.linear();
+  const Eigen::Vector3d c_pos = g.T(container).translation();
+  const double inner_bottom = c_pos.z() + inner.bottom_z_m;
+  const double top = g.top_z(*c);
+  Eigen::Vector3d tip_goal = c_pos;
+  tip_goal.z() = inner_bottom + (narrow ? 0.05 : 0.03);
+  const Eigen::Vector3d tip_tcp = T_tcp_obj * tip_obj;
+  const Eigen::Vector3d p_dip = tip_goal - R * tip_tcp;
+  Eigen::Vector3d tip_above = tip_goal;
+  tip_above.z() = top + 0.05;
+  const Eigen::Vector3d p_above = tip_above - R * tip_tcp;
+  rise_and_transport(plan, g, now, pose(R, p_above), {spoon, container});
+  add(plan, g, now, "above", pose(R, p_above));
+  add(plan, g, now, "dip", pose(R, p_dip), GripperCommand::None, 0.0, SegmentCheck::Stir, 1.0);
+  SkillRhythm rhythm;
+  rhythm.after_segment = plan.keypoints.size() - 1;
+  rhythm.period_s = 1.0;
+  rhythm.duration_s = 3.0;
+  const double radius = narrow ? 0.008 : 0.03;
+  const int samples = 100;
+  rhythm.tcp_positions_world.resize(samples, 3);
+  for (int i = 0; i < samples; ++i) {
+    const double phi = 2 * kPi * i / samples;
+    const Eigen::Vector3d p = p_dip + radius * Eigen::Vector3d(std::cos(phi) - 1.0, std::sin(phi), 0.0);
+    rhythm.tcp_positions_world.row(i) = p.transpose();
+  }
+  plan.rhythm = rhythm;
+  add(plan, g, now, "lift", pose(R, p_above), GripperCommand::None, 0.0, SegmentCheck::None, 1.0);
+  add(plan, g, now, "clear", pose(R, p_above + Eigen::Vector3d(0, 0, 0.05)));
+  return plan;
+}
+
+std::optional<SkillPlan> plan_cut(const pddl::PlanStep& action, Skill skill, const Geometry& g,
+                                  const Eigen::Isometry3d& now, std::string& why) {
+  const std::string& knife = action.args[0];
+  const std::string& food = action.args[1];
+  const std::string& board = action.args[2];
+  const WorldObject* k = g.object(knife);
+  const WorldObject* f = g.object(food);
+  const WorldObject* b = g.object(board);
+  if (!k || !f || !b || !g.world.held_object() || *g.world.held_object() != knife) {
+    why = "the hand does not hold " + knife + " or there is no " + food + " / " + board;
+    return std::nullopt;
+  }
+  SkillPlan plan;
+  plan.target = food;
+  plan.receiver = food;
+  plan.source = board;
+  plan.pass_through = food;
+  plan.T_world_target = *target_frame(g.world, food, g.p_base);
+  const Eigen::Isometry3d T_tcp_obj = g.robot.T_world_tcp().inverse() * g.T(knife);
+  Eigen::Vector3d blade_obj = far_end_in_object(*k, T_tcp_obj, 0.05);
+  blade_obj.z() = -0.5 * k->spec.shape.extents_m().z();
+  const Eigen::Vector3d blade_tcp = T_tcp_obj * blade_obj;
+  const Eigen::Matrix3d R = now.linear();
+  const Eigen::Vector3d f_c = g.T(food).translation();
+  const double f_top = g.top_z(*f);
+  const double b_top = g.top_z(*b);
+  const Eigen::Vector3d ty = plan.T_world_target.linear().col(1);
+  const Eigen::Vector3d tx = plan.T_world_target.linear().col(0);
+  const int strokes = skill == Skill::Dice ? 3 : 2;
+  const Eigen::Vector3d stroke_dir = f->spec.category == SizeCategory::Long ? tx : ty;
+  Eigen::Vector3d blade_pre = f_c;
+  blade_pre.z() = f_top + 0.03;
+  const Eigen::Vector3d p_pre = blade_pre - R * blade_tcp;
+  rise_and_transport(plan, g, now, pose(R, p_pre), {knife, food, board});
+  add(plan, g, now, "above", pose(R, p_pre));
+  for (int i = 0; i < strokes; ++i) {
+    const double offset = (i - 0.5 * (strokes - 1)) * 0.015;
+    Eigen::Vector3d blade_cut = f_c + offset * stroke_dir;
+    blade_cut.z() = b_top + 0.006;
+    Eigen::Vector3d blade_up = blade_cut;
+    blade_up.z() = f_top + 0.02;
+    add(plan, g, now, "cut", pose(R, blade_cut - R * blade_tcp), GripperCommand::None, 0.0, SegmentCheck::Cut, 0.8);
+    add(plan, g, now, "up", pose(R, blade_up - R * blade_tcp), GripperCommand::None, 0.0, SegmentCheck::None, 0.6);
+  }
+  add(plan, g, now, "clear", pose(R, p_pre + Eigen::Vector3d(0, 0, 0.04)));
+  return plan;
+}
+
+std::optional<SkillPlan> plan_rotate(const pddl::PlanStep& action, const Geometry& g, const Eigen::Isometry3d& now,
+                                     std::string& why) {
+  const std::string& name = action.args[0];
+  const WorldObject* o = g.object(name);
+  if (!o) {
+    why = "no object " + name + " in the world";
+    return std::nullopt;
+  }
+  SkillPlan plan;
+  plan.target = name;
+  plan.T_world_target = *target_frame(g.world, name, g.p_base);
+  const Eigen::Isometry3d T_obj = g.T(name);
+  const Eigen::Vector3d c = T_obj.translation();
+  const Eigen::Vector3d top_dir = plan.T_world_target.linear().col(0);  // where its top points
+  const double bottom = g.bottom_z(*o);
+  const double width = 2 * o->spec.shape.radius_m;
+  if (o->spec.shape.kind == Shape::Kind::Cylinder && width > kMaxOpening_m) {
+    why = name + " is too wide for the gripper to turn (" + std::to_string(width) + " m)";
+    return std::nullopt;
+  }
+  // Grasp across the lying body at its middle.
+  Eigen::Vector3d p = c;
+  p.z() = std::max(c.z(), bottom + 0.002 + kPadReach_m);
+  const Eigen::Vector3d closing = up().cross(top_dir).normalized();
+  const Eigen::Isometry3d T_grasp = pose(tool_down(closing), p);
+  Eigen::Isometry3d above = T_grasp;
+  above.translation().z() += 0.08;
+  rise_and_transport(plan, g, now, above, {name}, GripperCommand::Open);
+  add(plan, g, now, "approach", above);
+  add(plan, g, now, "grasp", T_grasp, GripperCommand::Close, 0.6, SegmentCheck::None, 0.8);
+  const double length = o->spec.shape.extents_m().z();
+  Eigen::Isometry3d lifted = T_grasp;
+  lifted.translation().z() += 0.5 * length + 0.06;
+  add(plan, g, now, "lift", lifted);
+  // Upright: the object's z (its top direction, along -tcp x after this grasp) up, the tool
+  // horizontal pointing away from the robot.
+  const Eigen::Isometry3d T_tcp_obj = T_grasp.inverse() * T_obj;  // as grasped
+  const Eigen::Vector3d o_tcp = T_tcp_obj.linear().col(2);
+  const Eigen::Vector3d o_perp = (o_tcp - o_tcp.dot(Eigen::Vector3d::UnitZ()) * Eigen::Vector3d::UnitZ()).normalized();
+  const Eigen::Vector3d u = g.radial(c);
+  const Eigen::Matrix3d R_up = map_axes(o_perp, Eigen::Vector3d::UnitZ(), up(), u);
+  Eigen::Vector3d c_lifted = c;
+  c_lifted.z() = lifted.translation().z() + 0.0;
+  add(plan, g, now, "turn", pose(R_up, c_lifted - R_up * T_tcp_obj.translation()), GripperCommand::None, 0.0,
+      SegmentCheck::None, 1.5);
+  Eigen::Vector3d c_down = c;
+  c_down.z() = g.table_top_z + 0.5 * length + kPlaceGap_m;
+  const Eigen::Vector3d p_down = c_down - R_up * T_tcp_obj.translation();
+  add(plan, g, now, "lower", pose(R_up, p_down), GripperCommand::Open, 0.5, SegmentCheck::None, 0.8);
+  const Eigen::Isometry3d back = pose(R_up, p_down - 0.08 * u);
+  add(plan, g, now, "retreat", back);
+  add(plan, g, now, "clear", at_height(back, back.translation().z() + 0.05));
+  return plan;
+}
+
+}  // namespace
+
+std::optional<Skill> skill_of(const std::string& name) {
+  static const std::map<std::string, Skill> kSkills = {
+      {"pick-from-cell", Skill::PickFromCell},     {"pick-from-object", Skill::PickFromObject},
+      {"pick-from-board", Skill::PickFromBoard},   {"place-small", Skill::Place},
+      {"place-long", Skill::Place},                {"place-wide", Skill::Place},
+      {"place-on-board", Skill::PlaceOnBoard},     {"place-in-container", Skill::PlaceInContainer},
+      {"insert", Skill::Insert},                   {"pour", Skill::Pour},
+      {"sprinkle", Skill::Sprinkle},               {"stir", Skill::Stir},
+      {"slice", Skill::Slice},                     {"dice", Skill::Dice},
+      {"chop", Skill::Chop},                       {"rotate", Skill::Rotate}};
+  const auto it = kSkills.find(name);
+  if (it == kSkills.end()) return std::nullopt;
+  return it->second;
+}
+
+std::string action_target(const pddl::PlanStep& action) {
+  const auto skill = skill_of(action.action);
+  if (!skill) return "";
+  std::size_t index = 0;
+  switch (*skill) {
+    case Skill::PickFromCell:
+    case Skill::PickFromObject:
+    case Skill::PickFromBoard:
+    case Skill::Rotate:
+      index = 0;
+      break;
+    case Skill::Place:
+    case Skill::PlaceOnBoard:
+    case Skill::PlaceInContainer:
+    case Skill::Insert:
+    case Skill::Pour:
+    case Skill::Sprinkle:
+    case Skill::Stir:
+    case Skill::Slice:
+    case Skill::Dice:
+    case Skill::Chop:
+      index = 1;
+      break;
+  }
+  return index < action.args.size() ? action.args[index] : "";
+}
+
+std::optional<Eigen::Isometry3d> target_frame(const BulletWorld& world, const std::string& name,
+                                              const Eigen::Vector3d& p_world_base) {
+  Eigen::Vector3d origin, x;
+  bool keep_sign = false;
+  if (const WorldObject* o = world.object(name)) {
+    const Eigen::Isometry3d T = world.T_world_object(name);
+    origin = T.translation();
+    const Shape& s = o->spec.shape;
+    const bool axis_x = s.kind == Shape::Kind::Cylinder && s.axis == Shape::Axis::X;
+    if (is_tipped(*o, T)) {
+      x = horizontal(T.linear().col(2));
+      keep_sign = true;
+    } else if (s.kind == Shape::Kind::Box || axis_x) {
+      x = horizontal(T.linear().col(0));
+    } else {
+      x = horizontal(origin - p_world_base);
+    }
+  } else if (world.scene().find_cell(name)) {
+    const Eigen::Isometry3d T = T_world_cell(world.scene(), name);
+    origin = T.translation();
+    x = horizontal(T.linear().col(0));
+  } else {
+    return std::nullopt;
+  }
+  if (x.norm() < 1e-6) x = horizontal(origin - p_world_base);
+  if (x.norm() < 1e-6) x = Eigen::Vector3d::UnitX();
+  x.normalize();
+  if (!keep_sign && x.dot(horizontal(origin - p_world_base)) < -1e-9) x = -x;
+  Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
+  frame.linear() << x, up().cross(x), up();
+  frame.translation() = origin;
+  return frame;
+}
+
+std::optional<SkillPlan> plan_skill(const pddl::PlanStep& action, const SkillContext& context,
+                                    const BulletWorld& world, const BulletRobot& robot,
+                                    const Eigen::Isometry3d& T_world_tcp_now, std::string& why,
+                                    const SkillPlanOptions& options) {
+  const auto skill = skill_of(action.action);
+  if (!skill) {
+    why = "unknown skill " + action.action;
+    return std::nullopt;
+  }
+  const std::size_t arity = *skill == Skill::Rotate ? 1
+                            : (*skill == Skill::Pour || *skill == Skill::Sprinkle || *skill == Skill::Slice ||
+                               *skill == Skill::Dice || *skill == Skill::Chop)
+                                ? 3
+                                : 2;
+  if (action.args.size() != arity) {
+    why = action.text() + ": expected " + std::to_string(arity) + " arguments";
+    return std::nullopt;
+  }
+  const Geometry g{world, robot, options, robot.T_world_base().translation(), world.scene().table.height_m};
+  std::optional<SkillPlan> plan;
+  switch (*skill) {
+    case Skill::PickFromCell:
+    case Skill::PickFromObject:
+    case Skill::PickFromBoard:
+      plan = plan_pick(action, context, g, T_world_tcp_now, why);
+      break;
+    case Skill::Place:
+    case Skill::PlaceOnBoard:
+    case Skill::PlaceInContainer:
+      plan = plan_place(action, *skill, g, T_world_tcp_now, why);
+      break;
+    case Skill::Insert:
+      plan = plan_insert(action, g, T_world_tcp_now, why);
+      break;
+    case Skill::Pour:
+    case Skill::Sprinkle:
+      plan = plan_pour(action, *skill, g, T_world_tcp_now, why);
+      break;
+    case Skill::Stir:
+      plan = plan_stir(action, g, T_world_tcp_now, why);
+      break;
+    case Skill::Slice:
+    case Skill::Dice:
+    case Skill::Chop:
+      plan = plan_cut(action, *skill, g, T_world_tcp_now, why);
+      break;
+    case Skill::Rotate:
+      plan = plan_rotate(action, g, T_world_tcp_now, why);
+      break;
+  }
+  if (plan) plan->skill = *skill;
+  return plan;
+}
+
+std::optional<GridCell> BulletContextGeometry::cell_of(const std::string& name) const {
+  const Scene& scene = world_.scene();
+  if (const Cell* cell = scene.find_cell(name)) return GridCell{cell->row, cell->col};
+  if (!world_.object(name)) return std::nullopt;
+  const Eigen::Vector3d p = world_.T_world_object(name).translation();
+  const Eigen::Isometry3d T_table_world = T_world_table(scene.table).inverse();
+  const Eigen::Vector2d p_table = (T_table_world * p).head<2>();
+  const Cell* nearest = nullptr;
+  double best = std::numeric_limits<double>::infinity();
+  for (const Cell& cell : scene.cells) {
+    const double d = (cell.centre_table_m - p_table).norm();
+    if (d < best) {
+      best = d;
+      nearest = &cell;
+    }
+  }
+  if (!nearest) return std::nullopt;
+  return GridCell{nearest->row, nearest->col};
+}
+
+std::string BulletContextGeometry::class_of(const std::string& name) const {
+  if (const Cell* cell = world_.scene().find_cell(name)) return std::string("cell-") + to_string(cell->category);
+  if (const WorldObject* o = world_.object(name)) return to_string(o->spec.category);
+  return "ingredient";
+}
+
+}  // namespace foon::sim

@@ -64,6 +64,7 @@ struct Options {
   bool perceive = false;
   bool symbolic = false;
   bool learn = false;
+  bool verbose = false;
   std::string contexts;
 };
 
@@ -117,6 +118,7 @@ int run_symbolic(const Options& o) {
   s.keep_pddl_directory = o.keep_pddl;
   s.physics = !o.symbolic;
   s.learn = o.learn;
+  s.verbose = o.verbose;
   s.contexts_path = o.contexts;
   return foon_exec::run_symbolic_mode(s);
 }
@@ -154,6 +156,7 @@ int main(int argc, char** argv) {
   app.add_flag("--partial", o.partial, "leave out a random subset of the ingredients");
   app.add_flag("--learn", o.learn,
                "keep the action contexts learned from demonstrations and save them (--contexts)");
+  app.add_flag("--verbose", o.verbose, "Bullet: print each motion segment of each skill on stderr");
   app.add_option("--contexts", o.contexts,
                  "action-context library (YAML); default data/action_contexts/<recipe>.yaml");
   app.add_option("--keep-pddl", o.keep_pddl, "keep the macro and micro PDDL and plans here");

@@ -43,6 +43,8 @@ struct SymbolicModeOptions {
   /// Keep the contexts learned in each trial for the next and save the
   /// library to contexts_path after every trial.
   bool learn = false;
+  /// Bullet: one line per motion segment on stderr.
+  bool verbose = false;
 };
 
 int run_symbolic_mode(const SymbolicModeOptions& options);

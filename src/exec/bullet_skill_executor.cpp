@@ -5,8 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <iostream>
+#include <ostream>
 #include <set>
 
 #include "foon/error.hpp"
@@ -213,10 +212,10 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
       step_world(monitor, plan, k.check);
     }
     const double error = (robot_.T_world_tcp().translation() - k.T_world_tcp.translation()).norm();
-    if (std::getenv("FOON_DEBUG_SKILLS"))
-      std::cerr << "  [" << k.label << "] goal " << k.T_world_tcp.translation().transpose() << " err " << error
-                << " cmd_err " << (T_world_command_.translation() - k.T_world_tcp.translation()).norm()
-                << " ik_fail " << counts_.ik_failures << "\n";
+    if (options_.trace)
+      *options_.trace << "  " << action_text_ << " [" << k.label << "] goal "
+                      << k.T_world_tcp.translation().transpose() << ", tcp off by " << error << " m, "
+                      << counts_.ik_failures << " IK failures so far\n";
     if (error > options_.reach_tolerance_m) {
       why = "IK unreachable: the tcp is " + std::to_string(error) + " m off the '" + k.label + "' pose";
       return false;
@@ -262,6 +261,7 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
 
 SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillContext& context) {
   ++counts_.actions;
+  action_text_ = action.text();
   // 1. The precondition on what is perceived, and the atoms the action adds.
   const PredicateSet before = perceive();
   pddl::Problem problem;

@@ -308,6 +308,9 @@ GraspResult BulletRobot::grasp() {
     world_.addMultiBodyConstraint(grasp_constraint_.get());
     body->activate(true);
     held_body_ = body;
+    // The constraint holds it: the held object no longer collides with the robot.
+    for (int link = -1; link < multibody_->bullet_link_count(); ++link)
+      body->setIgnoreCollisionCheck(&multibody_->collider(link), true);
     result.status = GraspStatus::Grasped;
     result.object = body;
     result.object_name = name_of(object);
@@ -339,6 +342,8 @@ void BulletRobot::release() {
   if (!held_body_) return;
   world_.removeMultiBodyConstraint(grasp_constraint_.get());
   grasp_constraint_.reset();
+  for (int link = -1; link < multibody_->bullet_link_count(); ++link)
+    held_body_->setIgnoreCollisionCheck(&multibody_->collider(link), false);
   held_body_->activate(true);
   held_body_ = nullptr;
   if (scene_world_) scene_world_->set_held_object(std::nullopt);

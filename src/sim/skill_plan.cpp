@@ -489,7 +489,7 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
     const double sign = (Eigen::AngleAxisd(0.1, axis).toRotationMatrix() * up()).dot(-v) > 0 ? 1.0 : -1.0;
     const Eigen::Matrix3d R_tilt = Eigen::AngleAxisd(sign * tilt, axis).toRotationMatrix() * R_up;
     Eigen::Vector3d p_open = t_c;
-    p_open.z() = t_top + 0.035;
+    p_open.z() = t_top + 0.02 + std::sin(tilt) * 0.5 * s->spec.shape.extents_m().x();
     const Eigen::Isometry3d pre = pose(R_up, tcp_for_object(T_tcp_obj, R_up, p_pre_obj));
     const Eigen::Isometry3d tilted = pose(R_tilt, p_open - R_tilt * (T_tcp_obj * opening_obj));
     if (reachable(g, pre) && reachable(g, tilted)) {

@@ -19,7 +19,7 @@
 // 5. effects that physics cannot model are decided from geometry during the
 //    motion: a pour or sprinkle moves the ingredient only when the source's
 //    opening is above the receiver's opening with the source tilted past
-//    80 degrees for 0.5 s; a cut needs the knife's blade to pass through the
+//    60 degrees for 0.5 s; a cut needs the knife's blade to pass through the
 //    food lying on the board (the knife and that food do not collide during
 //    the cut: the blade goes through it); a stir needs the spoon's end to
 //    travel 4 cm inside the container. Those states (ingredients in
@@ -40,6 +40,7 @@
 #include <cstddef>
 #include <functional>
 #include <memory>
+#include <ostream>
 #include <optional>
 #include <string>
 
@@ -74,6 +75,8 @@ struct BulletSkillExecutorOptions {
                      double gripper_opening_m)>
       on_sample;
   int log_every_steps = 20;
+  /// When set, one line per segment (goal, how far off the tcp ended) goes here.
+  std::ostream* trace = nullptr;
 };
 
 struct BulletExecutionCounts {
@@ -132,6 +135,7 @@ class BulletSkillExecutor : public SkillExecutor, public Perceiver {
   BulletExecutionCounts counts_;
   double simulated_s_ = 0.0;
   std::int64_t steps_ = 0;
+  std::string action_text_;
 };
 
 }  // namespace foon

@@ -1,0 +1,120 @@
+// The Bullet skill executor on the Bloody Mary scene (randomized with seed 1,
+// as trial 1 of foon_exec): picking the vodka bottle and pouring it into the
+// glass is demonstrated by the scripted teacher, learned as DMPs and played
+// at 1 kHz through IK; the vodka moves (ledger) only because the bottle's
+// opening was held tilted above the glass. A second robot with the learned
+// library needs no demonstration.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <memory>
+
+#include "foon/exec/bullet_skill_executor.hpp"
+#include "foon/exec/bullet_trial.hpp"
+#include "foon/pddl/parser.hpp"
+#include "foon/sim/scene_loader.hpp"
+#include "foon/sim/scripted_teacher.hpp"
+#include "foon/sim/symbolic_scene.hpp"
+
+namespace foon {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kRoot = FOON_SOURCE_DIR;
+
+pddl::PlanStep step(std::string action, std::vector<std::string> args) { return {std::move(action), std::move(args)}; }
+
+/// A settled world with the robot at home, and an executor over `library`.
+struct Rig {
+  sim::Scene scene;
+  std::unique_ptr<sim::BulletWorld> world;
+  std::unique_ptr<sim::BulletRobot> robot;
+  std::unique_ptr<sim::ScriptedTeacher> teacher;
+  std::unique_ptr<BulletSkillExecutor> executor;
+
+  explicit Rig(ActionContextLibrary& library) {
+    scene = sim::randomized(sim::load_scene_file((kRoot / "data/scenes/bloody_mary.yaml").string()), 1);
+    world = std::make_unique<sim::BulletWorld>(scene);
+    (void)world->settle(2.0);
+    robot = std::make_unique<sim::BulletRobot>(*world, sim::resolve_data_path(scene, scene.robot.urdf),
+                                               sim::T_world_robot_base(scene.robot));
+    robot->set_arm_positions(home_configuration(*robot, scene));
+    robot->open_gripper();
+    world->step(300);
+    teacher = std::make_unique<sim::ScriptedTeacher>(*world, *robot, [this] { return executor->T_world_command(); });
+    const sim::SymbolicScene symbolic = sim::symbolic_scene(scene);
+    executor = std::make_unique<BulletSkillExecutor>(
+        *world, *robot, pddl::parse_domain_file(kRoot / "pddl/micro_domain.pddl"), symbolic.world,
+        symbolic.initial_state, library, *teacher);
+  }
+  std::string cell_of(const std::string& object) {
+    for (const pddl::Atom& atom : executor->perceive())
+      if (atom.predicate == "on" && atom.args.size() == 2 && atom.args[1] == object &&
+          atom.args[0].rfind("cell_", 0) == 0)
+        return atom.args[0];
+    return "";
+  }
+};
+
+TEST(BulletSkillExecutor, PicksAndPoursTheVodkaByDemonstrationThenFromTheLearnedContexts) {
+  ActionContextLibrary library;
+  const pddl::Atom vodka_in_glass{"in", {"drinking_glass", "vodka"}};
+  {
+    Rig rig(library);
+    const double t0_s = rig.world->time_s();
+    const std::string cell = rig.cell_of("bottle_vodka");
+    ASSERT_FALSE(cell.empty());
+    const pddl::PlanStep pick = step("pick-from-cell", {"bottle_vodka", cell});
+    const pddl::PlanStep pour = step("pour", {"bottle_vodka", "drinking_glass", "vodka"});
+    EXPECT_FALSE(rig.executor->perceive().count(vodka_in_glass));
+    const SkillResult picked = rig.executor->execute_in_context(pick, {std::nullopt, pour});
+    ASSERT_TRUE(picked) << picked.reason;
+    EXPECT_TRUE(rig.executor->perceive().count(pddl::Atom{"in", {"hand", "bottle_vodka"}}));
+    const SkillResult poured = rig.executor->execute_in_context(pour, {pick, std::nullopt});
+    ASSERT_TRUE(poured) << poured.reason;
+    const PredicateSet after = rig.executor->perceive();
+    EXPECT_TRUE(after.count(vodka_in_glass));
+    EXPECT_FALSE(after.count(pddl::Atom{"in", {"bottle_vodka", "vodka"}}));
+    EXPECT_EQ(rig.executor->counts().demonstrations, 2u);
+    EXPECT_EQ(library.size(), 2u);
+    // 1 kHz: the simulated time is the number of world steps taken, each 1 ms.
+    EXPECT_NEAR(rig.executor->simulated_s(), rig.world->time_s() - t0_s, 1e-6);
+    EXPECT_GT(rig.executor->simulated_s(), 5.0);
+  }
+  {
+    Rig rig(library);  // the same scene, a fresh world: the contexts match exactly
+    const std::string cell = rig.cell_of("bottle_vodka");
+    const pddl::PlanStep pick = step("pick-from-cell", {"bottle_vodka", cell});
+    const pddl::PlanStep pour = step("pour", {"bottle_vodka", "drinking_glass", "vodka"});
+    ASSERT_TRUE(rig.executor->execute_in_context(pick, {std::nullopt, pour}));
+    ASSERT_TRUE(rig.executor->execute_in_context(pour, {pick, std::nullopt}));
+    EXPECT_EQ(rig.executor->counts().demonstrations, 0u);
+    EXPECT_EQ(rig.executor->counts().exact_matches, 2u);
+    EXPECT_TRUE(rig.executor->perceive().count(vodka_in_glass));
+  }
+}
+
+TEST(BulletSkillExecutor, RefusesAnActionWhosePreconditionIsNotPerceived) {
+  ActionContextLibrary library;
+  Rig rig(library);
+  // The hand is empty: pouring from the bottle is refused before anything moves.
+  const SkillResult r = rig.executor->execute(step("pour", {"bottle_vodka", "drinking_glass", "vodka"}));
+  EXPECT_FALSE(r);
+  EXPECT_NE(r.reason.find("(in hand bottle_vodka)"), std::string::npos) << r.reason;
+  EXPECT_EQ(rig.executor->counts().demonstrations, 0u);
+  EXPECT_EQ(rig.executor->simulated_s(), 0.0);
+}
+
+TEST(BulletSkillExecutor, AnUnreachableMotionFailsWithTheReason) {
+  ActionContextLibrary library;
+  Rig rig(library);
+  // The vodka bottle moved to the floor far out of reach: the pick cannot get there.
+  rig.world->set_T_world_object("bottle_vodka", Eigen::Isometry3d(Eigen::Translation3d(3.0, 0.0, 0.14)));
+  rig.world->step(50);
+  const SkillResult r = rig.executor->execute(step("pick-from-object", {"bottle_vodka", "bottle_vodka"}));
+  EXPECT_FALSE(r);
+  EXPECT_FALSE(r.reason.empty());
+}
+
+}  // namespace
+}  // namespace foon

@@ -21,14 +21,13 @@ constexpr double kPourTilt_rad = 60.0 * kPi / 180.0;
 constexpr double kPourNeeded_s = 0.5;
 constexpr double kStirNeeded_m = 0.04;
 
-bool ledger_atom(const pddl::Atom& atom, const MicroWorld& world) {
+/// Is the atom one perception cannot see (a state of matter or mixing, an ingredient's place)?
+bool ledger_atom(const pddl::Atom& atom, const std::set<std::string>& ingredients) {
   static const std::set<std::string> kStates = {"is-mixed", "is-sliced", "is-diced", "is-chopped"};
   if (kStates.count(atom.predicate)) return true;
-  if ((atom.predicate == "in" || atom.predicate == "under") && atom.args.size() == 2) {
-    const std::vector<std::string> ingredients = world.ingredients();
+  if ((atom.predicate == "in" || atom.predicate == "under") && atom.args.size() == 2)
     for (const std::string& arg : atom.args)
-      if (std::find(ingredients.begin(), ingredients.end(), arg) != ingredients.end()) return true;
-  }
+      if (ingredients.count(arg)) return true;
   return false;
 }
 
@@ -74,6 +73,10 @@ BulletSkillExecutor::BulletSkillExecutor(sim::BulletWorld& world, sim::BulletRob
       domain_(std::move(micro_domain)),
       micro_world_(std::move(micro_world)),
       objects_(micro_world_.pddl_objects()),
+      ingredients_([this] {
+        const std::vector<std::string> names = micro_world_.ingredients();
+        return std::set<std::string>(names.begin(), names.end());
+      }()),
       library_(library),
       demonstrator_(demonstrator),
       options_(std::move(options)),
@@ -87,7 +90,7 @@ BulletSkillExecutor::BulletSkillExecutor(sim::BulletWorld& world, sim::BulletRob
         return o;
       }()) {
   for (const pddl::Atom& atom : initial)
-    if (ledger_atom(atom, micro_world_)) ledger_.insert(atom);
+    if (ledger_atom(atom, ingredients_)) ledger_.insert(atom);
   q_command_ = robot_.arm_positions();
   q_previous_ = q_command_;
   T_world_command_ = robot_.T_world_base() * tip_pose(robot_.arm(), q_command_);
@@ -98,9 +101,7 @@ BulletSkillExecutor::~BulletSkillExecutor() = default;
 PredicateSet BulletSkillExecutor::perceive() {
   PredicateSet state = perceiver_.perceive();
   for (const pddl::Atom& atom : ledger_) state.insert(atom);
-  for (const pddl::Atom& atom : micro_world_.static_facts()) state.insert(atom);
-  for (const pddl::Atom& atom : micro_world_.helper_facts(state)) state.insert(atom);
-  return state;
+  return micro_world_.completed(state);
 }
 
 SkillResult BulletSkillExecutor::execute(const pddl::PlanStep& action) { return run(action, {}); }
@@ -303,7 +304,6 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
       ac = &learned;
     }
   }
-  const ActionContext context_copy = *ac;  // the library may grow while it plays
 
   // 4. and 5. Play it, checking the geometric effects.
   Monitor monitor;
@@ -317,7 +317,7 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
       pass_b->setIgnoreCollisionCheck(pass_a, true);
     }
   }
-  const bool played = play(context_copy, *plan, monitor, why);
+  const bool played = play(*ac, *plan, monitor, why);
   if (pass_a && pass_b) {
     pass_a->setIgnoreCollisionCheck(pass_b, false);
     pass_b->setIgnoreCollisionCheck(pass_a, false);
@@ -348,9 +348,9 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
   }
   // The states physics does not model follow the action's effects.
   for (const pddl::Atom& atom : before)
-    if (ledger_atom(atom, micro_world_) && !after_expected.count(atom)) ledger_.erase(atom);
+    if (ledger_atom(atom, ingredients_) && !after_expected.count(atom)) ledger_.erase(atom);
   for (const pddl::Atom& atom : after_expected)
-    if (ledger_atom(atom, micro_world_)) ledger_.insert(atom);
+    if (ledger_atom(atom, ingredients_)) ledger_.insert(atom);
 
   // 6. Perceive the result.
   const PredicateSet after = perceive();

@@ -2,15 +2,11 @@
 #include "foon/exec/bullet_trial.hpp"
 
 #include <chrono>
-#include <set>
 
 #include "foon/error.hpp"
-#include "foon/graph/foon_reader.hpp"
 #include "foon/motion/inverse_kinematics.hpp"
-#include "foon/pddl/parser.hpp"
 #include "foon/planning/hierarchical_planner.hpp"
 #include "foon/sim/scripted_teacher.hpp"
-#include "foon/sim/symbolic_scene.hpp"
 
 namespace foon {
 
@@ -36,17 +32,9 @@ BulletTrial run_bullet_trial(const sim::Scene& scene, const BulletTrialOptions& 
   BulletTrial trial;
   sim::SymbolicTrial& r = trial.result;
   r.seed = seed;
-  const sim::SymbolicTrialOptions& plan = options.plan;
-  const sim::Scene trial_scene = plan.randomize ? sim::randomized(scene, seed) : scene;
-  const sim::SymbolicScene symbolic = sim::symbolic_scene(trial_scene);
-  const pddl::Domain micro_domain = pddl::parse_domain_file(plan.micro_domain);
-  std::vector<FoonGraph> recipes;
-  for (const std::filesystem::path& file : plan.recipe_files) recipes.push_back(read_foon_file(file));
-  const FoonGraph goal_recipe = read_foon_file(plan.goal_recipe);
-  if (plan.partial) r.left_out = sim::partial_left_out(trial_scene, seed);
-  const InstanceMap instances(symbolic.world);
-  const MacroTranslation macro = scene_macro_problem(
-      recipes, goal_recipe, instances, std::set<std::string>(r.left_out.begin(), r.left_out.end()));
+  const sim::TrialSetup setup = sim::prepare_trial(scene, options.plan, seed);
+  r.left_out = setup.left_out;
+  const sim::Scene& trial_scene = setup.scene;
 
   sim::BulletWorld world(trial_scene);
   (void)world.settle(2.0);
@@ -56,28 +44,18 @@ BulletTrial run_bullet_trial(const sim::Scene& scene, const BulletTrialOptions& 
   robot.open_gripper();
   world.step(300);
 
-  ActionContextLibrary scratch = library;  // contexts of this trial when not learning
-  ActionContextLibrary& contexts = options.executor.learn ? library : scratch;
   BulletSkillExecutor* executor_ptr = nullptr;
   sim::ScriptedTeacher teacher(world, robot, [&] { return executor_ptr->T_world_command(); },
                                options.executor.skills);
-  BulletSkillExecutor executor(world, robot, micro_domain, symbolic.world, symbolic.initial_state, contexts,
-                               teacher, options.executor);
+  BulletSkillExecutor executor(world, robot, setup.micro_domain, setup.symbolic.world,
+                               setup.symbolic.initial_state, library, teacher, options.executor);
   executor_ptr = &executor;
 
-  FastDownwardPlanner planner(plan.planner);
-  HierarchicalPlannerOptions hierarchical_options;
-  if (plan.problem_directory)
-    hierarchical_options.problem_directory = *plan.problem_directory / ("seed_" + std::to_string(seed));
-  const HierarchicalPlanner hierarchical(planner, planner, MicroProblemBuilder(micro_domain, instances),
-                                         hierarchical_options);
-  const HierarchicalResult result = hierarchical.run(macro, executor, executor);
-  r.success = result.success;
-  r.macro_length = result.macro_plan.size();
-  r.micro_length = result.micro_length();
-  r.planning_s = result.macro_planning_s + result.micro_planning_s();
-  if (!result.success) r.failure = result.failure_text();
-  r.steps = result.steps;
+  FastDownwardPlanner planner(options.plan.planner);
+  const HierarchicalPlanner hierarchical(planner, planner,
+                                         MicroProblemBuilder(setup.micro_domain, setup.instances),
+                                         sim::trial_planner_options(options.plan, seed));
+  sim::record_result(hierarchical.run(setup.macro, executor, executor), r);
   trial.demonstrations = executor.counts().demonstrations;
   trial.exact_matches = executor.counts().exact_matches;
   trial.generalized_matches = executor.counts().generalized_matches;

@@ -12,9 +12,7 @@ SymbolicWorld::SymbolicWorld(pddl::Domain micro_domain, MicroWorld world,
     : domain_(std::move(micro_domain)),
       world_(std::move(world)),
       objects_(world_.pddl_objects()),
-      state_(initial) {
-  for (const pddl::Atom& atom : world_.static_facts()) state_.insert(atom);
-  for (const pddl::Atom& atom : world_.helper_facts(state_)) state_.insert(atom);
+      state_(world_.completed(initial)) {
   for (const MicroItem& item : world_.items) states_[item.name] = item.states;
 }
 

@@ -195,7 +195,7 @@ HierarchicalResult HierarchicalPlanner::run(const MacroTranslation& macro, Perce
         return result;
       }
     }
-    const PredicateSet after = perceiver.perceive();
+    const PredicateSet after = builder_.instances().world().completed(perceiver.perceive());
     for (const pddl::Atom& atom : record.micro_goal) {
       if (!after.count(atom)) {
         result.reason = "effect " + to_string(atom) + " does not hold after the micro plan";

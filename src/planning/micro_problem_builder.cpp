@@ -60,8 +60,7 @@ pddl::Problem MicroProblemBuilder::build(const pddl::Action& macro_step,
     for (const std::string& arg : atom.args) known = known && names.count(arg) > 0;
     if (known) init.insert(atom);
   }
-  for (const pddl::Atom& atom : instances_.world().static_facts()) init.insert(atom);
-  for (const pddl::Atom& atom : instances_.world().helper_facts(init)) init.insert(atom);
+  init = instances_.world().completed(init);
   problem.init.assign(init.begin(), init.end());
   std::vector<pddl::Condition> goal;
   for (const pddl::Atom& atom : micro_goal(macro_step))

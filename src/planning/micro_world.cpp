@@ -57,6 +57,13 @@ PredicateSet MicroWorld::static_facts() const {
   return out;
 }
 
+PredicateSet MicroWorld::completed(const PredicateSet& perceived) const {
+  PredicateSet state = perceived;
+  for (const pddl::Atom& atom : static_facts()) state.insert(atom);
+  for (const pddl::Atom& atom : helper_facts(state)) state.insert(atom);
+  return state;
+}
+
 PredicateSet MicroWorld::helper_facts(const PredicateSet& perceived) const {
   std::set<std::string> cell_names;
   for (const MicroCell& cell : cells) cell_names.insert(cell.name);

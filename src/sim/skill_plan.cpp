@@ -67,6 +67,7 @@ struct Geometry {
   double table_top_z;
 
   const WorldObject* object(const std::string& name) const { return world.object(name); }
+  bool holds(const std::string& name) const { return world.held_object() == name; }
   double top_z(const WorldObject& o) const { return support_point_world(*o.body, up()).z(); }
   double bottom_z(const WorldObject& o) const { return support_point_world(*o.body, -up()).z(); }
   Eigen::Isometry3d T(const std::string& name) const { return world.T_world_object(name); }
@@ -87,7 +88,7 @@ struct Geometry {
     const Eigen::Vector2d a2 = a.head<2>(), b2 = b.head<2>();
     for (const WorldObject& o : world.objects()) {
       if (std::find(exclude.begin(), exclude.end(), o.spec.name) != exclude.end()) continue;
-      if (world.held_object() && *world.held_object() == o.spec.name) continue;
+      if (holds(o.spec.name)) continue;
       const Eigen::Vector2d c = T(o.spec.name).translation().head<2>();
       const Eigen::Vector2d ab = b2 - a2;
       const double s = ab.squaredNorm() > 1e-12 ? std::clamp((c - a2).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
@@ -327,7 +328,7 @@ std::optional<SkillPlan> plan_place(const pddl::PlanStep& action, Skill skill, c
   const std::string& item = action.args[0];
   const std::string& where = action.args[1];
   const WorldObject* held = g.object(item);
-  if (!held || !g.world.held_object() || *g.world.held_object() != item) {
+  if (!held || !g.holds(item)) {
     why = "the hand does not hold " + item;
     return std::nullopt;
   }
@@ -402,7 +403,7 @@ std::optional<SkillPlan> plan_insert(const pddl::PlanStep& action, const Geometr
   const std::string& glass = action.args[1];
   const WorldObject* held = g.object(item);
   const WorldObject* c = g.object(glass);
-  if (!held || !c || !g.world.held_object() || *g.world.held_object() != item) {
+  if (!held || !c || !g.holds(item)) {
     why = "the hand does not hold " + item + " or there is no " + glass;
     return std::nullopt;
   }
@@ -447,7 +448,7 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
   const std::string& receiver = action.args[1];
   const WorldObject* s = g.object(source);
   const WorldObject* t = g.object(receiver);
-  if (!s || !t || !g.world.held_object() || *g.world.held_object() != source) {
+  if (!s || !t || !g.holds(source)) {
     why = "the hand does not hold " + source + " or there is no " + receiver;
     return std::nullopt;
   }
@@ -520,7 +521,7 @@ std::optional<SkillPlan> plan_stir(const pddl::PlanStep& action, const Geometry&
   const std::string& container = action.args[1];
   const WorldObject* s = g.object(spoon);
   const WorldObject* c = g.object(container);
-  if (!s || !c || !g.world.held_object() || *g.world.held_object() != spoon || !c->spec.is_container()) {
+  if (!s || !c || !g.holds(spoon) || !c->spec.is_container()) {
     why = "the hand does not hold " + spoon + " or " + container + " is not a container";
     return std::nullopt;
   }
@@ -580,7 +581,7 @@ std::optional<SkillPlan> plan_cut(const pddl::PlanStep& action, Skill skill, con
   const WorldObject* k = g.object(knife);
   const WorldObject* f = g.object(food);
   const WorldObject* b = g.object(board);
-  if (!k || !f || !b || !g.world.held_object() || *g.world.held_object() != knife) {
+  if (!k || !f || !b || !g.holds(knife)) {
     why = "the hand does not hold " + knife + " or there is no " + food + " / " + board;
     return std::nullopt;
   }
@@ -662,7 +663,7 @@ std::optional<SkillPlan> plan_rotate(const pddl::PlanStep& action, const Geometr
   const Eigen::Vector3d u = g.radial(c);
   const Eigen::Matrix3d R_up = map_axes(o_perp, Eigen::Vector3d::UnitZ(), up(), u);
   Eigen::Vector3d c_lifted = c;
-  c_lifted.z() = lifted.translation().z() + 0.0;
+  c_lifted.z() = lifted.translation().z();
   add(plan, g, now, "turn", pose(R_up, c_lifted - R_up * T_tcp_obj.translation()), GripperCommand::None, 0.0,
       SegmentCheck::None, 1.5);
   Eigen::Vector3d c_down = c;

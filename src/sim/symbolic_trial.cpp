@@ -28,38 +28,54 @@ std::vector<std::string> partial_left_out(const Scene& scene, std::uint64_t seed
   return left_out;
 }
 
-SymbolicTrial run_symbolic_trial(const Scene& scene, const SymbolicTrialOptions& options,
-                                 std::uint64_t seed) {
-  SymbolicTrial trial;
-  trial.seed = seed;
-  const Scene trial_scene = options.randomize ? randomized(scene, seed) : scene;
-  const SymbolicScene symbolic = symbolic_scene(trial_scene);
-  const pddl::Domain micro_domain = pddl::parse_domain_file(options.micro_domain);
+TrialSetup prepare_trial(const Scene& scene, const SymbolicTrialOptions& options, std::uint64_t seed) {
+  Scene trial_scene = options.randomize ? randomized(scene, seed) : scene;
+  SymbolicScene symbolic = symbolic_scene(trial_scene);
+  pddl::Domain micro_domain = pddl::parse_domain_file(options.micro_domain);
   std::vector<FoonGraph> recipes;
   for (const std::filesystem::path& file : options.recipe_files)
     recipes.push_back(read_foon_file(file));
   const FoonGraph goal_recipe = read_foon_file(options.goal_recipe);
-  if (options.partial) trial.left_out = partial_left_out(trial_scene, seed);
-  const InstanceMap instances(symbolic.world);
-  const MacroTranslation macro =
+  std::vector<std::string> left_out;
+  if (options.partial) left_out = partial_left_out(trial_scene, seed);
+  InstanceMap instances(symbolic.world);
+  MacroTranslation macro =
       scene_macro_problem(recipes, goal_recipe, instances,
-                          std::set<std::string>(trial.left_out.begin(), trial.left_out.end()));
+                          std::set<std::string>(left_out.begin(), left_out.end()));
+  return TrialSetup{std::move(trial_scene), std::move(symbolic), std::move(micro_domain),
+                    std::move(instances),   std::move(macro),    std::move(left_out)};
+}
 
-  FastDownwardPlanner planner(options.planner);
+HierarchicalPlannerOptions trial_planner_options(const SymbolicTrialOptions& options,
+                                                 std::uint64_t seed) {
   HierarchicalPlannerOptions hierarchical_options;
   if (options.problem_directory)
     hierarchical_options.problem_directory =
         *options.problem_directory / ("seed_" + std::to_string(seed));
-  const HierarchicalPlanner hierarchical(
-      planner, planner, MicroProblemBuilder(micro_domain, instances), hierarchical_options);
-  SymbolicWorld world(micro_domain, symbolic.world, symbolic.initial_state);
-  const HierarchicalResult result = hierarchical.run(macro, world, world);
+  return hierarchical_options;
+}
+
+void record_result(const HierarchicalResult& result, SymbolicTrial& trial) {
   trial.success = result.success;
   trial.macro_length = result.macro_plan.size();
   trial.micro_length = result.micro_length();
   trial.planning_s = result.macro_planning_s + result.micro_planning_s();
   if (!result.success) trial.failure = result.failure_text();
   trial.steps = result.steps;
+}
+
+SymbolicTrial run_symbolic_trial(const Scene& scene, const SymbolicTrialOptions& options,
+                                 std::uint64_t seed) {
+  const TrialSetup setup = prepare_trial(scene, options, seed);
+  SymbolicTrial trial;
+  trial.seed = seed;
+  trial.left_out = setup.left_out;
+  FastDownwardPlanner planner(options.planner);
+  const HierarchicalPlanner hierarchical(planner, planner,
+                                         MicroProblemBuilder(setup.micro_domain, setup.instances),
+                                         trial_planner_options(options, seed));
+  SymbolicWorld world(setup.micro_domain, setup.symbolic.world, setup.symbolic.initial_state);
+  record_result(hierarchical.run(setup.macro, world, world), trial);
   return trial;
 }
 

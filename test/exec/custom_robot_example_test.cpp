@@ -204,9 +204,6 @@ class TableTopArm : public foon::Perceiver,
     for (const auto& [name, thing] : things_) {
       atoms.insert({"on", {name, "air"}});  // this robot never stacks items
       atoms.insert({"is-upright", {name}});
-      // The helper atom (on-table X): the planner checks a step's effects,
-      // among them (on-table drinking_glass), against perceive() itself.
-      if (!thing.cell.empty()) atoms.insert({"on-table", {name}});
       bool holds_an_object = false;
       for (const std::string& inside : thing.contents) {
         atoms.insert({"in", {name, inside}});

@@ -42,6 +42,7 @@
 #include <memory>
 #include <ostream>
 #include <optional>
+#include <set>
 #include <string>
 
 #include <Eigen/Core>
@@ -123,6 +124,7 @@ class BulletSkillExecutor : public SkillExecutor, public Perceiver {
   pddl::Domain domain_;
   MicroWorld micro_world_;
   std::vector<pddl::TypedName> objects_;
+  std::set<std::string> ingredients_;  // sanitized names, for the ledger
   ActionContextLibrary& library_;
   Demonstrator& demonstrator_;
   BulletSkillExecutorOptions options_;

@@ -4,7 +4,9 @@
 // scene_macro_problem()) is solved by the macro Planner. Micro level: for each
 // macro step in order: perceive -> MicroProblemBuilder::build -> the micro
 // Planner -> execute every micro action with the SkillExecutor -> perceive
-// again and check that the step's grounded effects (micro_goal()) hold ->
+// again and check that the step's grounded effects (micro_goal()) hold in the
+// perceived atoms completed with the MicroWorld's static and helper atoms
+// (MicroWorld::completed, as the micro problem's :init is) ->
 // next step. The first failure ends the run; the result says which macro step,
 // which micro action (if any) and why. Outcomes are values; the InstanceMap
 // may throw foon::InputError for a scene that does not fit the recipe.

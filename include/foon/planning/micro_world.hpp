@@ -64,6 +64,9 @@ struct MicroWorld {
   /// (on-table X) for each item X with (on cell_k X), and (clutter-free B)
   /// for each board B on which only food rests.
   PredicateSet helper_facts(const PredicateSet& perceived) const;
+  /// `perceived` with the static role atoms and the helper atoms derived from
+  /// it added: the state the micro domain's actions and goals are read against.
+  PredicateSet completed(const PredicateSet& perceived) const;
 };
 
 /// Reads the type, category and roles of the FOON type name of a scene object

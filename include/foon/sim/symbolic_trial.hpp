@@ -25,6 +25,7 @@
 #include "foon/planning/fast_downward_planner.hpp"
 #include "foon/planning/hierarchical_planner.hpp"
 #include "foon/sim/scene.hpp"
+#include "foon/sim/symbolic_scene.hpp"
 
 namespace foon::sim {
 
@@ -56,6 +57,23 @@ struct SymbolicTrial {
 
 SymbolicTrial run_symbolic_trial(const Scene& scene, const SymbolicTrialOptions& options,
                                  std::uint64_t seed);
+
+/// What a trial with this seed plans with (shared by the symbolic and the
+/// Bullet trials): the randomized scene, its symbolic form, the micro domain,
+/// the instance map, the macro problem and the ingredients left out.
+struct TrialSetup {
+  Scene scene;
+  SymbolicScene symbolic;
+  pddl::Domain micro_domain;
+  InstanceMap instances;
+  MacroTranslation macro;
+  std::vector<std::string> left_out;
+};
+TrialSetup prepare_trial(const Scene& scene, const SymbolicTrialOptions& options, std::uint64_t seed);
+/// The HierarchicalPlanner's options of a trial (its PDDL directory).
+HierarchicalPlannerOptions trial_planner_options(const SymbolicTrialOptions& options, std::uint64_t seed);
+/// Copies the outcome of a hierarchical run into the trial's record.
+void record_result(const HierarchicalResult& result, SymbolicTrial& trial);
 
 /// The ingredients (macro names) a partial trial with this seed leaves out of `scene`.
 std::vector<std::string> partial_left_out(const Scene& scene, std::uint64_t seed);

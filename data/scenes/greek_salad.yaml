@@ -1,19 +1,22 @@
 # The Greek salad scene of Paulius, Agostini & Lee, "Long-Horizon Planning and
 # Execution with Functional Object-Oriented Networks" (RA-L 2023), for
-# data/recipes/greek_salad.txt: a one-armed robot at the middle of a table's
-# long edge, a cutting board and a mixing bowl in wide cells, the ingredients
-# and tools around them.
+# data/recipes/greek_salad.txt: a one-armed robot facing the middle of a
+# table's long edge, a cutting board and a mixing bowl in wide cells, the
+# ingredients and tools around them.
 # Format: include/foon/sim/scene_loader.hpp. Metres, radians, kilograms.
 #
-# Cells (row 0 nearest the robot; s = small 0.13 x 0.13, L = long 0.27 x 0.13
-# (along the row in row 0, across it in row 1), W = wide 0.27 x 0.27):
-#   row 2:             s  s  s  s  s
-#   row 1:          L  L  W  W  L
+# Cells (row 0 nearest the robot; s = small 0.12 x 0.12, L = long 0.25 x 0.12
+# (along the row in row 0, across it in row 1), W = wide 0.25 x 0.25):
+#   row 1:             L  W  W  L
 #   row 0:    s  s  s  s  L  s  s  s  s
 #                     [ robot ]
+# Every cell centre lies 0.43-0.73 m from the robot's base axis: with the tool
+# pointing down near the table top the iiwa 7 R800 reaches about 0.40-0.80 m
+# (its elbow, A4, stops at 120 degrees, so the wrist cannot come nearer to the
+# shoulder than 0.40 m), less for the higher poses of pouring.
 scene: greek_salad
 table:
-  size: [0.59, 1.45]
+  size: [0.42, 1.35]
   height: 0.75
   thickness: 0.04
   pose: {x: 0.0, y: 0.0, yaw: 0.0}
@@ -21,24 +24,25 @@ table:
     margin: 0.02
     gap: 0.01
     cell_sizes:
-      small: [0.13, 0.13]
-      long: [0.27, 0.13]
-      wide: [0.27, 0.27]
+      small: [0.12, 0.12]
+      long: [0.25, 0.12]
+      wide: [0.25, 0.25]
     rows:
-      - {depth: 0.13, cells: [small, small, small, small, long, small, small, small, small]}
-      - {depth: 0.27, cells: [long, long, wide, wide, long]}
-      - {depth: 0.13, cells: [small, small, small, small, small]}
+      - {depth: 0.12, cells: [small, small, small, small, long, small, small, small, small]}
+      - {depth: 0.25, cells: [long, wide, wide, long]}
 robot:
   urdf: robots/iiwa7/iiwa7.urdf
-  # On a pedestal flush with the table top, 0.12 m behind its edge (x = -0.295).
-  base: {x: -0.415, y: 0.0, z: 0.75, yaw: 0.0}
-  reach: 0.8
+  # On a pedestal flush with the table top, 0.35 m behind its edge (x = -0.21),
+  # so that row 0 starts where the arm's reach with the tool down does.
+  base: {x: -0.56, y: 0.0, z: 0.75, yaw: 0.0}
+  reach: 0.75
+  min_reach: 0.42
 objects:
   - name: cutting_board
     type: cutting board
     category: wide
     shape: box
-    size: [0.25, 0.18, 0.02]
+    size: [0.23, 0.17, 0.02]
     mass: 0.60
     friction: 0.6
     cell: cell_1_2
@@ -50,7 +54,7 @@ objects:
     length: 0.10
     mass: 0.50
     container: {wall: 0.004, bottom: 0.006}
-    cell: cell_1_3
+    cell: cell_1_1
   - name: cucumber
     type: cucumber
     category: long
@@ -80,12 +84,12 @@ objects:
     friction: 0.4
     container: {wall: 0.004, bottom: 0.008, opening: 0.020}
     contents: [olive oil]
-    cell: cell_2_1
+    cell: cell_0_0
   - name: bowl_feta_cheese
     type: bowl
     category: small
     shape: cylinder
-    radius: 0.06
+    radius: 0.05
     length: 0.05
     mass: 0.20
     container: {wall: 0.003, bottom: 0.005}
@@ -95,7 +99,7 @@ objects:
     type: bowl
     category: small
     shape: cylinder
-    radius: 0.06
+    radius: 0.05
     length: 0.05
     mass: 0.20
     container: {wall: 0.003, bottom: 0.005}
@@ -110,7 +114,7 @@ objects:
     mass: 0.09
     container: {wall: 0.002, bottom: 0.004, opening: 0.012}
     contents: [salt]
-    cell: cell_2_2
+    cell: cell_0_6
   - name: shaker_black_pepper
     type: pepper shaker
     category: small
@@ -120,21 +124,21 @@ objects:
     mass: 0.08
     container: {wall: 0.002, bottom: 0.004, opening: 0.012}
     contents: [black pepper]
-    cell: cell_2_3
+    cell: cell_0_7
   - name: knife
     type: knife
     category: long
     shape: box
     size: [0.23, 0.025, 0.015]
     mass: 0.08
-    cell: cell_1_1
+    cell: cell_1_3
   - name: spoon
     type: spoon
     category: long
     shape: box
     size: [0.18, 0.035, 0.012]
     mass: 0.04
-    cell: cell_1_4
+    cell: cell_0_4
   - name: obstacle_box_1
     type: box
     category: small
@@ -142,7 +146,7 @@ objects:
     size: [0.07, 0.07, 0.05]
     mass: 0.12
     friction: 0.6
-    cell: cell_0_0
+    cell: cell_0_1
   - name: obstacle_box_2
     type: box
     category: small

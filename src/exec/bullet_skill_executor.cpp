@@ -204,6 +204,7 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
     if (q_start.dot(q_goal) < 0) q_goal.coeffs() = -q_goal.coeffs();
     dmp.reset(start.translation(), q_start, goal.translation(), q_goal, k.duration_s);
     const int n = static_cast<int>(std::ceil((k.duration_s + options_.settle_s) / dt));
+    const int ik_failures_before = counts_.ik_failures;
     Eigen::Isometry3d T_target_tcp = Eigen::Isometry3d::Identity();
     for (int s = 0; s < n; ++s) {
       dmp.step(dt);
@@ -216,9 +217,13 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
     if (options_.trace)
       *options_.trace << "  " << action_text_ << " [" << k.label << "] goal "
                       << k.T_world_tcp.translation().transpose() << ", tcp off by " << error << " m, "
-                      << counts_.ik_failures << " IK failures so far\n";
+                      << counts_.ik_failures << " IK failures so far, gripper " << robot_.gripper_opening_m() << " m\n";
     if (error > options_.reach_tolerance_m) {
-      why = "IK unreachable: the tcp is " + std::to_string(error) + " m off the '" + k.label + "' pose";
+      const bool ik_failed = counts_.ik_failures > ik_failures_before;
+      why = (ik_failed ? "IK unreachable: the tcp is " : "blocked: the tcp is ") + std::to_string(error) +
+            " m off the '" + k.label + "' pose";
+      const std::vector<std::string> touching = robot_.contacts();
+      for (std::size_t c = 0; c < touching.size(); ++c) why += (c == 0 ? "; " : ", ") + touching[c];
       return false;
     }
     switch (k.gripper_after) {

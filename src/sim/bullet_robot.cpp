@@ -224,6 +224,7 @@ void BulletRobot::close_gripper() { close_gripper(options_.grip_force_n); }
 
 void BulletRobot::close_gripper(double force_n) {
   if (!(force_n > 0)) throw InputError("BulletRobot::close_gripper: the force must be > 0 N");
+  if (held_body_) return;  // holding: the fingers stay on the held object
   const MultiBodyJoint& leader = multibody_->joints()[finger_motors_.front().motor.joint];
   command_gripper(leader.limits.position_min, force_n);
 }
@@ -308,9 +309,16 @@ GraspResult BulletRobot::grasp() {
     world_.addMultiBodyConstraint(grasp_constraint_.get());
     body->activate(true);
     held_body_ = body;
-    // The constraint holds it: the held object no longer collides with the robot.
+    // The constraint holds it: the held object no longer collides with the robot,
+    // and the fingers stay where they touched it (else they would close through it
+    // and be inside it when it is released); they back off 1.5 mm so that the
+    // pads, which pressed into it, do not kick it when it is released.
     for (int link = -1; link < multibody_->bullet_link_count(); ++link)
       body->setIgnoreCollisionCheck(&multibody_->collider(link), true);
+    const MultiBodyJoint& leader = multibody_->joints()[finger_motors_.front().motor.joint];
+    const double q_leader = std::min(multibody_->joint_position(finger_motors_.front().motor.joint) + 0.0015,
+                                     leader.limits.position_max);
+    command_gripper(q_leader, options_.grip_force_n);
     result.status = GraspStatus::Grasped;
     result.object = body;
     result.object_name = name_of(object);
@@ -347,6 +355,38 @@ void BulletRobot::release() {
   held_body_->activate(true);
   held_body_ = nullptr;
   if (scene_world_) scene_world_->set_held_object(std::nullopt);
+}
+
+std::vector<std::string> BulletRobot::contacts() const {
+  std::vector<std::string> out;
+  btDispatcher* dispatcher = const_cast<btMultiBodyDynamicsWorld&>(world_).getDispatcher();
+  for (int i = 0; i < dispatcher->getNumManifolds(); ++i) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(i);
+    bool touching = false;
+    for (int j = 0; j < manifold->getNumContacts() && !touching; ++j)
+      touching = manifold->getContactPoint(j).getDistance() <= options_.contact_distance_m;
+    if (!touching) continue;
+    const btCollisionObject* a = manifold->getBody0();
+    const btCollisionObject* b = manifold->getBody1();
+    const auto* link_a = btMultiBodyLinkCollider::upcast(a);
+    const auto* link_b = btMultiBodyLinkCollider::upcast(b);
+    const bool a_ours = link_a && link_a->m_multiBody == &multibody_->multibody();
+    const bool b_ours = link_b && link_b->m_multiBody == &multibody_->multibody();
+    if (a_ours == b_ours) continue;
+    const auto* link = a_ours ? link_a : link_b;
+    const btCollisionObject* other = a_ours ? b : a;
+    if (other == held_body_) continue;
+    std::string what = "a body";
+    if (scene_world_) {
+      if (const WorldObject* o = scene_world_->object_of(other)) what = "'" + o->spec.name + "'";
+      else if (other == &scene_world_->table_body()) what = "the table";
+      else if (other == &scene_world_->floor_body()) what = "the floor";
+    }
+    out.push_back(multibody_->bullet_link_name(link->m_link) + " touches " + what);
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
 }
 
 }  // namespace foon::sim

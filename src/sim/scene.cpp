@@ -214,20 +214,22 @@ void robot_problems(Problems& out, const Scene& s) {
   if (r.urdf.empty()) out.push_back("robot: urdf path is empty");
   check_positive(out, "robot: ", "reach", r.reach_m);
   if (!(r.reach_m > 0.0)) return;
+  if (r.min_reach_m >= r.reach_m)
+    out.push_back("robot: min_reach " + fmt(r.min_reach_m) + " m must be less than reach " +
+                  fmt(r.reach_m) + " m");
   const Eigen::Isometry3d T_world_table_ = T_world_table(s.table);
   const Eigen::Vector2d base(r.x_m, r.y_m);
   for (const Cell& cell : s.cells) {
-    double farthest = 0.0;
-    for (double sx : {-0.5, 0.5})
-      for (double sy : {-0.5, 0.5}) {
-        const Eigen::Vector3d corner_table(cell.centre_table_m.x() + sx * cell.size_m.x(),
-                                           cell.centre_table_m.y() + sy * cell.size_m.y(), 0.0);
-        const Eigen::Vector3d corner_world = T_world_table_ * corner_table;
-        farthest = std::max(farthest, (corner_world.head<2>() - base).norm());
-      }
-    if (farthest > r.reach_m + 1e-9)
-      out.push_back("robot: " + cell.name + " reaches " + fmt(farthest) +
+    const Eigen::Vector3d centre_world = T_world_table_ * Eigen::Vector3d(
+        cell.centre_table_m.x(), cell.centre_table_m.y(), 0.0);
+    const double distance = (centre_world.head<2>() - base).norm();
+    if (distance > r.reach_m + 1e-9)
+      out.push_back("robot: " + cell.name + " has its centre " + fmt(distance) +
                     " m from the robot base, beyond its reach of " + fmt(r.reach_m) + " m");
+    if (distance < r.min_reach_m - 1e-9)
+      out.push_back("robot: " + cell.name + " has its centre " + fmt(distance) +
+                    " m from the robot base, nearer than its min_reach of " +
+                    fmt(r.min_reach_m) + " m");
   }
 }
 

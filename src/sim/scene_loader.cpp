@@ -276,10 +276,12 @@ class Reader {
   void read_robot(const YAML::Node& n, std::size_t key_line, RobotMount& robot) {
     part_line = key_line;
     robot.source_line = part_line;
-    const Map m = map(n, "robot", {"urdf", "base", "reach"}, {"urdf", "base", "reach"});
+    const Map m = map(n, "robot", {"urdf", "base", "reach", "min_reach"}, {"urdf", "base", "reach"});
     if (!m.ok) return;
     robot.urdf = text(m, "urdf", "robot").value_or("");
     robot.reach_m = positive(m, "reach", "robot", "metres").value_or(0.0);
+    if (m.has("min_reach"))
+      robot.min_reach_m = positive(m, "min_reach", "robot", "metres").value_or(0.0);
     if (m.has("base")) {
       const Map b = map(m.at("base"), "robot.base", {"x", "y", "z", "yaw"}, {"x", "y", "z"});
       if (b.ok) {

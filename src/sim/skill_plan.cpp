@@ -22,6 +22,7 @@ constexpr double kMaxOpening_m = 0.080;     // widest object the fingers close o
 constexpr double kPlaceGap_m = 0.004;       // bottom above the surface when released
 constexpr double kPadReach_m = 0.019;       // pads extend this far along the tool axis from the tcp
 constexpr double kTransportCap_m = 0.45;    // highest tcp above the table top
+constexpr double kSideGraspPitch_rad = 0.52;  // side grasps point 30 deg down: the wrist clears the table
 
 using Keypoint = SkillKeypoint;
 
@@ -173,6 +174,15 @@ Eigen::Matrix3d tool_down(const Eigen::Vector3d& closing) {
   return (Eigen::Matrix3d() << y.cross(z), y, z).finished();
 }
 
+/// Tool along `approach` (unit, horizontal) pitched down by `pitch_rad`, closing
+/// axis horizontal: a side grasp whose wrist stays above the table.
+Eigen::Matrix3d tool_side(const Eigen::Vector3d& approach, double pitch_rad) {
+  const Eigen::Vector3d a = approach.normalized();
+  const Eigen::Vector3d z = std::cos(pitch_rad) * a - std::sin(pitch_rad) * up();
+  const Eigen::Vector3d y = up().cross(a).normalized();
+  return (Eigen::Matrix3d() << y.cross(z), y, z).finished();
+}
+
 /// Tool horizontal along `approach` (unit, horizontal), closing axis horizontal.
 Eigen::Matrix3d tool_horizontal(const Eigen::Vector3d& approach) {
   const Eigen::Vector3d z = approach.normalized();
@@ -245,9 +255,9 @@ std::optional<SkillPlan> plan_pick(const pddl::PlanStep& action, const SkillCont
       for (const Eigen::Vector3d& a : {Eigen::Vector3d(lateral * y), Eigen::Vector3d(-lateral * y), r}) {
         Eigen::Vector3d p = c - 0.005 * a;
         p.z() = bottom + std::min(h - 0.03, std::max(0.035, 0.55 * h));
-        const Eigen::Isometry3d candidate = pose(tool_horizontal(a), p);
+        const Eigen::Isometry3d candidate = pose(tool_side(a, kSideGraspPitch_rad), p);
         Eigen::Isometry3d back = candidate;
-        back.translation() -= 0.08 * a;
+        back.translation() -= 0.08 * candidate.linear().col(2);
         if (reachable(g, candidate) && reachable(g, back)) {
           T_grasp = candidate;
           found = true;
@@ -305,6 +315,21 @@ Eigen::Matrix3d align_yaw(const WorldObject& held, const Eigen::Isometry3d& T_wo
   return Eigen::AngleAxisd(angle, up()).toRotationMatrix();
 }
 
+/// Rotation about world z by the change of azimuth about the robot's base from
+/// `from` to `to`: a held upright cylinder may turn freely about its axis, so the
+/// hand keeps its pose relative to the arm (as if only A1 turned) and the wrist
+/// and A7 stay as far from their limits as at the grasp.
+Eigen::Matrix3d follow_azimuth(const Geometry& g, const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+  const Eigen::Vector2d a = (from - g.p_base).head<2>(), b = (to - g.p_base).head<2>();
+  if (a.norm() < 1e-6 || b.norm() < 1e-6) return Eigen::Matrix3d::Identity();
+  const double angle = std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
+  return Eigen::AngleAxisd(angle, up()).toRotationMatrix();
+}
+
+bool upright_cylinder(const WorldObject& o) {
+  return o.spec.shape.kind == Shape::Kind::Cylinder && o.spec.shape.axis == Shape::Axis::Z;
+}
+
 /// Release at `p_object` (the held object's origin), then back off and up.
 void place_at(SkillPlan& plan, const Geometry& g, const Eigen::Isometry3d& now, const Eigen::Matrix3d& R_tcp,
               const Eigen::Vector3d& p_tcp, const std::vector<std::string>& exclude, double hold_s = 0.5) {
@@ -343,7 +368,10 @@ std::optional<SkillPlan> plan_place(const pddl::PlanStep& action, Skill skill, c
   const Eigen::Isometry3d T_world_obj = g.T(item);
   const Eigen::Isometry3d T_tcp_obj = g.robot.T_world_tcp().inverse() * T_world_obj;
   const double half_below = T_world_obj.translation().z() - g.bottom_z(*held);  // origin above its lowest point
-  const Eigen::Matrix3d R = align_yaw(*held, T_world_obj, frame->linear().col(0)) * now.linear();
+  const Eigen::Matrix3d R = (upright_cylinder(*held) && T_world_obj.linear().col(2).z() > 0.95
+                                 ? follow_azimuth(g, T_world_obj.translation(), frame->translation())
+                                 : align_yaw(*held, T_world_obj, frame->linear().col(0))) *
+                            now.linear();
   Eigen::Vector3d p_obj = frame->translation();
   switch (skill) {
     case Skill::Place:
@@ -467,9 +495,11 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
   const double s_radius = g.footprint_radius(*s);
   const double t_radius = g.footprint_radius(*t);
   const double s_below = T_world_s.translation().z() - g.bottom_z(*s);
-  const Eigen::Matrix3d R_up = now.linear();
+  const Eigen::Matrix3d R_up =
+      (upright_cylinder(*s) ? follow_azimuth(g, T_world_s.translation(), t_c) : Eigen::Matrix3d::Identity()) *
+      now.linear();
   const Eigen::Vector3d tool_z = R_up.col(2);
-  const bool side_grasp = std::abs(tool_z.z()) < 0.5;
+  const bool side_grasp = std::abs(tool_z.z()) < 0.8;  // top and rim grasps point straight down
   const double tilt = side_grasp ? g.options.pour_tilt_rad : g.options.pour_tilt_top_rad;
   // Candidate places for the source beside the receiver (unit horizontal offsets from it).
   std::vector<Eigen::Vector3d> sides;
@@ -477,11 +507,18 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
     const Eigen::Vector3d w = up().cross(tool_z).normalized();  // the tilt moves the top along +-w
     sides = {w, -w};
   } else {
-    sides = {ty, -ty, -tx, tx};
+    const Eigen::Vector3d d1 = (ty - tx).normalized(), d2 = (-ty - tx).normalized();
+    sides = {ty, -ty, -tx, d1, d2, tx, -d2, -d1};
   }
   const double gap = s_radius + t_radius + 0.02;
   bool found = false;
   Eigen::Isometry3d T_pre, T_tilt;
+  // The opening starts a little above the receiver's rim and is raised until the
+  // tilted source's body clears the neighbours it swings over (its bottom end
+  // lies about the source's length away from the receiver, on the side chosen).
+  const double s_length = s->spec.shape.extents_m().z();
+  const Eigen::Vector3d bottom_obj(0, 0, -0.5 * s_length);
+  for (const double raise : {0.02, 0.05, 0.08, 0.11}) {
   for (const Eigen::Vector3d& v : sides) {
     Eigen::Vector3d p_pre_obj = t_c + gap * v;
     p_pre_obj.z() = t_top + 0.03 + s_below;
@@ -490,15 +527,22 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
     const double sign = (Eigen::AngleAxisd(0.1, axis).toRotationMatrix() * up()).dot(-v) > 0 ? 1.0 : -1.0;
     const Eigen::Matrix3d R_tilt = Eigen::AngleAxisd(sign * tilt, axis).toRotationMatrix() * R_up;
     Eigen::Vector3d p_open = t_c;
-    p_open.z() = t_top + 0.02 + std::sin(tilt) * 0.5 * s->spec.shape.extents_m().x();
+    p_open.z() = t_top + raise + std::sin(tilt) * 0.5 * s->spec.shape.extents_m().x();
     const Eigen::Isometry3d pre = pose(R_up, tcp_for_object(T_tcp_obj, R_up, p_pre_obj));
     const Eigen::Isometry3d tilted = pose(R_tilt, p_open - R_tilt * (T_tcp_obj * opening_obj));
+    const Eigen::Isometry3d T_obj_tilted = tilted * T_tcp_obj;
+    const Eigen::Vector3d body_end = T_obj_tilted * bottom_obj;
+    const double lowest_body_z = std::min(body_end.z(), p_open.z()) - s_radius;
+    const double beneath = g.highest_near(p_open, body_end, s_radius + 0.01, {source, receiver});
+    if (beneath > lowest_body_z - 0.015) continue;
     if (reachable(g, pre) && reachable(g, tilted)) {
       T_pre = pre;
       T_tilt = tilted;
       found = true;
       break;
     }
+  }
+  if (found) break;
   }
   if (!found) {
     why = "IK unreachable: no place beside " + receiver + " from which the arm can tilt " + source;
@@ -511,7 +555,6 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
   const double hold = skill == Skill::Sprinkle ? g.options.pour_hold_s + 0.3 : g.options.pour_hold_s;
   add(plan, g, now, "tilt", T_tilt, GripperCommand::None, hold, SegmentCheck::Pour, 1.6);
   add(plan, g, now, "untilt", T_pre, GripperCommand::None, 0.0, SegmentCheck::None, 1.2);
-  add(plan, g, now, "clear", at_height(T_pre, T_pre.translation().z() + 0.05));
   return plan;
 }
 

@@ -38,7 +38,7 @@ TEST(SymbolicScene, BloodyMaryInitialState) {
   EXPECT_TRUE(s.count({"in", {"drinking_glass", "air"}}));
   EXPECT_TRUE(s.count({"is-upright", {"drinking_glass"}}));
   EXPECT_TRUE(s.count({"on", {"drinking_glass", "air"}}));
-  EXPECT_TRUE(s.count({"on", {"cell_0_0", "air"}}));
+  EXPECT_TRUE(s.count({"on", {"cell_0_4", "air"}}));
   EXPECT_FALSE(s.count({"on", {"cell_0_3", "air"}}));
   EXPECT_TRUE(s.count({"in", {"hand", "air"}}));
   const MicroItem* celery = symbolic.world.find_item("celery");

@@ -65,7 +65,15 @@ TEST(BulletRobotInScene, GraspsTheSaltShakerAndTheWorldReportsItHeld) {
   ASSERT_TRUE(mover.move_linear(tool_down_at(bottom + Eigen::Vector3d(0, 0, 0.16)), 1.0).reached);
   EXPECT_NEAR(world.T_world_object("shaker_salt").translation().z() - T_world_shaker.translation().z(), 0.10, 5e-3);
 
-  ASSERT_TRUE(mover.move_linear(tool_down_at(bottom + Eigen::Vector3d(0, 0, 0.061)), 1.0).reached);
+  // Carrying the shaker squeezed between the pads, the joint servos track the
+  // tcp within a few millimetres.
+  TcpMotionOptions loaded;
+  loaded.position_tolerance_m = 0.005;
+  loaded.orientation_tolerance_rad = 0.03;
+  TcpMotion loaded_mover(robot, [&] { world.step(); }, loaded);
+  const TcpMotionResult down =
+      loaded_mover.move_linear(tool_down_at(bottom + Eigen::Vector3d(0, 0, 0.064)), 1.0);
+  ASSERT_TRUE(down.reached) << down.message;
   robot.open_gripper();
   EXPECT_FALSE(world.held_object().has_value());
   world.step(600);

@@ -66,7 +66,7 @@ TEST_F(FoonExecTest, PerceivePrintsOnePredicatePerLine) {
   EXPECT_TRUE(has("(in drinking_glass air)")) << r.out;
   EXPECT_TRUE(has("(is-upright bottle_vodka)")) << r.out;
   EXPECT_TRUE(has("(in hand air)")) << r.out;
-  EXPECT_TRUE(has("(on cell_0_0 air)")) << r.out;
+  EXPECT_TRUE(has("(on cell_0_4 air)")) << r.out;
   EXPECT_TRUE(std::is_sorted(out.begin(), out.end()));
 }
 

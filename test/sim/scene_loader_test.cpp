@@ -79,7 +79,7 @@ TEST(SceneLoader, BloodyMaryHasThePapersObjects) {
   const SceneObject& vodka = *s.find_object("bottle_vodka");
   EXPECT_EQ(vodka.category, SizeCategory::Small);
   EXPECT_EQ(vodka.shape.kind, Shape::Kind::Cylinder);
-  EXPECT_DOUBLE_EQ(vodka.shape.radius_m, 0.040);
+  EXPECT_DOUBLE_EQ(vodka.shape.radius_m, 0.035);
   EXPECT_DOUBLE_EQ(vodka.shape.length_m, 0.28);
   EXPECT_DOUBLE_EQ(vodka.mass_kg, 1.2);
   ASSERT_TRUE(vodka.container.has_value());
@@ -95,7 +95,8 @@ TEST(SceneLoader, BloodyMaryHasThePapersObjects) {
   EXPECT_EQ(s.find_object("knife")->category, SizeCategory::Long);
   EXPECT_FALSE(s.find_object("knife")->container.has_value());
   EXPECT_EQ(s.robot.urdf, "robots/iiwa7/iiwa7.urdf");
-  EXPECT_DOUBLE_EQ(s.robot.reach_m, 0.8);
+  EXPECT_DOUBLE_EQ(s.robot.reach_m, 0.75);
+  EXPECT_DOUBLE_EQ(s.robot.min_reach_m, 0.42);
   EXPECT_EQ(s.randomization.obstacles,
             (std::vector<std::string>{"obstacle_box_1", "obstacle_box_2"}));
   EXPECT_TRUE(s.randomization.shuffle);
@@ -121,36 +122,36 @@ TEST(SceneLoader, GreekSaladHasThePapersObjects) {
 
 TEST(SceneLoader, CellsFollowTheGrid) {
   const Scene s = load_scene_file(kGreekSalad);
-  ASSERT_EQ(s.cells.size(), 9u + 5u + 5u);
+  ASSERT_EQ(s.cells.size(), 9u + 4u);
   std::map<SizeCategory, int> count;
   for (const Cell& c : s.cells) {
     ++count[c.category];
     EXPECT_EQ(c.name, "cell_" + std::to_string(c.row) + "_" + std::to_string(c.col));
   }
-  EXPECT_EQ(count[SizeCategory::Small], 13);
-  EXPECT_EQ(count[SizeCategory::Long], 4);
+  EXPECT_EQ(count[SizeCategory::Small], 8);
+  EXPECT_EQ(count[SizeCategory::Long], 3);
   EXPECT_EQ(count[SizeCategory::Wide], 2);
-  // Row 0 is 0.13 deep: its long cell lies along the row. Row 1 is 0.27 deep:
+  // Row 0 is 0.12 deep: its long cell lies along the row. Row 1 is 0.25 deep:
   // its long cells lie across it.
   const Cell& long_row0 = *s.find_cell("cell_0_4");
   EXPECT_EQ(long_row0.category, SizeCategory::Long);
   EXPECT_TRUE(long_row0.rotated);
-  EXPECT_NEAR(long_row0.size_m.x(), 0.13, 1e-12);
-  EXPECT_NEAR(long_row0.size_m.y(), 0.27, 1e-12);
+  EXPECT_NEAR(long_row0.size_m.x(), 0.12, 1e-12);
+  EXPECT_NEAR(long_row0.size_m.y(), 0.25, 1e-12);
   const Cell& long_row1 = *s.find_cell("cell_1_0");
   EXPECT_FALSE(long_row1.rotated);
-  EXPECT_NEAR(long_row1.size_m.x(), 0.27, 1e-12);
+  EXPECT_NEAR(long_row1.size_m.x(), 0.25, 1e-12);
   // Row 0 starts `margin` from the table's -x edge; the rows are centred in y.
   const Cell& first = *s.find_cell("cell_0_0");
-  EXPECT_NEAR(first.centre_table_m.x(), -0.59 / 2 + 0.02 + 0.13 / 2, 1e-12);
+  EXPECT_NEAR(first.centre_table_m.x(), -0.42 / 2 + 0.02 + 0.12 / 2, 1e-12);
   const Cell& last = *s.find_cell("cell_0_8");
   EXPECT_NEAR(first.centre_table_m.y(), -last.centre_table_m.y(), 1e-12);
   EXPECT_NEAR(s.find_cell("cell_1_0")->centre_table_m.x(),
-              -0.59 / 2 + 0.02 + 0.13 + 0.01 + 0.27 / 2, 1e-12);
+              -0.42 / 2 + 0.02 + 0.12 + 0.01 + 0.25 / 2, 1e-12);
   // Cells do not overlap and are on the table.
   for (std::size_t i = 0; i < s.cells.size(); ++i) {
     const Cell& a = s.cells[i];
-    EXPECT_LE(std::abs(a.centre_table_m.y()) + a.size_m.y() / 2, 1.45 / 2);
+    EXPECT_LE(std::abs(a.centre_table_m.y()) + a.size_m.y() / 2, 1.35 / 2);
     for (std::size_t j = i + 1; j < s.cells.size(); ++j) {
       const Cell& b = s.cells[j];
       const bool apart = std::abs(a.centre_table_m.x() - b.centre_table_m.x()) >=
@@ -169,7 +170,10 @@ TEST(SceneLoader, EveryCellIsWithinTheArmsReach) {
     for (const Cell& c : s.cells) {
       const Eigen::Vector3d centre = T_world_cell(s, c.name).translation();
       const double d = (centre - T_world_base.translation()).head<2>().norm();
-      EXPECT_LT(d + 0.5 * c.size_m.norm(), 0.8 + 1e-9) << file << " " << c.name;
+      // Grasps happen over cell centres; with the tool down near the table the
+      // iiwa reaches 0.40-0.80 m (checked with its IK in test/sim).
+      EXPECT_LT(d, 0.75 + 1e-9) << file << " " << c.name;
+      EXPECT_GT(d, 0.42 - 1e-9) << file << " " << c.name;
       EXPECT_NEAR(centre.z(), T_world_base.translation().z(), 1e-12)
           << "the base is flush with the table top";
     }
@@ -406,6 +410,32 @@ objects: []
   EXPECT_TRUE(has_problem(p, 11, "row 0 is wider than the table")) << dump(p);
   EXPECT_TRUE(has_problem(p, 6, "the rows need")) << dump(p);
   EXPECT_TRUE(has_problem(p, 14, "beyond its reach of 0.8 m")) << dump(p);
+}
+
+TEST(SceneLoaderErrors, CellsInsideTheMinimumReach) {
+  const auto p = problems_of(R"(scene: x
+table:
+  size: [0.4, 0.8]
+  height: 0.75
+  thickness: 0.04
+  grid:
+    margin: 0.02
+    gap: 0.01
+    cell_sizes: {small: [0.15, 0.15]}
+    rows:
+      - {depth: 0.15, cells: [small, small]}
+      - {depth: 0.15, cells: [small]}
+robot:
+  urdf: robots/iiwa7/iiwa7.urdf
+  base: {x: -0.4, y: 0, z: 0.75}
+  reach: 0.8
+  min_reach: 0.4
+objects: []
+)");
+  // Row 0 centres lie 0.295 m ahead of the base and 0.08 m to the side: 0.306 m.
+  EXPECT_TRUE(has_problem(p, 13, "cell_0_0 has its centre 0.306 m from the robot base, nearer than its min_reach of 0.4 m")) << dump(p);
+  EXPECT_TRUE(has_problem(p, 13, "cell_0_1 has its centre")) << dump(p);
+  EXPECT_FALSE(has_problem(p, 13, "cell_1_0 has its centre")) << dump(p);
 }
 
 TEST(SceneLoaderErrors, CodeBuiltScenesAreValidatedToo) {

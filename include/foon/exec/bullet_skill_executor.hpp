@@ -26,7 +26,7 @@
 //    containers, is-sliced, is-mixed, ...) are kept in a ledger;
 // 6. perceive again: every atom the action adds must hold, and no object may
 //    have left the table.
-// A failure is a SkillResult with the reason: "IK unreachable", "grasp missed",
+// A failure is a SkillResult with the reason: "IK unreachable", "blocked" (the tcp held off its path with IK converging; names what the robot touches), "grasp missed",
 // "object knocked off the workspace", "effect not achieved" (with details).
 //
 // perceive(): BulletPerceiver's atoms + the ledger + the MicroWorld's static

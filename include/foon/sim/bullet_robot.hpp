@@ -113,7 +113,8 @@ class BulletRobot {
   /// Releases a held object, then opens the fingers to their upper limit.
   void open_gripper();
   /// Closes the fingers with at most `force_n` per finger (default options().grip_force_n;
-  /// capped at the URDF effort limit).
+  /// capped at the URDF effort limit). While an object is held (grasp()), the
+  /// fingers stay where they touched it and this does nothing.
   void close_gripper();
   void close_gripper(double force_n);
   /// Distance between the two pad link frames (m); for iiwa7.urdf the gap
@@ -126,6 +127,10 @@ class BulletRobot {
   GraspResult grasp();
   /// Detaches the held object (no-op when nothing is held).
   void release();
+  /// What the robot touches after the world's last step, one entry per pair,
+  /// e.g. "left_pad touches 'bottle_vodka'" or "link_6 touches the table"
+  /// (the held object is left out). For failure reports.
+  std::vector<std::string> contacts() const;
   btRigidBody* held_body() const { return held_body_; }
   bool holding() const { return held_body_ != nullptr; }
 

@@ -169,9 +169,14 @@ struct RobotMount {
   double y_m = 0.0;
   double z_m = 0.0;
   double yaw_rad = 0.0;
-  /// Horizontal distance from the base axis the arm reaches; every point of
-  /// every cell must lie within it.
+  /// Horizontal distance from the base axis to the farthest cell centre the
+  /// arm reaches with the tool pointing down near the table top (objects are
+  /// grasped over their cell's centre); every cell centre must lie within it.
   double reach_m = 0.0;
+  /// Horizontal distance from the base axis to the nearest cell centre the arm
+  /// reaches that way (an arm's elbow limit keeps its wrist off the shoulder:
+  /// about 0.40 m for the iiwa 7 R800 with our gripper); 0 = no inner limit.
+  double min_reach_m = 0.0;
   std::size_t source_line = 0;
 };
 

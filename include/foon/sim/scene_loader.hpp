@@ -19,8 +19,9 @@
 //         - {depth: 0.15, cells: [small, long, small]}
 //   robot:
 //     urdf: robots/iiwa7/iiwa7.urdf     # relative to the data root (resolve_data_path)
-//     base: {x: -0.375, y: 0.0, z: 0.75, yaw: 0.0}   # world frame
-//     reach: 0.8                        # every point of every cell within it (horizontally)
+//     base: {x: -0.59, y: 0.0, z: 0.75, yaw: 0.0}    # world frame
+//     reach: 0.75                       # every cell centre within it (horizontally)
+//     min_reach: 0.42                   # optional: every cell centre at least this far
 //   objects:
 //     - name: bottle_vodka              # PDDL name: [a-z][a-z0-9_-]*, not
 //     air/hand/table/floor/cell_*
@@ -49,7 +50,8 @@
 // object, unknown cells and objects, duplicate names, two objects on one cell or
 // one object, an object's category differing from its cell's, stacking cycles,
 // objects whose footprint (with yaw and posture) does not fit their cell, rows
-// too long or too many for the table, cells beyond the robot's reach, and the
+// too long or too many for the table, cell centres beyond the robot's reach or inside its
+// min_reach, and the
 // randomization's references and probabilities. All problems are reported at
 // once in one SceneError.
 #pragma once

@@ -109,7 +109,7 @@ struct SkillPlanOptions {
   double speed_m_s = 0.30;          ///< segment durations from distance ...
   double turn_speed_rad_s = 1.2;    ///< ... and rotation
   double min_duration_s = 0.5;
-  double pour_tilt_rad = 1.75;      ///< 100 deg, a side grasp (about the tool axis)
+  double pour_tilt_rad = 2.0;       ///< 115 deg about the tool axis of a side grasp (pitched 30 deg down: the source tilts about 88 deg)
   double pour_tilt_top_rad = 1.31;  ///< 75 deg, a top or rim grasp
   double pour_hold_s = 1.2;
   /// Side grasps for the containers poured from (else top grasps near the opening).

@@ -20,6 +20,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kPourTilt_rad = 60.0 * kPi / 180.0;
 constexpr double kPourNeeded_s = 0.5;
 constexpr double kStirNeeded_m = 0.04;
+constexpr double kMaxJointStep_rad = 0.02;  // per 1 ms step: 20 rad/s, about 6x the fastest joint limit
 
 /// Is the atom one perception cannot see (a state of matter or mixing, an ingredient's place)?
 bool ledger_atom(const pddl::Atom& atom, const std::set<std::string>& ingredients) {
@@ -111,12 +112,17 @@ SkillResult BulletSkillExecutor::execute_in_context(const pddl::PlanStep& action
 }
 
 bool BulletSkillExecutor::track(const Eigen::Isometry3d& T_world_tcp, double dt_s) {
+  const Eigen::VectorXd q_before = q_command_;
   const IkResult r = ik_.solve(robot_.T_world_base().inverse() * T_world_tcp, q_command_);
-  if (!r.converged) ++counts_.ik_failures;
+  // A solution that jumps to another configuration within one step would swing
+  // the arm at many times its joint speed limits: not followed, counted as a failure.
+  const bool jumped = (q_command_ - q_before).cwiseAbs().maxCoeff() > kMaxJointStep_rad;
+  if (jumped) q_command_ = q_before;
+  if (!r.converged || jumped) ++counts_.ik_failures;
   robot_.set_joint_targets(q_command_, (q_command_ - q_previous_) / dt_s);
   q_previous_ = q_command_;
   T_world_command_ = T_world_tcp;
-  return r.converged;
+  return r.converged && !jumped;
 }
 
 void BulletSkillExecutor::step_world(Monitor& monitor, const sim::SkillPlan& plan, sim::SegmentCheck check) {

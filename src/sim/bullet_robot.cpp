@@ -1,5 +1,7 @@
 #include "foon/sim/bullet_robot.hpp"
 
+#include <BulletCollision/BroadphaseCollision/btBroadphaseInterface.h>
+#include <BulletCollision/BroadphaseCollision/btOverlappingPairCache.h>
 #include <BulletCollision/CollisionDispatch/btCollisionObject.h>
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
@@ -315,6 +317,10 @@ GraspResult BulletRobot::grasp() {
     // pads, which pressed into it, do not kick it when it is released.
     for (int link = -1; link < multibody_->bullet_link_count(); ++link)
       body->setIgnoreCollisionCheck(&multibody_->collider(link), true);
+    // Drop the pairs (and their contact manifolds) the body already has: a stale
+    // manifold would keep pushing the fingers and the arm.
+    world_.getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(body->getBroadphaseHandle(),
+                                                                           world_.getDispatcher());
     const MultiBodyJoint& leader = multibody_->joints()[finger_motors_.front().motor.joint];
     const double q_leader = std::min(multibody_->joint_position(finger_motors_.front().motor.joint) + 0.0015,
                                      leader.limits.position_max);

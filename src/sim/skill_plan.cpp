@@ -1,9 +1,12 @@
 // plan_skill(): keypoints of the micro skills from the Bullet world's geometry.
 #include "foon/sim/skill_plan.hpp"
+#include "foon/sim/tcp_motion.hpp"
 
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <iostream>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -22,6 +25,9 @@ constexpr double kMaxOpening_m = 0.080;     // widest object the fingers close o
 constexpr double kPlaceGap_m = 0.004;       // bottom above the surface when released
 constexpr double kPadReach_m = 0.019;       // pads extend this far along the tool axis from the tcp
 constexpr double kTransportCap_m = 0.45;    // highest tcp above the table top
+constexpr double kHighTransport_m = 0.25;   // a tcp this high above the table ...
+constexpr double kHighReach_m = 0.60;
+constexpr double kRotateGraspPitch_rad = 0.87;  // 50 deg below horizontal once the object stands       // ... stays this close to the base axis (horizontally)
 constexpr double kSideGraspPitch_rad = 0.52;  // side grasps point 30 deg down: the wrist clears the table
 
 using Keypoint = SkillKeypoint;
@@ -117,6 +123,40 @@ bool reachable(const Geometry& g, const Eigen::Isometry3d& T_world_tcp) {
   return ik.solve(g.robot.T_world_base().inverse() * T_world_tcp, q).converged;
 }
 
+/// Can the arm follow the straight tcp path through `poses` (position linearly,
+/// orientation by slerp), starting from an IK solution of the first pose found
+/// from the current configuration (a few restarts)? Samples every 1 cm / 3 deg,
+/// each solved warm-started from the previous sample; a sample whose solution
+/// jumps by more than 0.15 rad in a joint counts as unreachable (the arm would
+/// have to swing through another configuration).
+bool path_reachable(const Geometry& g, const std::vector<Eigen::Isometry3d>& poses) {
+  if (poses.empty()) return true;
+  IkOptions options;
+  options.max_restarts = 6;
+  options.max_iterations = 60;
+  options.position_tolerance_m = 1e-4;
+  options.orientation_tolerance_rad = 1e-3;
+  IkSolver first(g.robot.arm(), options);
+  const Eigen::Isometry3d T_base_world = g.robot.T_world_base().inverse();
+  Eigen::VectorXd q = g.robot.arm_positions();
+  if (!first.solve(T_base_world * poses.front(), q).converged) return false;
+  options.max_restarts = 0;
+  options.max_iterations = 30;
+  IkSolver along(g.robot.arm(), options);
+  for (std::size_t i = 1; i < poses.size(); ++i) {
+    const double d = (poses[i].translation() - poses[i - 1].translation()).norm();
+    const double a = rotation_angle(poses[i - 1].linear(), poses[i].linear());
+    const int n = std::max(1, static_cast<int>(std::ceil(std::max(d / 0.01, a / 0.05))));
+    for (int k = 1; k <= n; ++k) {
+      const Eigen::VectorXd q_before = q;
+      if (!along.solve(T_base_world * interpolate_pose(poses[i - 1], poses[i], double(k) / n), q).converged)
+        return false;
+      if ((q - q_before).cwiseAbs().maxCoeff() > 0.15) return false;
+    }
+  }
+  return true;
+}
+
 /// Appends a keypoint with a duration from the previous one's pose.
 void add(SkillPlan& plan, const Geometry& g, const Eigen::Isometry3d& from_if_first, std::string label,
          const Eigen::Isometry3d& T, GripperCommand gripper = GripperCommand::None, double hold_s = 0.0,
@@ -163,8 +203,25 @@ void rise_and_transport(SkillPlan& plan, const Geometry& g, const Eigen::Isometr
   const double z = std::max(
       transport_z(g, now.translation(), goal_above.translation(), now, exclude),
       std::max(now.translation().z(), goal_above.translation().z()));
-  add(plan, g, now, "rise", at_height(now, z), after_rise, after_rise == GripperCommand::Open ? 0.3 : 0.0);
-  add(plan, g, now, "transport", at_height(goal_above, z));
+  // High above the table the arm reaches less far (about 0.70 m at 0.45 m up for
+  // the iiwa with the tool down): a high transport from or to a far cell goes up
+  // and in first, and comes down and out at the end.
+  auto pulled_in = [&](const Eigen::Isometry3d& T) {
+    Eigen::Isometry3d out = at_height(T, z);
+    const Eigen::Vector3d radial = horizontal(T.translation() - g.p_base);
+    const double r = radial.norm();
+    if (z - g.table_top_z > kHighTransport_m && r > kHighReach_m) {
+      const Eigen::Vector3d p = T.translation() - (r - kHighReach_m) * radial.normalized();
+      out.translation().head<2>() = p.head<2>();
+    }
+    return out;
+  };
+  const Eigen::Isometry3d rise = pulled_in(now);
+  const Eigen::Isometry3d arrive = pulled_in(goal_above);
+  add(plan, g, now, "rise", rise, after_rise, after_rise == GripperCommand::Open ? 0.3 : 0.0);
+  add(plan, g, now, "transport", arrive);
+  if ((arrive.translation() - at_height(goal_above, z).translation()).norm() > 1e-6)
+    add(plan, g, now, "reach", at_height(goal_above, std::max(goal_above.translation().z(), z - 0.10)));
 }
 
 /// Tool pointing down with the closing axis along `closing` (horizontal unit).
@@ -521,7 +578,12 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
   for (const double raise : {0.02, 0.05, 0.08, 0.11}) {
   for (const Eigen::Vector3d& v : sides) {
     Eigen::Vector3d p_pre_obj = t_c + gap * v;
-    p_pre_obj.z() = t_top + 0.03 + s_below;
+    // Upright beside the receiver: its top above the receiver's rim, its bottom
+    // above the table and what stands there.
+    const double s_above = g.top_z(*s) - T_world_s.translation().z();
+    const double floor_z = std::max(g.table_top_z,
+                                    g.highest_near(p_pre_obj, p_pre_obj, s_radius + 0.01, {source, receiver}));
+    p_pre_obj.z() = std::max(floor_z + 0.03 + s_below, t_top + 0.03 - s_above);
     const Eigen::Vector3d axis = side_grasp ? tool_z : up().cross(-v).normalized();
     // The angle whose rotation moves the source's top towards the receiver (-v).
     const double sign = (Eigen::AngleAxisd(0.1, axis).toRotationMatrix() * up()).dot(-v) > 0 ? 1.0 : -1.0;
@@ -534,8 +596,9 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
     const Eigen::Vector3d body_end = T_obj_tilted * bottom_obj;
     const double lowest_body_z = std::min(body_end.z(), p_open.z()) - s_radius;
     const double beneath = g.highest_near(p_open, body_end, s_radius + 0.01, {source, receiver});
-    if (beneath > lowest_body_z - 0.015) continue;
-    if (reachable(g, pre) && reachable(g, tilted)) {
+    if (beneath > lowest_body_z - 0.015) { if (std::getenv("FOON_DEBUG_POUR")) std::cerr << "pour side " << v.transpose() << " raise " << raise << ": body " << lowest_body_z << " beneath " << beneath << "\n"; continue; }
+    if (std::getenv("FOON_DEBUG_POUR")) std::cerr << "pour side " << v.transpose() << " raise " << raise << ": pre " << reachable(g, pre) << " tilt " << reachable(g, tilted) << " path " << path_reachable(g, {pre, tilted, pre}) << "\n";
+    if (path_reachable(g, {pre, tilted, pre})) {
       T_pre = pre;
       T_tilt = tilted;
       found = true;
@@ -684,13 +747,21 @@ std::optional<SkillPlan> plan_rotate(const pddl::PlanStep& action, const Geometr
     why = name + " is too wide for the gripper to turn (" + std::to_string(width) + " m)";
     return std::nullopt;
   }
-  // Grasp across the lying body at its middle.
+  // Grasp across the lying body at its middle, the tool pitched towards the
+  // bottom end: once the object stands, the tool points down and outwards
+  // (kRotateGraspPitch_rad below horizontal), the wrist above the table.
+  const Eigen::Vector3d o_axis = horizontal(T_obj.linear().col(2)).norm() > 1e-6
+                                     ? horizontal(T_obj.linear().col(2)).normalized()
+                                     : horizontal(top_dir).normalized();
+  const Eigen::Vector3d closing = up().cross(o_axis).normalized();
+  const double pitch = kRotateGraspPitch_rad;
+  const Eigen::Vector3d z_tool = -std::sin(pitch) * up() - std::cos(pitch) * o_axis;
+  const Eigen::Matrix3d R_grasp = (Eigen::Matrix3d() << closing.cross(z_tool), closing, z_tool).finished();
   Eigen::Vector3d p = c;
-  p.z() = std::max(c.z(), bottom + 0.002 + kPadReach_m);
-  const Eigen::Vector3d closing = up().cross(top_dir).normalized();
-  const Eigen::Isometry3d T_grasp = pose(tool_down(closing), p);
+  p.z() = std::max(c.z(), bottom + 0.002 + kPadReach_m * std::sin(pitch));
+  const Eigen::Isometry3d T_grasp = pose(R_grasp, p);
   Eigen::Isometry3d above = T_grasp;
-  above.translation().z() += 0.08;
+  above.translation() -= 0.08 * z_tool;
   rise_and_transport(plan, g, now, above, {name}, GripperCommand::Open);
   add(plan, g, now, "approach", above);
   add(plan, g, now, "grasp", T_grasp, GripperCommand::Close, 0.6, SegmentCheck::None, 0.8);
@@ -698,13 +769,14 @@ std::optional<SkillPlan> plan_rotate(const pddl::PlanStep& action, const Geometr
   Eigen::Isometry3d lifted = T_grasp;
   lifted.translation().z() += 0.5 * length + 0.06;
   add(plan, g, now, "lift", lifted);
-  // Upright: the object's z (its top direction, along -tcp x after this grasp) up, the tool
-  // horizontal pointing away from the robot.
+  // Upright: the object's axis up; then turned about it so that the tool points
+  // away from the robot.
   const Eigen::Isometry3d T_tcp_obj = T_grasp.inverse() * T_obj;  // as grasped
-  const Eigen::Vector3d o_tcp = T_tcp_obj.linear().col(2);
-  const Eigen::Vector3d o_perp = (o_tcp - o_tcp.dot(Eigen::Vector3d::UnitZ()) * Eigen::Vector3d::UnitZ()).normalized();
+  const Eigen::Matrix3d R_stand = map_axes(o_axis, closing, up(), closing) * R_grasp;
+  const Eigen::Vector3d h = horizontal(R_stand.col(2)).normalized();
   const Eigen::Vector3d u = g.radial(c);
-  const Eigen::Matrix3d R_up = map_axes(o_perp, Eigen::Vector3d::UnitZ(), up(), u);
+  const double yaw = std::atan2(h.cross(u).z(), h.dot(u));
+  const Eigen::Matrix3d R_up = Eigen::AngleAxisd(yaw, up()).toRotationMatrix() * R_stand;
   Eigen::Vector3d c_lifted = c;
   c_lifted.z() = lifted.translation().z();
   add(plan, g, now, "turn", pose(R_up, c_lifted - R_up * T_tcp_obj.translation()), GripperCommand::None, 0.0,
@@ -713,7 +785,7 @@ std::optional<SkillPlan> plan_rotate(const pddl::PlanStep& action, const Geometr
   c_down.z() = g.table_top_z + 0.5 * length + kPlaceGap_m;
   const Eigen::Vector3d p_down = c_down - R_up * T_tcp_obj.translation();
   add(plan, g, now, "lower", pose(R_up, p_down), GripperCommand::Open, 0.5, SegmentCheck::None, 0.8);
-  const Eigen::Isometry3d back = pose(R_up, p_down - 0.08 * u);
+  const Eigen::Isometry3d back = pose(R_up, p_down - 0.08 * R_up.col(2));
   add(plan, g, now, "retreat", back);
   add(plan, g, now, "clear", at_height(back, back.translation().z() + 0.05));
   return plan;

@@ -62,7 +62,11 @@ TEST(BulletRobotInScene, GraspsTheSaltShakerAndTheWorldReportsItHeld) {
   ASSERT_TRUE(world.held_object().has_value());
   EXPECT_EQ(*world.held_object(), "shaker_salt");
 
+  const double gap_held = robot.gripper_opening_m();
   ASSERT_TRUE(mover.move_linear(tool_down_at(bottom + Eigen::Vector3d(0, 0, 0.16)), 1.0).reached);
+  // Held, the shaker no longer touches the fingers: they stay where they closed on
+  // it, backed off 1.5 mm each (no drift, no squeeze against the grasp constraint).
+  EXPECT_NEAR(robot.gripper_opening_m(), gap_held + 0.003, 5e-4);
   EXPECT_NEAR(world.T_world_object("shaker_salt").translation().z() - T_world_shaker.translation().z(), 0.10, 5e-3);
 
   // Carrying the shaker squeezed between the pads, the joint servos track the

@@ -46,6 +46,8 @@ objects:
     friction: 0.4
     container: {wall: 0.003, bottom: 0.012}
     cell: cell_0_3
+    # Tipped by the randomization, it lies along the row (its top to one side).
+    yaw: 1.5708
   - name: bottle_vodka
     type: bottle
     category: small

@@ -1,6 +1,8 @@
 // BulletSkillExecutor: action context -> DMPs at 1 kHz -> IK -> Bullet.
 #include "foon/exec/bullet_skill_executor.hpp"
 
+#include <cstdlib>
+#include <iostream>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 
 #include <algorithm>
@@ -20,7 +22,8 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kPourTilt_rad = 60.0 * kPi / 180.0;
 constexpr double kPourNeeded_s = 0.5;
 constexpr double kStirNeeded_m = 0.04;
-constexpr double kMaxJointStep_rad = 0.02;  // per 1 ms step: 20 rad/s, about 6x the fastest joint limit
+constexpr double kMaxJointStep_rad = 0.003;  // per 1 ms step: 3 rad/s, about the iiwa's joint speed limits
+constexpr double kMaxJointJump_rad = 1.0;    // per 1 ms step: another IK branch
 
 /// Is the atom one perception cannot see (a state of matter or mixing, an ingredient's place)?
 bool ledger_atom(const pddl::Atom& atom, const std::set<std::string>& ingredients) {
@@ -83,8 +86,9 @@ BulletSkillExecutor::BulletSkillExecutor(sim::BulletWorld& world, sim::BulletRob
       options_(std::move(options)),
       perceiver_(world, options_.perception),
       geometry_(world),
-      ik_(robot.arm(), [] {
+      ik_(robot.arm(), [&robot] {
         IkOptions o;
+        o.posture = sim::skill_posture(robot.arm());
         o.max_iterations = 20;
         o.position_tolerance_m = 1e-4;
         o.orientation_tolerance_rad = 1e-3;
@@ -114,11 +118,17 @@ SkillResult BulletSkillExecutor::execute_in_context(const pddl::PlanStep& action
 bool BulletSkillExecutor::track(const Eigen::Isometry3d& T_world_tcp, double dt_s) {
   const Eigen::VectorXd q_before = q_command_;
   const IkResult r = ik_.solve(robot_.T_world_base().inverse() * T_world_tcp, q_command_);
-  // A solution that jumps to another configuration within one step would swing
-  // the arm at many times its joint speed limits: not followed, counted as a failure.
-  const bool jumped = (q_command_ - q_before).cwiseAbs().maxCoeff() > kMaxJointStep_rad;
+  // The command moves at most kMaxJointStep_rad per joint and step (the arm lags
+  // near singularities and catches up); a solution in another configuration
+  // (a jump of more than kMaxJointJump_rad) is not followed and counts as a failure.
+  const double step = (q_command_ - q_before).cwiseAbs().maxCoeff();
+  const bool jumped = step > kMaxJointJump_rad;
   if (jumped) q_command_ = q_before;
+  else if (step > kMaxJointStep_rad) q_command_ = q_before + (q_command_ - q_before) * (kMaxJointStep_rad / step);
   if (!r.converged || jumped) ++counts_.ik_failures;
+  if ((!r.converged || jumped) && std::getenv("FOON_DEBUG_IK") && counts_.ik_failures % 200 == 1)
+    std::cerr << "ik fail: converged " << r.converged << " step " << step << " err " << r.position_error_m << " "
+              << r.orientation_error_rad << " q " << q_command_.transpose() << "\n";
   robot_.set_joint_targets(q_command_, (q_command_ - q_previous_) / dt_s);
   q_previous_ = q_command_;
   T_world_command_ = T_world_tcp;

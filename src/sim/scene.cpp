@@ -647,7 +647,9 @@ Scene randomized(const Scene& scene, std::uint64_t seed) {
     SceneObject tipped = *o;
     tipped.posture = Posture::Tipped;
     const double drawn = tipped.yaw_rad;
-    if (try_yaws(tipped, *out.find_cell(o->cell), {drawn, 0.0, kPi / 2})) *o = tipped;
+    // Lying as drawn, else along the yaw the scene gives it, else along or across the row.
+    const double written = scene.find_object(name)->yaw_rad;
+    if (try_yaws(tipped, *out.find_cell(o->cell), {drawn, written, 0.0, kPi / 2})) *o = tipped;
   }
 
   std::size_t next_obstacle = 0;

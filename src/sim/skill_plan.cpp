@@ -27,7 +27,9 @@ constexpr double kPadReach_m = 0.019;       // pads extend this far along the to
 constexpr double kTransportCap_m = 0.45;    // highest tcp above the table top
 constexpr double kHighTransport_m = 0.25;   // a tcp this high above the table ...
 constexpr double kHighReach_m = 0.60;
-constexpr double kRotateGraspPitch_rad = 0.87;  // 50 deg below horizontal once the object stands       // ... stays this close to the base axis (horizontally)
+constexpr double kCutPitch_rad = 0.44;      // 25 deg: the knife's far end down while cutting
+constexpr double kCutPointInset_m = 0.015;  // the cutting point of the blade, from the knife's far end
+constexpr double kRotateGraspPitch_rad = 0.87;  // grasp 40 deg from vertical; 40 deg below horizontal once the object stands       // ... stays this close to the base axis (horizontally)
 constexpr double kSideGraspPitch_rad = 0.52;  // side grasps point 30 deg down: the wrist clears the table
 
 using Keypoint = SkillKeypoint;
@@ -114,6 +116,7 @@ struct Geometry {
 /// Can the arm reach the tcp pose (IK from the current configuration, a few restarts)?
 bool reachable(const Geometry& g, const Eigen::Isometry3d& T_world_tcp) {
   IkOptions options;
+  options.posture = skill_posture(g.robot.arm());
   options.max_restarts = 6;
   options.max_iterations = 60;
   options.position_tolerance_m = 1e-4;
@@ -127,11 +130,12 @@ bool reachable(const Geometry& g, const Eigen::Isometry3d& T_world_tcp) {
 /// orientation by slerp), starting from an IK solution of the first pose found
 /// from the current configuration (a few restarts)? Samples every 1 cm / 3 deg,
 /// each solved warm-started from the previous sample; a sample whose solution
-/// jumps by more than 0.15 rad in a joint counts as unreachable (the arm would
+/// jumps by more than 0.08 rad in a joint counts as unreachable (the arm would
 /// have to swing through another configuration).
 bool path_reachable(const Geometry& g, const std::vector<Eigen::Isometry3d>& poses) {
   if (poses.empty()) return true;
   IkOptions options;
+  options.posture = skill_posture(g.robot.arm());
   options.max_restarts = 6;
   options.max_iterations = 60;
   options.position_tolerance_m = 1e-4;
@@ -151,7 +155,7 @@ bool path_reachable(const Geometry& g, const std::vector<Eigen::Isometry3d>& pos
       const Eigen::VectorXd q_before = q;
       if (!along.solve(T_base_world * interpolate_pose(poses[i - 1], poses[i], double(k) / n), q).converged)
         return false;
-      if ((q - q_before).cwiseAbs().maxCoeff() > 0.15) return false;
+      if ((q - q_before).cwiseAbs().maxCoeff() > 0.08) return false;
     }
   }
   return true;
@@ -698,10 +702,16 @@ std::optional<SkillPlan> plan_cut(const pddl::PlanStep& action, Skill skill, con
   plan.pass_through = food;
   plan.T_world_target = *target_frame(g.world, food, g.p_base);
   const Eigen::Isometry3d T_tcp_obj = g.robot.T_world_tcp().inverse() * g.T(knife);
-  Eigen::Vector3d blade_obj = far_end_in_object(*k, T_tcp_obj, 0.05);
+  Eigen::Vector3d blade_obj = far_end_in_object(*k, T_tcp_obj, kCutPointInset_m);
   blade_obj.z() = -0.5 * k->spec.shape.extents_m().z();
   const Eigen::Vector3d blade_tcp = T_tcp_obj * blade_obj;
-  const Eigen::Matrix3d R = now.linear();
+  // The knife lies flat in the hand, gripped near its handle end: it cuts with the
+  // far end dipped kCutPitch_rad, so that the hand stays above the board and what
+  // stands beside it.
+  const Eigen::Vector3d reach = horizontal(now.linear() * blade_tcp);
+  Eigen::Matrix3d R = now.linear();
+  if (reach.norm() > 1e-6)
+    R = Eigen::AngleAxisd(kCutPitch_rad, up().cross(reach.normalized())).toRotationMatrix() * now.linear();
   const Eigen::Vector3d f_c = g.T(food).translation();
   const double f_top = g.top_z(*f);
   const double b_top = g.top_z(*b);
@@ -717,7 +727,8 @@ std::optional<SkillPlan> plan_cut(const pddl::PlanStep& action, Skill skill, con
   for (int i = 0; i < strokes; ++i) {
     const double offset = (i - 0.5 * (strokes - 1)) * 0.015;
     Eigen::Vector3d blade_cut = f_c + offset * stroke_dir;
-    blade_cut.z() = b_top + 0.006;
+    // The dipped tip just above the board.
+    blade_cut.z() = b_top + 0.006 + (kCutPointInset_m + 0.005) * std::sin(kCutPitch_rad);
     Eigen::Vector3d blade_up = blade_cut;
     blade_up.z() = f_top + 0.02;
     add(plan, g, now, "cut", pose(R, blade_cut - R * blade_tcp), GripperCommand::None, 0.0, SegmentCheck::Cut, 0.8);
@@ -727,8 +738,9 @@ std::optional<SkillPlan> plan_cut(const pddl::PlanStep& action, Skill skill, con
   return plan;
 }
 
-std::optional<SkillPlan> plan_rotate(const pddl::PlanStep& action, const Geometry& g, const Eigen::Isometry3d& now,
-                                     std::string& why) {
+std::optional<SkillPlan> plan_rotate_with(const pddl::PlanStep& action, const Geometry& g,
+                                          const Eigen::Isometry3d& now, double pitch, double yaw_offset,
+                                          std::string& why) {
   const std::string& name = action.args[0];
   const WorldObject* o = g.object(name);
   if (!o) {
@@ -754,11 +766,12 @@ std::optional<SkillPlan> plan_rotate(const pddl::PlanStep& action, const Geometr
                                      ? horizontal(T_obj.linear().col(2)).normalized()
                                      : horizontal(top_dir).normalized();
   const Eigen::Vector3d closing = up().cross(o_axis).normalized();
-  const double pitch = kRotateGraspPitch_rad;
   const Eigen::Vector3d z_tool = -std::sin(pitch) * up() - std::cos(pitch) * o_axis;
   const Eigen::Matrix3d R_grasp = (Eigen::Matrix3d() << closing.cross(z_tool), closing, z_tool).finished();
   Eigen::Vector3d p = c;
-  p.z() = std::max(c.z(), bottom + 0.002 + kPadReach_m * std::sin(pitch));
+  // A little above the axis, so that the tilted palm clears the body; the pads
+  // still cover its widest part.
+  p.z() = std::max(c.z() + 0.012, bottom + 0.002 + kPadReach_m * std::sin(pitch));
   const Eigen::Isometry3d T_grasp = pose(R_grasp, p);
   Eigen::Isometry3d above = T_grasp;
   above.translation() -= 0.08 * z_tool;
@@ -775,7 +788,7 @@ std::optional<SkillPlan> plan_rotate(const pddl::PlanStep& action, const Geometr
   const Eigen::Matrix3d R_stand = map_axes(o_axis, closing, up(), closing) * R_grasp;
   const Eigen::Vector3d h = horizontal(R_stand.col(2)).normalized();
   const Eigen::Vector3d u = g.radial(c);
-  const double yaw = std::atan2(h.cross(u).z(), h.dot(u));
+  const double yaw = std::atan2(h.cross(u).z(), h.dot(u)) + yaw_offset;
   const Eigen::Matrix3d R_up = Eigen::AngleAxisd(yaw, up()).toRotationMatrix() * R_stand;
   Eigen::Vector3d c_lifted = c;
   c_lifted.z() = lifted.translation().z();
@@ -789,6 +802,25 @@ std::optional<SkillPlan> plan_rotate(const pddl::PlanStep& action, const Geometr
   add(plan, g, now, "retreat", back);
   add(plan, g, now, "clear", at_height(back, back.translation().z() + 0.05));
   return plan;
+}
+
+/// Rights a tipped object: the first of a few grasp pitches and final tool
+/// directions (away from the robot, then turned up to 90 deg to either side)
+/// whose whole tcp path the arm can follow from where it is.
+std::optional<SkillPlan> plan_rotate(const pddl::PlanStep& action, const Geometry& g, const Eigen::Isometry3d& now,
+                                     std::string& why) {
+  std::optional<SkillPlan> first;
+  for (const double pitch : {kRotateGraspPitch_rad, kRotateGraspPitch_rad + 0.17, kRotateGraspPitch_rad - 0.17})
+    for (const double yaw_offset : {0.0, 0.785, -0.785, 1.571, -1.571}) {
+      std::optional<SkillPlan> plan = plan_rotate_with(action, g, now, pitch, yaw_offset, why);
+      if (!plan) return plan;
+      std::vector<Eigen::Isometry3d> path{now};
+      for (const SkillKeypoint& k : plan->keypoints) path.push_back(k.T_world_tcp);
+      if (path_reachable(g, path)) return plan;
+      if (std::getenv("FOON_DEBUG_POUR")) std::cerr << "rotate pitch " << pitch << " yaw " << yaw_offset << " unreachable\n";
+      if (!first) first = std::move(plan);
+    }
+  return first;  // none checks out: the executor reports where the arm stops
 }
 
 }  // namespace
@@ -867,6 +899,13 @@ std::optional<Eigen::Isometry3d> target_frame(const BulletWorld& world, const st
   frame.linear() << x, up().cross(x), up();
   frame.translation() = origin;
   return frame;
+}
+
+Eigen::VectorXd skill_posture(const KinematicModel& arm) {
+  if (arm.dof() != 7) return {};
+  Eigen::VectorXd q(7);
+  q << 0.0, 0.7, 0.0, -1.4, 0.0, 0.9, 0.0;
+  return q;
 }
 
 std::optional<SkillPlan> plan_skill(const pddl::PlanStep& action, const SkillContext& context,

@@ -41,6 +41,7 @@
 
 #include "foon/motion/action_context.hpp"
 #include "foon/motion/demonstration.hpp"
+#include "foon/motion/kinematic_model.hpp"
 #include "foon/pddl/plan.hpp"
 #include "foon/skill_executor.hpp"
 
@@ -115,6 +116,12 @@ struct SkillPlanOptions {
   /// Side grasps for the containers poured from (else top grasps near the opening).
   bool side_grasps = false;
 };
+
+/// The configuration the IK's null-space term prefers while skills run (and
+/// while they are planned): for a 7-joint arm like the iiwa, A2 and A6 bent
+/// and A4 at -1.4 rad, which keeps the shoulder (A2 = 0) and the wrist (A6 = 0)
+/// off their singularities; empty (the middle of the limits) for other arms.
+Eigen::VectorXd skill_posture(const KinematicModel& arm);
 
 /// The keypoints of `action` from the tcp pose `T_world_tcp_now`, in the
 /// world as it is now (nullopt and `why` when the action cannot be planned).

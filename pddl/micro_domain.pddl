@@ -17,7 +17,7 @@
 ; Helper predicates keep goals free of existentials (Fast Downward compiles
 ; those to axioms, which lmcut rejects): (on-table X) = X rests on some cell,
 ; maintained by pick and place; (clutter-free B) = nothing but food rests on
-; the board B (a board holds several food items at once). Items are set down
+; the item B (a board holds several food items at once). Items are set down
 ; on cells, on boards (food) and into containers (food); the skills never
 ; stack one item on another, but they unstack what a scene stacked.
 ; Static role predicates come from the scene: container, shaker, board,
@@ -33,7 +33,7 @@
     (under ?b - object ?a - object) ; ?b rests on or is inside ?a (inverse of on / in)
     (in ?c - object ?x - object) ; ?x is inside ?c (a container or the hand); (in ?c air): no object in ?c
     (on-table ?x - item) ; ?x rests directly on some cell of the table
-    (clutter-free ?b - item) ; nothing but food rests on the board ?b
+    (clutter-free ?b - item) ; nothing but food rests on ?b (a board, or an item unstacked)
     (is-upright ?x - item) ; ?x stands as it is described (not tipped onto its side)
     (is-mixed ?c - item) ; the contents of container ?c have been stirred or mixed together
     (is-sliced ?x - item) ; ?x has been cut into slices

@@ -74,7 +74,6 @@ PredicateSet MicroWorld::helper_facts(const PredicateSet& perceived) const {
       out.insert({"on-table", {atom.args[1]}});
   }
   for (const MicroItem& item : items) {
-    if (!item.board) continue;
     bool clutter_free = true;
     for (const pddl::Atom& atom : perceived) {
       if (atom.predicate != "on" || atom.args.size() != 2 || atom.args[0] != item.name) continue;

@@ -579,7 +579,7 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
   // lies about the source's length away from the receiver, on the side chosen).
   const double s_length = s->spec.shape.extents_m().z();
   const Eigen::Vector3d bottom_obj(0, 0, -0.5 * s_length);
-  for (const double raise : {0.02, 0.05, 0.08, 0.11}) {
+  for (const double raise : {0.02, 0.05, 0.08, 0.11, 0.14}) {
   for (const Eigen::Vector3d& v : sides) {
     Eigen::Vector3d p_pre_obj = t_c + gap * v;
     // Upright beside the receiver: its top above the receiver's rim, its bottom
@@ -600,6 +600,15 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
     const Eigen::Vector3d body_end = T_obj_tilted * bottom_obj;
     const double lowest_body_z = std::min(body_end.z(), p_open.z()) - s_radius;
     const double beneath = g.highest_near(p_open, body_end, s_radius + 0.01, {source, receiver});
+    // The hand (the gripper and the wrist behind the tcp, about 5 cm thick) must
+    // stay above the receiver's rim.
+    bool hand_clear = true;
+    for (double back = 0.0; back <= 0.25 && hand_clear; back += 0.025) {
+      const Eigen::Vector3d q = tilted.translation() - back * tilted.linear().col(2);
+      const double horizontal_distance = (q - t_c).head<2>().norm();
+      if (horizontal_distance < t_radius + 0.06 && q.z() - 0.05 < t_top + 0.01) hand_clear = false;
+    }
+    if (!hand_clear) continue;
     if (beneath > lowest_body_z - 0.015) { if (std::getenv("FOON_DEBUG_POUR")) std::cerr << "pour side " << v.transpose() << " raise " << raise << ": body " << lowest_body_z << " beneath " << beneath << "\n"; continue; }
     if (std::getenv("FOON_DEBUG_POUR")) std::cerr << "pour side " << v.transpose() << " raise " << raise << ": pre " << reachable(g, pre) << " tilt " << reachable(g, tilted) << " path " << path_reachable(g, {pre, tilted, pre}) << "\n";
     if (path_reachable(g, {pre, tilted, pre})) {

@@ -62,7 +62,8 @@ struct MicroWorld {
   PredicateSet static_facts() const;
   /// The helper atoms of the micro domain derived from perceived atoms:
   /// (on-table X) for each item X with (on cell_k X), and (clutter-free B)
-  /// for each board B on which only food rests.
+  /// for each item B on which only food rests (pick-from-object adds it for
+  /// any item it unstacks from; place-on-board needs it of boards).
   PredicateSet helper_facts(const PredicateSet& perceived) const;
   /// `perceived` with the static role atoms and the helper atoms derived from
   /// it added: the state the micro domain's actions and goals are read against.

@@ -486,8 +486,9 @@ Eigen::Vector3d far_end_in_object(const WorldObject& held, const Eigen::Isometry
   return (T_tcp_obj * plus).norm() > (T_tcp_obj * minus).norm() ? plus : minus;
 }
 
-std::optional<SkillPlan> plan_insert(const pddl::PlanStep& action, const Geometry& g,
-                                     const Eigen::Isometry3d& now, std::string& why) {
+std::optional<SkillPlan> plan_insert_towards(const pddl::PlanStep& action, const Geometry& g,
+                                             const Eigen::Isometry3d& now, const Eigen::Vector3d& u,
+                                             std::string& why) {
   const std::string& item = action.args[0];
   const std::string& glass = action.args[1];
   const WorldObject* held = g.object(item);
@@ -503,8 +504,7 @@ std::optional<SkillPlan> plan_insert(const pddl::PlanStep& action, const Geometr
   const Eigen::Vector3d end_obj = far_end_in_object(*held, T_tcp_obj, 0.0);
   const Eigen::Vector3d e_tcp = (T_tcp_obj.linear() * end_obj.normalized()).normalized();
   const Eigen::Vector3d glass_c = g.T(glass).translation();
-  const Eigen::Vector3d u = g.radial(glass_c);
-  // Free end down, tool horizontal away from the robot.
+  // Free end down, the tool horizontal along u.
   Eigen::Vector3d e_perp = e_tcp - e_tcp.dot(Eigen::Vector3d::UnitZ()) * Eigen::Vector3d::UnitZ();
   const Eigen::Matrix3d R = map_axes(e_perp.normalized(), Eigen::Vector3d::UnitZ(), -up(), u);
   const Eigen::Vector3d end_tcp = T_tcp_obj * end_obj;  // the free end in the tcp frame
@@ -529,6 +529,30 @@ std::optional<SkillPlan> plan_insert(const pddl::PlanStep& action, const Geometr
   add(plan, g, now, "retreat", back);
   add(plan, g, now, "clear", at_height(back, std::max(back.translation().z(), glass_top + 0.10)));
   return plan;
+}
+
+/// Inserts the held item's free end into the glass with the tool horizontal:
+/// pointing away from the robot, else towards it, else to either side; the
+/// first whose whole tcp path the arm can follow.
+std::optional<SkillPlan> plan_insert(const pddl::PlanStep& action, const Geometry& g,
+                                     const Eigen::Isometry3d& now, std::string& why) {
+  const WorldObject* c = g.object(action.args.at(1));
+  if (!c) {
+    why = "there is no " + action.args.at(1);
+    return std::nullopt;
+  }
+  const Eigen::Vector3d u = g.radial(g.T(action.args[1]).translation());
+  const Eigen::Vector3d side = up().cross(u);
+  std::optional<SkillPlan> first;
+  for (const Eigen::Vector3d& direction : {u, Eigen::Vector3d(-u), side, Eigen::Vector3d(-side)}) {
+    std::optional<SkillPlan> plan = plan_insert_towards(action, g, now, direction, why);
+    if (!plan) return plan;
+    std::vector<Eigen::Isometry3d> path{now};
+    for (const SkillKeypoint& k : plan->keypoints) path.push_back(k.T_world_tcp);
+    if (path_reachable(g, path)) return plan;
+    if (!first) first = std::move(plan);
+  }
+  return first;  // none checks out: the executor reports where the arm stops
 }
 
 std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, const Geometry& g,

@@ -1,8 +1,6 @@
 // BulletSkillExecutor: action context -> DMPs at 1 kHz -> IK -> Bullet.
 #include "foon/exec/bullet_skill_executor.hpp"
 
-#include <cstdlib>
-#include <iostream>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 
 #include <algorithm>
@@ -126,9 +124,6 @@ bool BulletSkillExecutor::track(const Eigen::Isometry3d& T_world_tcp, double dt_
   if (jumped) q_command_ = q_before;
   else if (step > kMaxJointStep_rad) q_command_ = q_before + (q_command_ - q_before) * (kMaxJointStep_rad / step);
   if (!r.converged || jumped) ++counts_.ik_failures;
-  if ((!r.converged || jumped) && std::getenv("FOON_DEBUG_IK") && counts_.ik_failures % 200 == 1)
-    std::cerr << "ik fail: converged " << r.converged << " step " << step << " err " << r.position_error_m << " "
-              << r.orientation_error_rad << " q " << q_command_.transpose() << "\n";
   robot_.set_joint_targets(q_command_, (q_command_ - q_previous_) / dt_s);
   q_previous_ = q_command_;
   T_world_command_ = T_world_tcp;

@@ -14,13 +14,13 @@ Eigen::VectorXd home_configuration(const sim::BulletRobot& robot, const sim::Sce
   const Eigen::Vector3d base = robot.T_world_base().translation();
   Eigen::Isometry3d T_world_home = Eigen::Isometry3d::Identity();
   T_world_home.linear() << 0, 1, 0, 1, 0, 0, 0, 0, -1;  // tool down, closing along world x
-  T_world_home.translation() = Eigen::Vector3d(base.x() + 0.45, base.y(), scene.table.height_m + 0.35);
+  T_world_home.translation() = Eigen::Vector3d(base.x() + 0.52, base.y(), scene.table.height_m + 0.30);
   IkOptions options;
   options.max_restarts = 30;
   IkSolver ik(robot.arm(), options);
   Eigen::VectorXd q(robot.arm_dof());
   q.setZero();
-  if (q.size() == 7) q << 0.0, 0.5, 0.0, -1.5, 0.0, 1.14, 0.0;
+  if (q.size() == 7) q << 0.0, 0.7, 0.0, -1.4, 0.0, 0.9, 0.0;  // sim::skill_posture: off the singularities
   if (!ik.solve(robot.T_world_base().inverse() * T_world_home, q).converged)
     throw InputError("the robot cannot reach its home pose above the table");
   return q;

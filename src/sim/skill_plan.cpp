@@ -5,8 +5,6 @@
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 
 #include <algorithm>
-#include <cstdlib>
-#include <iostream>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -633,8 +631,7 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
       if (horizontal_distance < t_radius + 0.06 && q.z() - 0.05 < t_top + 0.01) hand_clear = false;
     }
     if (!hand_clear) continue;
-    if (beneath > lowest_body_z - 0.015) { if (std::getenv("FOON_DEBUG_POUR")) std::cerr << "pour side " << v.transpose() << " raise " << raise << ": body " << lowest_body_z << " beneath " << beneath << "\n"; continue; }
-    if (std::getenv("FOON_DEBUG_POUR")) std::cerr << "pour side " << v.transpose() << " raise " << raise << ": pre " << reachable(g, pre) << " tilt " << reachable(g, tilted) << " path " << path_reachable(g, {pre, tilted, pre}) << "\n";
+    if (beneath > lowest_body_z - 0.015) continue;
     if (path_reachable(g, {pre, tilted, pre})) {
       T_pre = pre;
       T_tilt = tilted;
@@ -773,7 +770,7 @@ std::optional<SkillPlan> plan_cut(const pddl::PlanStep& action, Skill skill, con
 
 std::optional<SkillPlan> plan_rotate_with(const pddl::PlanStep& action, const Geometry& g,
                                           const Eigen::Isometry3d& now, double pitch, double yaw_offset,
-                                          std::string& why) {
+                                          bool flip, std::string& why) {
   const std::string& name = action.args[0];
   const WorldObject* o = g.object(name);
   if (!o) {
@@ -798,7 +795,7 @@ std::optional<SkillPlan> plan_rotate_with(const pddl::PlanStep& action, const Ge
   const Eigen::Vector3d o_axis = horizontal(T_obj.linear().col(2)).norm() > 1e-6
                                      ? horizontal(T_obj.linear().col(2)).normalized()
                                      : horizontal(top_dir).normalized();
-  const Eigen::Vector3d closing = up().cross(o_axis).normalized();
+  const Eigen::Vector3d closing = (flip ? -1.0 : 1.0) * up().cross(o_axis).normalized();
   const Eigen::Vector3d z_tool = -std::sin(pitch) * up() - std::cos(pitch) * o_axis;
   const Eigen::Matrix3d R_grasp = (Eigen::Matrix3d() << closing.cross(z_tool), closing, z_tool).finished();
   Eigen::Vector3d p = c;
@@ -844,13 +841,13 @@ std::optional<SkillPlan> plan_rotate(const pddl::PlanStep& action, const Geometr
                                      std::string& why) {
   std::optional<SkillPlan> first;
   for (const double pitch : {kRotateGraspPitch_rad, kRotateGraspPitch_rad + 0.17, kRotateGraspPitch_rad - 0.17})
-    for (const double yaw_offset : {0.0, 0.785, -0.785, 1.571, -1.571}) {
-      std::optional<SkillPlan> plan = plan_rotate_with(action, g, now, pitch, yaw_offset, why);
+    for (const double yaw_offset : {0.0, 0.785, -0.785, 1.571, -1.571})
+    for (const bool flip : {false, true}) {
+      std::optional<SkillPlan> plan = plan_rotate_with(action, g, now, pitch, yaw_offset, flip, why);
       if (!plan) return plan;
       std::vector<Eigen::Isometry3d> path{now};
       for (const SkillKeypoint& k : plan->keypoints) path.push_back(k.T_world_tcp);
       if (path_reachable(g, path)) return plan;
-      if (std::getenv("FOON_DEBUG_POUR")) std::cerr << "rotate pitch " << pitch << " yaw " << yaw_offset << " unreachable\n";
       if (!first) first = std::move(plan);
     }
   return first;  // none checks out: the executor reports where the arm stops

@@ -67,5 +67,18 @@ TEST(MicroProblemBuilder, ProblemParsesAgainstDomainAndDropsUnknownAtoms) {
   EXPECT_NE(text.find("(in hand air)"), std::string::npos);
 }
 
+// pick-from-object adds (clutter-free B) for whatever B it unstacks from, so
+// perception must derive it for every item, not only boards (else a Bullet
+// trial's effect check fails right after unstacking an obstacle from a glass).
+TEST(MicroWorld, ClutterFreeHoldsForEveryItemWithNothingButFoodOnIt) {
+  const MicroWorld world = kitchen();
+  const PredicateSet helpers = world.helper_facts({{"on", {"cup_ice", "air"}},
+                                                   {"on", {"mixing_bowl", "cup_ice"}},
+                                                   {"on", {"cutting_board", "tomato"}}});
+  EXPECT_TRUE(helpers.count({"clutter-free", {"cup_ice"}}));
+  EXPECT_TRUE(helpers.count({"clutter-free", {"cutting_board"}}));  // food only
+  EXPECT_FALSE(helpers.count({"clutter-free", {"mixing_bowl"}}));   // the cup rests on it
+}
+
 }  // namespace
 }  // namespace foon

@@ -45,6 +45,33 @@ TEST(SymbolicMode, WritesJsonReport) {
   EXPECT_TRUE(std::filesystem::exists(tmp_dir() / "pddl" / "seed_11" / "micro_domain.pddl"));
 }
 
+// The whole recipe on the simulated iiwa: two-level planning with real Fast
+// Downward, every skill demonstrated, learned as DMPs and played at 1 kHz in
+// Bullet, every macro step's effects perceived. Seed 1 is one of the scenes the
+// skills handle today (see docs/benchmarks.md for the success rate over seeds).
+TEST(BulletMode, WholeBloodyMaryOnTheSimulatedRobot) {
+  foon_exec::SymbolicModeOptions options;
+  options.recipe = "bloody_mary";
+  options.trials = 1;
+  options.seed = 1;
+  options.physics = true;
+  options.data_root = FOON_SOURCE_DIR;
+  options.contexts_path = (tmp_dir() / "no_contexts.yaml").string();
+  std::filesystem::remove(options.contexts_path);
+  options.json_path = (tmp_dir() / "bullet_bloody_mary.json").string();
+  ASSERT_EQ(foon_exec::run_symbolic_mode(options), 0);
+  std::ifstream in(options.json_path);
+  const nlohmann::json report = nlohmann::json::parse(in);
+  ASSERT_EQ(report["trials"].size(), 1u);
+  const auto& trial = report["trials"][0];
+  EXPECT_TRUE(trial["success"].get<bool>()) << trial.dump();
+  EXPECT_EQ(trial["macro_length"].get<int>(), 9);
+  // The library started empty: demonstrations were asked for, at most one per micro action.
+  EXPECT_GT(trial["demonstrations"].get<int>(), 0);
+  EXPECT_LE(trial["demonstrations"].get<int>(), trial["micro_length"].get<int>());
+  EXPECT_GT(trial["sim_s"].get<double>(), 60.0);
+}
+
 TEST(SymbolicMode, UnknownRecipeIsBadInput) {
   foon_exec::SymbolicModeOptions options;
   options.recipe = "tiramisu";

@@ -764,7 +764,9 @@ std::optional<SkillPlan> plan_cut(const pddl::PlanStep& action, Skill skill, con
     add(plan, g, now, "cut", pose(R, blade_cut - R * blade_tcp), GripperCommand::None, 0.0, SegmentCheck::Cut, 0.8);
     add(plan, g, now, "up", pose(R, blade_up - R * blade_tcp), GripperCommand::None, 0.0, SegmentCheck::None, 0.6);
   }
-  add(plan, g, now, "clear", pose(R, p_pre + Eigen::Vector3d(0, 0, 0.04)));
+  // Level the knife again while rising: it is set down flat.
+  const Eigen::Vector3d blade_clear = blade_pre + Eigen::Vector3d(0, 0, 0.04);
+  add(plan, g, now, "clear", pose(now.linear(), blade_clear - now.linear() * blade_tcp));
   return plan;
 }
 

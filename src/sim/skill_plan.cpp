@@ -655,8 +655,9 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
   return plan;
 }
 
-std::optional<SkillPlan> plan_stir(const pddl::PlanStep& action, const Geometry& g, const Eigen::Isometry3d& now,
-                                   std::string& why) {
+std::optional<SkillPlan> plan_stir_towards(const pddl::PlanStep& action, const Geometry& g,
+                                           const Eigen::Isometry3d& now, const Eigen::Vector3d* heading,
+                                           std::string& why) {
   const std::string& spoon = action.args[0];
   const std::string& container = action.args[1];
   const WorldObject* s = g.object(spoon);
@@ -674,7 +675,7 @@ std::optional<SkillPlan> plan_stir(const pddl::PlanStep& action, const Geometry&
   const Eigen::Vector3d tip_obj = far_end_in_object(*s, T_tcp_obj, 0.01);
   const Eigen::Vector3d tip_now = now * (T_tcp_obj * tip_obj);
   const Eigen::Vector3d d_now = (tip_now - now.translation()).normalized();
-  Eigen::Vector3d h = horizontal(d_now);
+  Eigen::Vector3d h = heading ? *heading : horizontal(d_now);
   if (h.norm() < 1e-3) h = g.radial(g.T(container).translation());
   h.normalize();
   const InnerVolume inner = inner_volume(c->spec);
@@ -711,6 +712,29 @@ std::optional<SkillPlan> plan_stir(const pddl::PlanStep& action, const Geometry&
   add(plan, g, now, "lift", pose(R, p_above), GripperCommand::None, 0.0, SegmentCheck::None, 1.0);
   add(plan, g, now, "clear", pose(R, p_above + Eigen::Vector3d(0, 0, 0.05)));
   return plan;
+}
+
+/// Stirs with the spoon's tip pointing (horizontally) the way it points now,
+/// else away from the robot, towards it or to either side: the first whose
+/// whole tcp path the arm can follow.
+std::optional<SkillPlan> plan_stir(const pddl::PlanStep& action, const Geometry& g, const Eigen::Isometry3d& now,
+                                   std::string& why) {
+  std::optional<SkillPlan> first = plan_stir_towards(action, g, now, nullptr, why);
+  if (!first) return first;
+  auto follows = [&](const SkillPlan& plan) {
+    std::vector<Eigen::Isometry3d> path{now};
+    for (const SkillKeypoint& k : plan.keypoints) path.push_back(k.T_world_tcp);
+    return path_reachable(g, path);
+  };
+  if (follows(*first)) return first;
+  const WorldObject* c = g.object(action.args.at(1));
+  const Eigen::Vector3d u = g.radial(g.T(c->spec.name).translation());
+  const Eigen::Vector3d side = up().cross(u);
+  for (const Eigen::Vector3d& h : {u, Eigen::Vector3d(-u), side, Eigen::Vector3d(-side)}) {
+    std::optional<SkillPlan> plan = plan_stir_towards(action, g, now, &h, why);
+    if (plan && follows(*plan)) return plan;
+  }
+  return first;  // none checks out: the executor reports where the arm stops
 }
 
 std::optional<SkillPlan> plan_cut(const pddl::PlanStep& action, Skill skill, const Geometry& g,

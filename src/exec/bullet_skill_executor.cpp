@@ -19,6 +19,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kPourTilt_rad = 60.0 * kPi / 180.0;
 constexpr double kPourNeeded_s = 0.5;
+constexpr double kPourHeight_m = 0.20;  // highest opening above the receiver's that still pours into it
 constexpr double kStirNeeded_m = 0.04;
 constexpr double kMaxJointStep_rad = 0.003;  // per 1 ms step: 3 rad/s, about the iiwa's joint speed limits
 constexpr double kMaxJointJump_rad = 1.0;    // per 1 ms step: another IK branch
@@ -152,7 +153,7 @@ void BulletSkillExecutor::step_world(Monitor& monitor, const sim::SkillPlan& pla
       const double radius = 0.5 * t->spec.container->opening_m.x();
       const double horizontal = (opening - t_open).head<2>().norm();
       const double above = opening.z() - t_open.z();
-      if (tilt > kPourTilt_rad && horizontal < radius + 0.01 && above > -0.005 && above < 0.15)
+      if (tilt > kPourTilt_rad && horizontal < radius + 0.01 && above > -0.005 && above < kPourHeight_m)
         monitor.pour_s += dt;
       break;
     }

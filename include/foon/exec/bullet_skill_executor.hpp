@@ -18,7 +18,8 @@
 //    follow the segments; a stir's rhythmic DMP runs after its segment;
 // 5. effects that physics cannot model are decided from geometry during the
 //    motion: a pour or sprinkle moves the ingredient only when the source's
-//    opening is above the receiver's opening with the source tilted past
+//    opening is above the receiver's opening (within its rim + 1 cm, at most
+//    20 cm above it) with the source tilted past
 //    60 degrees for 0.5 s; a cut needs the knife's blade to pass through the
 //    food lying on the board (the knife and that food do not collide during
 //    the cut: the blade goes through it); a stir needs the spoon's end to

@@ -216,7 +216,7 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
     if (q_start.dot(q_goal) < 0) q_goal.coeffs() = -q_goal.coeffs();
     dmp.reset(start.translation(), q_start, goal.translation(), q_goal, k.duration_s);
     const int n = static_cast<int>(std::ceil((k.duration_s + options_.settle_s) / dt));
-    const int ik_failures_before = counts_.ik_failures;
+    const std::size_t ik_failures_before = counts_.ik_failures;
     Eigen::Isometry3d T_target_tcp = Eigen::Isometry3d::Identity();
     for (int s = 0; s < n; ++s) {
       dmp.step(dt);

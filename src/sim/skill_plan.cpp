@@ -242,13 +242,6 @@ Eigen::Matrix3d tool_side(const Eigen::Vector3d& approach, double pitch_rad) {
   return (Eigen::Matrix3d() << y.cross(z), y, z).finished();
 }
 
-/// Tool horizontal along `approach` (unit, horizontal), closing axis horizontal.
-Eigen::Matrix3d tool_horizontal(const Eigen::Vector3d& approach) {
-  const Eigen::Vector3d z = approach.normalized();
-  const Eigen::Vector3d y = up().cross(z).normalized();
-  return (Eigen::Matrix3d() << y.cross(z), y, z).finished();
-}
-
 enum class Grasp { Top, Side, Rim };
 
 bool pours_next(const SkillContext& context, const std::string& item) {

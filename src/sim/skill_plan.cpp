@@ -159,6 +159,13 @@ bool path_reachable(const Geometry& g, const std::vector<Eigen::Isometry3d>& pos
   return true;
 }
 
+/// Can the arm follow the plan's keypoints from the tcp pose `now` (path_reachable)?
+bool arm_follows(const Geometry& g, const Eigen::Isometry3d& now, const SkillPlan& plan) {
+  std::vector<Eigen::Isometry3d> path{now};
+  for (const SkillKeypoint& k : plan.keypoints) path.push_back(k.T_world_tcp);
+  return path_reachable(g, path);
+}
+
 /// Appends a keypoint with a duration from the previous one's pose.
 void add(SkillPlan& plan, const Geometry& g, const Eigen::Isometry3d& from_if_first, std::string label,
          const Eigen::Isometry3d& T, GripperCommand gripper = GripperCommand::None, double hold_s = 0.0,
@@ -538,9 +545,7 @@ std::optional<SkillPlan> plan_insert(const pddl::PlanStep& action, const Geometr
   for (const Eigen::Vector3d& direction : {u, Eigen::Vector3d(-u), side, Eigen::Vector3d(-side)}) {
     std::optional<SkillPlan> plan = plan_insert_towards(action, g, now, direction, why);
     if (!plan) return plan;
-    std::vector<Eigen::Isometry3d> path{now};
-    for (const SkillKeypoint& k : plan->keypoints) path.push_back(k.T_world_tcp);
-    if (path_reachable(g, path)) return plan;
+    if (arm_follows(g, now, *plan)) return plan;
     if (!first) first = std::move(plan);
   }
   return first;  // none checks out: the executor reports where the arm stops
@@ -714,18 +719,13 @@ std::optional<SkillPlan> plan_stir(const pddl::PlanStep& action, const Geometry&
                                    std::string& why) {
   std::optional<SkillPlan> first = plan_stir_towards(action, g, now, nullptr, why);
   if (!first) return first;
-  auto follows = [&](const SkillPlan& plan) {
-    std::vector<Eigen::Isometry3d> path{now};
-    for (const SkillKeypoint& k : plan.keypoints) path.push_back(k.T_world_tcp);
-    return path_reachable(g, path);
-  };
-  if (follows(*first)) return first;
+  if (arm_follows(g, now, *first)) return first;
   const WorldObject* c = g.object(action.args.at(1));
   const Eigen::Vector3d u = g.radial(g.T(c->spec.name).translation());
   const Eigen::Vector3d side = up().cross(u);
   for (const Eigen::Vector3d& h : {u, Eigen::Vector3d(-u), side, Eigen::Vector3d(-side)}) {
     std::optional<SkillPlan> plan = plan_stir_towards(action, g, now, &h, why);
-    if (plan && follows(*plan)) return plan;
+    if (plan && arm_follows(g, now, *plan)) return plan;
   }
   return first;  // none checks out: the executor reports where the arm stops
 }
@@ -864,9 +864,7 @@ std::optional<SkillPlan> plan_rotate(const pddl::PlanStep& action, const Geometr
     for (const bool flip : {false, true}) {
       std::optional<SkillPlan> plan = plan_rotate_with(action, g, now, pitch, yaw_offset, flip, why);
       if (!plan) return plan;
-      std::vector<Eigen::Isometry3d> path{now};
-      for (const SkillKeypoint& k : plan->keypoints) path.push_back(k.T_world_tcp);
-      if (path_reachable(g, path)) return plan;
+      if (arm_follows(g, now, *plan)) return plan;
       if (!first) first = std::move(plan);
     }
   return first;  // none checks out: the executor reports where the arm stops

@@ -111,19 +111,6 @@ struct Geometry {
   }
 };
 
-/// Can the arm reach the tcp pose (IK from the current configuration, a few restarts)?
-bool reachable(const Geometry& g, const Eigen::Isometry3d& T_world_tcp) {
-  IkOptions options;
-  options.posture = skill_posture(g.robot.arm());
-  options.max_restarts = 6;
-  options.max_iterations = 60;
-  options.position_tolerance_m = 1e-4;
-  options.orientation_tolerance_rad = 1e-3;
-  IkSolver ik(g.robot.arm(), options);
-  Eigen::VectorXd q = g.robot.arm_positions();
-  return ik.solve(g.robot.T_world_base().inverse() * T_world_tcp, q).converged;
-}
-
 /// Can the arm follow the straight tcp path through `poses` (position linearly,
 /// orientation by slerp), starting from an IK solution of the first pose found
 /// from the current configuration (a few restarts)? Samples every 1 cm / 3 deg,
@@ -158,6 +145,9 @@ bool path_reachable(const Geometry& g, const std::vector<Eigen::Isometry3d>& pos
   }
   return true;
 }
+
+/// Can the arm reach the tcp pose (IK from the current configuration, a few restarts)?
+bool reachable(const Geometry& g, const Eigen::Isometry3d& T_world_tcp) { return path_reachable(g, {T_world_tcp}); }
 
 /// Can the arm follow the plan's keypoints from the tcp pose `now` (path_reachable)?
 bool arm_follows(const Geometry& g, const Eigen::Isometry3d& now, const SkillPlan& plan) {
@@ -360,12 +350,15 @@ Eigen::Vector3d tcp_for_object(const Eigen::Isometry3d& T_tcp_obj, const Eigen::
   return p_object - R * T_tcp_obj.translation();
 }
 
+/// Symmetric about the vertical when standing: a z-axis cylinder.
+bool upright_cylinder(const WorldObject& o) {
+  return o.spec.shape.kind == Shape::Kind::Cylinder && o.spec.shape.axis == Shape::Axis::Z;
+}
+
 /// Rotation about world z that aligns a held long object's axis with `direction` (mod pi).
 Eigen::Matrix3d align_yaw(const WorldObject& held, const Eigen::Isometry3d& T_world_obj,
                           const Eigen::Vector3d& direction) {
-  const Shape& s = held.spec.shape;
-  const bool symmetric = s.kind == Shape::Kind::Cylinder && s.axis == Shape::Axis::Z;
-  if (symmetric || direction.norm() < 1e-9) return Eigen::Matrix3d::Identity();
+  if (upright_cylinder(held) || direction.norm() < 1e-9) return Eigen::Matrix3d::Identity();
   const Eigen::Vector3d a = horizontal(T_world_obj.linear().col(0));
   if (a.norm() < 1e-6) return Eigen::Matrix3d::Identity();
   double angle = std::atan2(a.normalized().cross(direction.normalized()).z(), a.normalized().dot(direction.normalized()));
@@ -383,10 +376,6 @@ Eigen::Matrix3d follow_azimuth(const Geometry& g, const Eigen::Vector3d& from, c
   if (a.norm() < 1e-6 || b.norm() < 1e-6) return Eigen::Matrix3d::Identity();
   const double angle = std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
   return Eigen::AngleAxisd(angle, up()).toRotationMatrix();
-}
-
-bool upright_cylinder(const WorldObject& o) {
-  return o.spec.shape.kind == Shape::Kind::Cylinder && o.spec.shape.axis == Shape::Axis::Z;
 }
 
 /// Release at `p_object` (the held object's origin), then back off and up.

@@ -93,7 +93,7 @@ int run_symbolic_mode(const SymbolicModeOptions& options) {
         foon::BulletTrialOptions bullet_options;
         bullet_options.plan = trial_options;
         bullet_options.executor.learn = options.learn;
-        if (options.verbose) bullet_options.executor.trace = &std::cerr;
+        if (options.verbose) bullet_options.executor.trace = bullet_options.executor.skills.trace = &std::cerr;
         physical = foon::run_bullet_trial(scene, bullet_options, seed, library);
         if (options.learn) library.save(contexts_file);
       }

@@ -23,6 +23,9 @@ constexpr double kPourHeight_m = 0.20;  // highest opening above the receiver's 
 constexpr double kStirNeeded_m = 0.04;
 constexpr double kMaxJointStep_rad = 0.003;  // per 1 ms step: 3 rad/s, about the iiwa's joint speed limits
 constexpr double kMaxJointJump_rad = 1.0;    // per 1 ms step: another IK branch
+constexpr double kIkStepPerIteration_rad = 0.02;
+constexpr double kLagScale_m = 0.005;        // phase stopping: half speed at this lag, a tenth at 3x
+constexpr double kMaxPhaseStretch = 4.0;     // a segment takes at most this many times its duration
 
 /// Is the atom one perception cannot see (a state of matter or mixing, an ingredient's place)?
 bool ledger_atom(const pddl::Atom& atom, const std::set<std::string>& ingredients) {
@@ -61,6 +64,8 @@ bool inside_shape(const sim::BulletWorld& world, const std::string& name, const 
 
 struct BulletSkillExecutor::Monitor {
   double pour_s = 0.0;
+  double pour_max_tilt_rad = 0.0;
+  double pour_beside_m = 1e9, pour_above_m = 0.0;  // the opening, nearest while tilted past the threshold
   double stir_m = 0.0;
   std::optional<Eigen::Vector3d> last_tip;
   int cuts = 0;
@@ -89,6 +94,9 @@ BulletSkillExecutor::BulletSkillExecutor(sim::BulletWorld& world, sim::BulletRob
         IkOptions o;
         o.posture = sim::skill_posture(robot.arm());
         o.max_iterations = 20;
+        // Small steps per iteration: from the (possibly lagging) command the
+        // solution moves continuously and cannot jump to another configuration.
+        o.max_step = kIkStepPerIteration_rad;
         o.position_tolerance_m = 1e-4;
         o.orientation_tolerance_rad = 1e-3;
         return o;
@@ -96,6 +104,7 @@ BulletSkillExecutor::BulletSkillExecutor(sim::BulletWorld& world, sim::BulletRob
   for (const pddl::Atom& atom : initial)
     if (ledger_atom(atom, ingredients_)) ledger_.insert(atom);
   q_command_ = robot_.arm_positions();
+  robot_.arm().clamp_to_limits(q_command_);  // the simulated joints may stand a hair past a limit
   q_previous_ = q_command_;
   T_world_command_ = robot_.T_world_base() * tip_pose(robot_.arm(), q_command_);
 }
@@ -128,7 +137,18 @@ bool BulletSkillExecutor::track(const Eigen::Isometry3d& T_world_tcp, double dt_
   robot_.set_joint_targets(q_command_, (q_command_ - q_previous_) / dt_s);
   q_previous_ = q_command_;
   T_world_command_ = T_world_tcp;
+  const Eigen::Isometry3d T_world_commanded = robot_.T_world_base() * tip_pose(robot_.arm(), q_command_);
+  const double angle = Eigen::AngleAxisd(T_world_commanded.linear().transpose() * T_world_tcp.linear()).angle();
+  lag_m_ = (T_world_commanded.translation() - T_world_tcp.translation()).norm() + 0.1 * angle;
   return r.converged && !jumped;
+}
+
+double BulletSkillExecutor::phase_dt(double dt_s) const {
+  // Phase stopping (Ijspeert et al. 2013): while the arm's command lags the
+  // trajectory (joint speed limits, a slow IK convergence), time runs slower
+  // for the DMP, so the arm follows the path instead of cutting across it.
+  const double r = lag_m_ / kLagScale_m;
+  return dt_s / (1.0 + r * r);
 }
 
 void BulletSkillExecutor::step_world(Monitor& monitor, const sim::SkillPlan& plan, sim::SegmentCheck check) {
@@ -155,6 +175,11 @@ void BulletSkillExecutor::step_world(Monitor& monitor, const sim::SkillPlan& pla
       const double above = opening.z() - t_open.z();
       if (tilt > kPourTilt_rad && horizontal < radius + 0.01 && above > -0.005 && above < kPourHeight_m)
         monitor.pour_s += dt;
+      monitor.pour_max_tilt_rad = std::max(monitor.pour_max_tilt_rad, tilt);
+      if (tilt > kPourTilt_rad && horizontal < monitor.pour_beside_m) {
+        monitor.pour_beside_m = horizontal;
+        monitor.pour_above_m = above;
+      }
       break;
     }
     case sim::SegmentCheck::Stir: {
@@ -215,11 +240,16 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
     const Eigen::Quaterniond q_start(start.linear());
     if (q_start.dot(q_goal) < 0) q_goal.coeffs() = -q_goal.coeffs();
     dmp.reset(start.translation(), q_start, goal.translation(), q_goal, k.duration_s);
-    const int n = static_cast<int>(std::ceil((k.duration_s + options_.settle_s) / dt));
+    const double phase_end_s = k.duration_s + options_.settle_s;
+    const int n = static_cast<int>(std::ceil(kMaxPhaseStretch * phase_end_s / dt));
     const std::size_t ik_failures_before = counts_.ik_failures;
     Eigen::Isometry3d T_target_tcp = Eigen::Isometry3d::Identity();
-    for (int s = 0; s < n; ++s) {
-      dmp.step(dt);
+    lag_m_ = 0.0;
+    double phase_s = 0.0;
+    for (int s = 0; s < n && phase_s < phase_end_s; ++s) {
+      const double dt_phase = phase_dt(dt);
+      phase_s += dt_phase;
+      dmp.step(dt_phase);
       T_target_tcp.linear() = dmp.orientation().normalized().toRotationMatrix();
       T_target_tcp.translation() = dmp.position_m();
       track(T_world_target * T_target_tcp, dt);
@@ -264,10 +294,14 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
       const Eigen::Vector3d anchor = T_target_world * anchor_world;
       const Eigen::Vector3d begin = T_target_world * T_world_command_.translation();
       rhythm.reset(begin, anchor, 1.0, plan.rhythm->period_s);
-      const int m = static_cast<int>(std::ceil(plan.rhythm->duration_s / dt));
+      const int m = static_cast<int>(std::ceil(kMaxPhaseStretch * plan.rhythm->duration_s / dt));
       Eigen::Isometry3d T = T_target_world * T_world_command_;
-      for (int s = 0; s < m; ++s) {
-        rhythm.step(dt);
+      lag_m_ = 0.0;
+      double phase_s = 0.0;
+      for (int s = 0; s < m && phase_s < plan.rhythm->duration_s; ++s) {
+        const double dt_phase = phase_dt(dt);
+        phase_s += dt_phase;
+        rhythm.step(dt_phase);
         T.translation() = rhythm.position();
         track(T_world_target * T, dt);
         step_world(monitor, plan, sim::SegmentCheck::Stir);
@@ -334,7 +368,17 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
       pass_b->setIgnoreCollisionCheck(pass_a, true);
     }
   }
+  std::vector<std::pair<std::string, Eigen::Vector3d>> positions_before;
+  if (options_.trace)
+    for (const sim::WorldObject& o : world_.objects())
+      positions_before.emplace_back(o.spec.name, world_.T_world_object(o.spec.name).translation());
   const bool played = play(*ac, *plan, monitor, why);
+  if (options_.trace)
+    for (const auto& [name, p] : positions_before) {
+      const double moved = (world_.T_world_object(name).translation() - p).norm();
+      if (moved > 0.01 && name != plan->target && name != plan->source && world_.held_object() != name)
+        *options_.trace << "  " << action_text_ << " moved " << name << " by " << moved << " m\n";
+    }
   if (pass_a && pass_b) {
     pass_a->setIgnoreCollisionCheck(pass_b, false);
     pass_b->setIgnoreCollisionCheck(pass_a, false);
@@ -347,7 +391,13 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
       if (monitor.pour_s < kPourNeeded_s)
         return {false, "effect not achieved: the opening of " + plan->source + " was above " + plan->receiver +
                            " and tilted for " + std::to_string(monitor.pour_s) + " s (needs " +
-                           std::to_string(kPourNeeded_s) + " s)"};
+                           std::to_string(kPourNeeded_s) + " s); tilted at most " +
+                           std::to_string(monitor.pour_max_tilt_rad * 180.0 / kPi) + " deg" +
+                           (monitor.pour_beside_m < 1e8
+                                ? ", the opening at best " + std::to_string(monitor.pour_beside_m) +
+                                      " m from the receiver's axis, " + std::to_string(monitor.pour_above_m) +
+                                      " m above its opening"
+                                : std::string())};
       break;
     case sim::Skill::Stir:
       if (monitor.stir_m < kStirNeeded_m)
@@ -376,7 +426,13 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
       return {false, "object knocked off the workspace: " + p.name + " fell to the floor"};
   for (const pddl::Atom& atom : after_expected) {
     if (before.count(atom) || after.count(atom)) continue;
-    return {false, "effect not achieved: " + to_string(atom) + " is not perceived after " + action.text()};
+    // Name what is perceived instead about the atom's first argument (a cell: what stands on it).
+    std::string instead;
+    for (const pddl::Atom& seen : after)
+      if (seen.predicate == atom.predicate && !seen.args.empty() && !atom.args.empty() &&
+          seen.args.front() == atom.args.front())
+        instead += (instead.empty() ? "; perceived instead: " : ", ") + to_string(seen);
+    return {false, "effect not achieved: " + to_string(atom) + " is not perceived after " + action.text() + instead};
   }
   return {true, ""};
 }

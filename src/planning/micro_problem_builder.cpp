@@ -63,9 +63,19 @@ pddl::Problem MicroProblemBuilder::build(const pddl::Action& macro_step,
   init = instances_.world().completed(init);
   problem.init.assign(init.begin(), init.end());
   std::vector<pddl::Condition> goal;
-  for (const pddl::Atom& atom : micro_goal(macro_step))
+  std::set<std::string> named;
+  for (const pddl::Atom& atom : micro_goal(macro_step)) {
     goal.push_back(pddl::Condition::make_atom(atom));
+    named.insert(atom.args.begin(), atom.args.end());
+  }
   goal.push_back(pddl::Condition::make_atom({"in", {"hand", "air"}}));
+  // Put back what the step only uses.
+  std::set<std::string> cells;
+  for (const MicroCell& c : instances_.world().cells) cells.insert(c.name);
+  for (const pddl::Atom& atom : init)
+    if (atom.predicate == "on" && atom.args.size() == 2 && cells.count(atom.args[0]) &&
+        instances_.world().find_item(atom.args[1]) && !named.count(atom.args[1]))
+      goal.push_back(pddl::Condition::make_atom(atom));
   problem.goal = pddl::Condition::make_and(std::move(goal));
   return problem;
 }

@@ -3,6 +3,7 @@
 #include <BulletCollision/BroadphaseCollision/btBroadphaseInterface.h>
 #include <BulletCollision/BroadphaseCollision/btOverlappingPairCache.h>
 #include <BulletCollision/CollisionDispatch/btCollisionObject.h>
+#include <BulletCollision/CollisionDispatch/btCollisionWorld.h>
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
@@ -390,6 +391,103 @@ std::vector<std::string> BulletRobot::contacts() const {
     }
     out.push_back(multibody_->bullet_link_name(link->m_link) + " touches " + what);
   }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+namespace {
+
+/// Collects the bodies a test object touches closer than a threshold.
+struct TouchCollector : btCollisionWorld::ContactResultCallback {
+  const btCollisionObject* self = nullptr;
+  double below_m = 0.0;
+  std::vector<const btCollisionObject*> touched;
+  btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int, int,
+                           const btCollisionObjectWrapper* b, int, int) override {
+    if (cp.getDistance() >= below_m) return 0;
+    const btCollisionObject* other = a->getCollisionObject() == self ? b->getCollisionObject() : a->getCollisionObject();
+    if (std::find(touched.begin(), touched.end(), other) == touched.end()) touched.push_back(other);
+    return 0;
+  }
+};
+
+}  // namespace
+
+std::vector<std::string> BulletRobot::collisions_at(const Eigen::VectorXd& q_arm,
+                                                    const ArmCollisionQuery& query) const {
+  check_size(q_arm, arm_motors_.size(), "collisions_at: q_arm");
+  btMultiBody& mb = const_cast<UrdfMultiBody&>(*multibody_).multibody();
+  btCollisionWorld& world = const_cast<btMultiBodyDynamicsWorld&>(world_);
+  // Pose the arm (saving the exact state), keeping the held object's pose
+  // relative to the gripper.
+  std::vector<std::pair<double, double>> saved;
+  for (const Motor& m : arm_motors_) {
+    const int link = multibody_->joints()[m.joint].link;
+    saved.emplace_back(mb.getJointPos(link), mb.getJointVel(link));
+  }
+  const btTransform T_world_gripper_now = multibody_->collider(gripper_link_).getWorldTransform();
+  btTransform T_world_held_now;
+  if (held_body_) T_world_held_now = held_body_->getWorldTransform();
+  for (std::size_t i = 0; i < arm_motors_.size(); ++i) {
+    const MultiBodyJoint& joint = multibody_->joints()[arm_motors_[i].joint];
+    mb.setJointPos(joint.link, std::clamp(q_arm[static_cast<Eigen::Index>(i)], joint.limits.position_min,
+                                          joint.limits.position_max));
+  }
+  const_cast<UrdfMultiBody&>(*multibody_).update_link_transforms();
+
+  std::set<int> fingers = {left_pad_, right_pad_};
+  for (const FingerMotor& f : finger_motors_) fingers.insert(multibody_->joints()[f.motor.joint].link);
+  auto ours = [&](const btCollisionObject* o) {
+    const auto* link = btMultiBodyLinkCollider::upcast(o);
+    return link && link->m_multiBody == &mb;
+  };
+  auto allowed = [&](const btCollisionObject* o, const std::vector<std::string>& names) {
+    const WorldObject* w = scene_world_ ? scene_world_->object_of(o) : nullptr;
+    return w && std::find(names.begin(), names.end(), w->spec.name) != names.end();
+  };
+  auto name_of = [&](const btCollisionObject* o) -> std::string {
+    if (scene_world_) {
+      if (const WorldObject* w = scene_world_->object_of(o)) return "'" + w->spec.name + "'";
+      if (o == &scene_world_->table_body()) return "the table";
+      if (o == &scene_world_->floor_body()) return "the floor";
+    }
+    return "a body";
+  };
+  std::vector<std::string> out;
+  for (int link = 0; link < multibody_->bullet_link_count(); ++link) {
+    const bool finger = fingers.count(link) > 0;
+    if ((finger && !query.check_fingers) || !multibody_->has_geometry(link)) continue;
+    TouchCollector collector;
+    collector.self = &multibody_->collider(link);
+    collector.below_m = finger ? 0.0 : query.clearance_m;
+    collector.m_closestDistanceThreshold = static_cast<btScalar>(collector.below_m);
+    world.contactTest(&multibody_->collider(link), collector);
+    const std::vector<std::string>& may_touch = finger ? query.fingers_may_touch : query.links_may_touch;
+    for (const btCollisionObject* o : collector.touched)
+      if (!ours(o) && o != held_body_ && !allowed(o, may_touch)) out.push_back(multibody_->bullet_link_name(link) + " touches " + name_of(o));
+  }
+  if (held_body_) {
+    const btTransform T_world_gripper = multibody_->collider(gripper_link_).getWorldTransform();
+    held_body_->setWorldTransform(T_world_gripper * T_world_gripper_now.inverse() * T_world_held_now);
+    TouchCollector collector;
+    collector.self = held_body_;
+    collector.below_m = -0.003;
+    world.contactTest(held_body_, collector);
+    held_body_->setWorldTransform(T_world_held_now);
+    const std::string held = name_of(held_body_);
+    for (const btCollisionObject* o : collector.touched) {
+      if (ours(o) || allowed(o, query.held_may_touch)) continue;
+      out.push_back("held " + held + " touches " + name_of(o));
+    }
+  }
+  // Restore the arm exactly.
+  for (std::size_t i = 0; i < arm_motors_.size(); ++i) {
+    const int link = multibody_->joints()[arm_motors_[i].joint].link;
+    mb.setJointPos(link, saved[i].first);
+    mb.setJointVel(link, saved[i].second);
+  }
+  const_cast<UrdfMultiBody&>(*multibody_).update_link_transforms();
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;

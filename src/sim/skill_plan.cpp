@@ -5,6 +5,7 @@
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 
 #include <algorithm>
+#include <ostream>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -27,6 +28,10 @@ constexpr double kHighTransport_m = 0.25;   // a tcp this high above the table .
 constexpr double kHighReach_m = 0.60;
 constexpr double kCutPitch_rad = 0.44;      // 25 deg: the knife's far end down while cutting
 constexpr double kCutPointInset_m = 0.015;  // the cutting point of the blade, from the knife's far end
+constexpr double kArmClearance_m = 0.002;      // planned arm links keep this far from everything
+constexpr double kCylinderYawCandidates_rad[] = {1.571, -1.571, 0.785, -0.785};  // besides 0
+constexpr double kLongGraspRoll_rad = 0.44;    // a long item's grasp may lean this far about its axis
+constexpr double kMaxSegmentTurn_rad = 2.4;   // a segment turning farther is split in two
 constexpr double kRotateGraspPitch_rad = 0.87;  // grasp 40 deg from vertical; 40 deg below horizontal once the object stands       // ... stays this close to the base axis (horizontally)
 constexpr double kSideGraspPitch_rad = 0.52;  // side grasps point 30 deg down: the wrist clears the table
 
@@ -116,8 +121,19 @@ struct Geometry {
 /// from the current configuration (a few restarts)? Samples every 1 cm / 3 deg,
 /// each solved warm-started from the previous sample; a sample whose solution
 /// jumps by more than 0.08 rad in a joint counts as unreachable (the arm would
-/// have to swing through another configuration).
-bool path_reachable(const Geometry& g, const std::vector<Eigen::Isometry3d>& poses) {
+/// have to swing through another configuration). With `collisions`, every
+/// sample after the first is also checked for collisions of the arm and the
+/// held object (BulletRobot::collisions_at).
+/// What a path may touch: the target once the plan has grasped it (from pose
+/// `target_held_from` on), and what the held object may touch.
+struct PathCollisions {
+  std::vector<std::string> target;
+  std::size_t target_held_from = std::numeric_limits<std::size_t>::max();
+  std::vector<std::string> held_may_touch;
+};
+
+bool path_reachable(const Geometry& g, const std::vector<Eigen::Isometry3d>& poses,
+                    const PathCollisions* collisions = nullptr) {
   if (poses.empty()) return true;
   IkOptions options;
   options.posture = skill_posture(g.robot.arm());
@@ -128,7 +144,12 @@ bool path_reachable(const Geometry& g, const std::vector<Eigen::Isometry3d>& pos
   IkSolver first(g.robot.arm(), options);
   const Eigen::Isometry3d T_base_world = g.robot.T_world_base().inverse();
   Eigen::VectorXd q = g.robot.arm_positions();
-  if (!first.solve(T_base_world * poses.front(), q).converged) return false;
+  g.robot.arm().clamp_to_limits(q);  // the simulated joints may stand a hair past a limit
+  std::ostream* trace = g.options.trace;
+  if (!first.solve(T_base_world * poses.front(), q).converged) {
+    if (trace) *trace << "    path check: IK finds no solution for the first pose\n";
+    return false;
+  }
   options.max_restarts = 0;
   options.max_iterations = 30;
   IkSolver along(g.robot.arm(), options);
@@ -139,8 +160,30 @@ bool path_reachable(const Geometry& g, const std::vector<Eigen::Isometry3d>& pos
     for (int k = 1; k <= n; ++k) {
       const Eigen::VectorXd q_before = q;
       if (!along.solve(T_base_world * interpolate_pose(poses[i - 1], poses[i], double(k) / n), q).converged)
+      {
+        if (trace) *trace << "    path check: IK does not converge towards pose " << i << " of " << poses.size() - 1
+                          << " (sample " << k << "/" << n << ")\n";
         return false;
-      if ((q - q_before).cwiseAbs().maxCoeff() > 0.08) return false;
+      }
+      if ((q - q_before).cwiseAbs().maxCoeff() > 0.08) {
+        if (trace) *trace << "    path check: the arm would swing to another configuration towards pose " << i
+                          << " of " << poses.size() - 1 << " (sample " << k << "/" << n << ")\n";
+        return false;
+      }
+      if (collisions && g.options.check_collisions) {
+        ArmCollisionQuery query;
+        if (i >= collisions->target_held_from) query.links_may_touch = collisions->target;
+        query.fingers_may_touch = collisions->target;
+        query.held_may_touch = collisions->held_may_touch;
+        query.check_fingers = true;
+        query.clearance_m = kArmClearance_m;
+        const std::vector<std::string> touching = g.robot.collisions_at(q, query);
+        if (!touching.empty()) {
+          if (trace) *trace << "    path check: " << touching.front() << " towards pose " << i << " of "
+                            << poses.size() - 1 << " (sample " << k << "/" << n << ")\n";
+          return false;
+        }
+      }
     }
   }
   return true;
@@ -149,11 +192,34 @@ bool path_reachable(const Geometry& g, const std::vector<Eigen::Isometry3d>& pos
 /// Can the arm reach the tcp pose (IK from the current configuration, a few restarts)?
 bool reachable(const Geometry& g, const Eigen::Isometry3d& T_world_tcp) { return path_reachable(g, {T_world_tcp}); }
 
+/// Is a world point above a container's floor, within its inner footprint and below its rim?
+bool inside_footprint(const Geometry& g, const WorldObject& container, const Eigen::Vector3d& p_world) {
+  const InnerVolume inner = inner_volume(container.spec);
+  const Eigen::Vector3d p = g.T(container.spec.name).inverse() * p_world;
+  const bool within = inner.cylindrical ? p.head<2>().norm() <= 0.5 * inner.size_m.x()
+                                        : std::abs(p.x()) <= 0.5 * inner.size_m.x() &&
+                                              std::abs(p.y()) <= 0.5 * inner.size_m.y();
+  return within && p.z() >= inner.bottom_z_m - 0.01 && p.z() <= inner.top_z_m;
+}
+
 /// Can the arm follow the plan's keypoints from the tcp pose `now` (path_reachable)?
 bool arm_follows(const Geometry& g, const Eigen::Isometry3d& now, const SkillPlan& plan) {
   std::vector<Eigen::Isometry3d> path{now};
   for (const SkillKeypoint& k : plan.keypoints) path.push_back(k.T_world_tcp);
-  return path_reachable(g, path);
+  PathCollisions collisions;
+  collisions.target = {plan.target};
+  collisions.held_may_touch = {plan.receiver, plan.pass_through};
+  // What lies inside the receiver (food being mixed) is stirred through.
+  if (const WorldObject* r = g.object(plan.receiver); r && r->spec.is_container())
+    for (const WorldObject& o : g.world.objects())
+      if (o.spec.name != plan.receiver && inside_footprint(g, *r, g.T(o.spec.name).translation()))
+        collisions.held_may_touch.push_back(o.spec.name);
+  for (std::size_t i = 0; i < plan.keypoints.size(); ++i)
+    if (plan.keypoints[i].gripper_after == GripperCommand::Close) {
+      collisions.target_held_from = i + 2;  // the pose after the grasp's (path[0] is now)
+      break;
+    }
+  return path_reachable(g, path, &collisions);
 }
 
 /// Appends a keypoint with a duration from the previous one's pose.
@@ -161,6 +227,13 @@ void add(SkillPlan& plan, const Geometry& g, const Eigen::Isometry3d& from_if_fi
          const Eigen::Isometry3d& T, GripperCommand gripper = GripperCommand::None, double hold_s = 0.0,
          SegmentCheck check = SegmentCheck::None, double min_duration_s = 0.0) {
   const Eigen::Isometry3d& from = plan.keypoints.empty() ? from_if_first : plan.keypoints.back().T_world_tcp;
+  // A turn near 180 deg has no well-defined direction (the path check and the
+  // DMP could go opposite ways round): it is made in two halves.
+  if (rotation_angle(from.linear(), T.linear()) > kMaxSegmentTurn_rad) {
+    add(plan, g, from_if_first, label, interpolate_pose(from, T, 0.5));
+    add(plan, g, from_if_first, std::move(label), T, gripper, hold_s, check, 0.5 * min_duration_s);
+    return;
+  }
   Keypoint k;
   k.label = std::move(label);
   k.T_world_tcp = T;
@@ -279,6 +352,7 @@ std::optional<SkillPlan> plan_pick(const pddl::PlanStep& action, const SkillCont
     grasp = Grasp::Side;
 
   Eigen::Isometry3d T_grasp;
+  Eigen::Vector3d long_shift = Eigen::Vector3d::Zero();  // a long item is grasped near one end
   switch (grasp) {
     case Grasp::Top: {
       Eigen::Vector3d p(c.x(), c.y(), 0.0);
@@ -286,7 +360,8 @@ std::optional<SkillPlan> plan_pick(const pddl::PlanStep& action, const SkillCont
       if (long_item) {
         const double half = 0.5 * (shape.kind == Shape::Kind::Box ? shape.box_size_m.x() : shape.length_m);
         const double along = half - 0.035;
-        p += (inserted_next(context, name) ? along : -along) * x;
+        long_shift = (inserted_next(context, name) ? along : -along) * x;
+        p += long_shift;
       }
       // Pads reach down to just above the support, and grip the upper part of tall objects.
       const double grip_depth = std::min(0.03, 0.5 * (top - bottom));
@@ -328,20 +403,57 @@ std::optional<SkillPlan> plan_pick(const pddl::PlanStep& action, const SkillCont
       break;
     }
   }
-  const Eigen::Isometry3d above = [&] {
-    Eigen::Isometry3d a = T_grasp;
-    a.translation() -= 0.08 * T_grasp.linear().col(2);  // back along the approach
-    return a;
+  const auto plan_with = [&](const Eigen::Isometry3d& T) {
+    SkillPlan out = plan;
+    Eigen::Isometry3d above = T;
+    above.translation() -= 0.08 * T.linear().col(2);  // back along the approach
+    rise_and_transport(out, g, now, above, {name}, GripperCommand::Open);
+    add(out, g, now, "approach", above);
+    add(out, g, now, "grasp", T, GripperCommand::Close, 0.6, SegmentCheck::None, 0.8);
+    // Lift until the object's bottom clears its neighbours.
+    const double hang = T.translation().z() - bottom;
+    const double neighbours = g.highest_near(c, c, g.footprint_radius(*o) + 0.04, {name});
+    const double lift_z = std::max(T.translation().z() + 0.08, neighbours + 0.03 + hang);
+    add(out, g, now, "lift", at_height(T, std::min(lift_z, g.table_top_z + kTransportCap_m)));
+    return out;
+  };
+  SkillPlan first = plan_with(T_grasp);
+  if (grasp != Grasp::Top || arm_follows(g, now, first)) return first;
+  // A long item other than a knife about to cut may be grasped at its other
+  // end (the open fingers may touch a neighbour at one end).
+  const bool cuts_next = context.next && [&] {
+    const auto next = skill_of(context.next->action);
+    return next && (*next == Skill::Slice || *next == Skill::Dice || *next == Skill::Chop);
   }();
-  rise_and_transport(plan, g, now, above, {name}, GripperCommand::Open);
-  add(plan, g, now, "approach", above);
-  add(plan, g, now, "grasp", T_grasp, GripperCommand::Close, 0.6, SegmentCheck::None, 0.8);
-  // Lift until the object's bottom clears its neighbours.
-  const double hang = T_grasp.translation().z() - bottom;
-  const double neighbours = g.highest_near(c, c, g.footprint_radius(*o) + 0.04, {name});
-  const double lift_z = std::max(T_grasp.translation().z() + 0.08, neighbours + 0.03 + hang);
-  add(plan, g, now, "lift", at_height(T_grasp, std::min(lift_z, g.table_top_z + kTransportCap_m)));
-  return plan;
+  if (long_shift.norm() > 0) {
+    // ... and the hand may lean up to 25 deg to either side about the item's
+    // axis, so that the palm (12 cm across) clears a tall neighbour.
+    std::vector<Eigen::Isometry3d> alternatives;
+    for (const double end : {0.0, -2.0}) {
+      if (end != 0.0 && cuts_next) continue;
+      for (const double roll : {0.0, kLongGraspRoll_rad, -kLongGraspRoll_rad}) {
+        if (end == 0.0 && roll == 0.0) continue;
+        Eigen::Isometry3d T = T_grasp;
+        T.translation() += end * long_shift + Eigen::Vector3d(0, 0, roll != 0.0 ? 0.006 : 0.0);
+        T.linear() = Eigen::AngleAxisd(roll, x).toRotationMatrix() * T_grasp.linear();
+        alternatives.push_back(T);
+      }
+    }
+    for (const Eigen::Isometry3d& T : alternatives) {
+      SkillPlan candidate = plan_with(T);
+      if (arm_follows(g, now, candidate)) return candidate;
+    }
+  }
+  // An upright cylinder may be grasped from any side: the first closing
+  // direction whose path is free of collisions and reachable.
+  if (!cylinder_z) return first;
+  for (const double yaw : kCylinderYawCandidates_rad) {
+    Eigen::Isometry3d T = T_grasp;
+    T.linear() = Eigen::AngleAxisd(yaw, up()).toRotationMatrix() * T_grasp.linear();
+    SkillPlan candidate = plan_with(T);
+    if (arm_follows(g, now, candidate)) return candidate;
+  }
+  return first;
 }
 
 /// Where the tcp must be for the held object's origin to be at `p_object`, with tcp rotation R.
@@ -461,8 +573,18 @@ std::optional<SkillPlan> plan_place(const pddl::PlanStep& action, Skill skill, c
     default:
       break;
   }
-  place_at(plan, g, now, R, tcp_for_object(T_tcp_obj, R, p_obj), {item, where});
-  return plan;
+  SkillPlan first = plan;
+  place_at(first, g, now, R, tcp_for_object(T_tcp_obj, R, p_obj), {item, where});
+  // A held upright cylinder may be set down turned about its axis: the first
+  // turn whose path is free of collisions and reachable.
+  if (!upright_cylinder(*held) || T_world_obj.linear().col(2).z() < 0.95 || arm_follows(g, now, first)) return first;
+  for (const double yaw : kCylinderYawCandidates_rad) {
+    const Eigen::Matrix3d R_turned = Eigen::AngleAxisd(yaw, up()).toRotationMatrix() * R;
+    SkillPlan candidate = plan;
+    place_at(candidate, g, now, R_turned, tcp_for_object(T_tcp_obj, R_turned, p_obj), {item, where});
+    if (arm_follows(g, now, candidate)) return candidate;
+  }
+  return first;
 }
 
 /// The world point of a held object's end farther from the tcp along its long axis.
@@ -486,6 +608,7 @@ std::optional<SkillPlan> plan_insert_towards(const pddl::PlanStep& action, const
   }
   SkillPlan plan;
   plan.target = glass;
+  plan.receiver = glass;  // the held celery goes into it
   plan.T_world_target = *target_frame(g.world, glass, g.p_base);
   const Eigen::Isometry3d T_tcp_obj = g.robot.T_world_tcp().inverse() * g.T(item);
   const Eigen::Vector3d end_obj = far_end_in_object(*held, T_tcp_obj, 0.0);
@@ -565,16 +688,15 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
   const double s_radius = g.footprint_radius(*s);
   const double t_radius = g.footprint_radius(*t);
   const double s_below = T_world_s.translation().z() - g.bottom_z(*s);
-  const Eigen::Matrix3d R_up =
+  const Eigen::Matrix3d R_follow =
       (upright_cylinder(*s) ? follow_azimuth(g, T_world_s.translation(), t_c) : Eigen::Matrix3d::Identity()) *
       now.linear();
-  const Eigen::Vector3d tool_z = R_up.col(2);
-  const bool side_grasp = std::abs(tool_z.z()) < 0.8;  // top and rim grasps point straight down
+  const bool side_grasp = std::abs(R_follow.col(2).z()) < 0.8;  // top and rim grasps point straight down
   const double tilt = side_grasp ? g.options.pour_tilt_rad : g.options.pour_tilt_top_rad;
   // Candidate places for the source beside the receiver (unit horizontal offsets from it).
   std::vector<Eigen::Vector3d> sides;
   if (side_grasp) {
-    const Eigen::Vector3d w = up().cross(tool_z).normalized();  // the tilt moves the top along +-w
+    const Eigen::Vector3d w = up().cross(R_follow.col(2)).normalized();  // the tilt moves the top along +-w
     sides = {w, -w};
   } else {
     const Eigen::Vector3d d1 = (ty - tx).normalized(), d2 = (-ty - tx).normalized();
@@ -588,6 +710,13 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
   // lies about the source's length away from the receiver, on the side chosen).
   const double s_length = s->spec.shape.extents_m().z();
   const Eigen::Vector3d bottom_obj(0, 0, -0.5 * s_length);
+  // A held upright cylinder may also be turned about its axis (the hand with it).
+  std::vector<double> turns = {0.0};
+  if (upright_cylinder(*s) && !side_grasp) turns = {0.0, kCylinderYawCandidates_rad[0], kCylinderYawCandidates_rad[1]};
+  Eigen::Matrix3d R_up = R_follow;
+  for (const double turn : turns) {
+  R_up = Eigen::AngleAxisd(turn, up()).toRotationMatrix() * R_follow;
+  const Eigen::Vector3d tool_z = R_up.col(2);
   for (const double raise : {0.02, 0.05, 0.08, 0.11, 0.14}) {
   for (const Eigen::Vector3d& v : sides) {
     Eigen::Vector3d p_pre_obj = t_c + gap * v;
@@ -619,12 +748,15 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
     }
     if (!hand_clear) continue;
     if (beneath > lowest_body_z - 0.015) continue;
-    if (path_reachable(g, {pre, tilted, pre})) {
+    const PathCollisions collisions;
+    if (path_reachable(g, {pre, tilted, pre}, &collisions)) {
       T_pre = pre;
       T_tilt = tilted;
       found = true;
       break;
     }
+  }
+  if (found) break;
   }
   if (found) break;
   }
@@ -634,7 +766,9 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
   }
   Eigen::Isometry3d pre_above = T_pre;
   pre_above.translation().z() += 0.03;
-  rise_and_transport(plan, g, now, pre_above, {source, receiver});
+  // The receiver is not left out of the transport height: the way there may
+  // pass over it (Bloody Mary seed 17: the bottle swept the glass 21 cm away).
+  rise_and_transport(plan, g, now, pre_above, {source});
   add(plan, g, now, "approach", T_pre);
   const double hold = skill == Skill::Sprinkle ? g.options.pour_hold_s + 0.3 : g.options.pour_hold_s;
   add(plan, g, now, "tilt", T_tilt, GripperCommand::None, hold, SegmentCheck::Pour, 1.6);
@@ -644,7 +778,7 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
 
 std::optional<SkillPlan> plan_stir_towards(const pddl::PlanStep& action, const Geometry& g,
                                            const Eigen::Isometry3d& now, const Eigen::Vector3d* heading,
-                                           std::string& why) {
+                                           double tilt_change_rad, double nearer_m, std::string& why) {
   const std::string& spoon = action.args[0];
   const std::string& container = action.args[1];
   const WorldObject* s = g.object(spoon);
@@ -667,13 +801,15 @@ std::optional<SkillPlan> plan_stir_towards(const pddl::PlanStep& action, const G
   h.normalize();
   const InnerVolume inner = inner_volume(c->spec);
   const bool narrow = inner.size_m.x() < 0.12;
-  const double angle = narrow ? 75.0 * kPi / 180 : 55.0 * kPi / 180;
+  const double angle = (narrow ? 75.0 * kPi / 180 : 55.0 * kPi / 180) + tilt_change_rad;
   const Eigen::Vector3d d_goal = std::cos(angle) * h - std::sin(angle) * up();
   const Eigen::Matrix3d R = Eigen::Quaterniond::FromTwoVectors(d_now, d_goal).toRotationMatrix() * now.linear();
   const Eigen::Vector3d c_pos = g.T(container).translation();
   const double inner_bottom = c_pos.z() + inner.bottom_z_m;
   const double top = g.top_z(*c);
-  Eigen::Vector3d tip_goal = c_pos;
+  // The tip in the middle, or (wide containers) nearer the robot.
+  Eigen::Vector3d tip_goal = c_pos - std::min(nearer_m, std::max(0.0, 0.5 * inner.size_m.x() - 0.05)) *
+                                         g.radial(c_pos);
   tip_goal.z() = inner_bottom + (narrow ? 0.05 : 0.03);
   const Eigen::Vector3d tip_tcp = T_tcp_obj * tip_obj;
   const Eigen::Vector3d p_dip = tip_goal - R * tip_tcp;
@@ -702,20 +838,24 @@ std::optional<SkillPlan> plan_stir_towards(const pddl::PlanStep& action, const G
 }
 
 /// Stirs with the spoon's tip pointing (horizontally) the way it points now,
-/// else away from the robot, towards it or to either side: the first whose
-/// whole tcp path the arm can follow.
+/// else away from the robot, towards it or to either side, the spoon dipped
+/// as steeply as the container needs, then 20 deg flatter, then 15 deg
+/// steeper, its tip in the middle, then (wide containers) 5 cm nearer the
+/// robot: the first whose whole tcp path the arm can follow.
 std::optional<SkillPlan> plan_stir(const pddl::PlanStep& action, const Geometry& g, const Eigen::Isometry3d& now,
                                    std::string& why) {
-  std::optional<SkillPlan> first = plan_stir_towards(action, g, now, nullptr, why);
+  std::optional<SkillPlan> first = plan_stir_towards(action, g, now, nullptr, 0.0, 0.0, why);
   if (!first) return first;
   if (arm_follows(g, now, *first)) return first;
   const WorldObject* c = g.object(action.args.at(1));
   const Eigen::Vector3d u = g.radial(g.T(c->spec.name).translation());
   const Eigen::Vector3d side = up().cross(u);
-  for (const Eigen::Vector3d& h : {u, Eigen::Vector3d(-u), side, Eigen::Vector3d(-side)}) {
-    std::optional<SkillPlan> plan = plan_stir_towards(action, g, now, &h, why);
-    if (plan && arm_follows(g, now, *plan)) return plan;
-  }
+  for (const double nearer_m : {0.0, 0.05})
+  for (const double tilt_change : {0.0, -0.35, 0.26})
+    for (const Eigen::Vector3d& h : {u, Eigen::Vector3d(-u), side, Eigen::Vector3d(-side)}) {
+      std::optional<SkillPlan> plan = plan_stir_towards(action, g, now, &h, tilt_change, nearer_m, why);
+      if (plan && arm_follows(g, now, *plan)) return plan;
+    }
   return first;  // none checks out: the executor reports where the arm stops
 }
 
@@ -777,8 +917,8 @@ std::optional<SkillPlan> plan_cut(const pddl::PlanStep& action, Skill skill, con
 }
 
 std::optional<SkillPlan> plan_rotate_with(const pddl::PlanStep& action, const Geometry& g,
-                                          const Eigen::Isometry3d& now, double pitch, double yaw_offset,
-                                          bool flip, std::string& why) {
+                                          const Eigen::Isometry3d& now, double pitch, double shift_m,
+                                          double yaw_offset, bool flip, std::string& why) {
   const std::string& name = action.args[0];
   const WorldObject* o = g.object(name);
   if (!o) {
@@ -810,6 +950,8 @@ std::optional<SkillPlan> plan_rotate_with(const pddl::PlanStep& action, const Ge
   // A little above the axis, so that the tilted palm clears the body; the pads
   // still cover its widest part.
   p.z() = std::max(c.z() + 0.012, bottom + 0.002 + kPadReach_m * std::sin(pitch));
+  // Off the middle along the body (the wrist leans over one end).
+  p += shift_m * o_axis;
   const Eigen::Isometry3d T_grasp = pose(R_grasp, p);
   Eigen::Isometry3d above = T_grasp;
   above.translation() -= 0.08 * z_tool;
@@ -849,9 +991,10 @@ std::optional<SkillPlan> plan_rotate(const pddl::PlanStep& action, const Geometr
                                      std::string& why) {
   std::optional<SkillPlan> first;
   for (const double pitch : {kRotateGraspPitch_rad, kRotateGraspPitch_rad + 0.17, kRotateGraspPitch_rad - 0.17})
+    for (const double shift_m : {0.0, -0.025, 0.025})
     for (const double yaw_offset : {0.0, 0.785, -0.785, 1.571, -1.571})
     for (const bool flip : {false, true}) {
-      std::optional<SkillPlan> plan = plan_rotate_with(action, g, now, pitch, yaw_offset, flip, why);
+      std::optional<SkillPlan> plan = plan_rotate_with(action, g, now, pitch, shift_m, yaw_offset, flip, why);
       if (!plan) return plan;
       if (arm_follows(g, now, *plan)) return plan;
       if (!first) first = std::move(plan);
@@ -944,6 +1087,12 @@ Eigen::VectorXd skill_posture(const KinematicModel& arm) {
   return q;
 }
 
+namespace {
+std::optional<SkillPlan> plan_with_geometry(Skill skill, const pddl::PlanStep& action, const SkillContext& context,
+                                            const Geometry& g, const Eigen::Isometry3d& T_world_tcp_now,
+                                            std::string& why);
+}  // namespace
+
 std::optional<SkillPlan> plan_skill(const pddl::PlanStep& action, const SkillContext& context,
                                     const BulletWorld& world, const BulletRobot& robot,
                                     const Eigen::Isometry3d& T_world_tcp_now, std::string& why,
@@ -962,9 +1111,44 @@ std::optional<SkillPlan> plan_skill(const pddl::PlanStep& action, const SkillCon
     why = action.text() + ": expected " + std::to_string(arity) + " arguments";
     return std::nullopt;
   }
+  const auto plan_with = [&](const SkillPlanOptions& o) {
+    const Geometry g{world, robot, o, robot.T_world_base().translation(), world.scene().table.height_m};
+    std::optional<SkillPlan> plan = plan_with_geometry(*skill, action, context, g, T_world_tcp_now, why);
+    if (plan) plan->skill = *skill;
+    return plan;
+  };
+  std::optional<SkillPlan> plan = plan_with(options);
   const Geometry g{world, robot, options, robot.T_world_base().translation(), world.scene().table.height_m};
+  if (plan && arm_follows(g, T_world_tcp_now, *plan)) return plan;
+  if (!options.check_collisions) return plan;
+  // A path that would touch something is planned again with more clearance
+  // above what lies near the transport (the first that is free is kept) ...
+  std::string why_first = why;
+  for (const double more_m : {0.05, 0.10}) {
+    SkillPlanOptions higher = options;
+    higher.clearance_m += more_m;
+    std::optional<SkillPlan> candidate = plan_with(higher);
+    if (candidate && arm_follows(g, T_world_tcp_now, *candidate)) return candidate;
+  }
+  // ... else without the collision checks: a path the arm can follow, though
+  // it may brush something, beats one it cannot.
+  SkillPlanOptions unchecked = options;
+  unchecked.check_collisions = false;
+  const Geometry g_unchecked{world, robot, unchecked, robot.T_world_base().translation(),
+                             world.scene().table.height_m};
+  std::optional<SkillPlan> candidate = plan_with(unchecked);
+  if (candidate && (!plan || arm_follows(g_unchecked, T_world_tcp_now, *candidate))) return candidate;
+  why = why_first;
+  return plan;
+}
+
+namespace {
+
+std::optional<SkillPlan> plan_with_geometry(Skill skill, const pddl::PlanStep& action, const SkillContext& context,
+                                            const Geometry& g, const Eigen::Isometry3d& T_world_tcp_now,
+                                            std::string& why) {
   std::optional<SkillPlan> plan;
-  switch (*skill) {
+  switch (skill) {
     case Skill::PickFromCell:
     case Skill::PickFromObject:
     case Skill::PickFromBoard:
@@ -973,14 +1157,14 @@ std::optional<SkillPlan> plan_skill(const pddl::PlanStep& action, const SkillCon
     case Skill::Place:
     case Skill::PlaceOnBoard:
     case Skill::PlaceInContainer:
-      plan = plan_place(action, *skill, g, T_world_tcp_now, why);
+      plan = plan_place(action, skill, g, T_world_tcp_now, why);
       break;
     case Skill::Insert:
       plan = plan_insert(action, g, T_world_tcp_now, why);
       break;
     case Skill::Pour:
     case Skill::Sprinkle:
-      plan = plan_pour(action, *skill, g, T_world_tcp_now, why);
+      plan = plan_pour(action, skill, g, T_world_tcp_now, why);
       break;
     case Skill::Stir:
       plan = plan_stir(action, g, T_world_tcp_now, why);
@@ -988,15 +1172,16 @@ std::optional<SkillPlan> plan_skill(const pddl::PlanStep& action, const SkillCon
     case Skill::Slice:
     case Skill::Dice:
     case Skill::Chop:
-      plan = plan_cut(action, *skill, g, T_world_tcp_now, why);
+      plan = plan_cut(action, skill, g, T_world_tcp_now, why);
       break;
     case Skill::Rotate:
       plan = plan_rotate(action, g, T_world_tcp_now, why);
       break;
   }
-  if (plan) plan->skill = *skill;
   return plan;
 }
+
+}  // namespace
 
 std::optional<GridCell> BulletContextGeometry::cell_of(const std::string& name) const {
   const Scene& scene = world_.scene();

@@ -67,6 +67,27 @@ TEST(MicroProblemBuilder, ProblemParsesAgainstDomainAndDropsUnknownAtoms) {
   EXPECT_NE(text.find("(in hand air)"), std::string::npos);
 }
 
+// Bloody Mary: the vodka bottle put down on the free cell next to the glass
+// blocked every way of pouring the ice; a step now puts back what it only uses.
+TEST(MicroProblemBuilder, WhatTheStepOnlyUsesGoesBackToItsCell) {
+  const MicroProblemBuilder builder(test::micro_domain(), InstanceMap(kitchen()));
+  pddl::Action pour;
+  pour.name = "pour_ice";
+  pour.add = {{"in", {"mixing_bowl", "ice"}}};
+  const PredicateSet perceived{{"in", {"hand", "air"}},
+                               {"on", {"cell_0_0", "cup_ice"}},
+                               {"on", {"cell_1_0", "mixing_bowl"}},
+                               {"in", {"cup_ice", "ice"}}};
+  const pddl::Problem problem = builder.build(pour, perceived, "p");
+  std::vector<pddl::Atom> goal;
+  for (const pddl::Condition& c : problem.goal.children) goal.push_back(c.atom);
+  const auto has = [&](const pddl::Atom& a) { return std::find(goal.begin(), goal.end(), a) != goal.end(); };
+  EXPECT_TRUE(has({"in", {"mixing_bowl", "ice"}}));
+  EXPECT_TRUE(has({"in", {"hand", "air"}}));
+  EXPECT_TRUE(has({"on", {"cell_0_0", "cup_ice"}}));          // the cup only pours: back to its cell
+  EXPECT_FALSE(has({"on", {"cell_1_0", "mixing_bowl"}}));     // the goal names the bowl
+}
+
 // pick-from-object adds (clutter-free B) for whatever B it unstacks from, so
 // perception must derive it for every item, not only boards (else a Bullet
 // trial's effect check fails right after unstacking an obstacle from a glass).

@@ -6,6 +6,8 @@
 // library needs no demonstration.
 #include <gtest/gtest.h>
 
+#include <cstdint>
+
 #include <filesystem>
 #include <memory>
 
@@ -32,8 +34,8 @@ struct Rig {
   std::unique_ptr<sim::ScriptedTeacher> teacher;
   std::unique_ptr<BulletSkillExecutor> executor;
 
-  explicit Rig(ActionContextLibrary& library) {
-    scene = sim::randomized(sim::load_scene_file((kRoot / "data/scenes/bloody_mary.yaml").string()), 1);
+  explicit Rig(ActionContextLibrary& library, BulletSkillExecutorOptions options = {}, std::uint64_t seed = 1) {
+    scene = sim::randomized(sim::load_scene_file((kRoot / "data/scenes/bloody_mary.yaml").string()), seed);
     world = std::make_unique<sim::BulletWorld>(scene);
     (void)world->settle(2.0);
     robot = std::make_unique<sim::BulletRobot>(*world, sim::resolve_data_path(scene, scene.robot.urdf),
@@ -45,7 +47,7 @@ struct Rig {
     const sim::SymbolicScene symbolic = sim::symbolic_scene(scene);
     executor = std::make_unique<BulletSkillExecutor>(
         *world, *robot, pddl::parse_domain_file(kRoot / "pddl/micro_domain.pddl"), symbolic.world,
-        symbolic.initial_state, library, *teacher);
+        symbolic.initial_state, library, *teacher, std::move(options));
   }
   std::string cell_of(const std::string& object) {
     for (const pddl::Atom& atom : executor->perceive())
@@ -103,6 +105,67 @@ TEST(BulletSkillExecutor, RefusesAnActionWhosePreconditionIsNotPerceived) {
   EXPECT_NE(r.reason.find("(in hand bottle_vodka)"), std::string::npos) << r.reason;
   EXPECT_EQ(rig.executor->counts().demonstrations, 0u);
   EXPECT_EQ(rig.executor->simulated_s(), 0.0);
+}
+
+// Greek salad seed 5 stopped with "IkSolver::solve: seed outside the joint
+// limits": the simulated A6 stood a hair past its limit when a skill was planned.
+TEST(BulletSkillExecutor, PlansFromJointsAHairPastTheirLimits) {
+  ActionContextLibrary library;
+  Rig rig(library);
+  sim::UrdfMultiBody& body = rig.robot->multibody();
+  const std::size_t a6 = body.joint_index("joint_a6");
+  body.set_joint_position(a6, body.joints()[a6].limits.position_max + 1e-6);
+  body.update_link_transforms();
+  const std::string cell = rig.cell_of("bottle_vodka");
+  ASSERT_FALSE(cell.empty());
+  SkillResult r;
+  EXPECT_NO_THROW(r = rig.executor->execute(step("pick-from-cell", {"bottle_vodka", cell})));
+  EXPECT_TRUE(r) << r.reason;
+}
+
+// Bloody Mary seeds 9, 12, 20: a motion faster than the joints can follow left
+// the arm behind its trajectory until the IK jumped configurations. The DMP's
+// phase now slows while the command lags (phase stopping), so a pick planned
+// five times too fast still follows its path, and takes longer than planned.
+TEST(BulletSkillExecutor, AMotionFasterThanTheJointsIsSlowedToTheirSpeed) {
+  ActionContextLibrary library;
+  BulletSkillExecutorOptions fast;
+  fast.skills.speed_m_s = 1.5;
+  fast.skills.turn_speed_rad_s = 6.0;
+  fast.skills.min_duration_s = 0.1;
+  Rig rig(library, fast);
+  const std::string cell = rig.cell_of("bottle_vodka");
+  ASSERT_FALSE(cell.empty());
+  const pddl::PlanStep pick = step("pick-from-cell", {"bottle_vodka", cell});
+  std::string why;
+  const std::optional<sim::SkillPlan> plan = sim::plan_skill(pick, {}, *rig.world, *rig.robot,
+                                                             rig.executor->T_world_command(), why, fast.skills);
+  ASSERT_TRUE(plan) << why;
+  double planned_s = 0.0;
+  for (const sim::SkillKeypoint& k : plan->keypoints) planned_s += k.duration_s + k.hold_s + fast.settle_s;
+  const SkillResult r = rig.executor->execute(pick);
+  ASSERT_TRUE(r) << r.reason;
+  EXPECT_TRUE(rig.executor->perceive().count(pddl::Atom{"in", {"hand", "bottle_vodka"}}));
+  EXPECT_GT(rig.executor->simulated_s(), planned_s + 0.2);
+}
+
+// Bloody Mary seed 9: righting the tipped glass from home turned the hand by
+// 180 deg in one segment, which has no defined direction: the path check went
+// one way round, the DMP the other, into A7's limit. Such turns are now split.
+TEST(BulletSkillExecutor, NoSegmentTurnsTheHandByHalfATurn) {
+  ActionContextLibrary library;
+  Rig rig(library, {}, 9);
+  ASSERT_FALSE(rig.executor->perceive().count(pddl::Atom{"is-upright", {"drinking_glass"}}));  // tipped
+  std::string why;
+  const std::optional<sim::SkillPlan> plan = sim::plan_skill(step("rotate", {"drinking_glass"}), {}, *rig.world,
+                                                             *rig.robot, rig.executor->T_world_command(), why);
+  ASSERT_TRUE(plan) << why;
+  Eigen::Isometry3d from = rig.executor->T_world_command();
+  for (const sim::SkillKeypoint& k : plan->keypoints) {
+    const double turn = Eigen::AngleAxisd(from.linear().transpose() * k.T_world_tcp.linear()).angle();
+    EXPECT_LT(turn, 2.5) << k.label;
+    from = k.T_world_tcp;
+  }
 }
 
 TEST(BulletSkillExecutor, AnUnreachableMotionFailsWithTheReason) {

@@ -4,7 +4,10 @@
 
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 #include <filesystem>
 
 #include "foon/motion/forward_kinematics.hpp"
@@ -85,6 +88,74 @@ TEST(BulletRobotInScene, GraspsTheSaltShakerAndTheWorldReportsItHeld) {
   const Eigen::Isometry3d T_after = world.T_world_object("shaker_salt");
   EXPECT_LT((T_after.translation() - T_world_shaker.translation()).norm(), 0.01);
   EXPECT_GT((T_after.linear().col(2)).z(), 0.99);  // standing upright
+}
+
+/// IK from the robot's current configuration (a few restarts) for a tool-down tcp at p.
+Eigen::VectorXd ik_tool_down(const BulletRobot& robot, const Eigen::Vector3d& p) {
+  IkOptions options;
+  options.max_restarts = 20;
+  IkSolver ik(robot.arm(), options);
+  Eigen::VectorXd q = robot.arm_positions();
+  EXPECT_TRUE(ik.solve(robot.T_world_base().inverse() * tool_down_at(p), q).converged);
+  return q;
+}
+
+bool has(const std::vector<std::string>& v, const std::string& entry) {
+  return std::find(v.begin(), v.end(), entry) != v.end();
+}
+
+TEST(BulletRobotInScene, CollisionsAtNamesWhatTheArmAndTheHeldObjectWouldTouchAndChangesNothing) {
+  const Scene scene =
+      load_scene_file((fs::path(FOON_SOURCE_DIR) / "data" / "scenes" / "greek_salad.yaml").string());
+  BulletWorld world(scene);
+  ASSERT_TRUE(world.settle(2.0).at_rest);
+  BulletRobot robot(world, resolve_data_path(scene, scene.robot.urdf), T_world_robot_base(scene.robot));
+  const Eigen::Vector3d bottom =
+      world.T_world_object("shaker_salt").translation() - Eigen::Vector3d(0, 0, 0.045);
+  robot.set_arm_positions(ik_tool_down(robot, bottom + Eigen::Vector3d(0, 0, 0.25)));
+  robot.open_gripper();
+  world.step(700);
+
+  // High above the shaker nothing is touched.
+  EXPECT_TRUE(robot.collisions_at(robot.arm_positions()).empty());
+  // With the tcp 2 cm above the table, the palm (4 cm above the tcp) is inside
+  // the 9 cm shaker; the fingers and pads are checked only when asked.
+  const Eigen::VectorXd q_low = ik_tool_down(robot, bottom + Eigen::Vector3d(0, 0, 0.02));
+  const Eigen::VectorXd q_before = robot.arm_positions(), qd_before = robot.arm_velocities();
+  const Eigen::Isometry3d T_before = robot.T_world_tcp();
+  const std::vector<std::string> low = robot.collisions_at(q_low);
+  EXPECT_TRUE(has(low, "link_7 touches 'shaker_salt'")) << ::testing::PrintToString(low);
+  for (const std::string& entry : low) EXPECT_EQ(entry.find("pad"), std::string::npos) << entry;
+  // Allowed objects are left out.
+  ArmCollisionQuery allowed;
+  allowed.links_may_touch = {"shaker_salt"};
+  EXPECT_FALSE(has(robot.collisions_at(q_low, allowed), "link_7 touches 'shaker_salt'"));
+  // With the tcp 5 mm above the table the pads (3.75 cm long about the tcp)
+  // are in it; they are open around the shaker, which they may touch.
+  ArmCollisionQuery with_fingers;
+  with_fingers.check_fingers = true;
+  with_fingers.fingers_may_touch = {"shaker_salt"};
+  const std::vector<std::string> fingers =
+      robot.collisions_at(ik_tool_down(robot, bottom + Eigen::Vector3d(0, 0, 0.005)), with_fingers);
+  EXPECT_TRUE(has(fingers, "left_pad touches the table") || has(fingers, "left_finger touches the table"))
+      << ::testing::PrintToString(fingers);
+  // The simulation is exactly as it was.
+  EXPECT_EQ(robot.arm_positions(), q_before);
+  EXPECT_EQ(robot.arm_velocities(), qd_before);
+  EXPECT_TRUE(robot.T_world_tcp().isApprox(T_before, 0.0));
+
+  // Held, the shaker moves with the hand in the check: 3 cm lower than where
+  // it was grasped, it is inside the table.
+  TcpMotion mover(robot, [&] { world.step(); });
+  ASSERT_TRUE(mover.move_linear(tool_down_at(bottom + Eigen::Vector3d(0, 0, 0.06)), 1.5).reached);
+  robot.close_gripper(30.0);
+  world.step(800);
+  ASSERT_TRUE(robot.grasp().grasped());
+  EXPECT_TRUE(robot.collisions_at(robot.arm_positions()).empty()) << "resting on the table is not a collision";
+  const Eigen::Vector3d shaker_before = world.T_world_object("shaker_salt").translation();
+  const std::vector<std::string> sunk = robot.collisions_at(ik_tool_down(robot, bottom + Eigen::Vector3d(0, 0, 0.03)));
+  EXPECT_TRUE(has(sunk, "held 'shaker_salt' touches the table")) << ::testing::PrintToString(sunk);
+  EXPECT_EQ(world.T_world_object("shaker_salt").translation(), shaker_before);
 }
 
 }  // namespace

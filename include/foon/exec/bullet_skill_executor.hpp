@@ -118,7 +118,10 @@ class BulletSkillExecutor : public SkillExecutor, public Perceiver {
   bool play(const ActionContext& ac, const sim::SkillPlan& plan, Monitor& monitor, std::string& why);
   void step_world(Monitor& monitor, const sim::SkillPlan& plan, sim::SegmentCheck check);
   void hold(double seconds, Monitor& monitor, const sim::SkillPlan& plan, sim::SegmentCheck check);
+  /// Commands the arm towards T_world_tcp for one step; updates lag_m_.
   bool track(const Eigen::Isometry3d& T_world_tcp, double dt_s);
+  /// The phase step for the next 1 ms: dt slowed while the command lags (phase stopping).
+  double phase_dt(double dt_s) const;
 
   sim::BulletWorld& world_;
   sim::BulletRobot& robot_;
@@ -135,6 +138,7 @@ class BulletSkillExecutor : public SkillExecutor, public Perceiver {
   PredicateSet ledger_;
   Eigen::VectorXd q_command_, q_previous_;
   Eigen::Isometry3d T_world_command_ = Eigen::Isometry3d::Identity();
+  double lag_m_ = 0.0;  // commanded configuration's tcp to the trajectory's pose (m, + 0.1 m/rad)
   BulletExecutionCounts counts_;
   double simulated_s_ = 0.0;
   std::int64_t steps_ = 0;

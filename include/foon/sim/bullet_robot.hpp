@@ -69,6 +69,13 @@ struct BulletRobotOptions {
   UrdfMultiBodyOptions multibody;
 };
 
+/// What BulletRobot::collisions_at checks and what it leaves out.
+struct ArmCollisionQuery {
+  std::vector<std::string> links_may_touch, fingers_may_touch, held_may_touch;
+  bool check_fingers = false;
+  double clearance_m = 0.0;
+};
+
 class BulletRobot {
  public:
   /// In a bare Bullet world.
@@ -131,6 +138,20 @@ class BulletRobot {
   /// e.g. "left_pad touches 'bottle_vodka'" or "link_6 touches the table"
   /// (the held object is left out). For failure reports.
   std::vector<std::string> contacts() const;
+  // ---- planning checks -------------------------------------------------
+  /// What the arm's links and the held object would touch with the arm at
+  /// q_arm (arm() order, rad), everything else as it is now; entries as
+  /// contacts(), e.g. "link_6 touches 'bottle_vodka'", "held 'celery'
+  /// touches the table". A link touches below query.clearance_m (m, >= 0);
+  /// the fingers and pads only with query.check_fingers, at distance < 0; the
+  /// held object only when it would sink more than 3 mm into a body (it may
+  /// rest on its support). Objects named in the query's lists are left out
+  /// for the links (e.g. an object the plan has grasped by then), the fingers
+  /// (the object they close on) and the held object (the container it goes
+  /// into). The simulation is left exactly as it was (positions, velocities,
+  /// colliders).
+  std::vector<std::string> collisions_at(const Eigen::VectorXd& q_arm, const ArmCollisionQuery& query = {}) const;
+
   btRigidBody* held_body() const { return held_body_; }
   bool holding() const { return held_body_ != nullptr; }
 

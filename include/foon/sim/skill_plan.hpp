@@ -31,6 +31,8 @@
 // with `why`; throws nothing for a valid world.
 #pragma once
 
+#include <iosfwd>
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -115,6 +117,13 @@ struct SkillPlanOptions {
   double pour_hold_s = 1.2;
   /// Side grasps for the containers poured from (else top grasps near the opening).
   bool side_grasps = false;
+  /// Candidate paths must also be free of collisions (BulletRobot::collisions_at;
+  /// the links keep 2 mm away). When no candidate is, plan_skill retries with
+  /// 5 and 10 cm more transport clearance, then without this check.
+  bool check_collisions = true;
+  /// When set, why candidate paths were rejected (IK, a configuration swing,
+  /// a collision named as BulletRobot::collisions_at), one line each.
+  std::ostream* trace = nullptr;
 };
 
 /// The configuration the IK's null-space term prefers while skills run (and

@@ -21,6 +21,7 @@
 
 #include "foon/error.hpp"
 #include "foon/graph/foon_graph.hpp"
+#include "foon/graph/foon_lint.hpp"
 #include "foon/graph/foon_reader.hpp"
 #include "foon/graph/foon_writer.hpp"
 #include "foon/graph/graphviz_export.hpp"
@@ -393,6 +394,41 @@ int run_ground(const std::string& domain_file, const std::string& problem_file, 
   return kExitOk;
 }
 
+// ---- foon lint FILE... ------------------------------------------------------------
+
+/// One line per finding on stdout, a summary on stderr. Exit 2 when a file cannot
+/// be read or parsed (its syntax error is printed as an error finding), else 1
+/// when there is an error finding, else 0 (warnings allowed).
+int run_lint(const std::vector<std::string>& files) {
+  std::size_t errors = 0;
+  std::size_t warnings = 0;
+  bool unreadable = false;
+  for (const auto& file : files) {
+    std::vector<foon::LintFinding> findings;
+    try {
+      findings = foon::lint_foon_file(file);
+    } catch (const foon::ParseError& e) {
+      findings.push_back(foon::lint_finding_from(e));
+      unreadable = true;
+    } catch (const foon::IoError& e) {
+      std::cerr << "foon: error: " << e.what() << "\n";
+      ++errors;
+      unreadable = true;
+      continue;
+    }
+    for (const auto& f : findings) {
+      std::cout << foon::format_finding(f) << "\n";
+      ++(f.severity == foon::LintSeverity::Error ? errors : warnings);
+    }
+  }
+  std::cout.flush();
+  std::cerr << errors << (errors == 1 ? " error, " : " errors, ") << warnings
+            << (warnings == 1 ? " warning in " : " warnings in ") << files.size()
+            << (files.size() == 1 ? " file\n" : " files\n");
+  if (unreadable) return kExitBadInput;
+  return errors > 0 ? kExitNoPlan : kExitOk;
+}
+
 bool has_program(const std::string& name) {
   const char* path = std::getenv("PATH");
   if (!path) return false;
@@ -519,6 +555,13 @@ int main(int argc, char** argv) {
   dot->add_option("file", files, "FOON file")->required()->expected(1)->check(CLI::ExistingFile);
   dot->add_option("-o,--output", out, "Output .dot or .svg")->required();
 
+  auto* lint = app.add_subcommand(
+      "lint",
+      "Check FOON files: states that do not carry over between units, duplicate ids, units that "
+      "change nothing, goals; prints FILE:LINE: warning|error: MESSAGE [code]. Exit 0 with "
+      "warnings only, 1 with errors, 2 when a file cannot be read or parsed");
+  lint->add_option("files", files, "FOON files")->required()->check(CLI::ExistingFile);
+
   for (CLI::App* sub : {info, merge, convert, pddl, plan, tree, dot})
     sub->add_flag("--strict", g_strict,
                   "Fail on a malformed functional unit instead of leaving it out with a warning");
@@ -550,6 +593,7 @@ int main(int argc, char** argv) {
     if (*plan) return run_plan(plan_args);
     if (*tree) return run_tree(files, goal, kitchen, as_json);
     if (*dot) return run_dot(files.front(), out);
+    if (*lint) return run_lint(files);
     if (*validate) return run_validate(validate_domain, validate_problem, validate_plan, validate_json);
     if (*ground) return run_ground(ground_domain, ground_problem, ground_stats, ground_json, ground_sas);
   } catch (const CliFailure& f) {

@@ -132,11 +132,13 @@ struct ParsedObject {
   ObjectNode node;
   bool in_motion = false;
   std::string annotation;
+  std::size_t line = 0;  ///< the 'O' line
 };
 
 ParsedObject parse_object_line(const LineParser& lp) {
   std::vector<Field> fields;
   ParsedObject result;
+  result.line = lp.number();
   result.node.type_id = lp.id_and_fields("object", "object type", fields);
   const std::string_view type = trim(fields[0].text);
   if (type.empty())
@@ -296,8 +298,8 @@ void check_end_marker(const LineParser& lp, std::string_view line) {
 class GraphBuilder {
  public:
   GraphBuilder(const std::string& source, const ReadOptions& options,
-               std::vector<ParseError>* skipped)
-      : source_(source), options_(options), skipped_(skipped) {}
+               std::vector<ParseError>* skipped, std::vector<UnitSourceLines>* lines)
+      : source_(source), options_(options), skipped_(skipped), lines_(lines) {}
 
   void object(ParsedObject object) {
     if (discarding_) return;
@@ -353,14 +355,21 @@ class GraphBuilder {
     }
     FunctionalUnit unit;
     unit.motion = std::move(*motion_);
+    UnitSourceLines unit_lines;
+    unit_lines.first = inputs_.front().line;
+    unit_lines.motion = motion_line_;
     for (auto* side : {&inputs_, &outputs_}) {
       auto& target = side == &inputs_ ? unit.inputs : unit.outputs;
+      auto& target_lines = side == &inputs_ ? unit_lines.inputs : unit_lines.outputs;
       target.reserve(side->size());
-      for (auto& parsed : *side)
+      for (auto& parsed : *side) {
         target.push_back(UnitObject{graph_.add_object(parsed.node), parsed.in_motion,
                                     std::move(parsed.annotation)});
+        target_lines.push_back(parsed.line);
+      }
     }
     graph_.add_unit(std::move(unit));
+    if (lines_ != nullptr) lines_->push_back(std::move(unit_lines));
     reset();
   }
 
@@ -385,6 +394,7 @@ class GraphBuilder {
   const std::string& source_;
   const ReadOptions& options_;
   std::vector<ParseError>* skipped_;
+  std::vector<UnitSourceLines>* lines_;
   FoonGraph graph_;
   std::vector<ParsedObject> inputs_;
   std::vector<ParsedObject> outputs_;
@@ -413,8 +423,9 @@ FoonGraph read_foon_string(std::string_view text, const std::string& source_name
 }
 
 FoonGraph read_foon_string(std::string_view text, const std::string& source_name,
-                           const ReadOptions& options, std::vector<ParseError>* skipped) {
-  GraphBuilder builder(source_name, options, skipped);
+                           const ReadOptions& options, std::vector<ParseError>* skipped,
+                           std::vector<UnitSourceLines>* unit_lines) {
+  GraphBuilder builder(source_name, options, skipped, unit_lines);
   Lines lines(text);
   std::string_view line;
   while (lines.next(line)) {
@@ -452,8 +463,8 @@ FoonGraph read_foon_file(const std::filesystem::path& path) {
 }
 
 FoonGraph read_foon_file(const std::filesystem::path& path, const ReadOptions& options,
-                         std::vector<ParseError>* skipped) {
-  return read_foon_string(read_whole_file(path), path.string(), options, skipped);
+                         std::vector<ParseError>* skipped, std::vector<UnitSourceLines>* unit_lines) {
+  return read_foon_string(read_whole_file(path), path.string(), options, skipped, unit_lines);
 }
 
 std::vector<ObjectNode> read_object_list_string(std::string_view text,

@@ -49,7 +49,7 @@ class FoonCliTest : public ::testing::Test {
 };
 
 TEST_F(FoonCliTest, HelpOnEverySubcommandExitsZero) {
-  for (const std::string sub : {"info", "merge", "convert", "pddl", "plan", "tree", "dot"}) {
+  for (const std::string sub : {"info", "merge", "convert", "pddl", "plan", "tree", "dot", "lint"}) {
     const RunResult r = run(sub + " --help");
     EXPECT_EQ(r.exit_code, 0) << sub;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub << ": " << r.out;
@@ -373,6 +373,91 @@ TEST_F(FoonCliTest, GroundStatsTextAndJson) {
       run("ground " + data("pddl/move_domain.pddl") + " " + data("pddl/move_syntax_error_problem.pddl"));
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("move_syntax_error_problem.pddl:"), std::string::npos) << bad.err;
+}
+
+}  // namespace
+
+// ---- lint ---------------------------------------------------------------------------------
+
+namespace {
+
+// A unit whose '!' goal is only an input: one warning, on line 1.
+constexpr const char* kGoalNeverMade =
+    "O1\ttomato\t1\t!\nS1\twhole\nM1\tslice\nO1\ttomato\t1\nS2\tsliced\n//\n";
+
+TEST_F(FoonCliTest, LintOfCleanRecipesPrintsNothingAndExitsZero) {
+  const RunResult r =
+      run("lint " + source("data/recipes/greek_salad.txt") + " " + source("data/recipes/bloody_mary.txt"));
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_NE(r.err.find("0 errors, 0 warnings in 2 files"), std::string::npos) << r.err;
+}
+
+TEST_F(FoonCliTest, LintWarningsExitZeroWithFileAndLine) {
+  const fs::path file = dir_ / "goal.txt";
+  std::ofstream(file) << kGoalNeverMade;
+  const RunResult r = run("lint '" + file.string() + "'");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind(file.string() + ":1: warning: goal 'tomato' (whole)", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find(" [goal-not-produced]\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("0 errors, 1 warning in 1 file"), std::string::npos) << r.err;
+}
+
+TEST_F(FoonCliTest, LintErrorFindingExitsOne) {
+  const fs::path empty = dir_ / "empty.txt";
+  std::ofstream(empty) << "# Source: nothing here\n";
+  const fs::path warn = dir_ / "goal.txt";
+  std::ofstream(warn) << kGoalNeverMade;
+  const RunResult r = run("lint '" + warn.string() + "' '" + empty.string() + "'");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.out.find(empty.string() + ":1: error: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("[no-units]"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("[goal-not-produced]"), std::string::npos) << r.out;  // both files linted
+  EXPECT_NE(r.err.find("1 error, 1 warning in 2 files"), std::string::npos) << r.err;
+}
+
+TEST_F(FoonCliTest, LintOfUnparsableFileExitsTwoWithTheReadersError) {
+  const RunResult r = run("lint " + data("apps/bad_line.txt") + " " + source("data/recipes/greek_salad.txt"));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.out.find("bad_line.txt:4:1: error: expected 'O', 'S', 'M' or '//'"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("[syntax-error]"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("1 error, 0 warnings in 2 files"), std::string::npos) << r.err;
+}
+
+TEST_F(FoonCliTest, LintMalformedUnitIsAWarning) {
+  const RunResult r = run("lint " + data("apps/unit_without_outputs.txt"));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("unit_without_outputs.txt:14: warning: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("[malformed-unit]"), std::string::npos) << r.out;
+}
+
+TEST_F(FoonCliTest, LintUsageErrorsExitTwo) {
+  EXPECT_EQ(run("lint").exit_code, 2);
+  EXPECT_EQ(run("lint '" + (dir_ / "missing.txt").string() + "'").exit_code, 2);
+}
+
+// The public dataset (FOON_DATASET_DIR): every file is usable by the planner, so
+// `foon lint` exits 0 on all of them at once, and it finds the dataset's defects.
+TEST_F(FoonCliTest, LintOfTheDatasetExitsZeroAndFindsDefects) {
+  const char* dataset = std::getenv("FOON_DATASET_DIR");
+  if (dataset == nullptr || *dataset == '\0') GTEST_SKIP() << "FOON_DATASET_DIR not set";
+  ASSERT_TRUE(fs::is_directory(dataset)) << dataset;
+  std::string args = "lint";
+  std::size_t files = 0;
+  for (const auto& entry : fs::directory_iterator(dataset))
+    if (entry.path().extension() == ".txt") {
+      args += " '" + entry.path().string() + "'";
+      ++files;
+    }
+  ASSERT_GT(files, 0u);
+  const RunResult r = run(args);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("0 errors, "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(" in " + std::to_string(files) + " files"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find(": error: "), std::string::npos) << r.out.substr(0, 2000);
+  EXPECT_NE(r.out.find(" [input-not-produced]\n"), std::string::npos);
+  EXPECT_NE(r.out.find(" [no-goal-marker]\n"), std::string::npos);
 }
 
 }  // namespace

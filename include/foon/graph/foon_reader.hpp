@@ -14,6 +14,7 @@
 // foon::IoError when the file cannot be read.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -41,12 +42,24 @@ struct ReadOptions {
   bool skip_invalid_units = false;
 };
 
+/// Where one functional unit of the graph is written (1-based line numbers), for
+/// tools that point at the text, such as the linter.
+struct UnitSourceLines {
+  std::size_t first = 0;              ///< the unit's first line (its first 'O' line)
+  std::size_t motion = 0;             ///< its 'M' line
+  std::vector<std::size_t> inputs;    ///< 'O' line of each entry of FunctionalUnit::inputs
+  std::vector<std::size_t> outputs;   ///< 'O' line of each entry of FunctionalUnit::outputs
+};
+
 /// As above; each unit left out is appended to `skipped` (if given) as the
-/// ParseError the strict reader would have thrown.
+/// ParseError the strict reader would have thrown. `lines` (if given) is
+/// appended one entry per unit of the returned graph, in the same order.
 FoonGraph read_foon_string(std::string_view text, const std::string& source_name,
-                           const ReadOptions& options, std::vector<ParseError>* skipped = nullptr);
+                           const ReadOptions& options, std::vector<ParseError>* skipped = nullptr,
+                           std::vector<UnitSourceLines>* lines = nullptr);
 FoonGraph read_foon_file(const std::filesystem::path& path, const ReadOptions& options,
-                         std::vector<ParseError>* skipped = nullptr);
+                         std::vector<ParseError>* skipped = nullptr,
+                         std::vector<UnitSourceLines>* lines = nullptr);
 
 /// Reads a list of objects (O and S lines; `//` separators optional) such as a
 /// kitchen file for task-tree retrieval.

@@ -13,13 +13,24 @@
 //     symbolic world built from the scene, N times with randomized scenes
 //     (trial k uses seed S + k); see symbolic_mode.hpp for the JSON written.
 //
-// Modes are flags of one command line (no subcommands): exactly one mode flag
-// is given; each mode is one run_* function below. `--json` takes an optional
+//   foon_exec --recipe NAME [--symbolic] ... [--jobs J] [--shard I/N]
+//     --jobs J runs the trials in J worker processes (the same results as
+//     --jobs 1); --shard I/N runs only the trials k with k % N == I - 1 (for
+//     batch schedulers; put the shards' --json files together with
+//     merge-results). Refused with --learn (the library carries state from
+//     trial to trial).
+//
+//   foon_exec merge-results A.json B.json ... [--json OUT]
+//     Merges --json reports of one recipe, mode and partial setting (see
+//     merge_results.hpp) and prints the summary table.
+//
+// Modes are flags of one command line (plus the merge-results subcommand):
+// exactly one mode flag is given; each mode is one run_* function below. `--json` takes an optional
 // file: without one, JSON goes to stdout (perceive mode); the symbolic mode
 // needs a file.
 //
 // Exit codes: 0 success (every trial succeeded), 1 some trial failed, 2 bad input (a scene's problems are printed with
-// FILE:LINE:COLUMN), 3 system error (I/O, physics that does not come to rest).
+// FILE:LINE:COLUMN), 3 system error (I/O, physics that does not come to rest, a --jobs worker that crashed).
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -27,7 +38,9 @@
 #include <exception>
 #include <iostream>
 #include <optional>
+#include <regex>
 #include <string>
+#include <vector>
 
 #include "foon/error.hpp"
 #include "foon/pddl/writer.hpp"
@@ -36,6 +49,7 @@
 #include "foon/sim/bullet_world.hpp"
 #include "foon/sim/scene.hpp"
 #include "foon/sim/scene_loader.hpp"
+#include "merge_results.hpp"
 #include "symbolic_mode.hpp"
 
 namespace {
@@ -66,7 +80,27 @@ struct Options {
   bool learn = false;
   bool verbose = false;
   std::string contexts;
+  int jobs = 1;
+  std::string shard;                ///< --shard I/N; empty = every trial
+  std::vector<int> trial_indices;   ///< --trial-indices (internal: the workers of --jobs)
+  bool trial_indices_given = false;
+  bool trial_options_given = false;  ///< --jobs or --shard given
+  bool shard_given = false;
 };
+
+/// --shard I/N: the trial indices k in 0..trials-1 with k % N == I - 1.
+std::vector<int> shard_indices(const std::string& shard, int trials) {
+  static const std::regex form("([0-9]{1,9})/([0-9]{1,9})");
+  std::smatch m;
+  const std::string usage = "--shard takes I/N with 1 <= I <= N (e.g. 2/4), not '" + shard + "'";
+  if (!std::regex_match(shard, m, form)) throw ExecFailure{kExitBadInput, usage};
+  const int i = std::stoi(m[1].str());
+  const int n = std::stoi(m[2].str());
+  if (n < 1 || i < 1 || i > n) throw ExecFailure{kExitBadInput, usage};
+  std::vector<int> out;
+  for (int k = i - 1; k < trials; k += n) out.push_back(k);
+  return out;
+}
 
 foon::sim::Scene load_scene(const Options& o) {
   if (o.scene_file.empty()) throw ExecFailure{kExitBadInput, "--scene FILE is required"};
@@ -120,6 +154,20 @@ int run_symbolic(const Options& o) {
   s.learn = o.learn;
   s.verbose = o.verbose;
   s.contexts_path = o.contexts;
+  s.jobs = o.jobs;
+  if (o.jobs < 1) throw ExecFailure{kExitBadInput, "--jobs must be at least 1"};
+  if (o.shard_given) {
+    if (o.trial_indices_given)
+      throw ExecFailure{kExitBadInput, "give --shard or --trial-indices, not both"};
+    s.trial_indices = shard_indices(o.shard, o.trials);
+    s.shard = o.shard;
+    if (o.learn && o.shard != "1/1")
+      throw ExecFailure{kExitBadInput,
+                        "--learn carries the learned action contexts from one trial to the next, so "
+                        "its trials cannot be split into shards"};
+  } else if (o.trial_indices_given) {
+    s.trial_indices = o.trial_indices;
+  }
   return foon_exec::run_symbolic_mode(s);
 }
 
@@ -128,6 +176,8 @@ int run(const Options& o) {
     throw ExecFailure{kExitBadInput, "give one mode: --perceive, --symbolic, or neither (Bullet)"};
   if (!(o.settle_s > 0.0)) throw ExecFailure{kExitBadInput, "--settle-s must be positive"};
   if (!o.perceive) return run_symbolic(o);
+  if (o.trial_options_given || o.trial_indices_given)
+    throw ExecFailure{kExitBadInput, "--jobs and --shard run --recipe trials, not --perceive"};
   return run_perceive(o);
 }
 
@@ -160,15 +210,37 @@ int main(int argc, char** argv) {
   app.add_option("--contexts", o.contexts,
                  "action-context library (YAML); default data/action_contexts/<recipe>.yaml");
   app.add_option("--keep-pddl", o.keep_pddl, "keep the macro and micro PDDL and plans here");
+  CLI::Option* jobs_option =
+      app.add_option("--jobs", o.jobs, "run the trials in J worker processes (same results as 1)")
+          ->capture_default_str();
+  CLI::Option* shard_option = app.add_option(
+      "--shard", o.shard, "run only slice I of N of the trials (k % N == I - 1), e.g. 2/4");
+  CLI::Option* indices_option =
+      app.add_option("--trial-indices", o.trial_indices,
+                     "run only these trials (0-based, comma-separated; used by --jobs)")
+          ->delimiter(',')
+          ->group("");  // internal: not in --help
+  CLI::App* merge = app.add_subcommand(
+      "merge-results",
+      "merge --json reports of one recipe, mode and partial setting (e.g. shards) and print the "
+      "summary");
+  std::vector<std::string> merge_files;
+  std::string merge_json;
+  merge->add_option("files", merge_files, "the --json files of the runs")->required();
+  merge->add_option("--json", merge_json, "write the merged report to OUT (default: stdout)");
   try {
     app.parse(argc, argv);
     if (seed_option->count() > 0) o.seed = seed;
     o.json = json_option->count() > 0;
+    o.trial_options_given = jobs_option->count() > 0 || shard_option->count() > 0;
+    o.trial_indices_given = indices_option->count() > 0;
+    o.shard_given = shard_option->count() > 0;
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? kExitOk : kExitBadInput;
   }
   try {
+    if (merge->parsed()) return foon_exec::run_merge_results(merge_files, merge_json);
     return run(o);
   } catch (const ExecFailure& f) {
     std::cerr << "foon_exec: " << f.message << "\n";

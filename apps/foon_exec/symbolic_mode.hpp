@@ -4,17 +4,30 @@
 //   foon_exec --recipe NAME --symbolic [--scene FILE] [--trials N] [--seed S]
 //             [--partial] [--json OUT] [--keep-pddl DIR]
 //
-// Trial k (0-based) uses seed S + k. Prints one line per trial and the success
-// rate. With --json OUT writes
-//   {"recipe": str, "trials": [{"seed": int, "success": bool, "macro_length": int,
-//    "micro_length": int, "planning_s": number, "failure": str|null}],
-//    "success_rate": number}
-// Returns 0 when every trial succeeded, 1 when some failed, 2 on bad input
-// (the error is printed to stderr).
+// Trial k (0-based) uses seed S + k, so a trial's outcome does not depend on
+// which other trials run or where. Prints one line per trial, the success rate
+// and the summary table (report.hpp). With --json OUT writes the report
+// described in report.hpp (atomically).
+//
+// trial_indices selects the trials to run (--shard, and the workers of
+// --jobs); jobs > 1 runs each trial in its own worker process (the foon_exec
+// binary, re-executed with --trial-indices K and a temporary --json), at most
+// `jobs` at a time, and puts their reports together in trial order: the
+// output and the JSON are those of jobs = 1 (up to wall-clock times). --learn
+// carries the action-context library from trial to trial, so it cannot be
+// combined with jobs > 1. The workers' stderr (--verbose traces) is passed on
+// in trial order once they are done; a worker that crashes or fails stops the
+// run (no new workers start) with an error naming its trial.
+//
+// Returns 0 when every trial succeeded, 1 when some failed, 2 on bad input,
+// 3 on a system error (I/O, a worker that crashed); the error is printed to
+// stderr.
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace foon_exec {
 
@@ -45,6 +58,14 @@ struct SymbolicModeOptions {
   bool learn = false;
   /// Bullet: one line per motion segment on stderr.
   bool verbose = false;
+  /// The trials to run, as indices k in 0..trials-1 (seed + k); nullopt = all.
+  std::optional<std::vector<int>> trial_indices;
+  /// Written to the report as "shard" (e.g. "2/4"); empty = not a shard.
+  std::string shard;
+  /// Worker processes running trials at the same time (1 = in this process).
+  int jobs = 1;
+  /// The foon_exec binary the workers run; empty = /proc/self/exe.
+  std::string worker_executable;
 };
 
 int run_symbolic_mode(const SymbolicModeOptions& options);

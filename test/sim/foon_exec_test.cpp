@@ -1,9 +1,11 @@
-// End-to-end tests of `foon_exec --perceive`: outputs, --json, --seed, exit codes.
+// End-to-end tests of `foon_exec --perceive`: outputs, --json, --seed, exit codes;
+// and of the symbolic trials' CLI: --jobs, --shard, merge-results, the summary.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -151,6 +153,209 @@ TEST_F(FoonExecTest, SymbolicModeUsageErrors) {
   EXPECT_EQ(run("--recipe greek_salad --symbolic --trials 0").exit_code, 2);
   EXPECT_EQ(run("--recipe no_such_recipe --symbolic").exit_code, 2);
   EXPECT_EQ(run("--recipe greek_salad --symbolic --perceive --scene " + scene("greek_salad")).exit_code, 2);
+}
+
+// The trials of a report without the wall-clock fields (which differ from run to run).
+nlohmann::json timeless_trials(const nlohmann::json& report) {
+  nlohmann::json trials = report.at("trials");
+  for (auto& t : trials) {
+    t.erase("planning_s");
+    t.erase("wall_s");
+  }
+  return trials;
+}
+
+std::vector<std::string> trial_lines(const std::string& out) {
+  std::vector<std::string> seeds;
+  for (const std::string& l : lines(out))
+    if (l.rfind("seed ", 0) == 0) seeds.push_back(l);
+  return seeds;
+}
+
+TEST_F(FoonExecTest, JobsGiveTheSameTrialsAsOneProcess) {
+  const std::string args = "--recipe greek_salad --symbolic --partial --trials 4 --seed 11 --json ";
+  const RunResult one = run(args + "'" + (dir_ / "one.json").string() + "' --jobs 1");
+  const RunResult two = run(args + "'" + (dir_ / "two.json").string() + "' --jobs 2");
+  ASSERT_TRUE(one.exit_code == 0 || one.exit_code == 1) << one.err;
+  EXPECT_EQ(two.exit_code, one.exit_code) << two.err;
+  const nlohmann::json a = nlohmann::json::parse(slurp(dir_ / "one.json"));
+  const nlohmann::json b = nlohmann::json::parse(slurp(dir_ / "two.json"));
+  ASSERT_EQ(a["trials"].size(), 4u);
+  EXPECT_EQ(timeless_trials(a), timeless_trials(b));
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_EQ(b["trials"][k]["seed"], 11 + k);
+  for (const char* key : {"recipe", "mode", "partial", "seed", "trials_requested", "success_rate"})
+    EXPECT_EQ(a[key], b[key]) << key;
+  EXPECT_EQ(a["mode"], "symbolic");
+  EXPECT_EQ(a["partial"], true);
+  EXPECT_EQ(trial_lines(one.out), trial_lines(two.out));
+  EXPECT_EQ(trial_lines(two.out).size(), 4u) << two.out;
+}
+
+TEST_F(FoonExecTest, ShardsMergeToTheFullRunWithASummary) {
+  const std::string args = "--recipe bloody_mary --symbolic --trials 4 --seed 5 ";
+  const fs::path full = dir_ / "full.json", s1 = dir_ / "s1.json", s2 = dir_ / "s2.json";
+  const RunResult r = run(args + "--json '" + full.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // The summary table: a header and the run's row.
+  EXPECT_NE(r.out.find("bloody_mary: 4/4 trials succeeded"), std::string::npos) << r.out;
+  const auto out = lines(r.out);
+  const auto header = std::find_if(out.begin(), out.end(),
+                                   [](const std::string& l) { return l.rfind("task ", 0) == 0; });
+  ASSERT_NE(header, out.end()) << r.out;
+  for (const char* column : {"execution", "micro-plan length", "successful trials", "% success",
+                             "planning (s)", "simulated (s)", "wall (s)", "demonstrations"})
+    EXPECT_NE(header->find(column), std::string::npos) << column;
+  ASSERT_NE(header + 1, out.end());
+  const std::string row = *(header + 1);
+  EXPECT_EQ(row.rfind("bloody_mary ", 0), 0u) << row;
+  EXPECT_NE(row.find("whole, symbolic"), std::string::npos) << row;
+  EXPECT_NE(row.find("\u00b1"), std::string::npos) << row;
+  EXPECT_NE(row.find("4/4"), std::string::npos) << row;
+  EXPECT_NE(row.find("100.0"), std::string::npos) << row;
+  EXPECT_EQ(r.out.find("failed trials:"), std::string::npos) << r.out;
+
+  ASSERT_EQ(run(args + "--shard 1/2 --json '" + s1.string() + "'").exit_code, 0);
+  const RunResult second = run(args + "--shard 2/2 --jobs 2 --json '" + s2.string() + "'");
+  ASSERT_EQ(second.exit_code, 0) << second.err;
+  const nlohmann::json j1 = nlohmann::json::parse(slurp(s1));
+  const nlohmann::json j2 = nlohmann::json::parse(slurp(s2));
+  EXPECT_EQ(j1["shard"], "1/2");
+  ASSERT_EQ(j1["trials"].size(), 2u);
+  EXPECT_EQ(j1["trials"][0]["seed"], 5);
+  EXPECT_EQ(j1["trials"][1]["seed"], 7);
+  ASSERT_EQ(j2["trials"].size(), 2u);
+  EXPECT_EQ(j2["trials"][0]["seed"], 6);
+  EXPECT_EQ(j2["trials"][1]["seed"], 8);
+
+  // In either order of the files.
+  const fs::path merged = dir_ / "merged.json";
+  const RunResult m = run("merge-results '" + s2.string() + "' '" + s1.string() + "' --json '" +
+                          merged.string() + "'");
+  ASSERT_EQ(m.exit_code, 0) << m.err;
+  EXPECT_NE(m.out.find("4/4"), std::string::npos) << m.out;
+  EXPECT_NE(m.out.find("whole, symbolic"), std::string::npos) << m.out;
+  EXPECT_TRUE(m.err.empty()) << m.err;
+  const nlohmann::json a = nlohmann::json::parse(slurp(full));
+  const nlohmann::json b = nlohmann::json::parse(slurp(merged));
+  EXPECT_EQ(timeless_trials(a), timeless_trials(b));
+  for (const char* key : {"recipe", "mode", "partial", "seed", "trials_requested", "success_rate"})
+    EXPECT_EQ(a[key], b[key]) << key;
+  EXPECT_FALSE(b.contains("shard"));
+  EXPECT_EQ(a["summary"]["micro_length_mean"], b["summary"]["micro_length_mean"]);
+
+  // Without --json the report goes to stdout, the table to stderr; one shard
+  // alone is merged with a warning naming the missing seeds.
+  const RunResult alone = run("merge-results '" + s1.string() + "'");
+  ASSERT_EQ(alone.exit_code, 0) << alone.err;
+  EXPECT_EQ(nlohmann::json::parse(alone.out)["trials"].size(), 2u);
+  EXPECT_NE(alone.err.find("no file holds seed 6 8"), std::string::npos) << alone.err;
+  EXPECT_NE(alone.err.find("2/2"), std::string::npos) << alone.err;
+}
+
+TEST_F(FoonExecTest, AShardWithoutTrialsIsAnEmptyReport) {
+  const fs::path out = dir_ / "empty.json";
+  const RunResult r =
+      run("--recipe greek_salad --symbolic --trials 1 --shard 2/2 --json '" + out.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(slurp(out));
+  EXPECT_TRUE(j["trials"].empty());
+  EXPECT_TRUE(j["success_rate"].is_null());
+  EXPECT_NE(r.out.find("greek_salad: 0/0 trials succeeded"), std::string::npos) << r.out;
+}
+
+/// A hand-written report of `seeds` (every trial succeeded, except the seeds in `failed`).
+nlohmann::json report_of(const std::string& recipe, const std::string& mode, bool partial,
+                         const std::vector<int>& seeds, const std::vector<int>& failed = {}) {
+  nlohmann::json trials = nlohmann::json::array();
+  for (int seed : seeds) {
+    const bool ok = std::find(failed.begin(), failed.end(), seed) == failed.end();
+    nlohmann::json t{{"seed", seed},         {"success", ok},      {"macro_length", 9},
+                     {"micro_length", 40 + seed}, {"planning_s", 0.5}, {"wall_s", 0.6},
+                     {"left_out", nlohmann::json::array()}};
+    if (ok) {
+      t["failure"] = nullptr;
+    } else {
+      t["failure"] = "macro step 3 (pour_ice_1), micro action (pick-from-cell cup_ice cell_0_1): grasp missed";
+      t["failed_step"] = 3;
+      t["failed_macro_action"] = "pour_ice_1";
+    }
+    trials.push_back(t);
+  }
+  return nlohmann::json{{"recipe", recipe}, {"mode", mode}, {"partial", partial}, {"trials", trials}};
+}
+
+TEST_F(FoonExecTest, MergeResultsRejectsFilesThatDoNotFit) {
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+    return "'" + (dir_ / name).string() + "'";
+  };
+  const std::string a = write("a.json", report_of("bloody_mary", "symbolic", false, {1, 2}).dump());
+  const std::string b = write("b.json", report_of("bloody_mary", "symbolic", false, {3, 4}, {4}).dump());
+  const std::string other_recipe = write("r.json", report_of("greek_salad", "symbolic", false, {5}).dump());
+  const std::string other_mode = write("m.json", report_of("bloody_mary", "bullet", false, {5}).dump());
+  const std::string other_partial = write("p.json", report_of("bloody_mary", "symbolic", true, {5}).dump());
+  const std::string duplicate = write("d.json", report_of("bloody_mary", "symbolic", false, {2, 9}).dump());
+  const std::string broken = write("broken.json", "{\"recipe\": \"bloody_mary\", ");
+  const std::string list = write("list.json", "[1, 2]");
+  nlohmann::json bad_seed = report_of("bloody_mary", "symbolic", false, {5});
+  bad_seed["trials"][0]["seed"] = "five";
+  const std::string wrong_field = write("seed.json", bad_seed.dump());
+
+  // Two files that fit: a failed trial gives exit 1 and a line with its seed, step and reason.
+  const RunResult ok = run("merge-results " + a + " " + b + " --json '" + (dir_ / "ab.json").string() + "'");
+  EXPECT_EQ(ok.exit_code, 1) << ok.err;
+  EXPECT_NE(ok.out.find("3/4"), std::string::npos) << ok.out;
+  EXPECT_NE(ok.out.find("75.0"), std::string::npos) << ok.out;
+  EXPECT_NE(ok.out.find("failed trials:"), std::string::npos) << ok.out;
+  const auto out = lines(ok.out);
+  const bool named = std::any_of(out.begin(), out.end(), [](const std::string& l) {
+    return l.rfind("  4 ", 0) == 0 && l.find("3 (pour_ice_1)") != std::string::npos &&
+           l.find("micro action (pick-from-cell cup_ice cell_0_1): grasp missed") != std::string::npos;
+  });
+  EXPECT_TRUE(named) << ok.out;
+  const nlohmann::json ab = nlohmann::json::parse(slurp(dir_ / "ab.json"));
+  ASSERT_EQ(ab["trials"].size(), 4u);
+  EXPECT_EQ(ab["summary"]["successes"], 3);
+  // Micro-plan length over the successful trials: 41, 42, 43.
+  EXPECT_DOUBLE_EQ(ab["summary"]["micro_length_mean"].get<double>(), 42.0);
+  EXPECT_DOUBLE_EQ(ab["summary"]["micro_length_std"].get<double>(), 1.0);
+
+  struct Case {
+    std::string files, named, says;
+  };
+  for (const Case& c : std::vector<Case>{{a + " " + other_recipe, "r.json", "recipe"},
+                                         {a + " " + other_mode, "m.json", "mode"},
+                                         {a + " " + other_partial, "p.json", "partial"},
+                                         {a + " " + duplicate, "d.json", "seed 2 is also in"},
+                                         {a + " " + broken, "broken.json", "not JSON"},
+                                         {list, "list.json", "expected a foon_exec --json report"},
+                                         {wrong_field, "seed.json", "trials[0]: \"seed\""}}) {
+    const RunResult r = run("merge-results " + c.files);
+    EXPECT_EQ(r.exit_code, 2) << c.files << "\n" << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_NE(r.err.find(c.named), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(c.says), std::string::npos) << r.err;
+  }
+  EXPECT_EQ(run("merge-results").exit_code, 2);
+  const RunResult missing = run("merge-results " + a + " /nonexistent/x.json");
+  EXPECT_EQ(missing.exit_code, 3);
+  EXPECT_NE(missing.err.find("/nonexistent/x.json"), std::string::npos) << missing.err;
+}
+
+TEST_F(FoonExecTest, JobsAndShardUsageErrors) {
+  const std::string recipe = "--recipe greek_salad --symbolic --trials 4 ";
+  for (const std::string shard : {"0/2", "3/2", "2", "a/b", "1/0", "1/2/3", "-1/2", ""}) {
+    const RunResult r = run(recipe + "--shard '" + shard + "'");
+    EXPECT_EQ(r.exit_code, 2) << shard;
+    EXPECT_NE(r.err.find("--shard"), std::string::npos) << shard << ": " << r.err;
+  }
+  EXPECT_EQ(run(recipe + "--jobs 0").exit_code, 2);
+  EXPECT_EQ(run(recipe + "--jobs x").exit_code, 2);
+  const RunResult learn = run("--recipe bloody_mary --trials 2 --learn --jobs 2");
+  EXPECT_EQ(learn.exit_code, 2);
+  EXPECT_NE(learn.err.find("--learn"), std::string::npos) << learn.err;
+  EXPECT_EQ(run("--recipe bloody_mary --trials 2 --learn --shard 1/2").exit_code, 2);
+  EXPECT_EQ(run("--scene " + scene("bloody_mary") + " --perceive --jobs 2").exit_code, 2);
 }
 
 }  // namespace

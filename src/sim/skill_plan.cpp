@@ -403,6 +403,14 @@ std::optional<SkillPlan> plan_pick(const pddl::PlanStep& action, const SkillCont
       break;
     }
   }
+  // The fingers are symmetric: of the two hand orientations that close along
+  // the same line, the one nearer the hand's orientation now (less turning,
+  // A7 farther from its limits).
+  Eigen::Isometry3d T_flipped = T_grasp;
+  T_flipped.linear() = T_grasp.linear() * Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  if (grasp != Grasp::Side && rotation_angle(now.linear(), T_flipped.linear()) <
+                                  rotation_angle(now.linear(), T_grasp.linear()))
+    std::swap(T_grasp, T_flipped);
   const auto plan_with = [&](const Eigen::Isometry3d& T) {
     SkillPlan out = plan;
     Eigen::Isometry3d above = T;
@@ -418,7 +426,9 @@ std::optional<SkillPlan> plan_pick(const pddl::PlanStep& action, const SkillCont
     return out;
   };
   SkillPlan first = plan_with(T_grasp);
-  if (grasp != Grasp::Top || arm_follows(g, now, first)) return first;
+  if (grasp == Grasp::Side || arm_follows(g, now, first)) return first;
+  if (SkillPlan other = plan_with(T_flipped); arm_follows(g, now, other)) return other;
+  if (grasp != Grasp::Top) return first;
   // A long item other than a knife about to cut may be grasped at its other
   // end (the open fingers may touch a neighbour at one end).
   const bool cuts_next = context.next && [&] {
@@ -834,6 +844,10 @@ std::optional<SkillPlan> plan_stir_towards(const pddl::PlanStep& action, const G
   plan.rhythm = rhythm;
   add(plan, g, now, "lift", pose(R, p_above), GripperCommand::None, 0.0, SegmentCheck::None, 1.0);
   add(plan, g, now, "clear", pose(R, p_above + Eigen::Vector3d(0, 0, 0.05)));
+  // Held as it was picked (turned with the azimuth), so that the next
+  // transport starts from an ordinary pose; the tip swings up, out of the way.
+  add(plan, g, now, "level",
+      pose(follow_azimuth(g, now.translation(), p_above) * now.linear(), p_above + Eigen::Vector3d(0, 0, 0.08)));
   return plan;
 }
 
@@ -917,8 +931,8 @@ std::optional<SkillPlan> plan_cut(const pddl::PlanStep& action, Skill skill, con
 }
 
 std::optional<SkillPlan> plan_rotate_with(const pddl::PlanStep& action, const Geometry& g,
-                                          const Eigen::Isometry3d& now, double pitch, double shift_m,
-                                          double yaw_offset, bool flip, std::string& why) {
+                                          const Eigen::Isometry3d& now, double pitch, double higher_m,
+                                          double shift_m, double yaw_offset, bool flip, std::string& why) {
   const std::string& name = action.args[0];
   const WorldObject* o = g.object(name);
   if (!o) {
@@ -949,7 +963,7 @@ std::optional<SkillPlan> plan_rotate_with(const pddl::PlanStep& action, const Ge
   Eigen::Vector3d p = c;
   // A little above the axis, so that the tilted palm clears the body; the pads
   // still cover its widest part.
-  p.z() = std::max(c.z() + 0.012, bottom + 0.002 + kPadReach_m * std::sin(pitch));
+  p.z() = std::max(c.z() + 0.012, bottom + 0.002 + kPadReach_m * std::sin(pitch)) + higher_m;
   // Off the middle along the body (the wrist leans over one end).
   p += shift_m * o_axis;
   const Eigen::Isometry3d T_grasp = pose(R_grasp, p);
@@ -981,6 +995,10 @@ std::optional<SkillPlan> plan_rotate_with(const pddl::PlanStep& action, const Ge
   const Eigen::Isometry3d back = pose(R_up, p_down - 0.08 * R_up.col(2));
   add(plan, g, now, "retreat", back);
   add(plan, g, now, "clear", at_height(back, back.translation().z() + 0.05));
+  // The tool pointing down again: the next skill starts from an ordinary pose.
+  const Eigen::Vector3d closing_h = horizontal(R_up.col(1));
+  if (closing_h.norm() > 0.3)
+    add(plan, g, now, "level", pose(tool_down(closing_h.normalized()), back.translation() + Eigen::Vector3d(0, 0, 0.08)));
   return plan;
 }
 
@@ -991,10 +1009,12 @@ std::optional<SkillPlan> plan_rotate(const pddl::PlanStep& action, const Geometr
                                      std::string& why) {
   std::optional<SkillPlan> first;
   for (const double pitch : {kRotateGraspPitch_rad, kRotateGraspPitch_rad + 0.17, kRotateGraspPitch_rad - 0.17})
+    for (const double higher_m : {0.0, 0.012})  // the palm's lower edge clears the body
     for (const double shift_m : {0.0, -0.025, 0.025})
     for (const double yaw_offset : {0.0, 0.785, -0.785, 1.571, -1.571})
     for (const bool flip : {false, true}) {
-      std::optional<SkillPlan> plan = plan_rotate_with(action, g, now, pitch, shift_m, yaw_offset, flip, why);
+      std::optional<SkillPlan> plan =
+          plan_rotate_with(action, g, now, pitch, higher_m, shift_m, yaw_offset, flip, why);
       if (!plan) return plan;
       if (arm_follows(g, now, *plan)) return plan;
       if (!first) first = std::move(plan);

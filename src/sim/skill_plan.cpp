@@ -607,7 +607,7 @@ Eigen::Vector3d far_end_in_object(const WorldObject& held, const Eigen::Isometry
 
 std::optional<SkillPlan> plan_insert_towards(const pddl::PlanStep& action, const Geometry& g,
                                              const Eigen::Isometry3d& now, const Eigen::Vector3d& u,
-                                             std::string& why) {
+                                             bool turn_above_glass, std::string& why) {
   const std::string& item = action.args[0];
   const std::string& glass = action.args[1];
   const WorldObject* held = g.object(item);
@@ -637,10 +637,19 @@ std::optional<SkillPlan> plan_insert_towards(const pddl::PlanStep& action, const
   p_turn.z() = std::min(std::max(g.highest_near(now.translation(), glass_c, 0.08, {item}) + 0.04 + hang,
                                  now.translation().z()),
                         g.table_top_z + kTransportCap_m + 0.05);
-  add(plan, g, now, "turn", pose(R, p_turn));
   Eigen::Vector3d p_above = glass_c - R * end_tcp;
   p_above.z() = glass_top + 0.03 + hang;
-  add(plan, g, now, "transport", pose(R, Eigen::Vector3d(p_above.x(), p_above.y(), p_turn.z())));
+  if (turn_above_glass) {
+    // Carried as held (turned with the base azimuth), turned over the glass.
+    const Eigen::Vector3d p_high(p_above.x(), p_above.y(), p_turn.z());
+    const Eigen::Matrix3d R_carry = follow_azimuth(g, now.translation(), p_high) * now.linear();
+    add(plan, g, now, "rise", pose(now.linear(), p_turn));
+    add(plan, g, now, "transport", pose(R_carry, p_high));
+    add(plan, g, now, "turn", pose(R, p_high));
+  } else {
+    add(plan, g, now, "turn", pose(R, p_turn));
+    add(plan, g, now, "transport", pose(R, Eigen::Vector3d(p_above.x(), p_above.y(), p_turn.z())));
+  }
   add(plan, g, now, "above", pose(R, p_above));
   Eigen::Vector3d p_in = p_above;
   p_in.z() = inner_bottom + 0.02 + hang;
@@ -652,8 +661,9 @@ std::optional<SkillPlan> plan_insert_towards(const pddl::PlanStep& action, const
 }
 
 /// Inserts the held item's free end into the glass with the tool horizontal:
-/// pointing away from the robot, else towards it, else to either side; the
-/// first whose whole tcp path the arm can follow.
+/// pointing away from the robot, else towards it, else to either side or
+/// diagonally away; turned where it was lifted, else carried as held and
+/// turned over the glass; the first whose whole tcp path the arm can follow.
 std::optional<SkillPlan> plan_insert(const pddl::PlanStep& action, const Geometry& g,
                                      const Eigen::Isometry3d& now, std::string& why) {
   const WorldObject* c = g.object(action.args.at(1));
@@ -664,12 +674,14 @@ std::optional<SkillPlan> plan_insert(const pddl::PlanStep& action, const Geometr
   const Eigen::Vector3d u = g.radial(g.T(action.args[1]).translation());
   const Eigen::Vector3d side = up().cross(u);
   std::optional<SkillPlan> first;
-  for (const Eigen::Vector3d& direction : {u, Eigen::Vector3d(-u), side, Eigen::Vector3d(-side)}) {
-    std::optional<SkillPlan> plan = plan_insert_towards(action, g, now, direction, why);
-    if (!plan) return plan;
-    if (arm_follows(g, now, *plan)) return plan;
-    if (!first) first = std::move(plan);
-  }
+  const Eigen::Vector3d d1 = (u + side).normalized(), d2 = (u - side).normalized();
+  for (const bool turn_above_glass : {false, true})
+    for (const Eigen::Vector3d& direction : {u, Eigen::Vector3d(-u), side, Eigen::Vector3d(-side), d1, d2}) {
+      std::optional<SkillPlan> plan = plan_insert_towards(action, g, now, direction, turn_above_glass, why);
+      if (!plan) return plan;
+      if (arm_follows(g, now, *plan)) return plan;
+      if (!first) first = std::move(plan);
+    }
   return first;  // none checks out: the executor reports where the arm stops
 }
 

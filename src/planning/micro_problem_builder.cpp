@@ -1,6 +1,7 @@
 // MicroProblemBuilder: macro step effects grounded into a micro problem.
 #include "foon/planning/micro_problem_builder.hpp"
 
+#include <map>
 #include <set>
 #include <utility>
 
@@ -69,12 +70,18 @@ pddl::Problem MicroProblemBuilder::build(const pddl::Action& macro_step,
     named.insert(atom.args.begin(), atom.args.end());
   }
   goal.push_back(pddl::Condition::make_atom({"in", {"hand", "air"}}));
-  // Put back what the step only uses.
+  // Put back what the step only uses (when it is alone on its cell: an object
+  // knocked onto an occupied cell leaves no free cell to put back into).
   std::set<std::string> cells;
   for (const MicroCell& c : instances_.world().cells) cells.insert(c.name);
+  std::map<std::string, int> items_on;
   for (const pddl::Atom& atom : init)
     if (atom.predicate == "on" && atom.args.size() == 2 && cells.count(atom.args[0]) &&
-        instances_.world().find_item(atom.args[1]) && !named.count(atom.args[1]))
+        instances_.world().find_item(atom.args[1]))
+      ++items_on[atom.args[0]];
+  for (const pddl::Atom& atom : init)
+    if (atom.predicate == "on" && atom.args.size() == 2 && cells.count(atom.args[0]) &&
+        instances_.world().find_item(atom.args[1]) && !named.count(atom.args[1]) && items_on[atom.args[0]] == 1)
       goal.push_back(pddl::Condition::make_atom(atom));
   problem.goal = pddl::Condition::make_and(std::move(goal));
   return problem;

@@ -86,6 +86,15 @@ TEST(MicroProblemBuilder, WhatTheStepOnlyUsesGoesBackToItsCell) {
   EXPECT_TRUE(has({"in", {"hand", "air"}}));
   EXPECT_TRUE(has({"on", {"cell_0_0", "cup_ice"}}));          // the cup only pours: back to its cell
   EXPECT_FALSE(has({"on", {"cell_1_0", "mixing_bowl"}}));     // the goal names the bowl
+
+  // A tomato knocked onto the cup's cell: neither can be asked to be put back
+  // there (the step would have no plan).
+  PredicateSet knocked = perceived;
+  knocked.insert({"on", {"cell_0_0", "tomato"}});
+  const pddl::Problem crowded = builder.build(pour, knocked, "p");
+  for (const pddl::Condition& c : crowded.goal.children)
+    EXPECT_FALSE(c.atom.predicate == "on" && c.atom.args.size() == 2 && c.atom.args[0] == "cell_0_0")
+        << to_string(c.atom);
 }
 
 // pick-from-object adds (clutter-free B) for whatever B it unstacks from, so

@@ -9,7 +9,7 @@
 //   clutter-free) derived from them;
 // * :goal: A_i's add effects grounded to instances (micro_goal()),
 //   (in hand air): the hand ends empty, and (on C X) for every item X that
-//   stands on table cell C now and that the grounded effects do not name:
+//   stands alone on table cell C now and that the grounded effects do not name:
 //   what the step only uses (a bottle it pours from, a knife) goes back to
 //   where it was, so the layout later steps perceive stays as the scene's
 //   (a tall bottle put down next to the glass would block the next pour).

@@ -41,12 +41,7 @@ bool ledger_atom(const pddl::Atom& atom, const std::set<std::string>& ingredient
 bool inside(const sim::BulletWorld& world, const std::string& container, const Eigen::Vector3d& p_world) {
   const sim::WorldObject* c = world.object(container);
   if (!c || !c->spec.is_container()) return false;
-  const sim::InnerVolume inner = sim::inner_volume(c->spec);
-  const Eigen::Vector3d p = world.T_world_object(container).inverse() * p_world;
-  const bool within = inner.cylindrical ? p.head<2>().norm() <= 0.5 * inner.size_m.x()
-                                        : std::abs(p.x()) <= 0.5 * inner.size_m.x() &&
-                                              std::abs(p.y()) <= 0.5 * inner.size_m.y();
-  return within && p.z() >= inner.bottom_z_m - 0.002 && p.z() <= inner.top_z_m;
+  return sim::inner_volume(c->spec).contains(world.T_world_object(container).inverse() * p_world, 0.002);
 }
 
 /// Is a world point inside an object's outer shape?

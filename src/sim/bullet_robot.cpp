@@ -128,7 +128,10 @@ BulletRobot::BulletRobot(btMultiBodyDynamicsWorld& world, BulletWorld* scene_wor
       f.offset = joint.mimic->offset;
     }
     finger_motors_.push_back(f);
+    hand_links_.push_back(multibody_->joints()[f.motor.joint].link);
   }
+  hand_links_.push_back(left_pad_);
+  hand_links_.push_back(right_pad_);
   // Hold the current configuration.
   for (Motor& m : arm_motors_) command(m, multibody_->joint_position(m.joint), options_.position_gain_1_s, 0.0, m.effort_max);
   for (FingerMotor& f : finger_motors_)
@@ -436,8 +439,6 @@ std::vector<std::string> BulletRobot::collisions_at(const Eigen::VectorXd& q_arm
   }
   const_cast<UrdfMultiBody&>(*multibody_).update_link_transforms();
 
-  std::set<int> fingers = {left_pad_, right_pad_};
-  for (const FingerMotor& f : finger_motors_) fingers.insert(multibody_->joints()[f.motor.joint].link);
   auto ours = [&](const btCollisionObject* o) {
     const auto* link = btMultiBodyLinkCollider::upcast(o);
     return link && link->m_multiBody == &mb;
@@ -456,7 +457,7 @@ std::vector<std::string> BulletRobot::collisions_at(const Eigen::VectorXd& q_arm
   };
   std::vector<std::string> out;
   for (int link = 0; link < multibody_->bullet_link_count(); ++link) {
-    const bool finger = fingers.count(link) > 0;
+    const bool finger = std::find(hand_links_.begin(), hand_links_.end(), link) != hand_links_.end();
     if ((finger && !query.check_fingers) || !multibody_->has_geometry(link)) continue;
     TouchCollector collector;
     collector.self = &multibody_->collider(link);

@@ -447,6 +447,12 @@ Eigen::Vector3d Shape::extents_m() const {
   return Eigen::Vector3d(length_m, 2 * radius_m, 2 * radius_m);
 }
 
+bool InnerVolume::contains(const Eigen::Vector3d& p, double below_bottom_m) const {
+  const bool within = cylindrical ? p.head<2>().norm() <= 0.5 * size_m.x()
+                                  : std::abs(p.x()) <= 0.5 * size_m.x() && std::abs(p.y()) <= 0.5 * size_m.y();
+  return within && p.z() >= bottom_z_m - below_bottom_m && p.z() <= top_z_m;
+}
+
 InnerVolume inner_volume(const SceneObject& object) {
   if (!object.container) throw InputError("object '" + object.name + "' is not a container");
   const ContainerSpec& c = *object.container;

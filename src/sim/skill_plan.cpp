@@ -192,16 +192,6 @@ bool path_reachable(const Geometry& g, const std::vector<Eigen::Isometry3d>& pos
 /// Can the arm reach the tcp pose (IK from the current configuration, a few restarts)?
 bool reachable(const Geometry& g, const Eigen::Isometry3d& T_world_tcp) { return path_reachable(g, {T_world_tcp}); }
 
-/// Is a world point above a container's floor, within its inner footprint and below its rim?
-bool inside_footprint(const Geometry& g, const WorldObject& container, const Eigen::Vector3d& p_world) {
-  const InnerVolume inner = inner_volume(container.spec);
-  const Eigen::Vector3d p = g.T(container.spec.name).inverse() * p_world;
-  const bool within = inner.cylindrical ? p.head<2>().norm() <= 0.5 * inner.size_m.x()
-                                        : std::abs(p.x()) <= 0.5 * inner.size_m.x() &&
-                                              std::abs(p.y()) <= 0.5 * inner.size_m.y();
-  return within && p.z() >= inner.bottom_z_m - 0.01 && p.z() <= inner.top_z_m;
-}
-
 /// Can the arm follow the plan's keypoints from the tcp pose `now` (path_reachable)?
 bool arm_follows(const Geometry& g, const Eigen::Isometry3d& now, const SkillPlan& plan) {
   std::vector<Eigen::Isometry3d> path{now};
@@ -212,7 +202,8 @@ bool arm_follows(const Geometry& g, const Eigen::Isometry3d& now, const SkillPla
   // What lies inside the receiver (food being mixed) is stirred through.
   if (const WorldObject* r = g.object(plan.receiver); r && r->spec.is_container())
     for (const WorldObject& o : g.world.objects())
-      if (o.spec.name != plan.receiver && inside_footprint(g, *r, g.T(o.spec.name).translation()))
+      if (o.spec.name != plan.receiver &&
+          inner_volume(r->spec).contains(g.T(plan.receiver).inverse() * g.T(o.spec.name).translation(), 0.01))
         collisions.held_may_touch.push_back(o.spec.name);
   for (std::size_t i = 0; i < plan.keypoints.size(); ++i)
     if (plan.keypoints[i].gripper_after == GripperCommand::Close) {

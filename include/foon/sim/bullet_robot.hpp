@@ -180,6 +180,7 @@ class BulletRobot {
   std::vector<FingerMotor> finger_motors_;
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors_;
   int gripper_link_ = 0, left_pad_ = 0, right_pad_ = 0;  // Bullet link indices
+  std::vector<int> hand_links_;  // the fingers' and pads' Bullet links
   btRigidBody* held_body_ = nullptr;
   std::unique_ptr<btMultiBodyFixedConstraint> grasp_constraint_;
 };

@@ -120,6 +120,9 @@ struct InnerVolume {
   double bottom_z_m;
   double top_z_m;
   bool cylindrical;
+  /// Is a point (object frame, m) within the inner footprint, no lower than
+  /// `below_bottom_m` under the inner bottom and no higher than the top?
+  bool contains(const Eigen::Vector3d& p_object, double below_bottom_m = 0.0) const;
 };
 InnerVolume inner_volume(const SceneObject& object);
 

@@ -30,4 +30,13 @@ SkillResult SymbolicWorld::execute(const pddl::PlanStep& action) {
   return {true, ""};
 }
 
+void SymbolicWorld::disturb(const std::vector<pddl::Atom>& removed, const std::vector<pddl::Atom>& added) {
+  PredicateSet base;
+  for (const pddl::Atom& atom : state_)
+    if (atom.predicate != "on-table" && atom.predicate != "clutter-free") base.insert(atom);
+  for (const pddl::Atom& atom : removed) base.erase(atom);
+  for (const pddl::Atom& atom : added) base.insert(atom);
+  state_ = world_.completed(base);
+}
+
 }  // namespace foon

@@ -6,6 +6,7 @@
 
 #include "foon/error.hpp"
 #include "foon/graph/universal_merge.hpp"
+#include "foon/pddl/plan_validator.hpp"
 #include "foon/pddl/writer.hpp"
 
 namespace foon {
@@ -123,9 +124,43 @@ HierarchicalPlanner::HierarchicalPlanner(Planner& macro_planner, Planner& micro_
       builder_(std::move(builder)),
       options_(std::move(options)) {}
 
+namespace {
+
+std::string atoms_text(const std::vector<pddl::Atom>& atoms, std::size_t at_most = 6) {
+  std::string out;
+  for (std::size_t i = 0; i < atoms.size() && i < at_most; ++i) out += (i ? " " : "") + to_string(atoms[i]);
+  if (atoms.size() > at_most) out += " (+" + std::to_string(atoms.size() - at_most) + " more)";
+  return out;
+}
+
+/// The macro state after `done` steps from `problem`'s init (steps that
+/// applied; the prefix of a run always does).
+std::vector<pddl::Atom> progressed_state(const pddl::Domain& domain, const pddl::Problem& problem,
+                                         const std::vector<pddl::PlanStep>& done) {
+  return pddl::validate_plan(domain, problem, done).final_state;
+}
+
+}  // namespace
+
+std::string Divergence::text() const {
+  std::string out = micro_action ? "after " + micro_action->text() : std::string("at the end of the step");
+  if (!expected_not_observed.empty()) out += ": expected " + atoms_text(expected_not_observed);
+  if (!observed_not_expected.empty()) out += ", observed " + atoms_text(observed_not_expected);
+  if (!reason.empty()) out += ": " + reason;
+  return out;
+}
+
+std::size_t HierarchicalResult::repaired() const {
+  std::size_t n = 0;
+  for (const RepairRecord& r : repairs) n += r.replanned ? 1 : 0;
+  return n;
+}
+
 HierarchicalResult HierarchicalPlanner::run(const MacroTranslation& macro, Perceiver& perceiver,
                                             SkillExecutor& executor) const {
   HierarchicalResult result;
+  HierarchicalObserver no_observer;
+  HierarchicalObserver& observer = options_.observer ? *options_.observer : no_observer;
   const auto& dir = options_.problem_directory;
   if (dir) {
     std::filesystem::create_directories(*dir);
@@ -143,68 +178,210 @@ HierarchicalResult HierarchicalPlanner::run(const MacroTranslation& macro, Perce
     return result;
   }
   result.macro_plan = macro_plan.steps;
+  observer.on_macro_plan(result.macro_plan, macro_plan.wall_time_s, 0);
+  // The macro domain in force: a macro repair may forbid an operator whose
+  // micro problem has no plan although its preconditions hold.
+  pddl::Domain macro_domain = macro.domain;
+  std::size_t macro_replans = 0;
   std::optional<pddl::PlanStep> previous_micro;  // the last micro action executed
-  for (std::size_t k = 0; k < macro_plan.steps.size(); ++k) {
-    const pddl::PlanStep& macro_step = macro_plan.steps[k];
+  const pddl::Domain& micro_domain = builder_.domain();
+  const MicroWorld& world = builder_.instances().world();
+
+  for (std::size_t k = 0; k < result.macro_plan.size(); ++k) {
+    const pddl::PlanStep macro_step = result.macro_plan[k];
     const auto action =
-        std::find_if(macro.domain.actions.begin(), macro.domain.actions.end(),
+        std::find_if(macro_domain.actions.begin(), macro_domain.actions.end(),
                      [&](const pddl::Action& a) { return a.name == macro_step.action; });
     MacroStepRecord record;
     record.index = k;
     record.macro_action = macro_step.action;
     result.failed_step = k;
     result.failed_macro_action = macro_step.action;
-    if (action == macro.domain.actions.end()) {
+    result.failed_micro_action.reset();
+    if (action == macro_domain.actions.end()) {
       result.reason = "the macro plan names an unknown operator";
       result.steps.push_back(record);
       return result;
     }
-    const pddl::Problem problem =
-        builder_.build(*action, perceiver.perceive(), "micro-" + macro_step.action);
     record.micro_goal = builder_.micro_goal(*action);
-    if (dir)
-      pddl::write_text_file_atomically(
-          *dir / ("step_" + std::to_string(k + 1) + "_" + macro_step.action + ".pddl"),
-          pddl::write_problem(problem));
-    const PlanResult micro_plan = micro_planner_.solve(builder_.domain(), problem);
-    record.planning_s = micro_plan.wall_time_s;
-    if (!micro_plan.solved()) {
-      result.reason =
-          "no micro plan: " + std::string(to_string(micro_plan.status)) + " " + micro_plan.message;
+    const PredicateSet layout = perceiver.perceive();  // the step's start, for put-back goals
+    observer.on_step_start(k, macro_step, layout);
+    const std::string step_name = "step_" + std::to_string(k + 1) + "_" + macro_step.action;
+    const auto end_failed_step = [&]() -> HierarchicalResult& {
       result.steps.push_back(record);
+      observer.on_step_end(k, perceiver.perceive(), false);
+      return result;
+    };
+
+    // Attempts: the first plan, then one per micro repair.
+    std::optional<Divergence> divergence;  // why the last attempt did not finish the step
+    bool step_done = false;
+    bool replan_macro = false;
+    std::string macro_detail;
+    for (std::size_t attempt = 0; !step_done; ++attempt) {
+      if (attempt > 0) {
+        if (attempt > options_.max_micro_repairs) {
+          result.reason = divergence->reason.empty() ? divergence->text() : divergence->reason;
+          if (options_.max_micro_repairs > 0)
+            result.reason += " (after " + std::to_string(options_.max_micro_repairs) + " micro repairs)";
+          return end_failed_step();
+        }
+      }
+      const PredicateSet perceived = perceiver.perceive();
+      const pddl::Problem problem =
+          builder_.build(*action, perceived, "micro-" + macro_step.action, &layout);
+      const std::string suffix = attempt == 0 ? "" : ".repair" + std::to_string(attempt);
+      if (dir) pddl::write_text_file_atomically(*dir / (step_name + suffix + ".pddl"), pddl::write_problem(problem));
+      const PlanResult micro_plan = micro_planner_.solve(micro_domain, problem);
+      record.planning_s += micro_plan.wall_time_s;
+      if (attempt > 0) {
+        RepairRecord repair{RepairRecord::Level::Micro, k, *divergence, micro_plan.solved(), ""};
+        result.repairs.push_back(repair);
+        observer.on_repair(repair);
+      }
+      if (!micro_plan.solved()) {
+        result.reason =
+            "no micro plan: " + std::string(to_string(micro_plan.status)) + " " + micro_plan.message;
+        // Which of the step's own preconditions perception contradicts.
+        const PredicateSet now = world.completed(perceived);
+        std::vector<pddl::Atom> contradicted;
+        for (const pddl::Atom& atom : builder_.grounded_preconditions(*action))
+          if (!now.count(atom)) contradicted.push_back(atom);
+        if (!contradicted.empty()) {
+          macro_detail = "no longer holds: " + atoms_text(contradicted, 12);
+          result.reason += " (" + macro_detail + ")";
+        }
+        replan_macro = options_.max_macro_replans > 0;
+        break;
+      }
+      record.micro_plan = micro_plan.steps;
+      observer.on_micro_plan(k, micro_plan.steps, micro_plan.wall_time_s);
+      if (dir) {
+        std::string text;
+        for (const pddl::PlanStep& step : micro_plan.steps) text += step.text() + "\n";
+        pddl::write_text_file_atomically(*dir / (step_name + suffix + ".plan"), text);
+      }
+      divergence.reset();
+      const pddl::PlanValidator expected_model(micro_domain, problem);
+      for (std::size_t m = 0; m < micro_plan.steps.size() && !divergence; ++m) {
+        const pddl::PlanStep& micro_step = micro_plan.steps[m];
+        SkillContext context;
+        context.previous = previous_micro;
+        if (m + 1 < micro_plan.steps.size()) context.next = micro_plan.steps[m + 1];
+        observer.on_micro_action(k, micro_step);
+        const SkillResult done = executor.execute_in_context(micro_step, context);
+        observer.on_micro_action_done(k, micro_step, done);
+        previous_micro = micro_step;
+        if (done.success) record.executed.push_back(micro_step);
+        if (!done.success && !options_.monitor) {
+          result.failed_micro_action = micro_step;
+          result.reason = done.reason;
+          return end_failed_step();
+        }
+        if (!options_.monitor) continue;
+        // Monitoring: what the plan expected after this action against what is perceived.
+        const PredicateSet observed_raw = perceiver.perceive();
+        const pddl::Problem now = builder_.build(*action, observed_raw, "micro-" + macro_step.action, &layout);
+        const std::vector<pddl::PlanStep> prefix(micro_plan.steps.begin(), micro_plan.steps.begin() + m + 1);
+        const std::vector<pddl::PlanStep> rest(micro_plan.steps.begin() + m + 1, micro_plan.steps.end());
+        const pddl::PlanValidation still = pddl::PlanValidator(micro_domain, now).validate(rest);
+        if (done.success && still.valid) continue;
+        Divergence d;
+        d.step = k;
+        d.micro_action = micro_step;
+        const std::vector<pddl::Atom> expected_state = expected_model.validate(prefix).final_state;
+        const std::set<pddl::Atom> expected(expected_state.begin(), expected_state.end());
+        const std::set<pddl::Atom> observed(now.init.begin(), now.init.end());
+        for (const pddl::Atom& atom : expected)
+          if (!observed.count(atom)) d.expected_not_observed.push_back(atom);
+        for (const pddl::Atom& atom : observed)
+          if (!expected.count(atom)) d.observed_not_expected.push_back(atom);
+        d.reason = !done.success ? done.reason : "the rest of the plan fails: " + still.message;
+        if (!done.success) result.failed_micro_action = micro_step;
+        divergence = d;
+      }
+      if (divergence) continue;
+      const PredicateSet after = world.completed(perceiver.perceive());
+      std::vector<pddl::Atom> unmet;
+      for (const pddl::Atom& atom : record.micro_goal)
+        if (!after.count(atom)) unmet.push_back(atom);
+      if (unmet.empty()) {
+        step_done = true;
+        break;
+      }
+      Divergence d;
+      d.step = k;
+      d.expected_not_observed = unmet;
+      d.reason = "effect " + to_string(unmet.front()) + " does not hold after the micro plan";
+      if (!options_.monitor) {
+        result.reason = d.reason;
+        return end_failed_step();
+      }
+      divergence = d;
+    }
+    if (step_done) {
+      result.steps.push_back(record);
+      observer.on_step_end(k, perceiver.perceive(), true);
+      continue;
+    }
+    // Macro repair: plan again from the current symbolic state.
+    end_failed_step();
+    if (!replan_macro || macro_replans >= options_.max_macro_replans) return result;
+    ++macro_replans;
+    const std::vector<pddl::PlanStep> done(result.macro_plan.begin(), result.macro_plan.begin() + k);
+    std::vector<pddl::Atom> state = progressed_state(macro.domain, macro.problem, done);
+    // Drop what perception contradicts: the step's precondition atoms whose grounding fails.
+    const PredicateSet now = world.completed(perceiver.perceive());
+    bool contradicted = false;
+    state.erase(std::remove_if(state.begin(), state.end(),
+                               [&](const pddl::Atom& atom) {
+                                 std::vector<pddl::Atom> grounded;
+                                 try {
+                                   grounded = builder_.ground(atom);
+                                 } catch (const InputError&) {
+                                   return false;  // names nothing perception can check
+                                 }
+                                 for (const pddl::Atom& g : grounded)
+                                   if (!now.count(g)) {
+                                     contradicted = true;
+                                     return true;
+                                   }
+                                 return false;
+                               }),
+                state.end());
+    RepairRecord repair;
+    repair.level = RepairRecord::Level::Macro;
+    repair.step = k;
+    repair.cause.step = k;
+    repair.cause.reason = result.reason;
+    repair.detail = macro_detail;
+    if (!contradicted) {
+      // Everything the step needs holds, yet its micro problem has no plan: choose another unit.
+      macro_domain.actions.erase(action);
+      repair.detail += (repair.detail.empty() ? "" : "; ") + std::string("operator ") + macro_step.action + " left out";
+    }
+    pddl::Problem replanned = macro.problem;
+    replanned.init = state;
+    const PlanResult again = macro_planner_.solve(macro_domain, replanned);
+    result.macro_planning_s += again.wall_time_s;
+    repair.replanned = again.solved();
+    result.repairs.push_back(repair);
+    observer.on_repair(repair);
+    if (!again.solved()) {
+      result.reason += "; macro re-plan from the current state: " + std::string(to_string(again.status)) +
+                       (again.message.empty() ? "" : " " + again.message);
       return result;
     }
-    record.micro_plan = micro_plan.steps;
-    result.steps.push_back(record);
-    if (dir) {
-      std::string text;
-      for (const pddl::PlanStep& step : micro_plan.steps) text += step.text() + "\n";
-      pddl::write_text_file_atomically(
-          *dir / ("step_" + std::to_string(k + 1) + "_" + macro_step.action + ".plan"), text);
-    }
-    for (std::size_t m = 0; m < micro_plan.steps.size(); ++m) {
-      const pddl::PlanStep& micro_step = micro_plan.steps[m];
-      SkillContext context;
-      context.previous = previous_micro;
-      if (m + 1 < micro_plan.steps.size()) context.next = micro_plan.steps[m + 1];
-      const SkillResult done = executor.execute_in_context(micro_step, context);
-      previous_micro = micro_step;
-      if (!done.success) {
-        result.failed_micro_action = micro_step;
-        result.reason = done.reason;
-        return result;
-      }
-    }
-    const PredicateSet after = builder_.instances().world().completed(perceiver.perceive());
-    for (const pddl::Atom& atom : record.micro_goal) {
-      if (!after.count(atom)) {
-        result.reason = "effect " + to_string(atom) + " does not hold after the micro plan";
-        return result;
-      }
-    }
+    result.macro_plan.resize(k);
+    result.macro_plan.insert(result.macro_plan.end(), again.steps.begin(), again.steps.end());
+    result.steps.pop_back();  // the step is attempted again under the new plan
+    observer.on_macro_plan(again.steps, again.wall_time_s, k);
+    --k;  // the loop's ++k brings it back to position k
   }
   result.failed_step.reset();
   result.failed_macro_action.clear();
+  result.failed_micro_action.reset();
+  result.reason.clear();
   result.success = true;
   return result;
 }

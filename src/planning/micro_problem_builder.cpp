@@ -1,6 +1,8 @@
 // MicroProblemBuilder: macro step effects grounded into a micro problem.
 #include "foon/planning/micro_problem_builder.hpp"
 
+#include "foon/error.hpp"
+
 #include <map>
 #include <set>
 #include <utility>
@@ -10,41 +12,62 @@ namespace foon {
 MicroProblemBuilder::MicroProblemBuilder(pddl::Domain micro_domain, InstanceMap instances)
     : domain_(std::move(micro_domain)), instances_(std::move(instances)) {}
 
+std::vector<pddl::Atom> MicroProblemBuilder::ground(const pddl::Atom& atom) const {
+  const std::vector<std::string>& a = atom.args;
+  if (atom.predicate == "under" || a.empty()) return {};
+  if (a.size() == 2 && (a[0] == "air" || a[1] == "air")) return {};
+  if (atom.predicate == "on" && a.size() == 2) {
+    if (a[0] == "table") return {{"on-table", {instances_.resolve(a[1])}}};
+    return {{"on", {instances_.resolve(a[0]), instances_.resolve(a[1])}}};
+  }
+  if (atom.predicate == "in" && a.size() == 2) {
+    if (instances_.is_ingredient(a[1]) && instances_.candidates(a[1]).empty())
+      return {{"in", {instances_.resolve(a[0], a[1]), a[1]}}};
+    if (!instances_.candidates(a[1]).empty()) {
+      const std::string container = instances_.resolve(a[0]);
+      const std::string thing = instances_.resolve(a[1]);
+      const MicroItem* item = instances_.world().find_item(container);
+      return {{item && item->board ? "on" : "in", {container, thing}}};
+    }
+    return {{"is-mixed", {instances_.resolve(a[0])}}};
+  }
+  if (a.size() == 1) {
+    for (const pddl::PredicateSchema& p : domain_.predicates)
+      if (p.name == atom.predicate) return {{atom.predicate, {instances_.resolve(a[0])}}};
+  }
+  return {};
+}
+
 std::vector<pddl::Atom> MicroProblemBuilder::micro_goal(const pddl::Action& macro_step) const {
-  std::set<std::string> micro_predicates;
-  for (const pddl::PredicateSchema& p : domain_.predicates) micro_predicates.insert(p.name);
   std::set<pddl::Atom> goal;
-  for (const pddl::Atom& atom : macro_step.add) {
-    const std::vector<std::string>& a = atom.args;
-    if (atom.predicate == "under" || a.empty()) continue;
-    if (a.size() == 2 && (a[0] == "air" || a[1] == "air")) continue;
-    if (atom.predicate == "on" && a.size() == 2) {
-      if (a[0] == "table") {
-        goal.insert({"on-table", {instances_.resolve(a[1])}});
-      } else {
-        goal.insert({"on", {instances_.resolve(a[0]), instances_.resolve(a[1])}});
+  for (const pddl::Atom& atom : macro_step.add)
+    for (pddl::Atom& grounded : ground(atom)) goal.insert(std::move(grounded));
+  return {goal.begin(), goal.end()};
+}
+
+std::vector<pddl::Atom> MicroProblemBuilder::grounded_preconditions(const pddl::Action& macro_step) const {
+  std::set<pddl::Atom> atoms;
+  std::vector<const pddl::Condition*> open{&macro_step.precondition};
+  while (!open.empty()) {
+    const pddl::Condition* c = open.back();
+    open.pop_back();
+    if (c->kind == pddl::Condition::Kind::And) {
+      for (const pddl::Condition& child : c->children) open.push_back(&child);
+    } else if (c->kind == pddl::Condition::Kind::Atom) {
+      try {
+        for (pddl::Atom& grounded : ground(c->atom)) atoms.insert(std::move(grounded));
+      } catch (const InputError&) {
+        // names no instance (e.g. a product not made yet): nothing to perceive
       }
-    } else if (atom.predicate == "in" && a.size() == 2) {
-      if (instances_.is_ingredient(a[1]) && instances_.candidates(a[1]).empty()) {
-        goal.insert({"in", {instances_.resolve(a[0], a[1]), a[1]}});
-      } else if (!instances_.candidates(a[1]).empty()) {
-        const std::string container = instances_.resolve(a[0]);
-        const std::string thing = instances_.resolve(a[1]);
-        const MicroItem* item = instances_.world().find_item(container);
-        goal.insert({item && item->board ? "on" : "in", {container, thing}});
-      } else {
-        goal.insert({"is-mixed", {instances_.resolve(a[0])}});
-      }
-    } else if (a.size() == 1 && micro_predicates.count(atom.predicate)) {
-      goal.insert({atom.predicate, {instances_.resolve(a[0])}});
     }
   }
-  return {goal.begin(), goal.end()};
+  return {atoms.begin(), atoms.end()};
 }
 
 pddl::Problem MicroProblemBuilder::build(const pddl::Action& macro_step,
                                          const PredicateSet& perceived,
-                                         const std::string& problem_name) const {
+                                         const std::string& problem_name,
+                                         const PredicateSet* layout) const {
   pddl::Problem problem;
   problem.name = problem_name;
   problem.domain_name = domain_.name;
@@ -74,15 +97,32 @@ pddl::Problem MicroProblemBuilder::build(const pddl::Action& macro_step,
   // knocked onto an occupied cell leaves no free cell to put back into).
   std::set<std::string> cells;
   for (const MicroCell& c : instances_.world().cells) cells.insert(c.name);
-  std::map<std::string, int> items_on;
+  const auto items_per_cell = [&](const auto& atoms) {
+    std::map<std::string, int> count;
+    for (const pddl::Atom& atom : atoms)
+      if (atom.predicate == "on" && atom.args.size() == 2 && cells.count(atom.args[0]) &&
+          instances_.world().find_item(atom.args[1]))
+        ++count[atom.args[0]];
+    return count;
+  };
+  std::map<std::string, int> items_on_now = items_per_cell(init);
+  std::set<std::string> on_a_cell_now;
   for (const pddl::Atom& atom : init)
-    if (atom.predicate == "on" && atom.args.size() == 2 && cells.count(atom.args[0]) &&
-        instances_.world().find_item(atom.args[1]))
-      ++items_on[atom.args[0]];
-  for (const pddl::Atom& atom : init)
-    if (atom.predicate == "on" && atom.args.size() == 2 && cells.count(atom.args[0]) &&
-        instances_.world().find_item(atom.args[1]) && !named.count(atom.args[1]) && items_on[atom.args[0]] == 1)
+    if (atom.predicate == "on" && atom.args.size() == 2 && cells.count(atom.args[0])) on_a_cell_now.insert(atom.args[1]);
+  const PredicateSet& before = layout ? *layout : perceived;
+  std::map<std::string, int> items_on_before = items_per_cell(before);
+  for (const pddl::Atom& atom : before) {
+    if (atom.predicate != "on" || atom.args.size() != 2 || !cells.count(atom.args[0]) ||
+        !instances_.world().find_item(atom.args[1]) || named.count(atom.args[1]) ||
+        items_on_before[atom.args[0]] != 1)
+      continue;
+    // Now: the item stands there alone, or the cell is free and the item is
+    // on no cell (held, or on something): it goes back. An item that lies on
+    // another cell now (knocked there) stays where it is.
+    const int now = items_on_now[atom.args[0]];
+    if ((now == 1 && init.count(atom)) || (now == 0 && !on_a_cell_now.count(atom.args[1])))
       goal.push_back(pddl::Condition::make_atom(atom));
+  }
   problem.goal = pddl::Condition::make_and(std::move(goal));
   return problem;
 }

@@ -6,40 +6,22 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <algorithm>
 #include <filesystem>
+#include <functional>
 
 #include "foon/exec/symbolic_world.hpp"
 #include "foon/graph/foon_reader.hpp"
+#include "drinks_world.hpp"
 #include "micro_test_support.hpp"
 
 namespace foon {
 namespace {
 
-const std::string kData = std::string(FOON_TEST_DATA_DIR) + "/planning/universal/";
+using test::Drinks;
+using test::drinks;
+using test::kData;
 
-struct Drinks {
-  MicroWorld world;
-  PredicateSet state;
-};
-
-Drinks drinks() {
-  Drinks d;
-  d.world.cells = {{"cell_0_0", SizeClass::Small},
-                   {"cell_0_1", SizeClass::Small},
-                   {"cell_0_2", SizeClass::Small}};
-  d.world.items = {test::item("glass", "glass", SizeClass::Small, {}, true),
-                   test::item("jug_water", "jug", SizeClass::Small, {"water"}),
-                   test::item("cup_syrup", "cup", SizeClass::Small, {"syrup"})};
-  d.state = {{"in", {"hand", "air"}},        {"is-upright", {"glass"}},
-             {"is-upright", {"jug_water"}},  {"is-upright", {"cup_syrup"}},
-             {"in", {"glass", "air"}},       {"in", {"jug_water", "water"}},
-             {"in", {"cup_syrup", "syrup"}}, {"on", {"glass", "air"}},
-             {"on", {"jug_water", "air"}},   {"on", {"cup_syrup", "air"}}};
-  test::rest(d.state, "cell_0_0", "glass");
-  test::rest(d.state, "cell_0_1", "jug_water");
-  test::rest(d.state, "cell_0_2", "cup_syrup");
-  return d;
-}
 
 /// Refuses every action with the given name.
 class RefusingExecutor : public SkillExecutor {
@@ -118,9 +100,108 @@ TEST(HierarchicalPlanner, ReportsFailingMacroStepMicroActionAndReason) {
   EXPECT_EQ(*result.failed_step, 0u);
   ASSERT_TRUE(result.failed_micro_action.has_value());
   EXPECT_EQ(result.failed_micro_action->text(), "(pour jug_water glass water)");
-  EXPECT_EQ(result.reason, "gripper slipped");
+  // Each refusal is re-planned from the perceived state, up to the bound.
+  EXPECT_EQ(result.reason, "gripper slipped (after 3 micro repairs)");
+  ASSERT_EQ(result.repairs.size(), 3u);
+  for (const RepairRecord& repair : result.repairs) {
+    EXPECT_EQ(repair.level, RepairRecord::Level::Micro);
+    EXPECT_TRUE(repair.replanned);
+    EXPECT_EQ(repair.cause.reason, "gripper slipped");
+  }
   EXPECT_NE(result.failure_text().find("macro step 1 (" + result.macro_plan[0].action + ")"),
             std::string::npos);
+
+  // Without repairs the first refusal ends the run.
+  HierarchicalPlannerOptions open_loop;
+  open_loop.max_micro_repairs = 0;
+  open_loop.max_macro_replans = 0;
+  const HierarchicalPlanner no_repair(planner, planner, MicroProblemBuilder(test::micro_domain(), map), open_loop);
+  SymbolicWorld fresh(test::micro_domain(), d.world, d.state);
+  RefusingExecutor refusing_fresh(fresh, "pour");
+  const HierarchicalResult once = no_repair.run(macro, fresh, refusing_fresh);
+  EXPECT_EQ(once.reason, "gripper slipped");
+  EXPECT_TRUE(once.repairs.empty());
+}
+
+/// Before the n-th action (1-based) it executes, changes the world by `disturb`.
+class DisturbingExecutor : public SkillExecutor {
+ public:
+  DisturbingExecutor(SymbolicWorld& world, std::size_t n, std::function<void(SymbolicWorld&)> disturb)
+      : world_(world), n_(n), disturb_(std::move(disturb)) {}
+  SkillResult execute(const pddl::PlanStep& action) override {
+    if (++count_ == n_) disturb_(world_);
+    return world_.execute(action);
+  }
+
+ private:
+  SymbolicWorld& world_;
+  std::size_t n_;
+  std::size_t count_ = 0;
+  std::function<void(SymbolicWorld&)> disturb_;
+};
+
+TEST(HierarchicalPlanner, ASlipBeforeThePourIsSeenAndTheStepIsPlannedAgain) {
+  test::DrinksTable table;
+  // Action 2 is the pour: the jug drops from the hand onto the free cell first.
+  DisturbingExecutor slipping(table.world, 2, [](SymbolicWorld& w) {
+    w.disturb({{"in", {"hand", "jug_water"}}, {"under", {"jug_water", "hand"}}, {"on", {"cell_0_3", "air"}}},
+              {{"in", {"hand", "air"}}, {"on", {"cell_0_3", "jug_water"}}, {"under", {"jug_water", "cell_0_3"}}});
+  });
+  const HierarchicalResult result = table.run(slipping);
+  ASSERT_TRUE(result.success) << result.failure_text();
+  ASSERT_EQ(result.repairs.size(), 1u);
+  const RepairRecord& repair = result.repairs[0];
+  EXPECT_EQ(repair.level, RepairRecord::Level::Micro);
+  EXPECT_TRUE(repair.replanned);
+  ASSERT_TRUE(repair.cause.micro_action.has_value());
+  EXPECT_EQ(repair.cause.micro_action->action, "pour");
+  // The divergence as data: what the plan expected after the pour, what is seen.
+  const auto has = [](const std::vector<pddl::Atom>& atoms, const pddl::Atom& atom) {
+    return std::find(atoms.begin(), atoms.end(), atom) != atoms.end();
+  };
+  EXPECT_TRUE(has(repair.cause.expected_not_observed, {"in", {"glass", "water"}}));
+  EXPECT_TRUE(has(repair.cause.expected_not_observed, {"in", {"hand", "jug_water"}}));
+  EXPECT_TRUE(has(repair.cause.observed_not_expected, {"in", {"hand", "air"}}));
+  EXPECT_TRUE(has(repair.cause.observed_not_expected, {"on", {"cell_0_3", "jug_water"}}));
+  EXPECT_NE(repair.cause.text().find("after (pour jug_water glass water)"), std::string::npos)
+      << repair.cause.text();
+  // The repaired plan picked the jug up again from where it fell and poured.
+  const PredicateSet& state = table.world.state();
+  EXPECT_TRUE(state.count({"in", {"glass", "water"}}));
+  EXPECT_TRUE(state.count({"in", {"glass", "syrup"}}));
+  EXPECT_TRUE(state.count({"on-table", {"jug_water"}}));
+  EXPECT_TRUE(state.count({"in", {"hand", "air"}}));
+}
+
+TEST(HierarchicalPlanner, AKnockThatTheRestOfThePlanDoesNotNeedIsNotRepaired) {
+  test::DrinksTable table;
+  // Before the pour, the syrup cup (not used by the step) is pushed to the free cell.
+  DisturbingExecutor knocking(table.world, 2, [](SymbolicWorld& w) {
+    w.disturb({{"on", {"cell_0_2", "cup_syrup"}}, {"under", {"cup_syrup", "cell_0_2"}}, {"on", {"cell_0_3", "air"}}},
+              {{"on", {"cell_0_2", "air"}}, {"on", {"cell_0_3", "cup_syrup"}}, {"under", {"cup_syrup", "cell_0_3"}}});
+  });
+  const HierarchicalResult result = table.run(knocking);
+  ASSERT_TRUE(result.success) << result.failure_text();
+  EXPECT_TRUE(result.repairs.empty());
+  EXPECT_TRUE(table.world.state().count({"in", {"glass", "water"}}));
+}
+
+TEST(HierarchicalPlanner, ASpilledIngredientEndsTheRunWithAReportNamingIt) {
+  test::DrinksTable table;
+  // During the first step the syrup cup falls over and its syrup is gone.
+  DisturbingExecutor tipping(table.world, 2, [](SymbolicWorld& w) {
+    w.disturb({{"is-upright", {"cup_syrup"}}, {"in", {"cup_syrup", "syrup"}}, {"under", {"syrup", "cup_syrup"}}}, {});
+  });
+  const HierarchicalResult result = table.run(tipping);
+  ASSERT_FALSE(result.success);
+  ASSERT_TRUE(result.failed_step.has_value());
+  EXPECT_EQ(*result.failed_step, 1u);
+  EXPECT_NE(result.reason.find("no longer holds: (in cup_syrup syrup)"), std::string::npos) << result.reason;
+  EXPECT_NE(result.reason.find("macro re-plan from the current state: unsolvable"), std::string::npos)
+      << result.reason;
+  ASSERT_FALSE(result.repairs.empty());
+  EXPECT_EQ(result.repairs.back().level, RepairRecord::Level::Macro);
+  EXPECT_FALSE(result.repairs.back().replanned);
 }
 
 TEST(HierarchicalPlanner, MissingIngredientMakesGoalUnreachable) {

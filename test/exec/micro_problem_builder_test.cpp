@@ -97,6 +97,39 @@ TEST(MicroProblemBuilder, WhatTheStepOnlyUsesGoesBackToItsCell) {
         << to_string(c.atom);
 }
 
+// A repair re-plans a step mid-way: the put-back goals come from the layout
+// when the step began, not from where things are now.
+TEST(MicroProblemBuilder, ARepairPutsBackFromTheStepsFirstLayout) {
+  MicroWorld world = kitchen();
+  world.cells.push_back({"cell_0_1", SizeClass::Small});
+  const MicroProblemBuilder builder(test::micro_domain(), InstanceMap(world));
+  pddl::Action pour;
+  pour.name = "pour_ice";
+  pour.add = {{"in", {"mixing_bowl", "ice"}}};
+  const PredicateSet layout{{"in", {"hand", "air"}},
+                            {"on", {"cell_0_0", "cup_ice"}},
+                            {"on", {"cell_1_0", "mixing_bowl"}},
+                            {"in", {"cup_ice", "ice"}}};
+  const auto goal_of = [&](const PredicateSet& now) {
+    std::vector<pddl::Atom> goal;
+    for (const pddl::Condition& c : builder.build(pour, now, "p", &layout).goal.children) goal.push_back(c.atom);
+    return goal;
+  };
+  const auto has = [](const std::vector<pddl::Atom>& goal, const pddl::Atom& a) {
+    return std::find(goal.begin(), goal.end(), a) != goal.end();
+  };
+  // The cup is in the hand now: it still goes back to cell_0_0.
+  const PredicateSet holding{{"in", {"hand", "cup_ice"}}, {"on", {"cell_1_0", "mixing_bowl"}}, {"in", {"cup_ice", "ice"}}};
+  EXPECT_TRUE(has(goal_of(holding), {"on", {"cell_0_0", "cup_ice"}}));
+  // Without the layout, a held cup has no cell to go back to.
+  for (const pddl::Condition& c : builder.build(pour, holding, "p").goal.children)
+    EXPECT_FALSE(c.atom.predicate == "on" && c.atom.args[1] == "cup_ice") << to_string(c.atom);
+  // The cup was knocked onto cell_0_1: it is left there.
+  const PredicateSet knocked{{"in", {"hand", "air"}}, {"on", {"cell_0_1", "cup_ice"}},
+                             {"on", {"cell_1_0", "mixing_bowl"}}, {"in", {"cup_ice", "ice"}}};
+  for (const pddl::Atom& atom : goal_of(knocked)) EXPECT_NE(atom.predicate == "on" ? atom.args[1] : "", "cup_ice");
+}
+
 // pick-from-object adds (clutter-free B) for whatever B it unstacks from, so
 // perception must derive it for every item, not only boards (else a Bullet
 // trial's effect check fails right after unstacking an obstacle from a glass).

@@ -33,6 +33,11 @@ class SymbolicWorld : public Perceiver, public SkillExecutor {
   PredicateSet perceive() override { return state_; }
   SkillResult execute(const pddl::PlanStep& action) override;
 
+  /// The world changes by itself (a fault, a person): `removed` atoms go,
+  /// `added` atoms come, and the helper atoms (on-table, clutter-free) are
+  /// derived again. Not an action: history() does not change.
+  void disturb(const std::vector<pddl::Atom>& removed, const std::vector<pddl::Atom>& added);
+
   const PredicateSet& state() const { return state_; }
   const MicroWorld& world() const { return world_; }
   /// Every action executed successfully so far, in order.

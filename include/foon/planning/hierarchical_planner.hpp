@@ -1,15 +1,40 @@
-// foon::HierarchicalPlanner: two-level planning and execution (issue 5).
+// foon::HierarchicalPlanner: two-level planning and execution with
+// closed-loop monitoring and two-level repair (issues 5 and 8).
 //
 // Macro level: a MacroTranslation (usually of a universal FOON, see
 // scene_macro_problem()) is solved by the macro Planner. Micro level: for each
 // macro step in order: perceive -> MicroProblemBuilder::build -> the micro
-// Planner -> execute every micro action with the SkillExecutor -> perceive
+// Planner -> execute the micro actions with the SkillExecutor -> perceive
 // again and check that the step's grounded effects (micro_goal()) hold in the
 // perceived atoms completed with the MicroWorld's static and helper atoms
-// (MicroWorld::completed, as the micro problem's :init is) ->
-// next step. The first failure ends the run; the result says which macro step,
-// which micro action (if any) and why. Outcomes are values; the InstanceMap
-// may throw foon::InputError for a scene that does not fit the recipe.
+// (MicroWorld::completed, as the micro problem's :init is) -> next step.
+//
+// Monitoring (options.monitor): after every micro action the world is
+// perceived and the rest of the micro plan is replayed (pddl::PlanValidator)
+// from the perceived state. When the action failed, or the rest of the plan no
+// longer applies or no longer reaches the step's goal, that is a Divergence:
+// the atoms the plan expected after the action and does not see, and those it
+// sees and did not expect (the plan's own model of the action's effects
+// compared with perception).
+//
+// Repair: on a divergence, or when the effects do not hold at the end of a
+// step, the step's micro problem is built again from the perceived state and
+// planned again (the macro plan stands), at most options.max_micro_repairs
+// times per macro step. When the micro problem has no plan, the step's own
+// macro preconditions are grounded (as the goal is) and checked against
+// perception; the macro level is then planned again from the current symbolic
+// state: the macro init progressed by the steps done, minus the grounded
+// preconditions perception contradicts, and minus the failing operator when
+// all its preconditions still hold (so another unit is chosen), at most
+// options.max_macro_replans times per run. A repair that cannot be made (e.g.
+// a spilled ingredient: no macro plan from the current state) ends the run
+// with a report naming what no longer holds. Every repair is a RepairRecord
+// in the result.
+//
+// The first failure that cannot be repaired ends the run; the result says
+// which macro step, which micro action (if any) and why. Outcomes are values;
+// the InstanceMap may throw foon::InputError for a scene that does not fit
+// the recipe.
 //
 // scene_macro_problem(): merge every recipe into one universal FOON
 // (foon::merge_universal), translate it, take the goal of the recipe named by
@@ -46,8 +71,95 @@ struct MacroStepRecord {
   std::size_t index = 0;               ///< 0-based position in the macro plan
   std::string macro_action;            ///< "pour_vodka_0"
   std::vector<pddl::Atom> micro_goal;  ///< grounded effects checked after execution
-  std::vector<pddl::PlanStep> micro_plan;
+  std::vector<pddl::PlanStep> micro_plan;  ///< the micro plan last in force (after repairs, the last one)
+  std::vector<pddl::PlanStep> executed;    ///< the micro actions that succeeded, in order, over all attempts
   double planning_s = 0.0;
+};
+
+/// What monitoring saw differ from what the micro plan expected.
+struct Divergence {
+  std::size_t step = 0;                          ///< 0-based macro step
+  std::optional<pddl::PlanStep> micro_action;    ///< after which it was seen (none: end of step)
+  std::vector<pddl::Atom> expected_not_observed;  ///< the plan expected them, perception lacks them
+  std::vector<pddl::Atom> observed_not_expected;  ///< perceived, the plan expected them not to hold
+  std::string reason;  ///< the skill's failure reason, or why the rest of the plan fails
+  /// "after (pick-from-cell cup cell_0_1): expected (in hand cup), observed (in hand air): REASON"
+  std::string text() const;
+};
+
+/// One repair made (or attempted) during a run.
+struct RepairRecord {
+  enum class Level { Micro, Macro };
+  Level level = Level::Micro;
+  std::size_t step = 0;  ///< 0-based macro step (of the macro plan in force when it happened)
+  Divergence cause;
+  bool replanned = false;  ///< a new plan was found (the run went on with it)
+  std::string detail;      ///< e.g. the macro preconditions perception contradicts
+};
+
+/// Receives the run's progress (all calls default to nothing). Arguments are
+/// valid during the call only; steps are 0-based.
+class HierarchicalObserver {
+ public:
+  virtual ~HierarchicalObserver() = default;
+  /// A macro plan (the first, or a re-plan after a macro repair: `first_step`
+  /// is then the index in the run at which the new plan starts).
+  virtual void on_macro_plan(const std::vector<pddl::PlanStep>& plan, double planning_s,
+                             std::size_t first_step) {
+    (void)plan, (void)planning_s, (void)first_step;
+  }
+  /// A macro step begins (once per step, before its first micro plan).
+  virtual void on_step_start(std::size_t step, const pddl::PlanStep& macro_step,
+                             const PredicateSet& perceived) {
+    (void)step, (void)macro_step, (void)perceived;
+  }
+  /// A micro plan for the step (again after each micro repair).
+  virtual void on_micro_plan(std::size_t step, const std::vector<pddl::PlanStep>& plan,
+                             double planning_s) {
+    (void)step, (void)plan, (void)planning_s;
+  }
+  virtual void on_micro_action(std::size_t step, const pddl::PlanStep& action) { (void)step, (void)action; }
+  virtual void on_micro_action_done(std::size_t step, const pddl::PlanStep& action,
+                                    const SkillResult& result) {
+    (void)step, (void)action, (void)result;
+  }
+  virtual void on_repair(const RepairRecord& repair) { (void)repair; }
+  /// A macro step ends (success: its effects hold by perception).
+  virtual void on_step_end(std::size_t step, const PredicateSet& perceived, bool success) {
+    (void)step, (void)perceived, (void)success;
+  }
+};
+
+/// Passes every call on to several observers, in order (not owned).
+class HierarchicalObserverList : public HierarchicalObserver {
+ public:
+  void add(HierarchicalObserver* observer) {
+    if (observer) observers_.push_back(observer);
+  }
+  void on_macro_plan(const std::vector<pddl::PlanStep>& plan, double planning_s, std::size_t first_step) override {
+    for (auto* o : observers_) o->on_macro_plan(plan, planning_s, first_step);
+  }
+  void on_step_start(std::size_t step, const pddl::PlanStep& macro_step, const PredicateSet& perceived) override {
+    for (auto* o : observers_) o->on_step_start(step, macro_step, perceived);
+  }
+  void on_micro_plan(std::size_t step, const std::vector<pddl::PlanStep>& plan, double planning_s) override {
+    for (auto* o : observers_) o->on_micro_plan(step, plan, planning_s);
+  }
+  void on_micro_action(std::size_t step, const pddl::PlanStep& action) override {
+    for (auto* o : observers_) o->on_micro_action(step, action);
+  }
+  void on_micro_action_done(std::size_t step, const pddl::PlanStep& action, const SkillResult& result) override {
+    for (auto* o : observers_) o->on_micro_action_done(step, action, result);
+  }
+  void on_repair(const RepairRecord& repair) override {
+    for (auto* o : observers_) o->on_repair(repair);
+  }
+  void on_step_end(std::size_t step, const PredicateSet& perceived, bool success) override {
+    for (auto* o : observers_) o->on_step_end(step, perceived, success);
+  }
+
+ private:
+  std::vector<HierarchicalObserver*> observers_;
 };
 
 struct HierarchicalResult {
@@ -60,6 +172,9 @@ struct HierarchicalResult {
   std::string failed_macro_action;
   std::optional<pddl::PlanStep> failed_micro_action;
   std::string reason;
+  std::vector<RepairRecord> repairs;  ///< in order
+  /// Repairs whose re-plan was found.
+  std::size_t repaired() const;
   std::size_t micro_length() const;
   double micro_planning_s() const;
   /// "macro step 3 (pour_ice_1), micro action (pick-from-cell cup_ice cell_0_1): REASON"; "" on
@@ -72,6 +187,14 @@ struct HierarchicalPlannerOptions {
   /// and its plan as step_<k>_<macro action>.plan (k 1-based), with
   /// micro_domain.pddl, macro_domain.pddl and macro_problem.pddl.
   std::optional<std::filesystem::path> problem_directory;
+  /// Perceive after every micro action and check the rest of the plan (see above).
+  bool monitor = true;
+  /// Micro re-plans per macro step (0: a divergence ends the run).
+  std::size_t max_micro_repairs = 3;
+  /// Macro re-plans per run (0: a micro problem without a plan ends the run).
+  std::size_t max_macro_replans = 2;
+  /// Told of the run's progress; not owned, may be null.
+  HierarchicalObserver* observer = nullptr;
 };
 
 class HierarchicalPlanner {

@@ -42,9 +42,21 @@ class MicroProblemBuilder {
 
   /// The grounded goal atoms of a macro step (without (in hand air)), sorted, unique.
   std::vector<pddl::Atom> micro_goal(const pddl::Action& macro_step) const;
-  /// The micro problem of a macro step in the perceived state.
+  /// The macro step's positive precondition atoms (those of its conjunction)
+  /// grounded by the same rules, sorted, unique: what perception should show
+  /// before the step (used by repair to tell which no longer hold).
+  std::vector<pddl::Atom> grounded_preconditions(const pddl::Action& macro_step) const;
+  /// One macro atom in micro terms (see the rules above); empty when it has
+  /// none. Throws foon::InputError when a name cannot be resolved.
+  std::vector<pddl::Atom> ground(const pddl::Atom& macro_atom) const;
+  /// The micro problem of a macro step in the perceived state. `layout`: the
+  /// state the put-back goals are taken from (default: `perceived`); a repair
+  /// passes the state perceived when the step began; an item is then put
+  /// back only where no other item stands now, and not when it lies on
+  /// another cell now (knocked there: it is left where it lies).
   pddl::Problem build(const pddl::Action& macro_step, const PredicateSet& perceived,
-                      const std::string& problem_name = "micro-step") const;
+                      const std::string& problem_name = "micro-step",
+                      const PredicateSet* layout = nullptr) const;
 
   const pddl::Domain& domain() const { return domain_; }
   const InstanceMap& instances() const { return instances_; }

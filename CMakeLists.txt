@@ -9,6 +9,8 @@ option(FOON_BUILD_TESTS "Build the test suite" ON)
 option(FOON_BUILD_BENCHMARKS "Build the benchmarks in bench/" ON)
 option(FOON_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (CI)" OFF)
 option(FOON_INSTALL_FAST_DOWNWARD "Copy the project's Fast Downward set-up into the install prefix" OFF)
+# FOON_SANITIZE=address,undefined: sanitizers on every target (preset `asan`)
+include(${PROJECT_SOURCE_DIR}/cmake/Sanitizers.cmake)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
@@ -96,8 +98,9 @@ set(FOON_APPS foon_cli)
 if(EXISTS ${PROJECT_SOURCE_DIR}/apps/foon_exec/main.cpp AND FOON_HAVE_BULLET_TARGET)
   file(GLOB FOON_EXEC_APP_SOURCES CONFIGURE_DEPENDS apps/foon_exec/*.cpp)
   add_executable(foon_exec ${FOON_EXEC_APP_SOURCES})
+  pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # the report's snapshots and video frames
   target_link_libraries(foon_exec PRIVATE foon::foon foon::bullet CLI11::CLI11
-                        nlohmann_json::nlohmann_json foon_warnings)
+                        nlohmann_json::nlohmann_json PkgConfig::CAIRO foon_warnings)
   list(APPEND FOON_APPS foon_exec)
 endif()
 

@@ -23,6 +23,7 @@
 #include <string_view>
 #include <vector>
 
+#include "check_failure.hpp"
 #include "foon/error.hpp"
 #include "foon/pddl/grounder.hpp"
 #include "foon/pddl/parser.hpp"
@@ -31,10 +32,6 @@
 #include "foon/pddl/writer.hpp"
 
 namespace foon::fuzz {
-
-struct CheckFailure : std::logic_error {
-  using std::logic_error::logic_error;
-};
 
 /// How far an input got.
 struct CheckReport {

@@ -77,6 +77,19 @@ foon::FoonGraph read_graphs(const std::vector<std::string>& paths) {
   return foon::merge_universal(graphs);
 }
 
+/// The graph to plan from `paths`: bad input (exit 2) naming the files when no
+/// functional unit is left to plan (an empty file, only comments, or every unit
+/// malformed and left out).
+foon::FoonGraph read_plannable_graphs(const std::vector<std::string>& paths) {
+  foon::FoonGraph graph = read_graphs(paths);
+  if (!graph.units().empty()) return graph;
+  std::string names;
+  for (const auto& p : paths) names += (names.empty() ? "" : ", ") + p;
+  throw CliFailure{kExitBadInput,
+                   names + ": no functional unit to plan (the file is empty, holds only comments, or "
+                           "every unit was left out as malformed)"};
+}
+
 json counts_json(const foon::FoonGraph& g) {
   return json{{"functional_units", g.units().size()},
               {"object_nodes", g.objects().size()},
@@ -140,7 +153,7 @@ void ensure_directory(const fs::path& dir) {
 
 int run_pddl(const std::vector<std::string>& files, const std::string& out_dir,
              const std::string& goal_text) {
-  const auto translation = translate(read_graphs(files), goal_text);
+  const auto translation = translate(read_plannable_graphs(files), goal_text);
   const std::string domain = foon::pddl::write_domain(translation.domain);
   const std::string problem = foon::pddl::write_problem(translation.problem);
   ensure_directory(out_dir);
@@ -184,7 +197,7 @@ int run_plan(const PlanArgs& args) {
   if (!args.search.empty() && !args.alias.empty())
     throw CliFailure{kExitBadInput, "--search and --alias are mutually exclusive"};
   if (!(args.timeout_s > 0.0)) throw CliFailure{kExitBadInput, "--timeout must be > 0 seconds"};
-  const auto translation = translate(read_graphs(args.files), args.goal);
+  const auto translation = translate(read_plannable_graphs(args.files), args.goal);
 
   const auto backend = foon::parse_backend(args.backend);
   if (!backend) throw CliFailure{kExitBadInput, "--backend must be 'sas' or 'pddl', got '" + args.backend + "'"};
@@ -227,7 +240,7 @@ int run_plan(const PlanArgs& args) {
 
 int run_tree(const std::vector<std::string>& files, const std::string& goal_text,
              const std::string& kitchen_file, bool as_json) {
-  const foon::FoonGraph graph = read_graphs(files);
+  const foon::FoonGraph graph = read_plannable_graphs(files);
   const auto goal = parse_goal(goal_text);
   if (!goal) throw CliFailure{kExitBadInput, "--goal is required"};
   const std::vector<foon::ObjectNode> kitchen =

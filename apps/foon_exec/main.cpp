@@ -13,9 +13,37 @@
 //     symbolic world built from the scene, N times with randomized scenes
 //     (trial k uses seed S + k); see symbolic_mode.hpp for the JSON written.
 //
+//   foon_exec --recipe NAME [--symbolic] ... [--out DIR] [--quiet]
+//     Progress while trials run: on a terminal one status line rewritten in
+//     place (trial k/N, seed, macro step i/n and its action, the micro action,
+//     wall and, in Bullet, simulated time); otherwise (or with --verbose)
+//     plain lines per trial, macro step start and end and repair; --quiet
+//     prints only the summary table and errors. --out DIR records the run:
+//     DIR/results.json (the --json report) and per trial DIR/trial_<seed>/
+//     with trial.json, the macro and micro PDDL and plans, the atoms perceived
+//     before and after each macro step and, in Bullet, trajectory.csv (50 Hz),
+//     poses.csv (10 Hz) and scene_<k>_before/after.json (trial_recorder.hpp);
+//     a --shard run also writes DIR/results_shard_<I>_of_<N>.json.
+//     Files appear whole (written atomically; CSVs as .tmp until the trial
+//     ends); a DIR that cannot be created or written is exit code 3.
+//
+//   foon_exec --recipe NAME [--symbolic] ... [--report] [--video FILE.mp4]
+//     --report writes DIR/report.html (html_report.hpp) after the run, DIR
+//     being --out or, without it, ./<recipe>_run; --video (Bullet only)
+//     renders the first trial's recorded poses to FILE.mp4 with ffmpeg
+//     (run_video.hpp; ffmpeg missing or failing is exit code 3).
+//
+//   foon_exec --recipe NAME [--symbolic] ... [--inject KIND[:RATE]]...
+//     Injects faults (slip, knock, block, tip, perturb; rate per eligible
+//     action, default 0.1; see foon/exec/fault_injection.hpp), seeded by the
+//     trial's seed; the JSON counts "injected", "recoverable", "recovered"
+//     and "repairs" per trial and lists the faults; the summary adds a line.
+//
 //   foon_exec --recipe NAME [--symbolic] ... [--jobs J] [--shard I/N]
 //     --jobs J runs the trials in J worker processes (the same results as
-//     --jobs 1); --shard I/N runs only the trials k with k % N == I - 1 (for
+//     --jobs 1; the workers print no progress, the parent shows the trials
+//     done and running; with --out each worker writes its trial folders and
+//     the parent results.json); --shard I/N runs only the trials k with k % N == I - 1 (for
 //     batch schedulers; put the shards' --json files together with
 //     merge-results). Refused with --learn (the library carries state from
 //     trial to trial).
@@ -36,6 +64,7 @@
 
 #include <cstdint>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <regex>
@@ -43,16 +72,21 @@
 #include <vector>
 
 #include "foon/error.hpp"
+#include "foon/exec/fault_injection.hpp"
 #include "foon/pddl/writer.hpp"
 #include "foon/perceiver.hpp"
 #include "foon/sim/bullet_perceiver.hpp"
 #include "foon/sim/bullet_world.hpp"
 #include "foon/sim/scene.hpp"
 #include "foon/sim/scene_loader.hpp"
+#include "html_report.hpp"
 #include "merge_results.hpp"
+#include "run_video.hpp"
 #include "symbolic_mode.hpp"
 
 namespace {
+
+namespace fs = std::filesystem;
 
 constexpr int kExitOk = 0;
 constexpr int kExitBadInput = 2;
@@ -84,6 +118,12 @@ struct Options {
   std::string shard;                ///< --shard I/N; empty = every trial
   std::vector<int> trial_indices;   ///< --trial-indices (internal: the workers of --jobs)
   bool trial_indices_given = false;
+  std::string out;  ///< --out DIR; empty = none
+  bool quiet = false;
+  std::vector<std::string> inject;  ///< --inject KIND[:RATE], repeatable
+  bool report = false;              ///< --report
+  std::string video;                ///< --video FILE.mp4
+  bool worker = false;  ///< --worker (internal: a --jobs worker process)
   bool trial_options_given = false;  ///< --jobs or --shard given
   bool shard_given = false;
 };
@@ -155,6 +195,18 @@ int run_symbolic(const Options& o) {
   s.verbose = o.verbose;
   s.contexts_path = o.contexts;
   s.jobs = o.jobs;
+  s.out_directory = o.out;
+  // --report / --video need the recorded run: without --out it goes to ./<recipe>_run.
+  if (s.out_directory.empty() && (o.report || !o.video.empty()) && !o.worker)
+    s.out_directory = fs::path(o.recipe).stem().string() + "_run";
+  if (!o.video.empty() && o.symbolic)
+    throw ExecFailure{kExitBadInput, "--video needs the simulated robot (leave out --symbolic)"};
+  if (!o.video.empty() && fs::path(o.video).extension() != ".mp4")
+    throw ExecFailure{kExitBadInput, "--video " + o.video + ": expected a .mp4 file name"};
+  s.quiet = o.quiet;
+  s.worker = o.worker;
+  s.inject = o.inject;
+  for (const std::string& spec : o.inject) (void)foon::parse_fault_spec(spec);  // bad input before any trial
   if (o.jobs < 1) throw ExecFailure{kExitBadInput, "--jobs must be at least 1"};
   if (o.shard_given) {
     if (o.trial_indices_given)
@@ -168,7 +220,25 @@ int run_symbolic(const Options& o) {
   } else if (o.trial_indices_given) {
     s.trial_indices = o.trial_indices;
   }
-  return foon_exec::run_symbolic_mode(s);
+  const int code = foon_exec::run_symbolic_mode(s);
+  if (code != kExitOk && code != 1) return code;  // no recorded run to show
+  if (o.report) {
+    foon_exec::write_html_report(s.out_directory);
+    if (!o.quiet) std::cout << "report: " << (fs::path(s.out_directory) / "report.html").string() << "\n";
+  }
+  if (!o.video.empty()) {
+    try {
+      foon_exec::write_video(s.out_directory, s.seed, o.video);
+    } catch (const foon::InputError&) {
+      throw;
+    } catch (const foon::ParseError&) {
+      throw;
+    } catch (const foon::Error& e) {  // ffmpeg missing or failing
+      throw ExecFailure{kExitSystem, e.what()};
+    }
+    if (!o.quiet) std::cout << "video: " << o.video << "\n";
+  }
+  return code;
 }
 
 int run(const Options& o) {
@@ -178,6 +248,9 @@ int run(const Options& o) {
   if (!o.perceive) return run_symbolic(o);
   if (o.trial_options_given || o.trial_indices_given)
     throw ExecFailure{kExitBadInput, "--jobs and --shard run --recipe trials, not --perceive"};
+  if (!o.out.empty() || o.quiet || o.report || !o.video.empty() || !o.inject.empty())
+    throw ExecFailure{kExitBadInput,
+                      "--out, --quiet, --report, --video and --inject are for --recipe trials, not --perceive"};
   return run_perceive(o);
 }
 
@@ -220,6 +293,18 @@ int main(int argc, char** argv) {
                      "run only these trials (0-based, comma-separated; used by --jobs)")
           ->delimiter(',')
           ->group("");  // internal: not in --help
+  app.add_option("--out", o.out,
+                 "write the run's report, plans, perceived atoms (and in Bullet trajectories, poses and "
+                 "scenes) under DIR");
+  app.add_flag("--quiet", o.quiet, "print only the summary table and errors");
+  app.add_option("--inject", o.inject,
+                 "inject faults KIND[:RATE] (slip, knock, block, tip, perturb; rate per eligible action, "
+                 "default 0.1); may be repeated");
+  app.add_flag("--report", o.report,
+               "write DIR/report.html (DIR: --out, default ./<recipe>_run): graph, plans, plots, snapshots, replay");
+  app.add_option("--video", o.video,
+                 "Bullet: render the first trial to FILE.mp4 with ffmpeg (recorded under --out, default ./<recipe>_run)");
+  app.add_flag("--worker", o.worker, "internal: a --jobs worker process")->group("");
   CLI::App* merge = app.add_subcommand(
       "merge-results",
       "merge --json reports of one recipe, mode and partial setting (e.g. shards) and print the "

@@ -13,11 +13,16 @@
 //    "success_rate": number|null (null when there are no trials),
 //    "summary": {"execution", "trials", "successes", "success_percent",
 //                "micro_length_mean", "micro_length_std", "planning_s_mean",
-//                "sim_s_mean", "wall_s_mean", "demonstrations_mean"}}
+//                "sim_s_mean", "wall_s_mean", "demonstrations_mean",
+//                "faults_injected", "faults_recoverable", "faults_recovered", "repairs"}}
 //   TRIAL: {"seed", "success", "macro_length", "micro_length", "planning_s",
 //           "wall_s", "failure": str|null, "failed_step": int|null (1-based macro
 //           step), "failed_macro_action": str|null, "failure_reason": str|null,
-//           "left_out": [str]} and, on the simulated robot, "demonstrations",
+//           "left_out": [str], "repairs": int (re-plans made: micro and macro),
+//           "injected", "recoverable", "recovered": int (--inject faults: made,
+//           recoverable, got past), "faults": [{"kind", "step" (1-based),
+//           "action", "before", "description", "recoverable", "recovered"}]}
+//           and, on the simulated robot, "demonstrations",
 //           "exact_matches", "generalized_matches", "sim_s".
 // Wall-clock fields (planning_s, wall_s and the means over them) differ from
 // run to run; everything else is a function of the recipe, scene and seed.
@@ -87,6 +92,14 @@ inline std::optional<double> mean_of(const nlohmann::json& trials, const char* k
   return sum / static_cast<double>(trials.size());
 }
 
+/// Sum of the count `key` over `trials` (trials without it count 0).
+inline std::uint64_t sum_of(const nlohmann::json& trials, const char* key) {
+  std::uint64_t sum = 0;
+  for (const auto& t : trials)
+    if (t.contains(key) && t[key].is_number_unsigned()) sum += t[key].get<std::uint64_t>();
+  return sum;
+}
+
 inline nlohmann::json optional_json(const std::optional<double>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
 }
@@ -122,7 +135,11 @@ inline nlohmann::json summarize(const nlohmann::json& trials, bool partial, cons
       {"planning_s_mean", optional_json(mean_of(trials, "planning_s"))},
       {"sim_s_mean", optional_json(mean_of(trials, "sim_s"))},
       {"wall_s_mean", optional_json(mean_of(trials, "wall_s"))},
-      {"demonstrations_mean", optional_json(mean_of(trials, "demonstrations"))}};
+      {"demonstrations_mean", optional_json(mean_of(trials, "demonstrations"))},
+      {"faults_injected", sum_of(trials, "injected")},
+      {"faults_recoverable", sum_of(trials, "recoverable")},
+      {"faults_recovered", sum_of(trials, "recovered")},
+      {"repairs", sum_of(trials, "repairs")}};
 }
 
 /// A whole report (see the top of this file). `trials` must be in seed order.
@@ -201,6 +218,11 @@ inline void print_summary(std::ostream& out, const nlohmann::json& report) {
         detail::fixed(s["sim_s_mean"], 1), detail::fixed(s["wall_s_mean"], 3),
         detail::fixed(s["demonstrations_mean"], 1)}},
       "");
+  if (s.contains("faults_injected") && s["faults_injected"].get<std::uint64_t>() > 0)
+    out << "faults: " << s["faults_injected"].get<std::uint64_t>() << " injected, "
+        << s["faults_recoverable"].get<std::uint64_t>() << " recoverable, "
+        << s["faults_recovered"].get<std::uint64_t>() << " of those recovered; "
+        << s["repairs"].get<std::uint64_t>() << " repairs\n";
   std::vector<std::vector<std::string>> failed{{"seed", "macro step", "reason"}};
   for (const auto& t : trials) {
     if (t.at("success").get<bool>()) continue;

@@ -15,7 +15,9 @@
 #include "foon/pddl/writer.hpp"
 #include "foon/sim/scene_loader.hpp"
 #include "foon/sim/symbolic_trial.hpp"
+#include "progress.hpp"
 #include "report.hpp"
+#include "trial_recorder.hpp"
 #include "workers.hpp"
 
 namespace foon_exec {
@@ -78,6 +80,27 @@ nlohmann::json trial_entry(const foon::sim::SymbolicTrial& trial, const foon::Bu
     entry["failed_step"] = trial.steps.back().index + 1;
     entry["failed_macro_action"] = trial.steps.back().macro_action;
   }
+  std::size_t repairs = 0, recoverable = 0, recovered = 0;
+  for (const foon::RepairRecord& r : trial.repairs) repairs += r.replanned ? 1 : 0;
+  nlohmann::json faults = nlohmann::json::array();
+  for (std::size_t i = 0; i < trial.faults.size(); ++i) {
+    const foon::InjectedFault& f = trial.faults[i];
+    const bool got_past = i < trial.fault_recovered.size() && trial.fault_recovered[i];
+    recoverable += f.recoverable ? 1 : 0;
+    recovered += f.recoverable && got_past ? 1 : 0;
+    faults.push_back({{"kind", foon::to_string(f.kind)},
+                      {"step", f.step + 1},
+                      {"action", f.action},
+                      {"before", f.before_action},
+                      {"description", f.description},
+                      {"recoverable", f.recoverable},
+                      {"recovered", got_past}});
+  }
+  entry["repairs"] = repairs;
+  entry["injected"] = trial.faults.size();
+  entry["recoverable"] = recoverable;
+  entry["recovered"] = recovered;
+  entry["faults"] = faults;
   if (physical) {
     entry["demonstrations"] = physical->demonstrations;
     entry["exact_matches"] = physical->exact_matches;
@@ -94,10 +117,22 @@ std::string read_text(const fs::path& file) {
   return text.str();
 }
 
+/// Copies the PDDL problems and plans of a trial folder to `to` (--keep-pddl with --out).
+void copy_pddl_files(const fs::path& from, const fs::path& to) {
+  std::error_code ec;
+  fs::create_directories(to, ec);
+  if (ec) throw foon::IoError("cannot create " + to.string() + ": " + ec.message());
+  for (const auto& entry : fs::directory_iterator(from)) {
+    const std::string ext = entry.path().extension().string();
+    if (ext != ".pddl" && ext != ".plan") continue;
+    foon::pddl::write_text_file_atomically(to / entry.path().filename(), read_text(entry.path()));
+  }
+}
+
 /// The trials `indices` run by worker processes, at most options.jobs at a
 /// time; returns their JSON entries in the order of `indices`.
 nlohmann::json run_in_workers(const SymbolicModeOptions& options, const fs::path& root,
-                              const std::vector<int>& indices) {
+                              const std::vector<int>& indices, ProgressDisplay& display) {
   std::string exe = options.worker_executable;
   if (exe.empty()) {
     std::error_code ec;
@@ -114,7 +149,8 @@ nlohmann::json run_in_workers(const SymbolicModeOptions& options, const fs::path
                 "--trials", std::to_string(options.trials),
                 "--seed", std::to_string(options.seed),
                 "--trial-indices", std::to_string(k),
-                "--json", base.string() + ".json"};
+                "--json", base.string() + ".json",
+                "--worker", "--quiet"};
     if (!options.physics) job.argv.push_back("--symbolic");
     if (options.partial) job.argv.push_back("--partial");
     if (options.verbose) job.argv.push_back("--verbose");
@@ -126,12 +162,24 @@ nlohmann::json run_in_workers(const SymbolicModeOptions& options, const fs::path
     add("--scene", options.scene_path);
     add("--keep-pddl", options.keep_pddl_directory);
     add("--contexts", options.contexts_path);
+    for (const std::string& spec : options.inject) add("--inject", spec);
+    if (!options.out_directory.empty()) add("--out", fs::absolute(options.out_directory).string());
     job.stdout_file = base.string() + ".out";
     job.stderr_file = base.string() + ".err";
     jobs.push_back(std::move(job));
   }
+  std::vector<std::uint64_t> seeds;
+  for (int k : indices) seeds.push_back(options.seed + static_cast<std::uint64_t>(k));
+  JobsProgress progress(display, seeds);
   const std::vector<WorkerOutcome> outcomes =
-      run_workers(jobs, environment_with("FOON_DATA_ROOT", fs::absolute(root).string()), options.jobs);
+      run_workers(jobs, environment_with("FOON_DATA_ROOT", fs::absolute(root).string()), options.jobs,
+                  [&progress](std::size_t job, bool finished) {
+                    if (finished)
+                      progress.finished(job);
+                    else
+                      progress.started(job);
+                  });
+  display.clear();
   nlohmann::json entries = nlohmann::json::array();
   for (std::size_t j = 0; j < jobs.size(); ++j) {
     const std::uint64_t seed = options.seed + static_cast<std::uint64_t>(indices[j]);
@@ -210,6 +258,7 @@ int run_symbolic_mode(const SymbolicModeOptions& options) {
     trial_options.goal_recipe = recipe_file;
     trial_options.micro_domain = root / "pddl" / "micro_domain.pddl";
     trial_options.partial = options.partial;
+    for (const std::string& spec : options.inject) trial_options.faults.push_back(foon::parse_fault_spec(spec));
     if (!options.keep_pddl_directory.empty())
       trial_options.problem_directory = options.keep_pddl_directory;
 
@@ -217,36 +266,74 @@ int run_symbolic_mode(const SymbolicModeOptions& options) {
     const fs::path contexts_file = options.contexts_path.empty()
                                        ? root / "data" / "action_contexts" / (recipe_name + ".yaml")
                                        : fs::path(options.contexts_path);
+    const fs::path out_dir = options.out_directory;
+    if (!out_dir.empty()) {
+      create_output_directory(out_dir);
+      trial_options.problem_directory = out_dir;
+      trial_options.problem_folder_prefix = "trial_";
+    }
+    const std::string mode = options.physics ? "bullet" : "symbolic";
+    ProgressDisplay display(std::cout, options.worker ? ProgressStyle::Quiet
+                                                      : progress_style(options.quiet, options.verbose));
     nlohmann::json trials = nlohmann::json::array();
     if (options.jobs > 1 && indices.size() > 1) {
-      trials = run_in_workers(options, root, indices);
-      for (const auto& entry : trials) std::cout << trial_line(entry) << "\n";
+      trials = run_in_workers(options, root, indices, display);
+      if (!options.quiet)
+        for (const auto& entry : trials) std::cout << trial_line(entry) << "\n";
     } else {
       foon::ActionContextLibrary library;
       if (options.physics && fs::exists(contexts_file))
         library = foon::ActionContextLibrary::load(contexts_file);
-      for (int k : indices) {
+      for (std::size_t position = 0; position < indices.size(); ++position) {
+        const int k = indices[position];
         const std::uint64_t seed = options.seed + static_cast<std::uint64_t>(k);
         foon::BulletTrial physical;
         foon::sim::SymbolicTrial trial;
         const auto start = std::chrono::steady_clock::now();
+        TrialProgress progress(display, position + 1, indices.size(), seed);
+        std::optional<TrialRecorder> recorder;
+        if (!out_dir.empty()) recorder.emplace(trial_output_directory(out_dir, seed), recipe_name, mode, seed);
+        foon::HierarchicalObserverList observers;
+        observers.add(&progress);
+        observers.add(recorder ? &*recorder : nullptr);
+        foon::sim::SymbolicTrialOptions this_trial = trial_options;
+        this_trial.observer = &observers;
         if (options.physics) {
           foon::BulletTrialOptions bullet_options;
-          bullet_options.plan = trial_options;
+          bullet_options.plan = this_trial;
           bullet_options.executor.learn = options.learn;
           if (options.verbose)
             bullet_options.executor.trace = bullet_options.executor.skills.trace = &std::cerr;
+          double robot_start_s = 0.0;  // world time when the robot started
+          bullet_options.on_world_ready = [&](const foon::sim::Scene& trial_scene, foon::sim::BulletWorld& world,
+                                              foon::sim::BulletRobot& robot) {
+            robot_start_s = world.time_s();
+            if (recorder) recorder->attach_bullet(trial_scene, world, robot);
+          };
+          bullet_options.executor.log_every_steps = 20;  // 50 Hz at the world's 1 kHz
+          bullet_options.executor.on_sample = [&](double time_s, const Eigen::Isometry3d& T_world_tcp,
+                                                  const Eigen::VectorXd& q, double gripper_opening_m) {
+            progress.set_sim_time(time_s - robot_start_s);
+            if (recorder) recorder->sample(time_s, T_world_tcp, q, gripper_opening_m);
+          };
           physical = foon::run_bullet_trial(scene, bullet_options, seed, library);
           if (options.learn) library.save(contexts_file);
           trial = physical.result;
         } else {
-          trial = foon::sim::run_symbolic_trial(scene, trial_options, seed);
+          trial = foon::sim::run_symbolic_trial(scene, this_trial, seed);
+        }
+        if (recorder) {
+          recorder->finish(trial);
+          if (!options.keep_pddl_directory.empty())
+            copy_pddl_files(recorder->directory(),
+                            fs::path(options.keep_pddl_directory) / ("seed_" + std::to_string(seed)));
         }
         const double wall_s =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const nlohmann::json entry = trial_entry(trial, options.physics ? &physical : nullptr, wall_s);
-        std::cout << trial_line(entry) << "\n";
-        if (options.trials == 1) {
+        display.clear();
+        if (!options.quiet) std::cout << trial_line(entry) << "\n";
+        if (options.trials == 1 && !options.quiet) {
           // One trial: show the plan, each macro step with the micro plan that realised it.
           for (const foon::MacroStepRecord& step : trial.steps) {
             std::cout << "  " << step.index + 1 << ". " << step.macro_action << "\n";
@@ -259,14 +346,24 @@ int run_symbolic_mode(const SymbolicModeOptions& options) {
     }
     std::size_t successes = 0;
     for (const auto& t : trials) successes += t["success"].get<bool>() ? 1 : 0;
-    std::cout << recipe_name << ": " << successes << "/" << trials.size() << " trials succeeded\n";
+    display.clear();
+    if (!options.quiet)
+      std::cout << recipe_name << ": " << successes << "/" << trials.size() << " trials succeeded\n";
     const nlohmann::json report =
-        make_report(recipe_name, options.physics ? "bullet" : "symbolic", options.partial, options.seed,
+        make_report(recipe_name, mode, options.partial, options.seed,
                     static_cast<std::uint64_t>(options.trials), options.shard, trials);
     print_summary(std::cout, report);
     std::cout.flush();
     if (!options.json_path.empty())
       foon::pddl::write_text_file_atomically(options.json_path, report.dump(2) + "\n");
+    if (!out_dir.empty() && !options.worker) {
+      foon::pddl::write_text_file_atomically(out_dir / "results.json", report.dump(2) + "\n");
+      if (!options.shard.empty()) {  // "2/4": shards sharing DIR each keep their own report too
+        std::string name = "results_shard_" + options.shard + ".json";
+        name.replace(name.find('/'), 1, "_of_");
+        foon::pddl::write_text_file_atomically(out_dir / name, report.dump(2) + "\n");
+      }
+    }
     return successes == trials.size() ? 0 : 1;
   } catch (const RunFailure& f) {
     std::cerr << "foon_exec: " << f.message << "\n";

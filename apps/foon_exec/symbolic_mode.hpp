@@ -2,7 +2,8 @@
 // physics) built from its scene, N times with randomized scenes.
 //
 //   foon_exec --recipe NAME --symbolic [--scene FILE] [--trials N] [--seed S]
-//             [--partial] [--json OUT] [--keep-pddl DIR]
+//             [--partial] [--json OUT] [--keep-pddl DIR] [--out DIR] [--quiet]
+//             [--inject KIND[:RATE]]...
 //
 // Trial k (0-based) uses seed S + k, so a trial's outcome does not depend on
 // which other trials run or where. Prints one line per trial, the success rate
@@ -18,6 +19,15 @@
 // combined with jobs > 1. The workers' stderr (--verbose traces) is passed on
 // in trial order once they are done; a worker that crashes or fails stops the
 // run (no new workers start) with an error naming its trial.
+//
+// Progress (progress.hpp): a live status line on a terminal, plain lines
+// otherwise, nothing with quiet; with jobs > 1 the parent shows the trials
+// done and running, the workers print nothing. out_directory: the layout of
+// trial_recorder.hpp under DIR/trial_<seed>/ (with the macro and micro PDDL,
+// which also go to keep_pddl_directory/seed_<S>/ when both are given) plus
+// DIR/results.json (a shard also writes DIR/results_shard_<I>_of_<N>.json, so
+// shards sharing DIR can be put together with merge-results); a DIR that
+// cannot be created or written is a system error (3) before any trial runs.
 //
 // Returns 0 when every trial succeeded, 1 when some failed, 2 on bad input,
 // 3 on a system error (I/O, a worker that crashed); the error is printed to
@@ -66,6 +76,17 @@ struct SymbolicModeOptions {
   int jobs = 1;
   /// The foon_exec binary the workers run; empty = /proc/self/exe.
   std::string worker_executable;
+  /// When not empty, every trial is recorded under it (trial_recorder.hpp)
+  /// and the report is written to <out_directory>/results.json.
+  std::string out_directory;
+  /// Print only the summary table and errors (no progress, no per-trial lines).
+  bool quiet = false;
+  /// Faults to inject, "KIND[:RATE]" (foon/exec/fault_injection.hpp); a bad
+  /// one is bad input (2).
+  std::vector<std::string> inject;
+  /// This process is a --jobs worker: no progress, and with out_directory only
+  /// the trial folders (the parent writes results.json).
+  bool worker = false;
 };
 
 int run_symbolic_mode(const SymbolicModeOptions& options);

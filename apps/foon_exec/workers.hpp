@@ -14,6 +14,7 @@
 
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <string>
 #include <system_error>
@@ -78,11 +79,16 @@ inline std::vector<std::string> environment_with(const std::string& name, const 
   return env;
 }
 
+/// Told when job `job` (an index into the list) has started (finished = false)
+/// or ended (finished = true); for progress displays.
+using WorkerEvent = std::function<void(std::size_t job, bool finished)>;
+
 /// Runs every job, at most `parallel` at a time, in order of the list. After a
 /// job that did not exit with 0 or 1 no further job is started (the running
 /// ones are waited for). Returns one outcome per job.
 inline std::vector<WorkerOutcome> run_workers(const std::vector<WorkerJob>& jobs,
-                                              const std::vector<std::string>& environment, int parallel) {
+                                              const std::vector<std::string>& environment, int parallel,
+                                              const WorkerEvent& on_event = {}) {
   std::vector<WorkerOutcome> outcomes(jobs.size());
   std::vector<char*> envp;
   for (const std::string& e : environment) envp.push_back(const_cast<char*>(e.c_str()));
@@ -114,6 +120,7 @@ inline std::vector<WorkerOutcome> run_workers(const std::vector<WorkerJob>& jobs
       }
       outcomes[next].started = true;
       running.emplace(pid, next);
+      if (on_event) on_event(next, false);
       ++next;
     }
     if (running.empty()) break;
@@ -125,7 +132,8 @@ inline std::vector<WorkerOutcome> run_workers(const std::vector<WorkerJob>& jobs
     }
     const auto it = running.find(pid);
     if (it == running.end()) continue;  // not one of ours
-    WorkerOutcome& outcome = outcomes[it->second];
+    const std::size_t index = it->second;
+    WorkerOutcome& outcome = outcomes[index];
     running.erase(it);
     if (WIFEXITED(status)) {
       outcome.exited = true;
@@ -133,6 +141,7 @@ inline std::vector<WorkerOutcome> run_workers(const std::vector<WorkerJob>& jobs
     } else if (WIFSIGNALED(status)) {
       outcome.signal = WTERMSIG(status);
     }
+    if (on_event) on_event(index, true);
     if (!outcome.ok()) stop = true;
   }
   if (!spawn_error.empty()) throw foon::IoError(spawn_error);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <ostream>
 #include <set>
 
@@ -430,6 +431,20 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
     return {false, "effect not achieved: " + to_string(atom) + " is not perceived after " + action.text() + instead};
   }
   return {true, ""};
+}
+
+std::vector<std::string> BulletSkillExecutor::spill(const std::string& container) {
+  std::vector<std::string> spilled;
+  for (auto it = ledger_.begin(); it != ledger_.end();) {
+    const pddl::Atom& atom = *it;
+    const bool in_it = atom.predicate == "in" && atom.args.size() == 2 && atom.args[0] == container &&
+                       ingredients_.count(atom.args[1]);
+    const bool under_it = atom.predicate == "under" && atom.args.size() == 2 && atom.args[1] == container &&
+                          ingredients_.count(atom.args[0]);
+    if (in_it) spilled.push_back(atom.args[1]);
+    it = in_it || under_it ? ledger_.erase(it) : std::next(it);
+  }
+  return spilled;
 }
 
 }  // namespace foon

@@ -4,6 +4,8 @@
 #include <chrono>
 
 #include "foon/error.hpp"
+#include "foon/exec/bullet_faults.hpp"
+#include "foon/exec/fault_injection.hpp"
 #include "foon/motion/inverse_kinematics.hpp"
 #include "foon/planning/hierarchical_planner.hpp"
 #include "foon/sim/scripted_teacher.hpp"
@@ -43,6 +45,7 @@ BulletTrial run_bullet_trial(const sim::Scene& scene, const BulletTrialOptions& 
   robot.set_arm_positions(home_configuration(robot, trial_scene));
   robot.open_gripper();
   world.step(300);
+  if (options.on_world_ready) options.on_world_ready(trial_scene, world, robot);
 
   BulletSkillExecutor* executor_ptr = nullptr;
   sim::ScriptedTeacher teacher(world, robot, [&] { return executor_ptr->T_world_command(); },
@@ -52,10 +55,20 @@ BulletTrial run_bullet_trial(const sim::Scene& scene, const BulletTrialOptions& 
   executor_ptr = &executor;
 
   FastDownwardPlanner planner(options.plan.planner);
+  // Faults (when asked for) are made around the executor's actions and told the steps.
+  BulletFaults fault_target(world, robot, executor);
+  FaultInjectingExecutor injecting(executor, fault_target, options.plan.faults, seed);
+  HierarchicalObserverList observers;
+  observers.add(options.plan.observer);
+  observers.add(&injecting);
+  HierarchicalPlannerOptions planner_options = sim::trial_planner_options(options.plan, seed);
+  planner_options.observer = &observers;
   const HierarchicalPlanner hierarchical(planner, planner,
                                          MicroProblemBuilder(setup.micro_domain, setup.instances),
-                                         sim::trial_planner_options(options.plan, seed));
-  sim::record_result(hierarchical.run(setup.macro, executor, executor), r);
+                                         planner_options);
+  sim::record_result(hierarchical.run(setup.macro, executor, injecting), r);
+  r.faults = injecting.faults();
+  r.fault_recovered = injecting.recovered_flags();
   trial.demonstrations = executor.counts().demonstrations;
   trial.exact_matches = executor.counts().exact_matches;
   trial.generalized_matches = executor.counts().generalized_matches;

@@ -117,7 +117,15 @@ std::optional<std::string> SymbolicFaults::make_fault(FaultKind kind, const pddl
       if (action.args.size() < 2) return std::nullopt;
       const std::string& target = action.args[1];
       if (layout.items_on_cell.count(target)) return std::nullopt;
-      const std::vector<std::string> candidates = movable_items(world_, layout, action);
+      // An obstacle (not a container) of the target cell's size: the cell it
+      // leaves is one the held item can go to.
+      const auto cell = std::find_if(world_.world().cells.begin(), world_.world().cells.end(),
+                                     [&](const MicroCell& c) { return c.name == target; });
+      if (cell == world_.world().cells.end()) return std::nullopt;
+      std::vector<std::string> candidates;
+      for (const std::string& item : movable_items(world_, layout, action))
+        if (world_.world().find_item(item)->size == cell->size && !world_.world().find_item(item)->container)
+          candidates.push_back(item);
       if (candidates.empty()) return std::nullopt;
       const std::string& item = draw(candidates, random);
       const std::string from = layout.cell_of.at(item);

@@ -5,8 +5,10 @@
 #include "foon/graph/foon_writer.hpp"
 
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <random>
 #include <system_error>
@@ -151,7 +153,11 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view t
   std::error_code ec;
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) throw IoError("cannot write " + path.string() + ": cannot create " + temp.string());
+    if (!out) {
+      const int error = errno;
+      throw IoError("cannot write " + path.string() + ": cannot create " + temp.string() + ": " +
+                    std::strerror(error));
+    }
     out.write(text.data(), static_cast<std::streamsize>(text.size()));
     out.close();
     if (!out) {

@@ -2,6 +2,7 @@
 #include "foon/pddl/plan.hpp"
 
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <string>
 
@@ -14,8 +15,9 @@ bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' |
 
 char lower(char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); }
 
-/// "; cost = 5 (unit cost)" -> 5; anything else -> no value.
-std::optional<double> cost_of_comment(std::string_view comment) {
+/// "; cost = 5 (unit cost)" -> 5; anything else -> no value. `number_at` is
+/// set to the index of the number in `comment`.
+std::optional<double> cost_of_comment(std::string_view comment, std::size_t& number_at) {
   std::size_t i = 0;
   auto skip_spaces = [&] {
     while (i < comment.size() && is_space(comment[i])) ++i;
@@ -31,6 +33,7 @@ std::optional<double> cost_of_comment(std::string_view comment) {
   if (i >= comment.size() || comment[i] != '=') return std::nullopt;
   ++i;
   skip_spaces();
+  number_at = i;
   const std::string rest(comment.substr(i));
   if (rest.empty()) return std::nullopt;
   char* end = nullptr;
@@ -67,7 +70,20 @@ Plan parse_sas_plan(std::string_view text, const std::string& source_name) {
     while (i < line.size() && is_space(line[i])) ++i;
     if (i == line.size()) continue;  // blank
     if (line[i] == ';') {
-      if (auto cost = cost_of_comment(line.substr(i + 1))) plan.cost = cost;
+      std::size_t number_at = 0;
+      if (auto cost = cost_of_comment(line.substr(i + 1), number_at)) {
+        // strtod also reads "inf", "nan" and overflows to infinity.
+        if (!std::isfinite(*cost) || *cost < 0) {
+          const std::string_view number = line.substr(i + 1 + number_at);
+          std::size_t n = 0;
+          while (n < number.size() && static_cast<unsigned char>(number[n]) > ' ' &&
+                 static_cast<unsigned char>(number[n]) < 0x7f && number[n] != '(')
+            ++n;
+          throw fail(i + 1 + number_at,
+                     "plan cost '" + std::string(number.substr(0, n)) + "' is not a finite number >= 0");
+        }
+        plan.cost = cost;
+      }
       continue;
     }
     if (line[i] != '(') {

@@ -2,6 +2,7 @@
 #include "foon/planning/hierarchical_planner.hpp"
 
 #include <algorithm>
+#include <system_error>
 #include <utility>
 
 #include "foon/error.hpp"
@@ -163,7 +164,9 @@ HierarchicalResult HierarchicalPlanner::run(const MacroTranslation& macro, Perce
   HierarchicalObserver& observer = options_.observer ? *options_.observer : no_observer;
   const auto& dir = options_.problem_directory;
   if (dir) {
-    std::filesystem::create_directories(*dir);
+    std::error_code ec;
+    std::filesystem::create_directories(*dir, ec);
+    if (ec) throw IoError("cannot create directory '" + dir->string() + "': " + ec.message());
     pddl::write_text_file_atomically(*dir / "macro_domain.pddl", pddl::write_domain(macro.domain));
     pddl::write_text_file_atomically(*dir / "macro_problem.pddl",
                                      pddl::write_problem(macro.problem));
@@ -242,11 +245,21 @@ HierarchicalResult HierarchicalPlanner::run(const MacroTranslation& macro, Perce
       if (!micro_plan.solved()) {
         result.reason =
             "no micro plan: " + std::string(to_string(micro_plan.status)) + " " + micro_plan.message;
-        // Which of the step's own preconditions perception contradicts.
+        // Which of the step's own preconditions perception contradicted when
+        // the step began, or contradicts now without the step consuming them
+        // itself (its delete effects).
+        const PredicateSet at_start = world.completed(layout);
         const PredicateSet now = world.completed(perceived);
+        std::set<pddl::Atom> consumed;
+        for (const pddl::Atom& atom : action->del) {
+          try {
+            for (const pddl::Atom& g : builder_.ground(atom)) consumed.insert(g);
+          } catch (const InputError&) {
+          }
+        }
         std::vector<pddl::Atom> contradicted;
         for (const pddl::Atom& atom : builder_.grounded_preconditions(*action))
-          if (!now.count(atom)) contradicted.push_back(atom);
+          if (!at_start.count(atom) || (!now.count(atom) && !consumed.count(atom))) contradicted.push_back(atom);
         if (!contradicted.empty()) {
           macro_detail = "no longer holds: " + atoms_text(contradicted, 12);
           result.reason += " (" + macro_detail + ")";

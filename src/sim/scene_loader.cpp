@@ -12,11 +12,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <initializer_list>
 #include <map>
 #include <set>
 #include <sstream>
+#include <system_error>
 #include <utility>
 
 #include "foon/error.hpp"
@@ -24,8 +26,24 @@
 namespace foon::sim {
 namespace {
 
+/// What a node is, for messages: a scalar quoted, its bytes outside printable
+/// ASCII as \xNN and cut after 40 of them (a binary file is one long scalar).
 std::string quoted_scalar(const YAML::Node& n) {
-  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsScalar()) {
+    constexpr std::size_t kShown = 40;
+    static const char* const kHex = "0123456789abcdef";
+    const std::string& text = n.Scalar();
+    std::string out = "'";
+    for (std::size_t i = 0; i < text.size() && i < kShown; ++i) {
+      const auto c = static_cast<unsigned char>(text[i]);
+      if (c >= 0x20 && c < 0x7f) {
+        out += static_cast<char>(c);
+      } else {
+        out += {'\\', 'x', kHex[c >> 4], kHex[c & 0xf]};
+      }
+    }
+    return out + (text.size() > kShown ? "...'" : "'");
+  }
   if (n.IsSequence()) return "a list";
   if (n.IsMap()) return "a mapping";
   return "nothing";
@@ -424,8 +442,14 @@ class Reader {
       if (auto v = numbers(m.at("yaw"), "randomization.yaw", 2, "radians: min, max", false)) {
         r.yaw_min_rad = (*v)[0];
         r.yaw_max_rad = (*v)[1];
+        // Beyond a full turn a range adds nothing, and max - min could overflow.
+        constexpr double kFullTurn = 2 * 3.14159265358979323846;
         if (r.yaw_min_rad > r.yaw_max_rad)
           problem(m.at("yaw"), "randomization.yaw: min is greater than max");
+        else if (!(r.yaw_min_rad >= -kFullTurn && r.yaw_max_rad <= kFullTurn))
+          problem(m.at("yaw"),
+                  "randomization.yaw: min and max must lie within [-2 pi, 2 pi] (a full turn "
+                  "either way)");
       }
     read_probability_block(m, "tip", "objects", &r.tip_objects, r.tip_probability);
     if (m.has("obstacles")) r.obstacles = words(m.at("obstacles"), "randomization.obstacles");
@@ -486,6 +510,9 @@ Scene load_scene_string(const std::string& yaml_text, const std::string& file_na
 }
 
 Scene load_scene_file(const std::string& path) {
+  // A directory opens as a stream but reads as nothing: say so instead of "empty scene".
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw IoError("cannot read scene file '" + path + "': is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError("cannot open scene file '" + path + "'");
   std::stringstream ss;

@@ -4,6 +4,8 @@
 #include <random>
 #include <set>
 
+#include "foon/error.hpp"
+#include "foon/exec/symbolic_faults.hpp"
 #include "foon/exec/symbolic_world.hpp"
 #include "foon/graph/foon_reader.hpp"
 #include "foon/pddl/parser.hpp"
@@ -39,9 +41,13 @@ TrialSetup prepare_trial(const Scene& scene, const SymbolicTrialOptions& options
   std::vector<std::string> left_out;
   if (options.partial) left_out = partial_left_out(trial_scene, seed);
   InstanceMap instances(symbolic.world);
-  MacroTranslation macro =
-      scene_macro_problem(recipes, goal_recipe, instances,
-                          std::set<std::string>(left_out.begin(), left_out.end()));
+  MacroTranslation macro;
+  try {
+    macro = scene_macro_problem(recipes, goal_recipe, instances,
+                                std::set<std::string>(left_out.begin(), left_out.end()));
+  } catch (const InputError& e) {
+    throw InputError(options.goal_recipe.string() + ": " + e.what());
+  }
   return TrialSetup{std::move(trial_scene), std::move(symbolic), std::move(micro_domain),
                     std::move(instances),   std::move(macro),    std::move(left_out)};
 }
@@ -51,7 +57,8 @@ HierarchicalPlannerOptions trial_planner_options(const SymbolicTrialOptions& opt
   HierarchicalPlannerOptions hierarchical_options;
   if (options.problem_directory)
     hierarchical_options.problem_directory =
-        *options.problem_directory / ("seed_" + std::to_string(seed));
+        *options.problem_directory / (options.problem_folder_prefix + std::to_string(seed));
+  hierarchical_options.observer = options.observer;
   return hierarchical_options;
 }
 
@@ -62,6 +69,9 @@ void record_result(const HierarchicalResult& result, SymbolicTrial& trial) {
   trial.planning_s = result.macro_planning_s + result.micro_planning_s();
   if (!result.success) trial.failure = result.failure_text();
   trial.steps = result.steps;
+  trial.macro_plan = result.macro_plan;
+  trial.macro_planning_s = result.macro_planning_s;
+  trial.repairs = result.repairs;
 }
 
 SymbolicTrial run_symbolic_trial(const Scene& scene, const SymbolicTrialOptions& options,
@@ -71,12 +81,28 @@ SymbolicTrial run_symbolic_trial(const Scene& scene, const SymbolicTrialOptions&
   trial.seed = seed;
   trial.left_out = setup.left_out;
   FastDownwardPlanner planner(options.planner);
+  SymbolicWorld world(setup.micro_domain, setup.symbolic.world, setup.symbolic.initial_state);
+  // Faults (when asked for) are made around the world's actions and told the steps.
+  SymbolicFaults target(world);
+  FaultInjectingExecutor injecting(world, target, options.faults, seed);
+  HierarchicalObserverList observers;
+  observers.add(options.observer);
+  observers.add(&injecting);
+  HierarchicalPlannerOptions planner_options = trial_planner_options(options, seed);
+  planner_options.observer = &observers;
   const HierarchicalPlanner hierarchical(planner, planner,
                                          MicroProblemBuilder(setup.micro_domain, setup.instances),
-                                         trial_planner_options(options, seed));
-  SymbolicWorld world(setup.micro_domain, setup.symbolic.world, setup.symbolic.initial_state);
-  record_result(hierarchical.run(setup.macro, world, world), trial);
+                                         planner_options);
+  record_result(hierarchical.run(setup.macro, world, injecting), trial);
+  trial.faults = injecting.faults();
+  trial.fault_recovered = injecting.recovered_flags();
   return trial;
+}
+
+std::size_t SymbolicTrial::recovered() const {
+  std::size_t n = 0;
+  for (bool r : fault_recovered) n += r ? 1 : 0;
+  return n;
 }
 
 }  // namespace foon::sim

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 
 #include "foon/exec/symbolic_world.hpp"
 #include "foon/graph/foon_reader.hpp"
@@ -49,10 +50,23 @@ inline Drinks drinks_with_a_free_cell() {
   return d;
 }
 
+/// drinks_with_a_free_cell() with an obstacle (a small box, not a container)
+/// on a fifth cell.
+inline Drinks drinks_with_an_obstacle() {
+  Drinks d = drinks_with_a_free_cell();
+  d.world.cells.push_back({"cell_0_4", SizeClass::Small});
+  d.world.items.push_back(item("box", "box", SizeClass::Small));
+  d.state.insert({"on", {"box", "air"}});
+  d.state.insert({"is-upright", {"box"}});
+  rest(d.state, "cell_0_4", "box");
+  return d;
+}
+
 /// The syrup recipe (water, then syrup into the glass) on
 /// drinks_with_a_free_cell(), in a SymbolicWorld, ready to run.
 struct DrinksTable {
-  Drinks d = drinks_with_a_free_cell();
+  explicit DrinksTable(Drinks drinks = drinks_with_a_free_cell()) : d(std::move(drinks)) {}
+  Drinks d;
   InstanceMap map{d.world};
   MacroTranslation macro = scene_macro_problem(
       {read_foon_file(kData + "water_glass.txt"), read_foon_file(kData + "syrup_glass.txt")},

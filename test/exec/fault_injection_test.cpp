@@ -54,7 +54,7 @@ struct FaultRun {
 };
 
 FaultRun run_with(FaultKind kind, double rate, std::uint64_t seed) {
-  test::DrinksTable table;
+  test::DrinksTable table(test::drinks_with_an_obstacle());
   SymbolicFaults target(table.world);
   FaultInjectingExecutor injecting(table.world, target, {{kind, rate}}, seed);
   HierarchicalPlannerOptions options;
@@ -97,10 +97,13 @@ TEST(RecoversFromTip, AnEmptyContainerIsRightedAndASpillIsReported) {
     for (const InjectedFault& f : run.faults) any_spill = any_spill || !f.recoverable;
     if (any_spill) {
       ++spilled;
-      // A spill the recipe still needs: the run ends naming what is gone, or
-      // it spilled what was already poured out and needed no more.
+      // A spill the recipe still needs: the run ends naming what is gone (a
+      // precondition that no longer holds, or a goal atom no plan can reach
+      // again), or it spilled what the recipe needed no more.
       if (!run.result.success) {
-        EXPECT_NE(run.result.reason.find("no longer holds"), std::string::npos) << run.result.reason;
+        const std::string& why = run.result.reason;
+        EXPECT_TRUE(why.find("no longer holds") != std::string::npos || why.find("is not reachable") != std::string::npos)
+            << why;
       }
     } else {
       EXPECT_TRUE(run.result.success) << "seed " << seed << ": " << run.result.failure_text();

@@ -45,6 +45,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -109,6 +110,9 @@ class BulletSkillExecutor : public SkillExecutor, public Perceiver {
   const BulletExecutionCounts& counts() const { return counts_; }
   /// The non-perceivable atoms now.
   const PredicateSet& ledger() const { return ledger_; }
+  /// The ingredients in `container` are gone (it fell over: they spilled);
+  /// returns their names. Fault injection (foon/exec/bullet_faults.hpp) calls it.
+  std::vector<std::string> spill(const std::string& container);
   /// Simulated seconds this executor has stepped the world.
   double simulated_s() const { return simulated_s_; }
 

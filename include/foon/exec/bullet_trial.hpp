@@ -16,6 +16,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,8 +29,14 @@
 namespace foon {
 
 struct BulletTrialOptions {
-  sim::SymbolicTrialOptions plan;  ///< recipes, goal, micro domain, randomize, partial, planner, PDDL dir
+  sim::SymbolicTrialOptions plan;  ///< recipes, goal, micro domain, randomize, partial, planner, PDDL dir, observer
+  /// executor.on_sample is the per-step recording hook (every log_every_steps 1 ms steps).
   BulletSkillExecutorOptions executor;
+  /// Called once the world has settled and the arm stands at home, before
+  /// planning, with the randomized scene; the world and robot live until
+  /// run_bullet_trial returns (recorders keep pointers to them). May be empty.
+  std::function<void(const sim::Scene& trial_scene, sim::BulletWorld& world, sim::BulletRobot& robot)>
+      on_world_ready;
 };
 
 struct BulletTrial {

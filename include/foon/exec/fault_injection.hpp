@@ -9,8 +9,8 @@
 //            drops out of the hand;
 //   knock    after an action, an unrelated item standing alone on a cell is
 //            pushed to another free cell;
-//   block    before a place onto a cell, an unrelated item is dropped onto
-//            that cell;
+//   block    before a place onto a cell, an unrelated obstacle (not a
+//            container) of the cell's size is dropped onto that cell;
 //   tip      after an action, an upright container not named by the action
 //            falls over (its ingredients spill when it has any);
 //   perturb  before an action that uses the held item, a random push on it

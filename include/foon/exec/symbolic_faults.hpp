@@ -6,7 +6,10 @@
 //   knock           an item standing alone on a cell, not named by the
 //                   action and with nothing on it, moves to another free
 //                   cell of its size;
-//   block           such an item moves onto the free cell the action places on;
+//   block           such an item, of the cell's size and not a container
+//                   (an obstacle), moves onto the free
+//                   cell the action places on (the cell it leaves is one the
+//                   held item can be put down on);
 //   tip             an upright container standing on the table with
 //                   nothing on it, not named by the action, loses
 //                   (is-upright); its ingredients are gone (spilled: the

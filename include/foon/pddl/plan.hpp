@@ -27,7 +27,8 @@ struct Plan {
 };
 
 /// Parses `sas_plan` text. Throws foon::ParseError naming `source_name`, line
-/// and column on anything that is not a step, a comment or blank.
+/// and column on anything that is not a step, a comment or blank, and on a
+/// "; cost = " whose number is not finite or below 0 (inf, nan, 1e999, -1).
 Plan parse_sas_plan(std::string_view text, const std::string& source_name = "sas_plan");
 
 }  // namespace foon::pddl

@@ -34,7 +34,8 @@
 // The first failure that cannot be repaired ends the run; the result says
 // which macro step, which micro action (if any) and why. Outcomes are values;
 // the InstanceMap may throw foon::InputError for a scene that does not fit
-// the recipe.
+// the recipe, and foon::IoError is thrown when options.problem_directory
+// cannot be created or written.
 //
 // scene_macro_problem(): merge every recipe into one universal FOON
 // (foon::merge_universal), translate it, take the goal of the recipe named by

@@ -39,7 +39,7 @@
 //       posture: upright                # optional: upright | tipped
 //   randomization:                      # optional
 //     shuffle: true
-//     yaw: [-0.3, 0.3]                  # added yaw range
+//     yaw: [-0.3, 0.3]                  # added yaw range (within [-2 pi, 2 pi])
 //     tip: {objects: [drinking_glass], probability: 0.25}
 //     obstacles: [obstacle_box_1, obstacle_box_2]
 //     stack: {targets: [drinking_glass, cup_ice], probability: 0.3}

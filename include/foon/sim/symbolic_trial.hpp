@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "foon/exec/fault_injection.hpp"
 #include "foon/planning/fast_downward_planner.hpp"
 #include "foon/planning/hierarchical_planner.hpp"
 #include "foon/sim/scene.hpp"
@@ -39,8 +40,15 @@ struct SymbolicTrialOptions {
   bool randomize = true;
   bool partial = false;
   FastDownwardOptions planner;
-  /// When set, the macro and micro PDDL of each trial go to <dir>/seed_<S>/.
+  /// When set, the macro and micro PDDL of each trial go to
+  /// <dir>/<problem_folder_prefix><S>/ (HierarchicalPlannerOptions::problem_directory).
   std::optional<std::filesystem::path> problem_directory;
+  std::string problem_folder_prefix = "seed_";
+  /// Told of each trial's progress (HierarchicalPlannerOptions::observer); not
+  /// owned, may be null, must outlive the trial.
+  HierarchicalObserver* observer = nullptr;
+  /// Faults to inject (foon/exec/fault_injection.hpp), drawn from the trial's seed.
+  std::vector<FaultSpec> faults;
 };
 
 struct SymbolicTrial {
@@ -53,6 +61,14 @@ struct SymbolicTrial {
   std::vector<std::string> left_out;  ///< ingredients left out (partial)
   /// Each attempted macro step with its micro plan (the last is the failing one).
   std::vector<MacroStepRecord> steps;
+  /// The macro plan in force at the end (after macro repairs); empty when none was found.
+  std::vector<pddl::PlanStep> macro_plan;
+  double macro_planning_s = 0.0;  ///< every macro planner call, wall clock
+  std::vector<RepairRecord> repairs;  ///< in order
+  std::vector<InjectedFault> faults;  ///< the faults injected, in order
+  std::vector<bool> fault_recovered;  ///< per fault: the run got past it
+  std::size_t injected() const { return faults.size(); }
+  std::size_t recovered() const;
 };
 
 SymbolicTrial run_symbolic_trial(const Scene& scene, const SymbolicTrialOptions& options,
@@ -70,7 +86,7 @@ struct TrialSetup {
   std::vector<std::string> left_out;
 };
 TrialSetup prepare_trial(const Scene& scene, const SymbolicTrialOptions& options, std::uint64_t seed);
-/// The HierarchicalPlanner's options of a trial (its PDDL directory).
+/// The HierarchicalPlanner's options of a trial (its PDDL directory, its observer).
 HierarchicalPlannerOptions trial_planner_options(const SymbolicTrialOptions& options, std::uint64_t seed);
 /// Copies the outcome of a hierarchical run into the trial's record.
 void record_result(const HierarchicalResult& result, SymbolicTrial& trial);

@@ -1,0 +1,520 @@
+// foon_exec's HTML report, scene snapshots and video (apps/foon_exec/
+// html_report.hpp, scene_snapshot.hpp, run_video.hpp), run in-process on the
+// hand-made run directory test/data/apps/report_fixture/run (see its
+// generate.py): three bullet trials, one successful with every file, one that
+// fails at step 2, one that fails in macro planning.
+#include <cairo.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "foon/error.hpp"
+#include "html_report.hpp"
+#include "run_output.hpp"
+#include "run_video.hpp"
+#include "scene_snapshot.hpp"
+#include "support/run_program.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const fs::path kFixture = fs::path(FOON_TEST_DATA_DIR) / "apps" / "report_fixture" / "run";
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos;
+       at = text.find(what, at + what.size()))
+    ++n;
+  return n;
+}
+
+void write_file(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+/// Tags of an XML fragment balance (start tags closed in order; "<x/>" closes
+/// itself). Returns "" when they do, else what is wrong.
+std::string unbalanced_tags(const std::string& xml) {
+  std::vector<std::string> open;
+  for (std::size_t at = xml.find('<'); at != std::string::npos; at = xml.find('<', at + 1)) {
+    const std::size_t end = xml.find('>', at);
+    if (end == std::string::npos) return "unterminated tag at " + std::to_string(at);
+    const std::string tag = xml.substr(at + 1, end - at - 1);
+    if (tag.empty() || tag[0] == '!' || tag[0] == '?') continue;
+    if (tag[0] == '/') {
+      const std::string name = tag.substr(1);
+      if (open.empty() || open.back() != name)
+        return "</" + name + "> closes " +
+               (open.empty() ? std::string("nothing") : "<" + open.back() + ">");
+      open.pop_back();
+    } else if (tag.back() != '/') {
+      open.push_back(tag.substr(0, tag.find_first_of(" \n\t")));
+    }
+  }
+  return open.empty() ? "" : "<" + open.back() + "> is not closed";
+}
+
+std::vector<std::string> svg_elements(const std::string& page) {
+  std::vector<std::string> out;
+  for (std::size_t at = page.find("<svg"); at != std::string::npos;
+       at = page.find("<svg", at + 1)) {
+    const std::size_t end = page.find("</svg>", at);
+    if (end == std::string::npos) break;
+    out.push_back(page.substr(at, end + 6 - at));
+  }
+  return out;
+}
+
+struct DecodedPng {
+  int width = 0, height = 0;
+  std::vector<std::uint32_t> pixels;  ///< ARGB
+};
+
+DecodedPng decode_png(const std::vector<unsigned char>& bytes) {
+  struct Reader {
+    const std::vector<unsigned char>* bytes;
+    std::size_t at = 0;
+  } reader{&bytes};
+  auto read = [](void* closure, unsigned char* data, unsigned int length) -> cairo_status_t {
+    auto* r = static_cast<Reader*>(closure);
+    if (r->at + length > r->bytes->size()) return CAIRO_STATUS_READ_ERROR;
+    std::copy(r->bytes->begin() + static_cast<std::ptrdiff_t>(r->at),
+              r->bytes->begin() + static_cast<std::ptrdiff_t>(r->at + length), data);
+    r->at += length;
+    return CAIRO_STATUS_SUCCESS;
+  };
+  cairo_surface_t* surface = cairo_image_surface_create_from_png_stream(read, &reader);
+  DecodedPng png;
+  if (cairo_surface_status(surface) == CAIRO_STATUS_SUCCESS) {
+    cairo_surface_t* argb =
+        cairo_image_surface_create(CAIRO_FORMAT_ARGB32, cairo_image_surface_get_width(surface),
+                                   cairo_image_surface_get_height(surface));
+    cairo_t* cr = cairo_create(argb);
+    cairo_set_source_surface(cr, surface, 0, 0);
+    cairo_paint(cr);
+    cairo_destroy(cr);
+    cairo_surface_flush(argb);
+    png.width = cairo_image_surface_get_width(argb);
+    png.height = cairo_image_surface_get_height(argb);
+    const int stride = cairo_image_surface_get_stride(argb);
+    const unsigned char* data = cairo_image_surface_get_data(argb);
+    for (int y = 0; y < png.height; ++y)
+      for (int x = 0; x < png.width; ++x)
+        png.pixels.push_back(*reinterpret_cast<const std::uint32_t*>(data + y * stride + 4 * x));
+    cairo_surface_destroy(argb);
+  }
+  cairo_surface_destroy(surface);
+  return png;
+}
+
+bool has_png_signature(const std::vector<unsigned char>& bytes) {
+  static const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  return bytes.size() > 8 && std::equal(signature, signature + 8, bytes.begin());
+}
+
+std::vector<unsigned char> slurp_bytes(const fs::path& file) {
+  const std::string text = foon::test::slurp(file);
+  return std::vector<unsigned char>(text.begin(), text.end());
+}
+
+/// Pixels drawn in the red of a body that is not upright.
+std::size_t red_pixels(const DecodedPng& png) {
+  std::size_t n = 0;
+  for (std::uint32_t p : png.pixels) {
+    const int r = (p >> 16) & 0xFF, g = (p >> 8) & 0xFF, b = p & 0xFF;
+    n += r > 140 && g < 60 && b < 60 ? 1 : 0;
+  }
+  return n;
+}
+
+class HtmlReportTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("foon_html_report_test_" + std::to_string(::getpid()) + "_" + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    run_ = dir_ / "run";
+    fs::copy(kFixture, run_, fs::copy_options::recursive);
+    ::setenv("FOON_DATA_ROOT", FOON_SOURCE_DIR, 1);
+  }
+  void TearDown() override {
+    ::unsetenv("FOON_DATA_ROOT");
+    fs::remove_all(dir_);
+  }
+
+  std::string report() const { return foon::test::slurp(run_ / "report.html"); }
+
+  fs::path dir_, run_;
+};
+
+TEST_F(HtmlReportTest, WritesOneSelfContainedPageWithEverySection) {
+  foon_exec::write_html_report(run_);
+  ASSERT_TRUE(fs::is_regular_file(run_ / "report.html"));
+  const std::string page = report();
+  EXPECT_LT(page.size(), 5u * 1024 * 1024);
+  EXPECT_EQ(page.rfind("<!DOCTYPE html>", 0), 0u);
+
+  // Nothing is loaded from the network.
+  const std::regex remote(R"((src|href)\s*=\s*["']?\s*(https?:)?//)", std::regex::icase);
+  EXPECT_FALSE(std::regex_search(page, remote));
+  EXPECT_EQ(page.find("url(http"), std::string::npos);
+  EXPECT_EQ(page.find("<link"), std::string::npos);
+  EXPECT_EQ(page.find("<script src"), std::string::npos);
+
+  for (const std::string id : {"success-table",
+                               "foon-graph",
+                               "foon-graph-svg",
+                               "macro-plan",
+                               "macro-plan-7",
+                               "macro-plan-8",
+                               "macro-plan-9",
+                               "planning-time-plot",
+                               "planning-time-plot-7",
+                               "planning-time-plot-8",
+                               "joint-plot",
+                               "joint-plot-7",
+                               "joint-plot-8",
+                               "snapshots",
+                               "snapshots-7",
+                               "snapshots-8",
+                               "replay",
+                               "replay-canvas",
+                               "replay-play",
+                               "replay-slider",
+                               "replay-time",
+                               "replay-trial",
+                               "replay-data"})
+    EXPECT_EQ(count(page, "id=\"" + id + "\""), 1u) << id;
+
+  // One snapshot per recorded scene file: trial 7 before and after its 3 steps,
+  // trial 8 both sides of step 1 and the side before the step it failed in.
+  EXPECT_EQ(count(page, "<img class=\"snapshot\""), 9u);
+  for (int step = 1; step <= 3; ++step)
+    for (const std::string side : {"before", "after"})
+      EXPECT_EQ(
+          count(page, "data-step=\"" + std::to_string(step) + "\" data-side=\"" + side + "\""),
+          step == 1                       ? 2u
+          : step == 2 && side == "before" ? 2u
+                                          : 1u)
+          << step << " " << side;
+  EXPECT_EQ(count(page, "src=\"data:image/png;base64,iVBORw0KGgo"),
+            9u);  // base64 of the PNG signature
+  EXPECT_NE(page.find("no scene_2_after.json"), std::string::npos);
+
+  // The plans: every step's micro plan, the failure and the step never reached.
+  EXPECT_NE(page.find("(pour bottle_vodka drinking_glass vodka)"), std::string::npos);
+  EXPECT_NE(page.find("failed: object knocked off: bottle_vodka lies on its side"),
+            std::string::npos);
+  EXPECT_NE(page.find("macro planning: no plan found"), std::string::npos);
+  EXPECT_EQ(count(page, "<tr class=\"not-reached\">"), 1u);
+  EXPECT_NE(page.find("+ (mixed drinking_glass)"), std::string::npos);
+  EXPECT_NE(
+      page.find(
+          "micro level, step 2: grasp missed &rarr; replanned (cup_ice slipped; picked again)"),
+      std::string::npos);
+
+  // The FOON of data/recipes/bloody_mary.txt: 9 functional units, one box each.
+  EXPECT_EQ(count(page, "<g class=\"motion-node\">"), 9u);
+
+  // The figures are well-formed: graph, 2 bar charts (trial 9 planned no step), 2 joint plots.
+  const auto svgs = svg_elements(page);
+  EXPECT_EQ(count(page, "<svg"), count(page, "</svg>"));
+  EXPECT_EQ(svgs.size(), 5u);
+  for (const auto& svg : svgs) EXPECT_EQ(unbalanced_tags(svg), "") << svg.substr(0, 120);
+  // 7 joint series per joint plot.
+  EXPECT_EQ(count(page, "<polyline"), 14u);
+
+  // The replay holds both bullet trials' poses (every 10 Hz sample) and shapes.
+  const std::size_t start = page.find("<script type=\"application/json\" id=\"replay-data\">");
+  ASSERT_NE(start, std::string::npos);
+  const std::size_t body = page.find('>', start) + 1;
+  const json replays = json::parse(page.substr(body, page.find("</script>", body) - body));
+  ASSERT_EQ(replays.size(), 2u);
+  EXPECT_EQ(replays[0]["seed"], 7);
+  EXPECT_EQ(replays[0]["frames"].size(), 61u);  // 0 .. 6 s at 10 Hz
+  EXPECT_EQ(replays[0]["objects"].size(), 4u);
+  EXPECT_EQ(replays[0]["links"].size(), 11u);
+  EXPECT_EQ(replays[0]["frames"][0].size(), 1u + 7 * 4 + 3 * 11);
+
+  // Written atomically: no temporary file is left next to it.
+  for (const auto& entry : fs::directory_iterator(run_))
+    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
+}
+
+TEST_F(HtmlReportTest, MissingResultsJsonIsAnErrorNamingIt) {
+  fs::remove(run_ / "results.json");
+  try {
+    foon_exec::write_html_report(run_);
+    FAIL() << "no error";
+  } catch (const foon::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("results.json"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(run_ / "report.html"));
+  EXPECT_THROW(foon_exec::write_html_report(dir_ / "no_such_run"), foon::IoError);
+}
+
+TEST_F(HtmlReportTest, MalformedTrialJsonNamesFileLineAndColumn) {
+  write_file(run_ / "trial_8" / "trial.json", "{\n  \"seed\": 8,\n  success: false\n}\n");
+  try {
+    foon_exec::write_html_report(run_);
+    FAIL() << "no error";
+  } catch (const foon::ParseError& e) {
+    EXPECT_NE(e.file().find("trial_8/trial.json"), std::string::npos) << e.what();
+    EXPECT_EQ(e.line(), 3u) << e.what();
+    EXPECT_EQ(e.column(), 3u) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(run_ / "report.html"));
+  // A trial folder without its trial.json (a run that was killed) is an error too.
+  fs::remove(run_ / "trial_8" / "trial.json");
+  try {
+    foon_exec::write_html_report(run_);
+    FAIL() << "no error";
+  } catch (const foon::IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("trial_8/trial.json"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(run_ / "report.html"));
+}
+
+TEST_F(HtmlReportTest, MissingOrMistypedFieldsAreInputErrorsNamingFileAndField) {
+  json results = json::parse(foon::test::slurp(run_ / "results.json"));
+  results["trials"][1].erase("success");
+  write_file(run_ / "results.json", results.dump());
+  try {
+    foon_exec::write_html_report(run_);
+    FAIL() << "no error";
+  } catch (const foon::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("results.json: missing field \"trials[1].success\""),
+              std::string::npos)
+        << e.what();
+  }
+  json trial = json::parse(foon::test::slurp(run_ / "trial_7" / "trial.json"));
+  trial["steps"][0]["planning_s"] = "fast";
+  write_file(run_ / "trial_7" / "trial.json", trial.dump());
+  EXPECT_THROW(foon_exec::read_trial_json(run_ / "trial_7" / "trial.json"), foon::InputError);
+  write_file(run_ / "trial_7" / "trajectory.csv", "t_s,step,a1_rad\n0,1,0.5\n");
+  try {
+    foon_exec::read_trajectory_csv(run_ / "trial_7" / "trajectory.csv");
+    FAIL() << "no error";
+  } catch (const foon::ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("no column \"a2_rad\""), std::string::npos) << e.what();
+  }
+  write_file(run_ / "trial_7" / "poses.csv",
+             "t_s,body,x_m,y_m,z_m,qw,qx,qy,qz\n0,cup,0,0,0,1,0,0,0\n0.1,cup,x,0,0,1,0,0,0\n");
+  try {
+    foon_exec::read_poses_csv(run_ / "trial_7" / "poses.csv");
+    FAIL() << "no error";
+  } catch (const foon::ParseError& e) {
+    EXPECT_EQ(e.line(), 3u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("x_m"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(HtmlReportTest, SymbolicRunSaysWhatIsMissing) {
+  // A symbolic run: trial.json and the perceived atoms only.
+  for (const auto& entry : fs::directory_iterator(run_ / "trial_7")) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("scene_", 0) == 0 || (name.size() > 4 && name.substr(name.size() - 4) == ".csv"))
+      fs::remove(entry.path());
+  }
+  fs::remove_all(run_ / "trial_8");
+  fs::remove_all(run_ / "trial_9");
+  json results = json::parse(foon::test::slurp(run_ / "results.json"));
+  results["mode"] = "symbolic";
+  results["trials"] = json::array({results["trials"][0]});
+  write_file(run_ / "results.json", results.dump());
+
+  foon_exec::write_html_report(run_);
+  const std::string page = report();
+  EXPECT_EQ(count(page, "<img class=\"snapshot\""), 0u);
+  EXPECT_NE(page.find("no trajectory.csv"), std::string::npos);
+  EXPECT_NE(page.find("Nothing to replay"), std::string::npos);
+  EXPECT_NE(page.find("id=\"planning-time-plot-7\""), std::string::npos);
+  EXPECT_EQ(page.find("id=\"replay-canvas\""), std::string::npos);
+  EXPECT_EQ(page.find("id=\"joint-plot-7\""), std::string::npos);
+}
+
+TEST_F(HtmlReportTest, RecipeNotFoundIsANoteNotACrash) {
+  json results = json::parse(foon::test::slurp(run_ / "results.json"));
+  results["recipe"] = "no_such_recipe";
+  write_file(run_ / "results.json", results.dump());
+  foon_exec::write_html_report(run_);
+  const std::string page = report();
+  EXPECT_NE(page.find("No recipe file data/recipes/no_such_recipe.txt"), std::string::npos);
+  EXPECT_EQ(page.find("id=\"foon-graph-svg\""), std::string::npos);
+  EXPECT_NE(page.find("id=\"foon-graph\""), std::string::npos);
+}
+
+class SceneSnapshotTest : public HtmlReportTest {
+ protected:
+  json scene() const {
+    return json::parse(foon::test::slurp(run_ / "trial_7" / "scene_2_before.json"));
+  }
+};
+
+TEST_F(SceneSnapshotTest, RendersAValidPngThatChangesWhenAnObjectMoves) {
+  const json before = scene();
+  json after = before;
+  for (auto& object : after["objects"])
+    if (object["name"] == "cup_ice")
+      object["position_m"][1] = object["position_m"][1].get<double>() - 0.35;
+
+  const auto png_before = foon_exec::render_snapshot_png(before, "before.json", "before");
+  const auto png_again = foon_exec::render_snapshot_png(before, "before.json", "before");
+  const auto png_after = foon_exec::render_snapshot_png(after, "after.json", "before");
+  ASSERT_TRUE(has_png_signature(png_before));
+  EXPECT_EQ(png_before, png_again);  // deterministic
+
+  const DecodedPng a = decode_png(png_before), b = decode_png(png_after);
+  ASSERT_EQ(a.width, 640);
+  ASSERT_EQ(a.height, 480);
+  ASSERT_EQ(b.width, 640);
+  ASSERT_EQ(a.pixels.size(), b.pixels.size());
+  std::size_t different = 0, drawn = 0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+    different += a.pixels[i] != b.pixels[i] ? 1 : 0;
+    drawn += (a.pixels[i] & 0xFFFFFF) != 0xFFFFFF ? 1 : 0;
+  }
+  EXPECT_GT(different, 300u);                 // the cup left one place and appeared at another
+  EXPECT_LT(different, a.pixels.size() / 4);  // and nothing else changed much
+  EXPECT_GT(drawn, a.pixels.size() / 20);     // table, objects and arm cover a good part of it
+
+  const DecodedPng small =
+      decode_png(foon_exec::render_snapshot_png(before, "before.json", "", 320, 240));
+  EXPECT_EQ(small.width, 320);
+  EXPECT_EQ(small.height, 240);
+}
+
+TEST_F(SceneSnapshotTest, ATippedObjectIsDrawnTippedAndInRed) {
+  json upright = scene();
+  json tipped = upright;
+  for (auto& object : tipped["objects"])
+    if (object["name"] == "bottle_vodka") {
+      object["orientation_wxyz"] = {0.7071068, 0.7071068, 0.0, 0.0};
+      object["upright"] = false;
+    }
+  const DecodedPng a = decode_png(foon_exec::render_snapshot_png(upright, "upright.json", ""));
+  const DecodedPng b = decode_png(foon_exec::render_snapshot_png(tipped, "tipped.json", ""));
+  EXPECT_EQ(red_pixels(a), 0u);
+  EXPECT_GT(red_pixels(b), 100u);
+  // Posed by its orientation: the same "upright" flag with the tipped pose still draws another
+  // outline.
+  tipped["objects"][1]["upright"] = true;
+  const DecodedPng c = decode_png(foon_exec::render_snapshot_png(tipped, "tipped.json", ""));
+  std::size_t different = 0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) different += a.pixels[i] != c.pixels[i] ? 1 : 0;
+  EXPECT_GT(different, 300u);
+}
+
+TEST_F(SceneSnapshotTest, WritesAPngFileAndNamesBadFields) {
+  const fs::path png = dir_ / "scene.png";
+  foon_exec::write_snapshot_png(scene(), "scene_2_before.json", png, "step 2 before");
+  const auto bytes = slurp_bytes(png);
+  EXPECT_TRUE(has_png_signature(bytes));
+  EXPECT_EQ(decode_png(bytes).width, 640);
+
+  json bad = scene();
+  bad["objects"][0]["shape"] = "cone";
+  try {
+    foon_exec::render_snapshot_png(bad, "scene_2_before.json", "");
+    FAIL() << "no error";
+  } catch (const foon::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("scene_2_before.json: objects[0].shape"),
+              std::string::npos)
+        << e.what();
+  }
+  bad = scene();
+  bad["robot"]["links"][2]["position_m"] = {0.1, 0.2};
+  EXPECT_THROW(foon_exec::render_snapshot_png(bad, "s.json", ""), foon::InputError);
+}
+
+TEST_F(HtmlReportTest, VideoWithoutFfmpegSaysSoAndWritesNothing) {
+  const std::string saved = std::getenv("PATH") ? std::getenv("PATH") : "";
+  fs::create_directories(dir_ / "empty_bin");
+  ::setenv("PATH", (dir_ / "empty_bin").c_str(), 1);
+  try {
+    foon_exec::write_video(run_, 7, dir_ / "trial.mp4");
+    ::setenv("PATH", saved.c_str(), 1);
+    FAIL() << "no error";
+  } catch (const foon::Error& e) {
+    ::setenv("PATH", saved.c_str(), 1);
+    EXPECT_NE(std::string(e.what()).find("ffmpeg was not found on PATH"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "trial.mp4"));
+  // A trial without poses cannot make a video, whether ffmpeg is there or not.
+  EXPECT_THROW(foon_exec::write_video(run_, 9, dir_ / "trial.mp4"), foon::InputError);
+  EXPECT_THROW(foon_exec::write_video(run_, 12, dir_ / "trial.mp4"), foon::InputError);
+}
+
+#ifdef FOON_FFMPEG_PATH
+TEST_F(HtmlReportTest, VideoIsAnMp4OfEveryPoseSample) {
+  const fs::path mp4 = dir_ / "trial_7.mp4";
+  foon_exec::write_video(run_, 7, mp4);
+  const std::string bytes = foon::test::slurp(mp4);
+  ASSERT_GT(bytes.size(), 2000u);
+  EXPECT_EQ(bytes.substr(4, 4), "ftyp");
+  for (const auto& entry : fs::directory_iterator(dir_))
+    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
+  const fs::path ffprobe = fs::path(FOON_FFMPEG_PATH).parent_path() / "ffprobe";
+  if (fs::exists(ffprobe)) {
+    const auto r =
+        foon::test::run_program(ffprobe.string(),
+                                "-v error -count_frames -select_streams v:0 -show_entries "
+                                "stream=nb_read_frames,width,height -of csv=p=0 '" +
+                                    mp4.string() + "'",
+                                dir_);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out, "640,480,61\n");  // 0 .. 6 s of poses at 10 Hz
+  }
+}
+#endif
+
+#ifdef FOON_CHROMIUM_PATH
+TEST_F(HtmlReportTest, HeadlessChromiumRendersThePageAndRunsItsScript) {
+  foon_exec::write_html_report(run_);
+  const std::string url = "file://" + fs::absolute(run_ / "report.html").string();
+  const fs::path shot = dir_ / "shot.png";
+  const std::string common =
+      "--headless --no-sandbox --disable-gpu --hide-scrollbars --user-data-dir='" +
+      (dir_ / "profile").string() + "' --window-size=1200,900 ";
+  const auto taken =
+      foon::test::run_program("timeout",
+                              "120 '" FOON_CHROMIUM_PATH "' " + common + "--screenshot='" +
+                                  shot.string() + "' '" + url + "'",
+                              dir_);
+  ASSERT_EQ(taken.exit_code, 0) << taken.err;
+  ASSERT_TRUE(fs::is_regular_file(shot)) << taken.err;
+  const DecodedPng png = decode_png(slurp_bytes(shot));
+  ASSERT_EQ(png.width, 1200);
+  ASSERT_EQ(png.height, 900);
+  std::size_t drawn = 0;
+  for (std::uint32_t p : png.pixels) drawn += (p & 0xFFFFFF) != 0xFFFFFF ? 1 : 0;
+  EXPECT_GT(drawn, png.pixels.size() / 50) << "the screenshot is blank";
+
+  const auto dom = foon::test::run_program(
+      "timeout", "120 '" FOON_CHROMIUM_PATH "' " + common + "--dump-dom '" + url + "'", dir_);
+  ASSERT_EQ(dom.exit_code, 0) << dom.err;
+  EXPECT_NE(dom.out.find("data-replay=\"ready\""), std::string::npos)
+      << "the replay script did not finish";
+  EXPECT_NE(dom.out.find("<span id=\"replay-time\">t = 0.0 s of 6.0 s"), std::string::npos);
+  for (const std::string id :
+       {"success-table", "foon-graph-svg", "macro-plan-7", "planning-time-plot-7", "joint-plot-7",
+        "snapshots-7", "replay-canvas"})
+    EXPECT_NE(dom.out.find("id=\"" + id + "\""), std::string::npos) << id;
+  EXPECT_EQ(count(dom.out, "<img class=\"snapshot\""), 9u);
+}
+#endif
+
+}  // namespace

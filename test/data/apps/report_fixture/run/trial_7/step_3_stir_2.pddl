@@ -1,0 +1,1 @@
+(define (problem step_3) (:domain micro))

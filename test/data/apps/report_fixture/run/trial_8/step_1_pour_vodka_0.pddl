@@ -1,0 +1,1 @@
+(define (problem step_1) (:domain micro))

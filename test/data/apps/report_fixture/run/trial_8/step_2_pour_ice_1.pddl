@@ -1,0 +1,1 @@
+(define (problem step_2) (:domain micro))

@@ -20,14 +20,8 @@ namespace {
 namespace fs = std::filesystem;
 
 using foon::test::RunResult;
+using foon::test::lines;
 using foon::test::slurp;
-
-std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
-}
 
 std::vector<std::string> starting_with(const std::string& text, const std::string& prefix) {
   std::vector<std::string> out;

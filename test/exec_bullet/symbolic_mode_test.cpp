@@ -18,17 +18,13 @@
 #include "foon/exec/symbolic_world.hpp"
 #include "foon/sim/scene_loader.hpp"
 #include "foon/sim/symbolic_trial.hpp"
+#include "support/run_program.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using foon::test::slurp;
 
 nlohmann::json read_json(const fs::path& file) {
   std::ifstream in(file);

@@ -1,6 +1,7 @@
 // foon_exec's TrialRecorder (apps/foon_exec/trial_recorder.hpp) told of a run
 // that fails, repairs and re-plans: what trial.json and the step files say.
 #include "trial_recorder.hpp"
+#include "support/run_program.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -15,12 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using foon::test::slurp;
 
 foon::pddl::PlanStep step(const std::string& action, std::vector<std::string> args = {}) {
   return foon::pddl::PlanStep{action, std::move(args)};

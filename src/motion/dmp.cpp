@@ -287,10 +287,28 @@ void CartesianDmp::step(double dt_s) {
     psi_ *= x_ / sum;
   else
     psi_.setZero();
+  // Obstacle coupling (Hoffmann et al. 2009), from the state before the step.
+  Eigen::Vector3d coupling = Eigen::Vector3d::Zero();
+  const double speed = z_.norm();
+  for (const Eigen::Vector3d& o : obstacles_m_) {
+    const Eigen::Vector3d to_obstacle = o - y_;
+    const double distance = to_obstacle.norm();
+    if (speed < 1e-9 || distance < 1e-9 || distance > obstacle_influence_m_) continue;
+    const double cos_phi = std::clamp(to_obstacle.dot(z_) / (distance * speed), -1.0, 1.0);
+    const double phi = std::acos(cos_phi);
+    if (phi >= 0.5 * 3.14159265358979323846) continue;  // behind
+    Eigen::Vector3d axis = to_obstacle.cross(z_);
+    if (axis.norm() < 1e-12) {  // heading straight at it: turn about any axis normal to the velocity
+      axis = z_.unitOrthogonal();
+    }
+    axis.normalize();
+    // R z: z turned by 90 degrees about the axis, i.e. axis x z (pointing away from o).
+    coupling += obstacle_gamma_ * axis.cross(z_) * phi * std::exp(-obstacle_beta_ * phi);
+  }
   // Position: semi-implicit Euler (z first, then y with the new z).
   for (Eigen::Index d = 0; d < 3; ++d) {
     const double f = forcing_(d, p.position_weights) * scale_[d];
-    z_[d] += k * (az * (bz * (g_[d] - y_[d]) - z_[d]) + f);
+    z_[d] += k * (az * (bz * (g_[d] - y_[d]) - z_[d]) + f + coupling[d]);
   }
   y_ += k * z_;
   yd_ = z_ / tau_;
@@ -305,6 +323,19 @@ void CartesianDmp::step(double dt_s) {
   // Canonical system, integrated exactly.
   x_ *= std::exp(-p.gains.alpha_x * k);
   t_ += dt_s;
+}
+
+void CartesianDmp::set_obstacles(std::vector<Eigen::Vector3d> obstacles_m, double gamma, double beta,
+                                 double influence_m) {
+  for (const Eigen::Vector3d& o : obstacles_m)
+    if (!o.allFinite()) throw InputError("DMP: an obstacle position is not finite");
+  if (!(gamma > 0.0) || !(beta > 0.0) || !(influence_m > 0.0) || !finite(gamma) || !finite(beta) ||
+      !finite(influence_m))
+    throw InputError("DMP: the obstacle gains and influence radius must be positive");
+  obstacles_m_ = std::move(obstacles_m);
+  obstacle_gamma_ = gamma;
+  obstacle_beta_ = beta;
+  obstacle_influence_m_ = influence_m;
 }
 
 Eigen::Vector3d CartesianDmp::angular_velocity_rad_s() const { return eta_ / tau_; }

@@ -253,6 +253,47 @@ TEST(CartesianDmp, ZeroForcingMatchesClosedFormCriticallyDampedResponse) {
   }
 }
 
+// The obstacle coupling term (Hoffmann et al. 2009): a straight transport
+// past a point 2 cm off its line keeps farther from it and still ends at the
+// goal; with no obstacles the rollout is the plain DMP's.
+TEST(CartesianDmp, AnObstacleNearThePathIsAvoidedAndTheGoalStillReached) {
+  CartesianTrajectory line;
+  const Eigen::Quaterniond down(Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX()));
+  for (int k = 0; k <= 200; ++k) {
+    const double t = 2.0 * k / 200;
+    line.push_back(t, Eigen::Vector3d(0.2 + 0.4 * min_jerk(t / 2.0), 0.0, 0.3), down);
+  }
+  CartesianDmp plain = CartesianDmp::learn(line);
+  CartesianDmp avoiding = CartesianDmp::learn(line);
+  const Eigen::Vector3d obstacle(0.4, 0.02, 0.3);
+  avoiding.set_obstacles({obstacle});
+  const CartesianTrajectory a = plain.rollout(kDt, 1.5);
+  const CartesianTrajectory b = avoiding.rollout(kDt, 1.5);
+  const auto closest = [&](const CartesianTrajectory& r) {
+    double d = 1e9;
+    for (const Eigen::Vector3d& p : r.position_m) d = std::min(d, (p - obstacle).norm());
+    return d;
+  };
+  std::printf("  closest approach: %.4f m plain, %.4f m with the coupling term\n", closest(a), closest(b));
+  EXPECT_LT(closest(a), 0.021);
+  EXPECT_GT(closest(b), 0.04);
+  EXPECT_LT((b.position_m.back() - Eigen::Vector3d(0.6, 0.0, 0.3)).norm(), 0.002);
+  // It turns away from the obstacle (to -y), not through it.
+  double min_y = 0.0;
+  for (const Eigen::Vector3d& p : b.position_m) min_y = std::min(min_y, p.y());
+  EXPECT_LT(min_y, -0.01);
+
+  // An obstacle beyond the influence radius changes nothing.
+  CartesianDmp far_away = CartesianDmp::learn(line);
+  far_away.set_obstacles({Eigen::Vector3d(0.4, 0.5, 0.3)});
+  const CartesianTrajectory c = far_away.rollout(kDt, 1.5);
+  ASSERT_EQ(c.size(), a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(c.position_m[i], a.position_m[i]);
+
+  EXPECT_THROW(avoiding.set_obstacles({Eigen::Vector3d(NAN, 0, 0)}), InputError);
+  EXPECT_THROW(avoiding.set_obstacles({obstacle}, -1.0), InputError);
+}
+
 TEST(CartesianDmp, OrientationStaysUnitAndConvergesToGoal) {
   CartesianDmp dmp(zero_forcing_parameters(1.0));
   const Eigen::Quaterniond qg = dmp.parameters().goal_orientation;

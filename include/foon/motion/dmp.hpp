@@ -50,6 +50,15 @@
 // over the whole period. The steady oscillation after reset is
 // g + r (demonstration - anchor), with the demonstrated phase at phase_rad().
 //
+// Obstacle avoidance (CartesianDmp::set_obstacles): point obstacles add the
+// steering-angle coupling term of Hoffmann et al. 2009 to the position's
+// transformation system, tau dz/dt = ... + sum_o gamma R_o z phi_o exp(-beta
+// phi_o), where phi_o is the angle between the velocity and the direction to
+// obstacle o and R_o turns the velocity by 90 degrees about (o - y) x z, away
+// from o; an obstacle counts only while it lies within influence_m and ahead
+// (phi_o < pi/2). The term vanishes as the velocity does, so the goal is still
+// reached. No obstacles (the default): the plain DMP.
+//
 // Real-time use: every step() works on pre-sized members and allocates
 // nothing; integration is semi-implicit (symplectic) Euler at the caller's dt
 // (first order: at 1 kHz the zero-forcing response is within 0.4 w dt |y0 - g|,
@@ -63,6 +72,7 @@
 #pragma once
 
 #include <cstddef>
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -115,6 +125,13 @@ class CartesianDmp {
   /// Integrates one step of dt_s seconds (no allocation).
   void step(double dt_s);
 
+  /// Point obstacles for the coupling term above (same frame and units as
+  /// the positions); kept across reset(). gamma (1/s), beta (1/rad), influence
+  /// radius (m). Allocates (call before the loop). Throws foon::InputError
+  /// for non-finite positions or non-positive gains or radius.
+  void set_obstacles(std::vector<Eigen::Vector3d> obstacles_m, double gamma = 1000.0,
+                     double beta = 20.0 / 3.14159265358979323846, double influence_m = 0.15);
+
   const Eigen::Vector3d& position_m() const { return y_; }
   const Eigen::Vector3d& velocity_m_s() const { return yd_; }
   const Eigen::Quaterniond& orientation() const { return q_; }
@@ -145,6 +162,8 @@ class CartesianDmp {
   Eigen::Vector3d scale_ = Eigen::Vector3d::Ones();           // s per position dimension
   bool degenerate_[3] = {false, false, false};
   double x_ = 1.0, t_ = 0.0, tau_ = 1.0;
+  std::vector<Eigen::Vector3d> obstacles_m_;
+  double obstacle_gamma_ = 1000.0, obstacle_beta_ = 20.0 / 3.14159265358979323846, obstacle_influence_m_ = 0.15;
 };
 
 /// Samples of a periodic motion in n dimensions (rows = samples, one period,

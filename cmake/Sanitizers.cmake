@@ -10,7 +10,11 @@
 # Included from the top-level CMakeLists.txt before any target is defined: the
 # flags are directory options and reach every library, tool, test and
 # benchmark (and nothing outside this build, such as an installed consumer).
-# The preset `asan` in CMakePresets.json sets this up in build-asan/.
+# The preset `asan` in CMakePresets.json sets this up in build-asan/; its
+# test preset sets the runtime options (ASAN_OPTIONS, UBSAN_OPTIONS, the leak
+# suppressions in cmake/lsan.supp, empty so far) and CXXFLAGS/LDFLAGS, so
+# that the downstream project test/consumer builds against the sanitized
+# libfoon with the same runtime.
 set(FOON_SANITIZE "" CACHE STRING "Sanitizers for every target: empty/OFF or address,undefined")
 
 set(_foon_sanitize "${FOON_SANITIZE}")

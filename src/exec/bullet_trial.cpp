@@ -59,16 +59,10 @@ BulletTrial run_bullet_trial(const sim::Scene& scene, const BulletTrialOptions& 
   BulletFaults fault_target(world, robot, executor);
   FaultInjectingExecutor injecting(executor, fault_target, options.plan.faults, seed);
   HierarchicalObserverList observers;
-  observers.add(options.plan.observer);
-  observers.add(&injecting);
-  HierarchicalPlannerOptions planner_options = sim::trial_planner_options(options.plan, seed);
-  planner_options.observer = &observers;
   const HierarchicalPlanner hierarchical(planner, planner,
                                          MicroProblemBuilder(setup.micro_domain, setup.instances),
-                                         planner_options);
-  sim::record_result(hierarchical.run(setup.macro, executor, injecting), r);
-  r.faults = injecting.faults();
-  r.fault_recovered = injecting.recovered_flags();
+                                         sim::trial_planner_options(options.plan, seed, injecting, observers));
+  sim::record_result(hierarchical.run(setup.macro, executor, injecting), injecting, r);
   trial.demonstrations = executor.counts().demonstrations;
   trial.exact_matches = executor.counts().exact_matches;
   trial.generalized_matches = executor.counts().generalized_matches;

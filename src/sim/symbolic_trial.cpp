@@ -52,17 +52,23 @@ TrialSetup prepare_trial(const Scene& scene, const SymbolicTrialOptions& options
                     std::move(instances),   std::move(macro),    std::move(left_out)};
 }
 
-HierarchicalPlannerOptions trial_planner_options(const SymbolicTrialOptions& options,
-                                                 std::uint64_t seed) {
+HierarchicalPlannerOptions trial_planner_options(const SymbolicTrialOptions& options, std::uint64_t seed,
+                                                 FaultInjectingExecutor& injecting,
+                                                 HierarchicalObserverList& observers) {
   HierarchicalPlannerOptions hierarchical_options;
   if (options.problem_directory)
     hierarchical_options.problem_directory =
         *options.problem_directory / (options.problem_folder_prefix + std::to_string(seed));
-  hierarchical_options.observer = options.observer;
+  observers.add(options.observer);
+  observers.add(&injecting);
+  hierarchical_options.observer = &observers;
   return hierarchical_options;
 }
 
-void record_result(const HierarchicalResult& result, SymbolicTrial& trial) {
+void record_result(const HierarchicalResult& result, const FaultInjectingExecutor& injecting,
+                   SymbolicTrial& trial) {
+  trial.faults = injecting.faults();
+  trial.fault_recovered = injecting.recovered_flags();
   trial.success = result.success;
   trial.macro_length = result.macro_plan.size();
   trial.micro_length = result.micro_length();
@@ -86,16 +92,10 @@ SymbolicTrial run_symbolic_trial(const Scene& scene, const SymbolicTrialOptions&
   SymbolicFaults target(world);
   FaultInjectingExecutor injecting(world, target, options.faults, seed);
   HierarchicalObserverList observers;
-  observers.add(options.observer);
-  observers.add(&injecting);
-  HierarchicalPlannerOptions planner_options = trial_planner_options(options, seed);
-  planner_options.observer = &observers;
   const HierarchicalPlanner hierarchical(planner, planner,
                                          MicroProblemBuilder(setup.micro_domain, setup.instances),
-                                         planner_options);
-  record_result(hierarchical.run(setup.macro, world, injecting), trial);
-  trial.faults = injecting.faults();
-  trial.fault_recovered = injecting.recovered_flags();
+                                         trial_planner_options(options, seed, injecting, observers));
+  record_result(hierarchical.run(setup.macro, world, injecting), injecting, trial);
   return trial;
 }
 

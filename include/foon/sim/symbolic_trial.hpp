@@ -86,10 +86,16 @@ struct TrialSetup {
   std::vector<std::string> left_out;
 };
 TrialSetup prepare_trial(const Scene& scene, const SymbolicTrialOptions& options, std::uint64_t seed);
-/// The HierarchicalPlanner's options of a trial (its PDDL directory, its observer).
-HierarchicalPlannerOptions trial_planner_options(const SymbolicTrialOptions& options, std::uint64_t seed);
-/// Copies the outcome of a hierarchical run into the trial's record.
-void record_result(const HierarchicalResult& result, SymbolicTrial& trial);
+/// The HierarchicalPlanner's options of a trial: its PDDL directory, and as
+/// observer `observers`, to which the trial's observer and `injecting` (the
+/// trial's fault injection) are added; both must outlive the run.
+HierarchicalPlannerOptions trial_planner_options(const SymbolicTrialOptions& options, std::uint64_t seed,
+                                                 FaultInjectingExecutor& injecting,
+                                                 HierarchicalObserverList& observers);
+/// Copies the outcome of a hierarchical run, and the faults `injecting` made,
+/// into the trial's record.
+void record_result(const HierarchicalResult& result, const FaultInjectingExecutor& injecting,
+                   SymbolicTrial& trial);
 
 /// The ingredients (macro names) a partial trial with this seed leaves out of `scene`.
 std::vector<std::string> partial_left_out(const Scene& scene, std::uint64_t seed);

@@ -268,7 +268,8 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
       case GripperCommand::None:
         break;
       case GripperCommand::Open:
-        robot_.open_gripper();
+        if (k.opening_m > 0) robot_.open_gripper(k.opening_m);
+        else robot_.open_gripper();
         break;
       case GripperCommand::Close:
         robot_.close_gripper();
@@ -323,6 +324,8 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
   const PredicateSet after_expected(expected.final_state.begin(), expected.final_state.end());
 
   // 2. Keypoints.
+  if (options_.trace)
+    *options_.trace << "  " << action_text_ << " starts at q = " << robot_.arm_positions().transpose() << " rad\n";
   std::string why;
   const std::optional<sim::SkillPlan> plan =
       sim::plan_skill(action, context, world_, robot_, T_world_command_, why, options_.skills);

@@ -132,6 +132,11 @@ BulletRobot::BulletRobot(btMultiBodyDynamicsWorld& world, BulletWorld* scene_wor
   }
   hand_links_.push_back(left_pad_);
   hand_links_.push_back(right_pad_);
+  {
+    const MultiBodyJoint& leader = multibody_->joints()[finger_motors_.front().motor.joint];
+    opening_min_m_ = opening_at(leader.limits.position_min);
+    opening_max_m_ = opening_at(leader.limits.position_max);
+  }
   // Hold the current configuration.
   for (Motor& m : arm_motors_) command(m, multibody_->joint_position(m.joint), options_.position_gain_1_s, 0.0, m.effort_max);
   for (FingerMotor& f : finger_motors_)
@@ -224,6 +229,47 @@ void BulletRobot::open_gripper() {
   release();
   const MultiBodyJoint& leader = multibody_->joints()[finger_motors_.front().motor.joint];
   command_gripper(leader.limits.position_max, options_.grip_force_n);
+}
+
+void BulletRobot::open_gripper(double opening_m) {
+  release();
+  command_gripper(leader_for_opening(opening_m), options_.grip_force_n);
+}
+
+void BulletRobot::pose_fingers(double q_leader) const {
+  btMultiBody& mb = const_cast<UrdfMultiBody&>(*multibody_).multibody();
+  for (const FingerMotor& f : finger_motors_) {
+    const MultiBodyJoint& joint = multibody_->joints()[f.motor.joint];
+    mb.setJointPos(joint.link, std::clamp(f.multiplier * q_leader + f.offset, joint.limits.position_min,
+                                          joint.limits.position_max));
+  }
+  const_cast<UrdfMultiBody&>(*multibody_).update_link_transforms();
+}
+
+double BulletRobot::opening_at(double q_leader) const {
+  btMultiBody& mb = const_cast<UrdfMultiBody&>(*multibody_).multibody();
+  std::vector<std::pair<double, double>> saved;
+  for (const FingerMotor& f : finger_motors_) {
+    const int link = multibody_->joints()[f.motor.joint].link;
+    saved.emplace_back(mb.getJointPos(link), mb.getJointVel(link));
+  }
+  pose_fingers(q_leader);
+  const double opening = gripper_opening_m();
+  for (std::size_t i = 0; i < finger_motors_.size(); ++i) {
+    const int link = multibody_->joints()[finger_motors_[i].motor.joint].link;
+    mb.setJointPos(link, saved[i].first);
+    mb.setJointVel(link, saved[i].second);
+  }
+  const_cast<UrdfMultiBody&>(*multibody_).update_link_transforms();
+  return opening;
+}
+
+double BulletRobot::leader_for_opening(double opening_m) const {
+  const MultiBodyJoint& leader = multibody_->joints()[finger_motors_.front().motor.joint];
+  const double lo = leader.limits.position_min, hi = leader.limits.position_max;
+  if (!(std::abs(opening_max_m_ - opening_min_m_) > 1e-9)) return hi;
+  const double f = std::clamp((opening_m - opening_min_m_) / (opening_max_m_ - opening_min_m_), 0.0, 1.0);
+  return lo + f * (hi - lo);
 }
 
 void BulletRobot::close_gripper() { close_gripper(options_.grip_force_n); }
@@ -432,11 +478,17 @@ std::vector<std::string> BulletRobot::collisions_at(const Eigen::VectorXd& q_arm
   const btTransform T_world_gripper_now = multibody_->collider(gripper_link_).getWorldTransform();
   btTransform T_world_held_now;
   if (held_body_) T_world_held_now = held_body_->getWorldTransform();
+  std::vector<std::pair<double, double>> saved_fingers;
+  for (const FingerMotor& f : finger_motors_) {
+    const int link = multibody_->joints()[f.motor.joint].link;
+    saved_fingers.emplace_back(mb.getJointPos(link), mb.getJointVel(link));
+  }
   for (std::size_t i = 0; i < arm_motors_.size(); ++i) {
     const MultiBodyJoint& joint = multibody_->joints()[arm_motors_[i].joint];
     mb.setJointPos(joint.link, std::clamp(q_arm[static_cast<Eigen::Index>(i)], joint.limits.position_min,
                                           joint.limits.position_max));
   }
+  if (query.finger_opening_m) pose_fingers(leader_for_opening(*query.finger_opening_m));
   const_cast<UrdfMultiBody&>(*multibody_).update_link_transforms();
 
   auto ours = [&](const btCollisionObject* o) {
@@ -482,11 +534,16 @@ std::vector<std::string> BulletRobot::collisions_at(const Eigen::VectorXd& q_arm
       out.push_back("held " + held + " touches " + name_of(o));
     }
   }
-  // Restore the arm exactly.
+  // Restore the arm and the fingers exactly.
   for (std::size_t i = 0; i < arm_motors_.size(); ++i) {
     const int link = multibody_->joints()[arm_motors_[i].joint].link;
     mb.setJointPos(link, saved[i].first);
     mb.setJointVel(link, saved[i].second);
+  }
+  for (std::size_t i = 0; i < finger_motors_.size(); ++i) {
+    const int link = multibody_->joints()[finger_motors_[i].motor.joint].link;
+    mb.setJointPos(link, saved_fingers[i].first);
+    mb.setJointVel(link, saved_fingers[i].second);
   }
   const_cast<UrdfMultiBody&>(*multibody_).update_link_transforms();
   std::sort(out.begin(), out.end());

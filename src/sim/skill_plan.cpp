@@ -33,6 +33,8 @@ constexpr double kCylinderYawCandidates_rad[] = {1.571, -1.571, 0.785, -0.785}; 
 constexpr double kLongGraspRoll_rad = 0.44;    // a long item's grasp may lean this far about its axis
 constexpr double kMaxSegmentTurn_rad = 2.4;   // a segment turning farther is split in two
 constexpr double kRotateGraspPitch_rad = 0.87;  // grasp 40 deg from vertical; 40 deg below horizontal once the object stands       // ... stays this close to the base axis (horizontally)
+constexpr double kMinTransportRadius_m = 0.50;  // transports keep the tcp this far from the base axis
+constexpr double kArcStep_rad = 0.35;           // ... along an arc in steps of at most 20 deg
 constexpr double kSideGraspPitch_rad = 0.52;  // side grasps point 30 deg down: the wrist clears the table
 
 using Keypoint = SkillKeypoint;
@@ -130,6 +132,8 @@ struct PathCollisions {
   std::vector<std::string> target;
   std::size_t target_held_from = std::numeric_limits<std::size_t>::max();
   std::vector<std::string> held_may_touch;
+  /// Per pose of the path: the pads' gap (m) on the way to it; 0: as now.
+  std::vector<double> finger_opening_m;
 };
 
 bool path_reachable(const Geometry& g, const std::vector<Eigen::Isometry3d>& poses,
@@ -177,6 +181,8 @@ bool path_reachable(const Geometry& g, const std::vector<Eigen::Isometry3d>& pos
         query.held_may_touch = collisions->held_may_touch;
         query.check_fingers = true;
         query.clearance_m = kArmClearance_m;
+        if (i < collisions->finger_opening_m.size() && collisions->finger_opening_m[i] > 0)
+          query.finger_opening_m = collisions->finger_opening_m[i];
         const std::vector<std::string> touching = g.robot.collisions_at(q, query);
         if (!touching.empty()) {
           if (trace) *trace << "    path check: " << touching.front() << " towards pose " << i << " of "
@@ -210,6 +216,16 @@ bool arm_follows(const Geometry& g, const Eigen::Isometry3d& now, const SkillPla
       collisions.target_held_from = i + 2;  // the pose after the grasp's (path[0] is now)
       break;
     }
+  // The fingers as the plan opens them (after a close they are checked as
+  // opened before it: wider than on the object, so on the safe side).
+  collisions.finger_opening_m.assign(path.size(), 0.0);
+  double opening = 0.0;
+  for (std::size_t i = 0; i < plan.keypoints.size(); ++i) {
+    collisions.finger_opening_m[i + 1] = opening;
+    const SkillKeypoint& k = plan.keypoints[i];
+    if (k.gripper_after == GripperCommand::Open)
+      opening = k.opening_m > 0 ? k.opening_m : g.robot.max_gripper_opening_m();
+  }
   return path_reachable(g, path, &collisions);
 }
 
@@ -258,14 +274,50 @@ double transport_z(const Geometry& g, const Eigen::Vector3d& from, const Eigen::
   return std::min(highest + g.options.clearance_m + hang, g.table_top_z + kTransportCap_m);
 }
 
+/// The horizontal route of a transport from tcp position `a` to `b`: the points
+/// between them (z left as in `a`). Straight (no points) unless the straight line
+/// passes nearer than kMinTransportRadius_m to the base axis, where the arm
+/// cannot follow it (the wrist cannot come near the shoulder: from one end of the
+/// table to the other the straight line crosses that region). Then the route
+/// follows an arc about the base axis, radius interpolated between the ends' and
+/// kept at least kMinTransportRadius_m, in steps of at most kArcStep_rad.
+std::vector<Eigen::Vector3d> transport_route(const Geometry& g, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector2d pa = (a - g.p_base).head<2>(), pb = (b - g.p_base).head<2>();
+  const Eigen::Vector2d ab = pb - pa;
+  if (ab.squaredNorm() < 1e-8) return {};
+  const double s = std::clamp(-pa.dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+  if (s <= 0.0 || s >= 1.0 || (pa + s * ab).norm() >= kMinTransportRadius_m) return {};
+  const double phi_a = std::atan2(pa.y(), pa.x());
+  double turn = std::atan2(pb.y(), pb.x()) - phi_a;
+  while (turn > kPi) turn -= 2 * kPi;
+  while (turn < -kPi) turn += 2 * kPi;
+  const int n = std::max(2, static_cast<int>(std::ceil(std::abs(turn) / kArcStep_rad)));
+  std::vector<Eigen::Vector3d> route;
+  for (int k = 1; k < n; ++k) {
+    const double f = double(k) / n;
+    const double r = std::max(kMinTransportRadius_m, (1 - f) * pa.norm() + f * pb.norm());
+    const double phi = phi_a + f * turn;
+    route.emplace_back(g.p_base.x() + r * std::cos(phi), g.p_base.y() + r * std::sin(phi), a.z());
+  }
+  return route;
+}
+
 /// Opens with "rise" to the transport height and "transport" to above `goal` (same
-/// orientation as goal, at the transport height).
+/// orientation as goal, at the transport height), around the base where the
+/// straight line would pass too near it (transport_route).
 void rise_and_transport(SkillPlan& plan, const Geometry& g, const Eigen::Isometry3d& now,
                         const Eigen::Isometry3d& goal_above, const std::vector<std::string>& exclude,
-                        GripperCommand after_rise = GripperCommand::None) {
-  const double z = std::max(
-      transport_z(g, now.translation(), goal_above.translation(), now, exclude),
-      std::max(now.translation().z(), goal_above.translation().z()));
+                        GripperCommand after_rise = GripperCommand::None, double opening_m = 0.0) {
+  const std::vector<Eigen::Vector3d> route = transport_route(g, now.translation(), goal_above.translation());
+  double z = std::max(now.translation().z(), goal_above.translation().z());
+  {
+    Eigen::Vector3d from = now.translation();
+    for (std::size_t i = 0; i <= route.size(); ++i) {
+      const Eigen::Vector3d to = i < route.size() ? route[i] : goal_above.translation();
+      z = std::max(z, transport_z(g, from, to, now, exclude));
+      from = to;
+    }
+  }
   // High above the table the arm reaches less far (about 0.70 m at 0.45 m up for
   // the iiwa with the tool down): a high transport from or to a far cell goes up
   // and in first, and comes down and out at the end.
@@ -282,6 +334,21 @@ void rise_and_transport(SkillPlan& plan, const Geometry& g, const Eigen::Isometr
   const Eigen::Isometry3d rise = pulled_in(now);
   const Eigen::Isometry3d arrive = pulled_in(goal_above);
   add(plan, g, now, "rise", rise, after_rise, after_rise == GripperCommand::Open ? 0.3 : 0.0);
+  plan.keypoints.back().opening_m = opening_m;
+  for (std::size_t i = 0; i < route.size(); ++i) {
+    // The orientation turns with the arm about the base axis: interpolated in
+    // the frame that follows the azimuth (A1 turns, the wrist keeps its pose).
+    const double f = double(i + 1) / (route.size() + 1);
+    const Eigen::Vector3d ra = horizontal(rise.translation() - g.p_base);
+    const Eigen::Vector3d rv = horizontal(route[i] - g.p_base);
+    const Eigen::Vector3d rb = horizontal(arrive.translation() - g.p_base);
+    const double turn_a = std::atan2(ra.cross(rv).z(), ra.dot(rv));
+    const double turn_b = std::atan2(rv.cross(rb).z(), rv.dot(rb));
+    const Eigen::Matrix3d Ra = Eigen::AngleAxisd(turn_a, up()).toRotationMatrix() * rise.linear();
+    const Eigen::Matrix3d Rb = Eigen::AngleAxisd(-turn_b, up()).toRotationMatrix() * arrive.linear();
+    Eigen::Isometry3d via = interpolate_pose(pose(Ra, route[i]), pose(Rb, route[i]), f);
+    add(plan, g, now, "transport", pulled_in(via));
+  }
   add(plan, g, now, "transport", arrive);
   if ((arrive.translation() - at_height(goal_above, z).translation()).norm() > 1e-6)
     add(plan, g, now, "reach", at_height(goal_above, std::max(goal_above.translation().z(), z - 0.10)));
@@ -304,6 +371,30 @@ Eigen::Matrix3d tool_side(const Eigen::Vector3d& approach, double pitch_rad) {
 }
 
 enum class Grasp { Top, Side, Rim };
+
+/// The pads' gap to open to before closing on `o` along `closing` (world unit
+/// vector): the object's width along it plus 3 cm, at least 4 cm, at most the
+/// fingers' reach. A pre-grasp aperture sized to the object keeps the open
+/// fingers off its neighbours.
+double pregrasp_opening(const Geometry& g, const WorldObject& o, const Eigen::Vector3d& closing) {
+  const Eigen::Matrix3d R = g.T(o.spec.name).linear();
+  const Shape& shape = o.spec.shape;
+  double width = 0.0;
+  if (shape.kind == Shape::Kind::Cylinder) {
+    const Eigen::Vector3d axis = R.col(shape.axis == Shape::Axis::Z ? 2 : 0);
+    const double along = std::abs(closing.normalized().dot(axis));
+    width = 2 * shape.radius_m * std::sqrt(std::max(0.0, 1 - along * along)) + shape.length_m * along;
+  } else {
+    const Eigen::Vector3d e = shape.extents_m();
+    for (int i = 0; i < 3; ++i) width += std::abs(closing.normalized().dot(R.col(i))) * e[i];
+  }
+  return std::clamp(width + 0.03, 0.04, g.robot.max_gripper_opening_m());
+}
+
+/// The pads' gap to open to when releasing what the hand holds: 3 cm wider than now.
+double release_opening(const Geometry& g) {
+  return std::min(g.robot.gripper_opening_m() + 0.03, g.robot.max_gripper_opening_m());
+}
 
 bool pours_next(const SkillContext& context, const std::string& item) {
   if (!context.next) return false;
@@ -342,7 +433,7 @@ std::optional<SkillPlan> plan_pick(const pddl::PlanStep& action, const SkillCont
   else if (o->spec.is_container() && cylinder_z && pours_next(context, name) && g.options.side_grasps)
     grasp = Grasp::Side;
 
-  Eigen::Isometry3d T_grasp;
+  Eigen::Isometry3d T_grasp = Eigen::Isometry3d::Identity();
   Eigen::Vector3d long_shift = Eigen::Vector3d::Zero();  // a long item is grasped near one end
   switch (grasp) {
     case Grasp::Top: {
@@ -406,7 +497,10 @@ std::optional<SkillPlan> plan_pick(const pddl::PlanStep& action, const SkillCont
     SkillPlan out = plan;
     Eigen::Isometry3d above = T;
     above.translation() -= 0.08 * T.linear().col(2);  // back along the approach
-    rise_and_transport(out, g, now, above, {name}, GripperCommand::Open);
+    const double opening = grasp == Grasp::Rim
+                               ? std::min(o->spec.container->wall_thickness_m + 0.05, g.robot.max_gripper_opening_m())
+                               : pregrasp_opening(g, *o, T.linear().col(1));
+    rise_and_transport(out, g, now, above, {name}, GripperCommand::Open, opening);
     add(out, g, now, "approach", above);
     add(out, g, now, "grasp", T, GripperCommand::Close, 0.6, SegmentCheck::None, 0.8);
     // Lift until the object's bottom clears its neighbours.
@@ -468,16 +562,31 @@ bool upright_cylinder(const WorldObject& o) {
   return o.spec.shape.kind == Shape::Kind::Cylinder && o.spec.shape.axis == Shape::Axis::Z;
 }
 
-/// Rotation about world z that aligns a held long object's axis with `direction` (mod pi).
+/// Rotation about world z that aligns a held object's x axis with `direction`,
+/// modulo the object's symmetry about its vertical (pi for a box, pi/2 for a box
+/// with a square footprint), choosing among the equivalent turns the one nearest
+/// `azimuth_turn_rad` (the arm's turn about its base axis from the object to
+/// its goal): the hand then keeps nearly its pose relative to the arm, and the
+/// wrist and A7 stay as far from their limits as at the grasp.
 Eigen::Matrix3d align_yaw(const WorldObject& held, const Eigen::Isometry3d& T_world_obj,
-                          const Eigen::Vector3d& direction) {
+                          const Eigen::Vector3d& direction, double azimuth_turn_rad = 0.0) {
   if (upright_cylinder(held) || direction.norm() < 1e-9) return Eigen::Matrix3d::Identity();
   const Eigen::Vector3d a = horizontal(T_world_obj.linear().col(0));
   if (a.norm() < 1e-6) return Eigen::Matrix3d::Identity();
-  double angle = std::atan2(a.normalized().cross(direction.normalized()).z(), a.normalized().dot(direction.normalized()));
-  if (angle > kPi / 2) angle -= kPi;
-  if (angle < -kPi / 2) angle += kPi;
-  return Eigen::AngleAxisd(angle, up()).toRotationMatrix();
+  const double angle0 =
+      std::atan2(a.normalized().cross(direction.normalized()).z(), a.normalized().dot(direction.normalized()));
+  const Shape& shape = held.spec.shape;
+  const bool square = shape.kind == Shape::Kind::Box && T_world_obj.linear().col(2).cwiseAbs().z() > 0.95 &&
+                      std::abs(shape.box_size_m.x() - shape.box_size_m.y()) < 0.005;
+  const double period = square ? kPi / 2 : kPi;
+  const auto wrapped = [](double x) { return std::atan2(std::sin(x), std::cos(x)); };
+  double best = angle0;
+  for (int k = -4; k <= 4; ++k) {
+    const double candidate = angle0 + k * period;
+    if (std::abs(wrapped(candidate - azimuth_turn_rad)) < std::abs(wrapped(best - azimuth_turn_rad)) - 1e-9)
+      best = candidate;
+  }
+  return Eigen::AngleAxisd(wrapped(best), up()).toRotationMatrix();
 }
 
 /// Rotation about world z by the change of azimuth about the robot's base from
@@ -500,6 +609,7 @@ void place_at(SkillPlan& plan, const Geometry& g, const Eigen::Isometry3d& now, 
   rise_and_transport(plan, g, now, above, exclude);
   add(plan, g, now, "lower", above);
   add(plan, g, now, "release", T_release, GripperCommand::Open, hold_s, SegmentCheck::None, 0.6);
+  plan.keypoints.back().opening_m = release_opening(g);
   Eigen::Isometry3d back = T_release;
   back.translation() -= 0.06 * R_tcp.col(2);
   add(plan, g, now, "retreat", back);
@@ -529,9 +639,11 @@ std::optional<SkillPlan> plan_place(const pddl::PlanStep& action, Skill skill, c
   const Eigen::Isometry3d T_world_obj = g.T(item);
   const Eigen::Isometry3d T_tcp_obj = g.robot.T_world_tcp().inverse() * T_world_obj;
   const double half_below = T_world_obj.translation().z() - g.bottom_z(*held);  // origin above its lowest point
+  const Eigen::Matrix3d turn = follow_azimuth(g, T_world_obj.translation(), frame->translation());
   const Eigen::Matrix3d R = (upright_cylinder(*held) && T_world_obj.linear().col(2).z() > 0.95
-                                 ? follow_azimuth(g, T_world_obj.translation(), frame->translation())
-                                 : align_yaw(*held, T_world_obj, frame->linear().col(0))) *
+                                 ? turn
+                                 : align_yaw(*held, T_world_obj, frame->linear().col(0),
+                                             Eigen::AngleAxisd(turn).angle() * Eigen::AngleAxisd(turn).axis().z())) *
                             now.linear();
   Eigen::Vector3d p_obj = frame->translation();
   switch (skill) {
@@ -576,10 +688,19 @@ std::optional<SkillPlan> plan_place(const pddl::PlanStep& action, Skill skill, c
   }
   SkillPlan first = plan;
   place_at(first, g, now, R, tcp_for_object(T_tcp_obj, R, p_obj), {item, where});
-  // A held upright cylinder may be set down turned about its axis: the first
-  // turn whose path is free of collisions and reachable.
-  if (!upright_cylinder(*held) || T_world_obj.linear().col(2).z() < 0.95 || arm_follows(g, now, first)) return first;
-  for (const double yaw : kCylinderYawCandidates_rad) {
+  // A held upright cylinder may be set down turned about its axis, a box by its
+  // symmetry (a half turn, a quarter turn when its footprint is square): the
+  // first turn whose path is free of collisions and reachable.
+  if (arm_follows(g, now, first)) return first;
+  std::vector<double> turns;
+  if (upright_cylinder(*held) && T_world_obj.linear().col(2).z() > 0.95) {
+    turns.assign(std::begin(kCylinderYawCandidates_rad), std::end(kCylinderYawCandidates_rad));
+  } else if (held->spec.shape.kind == Shape::Kind::Box && T_world_obj.linear().col(2).cwiseAbs().z() > 0.95) {
+    turns = {kPi};
+    if (std::abs(held->spec.shape.box_size_m.x() - held->spec.shape.box_size_m.y()) < 0.005)
+      turns = {kPi / 2, -kPi / 2, kPi};
+  }
+  for (const double yaw : turns) {
     const Eigen::Matrix3d R_turned = Eigen::AngleAxisd(yaw, up()).toRotationMatrix() * R;
     SkillPlan candidate = plan;
     place_at(candidate, g, now, R_turned, tcp_for_object(T_tcp_obj, R_turned, p_obj), {item, where});
@@ -645,6 +766,7 @@ std::optional<SkillPlan> plan_insert_towards(const pddl::PlanStep& action, const
   Eigen::Vector3d p_in = p_above;
   p_in.z() = inner_bottom + 0.02 + hang;
   add(plan, g, now, "insert", pose(R, p_in), GripperCommand::Open, 0.5, SegmentCheck::None, 1.0);
+  plan.keypoints.back().opening_m = release_opening(g);
   Eigen::Isometry3d back = pose(R, p_in - 0.10 * u);
   add(plan, g, now, "retreat", back);
   add(plan, g, now, "clear", at_height(back, std::max(back.translation().z(), glass_top + 0.10)));
@@ -824,6 +946,16 @@ std::optional<SkillPlan> plan_stir_towards(const pddl::PlanStep& action, const G
   Eigen::Vector3d tip_goal = c_pos - std::min(nearer_m, std::max(0.0, 0.5 * inner.size_m.x() - 0.05)) *
                                          g.radial(c_pos);
   tip_goal.z() = inner_bottom + (narrow ? 0.05 : 0.03);
+  // Food lying in the container (whole pieces put in before) is stirred from
+  // just above, not pushed down into: the tip stays inside, above the contents.
+  if (!narrow) {
+    double contents_top = -1e9;
+    for (const WorldObject& o : g.world.objects())
+      if (o.spec.name != container && o.spec.name != spoon &&
+          inner.contains(g.T(container).inverse() * g.T(o.spec.name).translation(), 0.01))
+        contents_top = std::max(contents_top, g.top_z(o));
+    tip_goal.z() = std::clamp(contents_top + 0.005, tip_goal.z(), top - 0.025);
+  }
   const Eigen::Vector3d tip_tcp = T_tcp_obj * tip_obj;
   const Eigen::Vector3d p_dip = tip_goal - R * tip_tcp;
   Eigen::Vector3d tip_above = tip_goal;
@@ -849,8 +981,12 @@ std::optional<SkillPlan> plan_stir_towards(const pddl::PlanStep& action, const G
   add(plan, g, now, "clear", pose(R, p_above + Eigen::Vector3d(0, 0, 0.05)));
   // Held as it was picked (turned with the azimuth), so that the next
   // transport starts from an ordinary pose; the tip swings up, out of the way.
+  // Level: the spoon's axis horizontal again even if this stir began tilted
+  // (a stir repeated after one that stopped part-way).
+  const Eigen::Vector3d d_level = horizontal(d_now).norm() > 1e-3 ? horizontal(d_now).normalized() : h;
+  const Eigen::Matrix3d R_level = Eigen::Quaterniond::FromTwoVectors(d_now, d_level).toRotationMatrix() * now.linear();
   add(plan, g, now, "level",
-      pose(follow_azimuth(g, now.translation(), p_above) * now.linear(), p_above + Eigen::Vector3d(0, 0, 0.08)));
+      pose(follow_azimuth(g, now.translation(), p_above) * R_level, p_above + Eigen::Vector3d(0, 0, 0.08)));
   return plan;
 }
 
@@ -972,7 +1108,7 @@ std::optional<SkillPlan> plan_rotate_with(const pddl::PlanStep& action, const Ge
   const Eigen::Isometry3d T_grasp = pose(R_grasp, p);
   Eigen::Isometry3d above = T_grasp;
   above.translation() -= 0.08 * z_tool;
-  rise_and_transport(plan, g, now, above, {name}, GripperCommand::Open);
+  rise_and_transport(plan, g, now, above, {name}, GripperCommand::Open, pregrasp_opening(g, *o, closing));
   add(plan, g, now, "approach", above);
   add(plan, g, now, "grasp", T_grasp, GripperCommand::Close, 0.6, SegmentCheck::None, 0.8);
   const double length = o->spec.shape.extents_m().z();
@@ -995,6 +1131,7 @@ std::optional<SkillPlan> plan_rotate_with(const pddl::PlanStep& action, const Ge
   c_down.z() = g.table_top_z + 0.5 * length + kPlaceGap_m;
   const Eigen::Vector3d p_down = c_down - R_up * T_tcp_obj.translation();
   add(plan, g, now, "lower", pose(R_up, p_down), GripperCommand::Open, 0.5, SegmentCheck::None, 0.8);
+  plan.keypoints.back().opening_m = pregrasp_opening(g, *o, closing);
   const Eigen::Isometry3d back = pose(R_up, p_down - 0.08 * R_up.col(2));
   add(plan, g, now, "retreat", back);
   add(plan, g, now, "clear", at_height(back, back.translation().z() + 0.05));

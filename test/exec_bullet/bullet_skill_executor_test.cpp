@@ -6,6 +6,7 @@
 // library needs no demonstration.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 
 #include <filesystem>
@@ -34,8 +35,9 @@ struct Rig {
   std::unique_ptr<sim::ScriptedTeacher> teacher;
   std::unique_ptr<BulletSkillExecutor> executor;
 
-  explicit Rig(ActionContextLibrary& library, BulletSkillExecutorOptions options = {}, std::uint64_t seed = 1) {
-    scene = sim::randomized(sim::load_scene_file((kRoot / "data/scenes/bloody_mary.yaml").string()), seed);
+  explicit Rig(ActionContextLibrary& library, BulletSkillExecutorOptions options = {}, std::uint64_t seed = 1,
+               const std::string& scene_name = "bloody_mary") {
+    scene = sim::randomized(sim::load_scene_file((kRoot / "data/scenes" / (scene_name + ".yaml")).string()), seed);
     world = std::make_unique<sim::BulletWorld>(scene);
     (void)world->settle(2.0);
     robot = std::make_unique<sim::BulletRobot>(*world, sim::resolve_data_path(scene, scene.robot.urdf),
@@ -166,6 +168,75 @@ TEST(BulletSkillExecutor, NoSegmentTurnsTheHandByHalfATurn) {
     EXPECT_LT(turn, 2.5) << k.label;
     from = k.T_world_tcp;
   }
+}
+
+// Greek salad seed 4: the obstacle lying on the tomato at one end of the table
+// was to go to cell_0_8 at the other end; the straight transport passed 0.36 m
+// from the base axis, nearer than the wrist can come, and the arm stopped
+// there. A transport now goes round the base, the hand turning with the arm.
+TEST(BulletSkillExecutor, ATransportAcrossTheTableGoesRoundTheBase) {
+  ActionContextLibrary library;
+  Rig rig(library, {}, 4, "greek_salad");
+  ASSERT_TRUE(rig.executor->perceive().count(pddl::Atom{"on", {"tomato", "obstacle_box_1"}}));
+  ASSERT_EQ(rig.cell_of("obstacle_box_1"), "");
+  const SkillResult picked = rig.executor->execute(step("pick-from-object", {"obstacle_box_1", "tomato"}));
+  ASSERT_TRUE(picked) << picked.reason;
+  const pddl::PlanStep place = step("place-small", {"obstacle_box_1", "cell_0_8"});
+  std::string why;
+  const std::optional<sim::SkillPlan> plan =
+      sim::plan_skill(place, {}, *rig.world, *rig.robot, rig.executor->T_world_command(), why);
+  ASSERT_TRUE(plan) << why;
+  const Eigen::Vector2d base = rig.robot->T_world_base().translation().head<2>();
+  const Eigen::Vector2d from = rig.executor->T_world_command().translation().head<2>() - base;
+  const Eigen::Vector2d to = plan->keypoints.back().T_world_tcp.translation().head<2>() - base;
+  ASSERT_LT(from.normalized().dot(to.normalized()), 0.0) << "the two ends are more than 90 deg apart about the base";
+  // Every segment keeps the tcp at least 0.48 m from the base axis.
+  Eigen::Vector2d a = from;
+  for (const sim::SkillKeypoint& k : plan->keypoints) {
+    const Eigen::Vector2d b = k.T_world_tcp.translation().head<2>() - base;
+    const double s = (b - a).squaredNorm() > 1e-12 ? std::clamp(-a.dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0) : 0.0;
+    EXPECT_GT((a + s * (b - a)).norm(), 0.48) << k.label;
+    a = b;
+  }
+  const SkillResult placed = rig.executor->execute(place);
+  ASSERT_TRUE(placed) << placed.reason;
+  EXPECT_EQ(rig.cell_of("obstacle_box_1"), "cell_0_8");
+}
+
+// Greek salad seeds 2, 6, 16, 19: the fingers opened as wide as they go
+// (8.5 cm) round a knife or a spoon 2.5-3.5 cm wide beside the mixing bowl and
+// pushed the bowl over. The hand now opens 3 cm wider than the object.
+TEST(BulletSkillExecutor, APickOpensTheFingersOnlyAsWideAsTheObjectNeeds) {
+  ActionContextLibrary library;
+  BulletSkillExecutorOptions options;
+  // The gap between the pads when the descending tcp first comes within 1 cm
+  // of the grasp pose (the fingers close only once it is there).
+  double grasp_z_m = -1.0, opening_on_arrival_m = -1.0;
+  options.on_sample = [&](double, const Eigen::Isometry3d& T_world_tcp, const Eigen::VectorXd&, double opening_m) {
+    if (opening_on_arrival_m < 0 && grasp_z_m > 0 && T_world_tcp.translation().z() < grasp_z_m + 0.01)
+      opening_on_arrival_m = opening_m;
+  };
+  Rig rig(library, options);
+  const std::string cell = rig.cell_of("spoon");
+  ASSERT_FALSE(cell.empty());
+  const pddl::PlanStep pick = step("pick-from-cell", {"spoon", cell});
+  std::string why;
+  const std::optional<sim::SkillPlan> plan =
+      sim::plan_skill(pick, {}, *rig.world, *rig.robot, rig.executor->T_world_command(), why);
+  ASSERT_TRUE(plan) << why;
+  const double spoon_width_m = rig.world->object("spoon")->spec.shape.box_size_m.y();
+  double opening_m = 0.0;
+  for (const sim::SkillKeypoint& k : plan->keypoints) {
+    if (k.gripper_after == GripperCommand::Open) opening_m = k.opening_m;
+    if (k.label == "grasp") grasp_z_m = k.T_world_tcp.translation().z();
+  }
+  EXPECT_NEAR(opening_m, spoon_width_m + 0.03, 0.005);
+  EXPECT_LT(opening_m, rig.robot->max_gripper_opening_m() - 0.01);
+  // Executed: the fingers arrive at that aperture, close from it and hold the spoon.
+  const SkillResult r = rig.executor->execute(pick);
+  ASSERT_TRUE(r) << r.reason;
+  EXPECT_TRUE(rig.executor->perceive().count(pddl::Atom{"in", {"hand", "spoon"}}));
+  EXPECT_NEAR(opening_on_arrival_m, opening_m, 0.003);
 }
 
 TEST(BulletSkillExecutor, AnUnreachableMotionFailsWithTheReason) {

@@ -228,6 +228,35 @@ TEST(BulletRobot, GraspLiftMovePlaceRelease) {
   EXPECT_EQ(robot.grasp().status, GraspStatus::NoContact);
 }
 
+TEST(BulletRobot, OpensTheFingersToAGivenGapAndChecksCollisionsWithThem) {
+  Cell cell;
+  BulletRobot& robot = *cell.robot;
+  EXPECT_NEAR(robot.max_gripper_opening_m(), 0.085, 1e-3);
+  EXPECT_NEAR(robot.min_gripper_opening_m(), 0.0, 1e-3);
+  robot.open_gripper(0.050);
+  cell.world.step(600);
+  EXPECT_NEAR(robot.gripper_opening_m(), 0.050, 1e-3);
+  robot.open_gripper(0.5);  // wider than the fingers go: as wide as they go
+  cell.world.step(600);
+  EXPECT_NEAR(robot.gripper_opening_m(), 0.085, 1e-3);
+
+  // The tool down with the 5 cm box between the pads, 1 cm clear of each:
+  // opened to 7 cm the fingers touch nothing; opened to 4 cm they would
+  // touch the box. The check leaves the fingers as they stand.
+  Eigen::VectorXd q = robot.arm_positions();
+  IkSolver ik(robot.arm());
+  const Eigen::Vector3d box = position_of(*cell.box);
+  const Eigen::Isometry3d T_base_grasp = robot.T_world_base().inverse() * tool_down_at(box);
+  ASSERT_TRUE(ik.solve(T_base_grasp, q).converged);
+  ArmCollisionQuery query;
+  query.check_fingers = true;
+  query.finger_opening_m = 0.070;
+  EXPECT_TRUE(robot.collisions_at(q, query).empty());
+  query.finger_opening_m = 0.040;
+  EXPECT_FALSE(robot.collisions_at(q, query).empty());
+  EXPECT_NEAR(robot.gripper_opening_m(), 0.085, 1e-3);
+}
+
 TEST(TcpMotion, InterpolatesPosesAlongTheLineAndSlerpsTheOrientation) {
   Eigen::Isometry3d a = Eigen::Isometry3d::Identity(), b = Eigen::Isometry3d::Identity();
   a.translation() = Eigen::Vector3d(0.1, 0.2, 0.3);

@@ -38,6 +38,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -74,6 +75,9 @@ struct ArmCollisionQuery {
   std::vector<std::string> links_may_touch, fingers_may_touch, held_may_touch;
   bool check_fingers = false;
   double clearance_m = 0.0;
+  /// The fingers opened to this gap between the pads (m) for the check; unset:
+  /// as they stand now.
+  std::optional<double> finger_opening_m;
 };
 
 class BulletRobot {
@@ -119,6 +123,13 @@ class BulletRobot {
   // ---- gripper ------------------------------------------------------------
   /// Releases a held object, then opens the fingers to their upper limit.
   void open_gripper();
+  /// Releases a held object, then opens the fingers until the pads are
+  /// `opening_m` apart (m; clamped to what the fingers allow): a pre-grasp
+  /// aperture sized to the object keeps the fingers off its neighbours.
+  void open_gripper(double opening_m);
+  /// The widest and narrowest gap between the pads (m) the finger joints allow.
+  double max_gripper_opening_m() const { return opening_max_m_; }
+  double min_gripper_opening_m() const { return opening_min_m_; }
   /// Closes the fingers with at most `force_n` per finger (default options().grip_force_n;
   /// capped at the URDF effort limit). While an object is held (grasp()), the
   /// fingers stay where they touched it and this does nothing.
@@ -166,6 +177,14 @@ class BulletRobot {
   };
   void command(Motor& motor, double q_target, double position_gain_1_s, double qd_target, double effort);
   void command_gripper(double q_target, double force_n);
+  /// The pads' gap (m) with the leading finger joint at q (the others by their
+  /// mimic rules), everything else as it is; the state is restored exactly.
+  double opening_at(double q_leader) const;
+  /// The leading finger joint's position for a pads' gap (the gap is linear in
+  /// it: prismatic pads moving along one line).
+  double leader_for_opening(double opening_m) const;
+  /// Poses the finger joints (no dynamics) for a leading joint position.
+  void pose_fingers(double q_leader) const;
 
   btMultiBodyDynamicsWorld& world_;
   BulletWorld* scene_world_ = nullptr;
@@ -178,6 +197,7 @@ class BulletRobot {
     double multiplier = 1.0, offset = 0.0;  // of the gripper command
   };
   std::vector<FingerMotor> finger_motors_;
+  double opening_min_m_ = 0.0, opening_max_m_ = 0.0;  // at the leading finger joint's limits
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors_;
   int gripper_link_ = 0, left_pad_ = 0, right_pad_ = 0;  // Bullet link indices
   std::vector<int> hand_links_;  // the fingers' and pads' Bullet links

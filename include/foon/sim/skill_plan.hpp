@@ -82,6 +82,9 @@ struct SkillKeypoint {
   Eigen::Isometry3d T_world_tcp = Eigen::Isometry3d::Identity();
   double duration_s = 1.0;
   GripperCommand gripper_after = GripperCommand::None;
+  /// Open: the gap between the pads to open to (m), sized to the object
+  /// grasped or released; 0: as wide as the fingers go.
+  double opening_m = 0.0;
   double hold_s = 0.0;
   SegmentCheck check = SegmentCheck::None;  ///< during the motion and the hold
   EIGEN_MAKE_ALIGNED_OPERATOR_NEW

@@ -30,7 +30,8 @@ constexpr double kCutPitch_rad = 0.44;      // 25 deg: the knife's far end down 
 constexpr double kCutPointInset_m = 0.015;  // the cutting point of the blade, from the knife's far end
 constexpr double kArmClearance_m = 0.002;      // planned arm links keep this far from everything
 constexpr double kCylinderYawCandidates_rad[] = {1.571, -1.571, 0.785, -0.785};  // besides 0
-constexpr double kLongGraspRoll_rad = 0.44;    // a long item's grasp may lean this far about its axis
+constexpr double kLongGraspRoll_rad = 0.44;      // a long item's grasp may lean this far about its axis
+constexpr double kCylinderGraspLean_rad = 0.35;  // a top grasp of an upright cylinder may lean this far
 constexpr double kMaxSegmentTurn_rad = 2.4;   // a segment turning farther is split in two
 constexpr double kRotateGraspPitch_rad = 0.87;  // grasp 40 deg from vertical; 40 deg below horizontal once the object stands       // ... stays this close to the base axis (horizontally)
 constexpr double kMinTransportRadius_m = 0.50;  // transports keep the tcp this far from the base axis
@@ -91,13 +92,24 @@ struct Geometry {
     return r.normalized();
   }
   /// Horizontal radius of an object's footprint (bounding circle).
+  /// Radius (m) of a vertical cylinder about the object's origin that holds its
+  /// footprint, from the world AABB (generous: its half diagonal).
   double footprint_radius(const WorldObject& o) const {
     const Eigen::AlignedBox3d box = world_aabb(*o.body);
     return 0.5 * std::hypot(box.sizes().x(), box.sizes().y());
   }
+  /// The same, exact for an upright cylinder or box.
+  double exact_footprint_radius(const WorldObject& o) const {
+    const Shape& shape = o.spec.shape;
+    if (T(o.spec.name).linear().col(2).z() > 0.98) {
+      if (shape.kind == Shape::Kind::Cylinder && shape.axis == Shape::Axis::Z) return shape.radius_m;
+      if (shape.kind == Shape::Kind::Box) return 0.5 * std::hypot(shape.box_size_m.x(), shape.box_size_m.y());
+    }
+    return footprint_radius(o);
+  }
   /// Highest top near the straight path a -> b (xy), other than the excluded objects.
   double highest_near(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double corridor_m,
-                      const std::vector<std::string>& exclude) const {
+                      const std::vector<std::string>& exclude, bool exact_footprints = false) const {
     double highest = table_top_z;
     const Eigen::Vector2d a2 = a.head<2>(), b2 = b.head<2>();
     for (const WorldObject& o : world.objects()) {
@@ -107,7 +119,8 @@ struct Geometry {
       const Eigen::Vector2d ab = b2 - a2;
       const double s = ab.squaredNorm() > 1e-12 ? std::clamp((c - a2).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
       const double d = (a2 + s * ab - c).norm();
-      if (d < corridor_m + footprint_radius(o)) highest = std::max(highest, top_z(o));
+      if (d < corridor_m + (exact_footprints ? exact_footprint_radius(o) : footprint_radius(o)))
+        highest = std::max(highest, top_z(o));
     }
     return highest;
   }
@@ -540,13 +553,21 @@ std::optional<SkillPlan> plan_pick(const pddl::PlanStep& action, const SkillCont
     }
   }
   // An upright cylinder may be grasped from any side: the first closing
-  // direction whose path is free of collisions and reachable.
+  // direction whose path is free of collisions and reachable; then the same
+  // with the hand leaning 20 deg about the closing axis (either way), so that
+  // the wrist clears a tall neighbour.
   if (!cylinder_z) return first;
-  for (const double yaw : kCylinderYawCandidates_rad) {
-    Eigen::Isometry3d T = T_grasp;
-    T.linear() = Eigen::AngleAxisd(yaw, up()).toRotationMatrix() * T_grasp.linear();
-    SkillPlan candidate = plan_with(T);
-    if (arm_follows(g, now, candidate)) return candidate;
+  for (const double lean : {0.0, kCylinderGraspLean_rad, -kCylinderGraspLean_rad}) {
+    for (const double yaw : {0.0, kCylinderYawCandidates_rad[0], kCylinderYawCandidates_rad[1],
+                             kCylinderYawCandidates_rad[2], kCylinderYawCandidates_rad[3]}) {
+      if (lean == 0.0 && yaw == 0.0) continue;  // tried first
+      Eigen::Isometry3d T = T_grasp;
+      T.linear() = Eigen::AngleAxisd(yaw, up()).toRotationMatrix() * T_grasp.linear() *
+                   Eigen::AngleAxisd(lean, Eigen::Vector3d::UnitY()).toRotationMatrix();
+      if (lean != 0.0) T.translation().z() += 0.008;  // the leaning pads' lower corners
+      SkillPlan candidate = plan_with(T);
+      if (arm_follows(g, now, candidate)) return candidate;
+    }
   }
   return first;
 }
@@ -849,6 +870,7 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
   std::vector<double> turns = {0.0};
   if (upright_cylinder(*s) && !side_grasp) turns = {0.0, kCylinderYawCandidates_rad[0], kCylinderYawCandidates_rad[1]};
   Eigen::Matrix3d R_up = R_follow;
+  int hand_over_rim = 0, over_neighbour = 0, unreachable = 0;
   for (const double turn : turns) {
   R_up = Eigen::AngleAxisd(turn, up()).toRotationMatrix() * R_follow;
   const Eigen::Vector3d tool_z = R_up.col(2);
@@ -872,7 +894,10 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
     const Eigen::Isometry3d T_obj_tilted = tilted * T_tcp_obj;
     const Eigen::Vector3d body_end = T_obj_tilted * bottom_obj;
     const double lowest_body_z = std::min(body_end.z(), p_open.z()) - s_radius;
-    const double beneath = g.highest_near(p_open, body_end, s_radius + 0.01, {source, receiver});
+    // (Exact footprints: the generous ones put a bottle in the next cell beneath
+    // every side of the glass, Bloody Mary seed 7.)
+    const double beneath =
+        g.highest_near(p_open, body_end, g.exact_footprint_radius(*s) + 0.01, {source, receiver}, true);
     // The hand (the gripper and the wrist behind the tcp, about 5 cm thick) must
     // stay above the receiver's rim.
     bool hand_clear = true;
@@ -881,8 +906,14 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
       const double horizontal_distance = (q - t_c).head<2>().norm();
       if (horizontal_distance < t_radius + 0.06 && q.z() - 0.05 < t_top + 0.01) hand_clear = false;
     }
-    if (!hand_clear) continue;
-    if (beneath > lowest_body_z - 0.015) continue;
+    if (!hand_clear) {
+      ++hand_over_rim;
+      continue;
+    }
+    if (beneath > lowest_body_z - 0.015) {
+      ++over_neighbour;
+      continue;
+    }
     const PathCollisions collisions;
     if (path_reachable(g, {pre, tilted, pre}, &collisions)) {
       T_pre = pre;
@@ -890,12 +921,17 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
       found = true;
       break;
     }
+    ++unreachable;
   }
   if (found) break;
   }
   if (found) break;
   }
   if (!found) {
+    if (g.options.trace)
+      *g.options.trace << "    pour: of the places tried beside " << receiver << ", " << hand_over_rim
+                       << " put the hand over its rim, " << over_neighbour << " the tilted " << source
+                       << " over a taller neighbour, " << unreachable << " the arm cannot reach\n";
     why = "IK unreachable: no place beside " + receiver + " from which the arm can tilt " + source;
     return std::nullopt;
   }

@@ -113,6 +113,7 @@ struct Options {
   bool symbolic = false;
   bool learn = false;
   bool verbose = false;
+  bool avoid_obstacles = false;
   std::string contexts;
   int jobs = 1;
   std::string shard;                ///< --shard I/N; empty = every trial
@@ -193,6 +194,7 @@ int run_symbolic(const Options& o) {
   s.physics = !o.symbolic;
   s.learn = o.learn;
   s.verbose = o.verbose;
+  s.avoid_obstacles = o.avoid_obstacles;
   s.contexts_path = o.contexts;
   s.jobs = o.jobs;
   s.out_directory = o.out;
@@ -280,6 +282,9 @@ int main(int argc, char** argv) {
   app.add_flag("--learn", o.learn,
                "keep the action contexts learned from demonstrations and save them (--contexts)");
   app.add_flag("--verbose", o.verbose, "Bullet: print each motion segment of each skill on stderr");
+  app.add_flag("--avoid-obstacles", o.avoid_obstacles,
+               "Bullet: DMP obstacle avoidance round the objects an action is not about, on the segments between "
+               "places (the JSON's \"knocked\" counts what actions moved anyway)");
   app.add_option("--contexts", o.contexts,
                  "action-context library (YAML); default data/action_contexts/<recipe>.yaml");
   app.add_option("--keep-pddl", o.keep_pddl, "keep the macro and micro PDDL and plans here");

@@ -14,6 +14,7 @@
 //    "summary": {"execution", "trials", "successes", "success_percent",
 //                "micro_length_mean", "micro_length_std", "planning_s_mean",
 //                "sim_s_mean", "wall_s_mean", "demonstrations_mean",
+//                "knocked_per_100_trials" (simulated robot; null otherwise),
 //                "faults_injected", "faults_recoverable", "faults_recovered", "repairs"}}
 //   TRIAL: {"seed", "success", "macro_length", "micro_length", "planning_s",
 //           "wall_s", "failure": str|null, "failed_step": int|null (1-based macro
@@ -23,7 +24,9 @@
 //           recoverable, got past), "faults": [{"kind", "step" (1-based),
 //           "action", "before", "description", "recoverable", "recovered"}]}
 //           and, on the simulated robot, "demonstrations",
-//           "exact_matches", "generalized_matches", "sim_s".
+//           "exact_matches", "generalized_matches", "sim_s", "knocked"
+//           (objects moved > 2 cm by an action not about them:
+//           BulletExecutionCounts::knocked).
 // Wall-clock fields (planning_s, wall_s and the means over them) differ from
 // run to run; everything else is a function of the recipe, scene and seed.
 #pragma once
@@ -136,6 +139,11 @@ inline nlohmann::json summarize(const nlohmann::json& trials, bool partial, cons
       {"sim_s_mean", optional_json(mean_of(trials, "sim_s"))},
       {"wall_s_mean", optional_json(mean_of(trials, "wall_s"))},
       {"demonstrations_mean", optional_json(mean_of(trials, "demonstrations"))},
+      {"knocked_per_100_trials", optional_json([&]() -> std::optional<double> {
+         const std::optional<double> mean = mean_of(trials, "knocked");
+         if (!mean) return std::nullopt;
+         return 100.0 * *mean;
+       }())},
       {"faults_injected", sum_of(trials, "injected")},
       {"faults_recoverable", sum_of(trials, "recoverable")},
       {"faults_recovered", sum_of(trials, "recovered")},
@@ -223,6 +231,9 @@ inline void print_summary(std::ostream& out, const nlohmann::json& report) {
         << s["faults_recoverable"].get<std::uint64_t>() << " recoverable, "
         << s["faults_recovered"].get<std::uint64_t>() << " of those recovered; "
         << s["repairs"].get<std::uint64_t>() << " repairs\n";
+  if (s.contains("knocked_per_100_trials") && s["knocked_per_100_trials"].is_number())
+    out << "knocked objects: " << detail::fixed(s["knocked_per_100_trials"], 1)
+        << " per 100 trials (moved > 2 cm by an action not about them)\n";
   std::vector<std::vector<std::string>> failed{{"seed", "macro step", "reason"}};
   for (const auto& t : trials) {
     if (t.at("success").get<bool>()) continue;

@@ -105,6 +105,7 @@ nlohmann::json trial_entry(const foon::sim::SymbolicTrial& trial, const foon::Bu
     entry["demonstrations"] = physical->demonstrations;
     entry["exact_matches"] = physical->exact_matches;
     entry["generalized_matches"] = physical->generalized_matches;
+    entry["knocked"] = physical->knocked;
     entry["sim_s"] = physical->sim_s;
   }
   return entry;
@@ -154,6 +155,7 @@ nlohmann::json run_in_workers(const SymbolicModeOptions& options, const fs::path
     if (!options.physics) job.argv.push_back("--symbolic");
     if (options.partial) job.argv.push_back("--partial");
     if (options.verbose) job.argv.push_back("--verbose");
+    if (options.avoid_obstacles) job.argv.push_back("--avoid-obstacles");
     const auto add = [&job](const char* flag, const std::string& value) {
       if (value.empty()) return;
       job.argv.push_back(flag);
@@ -302,6 +304,7 @@ int run_symbolic_mode(const SymbolicModeOptions& options) {
           foon::BulletTrialOptions bullet_options;
           bullet_options.plan = this_trial;
           bullet_options.executor.learn = options.learn;
+          bullet_options.executor.avoid_obstacles = options.avoid_obstacles;
           if (options.verbose)
             bullet_options.executor.trace = bullet_options.executor.skills.trace = &std::cerr;
           double robot_start_s = 0.0;  // world time when the robot started

@@ -68,6 +68,8 @@ struct SymbolicModeOptions {
   bool learn = false;
   /// Bullet: one line per motion segment on stderr.
   bool verbose = false;
+  /// Bullet: BulletSkillExecutorOptions::avoid_obstacles (--avoid-obstacles).
+  bool avoid_obstacles = false;
   /// The trials to run, as indices k in 0..trials-1 (seed + k); nullopt = all.
   std::optional<std::vector<int>> trial_indices;
   /// Written to the report as "shard" (e.g. "2/4"); empty = not a shard.

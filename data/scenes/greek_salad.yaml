@@ -50,7 +50,9 @@ objects:
     type: mixing bowl
     category: wide
     shape: cylinder
-    radius: 0.12
+    # 22 cm across in a 25 cm cell: the open fingers and the palm (12 cm
+    # across) picking a tool in the next cell clear its rim.
+    radius: 0.11
     length: 0.10
     mass: 0.50
     container: {wall: 0.004, bottom: 0.006}

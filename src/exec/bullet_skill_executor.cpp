@@ -227,9 +227,22 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
   const double dt = sim::BulletWorld::kTimeStep_s;
   const Eigen::Isometry3d& T_world_target = plan.T_world_target;
   const Eigen::Isometry3d T_target_world = T_world_target.inverse();
+  std::vector<Eigen::Vector3d> obstacles_target;  // top centres, in the target frame
+  if (options_.avoid_obstacles) {
+    const std::set<std::string> about = objects_about(plan);
+    for (const sim::WorldObject& o : world_.objects()) {
+      if (about.count(o.spec.name)) continue;
+      const Eigen::AlignedBox3d box = sim::world_aabb(*o.body);
+      const Eigen::Vector3d top(box.center().x(), box.center().y(), box.max().z());
+      obstacles_target.push_back(T_target_world * top);
+    }
+  }
   for (std::size_t i = 0; i < plan.keypoints.size(); ++i) {
     const sim::SkillKeypoint& k = plan.keypoints[i];
     CartesianDmp dmp(ac.segments[i].dmp);
+    if (!obstacles_target.empty() &&
+        (k.label == "rise" || k.label == "transport" || k.label == "reach" || k.label == "clear"))
+      dmp.set_obstacles(obstacles_target, 1000.0, 20.0 / kPi, options_.obstacle_influence_m);
     const Eigen::Isometry3d start = T_target_world * T_world_command_;
     const Eigen::Isometry3d goal = T_target_world * k.T_world_tcp;
     Eigen::Quaterniond q_goal(goal.linear());
@@ -308,6 +321,15 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
   return true;
 }
 
+std::set<std::string> BulletSkillExecutor::objects_about(const sim::SkillPlan& plan) const {
+  std::set<std::string> about = {plan.target, plan.source, plan.receiver, plan.pass_through};
+  if (const std::optional<std::string> held = world_.held_object()) about.insert(*held);
+  for (const std::string& c : {plan.target, plan.receiver})
+    for (const sim::WorldObject& o : world_.objects())
+      if (o.spec.name != c && inside(world_, c, world_.T_world_object(o.spec.name).translation())) about.insert(o.spec.name);
+  return about;
+}
+
 SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillContext& context) {
   ++counts_.actions;
   action_text_ = action.text();
@@ -368,16 +390,16 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
     }
   }
   std::vector<std::pair<std::string, Eigen::Vector3d>> positions_before;
-  if (options_.trace)
-    for (const sim::WorldObject& o : world_.objects())
-      positions_before.emplace_back(o.spec.name, world_.T_world_object(o.spec.name).translation());
+  for (const sim::WorldObject& o : world_.objects())
+    positions_before.emplace_back(o.spec.name, world_.T_world_object(o.spec.name).translation());
+  const std::set<std::string> about = objects_about(*plan);
   const bool played = play(*ac, *plan, monitor, why);
-  if (options_.trace)
-    for (const auto& [name, p] : positions_before) {
-      const double moved = (world_.T_world_object(name).translation() - p).norm();
-      if (moved > 0.01 && name != plan->target && name != plan->source && world_.held_object() != name)
-        *options_.trace << "  " << action_text_ << " moved " << name << " by " << moved << " m\n";
-    }
+  for (const auto& [name, p] : positions_before) {
+    const double moved = (world_.T_world_object(name).translation() - p).norm();
+    if (moved > 0.02 && !about.count(name) && world_.held_object() != name) ++counts_.knocked;
+    if (options_.trace && moved > 0.01 && name != plan->target && name != plan->source && world_.held_object() != name)
+      *options_.trace << "  " << action_text_ << " moved " << name << " by " << moved << " m\n";
+  }
   if (pass_a && pass_b) {
     pass_a->setIgnoreCollisionCheck(pass_b, false);
     pass_b->setIgnoreCollisionCheck(pass_a, false);

@@ -66,6 +66,7 @@ BulletTrial run_bullet_trial(const sim::Scene& scene, const BulletTrialOptions& 
   trial.demonstrations = executor.counts().demonstrations;
   trial.exact_matches = executor.counts().exact_matches;
   trial.generalized_matches = executor.counts().generalized_matches;
+  trial.knocked = executor.counts().knocked;
   trial.sim_s = executor.simulated_s();
   trial.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return trial;

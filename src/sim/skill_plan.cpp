@@ -149,15 +149,22 @@ struct PathCollisions {
   std::vector<double> finger_opening_m;
 };
 
-bool path_reachable(const Geometry& g, const std::vector<Eigen::Isometry3d>& poses,
-                    const PathCollisions* collisions = nullptr) {
-  if (poses.empty()) return true;
+/// The IK of the plan checks: the skill posture in the null space, a few
+/// restarts, 0.1 mm / 1 mrad.
+IkOptions planning_ik_options(const Geometry& g) {
   IkOptions options;
   options.posture = skill_posture(g.robot.arm());
   options.max_restarts = 6;
   options.max_iterations = 60;
   options.position_tolerance_m = 1e-4;
   options.orientation_tolerance_rad = 1e-3;
+  return options;
+}
+
+bool path_reachable(const Geometry& g, const std::vector<Eigen::Isometry3d>& poses,
+                    const PathCollisions* collisions = nullptr) {
+  if (poses.empty()) return true;
+  IkOptions options = planning_ik_options(g);
   IkSolver first(g.robot.arm(), options);
   const Eigen::Isometry3d T_base_world = g.robot.T_world_base().inverse();
   Eigen::VectorXd q = g.robot.arm_positions();
@@ -206,6 +213,21 @@ bool path_reachable(const Geometry& g, const std::vector<Eigen::Isometry3d>& pos
     }
   }
   return true;
+}
+
+/// How far (rad) the last joint (the wrist's roll, which a half turn of the
+/// hand about the tool axis changes by pi) of the arm's IK solution for a tcp
+/// pose (from the current configuration, a few restarts) stays from its
+/// limits; nullopt when the pose is unreachable.
+std::optional<double> wrist_roll_margin_at(const Geometry& g, const Eigen::Isometry3d& T_world_tcp) {
+  IkSolver ik(g.robot.arm(), planning_ik_options(g));
+  Eigen::VectorXd q = g.robot.arm_positions();
+  g.robot.arm().clamp_to_limits(q);
+  if (!ik.solve(g.robot.T_world_base().inverse() * T_world_tcp, q).converged) return std::nullopt;
+  const Eigen::VectorXd& lo = g.robot.arm().position_min();
+  const Eigen::VectorXd& hi = g.robot.arm().position_max();
+  const Eigen::Index last = q.size() - 1;
+  return std::min(q[last] - lo[last], hi[last] - q[last]);
 }
 
 /// Can the arm reach the tcp pose (IK from the current configuration, a few restarts)?
@@ -500,12 +522,20 @@ std::optional<SkillPlan> plan_pick(const pddl::PlanStep& action, const SkillCont
   }
   // The fingers are symmetric: of the two hand orientations that close along
   // the same line, the one nearer the hand's orientation now (less turning,
-  // A7 farther from its limits).
+  // A7 farther from its limits) -- unless the other leaves A7 much farther
+  // from its limits (a container about to be poured from: the
+  // wrist must still turn; Greek salad seeds 2 and 9: a shaker picked with A7
+  // 0.4 rad from its limit could not be tilted over the bowl).
   Eigen::Isometry3d T_flipped = T_grasp;
   T_flipped.linear() = T_grasp.linear() * Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   if (grasp != Grasp::Side && rotation_angle(now.linear(), T_flipped.linear()) <
                                   rotation_angle(now.linear(), T_grasp.linear()))
     std::swap(T_grasp, T_flipped);
+  if (grasp != Grasp::Side && pours_next(context, name)) {
+    const std::optional<double> margin = wrist_roll_margin_at(g, T_grasp);
+    const std::optional<double> margin_flipped = wrist_roll_margin_at(g, T_flipped);
+    if (margin_flipped && (!margin || *margin_flipped > *margin + 0.3)) std::swap(T_grasp, T_flipped);
+  }
   const auto plan_with = [&](const Eigen::Isometry3d& T) {
     SkillPlan out = plan;
     Eigen::Isometry3d above = T;
@@ -859,6 +889,20 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
     sides = {ty, -ty, -tx, d1, d2, tx, -d2, -d1};
   }
   const double gap = s_radius + t_radius + 0.02;
+  const double reach_in_m =
+      t->spec.is_container() ? std::max(0.0, 0.5 * t->spec.container->opening_m.minCoeff() - 0.05) : 0.0;
+  // What lies in the receiver (food put in before) may stand above its rim:
+  // the tilted source must pass above it, but not with the margin kept from
+  // the neighbours (Greek salad seed 9: a tomato 4 cm above the bowl's rim).
+  std::vector<std::string> not_beneath = {source, receiver};
+  double contents_top = -1e9;
+  if (t->spec.is_container())
+    for (const WorldObject& o : g.world.objects())
+      if (o.spec.name != receiver && o.spec.name != source &&
+          inner_volume(t->spec).contains(g.T(receiver).inverse() * g.T(o.spec.name).translation(), 0.01)) {
+        not_beneath.push_back(o.spec.name);
+        contents_top = std::max(contents_top, g.top_z(o));
+      }
   bool found = false;
   Eigen::Isometry3d T_pre, T_tilt;
   // The opening starts a little above the receiver's rim and is raised until the
@@ -887,7 +931,10 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
     // The angle whose rotation moves the source's top towards the receiver (-v).
     const double sign = (Eigen::AngleAxisd(0.1, axis).toRotationMatrix() * up()).dot(-v) > 0 ? 1.0 : -1.0;
     const Eigen::Matrix3d R_tilt = Eigen::AngleAxisd(sign * tilt, axis).toRotationMatrix() * R_up;
-    Eigen::Vector3d p_open = t_c;
+    // Into a wide receiver the opening goes no farther than 5 cm inside its
+    // rim on the source's side: a shorter swing, the arm farther from what
+    // stands round the receiver.
+    Eigen::Vector3d p_open = t_c + reach_in_m * v;
     p_open.z() = t_top + raise + std::sin(tilt) * 0.5 * s->spec.shape.extents_m().x();
     const Eigen::Isometry3d pre = pose(R_up, tcp_for_object(T_tcp_obj, R_up, p_pre_obj));
     const Eigen::Isometry3d tilted = pose(R_tilt, p_open - R_tilt * (T_tcp_obj * opening_obj));
@@ -897,7 +944,7 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
     // (Exact footprints: the generous ones put a bottle in the next cell beneath
     // every side of the glass, Bloody Mary seed 7.)
     const double beneath =
-        g.highest_near(p_open, body_end, g.exact_footprint_radius(*s) + 0.01, {source, receiver}, true);
+        g.highest_near(p_open, body_end, g.exact_footprint_radius(*s) + 0.01, not_beneath, true);
     // The hand (the gripper and the wrist behind the tcp, about 5 cm thick) must
     // stay above the receiver's rim.
     bool hand_clear = true;
@@ -910,7 +957,7 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
       ++hand_over_rim;
       continue;
     }
-    if (beneath > lowest_body_z - 0.015) {
+    if (beneath > lowest_body_z - 0.015 || contents_top > lowest_body_z) {
       ++over_neighbour;
       continue;
     }
@@ -1048,8 +1095,10 @@ std::optional<SkillPlan> plan_stir(const pddl::PlanStep& action, const Geometry&
   return first;  // none checks out: the executor reports where the arm stops
 }
 
-std::optional<SkillPlan> plan_cut(const pddl::PlanStep& action, Skill skill, const Geometry& g,
-                                  const Eigen::Isometry3d& now, std::string& why) {
+/// A cut with the held knife turned by `yaw_rad` about the vertical from how it
+/// is held now (the hand on another side of the food).
+std::optional<SkillPlan> plan_cut_turned(const pddl::PlanStep& action, Skill skill, const Geometry& g,
+                                         const Eigen::Isometry3d& now, double yaw_rad, std::string& why) {
   const std::string& knife = action.args[0];
   const std::string& food = action.args[1];
   const std::string& board = action.args[2];
@@ -1073,10 +1122,11 @@ std::optional<SkillPlan> plan_cut(const pddl::PlanStep& action, Skill skill, con
   // The knife lies flat in the hand, gripped near its handle end: it cuts with the
   // far end dipped kCutPitch_rad, so that the hand stays above the board and what
   // stands beside it.
-  const Eigen::Vector3d reach = horizontal(now.linear() * blade_tcp);
-  Eigen::Matrix3d R = now.linear();
+  const Eigen::Matrix3d R_level = Eigen::AngleAxisd(yaw_rad, up()).toRotationMatrix() * now.linear();
+  const Eigen::Vector3d reach = horizontal(R_level * blade_tcp);
+  Eigen::Matrix3d R = R_level;
   if (reach.norm() > 1e-6)
-    R = Eigen::AngleAxisd(kCutPitch_rad, up().cross(reach.normalized())).toRotationMatrix() * now.linear();
+    R = Eigen::AngleAxisd(kCutPitch_rad, up().cross(reach.normalized())).toRotationMatrix() * R_level;
   const Eigen::Vector3d f_c = g.T(food).translation();
   const double f_top = g.top_z(*f);
   const double b_top = g.top_z(*b);
@@ -1101,8 +1151,25 @@ std::optional<SkillPlan> plan_cut(const pddl::PlanStep& action, Skill skill, con
   }
   // Level the knife again while rising: it is set down flat.
   const Eigen::Vector3d blade_clear = blade_pre + Eigen::Vector3d(0, 0, 0.04);
-  add(plan, g, now, "clear", pose(now.linear(), blade_clear - now.linear() * blade_tcp));
+  add(plan, g, now, "clear", pose(R_level, blade_clear - R_level * blade_tcp));
   return plan;
+}
+
+/// Cuts with the knife as it is held, else turned a quarter turn either way,
+/// an eighth, or half a turn about the food (the hand and the knife's body on
+/// another side of it, clear of a tall neighbour): the first whose whole tcp
+/// path the arm can follow without touching anything (Greek salad seed 9:
+/// the knife held towards the robot swept the olive oil bottle in front of
+/// the board off the table).
+std::optional<SkillPlan> plan_cut(const pddl::PlanStep& action, Skill skill, const Geometry& g,
+                                  const Eigen::Isometry3d& now, std::string& why) {
+  std::optional<SkillPlan> first = plan_cut_turned(action, skill, g, now, 0.0, why);
+  if (!first || arm_follows(g, now, *first)) return first;
+  for (const double yaw : {kPi / 2, -kPi / 2, kPi / 4, -kPi / 4, 3 * kPi / 4, -3 * kPi / 4}) {
+    std::optional<SkillPlan> plan = plan_cut_turned(action, skill, g, now, yaw, why);
+    if (plan && arm_follows(g, now, *plan)) return plan;
+  }
+  return first;  // none checks out: the executor reports where the arm stops
 }
 
 std::optional<SkillPlan> plan_rotate_with(const pddl::PlanStep& action, const Geometry& g,

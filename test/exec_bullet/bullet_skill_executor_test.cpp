@@ -239,6 +239,73 @@ TEST(BulletSkillExecutor, APickOpensTheFingersOnlyAsWideAsTheObjectNeeds) {
   EXPECT_NEAR(opening_on_arrival_m, opening_m, 0.003);
 }
 
+// counts().knocked: an object an action is not about that moves more than
+// 2 cm while it runs (here the spoon, moved 5 cm by hand mid-action) is
+// counted; the target the action moves is not.
+TEST(BulletSkillExecutor, CountsTheObjectsAnActionKnocksButNotItsTarget) {
+  ActionContextLibrary library;
+  BulletSkillExecutorOptions options;
+  Rig* rig_ptr = nullptr;
+  bool push_spoon = false;
+  options.on_sample = [&](double, const Eigen::Isometry3d&, const Eigen::VectorXd&, double) {
+    if (!push_spoon) return;
+    push_spoon = false;
+    Eigen::Isometry3d T = rig_ptr->world->T_world_object("spoon");
+    T.translation().y() += 0.05;
+    rig_ptr->world->set_T_world_object("spoon", T);
+  };
+  Rig rig(library, options);
+  rig_ptr = &rig;
+  const std::string cell = rig.cell_of("bottle_vodka");
+  ASSERT_FALSE(cell.empty());
+  const SkillResult picked = rig.executor->execute(step("pick-from-cell", {"bottle_vodka", cell}));
+  ASSERT_TRUE(picked) << picked.reason;
+  EXPECT_EQ(rig.executor->counts().knocked, 0u);  // the bottle moved, but it was the target
+  push_spoon = true;
+  const SkillResult placed = rig.executor->execute(step("place-small", {"bottle_vodka", cell}));
+  ASSERT_TRUE(placed) << placed.reason;
+  EXPECT_EQ(rig.executor->counts().knocked, 1u);
+}
+
+// Greek salad seed 9: the knife, held with its blade pointing away from the
+// robot, cut with the hand over the row in front of the board and swept the
+// olive oil bottle standing there off the table. A cut may now be made with
+// the knife turned about the food, the hand on another side.
+TEST(BulletSkillExecutor, ACutKeepsTheKnifeOffATallBottleInFrontOfTheBoard) {
+  ActionContextLibrary library;
+  Rig rig(library, {}, 9, "greek_salad");
+  const std::string knife_cell = rig.cell_of("knife");
+  ASSERT_FALSE(knife_cell.empty());
+  // In this scene the obstacle box lies on the board: it goes to the tomato's
+  // cell, the tomato onto the board.
+  ASSERT_TRUE(rig.executor->perceive().count(pddl::Atom{"on", {"cutting_board", "obstacle_box_1"}}));
+  Eigen::Isometry3d T_box = rig.world->T_world_object("tomato");
+  T_box.translation().z() = rig.scene.table.height_m + 0.025 + 0.0005;
+  rig.world->set_T_world_object("obstacle_box_1", T_box);
+  // The tomato on the middle of the board; the oil bottle stands where this
+  // scene has it, in the row-0 cell in front of the board.
+  const Eigen::Isometry3d T_board = rig.world->T_world_object("cutting_board");
+  const sim::WorldObject& board = *rig.world->object("cutting_board");
+  Eigen::Isometry3d T_tomato = Eigen::Isometry3d::Identity();
+  T_tomato.translation() = T_board.translation() +
+                           Eigen::Vector3d(0, 0, 0.5 * board.spec.shape.box_size_m.z() + 0.031);
+  rig.world->set_T_world_object("tomato", T_tomato);
+  const Eigen::Vector3d to_bottle = rig.world->T_world_object("bottle_olive_oil").translation() - T_board.translation();
+  ASSERT_LT(to_bottle.head<2>().norm(), 0.25);
+  ASSERT_GT((rig.robot->T_world_base().translation() - T_board.translation()).head<2>().normalized().dot(
+                to_bottle.head<2>().normalized()),
+            0.7);  // between the board and the robot
+  (void)rig.world->settle(1.0);
+  const Eigen::Vector3d bottle_before = rig.world->T_world_object("bottle_olive_oil").translation();
+
+  const SkillResult picked = rig.executor->execute(step("pick-from-cell", {"knife", knife_cell}));
+  ASSERT_TRUE(picked) << picked.reason;
+  const SkillResult cut = rig.executor->execute(step("dice", {"knife", "tomato", "cutting_board"}));
+  ASSERT_TRUE(cut) << cut.reason;
+  EXPECT_TRUE(rig.executor->perceive().count(pddl::Atom{"is-diced", {"tomato"}}));
+  EXPECT_LT((rig.world->T_world_object("bottle_olive_oil").translation() - bottle_before).norm(), 0.01);
+}
+
 TEST(BulletSkillExecutor, AnUnreachableMotionFailsWithTheReason) {
   ActionContextLibrary library;
   Rig rig(library);

@@ -78,6 +78,13 @@ struct BulletSkillExecutorOptions {
                      double gripper_opening_m)>
       on_sample;
   int log_every_steps = 20;
+  /// DMP obstacle avoidance (CartesianDmp::set_obstacles) on the segments that
+  /// carry the hand between places ("rise", "transport", "reach", "clear"):
+  /// the top centres of the objects the action is not about, as point
+  /// obstacles, influence radius obstacle_influence_m. Off by default: the
+  /// paths are already checked against the scene before they are played.
+  bool avoid_obstacles = false;
+  double obstacle_influence_m = 0.12;
   /// When set, one line per segment (goal, how far off the tcp ended) goes here.
   std::ostream* trace = nullptr;
 };
@@ -88,6 +95,10 @@ struct BulletExecutionCounts {
   std::size_t exact_matches = 0;
   std::size_t generalized_matches = 0;
   std::size_t ik_failures = 0;  ///< 1 ms steps whose IK did not converge
+  /// Knocked objects: per action, each object it was not about (not its
+  /// target, source, receiver, what it cuts through, the held object, nor what
+  /// lay inside the target or receiver) that it moved by more than 2 cm.
+  std::size_t knocked = 0;
 };
 
 class BulletSkillExecutor : public SkillExecutor, public Perceiver {
@@ -120,6 +131,8 @@ class BulletSkillExecutor : public SkillExecutor, public Perceiver {
   struct Monitor;
   SkillResult run(const pddl::PlanStep& action, const SkillContext& context);
   bool play(const ActionContext& ac, const sim::SkillPlan& plan, Monitor& monitor, std::string& why);
+  /// The objects a skill is about (objects_about: see BulletExecutionCounts::knocked).
+  std::set<std::string> objects_about(const sim::SkillPlan& plan) const;
   void step_world(Monitor& monitor, const sim::SkillPlan& plan, sim::SegmentCheck check);
   void hold(double seconds, Monitor& monitor, const sim::SkillPlan& plan, sim::SegmentCheck check);
   /// Commands the arm towards T_world_tcp for one step; updates lag_m_.

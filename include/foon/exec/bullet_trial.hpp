@@ -44,6 +44,7 @@ struct BulletTrial {
   std::size_t demonstrations = 0;
   std::size_t exact_matches = 0;
   std::size_t generalized_matches = 0;
+  std::size_t knocked = 0;  ///< BulletExecutionCounts::knocked
   double sim_s = 0.0;   ///< simulated seconds
   double wall_s = 0.0;  ///< the whole trial, wall clock
 };

@@ -278,6 +278,33 @@ nlohmann::json report_of(const std::string& recipe, const std::string& mode, boo
   return nlohmann::json{{"recipe", recipe}, {"mode", mode}, {"partial", partial}, {"trials", trials}};
 }
 
+// The simulated robot's trials carry "knocked" (objects an action moved that
+// it was not about); the summary gives them per 100 trials and prints a line.
+TEST_F(FoonExecTest, KnockedObjectsAreSummedPer100Trials) {
+  nlohmann::json a = report_of("bloody_mary", "bullet", false, {1, 2});
+  nlohmann::json b = report_of("bloody_mary", "bullet", false, {3, 4});
+  const int knocked[] = {0, 3, 1, 0};
+  for (int i = 0; i < 4; ++i) {
+    nlohmann::json& t = (i < 2 ? a : b)["trials"][i % 2];
+    t["sim_s"] = 180.0;
+    t["demonstrations"] = 30;
+    t["knocked"] = knocked[i];
+  }
+  std::ofstream(dir_ / "ka.json") << a.dump();
+  std::ofstream(dir_ / "kb.json") << b.dump();
+  const RunResult r = run("merge-results '" + (dir_ / "ka.json").string() + "' '" + (dir_ / "kb.json").string() +
+                          "' --json '" + (dir_ / "k.json").string() + "'");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("knocked objects: 100.0 per 100 trials"), std::string::npos) << r.out;
+  const nlohmann::json merged = nlohmann::json::parse(slurp(dir_ / "k.json"));
+  EXPECT_DOUBLE_EQ(merged["summary"]["knocked_per_100_trials"].get<double>(), 100.0);
+  // Symbolic trials have no such count: null, and no line.
+  std::ofstream(dir_ / "s.json") << report_of("bloody_mary", "symbolic", false, {1}).dump();
+  const RunResult s = run("merge-results '" + (dir_ / "s.json").string() + "' --json '" + (dir_ / "s_out.json").string() + "'");
+  EXPECT_EQ(s.out.find("knocked"), std::string::npos) << s.out;
+  EXPECT_TRUE(nlohmann::json::parse(slurp(dir_ / "s_out.json"))["summary"]["knocked_per_100_trials"].is_null());
+}
+
 TEST_F(FoonExecTest, MergeResultsRejectsFilesThatDoNotFit) {
   auto write = [&](const std::string& name, const std::string& text) {
     std::ofstream(dir_ / name) << text;

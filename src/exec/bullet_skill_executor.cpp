@@ -400,6 +400,13 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
     if (options_.trace && moved > 0.01 && name != plan->target && name != plan->source && world_.held_object() != name)
       *options_.trace << "  " << action_text_ << " moved " << name << " by " << moved << " m\n";
   }
+  if (options_.trace && plan->skill == sim::Skill::Rotate && world_.object(plan->target)) {
+    const Eigen::Isometry3d T = world_.T_world_object(plan->target);
+    *options_.trace << "  " << action_text_ << " leaves " << plan->target << " at "
+                    << T.translation().transpose() << ", its axis "
+                    << std::acos(std::clamp(T.linear().col(2).z(), -1.0, 1.0)) * 180.0 / kPi
+                    << " deg from vertical\n";
+  }
   if (pass_a && pass_b) {
     pass_a->setIgnoreCollisionCheck(pass_b, false);
     pass_b->setIgnoreCollisionCheck(pass_a, false);

@@ -1,11 +1,13 @@
 // MicroProblemBuilder: macro step effects grounded into a micro problem.
 #include "foon/planning/micro_problem_builder.hpp"
 
-#include "foon/error.hpp"
-
+#include <algorithm>
 #include <map>
 #include <set>
 #include <utility>
+
+#include "foon/error.hpp"
+#include "foon/pddl/grounder.hpp"
 
 namespace foon {
 
@@ -110,6 +112,7 @@ pddl::Problem MicroProblemBuilder::build(const pddl::Action& macro_step,
   for (const pddl::Atom& atom : init)
     if (atom.predicate == "on" && atom.args.size() == 2 && cells.count(atom.args[0])) on_a_cell_now.insert(atom.args[1]);
   const PredicateSet& before = layout ? *layout : perceived;
+  std::vector<pddl::Atom> put_back;
   std::map<std::string, int> items_on_before = items_per_cell(before);
   for (const pddl::Atom& atom : before) {
     if (atom.predicate != "on" || atom.args.size() != 2 || !cells.count(atom.args[0]) ||
@@ -121,8 +124,27 @@ pddl::Problem MicroProblemBuilder::build(const pddl::Action& macro_step,
     // another cell now (knocked there) stays where it is.
     const int now = items_on_now[atom.args[0]];
     if ((now == 1 && init.count(atom)) || (now == 0 && !on_a_cell_now.count(atom.args[1])))
-      goal.push_back(pddl::Condition::make_atom(atom));
+      put_back.push_back(atom);
   }
+  // An item no micro action can reach back to its cell from where it lies now
+  // (knocked into a container, leaning on something: no pick applies) is left
+  // there: its put-back goal would leave the step without a plan (Greek salad
+  // seeds 21, 23, 26, 27, 29). Judged by relaxed reachability (the grounder's).
+  if (!put_back.empty()) {
+    pddl::Problem relaxed = problem;
+    relaxed.goal = pddl::Condition::make_true();
+    try {
+      const pddl::GroundTask task = pddl::ground(domain_, relaxed);
+      put_back.erase(std::remove_if(put_back.begin(), put_back.end(),
+                                    [&](const pddl::Atom& atom) {
+                                      return !init.count(atom) && !task.find_atom(atom);
+                                    }),
+                     put_back.end());
+    } catch (const Error&) {
+      // Not groundable here: the planner reports it for the whole problem.
+    }
+  }
+  for (const pddl::Atom& atom : put_back) goal.push_back(pddl::Condition::make_atom(atom));
   problem.goal = pddl::Condition::make_and(std::move(goal));
   return problem;
 }

@@ -119,7 +119,8 @@ TEST(MicroProblemBuilder, ARepairPutsBackFromTheStepsFirstLayout) {
     return std::find(goal.begin(), goal.end(), a) != goal.end();
   };
   // The cup is in the hand now: it still goes back to cell_0_0.
-  const PredicateSet holding{{"in", {"hand", "cup_ice"}}, {"on", {"cell_1_0", "mixing_bowl"}}, {"in", {"cup_ice", "ice"}}};
+  const PredicateSet holding{{"in", {"hand", "cup_ice"}}, {"on", {"cell_1_0", "mixing_bowl"}}, {"in", {"cup_ice", "ice"}},
+                             {"on", {"cell_0_0", "air"}}, {"on", {"cell_0_1", "air"}}};
   EXPECT_TRUE(has(goal_of(holding), {"on", {"cell_0_0", "cup_ice"}}));
   // Without the layout, a held cup has no cell to go back to.
   for (const pddl::Condition& c : builder.build(pour, holding, "p").goal.children)
@@ -128,6 +129,12 @@ TEST(MicroProblemBuilder, ARepairPutsBackFromTheStepsFirstLayout) {
   const PredicateSet knocked{{"in", {"hand", "air"}}, {"on", {"cell_0_1", "cup_ice"}},
                              {"on", {"cell_1_0", "mixing_bowl"}}, {"in", {"cup_ice", "ice"}}};
   for (const pddl::Atom& atom : goal_of(knocked)) EXPECT_NE(atom.predicate == "on" ? atom.args[1] : "", "cup_ice");
+  // The cup lies on nothing perception names (leaning on the bowl): no pick
+  // applies, so no plan could put it back; it is left where it lies and the
+  // step keeps its plan (Greek salad seeds 21, 23, 26, 27, 29).
+  const PredicateSet leaning{{"in", {"hand", "air"}}, {"on", {"cell_1_0", "mixing_bowl"}}, {"in", {"cup_ice", "ice"}},
+                             {"on", {"cell_0_0", "air"}}, {"on", {"cell_0_1", "air"}}};
+  for (const pddl::Atom& atom : goal_of(leaning)) EXPECT_NE(atom.predicate == "on" ? atom.args[1] : "", "cup_ice");
 }
 
 // pick-from-object adds (clutter-free B) for whatever B it unstacks from, so

@@ -222,14 +222,13 @@ void BulletSkillExecutor::hold(double seconds, Monitor& monitor, const sim::Skil
   }
 }
 
-bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& plan, Monitor& monitor,
-                               std::string& why) {
+bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& plan,
+                               const std::set<std::string>& about, Monitor& monitor, std::string& why) {
   const double dt = sim::BulletWorld::kTimeStep_s;
   const Eigen::Isometry3d& T_world_target = plan.T_world_target;
   const Eigen::Isometry3d T_target_world = T_world_target.inverse();
   std::vector<Eigen::Vector3d> obstacles_target;  // top centres, in the target frame
   if (options_.avoid_obstacles) {
-    const std::set<std::string> about = objects_about(plan);
     for (const sim::WorldObject& o : world_.objects()) {
       if (about.count(o.spec.name)) continue;
       const Eigen::AlignedBox3d box = sim::world_aabb(*o.body);
@@ -393,7 +392,7 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
   for (const sim::WorldObject& o : world_.objects())
     positions_before.emplace_back(o.spec.name, world_.T_world_object(o.spec.name).translation());
   const std::set<std::string> about = objects_about(*plan);
-  const bool played = play(*ac, *plan, monitor, why);
+  const bool played = play(*ac, *plan, about, monitor, why);
   for (const auto& [name, p] : positions_before) {
     const double moved = (world_.T_world_object(name).translation() - p).norm();
     if (moved > 0.02 && !about.count(name) && world_.held_object() != name) ++counts_.knocked;

@@ -130,7 +130,9 @@ class BulletSkillExecutor : public SkillExecutor, public Perceiver {
  private:
   struct Monitor;
   SkillResult run(const pddl::PlanStep& action, const SkillContext& context);
-  bool play(const ActionContext& ac, const sim::SkillPlan& plan, Monitor& monitor, std::string& why);
+  /// Plays the plan's segments; `about`: objects_about(plan), left out of the obstacles.
+  bool play(const ActionContext& ac, const sim::SkillPlan& plan, const std::set<std::string>& about,
+            Monitor& monitor, std::string& why);
   /// The objects a skill is about (objects_about: see BulletExecutionCounts::knocked).
   std::set<std::string> objects_about(const sim::SkillPlan& plan) const;
   void step_world(Monitor& monitor, const sim::SkillPlan& plan, sim::SegmentCheck check);

@@ -83,6 +83,21 @@ struct Geometry {
 
   const WorldObject* object(const std::string& name) const { return world.object(name); }
   bool holds(const std::string& name) const { return world.held_object() == name; }
+  /// The objects whose origin lies in the container's inner volume (up to
+  /// 1 cm below its inner bottom), other than the container and the held
+  /// object; none when `container` is not one.
+  std::vector<const WorldObject*> contents_of(const std::string& container) const {
+    std::vector<const WorldObject*> out;
+    const WorldObject* c = object(container);
+    if (!c || !c->spec.is_container()) return out;
+    const InnerVolume inner = inner_volume(c->spec);
+    const Eigen::Isometry3d T_container_world = T(container).inverse();
+    for (const WorldObject& o : world.objects())
+      if (o.spec.name != container && !holds(o.spec.name) &&
+          inner.contains(T_container_world * T(o.spec.name).translation(), 0.01))
+        out.push_back(&o);
+    return out;
+  }
   double top_z(const WorldObject& o) const { return support_point_world(*o.body, up()).z(); }
   double bottom_z(const WorldObject& o) const { return support_point_world(*o.body, -up()).z(); }
   Eigen::Isometry3d T(const std::string& name) const { return world.T_world_object(name); }
@@ -241,11 +256,7 @@ bool arm_follows(const Geometry& g, const Eigen::Isometry3d& now, const SkillPla
   collisions.target = {plan.target};
   collisions.held_may_touch = {plan.receiver, plan.pass_through};
   // What lies inside the receiver (food being mixed) is stirred through.
-  if (const WorldObject* r = g.object(plan.receiver); r && r->spec.is_container())
-    for (const WorldObject& o : g.world.objects())
-      if (o.spec.name != plan.receiver &&
-          inner_volume(r->spec).contains(g.T(plan.receiver).inverse() * g.T(o.spec.name).translation(), 0.01))
-        collisions.held_may_touch.push_back(o.spec.name);
+  for (const WorldObject* o : g.contents_of(plan.receiver)) collisions.held_may_touch.push_back(o->spec.name);
   for (std::size_t i = 0; i < plan.keypoints.size(); ++i)
     if (plan.keypoints[i].gripper_after == GripperCommand::Close) {
       collisions.target_held_from = i + 2;  // the pose after the grasp's (path[0] is now)
@@ -896,13 +907,10 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
   // the neighbours (Greek salad seed 9: a tomato 4 cm above the bowl's rim).
   std::vector<std::string> not_beneath = {source, receiver};
   double contents_top = -1e9;
-  if (t->spec.is_container())
-    for (const WorldObject& o : g.world.objects())
-      if (o.spec.name != receiver && o.spec.name != source &&
-          inner_volume(t->spec).contains(g.T(receiver).inverse() * g.T(o.spec.name).translation(), 0.01)) {
-        not_beneath.push_back(o.spec.name);
-        contents_top = std::max(contents_top, g.top_z(o));
-      }
+  for (const WorldObject* o : g.contents_of(receiver)) {
+    not_beneath.push_back(o->spec.name);
+    contents_top = std::max(contents_top, g.top_z(*o));
+  }
   bool found = false;
   Eigen::Isometry3d T_pre, T_tilt;
   // The opening starts a little above the receiver's rim and is raised until the
@@ -1033,10 +1041,7 @@ std::optional<SkillPlan> plan_stir_towards(const pddl::PlanStep& action, const G
   // just above, not pushed down into: the tip stays inside, above the contents.
   if (!narrow) {
     double contents_top = -1e9;
-    for (const WorldObject& o : g.world.objects())
-      if (o.spec.name != container && o.spec.name != spoon &&
-          inner.contains(g.T(container).inverse() * g.T(o.spec.name).translation(), 0.01))
-        contents_top = std::max(contents_top, g.top_z(o));
+    for (const WorldObject* o : g.contents_of(container)) contents_top = std::max(contents_top, g.top_z(*o));
     tip_goal.z() = std::clamp(contents_top + 0.005, tip_goal.z(), top - 0.025);
   }
   const Eigen::Vector3d tip_tcp = T_tcp_obj * tip_obj;

@@ -13,6 +13,55 @@
 #include "sim/object_shape.hpp"
 
 namespace foon::sim {
+namespace {
+
+/// Islands from touching bodies only. Bullet's own island manager unites every
+/// pair whose bounding boxes overlap, so the arm's long links, whose boxes span
+/// much of the table, tie every object to the never-sleeping robot and nothing
+/// ever sleeps. Here two bodies share an island when their contact manifold holds
+/// a point (they touch, or are within the contact breaking threshold, about
+/// 2 cm), so an object at rest on the table is an island of its own; the moment
+/// a finger, link or held object comes that close it joins the robot's island
+/// and wakes, before the solver sees the contact.
+class ContactIslandManager final : public btSimulationIslandManager {
+ public:
+  void updateActivationState(btCollisionWorld* world, btDispatcher* dispatcher) override {
+    int index = 0;
+    btCollisionObjectArray& objects = world->getCollisionObjectArray();
+    for (int i = 0; i < objects.size(); ++i) {
+      btCollisionObject* o = objects[i];
+      if (!o->isStaticOrKinematicObject()) o->setIslandTag(index++);
+      o->setCompanionId(-1);
+      o->setHitFraction(1.0);
+    }
+    initUnionFind(index);
+    for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+      const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+      if (manifold->getNumContacts() == 0) continue;
+      const btCollisionObject* a = manifold->getBody0();
+      const btCollisionObject* b = manifold->getBody1();
+      if (a->mergesSimulationIslands() && b->mergesSimulationIslands())
+        getUnionFind().unite(a->getIslandTag(), b->getIslandTag());
+    }
+  }
+};
+
+/// The multibody world with ContactIslandManager in place of Bullet's manager.
+class ContactIslandWorld final : public btMultiBodyDynamicsWorld {
+ public:
+  ContactIslandWorld(btDispatcher* dispatcher, btBroadphaseInterface* broadphase,
+                     btMultiBodyConstraintSolver* solver, btCollisionConfiguration* config)
+      : btMultiBodyDynamicsWorld(dispatcher, broadphase, solver, config) {
+    if (m_ownsIslandManager) {
+      m_islandManager->~btSimulationIslandManager();
+      btAlignedFree(m_islandManager);
+    }
+    m_islandManager = new (btAlignedAlloc(sizeof(ContactIslandManager), 16)) ContactIslandManager();
+    m_ownsIslandManager = true;
+  }
+};
+
+}  // namespace
 
 BulletWorld::BulletWorld(const Scene& scene) : scene_(scene) {
   validate_scene(scene_);
@@ -20,8 +69,8 @@ BulletWorld::BulletWorld(const Scene& scene) : scene_(scene) {
   dispatcher_ = std::make_unique<btCollisionDispatcher>(collision_config_.get());
   broadphase_ = std::make_unique<btDbvtBroadphase>();
   solver_ = std::make_unique<btMultiBodyConstraintSolver>();
-  world_ = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher_.get(), broadphase_.get(),
-                                                      solver_.get(), collision_config_.get());
+  world_ = std::make_unique<ContactIslandWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
+                                                 collision_config_.get());
   world_->setGravity(btVector3(0, 0, -kGravity_m_s2));
   // Bullet's default: enough for the table-top stacks of the scenes (the recipe
   // scenes' 25-seed settle tests pass with it) and ~25 % cheaper per step than 20.
@@ -87,7 +136,8 @@ void BulletWorld::add_object(const SceneObject& spec) {
   info.m_rollingFriction = cylinder ? kCylinderRollingFriction_m : 0.0;
   info.m_spinningFriction = cylinder ? kCylinderRollingFriction_m : 0.0;
   auto body = std::make_unique<btRigidBody>(info);
-  body->setActivationState(DISABLE_DEACTIVATION);
+  body->setSleepingThresholds(0.01, 0.05);
+  body->setDeactivationTime(0.0);
   world_->addRigidBody(body.get());
 
   WorldObject wo;
@@ -191,6 +241,7 @@ void BulletWorld::set_T_world_object(const std::string& name, const Eigen::Isome
   o->body->setLinearVelocity(btVector3(0, 0, 0));
   o->body->setAngularVelocity(btVector3(0, 0, 0));
   o->body->clearForces();
+  o->body->activate(true);
   world_->updateSingleAabb(o->body);
 }
 

@@ -52,7 +52,7 @@ TEST(BulletWorld, AFreeObjectFallsWithGravity) {
   EXPECT_NEAR(fallen_m, 0.5 * 9.81 * 0.1 * 0.1, 0.002);
 }
 
-TEST(BulletWorld, ObjectsRestWhereTheSceneSaysAndNeverSleep) {
+TEST(BulletWorld, ObjectsRestWhereTheSceneSaysAndThenSleep) {
   const Scene scene = test_scene(kCupAndBowl);
   BulletWorld world(scene);
   const SettleResult r = world.settle(3.0);
@@ -63,13 +63,41 @@ TEST(BulletWorld, ObjectsRestWhereTheSceneSaysAndNeverSleep) {
     const Eigen::Isometry3d actual = world.T_world_object(o.spec.name);
     EXPECT_LT((actual.translation() - expected.translation()).norm(), 0.002) << o.spec.name;
     EXPECT_GT(actual.linear().col(2).z(), std::cos(0.02)) << o.spec.name;
-    EXPECT_EQ(o.body->getActivationState(), DISABLE_DEACTIVATION) << o.spec.name;
   }
-  world.step(2000);  // two more seconds: awake but still
+  // Each object is an island of its own (the table is static): after Bullet's
+  // 2 s deactivation time at rest every one sleeps, where it lay.
+  world.step(2500);
   for (const WorldObject& o : world.objects()) {
-    EXPECT_EQ(o.body->getActivationState(), DISABLE_DEACTIVATION) << o.spec.name;
-    EXPECT_LT(o.body->getLinearVelocity().length(), 0.005) << o.spec.name;
+    EXPECT_EQ(o.body->getActivationState(), ISLAND_SLEEPING) << o.spec.name;
+    const Eigen::Isometry3d expected = initial_T_world_object(scene, o.spec.name, 0.0);
+    EXPECT_LT((world.T_world_object(o.spec.name).translation() - expected.translation()).norm(), 0.002)
+        << o.spec.name;
   }
+}
+
+// A sleeping object is woken by what comes to touch it: a tomato dropped into
+// the sleeping bowl wakes it (and moving the tomato by hand wakes the tomato),
+// and both come to rest with the tomato inside, as when nothing sleeps.
+TEST(BulletWorld, ASleepingObjectWakesWhenSomethingComesToTouchIt) {
+  BulletWorld world(test_scene(kCupAndBowl));
+  world.step(3500);
+  const WorldObject* bowl = world.object("bowl");
+  const WorldObject* cup = world.object("cup");
+  ASSERT_EQ(bowl->body->getActivationState(), ISLAND_SLEEPING);
+  Eigen::Isometry3d T = world.T_world_object("bowl");
+  T.translation() += Eigen::Vector3d(0.03, -0.02, 0.12);
+  world.set_T_world_object("tomato", T);
+  EXPECT_TRUE(world.object("tomato")->body->isActive());
+  bool bowl_woke = false;
+  for (int i = 0; i < 300; ++i) {
+    world.step();
+    bowl_woke = bowl_woke || bowl->body->isActive();
+  }
+  EXPECT_TRUE(bowl_woke);
+  EXPECT_EQ(cup->body->getActivationState(), ISLAND_SLEEPING) << "nothing touched the cup";
+  ASSERT_TRUE(world.settle(3.0).at_rest);
+  const Eigen::Vector3d in_bowl = world.T_world_object("bowl").inverse() * world.T_world_object("tomato").translation();
+  EXPECT_NEAR(in_bowl.z(), -0.05 + 0.006 + 0.03, 0.003) << "resting on the bowl's inner bottom";
 }
 
 TEST(BulletWorld, SettleReportsAWorldThatDoesNotComeToRest) {

@@ -13,8 +13,19 @@
 //   them. Mass is spread by volume over the parts; the body frame is the
 //   centre of mass (axes parallel to the object frame).
 // Objects start at initial_T_world_object(scene, name) (0.5 mm above their
-// support) and at rest. No object ever sleeps (DISABLE_DEACTIVATION): sleeping
-// would flatter timings and miss contacts.
+// support) and at rest.
+//
+// Sleeping: an object that has moved slower than kSleepSpeed_m_s and turned
+// slower than kSleepAngularSpeed_rad_s for Bullet's deactivation time (2 s),
+// together with everything it touches, sleeps: it is left out of collision
+// detection against static bodies and out of the solver until something
+// active comes within the contact breaking threshold (~2 cm) or a constraint
+// ties it to an active body (a grasp). Islands are built from contact
+// manifolds that hold points, not from overlapping bounding boxes as in
+// Bullet's default: the arm's link boxes overlap most of the table, which
+// would keep every object awake. The robot never sleeps. A resting object costs
+// nothing per step; code that moves a body by hand (set_T_world_object, fault
+// injection) wakes it.
 //
 // Physics: gravity 9.81 m/s^2 along world -z; a fixed step of kTimeStep_s
 // (1 ms), exactly one internal Bullet step per step(). Contact coefficients:
@@ -71,6 +82,9 @@ struct SettleResult {
 class BulletWorld {
  public:
   static constexpr double kTimeStep_s = 0.001;
+  /// Sleeping thresholds of every object (see the file comment).
+  static constexpr double kSleepSpeed_m_s = 0.01;
+  static constexpr double kSleepAngularSpeed_rad_s = 0.05;
   static constexpr double kGravity_m_s2 = 9.81;
   static constexpr double kRestitution = 0.05;
   static constexpr double kCylinderRollingFriction_m = 0.002;

@@ -22,6 +22,10 @@ constexpr double kPourTilt_rad = 60.0 * kPi / 180.0;
 constexpr double kPourNeeded_s = 0.5;
 constexpr double kPourHeight_m = 0.20;  // highest opening above the receiver's that still pours into it
 constexpr double kStirNeeded_m = 0.04;
+// A pick follows its target until the fingers close: at the start of each
+// segment the plan's frame moves with the target's perceived position, by up
+// to this much (an object creeping on a round support; farther means re-plan).
+constexpr double kMaxTargetFollow_m = 0.03;
 constexpr double kMaxJointStep_rad = 0.003;  // per 1 ms step: 3 rad/s, about the iiwa's joint speed limits
 constexpr double kMaxJointJump_rad = 1.0;    // per 1 ms step: another IK branch
 constexpr double kIkStepPerIteration_rad = 0.02;
@@ -225,8 +229,13 @@ void BulletSkillExecutor::hold(double seconds, Monitor& monitor, const sim::Skil
 bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& plan,
                                const std::set<std::string>& about, Monitor& monitor, std::string& why) {
   const double dt = sim::BulletWorld::kTimeStep_s;
-  const Eigen::Isometry3d& T_world_target = plan.T_world_target;
-  const Eigen::Isometry3d T_target_world = T_world_target.inverse();
+  Eigen::Isometry3d T_world_target = plan.T_world_target;
+  Eigen::Isometry3d T_target_world = T_world_target.inverse();
+  const Eigen::Isometry3d T_plan_world = T_target_world;  // the frame the keypoints were planned in
+  const bool follows_target = (plan.skill == sim::Skill::PickFromCell || plan.skill == sim::Skill::PickFromObject ||
+                               plan.skill == sim::Skill::PickFromBoard) &&
+                              world_.object(plan.target) != nullptr;
+  bool target_grasped = false;
   std::vector<Eigen::Vector3d> obstacles_target;  // top centres, in the target frame
   if (options_.avoid_obstacles) {
     for (const sim::WorldObject& o : world_.objects()) {
@@ -238,12 +247,21 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
   }
   for (std::size_t i = 0; i < plan.keypoints.size(); ++i) {
     const sim::SkillKeypoint& k = plan.keypoints[i];
+    if (follows_target && !target_grasped) {
+      const Eigen::Vector3d shift =
+          world_.T_world_object(plan.target).translation() - plan.T_world_target.translation();
+      if (shift.norm() <= kMaxTargetFollow_m) {
+        T_world_target.translation() = plan.T_world_target.translation() + shift;
+        T_target_world = T_world_target.inverse();
+      }
+    }
+    const Eigen::Isometry3d T_world_goal = T_world_target * T_plan_world * k.T_world_tcp;
     CartesianDmp dmp(ac.segments[i].dmp);
     if (!obstacles_target.empty() &&
         (k.label == "rise" || k.label == "transport" || k.label == "reach" || k.label == "clear"))
       dmp.set_obstacles(obstacles_target, 1000.0, 20.0 / kPi, options_.obstacle_influence_m);
     const Eigen::Isometry3d start = T_target_world * T_world_command_;
-    const Eigen::Isometry3d goal = T_target_world * k.T_world_tcp;
+    const Eigen::Isometry3d goal = T_plan_world * k.T_world_tcp;
     Eigen::Quaterniond q_goal(goal.linear());
     const Eigen::Quaterniond q_start(start.linear());
     if (q_start.dot(q_goal) < 0) q_goal.coeffs() = -q_goal.coeffs();
@@ -263,7 +281,7 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
       track(T_world_target * T_target_tcp, dt);
       step_world(monitor, plan, k.check);
     }
-    const double error = (robot_.T_world_tcp().translation() - k.T_world_tcp.translation()).norm();
+    const double error = (robot_.T_world_tcp().translation() - T_world_goal.translation()).norm();
     if (options_.trace)
       *options_.trace << "  " << action_text_ << " [" << k.label << "] goal "
                       << k.T_world_tcp.translation().transpose() << ", tcp off by " << error << " m, "
@@ -285,6 +303,7 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
         break;
       case GripperCommand::Close:
         robot_.close_gripper();
+        target_grasped = true;
         break;
     }
     hold(k.hold_s, monitor, plan, k.check);

@@ -174,6 +174,10 @@ TEST(BulletSkillExecutor, NoSegmentTurnsTheHandByHalfATurn) {
 // was to go to cell_0_8 at the other end; the straight transport passed 0.36 m
 // from the base axis, nearer than the wrist can come, and the arm stopped
 // there. A transport now goes round the base, the hand turning with the arm.
+// The box lies on the round tomato and creeps off it by 2.4 cm while the arm
+// reaches for it: the pick follows it (its frame moves with the box's
+// perceived position at each segment until the fingers close), else the
+// fingers come down on its edge and push it off.
 TEST(BulletSkillExecutor, ATransportAcrossTheTableGoesRoundTheBase) {
   ActionContextLibrary library;
   Rig rig(library, {}, 4, "greek_salad");

@@ -3,8 +3,9 @@
 // solve, new joint motor targets, one Bullet step (double precision).
 // * BM_SimRtfSceneWorld: in the Greek salad scene (data/scenes/
 //   greek_salad.yaml, BulletWorld: floor plane, table, 13 objects, hollow
-//   containers as compounds); extra free boxes bring the number of awake
-//   objects to `min_objects`.
+//   containers as compounds); extra free boxes bring the number of
+//   objects to `min_objects`. BulletWorld lets objects at rest sleep, so
+//   after their first 2 s at rest these cost little.
 // * BM_SimRtfBoxWorld: in a plain btMultiBodyDynamicsWorld with a static
 //   table box and `objects` free 4 cm boxes on it (no floor plane, no
 //   compounds): the robot's own cost with ~20 awake objects.

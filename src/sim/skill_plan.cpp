@@ -1252,11 +1252,16 @@ std::optional<SkillPlan> plan_rotate_with(const pddl::PlanStep& action, const Ge
 
 /// Rights a tipped object: the first of a few grasp pitches and final tool
 /// directions (away from the robot, then turned up to 90 deg to either side)
-/// whose whole tcp path the arm can follow from where it is.
+/// whose whole tcp path the arm can follow from where it is. The steepest
+/// pitches (70 and 80 deg below horizontal) come last: they keep the wrist
+/// over an object lying at the edge of the reach (Greek salad seeds 7, 24,
+/// 29, 30: a pepper shaker 0.73 m from the base axis), and stand it up held
+/// from the side with the tool nearly horizontal.
 std::optional<SkillPlan> plan_rotate(const pddl::PlanStep& action, const Geometry& g, const Eigen::Isometry3d& now,
                                      std::string& why) {
   std::optional<SkillPlan> first;
-  for (const double pitch : {kRotateGraspPitch_rad, kRotateGraspPitch_rad + 0.17, kRotateGraspPitch_rad - 0.17})
+  for (const double pitch : {kRotateGraspPitch_rad, kRotateGraspPitch_rad + 0.17, kRotateGraspPitch_rad - 0.17,
+                             kRotateGraspPitch_rad + 0.35, kRotateGraspPitch_rad + 0.52})
     for (const double higher_m : {0.0, 0.012})  // the palm's lower edge clears the body
     for (const double shift_m : {0.0, -0.025, 0.025})
     for (const double yaw_offset : {0.0, 0.785, -0.785, 1.571, -1.571})

@@ -271,6 +271,23 @@ TEST(BulletSkillExecutor, CountsTheObjectsAnActionKnocksButNotItsTarget) {
   EXPECT_EQ(rig.executor->counts().knocked, 1u);
 }
 
+// Greek salad seeds 7, 24, 29 and 30: the pepper shaker, tipped over by the
+// scene's randomization, lay at the right end of the table, 0.73 m from the
+// base axis. Every grasp pitched
+// 40-60 deg below horizontal towards its bottom end put the wrist beyond the
+// arm's reach; a steeper one (70-80 deg below horizontal) keeps the wrist over it.
+TEST(BulletSkillExecutor, RightsAShakerLyingAtTheEdgeOfTheReach) {
+  ActionContextLibrary library;
+  Rig rig(library, {}, 7, "greek_salad");
+  const Eigen::Vector3d p = rig.world->T_world_object("shaker_black_pepper").translation();
+  const Eigen::Vector2d from_base = p.head<2>() - rig.robot->T_world_base().translation().head<2>();
+  EXPECT_GT(from_base.norm(), 0.72);
+  ASSERT_FALSE(rig.executor->perceive().count(pddl::Atom{"is-upright", {"shaker_black_pepper"}}));
+  const SkillResult righted = rig.executor->execute(step("rotate", {"shaker_black_pepper"}));
+  ASSERT_TRUE(righted) << righted.reason;
+  EXPECT_TRUE(rig.executor->perceive().count(pddl::Atom{"is-upright", {"shaker_black_pepper"}}));
+}
+
 // Greek salad seed 9: the knife, held with its blade pointing away from the
 // robot, cut with the hand over the row in front of the board and swept the
 // olive oil bottle standing there off the table. A cut may now be made with

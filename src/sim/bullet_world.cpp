@@ -136,8 +136,7 @@ void BulletWorld::add_object(const SceneObject& spec) {
   info.m_rollingFriction = cylinder ? kCylinderRollingFriction_m : 0.0;
   info.m_spinningFriction = cylinder ? kCylinderRollingFriction_m : 0.0;
   auto body = std::make_unique<btRigidBody>(info);
-  body->setSleepingThresholds(0.01, 0.05);
-  body->setDeactivationTime(0.0);
+  body->setSleepingThresholds(kSleepSpeed_m_s, kSleepAngularSpeed_rad_s);
   world_->addRigidBody(body.get());
 
   WorldObject wo;

@@ -1029,7 +1029,15 @@ std::optional<SkillPlan> plan_stir_towards(const pddl::PlanStep& action, const G
   const bool narrow = inner.size_m.x() < 0.12;
   const double angle = (narrow ? 75.0 * kPi / 180 : 55.0 * kPi / 180) + tilt_change_rad;
   const Eigen::Vector3d d_goal = std::cos(angle) * h - std::sin(angle) * up();
-  const Eigen::Matrix3d R = Eigen::Quaterniond::FromTwoVectors(d_now, d_goal).toRotationMatrix() * now.linear();
+  // The hand turns about the vertical until the spoon points along h, then
+  // pitches it down: the tool stays in the vertical plane through the spoon,
+  // pointing away from the tip (the shortest rotation from the spoon's present
+  // direction would roll the tool sideways when h is not that direction).
+  const Eigen::Vector3d h_now = horizontal(d_now);
+  const double yaw = h_now.norm() > 1e-3 ? std::atan2(h_now.cross(h).z(), h_now.dot(h)) : 0.0;
+  const Eigen::Matrix3d R_yaw = Eigen::AngleAxisd(yaw, up()).toRotationMatrix();
+  const Eigen::Matrix3d R =
+      Eigen::Quaterniond::FromTwoVectors(R_yaw * d_now, d_goal).toRotationMatrix() * R_yaw * now.linear();
   const Eigen::Vector3d c_pos = g.T(container).translation();
   const double inner_bottom = c_pos.z() + inner.bottom_z_m;
   const double top = g.top_z(*c);
@@ -1079,7 +1087,7 @@ std::optional<SkillPlan> plan_stir_towards(const pddl::PlanStep& action, const G
 }
 
 /// Stirs with the spoon's tip pointing (horizontally) the way it points now,
-/// else away from the robot, towards it or to either side, the spoon dipped
+/// else away from the robot, towards it, to either side or diagonally, the spoon dipped
 /// as steeply as the container needs, then 20 deg flatter, then 15 deg
 /// steeper, its tip in the middle, then (wide containers) 5 cm nearer the
 /// robot: the first whose whole tcp path the arm can follow.
@@ -1093,7 +1101,8 @@ std::optional<SkillPlan> plan_stir(const pddl::PlanStep& action, const Geometry&
   const Eigen::Vector3d side = up().cross(u);
   for (const double nearer_m : {0.0, 0.05})
   for (const double tilt_change : {0.0, -0.35, 0.26})
-    for (const Eigen::Vector3d& h : {u, Eigen::Vector3d(-u), side, Eigen::Vector3d(-side)}) {
+    for (const Eigen::Vector3d& h : {u, Eigen::Vector3d(-u), side, Eigen::Vector3d(-side), Eigen::Vector3d(u + side),
+                                     Eigen::Vector3d(u - side), Eigen::Vector3d(-u + side), Eigen::Vector3d(-u - side)}) {
       std::optional<SkillPlan> plan = plan_stir_towards(action, g, now, &h, tilt_change, nearer_m, why);
       if (plan && arm_follows(g, now, *plan)) return plan;
     }

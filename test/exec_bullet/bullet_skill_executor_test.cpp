@@ -11,6 +11,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <string>
 
 #include "foon/exec/bullet_skill_executor.hpp"
 #include "foon/exec/bullet_trial.hpp"
@@ -325,6 +326,43 @@ TEST(BulletSkillExecutor, ACutKeepsTheKnifeOffATallBottleInFrontOfTheBoard) {
   ASSERT_TRUE(cut) << cut.reason;
   EXPECT_TRUE(rig.executor->perceive().count(pddl::Atom{"is-diced", {"tomato"}}));
   EXPECT_LT((rig.world->T_world_object("bottle_olive_oil").translation() - bottle_before).norm(), 0.01);
+}
+
+/// Picks the spoon from where the scene puts it and stirs the drinking glass.
+SkillResult pick_spoon_and_stir_the_glass(Rig& rig) {
+  const std::string spoon_cell = rig.cell_of("spoon");
+  EXPECT_FALSE(spoon_cell.empty());
+  const SkillResult picked = rig.executor->execute(step("pick-from-cell", {"spoon", spoon_cell}));
+  if (!picked) return picked;
+  return rig.executor->execute(step("stir", {"spoon", "drinking_glass"}));
+}
+
+// Bloody Mary seeds 8 and 15: the glass stood 0.73 m from the base axis. To
+// point the spoon another way the stir turned the hand by the shortest
+// rotation from how it held the spoon, which rolled the tool sideways and
+// inwards: no heading or tilt left a pose the arm could reach. The hand now
+// turns about the vertical first, then pitches the spoon down, the tool in the
+// spoon's vertical plane pointing away from the tip.
+TEST(BulletSkillExecutor, StirsANarrowGlassAtTheEdgeOfTheReach) {
+  ActionContextLibrary library;
+  Rig rig(library, {}, 8);
+  const Eigen::Vector3d p = rig.world->T_world_object("drinking_glass").translation();
+  EXPECT_GT((p.head<2>() - rig.robot->T_world_base().translation().head<2>()).norm(), 0.72);
+  const SkillResult stirred = pick_spoon_and_stir_the_glass(rig);
+  ASSERT_TRUE(stirred) << stirred.reason;
+  EXPECT_TRUE(rig.executor->perceive().count(pddl::Atom{"is-mixed", {"drinking_glass"}}));
+}
+
+// Bloody Mary seed 28: the glass 0.57 m from the base axis, the vodka bottle
+// beside it. With the tool pointing straight out the elbow would have to bend
+// past its limit, pointing sideways the arm meets the bottle: the spoon is
+// also tried pointing diagonally.
+TEST(BulletSkillExecutor, StirsANarrowGlassNearTheBaseWithTheSpoonDiagonal) {
+  ActionContextLibrary library;
+  Rig rig(library, {}, 28);
+  const SkillResult stirred = pick_spoon_and_stir_the_glass(rig);
+  ASSERT_TRUE(stirred) << stirred.reason;
+  EXPECT_TRUE(rig.executor->perceive().count(pddl::Atom{"is-mixed", {"drinking_glass"}}));
 }
 
 TEST(BulletSkillExecutor, AnUnreachableMotionFailsWithTheReason) {

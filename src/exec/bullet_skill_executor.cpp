@@ -365,7 +365,13 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
 
   // 2. Keypoints.
   if (options_.trace)
+  {
     *options_.trace << "  " << action_text_ << " starts at q = " << robot_.arm_positions().transpose() << " rad\n";
+    for (const std::string& argument : action.args)
+      if (world_.object(argument))
+        *options_.trace << "    " << argument << " at " << world_.T_world_object(argument).translation().transpose()
+                        << " m, its z axis " << world_.T_world_object(argument).linear().col(2).transpose() << "\n";
+  }
   std::string why;
   const std::optional<sim::SkillPlan> plan =
       sim::plan_skill(action, context, world_, robot_, T_world_command_, why, options_.skills);

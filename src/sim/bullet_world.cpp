@@ -5,8 +5,10 @@
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <btBulletDynamicsCommon.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "foon/error.hpp"
 #include "sim/bullet_convert.hpp"
@@ -46,6 +48,36 @@ class ContactIslandManager final : public btSimulationIslandManager {
   }
 };
 
+/// After each step: an object at rest in an island that is awake (something
+/// in it moves, or never sleeps: the robot) starts its rest time again. Bullet
+/// lets such an object's rest time run up and marks it as wanting to sleep, so
+/// that the step it is left alone (the hand that pressed it still goes away)
+/// it sleeps at once, in whatever pose it was held: a glass leaning on nothing,
+/// a tomato in the air. Now it must rest kRestAloneBeforeSleep_s on its own
+/// (or with what it lies on) before it sleeps: enough for one let go in a pose
+/// it cannot keep to start falling; one that moves rests the full 2 s.
+void restart_rest_in_awake_islands(btDynamicsWorld* world, btScalar /*time_step_s*/) {
+  const btCollisionObjectArray& objects = world->getCollisionObjectArray();
+  std::vector<int> awake_islands;
+  for (int i = 0; i < objects.size(); ++i) {
+    const btCollisionObject* o = objects[i];
+    const int state = o->getActivationState();
+    if (!o->isStaticOrKinematicObject() && o->getIslandTag() >= 0 &&
+        (state == ACTIVE_TAG || state == DISABLE_DEACTIVATION))
+      awake_islands.push_back(o->getIslandTag());
+  }
+  if (awake_islands.empty()) return;
+  std::sort(awake_islands.begin(), awake_islands.end());
+  for (int i = 0; i < objects.size(); ++i) {
+    btCollisionObject* o = objects[i];
+    if (o->isStaticOrKinematicObject() || o->getActivationState() != WANTS_DEACTIVATION) continue;
+    if (std::binary_search(awake_islands.begin(), awake_islands.end(), o->getIslandTag())) {
+      o->setDeactivationTime(std::max<btScalar>(0, gDeactivationTime - BulletWorld::kRestAloneBeforeSleep_s));
+      o->setActivationState(ACTIVE_TAG);
+    }
+  }
+}
+
 /// The multibody world with ContactIslandManager in place of Bullet's manager.
 class ContactIslandWorld final : public btMultiBodyDynamicsWorld {
  public:
@@ -58,6 +90,7 @@ class ContactIslandWorld final : public btMultiBodyDynamicsWorld {
     }
     m_islandManager = new (btAlignedAlloc(sizeof(ContactIslandManager), 16)) ContactIslandManager();
     m_ownsIslandManager = true;
+    setInternalTickCallback(restart_rest_in_awake_islands, nullptr, false);
   }
 };
 

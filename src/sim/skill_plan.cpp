@@ -779,9 +779,12 @@ Eigen::Vector3d far_end_in_object(const WorldObject& held, const Eigen::Isometry
   return (T_tcp_obj * plus).norm() > (T_tcp_obj * minus).norm() ? plus : minus;
 }
 
+/// Where an insert turns the held item's free end down.
+enum class InsertTurn { WhereLifted, AboveGlassHigh, AboveGlassLow };
+
 std::optional<SkillPlan> plan_insert_towards(const pddl::PlanStep& action, const Geometry& g,
                                              const Eigen::Isometry3d& now, const Eigen::Vector3d& u,
-                                             bool turn_above_glass, std::string& why) {
+                                             InsertTurn turn_where, std::string& why) {
   const std::string& item = action.args[0];
   const std::string& glass = action.args[1];
   const WorldObject* held = g.object(item);
@@ -813,13 +816,21 @@ std::optional<SkillPlan> plan_insert_towards(const pddl::PlanStep& action, const
                         g.table_top_z + kTransportCap_m + 0.05);
   Eigen::Vector3d p_above = glass_c - R * end_tcp;
   p_above.z() = glass_top + 0.03 + hang;
-  if (turn_above_glass) {
+  if (turn_where == InsertTurn::AboveGlassHigh) {
     // Carried as held (turned with the base azimuth), turned over the glass.
     const Eigen::Vector3d p_high(p_above.x(), p_above.y(), p_turn.z());
     const Eigen::Matrix3d R_carry = follow_azimuth(g, now.translation(), p_high) * now.linear();
     add(plan, g, now, "rise", pose(now.linear(), p_turn));
     add(plan, g, now, "transport", pose(R_carry, p_high));
     add(plan, g, now, "turn", pose(R, p_high));
+  } else if (turn_where == InsertTurn::AboveGlassLow) {
+    // Carried as held, only as high as the item lying in the hand needs (an
+    // ordinary transport), and turned just above the glass: a glass at the far
+    // edge of the reach cannot be reached 0.5 m above the table.
+    const Eigen::Vector3d p_low(p_above.x(), p_above.y(), p_above.z() + 0.02);
+    const Eigen::Matrix3d R_carry = follow_azimuth(g, now.translation(), p_low) * now.linear();
+    rise_and_transport(plan, g, now, pose(R_carry, p_low), {item});
+    add(plan, g, now, "turn", pose(R, plan.keypoints.back().T_world_tcp.translation()));
   } else {
     add(plan, g, now, "turn", pose(R, p_turn));
     add(plan, g, now, "transport", pose(R, Eigen::Vector3d(p_above.x(), p_above.y(), p_turn.z())));
@@ -838,7 +849,8 @@ std::optional<SkillPlan> plan_insert_towards(const pddl::PlanStep& action, const
 /// Inserts the held item's free end into the glass with the tool horizontal:
 /// pointing away from the robot, else towards it, else to either side or
 /// diagonally away; turned where it was lifted, else carried as held and
-/// turned over the glass; the first whose whole tcp path the arm can follow.
+/// turned high over the glass, else carried lower and turned just above it;
+/// the first whose whole tcp path the arm can follow.
 std::optional<SkillPlan> plan_insert(const pddl::PlanStep& action, const Geometry& g,
                                      const Eigen::Isometry3d& now, std::string& why) {
   const WorldObject* c = g.object(action.args.at(1));
@@ -850,9 +862,9 @@ std::optional<SkillPlan> plan_insert(const pddl::PlanStep& action, const Geometr
   const Eigen::Vector3d side = up().cross(u);
   std::optional<SkillPlan> first;
   const Eigen::Vector3d d1 = (u + side).normalized(), d2 = (u - side).normalized();
-  for (const bool turn_above_glass : {false, true})
+  for (const InsertTurn turn_where : {InsertTurn::WhereLifted, InsertTurn::AboveGlassHigh, InsertTurn::AboveGlassLow})
     for (const Eigen::Vector3d& direction : {u, Eigen::Vector3d(-u), side, Eigen::Vector3d(-side), d1, d2}) {
-      std::optional<SkillPlan> plan = plan_insert_towards(action, g, now, direction, turn_above_glass, why);
+      std::optional<SkillPlan> plan = plan_insert_towards(action, g, now, direction, turn_where, why);
       if (!plan) return plan;
       if (arm_follows(g, now, *plan)) return plan;
       if (!first) first = std::move(plan);

@@ -100,6 +100,30 @@ TEST(BulletWorld, ASleepingObjectWakesWhenSomethingComesToTouchIt) {
   EXPECT_NEAR(in_bowl.z(), -0.05 + 0.006 + 0.03, 0.003) << "resting on the bowl's inner bottom";
 }
 
+// Bloody Mary seed 15: the glass, pushed over 22 deg by the shaker sprinkling
+// into it and held there while the hand stood still, was frozen leaning on
+// nothing when the shaker left. An object at rest in an island that is kept
+// awake (the robot's, which never sleeps) had its rest time run up all the
+// same, and slept the very step it was left alone. Here the bottle stands for
+// the robot: an awake body with the tomato resting on it for 3 s. When the
+// bottle is taken away the tomato must fall, not hang in the air.
+TEST(BulletWorld, AnObjectRestingOnAnAwakeBodyFallsWhenThatBodyGoes) {
+  BulletWorld world(test_scene(kCupAndBowl));
+  btRigidBody* bottle = world.object("bottle")->body;
+  bottle->forceActivationState(DISABLE_DEACTIVATION);
+  const Eigen::Isometry3d T_bottle = world.T_world_object("bottle");
+  Eigen::Isometry3d T_on_bottle = T_bottle;
+  T_on_bottle.translation().z() += 0.14 + 0.03 + 0.002;  // on the bottle's top
+  world.set_T_world_object("tomato", T_on_bottle);
+  world.step(3000);
+  ASSERT_NEAR(world.T_world_object("tomato").translation().z(), T_on_bottle.translation().z(), 0.01)
+      << "the tomato rests on the bottle";
+  world.set_T_world_object("bottle", at(1.5, 1.5, 0.2));  // taken away, onto the floor
+  world.step(500);
+  EXPECT_LT(world.T_world_object("tomato").translation().z(), world.scene().table.height_m + 0.04)
+      << "the tomato fell onto the table";
+}
+
 TEST(BulletWorld, SettleReportsAWorldThatDoesNotComeToRest) {
   BulletWorld world(test_scene(kCupAndBowl));
   world.set_T_world_object("tomato", at(0.0, 0.0, 3.0));  // falls for ~0.6 s

@@ -23,7 +23,10 @@
 // ties it to an active body (a grasp). Islands are built from contact
 // manifolds that hold points, not from overlapping bounding boxes as in
 // Bullet's default: the arm's link boxes overlap most of the table, which
-// would keep every object awake. The robot never sleeps. A resting object costs
+// would keep every object awake. An object at rest in an island kept awake
+// by something else (the robot never sleeps) sleeps only after it has rested
+// kRestAloneBeforeSleep_s on its own, so that one held still in a pose it
+// cannot keep falls when let go. The robot never sleeps. A resting object costs
 // nothing per step; code that moves a body by hand (set_T_world_object, fault
 // injection) wakes it.
 //
@@ -85,6 +88,9 @@ class BulletWorld {
   /// Sleeping thresholds of every object (see the file comment).
   static constexpr double kSleepSpeed_m_s = 0.01;
   static constexpr double kSleepAngularSpeed_rad_s = 0.05;
+  /// An object at rest while something awake touched it (the robot pressing
+  /// it still) sleeps only after resting this long on its own.
+  static constexpr double kRestAloneBeforeSleep_s = 0.25;
   static constexpr double kGravity_m_s2 = 9.81;
   static constexpr double kRestitution = 0.05;
   static constexpr double kCylinderRollingFriction_m = 0.002;

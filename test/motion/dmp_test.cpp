@@ -355,6 +355,32 @@ TEST(CartesianDmp, DegenerateDimensionIsReplayedAsLearned) {
   EXPECT_LT(max_z, 0.2 + 0.03 + 0.06);
 }
 
+// Greek salad seeds 11 and 18: a grasp's straight descent, demonstrated from
+// where the previous segment ended, moved 10 um sideways; played from a start
+// 1 mm off (where the arm's command stood), that dimension's forcing was
+// scaled by 100 and the hand swung a centimetre into the mixing bowl. A
+// dimension the demonstration moves less than 1 mm in is not rescaled.
+TEST(CartesianDmp, ADimensionTheDemonstrationHardlyMovesInIsNotAmplified) {
+  CartesianTrajectory demo;
+  const Eigen::Vector3d p0(0.4, -0.1, 0.85);
+  for (int k = 0; k <= 800; ++k) {
+    const double t = 0.001 * k, s = min_jerk(t / 0.8);
+    // 8 cm down; sideways 10 um net with a 0.1 mm wobble (an arm's tracking).
+    demo.push_back(t, p0 + Eigen::Vector3d(1e-5 * s + 1e-4 * std::sin(kPi * s), 0.0, -0.08 * s),
+                   Eigen::Quaterniond::Identity());
+  }
+  CartesianDmp dmp = CartesianDmp::learn(demo, 30);
+  const Eigen::Vector3d start = p0 + Eigen::Vector3d(-1e-3, 0.0, 0.0);
+  const Eigen::Vector3d goal = demo.position_m.back();
+  dmp.reset(start, Eigen::Quaterniond::Identity(), goal, Eigen::Quaterniond::Identity(), 0.8);
+  const CartesianTrajectory r = dmp.rollout(kDt);
+  EXPECT_LT((r.position_m.back() - goal).norm(), 1e-3);
+  double sideways_m = 0.0;  // beyond the start-goal interval in x
+  for (const auto& p : r.position_m)
+    sideways_m = std::max({sideways_m, p.x() - std::max(start.x(), goal.x()), std::min(start.x(), goal.x()) - p.x()});
+  EXPECT_LT(sideways_m, 5e-4);
+}
+
 // ---- rhythmic DMP -------------------------------------------------------
 
 // A tilted 3-D circle of radius 3 cm (stirring), period 1 s.

@@ -13,8 +13,8 @@
 //                      (neighbours cross at e^-2).
 //   position scale     s = (g - y0) / (g_demo - y0_demo) per dimension (1 as
 //                      demonstrated; s = 1 where the demonstration's |g - y0|
-//                      < 1e-6: such a dimension's forcing is replayed as
-//                      learned). The weights are thus in forcing units of the
+//                      < 1 mm: such a dimension's forcing, mostly the
+//                      demonstration's wobble, is replayed as learned). The weights are thus in forcing units of the
 //                      demonstration; with (g - y0) = s (g_demo - y0_demo) the
 //                      rollout is the demonstration scaled by s around y0.
 // Defaults alpha_z = 25, beta_z = alpha_z / 4 (critically damped),

@@ -58,12 +58,17 @@ class ContactIslandManager final : public btSimulationIslandManager {
 /// it cannot keep to start falling; one that moves rests the full 2 s.
 void restart_rest_in_awake_islands(btDynamicsWorld* world, btScalar /*time_step_s*/) {
   const btCollisionObjectArray& objects = world->getCollisionObjectArray();
+  // What keeps an island awake: a body that never sleeps, or one that moved
+  // less than (2 s - kRestAloneBeforeSleep_s) ago. Not one whose rest time was
+  // only restarted here: two objects touching each other would keep each
+  // other awake for ever.
+  const btScalar restarted_rest_s = std::max<btScalar>(0, gDeactivationTime - BulletWorld::kRestAloneBeforeSleep_s);
   std::vector<int> awake_islands;
   for (int i = 0; i < objects.size(); ++i) {
     const btCollisionObject* o = objects[i];
     const int state = o->getActivationState();
     if (!o->isStaticOrKinematicObject() && o->getIslandTag() >= 0 &&
-        (state == ACTIVE_TAG || state == DISABLE_DEACTIVATION))
+        (state == DISABLE_DEACTIVATION || (state == ACTIVE_TAG && o->getDeactivationTime() < restarted_rest_s)))
       awake_islands.push_back(o->getIslandTag());
   }
   if (awake_islands.empty()) return;
@@ -72,7 +77,7 @@ void restart_rest_in_awake_islands(btDynamicsWorld* world, btScalar /*time_step_
     btCollisionObject* o = objects[i];
     if (o->isStaticOrKinematicObject() || o->getActivationState() != WANTS_DEACTIVATION) continue;
     if (std::binary_search(awake_islands.begin(), awake_islands.end(), o->getIslandTag())) {
-      o->setDeactivationTime(std::max<btScalar>(0, gDeactivationTime - BulletWorld::kRestAloneBeforeSleep_s));
+      o->setDeactivationTime(restarted_rest_s);
       o->setActivationState(ACTIVE_TAG);
     }
   }

@@ -98,6 +98,10 @@ TEST(BulletWorld, ASleepingObjectWakesWhenSomethingComesToTouchIt) {
   ASSERT_TRUE(world.settle(3.0).at_rest);
   const Eigen::Vector3d in_bowl = world.T_world_object("bowl").inverse() * world.T_world_object("tomato").translation();
   EXPECT_NEAR(in_bowl.z(), -0.05 + 0.006 + 0.03, 0.003) << "resting on the bowl's inner bottom";
+  // At rest together they sleep again (neither keeps the other awake).
+  world.step(2500);
+  EXPECT_EQ(bowl->body->getActivationState(), ISLAND_SLEEPING);
+  EXPECT_EQ(world.object("tomato")->body->getActivationState(), ISLAND_SLEEPING);
 }
 
 // Bloody Mary seed 15: the glass, pushed over 22 deg by the shaker sprinkling

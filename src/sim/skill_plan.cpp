@@ -416,6 +416,30 @@ Eigen::Matrix3d tool_side(const Eigen::Vector3d& approach, double pitch_rad) {
   return (Eigen::Matrix3d() << y.cross(z), y, z).finished();
 }
 
+/// `p` moved horizontally onto the object's upright axis (the body axis
+/// nearest the world vertical, through its origin) at p's height, when that is
+/// more than kLeanShift_m away: a leaning object (one resting against a
+/// neighbour) is gripped about its body, not beside it. Greek salad seed 22:
+/// the oil bottle leant 10 deg on a box; 11 cm above its centre its body was
+/// 1.8 cm off the vertical through it, and a pad landed on the bottle (7.5 mm
+/// clearance each side). Shifts under kLeanShift_m are left, so that an
+/// upright object is grasped exactly as before.
+Eigen::Vector3d onto_upright_axis(const Eigen::Isometry3d& T_world_obj, const Eigen::Vector3d& p) {
+  constexpr double kLeanShift_m = 0.003;
+  const Eigen::Matrix3d& R = T_world_obj.linear();
+  int k = 0;
+  for (int i = 1; i < 3; ++i)
+    if (std::abs(R(2, i)) > std::abs(R(2, k))) k = i;
+  Eigen::Vector3d axis = R.col(k);
+  if (axis.z() < 0) axis = -axis;
+  if (axis.z() < 0.5) return p;  // lying: there is no upright axis to follow
+  const Eigen::Vector3d c = T_world_obj.translation();
+  const Eigen::Vector3d on_axis = c + axis * ((p.z() - c.z()) / axis.z());
+  Eigen::Vector3d out = p;
+  if ((on_axis - c).head<2>().norm() > kLeanShift_m) out.head<2>() += (on_axis - c).head<2>();
+  return out;
+}
+
 enum class Grasp { Top, Side, Rim };
 
 /// The pads' gap to open to before closing on `o` along `closing` (world unit
@@ -494,7 +518,7 @@ std::optional<SkillPlan> plan_pick(const pddl::PlanStep& action, const SkillCont
       // Pads reach down to just above the support, and grip the upper part of tall objects.
       const double grip_depth = std::min(0.03, 0.5 * (top - bottom));
       p.z() = std::max(top - grip_depth, bottom + 0.002 + kPadReach_m);
-      T_grasp = pose(tool_down(y), p);
+      T_grasp = pose(tool_down(y), onto_upright_axis(T_obj, p));
       break;
     }
     case Grasp::Side: {
@@ -518,7 +542,7 @@ std::optional<SkillPlan> plan_pick(const pddl::PlanStep& action, const SkillCont
       }
       if (!found) {
         Eigen::Vector3d p(c.x(), c.y(), top - std::min(0.03, 0.5 * h));
-        T_grasp = pose(tool_down(y), p);
+        T_grasp = pose(tool_down(y), onto_upright_axis(T_obj, p));
       }
       break;
     }

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 #include <filesystem>
@@ -363,6 +364,62 @@ TEST(BulletSkillExecutor, StirsANarrowGlassNearTheBaseWithTheSpoonDiagonal) {
   const SkillResult stirred = pick_spoon_and_stir_the_glass(rig);
   ASSERT_TRUE(stirred) << stirred.reason;
   EXPECT_TRUE(rig.executor->perceive().count(pddl::Atom{"is-mixed", {"drinking_glass"}}));
+}
+
+// Greek salad seed 22: the olive oil bottle, knocked against an obstacle box,
+// leant 10 deg on it. The top grasp centred the pads on the vertical through
+// the bottle's centre, 1.8 cm beside its body at the grasp height, and a pad
+// landed on the bottle three times. The pads now close about the body's axis.
+// Here the bottle stands in the row-0 cell in front of the mixing bowl and
+// leans 18 deg on its rim (less would not stay leaning).
+TEST(BulletSkillExecutor, PicksABottleLeaningOnTheMixingBowl) {
+  ActionContextLibrary library;
+  Rig rig(library, {}, 1, "greek_salad");
+  const double kPi = 3.14159265358979;
+  const double table_z = rig.scene.table.height_m;
+  const Eigen::Vector3d bowl = rig.world->T_world_object("mixing_bowl").translation();
+  const double bowl_radius_m = rig.world->object("mixing_bowl")->spec.shape.radius_m;
+  const double bowl_height_m = rig.world->object("mixing_bowl")->spec.shape.length_m;
+  // The row-0 cell nearest the bowl; what stands there goes to the free cell_0_7.
+  std::string front;
+  double nearest = 1e9;
+  for (const sim::Cell& cell : rig.scene.cells) {
+    const double d = (sim::T_world_cell(rig.scene, cell.name).translation() - bowl).head<2>().norm();
+    if (cell.row == 0 && d < nearest) nearest = d, front = cell.name;
+  }
+  ASSERT_NE(front, "cell_0_7");
+  ASSERT_EQ(rig.cell_of("bottle_olive_oil"), "cell_0_0");
+  ASSERT_TRUE(rig.executor->perceive().count(pddl::Atom{"on", {"cell_0_7", "air"}}));
+  for (const pddl::Atom& atom : rig.executor->perceive())
+    if (atom.predicate == "on" && atom.args[0] == front && atom.args[1] != "air") {
+      Eigen::Isometry3d T = rig.world->T_world_object(atom.args[1]);
+      T.translation().head<2>() = sim::T_world_cell(rig.scene, "cell_0_7").translation().head<2>();
+      rig.world->set_T_world_object(atom.args[1], T);
+    }
+  // Tipped towards the bowl about its rim's lowest point, onto the bowl's rim.
+  const sim::WorldObject& bottle = *rig.world->object("bottle_olive_oil");
+  const double radius_m = bottle.spec.shape.radius_m, half_length_m = 0.5 * bottle.spec.shape.length_m;
+  const double lean_rad = 18.0 * kPi / 180.0;
+  const Eigen::Vector3d to_bowl =
+      Eigen::Vector3d(bowl.x(), bowl.y(), 0) - Eigen::Vector3d(sim::T_world_cell(rig.scene, front).translation().x(),
+                                                               sim::T_world_cell(rig.scene, front).translation().y(), 0);
+  const Eigen::Vector3d d = to_bowl.normalized();
+  Eigen::Vector3d pivot = Eigen::Vector3d(bowl.x(), bowl.y(), table_z) -
+                          (bowl_radius_m + bowl_height_m * std::tan(lean_rad) + 0.001) * d;
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(lean_rad, Eigen::Vector3d::UnitZ().cross(d)).toRotationMatrix();
+  Eigen::Isometry3d T_bottle = Eigen::Isometry3d::Identity();
+  T_bottle.linear() = R;
+  T_bottle.translation() = pivot + R * (-radius_m * d + Eigen::Vector3d(0, 0, half_length_m));
+  rig.world->set_T_world_object("bottle_olive_oil", T_bottle);
+  (void)rig.world->settle(1.0);
+  const double tilt_deg = std::acos(rig.world->T_world_object("bottle_olive_oil").linear()(2, 2)) * 180.0 / kPi;
+  ASSERT_GT(tilt_deg, 12.0);  // still leaning on the bowl
+  ASSERT_EQ(rig.cell_of("bottle_olive_oil"), front);
+  const Eigen::Vector3d bowl_before = rig.world->T_world_object("mixing_bowl").translation();
+  const SkillResult picked = rig.executor->execute(step("pick-from-cell", {"bottle_olive_oil", front}));
+  ASSERT_TRUE(picked) << picked.reason;
+  EXPECT_TRUE(rig.executor->perceive().count(pddl::Atom{"in", {"hand", "bottle_olive_oil"}}));
+  EXPECT_LT((rig.world->T_world_object("mixing_bowl").translation() - bowl_before).norm(), 0.02);
 }
 
 TEST(BulletSkillExecutor, AnUnreachableMotionFailsWithTheReason) {

@@ -440,6 +440,14 @@ Eigen::Vector3d onto_upright_axis(const Eigen::Isometry3d& T_world_obj, const Ei
   return out;
 }
 
+/// True when the object's long axis (a box's x, a cylinder's axis) is within
+/// 45 deg of the vertical.
+bool stands_on_end(const WorldObject& o, const Eigen::Isometry3d& T_world_obj) {
+  const Shape& shape = o.spec.shape;
+  const int long_axis = shape.kind == Shape::Kind::Cylinder && shape.axis == Shape::Axis::Z ? 2 : 0;
+  return std::abs(T_world_obj.linear().col(long_axis).z()) > std::cos(kPi / 4);
+}
+
 enum class Grasp { Top, Side, Rim };
 
 /// The pads' gap to open to before closing on `o` along `closing` (world unit
@@ -492,8 +500,8 @@ std::optional<SkillPlan> plan_pick(const pddl::PlanStep& action, const SkillCont
   plan.T_world_target = *target_frame(g.world, name, g.p_base);
   const Eigen::Isometry3d T_obj = g.T(name);
   const Eigen::Vector3d c = T_obj.translation();
-  const Eigen::Vector3d x = plan.T_world_target.linear().col(0);
-  const Eigen::Vector3d y = plan.T_world_target.linear().col(1);
+  Eigen::Vector3d x = plan.T_world_target.linear().col(0);
+  Eigen::Vector3d y = plan.T_world_target.linear().col(1);
   const double top = g.top_z(*o), bottom = g.bottom_z(*o);
   const Shape& shape = o->spec.shape;
   const bool cylinder_z = shape.kind == Shape::Kind::Cylinder && shape.axis == Shape::Axis::Z;
@@ -508,7 +516,22 @@ std::optional<SkillPlan> plan_pick(const pddl::PlanStep& action, const SkillCont
   switch (grasp) {
     case Grasp::Top: {
       Eigen::Vector3d p(c.x(), c.y(), 0.0);
-      const bool long_item = o->spec.category == SizeCategory::Long;
+      // A long item lying is grasped near one end; one standing on an end
+      // (the celery fallen against the glass, Bloody Mary seeds 15 and 27) at
+      // its top, like a bottle.
+      const bool long_item = o->spec.category == SizeCategory::Long && !stands_on_end(*o, T_obj);
+      if (long_item && is_tipped(*o, T_obj) && shape.kind == Shape::Kind::Box) {
+        // Lying on a side (its z horizontal): the target frame's x is that z;
+        // the grasp goes along the long axis all the same, away from the base.
+        x = horizontal(T_obj.linear().col(0));
+        if (x.norm() > 1e-6) {
+          x.normalize();
+          if (x.dot(horizontal(c - g.p_base)) < 0) x = -x;
+          y = up().cross(x);
+        } else {
+          x = plan.T_world_target.linear().col(0);
+        }
+      }
       if (long_item) {
         const double half = 0.5 * (shape.kind == Shape::Kind::Box ? shape.box_size_m.x() : shape.length_m);
         const double along = half - 0.035;
@@ -870,6 +893,44 @@ std::optional<SkillPlan> plan_insert_towards(const pddl::PlanStep& action, const
   return plan;
 }
 
+/// The held item hanging from the hand, its free end along the tool axis (a
+/// celery picked standing on an end, by its top): carried so, the end over
+/// the glass, lowered into it, released, and the hand goes straight up.
+std::optional<SkillPlan> plan_insert_hanging(const pddl::PlanStep& action, const Geometry& g,
+                                             const Eigen::Isometry3d& now, double yaw_rad) {
+  const std::string& item = action.args[0];
+  const std::string& glass = action.args[1];
+  const WorldObject* held = g.object(item);
+  const WorldObject* c = g.object(glass);
+  SkillPlan plan;
+  plan.target = glass;
+  plan.receiver = glass;
+  plan.T_world_target = *target_frame(g.world, glass, g.p_base);
+  const Eigen::Isometry3d T_tcp_obj = g.robot.T_world_tcp().inverse() * g.T(item);
+  const Eigen::Vector3d end_tcp = T_tcp_obj * far_end_in_object(*held, T_tcp_obj, 0.0);
+  const Eigen::Vector3d glass_c = g.T(glass).translation();
+  // The end straight below the tcp: the hand's turn that makes it so, then
+  // the base azimuth's turn from here to the glass and `yaw_rad` about the vertical.
+  const Eigen::Vector3d end_world = (now.linear() * end_tcp).normalized();
+  const Eigen::Matrix3d R_level = Eigen::Quaterniond::FromTwoVectors(end_world, -up()).toRotationMatrix();
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw_rad, up()).toRotationMatrix() *
+                            follow_azimuth(g, now.translation(), glass_c) * R_level * now.linear();
+  const double hang = -(R * end_tcp).z();
+  const double glass_top = g.top_z(*c);
+  const double inner_bottom = glass_c.z() + inner_volume(c->spec).bottom_z_m;
+  Eigen::Vector3d p_above = glass_c - R * end_tcp;
+  p_above.z() = glass_top + 0.03 + hang;
+  rise_and_transport(plan, g, now, pose(R, p_above + Eigen::Vector3d(0, 0, 0.02)), {item});
+  add(plan, g, now, "above", pose(R, p_above));
+  Eigen::Vector3d p_in = p_above;
+  p_in.z() = inner_bottom + 0.02 + hang;
+  add(plan, g, now, "insert", pose(R, p_in), GripperCommand::Open, 0.5, SegmentCheck::None, 1.0);
+  plan.keypoints.back().opening_m = release_opening(g);
+  add(plan, g, now, "retreat", pose(R, Eigen::Vector3d(p_in.x(), p_in.y(), p_in.z() + 0.10)));
+  add(plan, g, now, "clear", pose(R, Eigen::Vector3d(p_in.x(), p_in.y(), std::max(p_in.z() + 0.10, glass_top + hang + 0.05))));
+  return plan;
+}
+
 /// Inserts the held item's free end into the glass with the tool horizontal:
 /// pointing away from the robot, else towards it, else to either side or
 /// diagonally away; turned where it was lifted, else carried as held and
@@ -881,6 +942,22 @@ std::optional<SkillPlan> plan_insert(const pddl::PlanStep& action, const Geometr
   if (!c) {
     why = "there is no " + action.args.at(1);
     return std::nullopt;
+  }
+  const WorldObject* held = g.object(action.args.at(0));
+  if (held && g.holds(action.args[0])) {
+    const Eigen::Isometry3d T_tcp_obj = g.robot.T_world_tcp().inverse() * g.T(action.args[0]);
+    const Eigen::Vector3d end_tcp = T_tcp_obj * far_end_in_object(*held, T_tcp_obj, 0.0);
+    if (std::abs(end_tcp.normalized().z()) > std::cos(kPi / 6)) {
+      // Hanging from the hand along the tool axis: the tool cannot be turned
+      // horizontal with the end down; lowered into the glass as held.
+      std::optional<SkillPlan> first;
+      for (const double yaw : {0.0, kPi / 2, -kPi / 2, kPi}) {
+        std::optional<SkillPlan> plan = plan_insert_hanging(action, g, now, yaw);
+        if (arm_follows(g, now, *plan)) return plan;
+        if (!first) first = std::move(plan);
+      }
+      return first;
+    }
   }
   const Eigen::Vector3d u = g.radial(g.T(action.args[1]).translation());
   const Eigen::Vector3d side = up().cross(u);

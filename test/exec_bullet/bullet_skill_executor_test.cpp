@@ -422,6 +422,77 @@ TEST(BulletSkillExecutor, PicksABottleLeaningOnTheMixingBowl) {
   EXPECT_LT((rig.world->T_world_object("mixing_bowl").translation() - bowl_before).norm(), 0.02);
 }
 
+// Bloody Mary seeds 15 and 27: the celery, dropped by a failed insert, stood
+// on an end leaning on the glass. The pick took it for lying (its thin axis
+// horizontal) and closed 7.5 cm beside it, near "one end" along that axis. A
+// long item standing on an end is now grasped at its top like a bottle, and
+// an insert lowers it into the glass hanging from the hand. Here it leans
+// 30 deg on the glass's rim from the next cell.
+TEST(BulletSkillExecutor, PicksACeleryStandingOnAnEndAndInsertsItHanging) {
+  ActionContextLibrary library;
+  Rig rig(library);
+  const double kPi = 3.14159265358979;
+  ASSERT_EQ(rig.cell_of("drinking_glass"), "cell_1_4");
+  ASSERT_TRUE(rig.executor->perceive().count(pddl::Atom{"on", {"cell_1_5", "air"}}));
+  const Eigen::Vector3d to_cell = sim::T_world_cell(rig.scene, "cell_1_5").translation();
+  Eigen::Vector3d d = sim::T_world_cell(rig.scene, "cell_1_4").translation() - to_cell;
+  d.z() = 0;
+  d.normalize();  // from the celery's cell towards the glass's
+  // The glass 4.5 cm from its cell's centre towards cell_1_5.
+  Eigen::Isometry3d T_glass = rig.world->T_world_object("drinking_glass");
+  T_glass.translation().head<2>() = (sim::T_world_cell(rig.scene, "cell_1_4").translation() - 0.045 * d).head<2>();
+  rig.world->set_T_world_object("drinking_glass", T_glass);
+  const sim::WorldObject& glass = *rig.world->object("drinking_glass");
+  const Eigen::Vector3d rim = T_glass.translation() - glass.spec.shape.radius_m * d +
+                              Eigen::Vector3d(0, 0, 0.5 * glass.spec.shape.length_m);
+  // Long axis 30 deg from the vertical towards the glass, the thin axis
+  // facing it, its face 1 mm above the rim; the bottom edge 1 mm above the table.
+  const Eigen::Vector3d size = rig.world->object("celery")->spec.shape.box_size_m;
+  const double half_x = 0.5 * size.x(), half_z = 0.5 * size.z();
+  const double lean_rad = 30.0 * kPi / 180.0, c = std::cos(lean_rad), s = std::sin(lean_rad);
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d x = c * up + s * d, z = -s * up + c * d;
+  Eigen::Vector3d bottom_end = rim - rim.dot(d) * d;  // the bottom face's centre, built up below
+  bottom_end.z() = rig.scene.table.height_m + 0.001 + half_z * s;
+  const double along = (rim.z() - bottom_end.z() + half_z * s) / c;  // where the face meets the rim's height
+  bottom_end += (rim.dot(d) - 0.001 - half_z * c - along * s) * d;
+  Eigen::Isometry3d T_celery = Eigen::Isometry3d::Identity();
+  T_celery.linear() << x, z.cross(x), z;
+  T_celery.translation() = bottom_end + half_x * x;
+  rig.world->set_T_world_object("celery", T_celery);
+  (void)rig.world->settle(1.0);
+  ASSERT_GT(rig.world->T_world_object("celery").linear().col(0).z(), std::cos(kPi / 4));  // still standing
+  ASSERT_EQ(rig.cell_of("drinking_glass"), "cell_1_4");
+  const std::string cell = rig.cell_of("celery");
+  ASSERT_EQ(cell, "cell_1_5");
+  const SkillResult picked = rig.executor->execute(step("pick-from-cell", {"celery", cell}));
+  ASSERT_TRUE(picked) << picked.reason;
+  const SkillResult inserted = rig.executor->execute(step("insert", {"celery", "drinking_glass"}));
+  ASSERT_TRUE(inserted) << inserted.reason;
+  EXPECT_TRUE(rig.executor->perceive().count(pddl::Atom{"in", {"drinking_glass", "celery"}}));
+}
+
+// A long item lying on a side (its thin z axis horizontal) is taken for
+// tipped, and the target frame's x is that z axis: the grasp near "one end"
+// went 7.5 cm along it, beside the celery. It goes along the long axis.
+TEST(BulletSkillExecutor, PicksACeleryLyingOnItsNarrowSide) {
+  ActionContextLibrary library;
+  Rig rig(library);
+  const std::string cell = rig.cell_of("celery");
+  ASSERT_FALSE(cell.empty());
+  Eigen::Isometry3d T = rig.world->T_world_object("celery");
+  T.linear() = T.linear() * Eigen::AngleAxisd(0.5 * 3.14159265358979, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Vector3d size = rig.world->object("celery")->spec.shape.box_size_m;
+  T.translation().z() = rig.scene.table.height_m + 0.5 * size.y() + 0.001;
+  rig.world->set_T_world_object("celery", T);
+  (void)rig.world->settle(1.0);
+  ASSERT_LT(std::abs(rig.world->T_world_object("celery").linear().col(2).z()), 0.2);  // on its side
+  ASSERT_EQ(rig.cell_of("celery"), cell);
+  const SkillResult picked = rig.executor->execute(step("pick-from-cell", {"celery", cell}));
+  ASSERT_TRUE(picked) << picked.reason;
+  EXPECT_TRUE(rig.executor->perceive().count(pddl::Atom{"in", {"hand", "celery"}}));
+}
+
 TEST(BulletSkillExecutor, AnUnreachableMotionFailsWithTheReason) {
   ActionContextLibrary library;
   Rig rig(library);

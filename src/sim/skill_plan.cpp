@@ -893,21 +893,19 @@ std::optional<SkillPlan> plan_insert_towards(const pddl::PlanStep& action, const
   return plan;
 }
 
-/// The held item hanging from the hand, its free end along the tool axis (a
-/// celery picked standing on an end, by its top): carried so, the end over
-/// the glass, lowered into it, released, and the hand goes straight up.
-std::optional<SkillPlan> plan_insert_hanging(const pddl::PlanStep& action, const Geometry& g,
-                                             const Eigen::Isometry3d& now, double yaw_rad) {
+/// The held item hanging from the hand, its free end `end_tcp` (tcp frame)
+/// along the tool axis (a celery picked standing on an end, by its top):
+/// carried so, the end over the glass, lowered into it, released, and the
+/// hand goes straight up.
+SkillPlan plan_insert_hanging(const pddl::PlanStep& action, const Geometry& g, const Eigen::Isometry3d& now,
+                              const Eigen::Vector3d& end_tcp, double yaw_rad) {
   const std::string& item = action.args[0];
   const std::string& glass = action.args[1];
-  const WorldObject* held = g.object(item);
   const WorldObject* c = g.object(glass);
   SkillPlan plan;
   plan.target = glass;
   plan.receiver = glass;
   plan.T_world_target = *target_frame(g.world, glass, g.p_base);
-  const Eigen::Isometry3d T_tcp_obj = g.robot.T_world_tcp().inverse() * g.T(item);
-  const Eigen::Vector3d end_tcp = T_tcp_obj * far_end_in_object(*held, T_tcp_obj, 0.0);
   const Eigen::Vector3d glass_c = g.T(glass).translation();
   // The end straight below the tcp: the hand's turn that makes it so, then
   // the base azimuth's turn from here to the glass and `yaw_rad` about the vertical.
@@ -927,7 +925,8 @@ std::optional<SkillPlan> plan_insert_hanging(const pddl::PlanStep& action, const
   add(plan, g, now, "insert", pose(R, p_in), GripperCommand::Open, 0.5, SegmentCheck::None, 1.0);
   plan.keypoints.back().opening_m = release_opening(g);
   add(plan, g, now, "retreat", pose(R, Eigen::Vector3d(p_in.x(), p_in.y(), p_in.z() + 0.10)));
-  add(plan, g, now, "clear", pose(R, Eigen::Vector3d(p_in.x(), p_in.y(), std::max(p_in.z() + 0.10, glass_top + hang + 0.05))));
+  const double clear_z = std::max(p_in.z() + 0.10, glass_top + hang + 0.05);
+  add(plan, g, now, "clear", pose(R, Eigen::Vector3d(p_in.x(), p_in.y(), clear_z)));
   return plan;
 }
 
@@ -950,13 +949,10 @@ std::optional<SkillPlan> plan_insert(const pddl::PlanStep& action, const Geometr
     if (std::abs(end_tcp.normalized().z()) > std::cos(kPi / 6)) {
       // Hanging from the hand along the tool axis: the tool cannot be turned
       // horizontal with the end down; lowered into the glass as held.
-      std::optional<SkillPlan> first;
-      for (const double yaw : {0.0, kPi / 2, -kPi / 2, kPi}) {
-        std::optional<SkillPlan> plan = plan_insert_hanging(action, g, now, yaw);
-        if (arm_follows(g, now, *plan)) return plan;
-        if (!first) first = std::move(plan);
-      }
-      return first;
+      for (const double yaw : {0.0, kPi / 2, -kPi / 2, kPi})
+        if (SkillPlan plan = plan_insert_hanging(action, g, now, end_tcp, yaw); arm_follows(g, now, plan))
+          return plan;
+      return plan_insert_hanging(action, g, now, end_tcp, 0.0);  // none checks out: the first
     }
   }
   const Eigen::Vector3d u = g.radial(g.T(action.args[1]).translation());

@@ -354,7 +354,13 @@ std::vector<Eigen::Vector3d> transport_route(const Geometry& g, const Eigen::Vec
 void rise_and_transport(SkillPlan& plan, const Geometry& g, const Eigen::Isometry3d& now,
                         const Eigen::Isometry3d& goal_above, const std::vector<std::string>& exclude,
                         GripperCommand after_rise = GripperCommand::None, double opening_m = 0.0) {
-  const std::vector<Eigen::Vector3d> route = transport_route(g, now.translation(), goal_above.translation());
+  std::vector<Eigen::Vector3d> route = transport_route(g, now.translation(), goal_above.translation());
+  if (route.empty() && g.options.turn_with_azimuth) {
+    // Two vias on the straight line: each part then turns the hand by less
+    // than a half turn, so that the interpolation keeps the way chosen below.
+    for (const double f : {1.0 / 3.0, 2.0 / 3.0})
+      route.push_back((1 - f) * now.translation() + f * goal_above.translation());
+  }
   double z = std::max(now.translation().z(), goal_above.translation().z());
   {
     Eigen::Vector3d from = now.translation();
@@ -1519,6 +1525,15 @@ std::optional<SkillPlan> plan_skill(const pddl::PlanStep& action, const SkillCon
     SkillPlanOptions higher = options;
     higher.clearance_m += more_m;
     std::optional<SkillPlan> candidate = plan_with(higher);
+    if (candidate && arm_follows(g, T_world_tcp_now, *candidate)) return candidate;
+  }
+  // ... or with the hand turning with the arm about the base axis (A7 near a
+  // limit: the other way round) ...
+  for (const double more_m : {0.0, 0.05}) {
+    SkillPlanOptions turning = options;
+    turning.clearance_m += more_m;
+    turning.turn_with_azimuth = true;
+    std::optional<SkillPlan> candidate = plan_with(turning);
     if (candidate && arm_follows(g, T_world_tcp_now, *candidate)) return candidate;
   }
   // ... else without the collision checks: a path the arm can follow, though

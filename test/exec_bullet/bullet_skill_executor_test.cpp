@@ -493,6 +493,32 @@ TEST(BulletSkillExecutor, PicksACeleryLyingOnItsNarrowSide) {
   EXPECT_TRUE(rig.executor->perceive().count(pddl::Atom{"in", {"hand", "celery"}}));
 }
 
+// Greek salad seed 19, step 2: after the tomato is placed on the board, the
+// hand is above the board with A7 0.2 rad from its upper limit, and the
+// cucumber lies beside the mixing bowl.
+// Both grasps the fingers allow turned A7 into its limit on the straight
+// transport (A1 turns 0.4 rad on the way), every other candidate touched the
+// bowl, and the unchecked fallback pushed the bowl 8 cm. Turning the hand with
+// the arm about the base, A7 unwinds the other way round and the bowl stays.
+TEST(BulletSkillExecutor, PicksWithTheWristTurningTheOtherWayRoundFromNearItsLimit) {
+  ActionContextLibrary library;
+  Rig rig(library, {}, 19, "greek_salad");
+  ASSERT_EQ(rig.cell_of("cucumber"), "cell_1_3");
+  ASSERT_EQ(rig.cell_of("tomato"), "cell_0_6");
+  const pddl::PlanStep pick_tomato = step("pick-from-cell", {"tomato", "cell_0_6"});
+  const pddl::PlanStep place_tomato = step("place-on-board", {"tomato", "cutting_board"});
+  ASSERT_TRUE(rig.executor->execute_in_context(pick_tomato, {std::nullopt, place_tomato}));
+  ASSERT_TRUE(rig.executor->execute_in_context(place_tomato, {pick_tomato, std::nullopt}));
+  const double a7_margin_rad = rig.robot->arm().position_max()[6] - rig.robot->arm_positions()[6];
+  ASSERT_GT(a7_margin_rad, 0.1);
+  ASSERT_LT(a7_margin_rad, 0.3);
+  const Eigen::Vector3d bowl_before = rig.world->T_world_object("mixing_bowl").translation();
+  const SkillResult picked = rig.executor->execute(step("pick-from-cell", {"cucumber", "cell_1_3"}));
+  ASSERT_TRUE(picked) << picked.reason;
+  EXPECT_TRUE(rig.executor->perceive().count(pddl::Atom{"in", {"hand", "cucumber"}}));
+  EXPECT_LT((rig.world->T_world_object("mixing_bowl").translation() - bowl_before).norm(), 0.02);
+}
+
 TEST(BulletSkillExecutor, AnUnreachableMotionFailsWithTheReason) {
   ActionContextLibrary library;
   Rig rig(library);

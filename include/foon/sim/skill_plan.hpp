@@ -122,8 +122,17 @@ struct SkillPlanOptions {
   bool side_grasps = false;
   /// Candidate paths must also be free of collisions (BulletRobot::collisions_at;
   /// the links keep 2 mm away). When no candidate is, plan_skill retries with
-  /// 5 and 10 cm more transport clearance, then without this check.
+  /// 5 and 10 cm more transport clearance, then with turn_with_azimuth, then
+  /// without this check.
   bool check_collisions = true;
+  /// A transport that goes straight (no way round the base) turns the hand
+  /// with the arm about the base axis, as one that goes round does, through
+  /// two via poses: the wrist (A7) then turns by the least relative to the
+  /// arm, not the hand by the least in the world. plan_skill retries with this
+  /// when no candidate passes the checks: a hand whose A7 stands near a
+  /// limit may reach the other grasp of the two the symmetric fingers allow
+  /// only the long way round in the world (Greek salad seed 19).
+  bool turn_with_azimuth = false;
   /// When set, why candidate paths were rejected (IK, a configuration swing,
   /// a collision named as BulletRobot::collisions_at), one line each.
   std::ostream* trace = nullptr;

@@ -31,6 +31,7 @@ constexpr double kCutPointInset_m = 0.015;  // the cutting point of the blade, f
 constexpr double kArmClearance_m = 0.002;      // planned arm links keep this far from everything
 constexpr double kCylinderYawCandidates_rad[] = {1.571, -1.571, 0.785, -0.785};  // besides 0
 constexpr double kLongGraspRoll_rad = 0.44;      // a long item's grasp may lean this far about its axis
+constexpr double kCutWristMargin_rad = 0.35;     // a knife grasp leaving A7 nearer its limit is swapped before a cut
 constexpr double kCylinderGraspLean_rad = 0.35;  // a top grasp of an upright cylinder may lean this far
 constexpr double kMaxSegmentTurn_rad = 2.4;   // a segment turning farther is split in two
 constexpr double kRotateGraspPitch_rad = 0.87;  // grasp 40 deg from vertical; 40 deg below horizontal once the object stands       // ... stays this close to the base axis (horizontally)
@@ -487,6 +488,14 @@ bool pours_next(const SkillContext& context, const std::string& item) {
          context.next->args[0] == item;
 }
 
+/// Is the next action a cut with `item` (the knife)?
+bool cuts_with_next(const SkillContext& context, const std::string& item) {
+  if (!context.next) return false;
+  const auto next = skill_of(context.next->action);
+  return next && (*next == Skill::Slice || *next == Skill::Dice || *next == Skill::Chop) &&
+         !context.next->args.empty() && context.next->args[0] == item;
+}
+
 bool inserted_next(const SkillContext& context, const std::string& item) {
   if (!context.next) return false;
   const auto next = skill_of(context.next->action);
@@ -599,6 +608,17 @@ std::optional<SkillPlan> plan_pick(const pddl::PlanStep& action, const SkillCont
     const std::optional<double> margin = wrist_roll_margin_at(g, T_grasp);
     const std::optional<double> margin_flipped = wrist_roll_margin_at(g, T_flipped);
     if (margin_flipped && (!margin || *margin_flipped > *margin + 0.3)) std::swap(T_grasp, T_flipped);
+  } else if (grasp != Grasp::Side && cuts_with_next(context, name)) {
+    // A knife about to cut: the cut turns the hand a quarter or an eighth
+    // turn either way to find a free path, so a grasp leaving A7 (nearly) at
+    // a limit is swapped for the other (Greek salad seed 29: A7 at its limit
+    // through the slice and the dice; the dice fell back to an unchecked path
+    // that knocked the mixing bowl over). Only then: otherwise the grasp
+    // nearer the hand's orientation cuts as well (seed 23).
+    const std::optional<double> margin = wrist_roll_margin_at(g, T_grasp);
+    const std::optional<double> margin_flipped = wrist_roll_margin_at(g, T_flipped);
+    if (margin_flipped && (!margin || (*margin < kCutWristMargin_rad && *margin_flipped > *margin + 0.3)))
+      std::swap(T_grasp, T_flipped);
   }
   const auto plan_with = [&](const Eigen::Isometry3d& T) {
     SkillPlan out = plan;

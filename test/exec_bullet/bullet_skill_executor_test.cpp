@@ -519,6 +519,42 @@ TEST(BulletSkillExecutor, PicksWithTheWristTurningTheOtherWayRoundFromNearItsLim
   EXPECT_LT((rig.world->T_world_object("mixing_bowl").translation() - bowl_before).norm(), 0.02);
 }
 
+// Greek salad seed 29, steps 1-4: the hand comes to the knife with A7 near
+// its limit. Picked with the grasp nearer the hand's orientation, the knife
+// left A7 0.02 rad from its limit: setting it down after the slice was
+// blocked, and the dice fell back to an unchecked path that knocked the
+// mixing bowl over. A knife about to cut is grasped the other way when the
+// nearer grasp leaves A7 that close to a limit.
+TEST(BulletSkillExecutor, PicksTheKnifeForACutWithTheWristFreeToTurn) {
+  ActionContextLibrary library;
+  Rig rig(library, {}, 29, "greek_salad");
+  const std::vector<pddl::PlanStep> steps = {
+      step("pick-from-object", {"obstacle_box_1", "cutting_board"}),
+      step("place-small", {"obstacle_box_1", "cell_0_2"}),
+      step("pick-from-cell", {"tomato", "cell_0_3"}),
+      step("place-on-board", {"tomato", "cutting_board"}),
+      step("pick-from-cell", {"cucumber", "cell_1_0"}),
+      step("place-on-board", {"cucumber", "cutting_board"}),
+      step("pick-from-cell", {"knife", "cell_1_3"}),
+      step("slice", {"knife", "cucumber", "cutting_board"}),
+      step("place-long", {"knife", "cell_1_3"}),
+      step("pick-from-cell", {"knife", "cell_1_3"}),
+      step("dice", {"knife", "tomato", "cutting_board"}),
+      step("place-long", {"knife", "cell_1_3"}),
+  };
+  const Eigen::Isometry3d T_bowl_before = rig.world->T_world_object("mixing_bowl");
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    SkillContext context;
+    if (i > 0) context.previous = steps[i - 1];
+    if (i + 1 < steps.size()) context.next = steps[i + 1];
+    const SkillResult r = rig.executor->execute_in_context(steps[i], context);
+    ASSERT_TRUE(r) << steps[i].text() << ": " << r.reason;
+  }
+  const Eigen::Isometry3d T_bowl = rig.world->T_world_object("mixing_bowl");
+  EXPECT_LT((T_bowl.translation() - T_bowl_before.translation()).norm(), 0.02);
+  EXPECT_GT(T_bowl.linear()(2, 2), 0.98);  // upright
+}
+
 TEST(BulletSkillExecutor, AnUnreachableMotionFailsWithTheReason) {
   ActionContextLibrary library;
   Rig rig(library);

@@ -96,11 +96,17 @@ set_target_properties(foon_cli PROPERTIES OUTPUT_NAME foon)
 target_link_libraries(foon_cli PRIVATE foon::foon CLI11::CLI11 nlohmann_json::nlohmann_json foon_warnings)
 set(FOON_APPS foon_cli)
 if(EXISTS ${PROJECT_SOURCE_DIR}/apps/foon_exec/main.cpp AND FOON_HAVE_BULLET_TARGET)
+  # Everything of foon_exec but main.cpp, in an internal static library that
+  # the tests link too (compiled once, not once per target).
   file(GLOB FOON_EXEC_APP_SOURCES CONFIGURE_DEPENDS apps/foon_exec/*.cpp)
-  add_executable(foon_exec ${FOON_EXEC_APP_SOURCES})
+  list(FILTER FOON_EXEC_APP_SOURCES EXCLUDE REGEX "/main\\.cpp$")
   pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # the report's snapshots and video frames
-  target_link_libraries(foon_exec PRIVATE foon::foon foon::bullet CLI11::CLI11
-                        nlohmann_json::nlohmann_json PkgConfig::CAIRO foon_warnings)
+  add_library(foon_exec_app STATIC ${FOON_EXEC_APP_SOURCES})
+  target_include_directories(foon_exec_app PUBLIC ${PROJECT_SOURCE_DIR}/apps/foon_exec)
+  target_link_libraries(foon_exec_app PUBLIC foon::foon foon::bullet CLI11::CLI11
+                        nlohmann_json::nlohmann_json PkgConfig::CAIRO PRIVATE foon_warnings)
+  add_executable(foon_exec apps/foon_exec/main.cpp)
+  target_link_libraries(foon_exec PRIVATE foon_exec_app foon_warnings)
   list(APPEND FOON_APPS foon_exec)
 endif()
 

@@ -36,19 +36,14 @@ foreach(layer graph pddl planning motion sim exec exec_bullet apps)
 endforeach()
 
 # foon_exec's symbolic mode (apps/foon_exec/symbolic_mode.cpp) is tested in-process.
-if(TARGET foon_exec_bullet_tests AND EXISTS ${PROJECT_SOURCE_DIR}/apps/foon_exec/symbolic_mode.cpp)
-  target_sources(foon_exec_bullet_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/foon_exec/symbolic_mode.cpp)
-  target_include_directories(foon_exec_bullet_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/foon_exec)
+if(TARGET foon_exec_bullet_tests AND TARGET foon_exec_app)
+  target_link_libraries(foon_exec_bullet_tests PRIVATE foon_exec_app)
 endif()
 
 # foon_exec's HTML report and video (apps/foon_exec/html_report.cpp and the files it
 # uses) are tested in-process; the headless-Chromium and video cases only when found.
-if(TARGET foon_apps_tests AND TARGET foon_exec AND EXISTS ${PROJECT_SOURCE_DIR}/apps/foon_exec/html_report.cpp)
-  foreach(_file html_report run_output report_svg scene_snapshot run_video)
-    target_sources(foon_apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/foon_exec/${_file}.cpp)
-  endforeach()
-  target_include_directories(foon_apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/foon_exec)
-  target_link_libraries(foon_apps_tests PRIVATE PkgConfig::CAIRO)
+if(TARGET foon_apps_tests AND TARGET foon_exec_app)
+  target_link_libraries(foon_apps_tests PRIVATE foon_exec_app)
   find_program(FOON_CHROMIUM NAMES chromium chromium-browser google-chrome)
   if(FOON_CHROMIUM)
     target_compile_definitions(foon_apps_tests PRIVATE FOON_CHROMIUM_PATH="${FOON_CHROMIUM}")

@@ -376,6 +376,14 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
   const std::optional<sim::SkillPlan> plan =
       sim::plan_skill(action, context, world_, robot_, T_world_command_, why, options_.skills);
   if (!plan) return {false, why};
+  // Tracked with the posture the path was checked with.
+  {
+    IkOptions o = ik_.options();
+    o.posture = plan->posture.size() == static_cast<Eigen::Index>(robot_.arm().dof()) ? plan->posture : sim::skill_posture(robot_.arm());
+    const Eigen::VectorXd& now = ik_.options().posture;
+    if (o.posture.size() != now.size() || (now.size() > 0 && (o.posture - now).cwiseAbs().maxCoeff() > 0))
+      ik_ = IkSolver(robot_.arm(), o);
+  }
 
   // 3. The action context, or a demonstration.
   const ActionContext* ac = nullptr;

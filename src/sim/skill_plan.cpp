@@ -169,7 +169,8 @@ struct PathCollisions {
 /// restarts, 0.1 mm / 1 mrad.
 IkOptions planning_ik_options(const Geometry& g) {
   IkOptions options;
-  options.posture = skill_posture(g.robot.arm());
+  options.posture = g.options.posture.size() == static_cast<Eigen::Index>(g.robot.arm().dof()) ? g.options.posture
+                                                                    : skill_posture(g.robot.arm());
   options.max_restarts = 6;
   options.max_iterations = 60;
   options.position_tolerance_m = 1e-4;
@@ -1555,6 +1556,22 @@ std::optional<SkillPlan> plan_skill(const pddl::PlanStep& action, const SkillCon
     turning.turn_with_azimuth = true;
     std::optional<SkillPlan> candidate = plan_with(turning);
     if (candidate && arm_follows(g, T_world_tcp_now, *candidate)) return candidate;
+  }
+  // ... or with the elbow swung to either side (the forearm beside a tall
+  // object instead of over it), the executor tracking with that posture ...
+  if (const Eigen::VectorXd standard = skill_posture(robot.arm()); standard.size() == 7) {
+    for (const double a3_rad : {0.8, -0.8}) {
+      SkillPlanOptions swung = options;
+      swung.posture = standard;
+      swung.posture[2] = a3_rad;
+      const Geometry g_swung{world, robot, swung, robot.T_world_base().translation(), world.scene().table.height_m};
+      std::optional<SkillPlan> candidate = plan_with(swung);
+      if (candidate && arm_follows(g_swung, T_world_tcp_now, *candidate)) {
+        candidate->posture = swung.posture;
+        if (options.trace) *options.trace << "    path check: passes with the elbow swung (A3 " << a3_rad << " rad in the posture)\n";
+        return candidate;
+      }
+    }
   }
   // ... else without the collision checks: a path the arm can follow, though
   // it may brush something, beats one it cannot.

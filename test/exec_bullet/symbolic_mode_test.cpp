@@ -100,6 +100,30 @@ TEST(SymbolicMode, WritesJsonReport) {
   EXPECT_TRUE(std::filesystem::exists(tmp_dir() / "pddl" / "seed_11" / "micro_domain.pddl"));
 }
 
+// Bloody Mary seed 11: the glass, pushed into the celery's cell, stands with
+// the vodka bottle (28 cm) between it and the base. Every candidate path of
+// the insert put the forearm (links 5 and 6) on the bottle; the unchecked
+// fallback was blocked by it three times and the trial failed. With the
+// elbow swung aside in the IK's posture (plan_skill's last checked retry,
+// tracked with the same posture) the insert passes beside it.
+TEST(BulletMode, BloodyMarySeed11InsertsWithTheElbowSwungBesideTheVodkaBottle) {
+  foon_exec::SymbolicModeOptions options;
+  options.recipe = "bloody_mary";
+  options.trials = 1;
+  options.seed = 11;
+  options.physics = true;
+  options.data_root = FOON_SOURCE_DIR;
+  options.contexts_path = (tmp_dir() / "no_contexts_seed_11.yaml").string();
+  std::filesystem::remove(options.contexts_path);
+  options.json_path = (tmp_dir() / "bullet_bloody_mary_seed_11.json").string();
+  options.quiet = true;
+  EXPECT_EQ(foon_exec::run_symbolic_mode(options), 0);
+  std::ifstream in(options.json_path);
+  const nlohmann::json report = nlohmann::json::parse(in);
+  ASSERT_EQ(report["trials"].size(), 1u);
+  EXPECT_TRUE(report["trials"][0]["success"].get<bool>()) << report["trials"][0]["failure"].dump();
+}
+
 // The whole recipe on the simulated iiwa: two-level planning with real Fast
 // Downward, every skill demonstrated, learned as DMPs and played at 1 kHz in
 // Bullet, every macro step's effects perceived. Seed 1 is one of the scenes the

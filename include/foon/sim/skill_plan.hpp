@@ -107,6 +107,9 @@ struct SkillPlan {
   std::string source, receiver;
   /// Cut: the food item whose collisions with the held knife are off during the skill.
   std::string pass_through;
+  /// The IK's null-space posture the path was checked with, for the
+  /// executor to track it with (empty: skill_posture).
+  Eigen::VectorXd posture;
   EIGEN_MAKE_ALIGNED_OPERATOR_NEW
 };
 
@@ -133,6 +136,12 @@ struct SkillPlanOptions {
   /// limit may reach the other grasp of the two the symmetric fingers allow
   /// only the long way round in the world (Greek salad seed 19).
   bool turn_with_azimuth = false;
+  /// The null-space posture of the IK that checks the paths (empty:
+  /// skill_posture). plan_skill retries with the elbow swung to either side
+  /// (A3 +-0.8 rad) when no candidate passes the checks: the forearm then
+  /// passes beside a tall object between the base and the target instead of
+  /// over it (Bloody Mary: the vodka bottle beside the glass).
+  Eigen::VectorXd posture;
   /// When set, why candidate paths were rejected (IK, a configuration swing,
   /// a collision named as BulletRobot::collisions_at), one line each.
   std::ostream* trace = nullptr;

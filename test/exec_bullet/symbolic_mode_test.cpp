@@ -100,6 +100,22 @@ TEST(SymbolicMode, WritesJsonReport) {
   EXPECT_TRUE(std::filesystem::exists(tmp_dir() / "pddl" / "seed_11" / "micro_domain.pddl"));
 }
 
+// One whole Bloody Mary trial on the simulated robot from an empty context
+// library, quiet, its JSON report under `name`.
+foon_exec::SymbolicModeOptions bullet_bloody_mary_trial(int seed, const std::string& name) {
+  foon_exec::SymbolicModeOptions options;
+  options.recipe = "bloody_mary";
+  options.trials = 1;
+  options.seed = seed;
+  options.physics = true;
+  options.data_root = FOON_SOURCE_DIR;
+  options.contexts_path = (tmp_dir() / (name + "_no_contexts.yaml")).string();
+  std::filesystem::remove(options.contexts_path);
+  options.json_path = (tmp_dir() / (name + ".json")).string();
+  options.quiet = true;
+  return options;
+}
+
 // Bloody Mary seed 11: the glass, pushed into the celery's cell, stands with
 // the vodka bottle (28 cm) between it and the base. Every candidate path of
 // the insert put the forearm (links 5 and 6) on the bottle; the unchecked
@@ -107,16 +123,7 @@ TEST(SymbolicMode, WritesJsonReport) {
 // elbow swung aside in the IK's posture (plan_skill's last checked retry,
 // tracked with the same posture) the insert passes beside it.
 TEST(BulletMode, BloodyMarySeed11InsertsWithTheElbowSwungBesideTheVodkaBottle) {
-  foon_exec::SymbolicModeOptions options;
-  options.recipe = "bloody_mary";
-  options.trials = 1;
-  options.seed = 11;
-  options.physics = true;
-  options.data_root = FOON_SOURCE_DIR;
-  options.contexts_path = (tmp_dir() / "no_contexts_seed_11.yaml").string();
-  std::filesystem::remove(options.contexts_path);
-  options.json_path = (tmp_dir() / "bullet_bloody_mary_seed_11.json").string();
-  options.quiet = true;
+  const foon_exec::SymbolicModeOptions options = bullet_bloody_mary_trial(11, "bullet_bloody_mary_seed_11");
   EXPECT_EQ(foon_exec::run_symbolic_mode(options), 0);
   std::ifstream in(options.json_path);
   const nlohmann::json report = nlohmann::json::parse(in);
@@ -129,19 +136,10 @@ TEST(BulletMode, BloodyMarySeed11InsertsWithTheElbowSwungBesideTheVodkaBottle) {
 // Bullet, every macro step's effects perceived. Seed 1 is one of the scenes the
 // skills handle today (see docs/benchmarks.md for the success rate over seeds).
 TEST(BulletMode, WholeBloodyMaryOnTheSimulatedRobot) {
-  foon_exec::SymbolicModeOptions options;
-  options.recipe = "bloody_mary";
-  options.trials = 1;
-  options.seed = 1;
-  options.physics = true;
-  options.data_root = FOON_SOURCE_DIR;
-  options.contexts_path = (tmp_dir() / "no_contexts.yaml").string();
-  std::filesystem::remove(options.contexts_path);
-  options.json_path = (tmp_dir() / "bullet_bloody_mary.json").string();
+  foon_exec::SymbolicModeOptions options = bullet_bloody_mary_trial(1, "bullet_bloody_mary");
   const fs::path out = tmp_dir() / "out_bullet";
   fs::remove_all(out);
   options.out_directory = out.string();
-  options.quiet = true;
   ASSERT_EQ(foon_exec::run_symbolic_mode(options), 0);
   std::ifstream in(options.json_path);
   const nlohmann::json report = nlohmann::json::parse(in);

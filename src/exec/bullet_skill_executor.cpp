@@ -379,7 +379,8 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
   // Tracked with the posture the path was checked with.
   {
     IkOptions o = ik_.options();
-    o.posture = plan->posture.size() == static_cast<Eigen::Index>(robot_.arm().dof()) ? plan->posture : sim::skill_posture(robot_.arm());
+    const bool planned_posture = plan->posture.size() == static_cast<Eigen::Index>(robot_.arm().dof());
+    o.posture = planned_posture ? plan->posture : sim::skill_posture(robot_.arm());
     const Eigen::VectorXd& now = ik_.options().posture;
     if (o.posture.size() != now.size() || (now.size() > 0 && (o.posture - now).cwiseAbs().maxCoeff() > 0))
       ik_ = IkSolver(robot_.arm(), o);

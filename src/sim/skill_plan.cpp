@@ -605,21 +605,18 @@ std::optional<SkillPlan> plan_pick(const pddl::PlanStep& action, const SkillCont
   if (grasp != Grasp::Side && rotation_angle(now.linear(), T_flipped.linear()) <
                                   rotation_angle(now.linear(), T_grasp.linear()))
     std::swap(T_grasp, T_flipped);
-  if (grasp != Grasp::Side && pours_next(context, name)) {
+  // A knife about to cut: the cut turns the hand a quarter or an eighth turn
+  // either way to find a free path, so a grasp leaving A7 (nearly) at a
+  // limit is swapped for the other (Greek salad seed 29: A7 at its limit
+  // through the slice and the dice; the dice fell back to an unchecked path
+  // that knocked the mixing bowl over). Only then: otherwise the grasp nearer
+  // the hand's orientation cuts as well (seed 23).
+  const bool pours = pours_next(context, name);
+  if (grasp != Grasp::Side && (pours || cuts_with_next(context, name))) {
     const std::optional<double> margin = wrist_roll_margin_at(g, T_grasp);
     const std::optional<double> margin_flipped = wrist_roll_margin_at(g, T_flipped);
-    if (margin_flipped && (!margin || *margin_flipped > *margin + 0.3)) std::swap(T_grasp, T_flipped);
-  } else if (grasp != Grasp::Side && cuts_with_next(context, name)) {
-    // A knife about to cut: the cut turns the hand a quarter or an eighth
-    // turn either way to find a free path, so a grasp leaving A7 (nearly) at
-    // a limit is swapped for the other (Greek salad seed 29: A7 at its limit
-    // through the slice and the dice; the dice fell back to an unchecked path
-    // that knocked the mixing bowl over). Only then: otherwise the grasp
-    // nearer the hand's orientation cuts as well (seed 23).
-    const std::optional<double> margin = wrist_roll_margin_at(g, T_grasp);
-    const std::optional<double> margin_flipped = wrist_roll_margin_at(g, T_flipped);
-    if (margin_flipped && (!margin || (*margin < kCutWristMargin_rad && *margin_flipped > *margin + 0.3)))
-      std::swap(T_grasp, T_flipped);
+    const bool near_limit = pours || !margin || *margin < kCutWristMargin_rad;
+    if (margin_flipped && (!margin || (near_limit && *margin_flipped > *margin + 0.3))) std::swap(T_grasp, T_flipped);
   }
   const auto plan_with = [&](const Eigen::Isometry3d& T) {
     SkillPlan out = plan;

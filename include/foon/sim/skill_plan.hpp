@@ -126,7 +126,7 @@ struct SkillPlanOptions {
   /// Candidate paths must also be free of collisions (BulletRobot::collisions_at;
   /// the links keep 2 mm away). When no candidate is, plan_skill retries with
   /// 5 and 10 cm more transport clearance, then with turn_with_azimuth, then
-  /// without this check.
+  /// with the elbow swung aside (posture), then without this check.
   bool check_collisions = true;
   /// A transport that goes straight (no way round the base) turns the hand
   /// with the arm about the base axis, as one that goes round does, through

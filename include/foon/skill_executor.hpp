@@ -10,15 +10,25 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "foon/pddl/plan.hpp"
 
 namespace foon {
 
 struct SkillResult {
+  SkillResult() = default;
+  SkillResult(bool success_, std::string reason_ = {}) : success(success_), reason(std::move(reason_)) {}
   bool success = false;
   /// Why the skill failed ("precondition (on cup_ice air) does not hold"); empty on success.
   std::string reason;
+  /// A failed skill whose way an object stood in, not one the action names
+  /// (the arm blocked by a tall bottle between the base and the glass): that
+  /// object, and a free cell of its size the executor suggests moving it to
+  /// so that the action can be tried again. Empty: no such suggestion. The
+  /// HierarchicalPlanner's micro repair then plans the move as part of the step.
+  std::string blocked_by;
+  std::string clear_to;
   explicit operator bool() const { return success; }
 };
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <map>
 #include <ostream>
 #include <set>
 
@@ -269,6 +270,10 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
     const double phase_end_s = k.duration_s + options_.settle_s;
     const int n = static_cast<int>(std::ceil(kMaxPhaseStretch * phase_end_s / dt));
     const std::size_t ik_failures_before = counts_.ik_failures;
+    std::vector<std::pair<std::string, Eigen::Vector3d>> axes_before;
+    if (options_.trace)
+      for (const sim::WorldObject& o : world_.objects())
+        axes_before.emplace_back(o.spec.name, world_.T_world_object(o.spec.name).linear().col(2));
     Eigen::Isometry3d T_target_tcp = Eigen::Isometry3d::Identity();
     lag_m_ = 0.0;
     double phase_s = 0.0;
@@ -286,6 +291,14 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
       *options_.trace << "  " << action_text_ << " [" << k.label << "] goal "
                       << k.T_world_tcp.translation().transpose() << ", tcp off by " << error << " m, "
                       << counts_.ik_failures << " IK failures so far, gripper " << robot_.gripper_opening_m() << " m\n";
+    // An object that tipped (more than 5 deg) in this segment, other than the held one.
+    for (const auto& [name, axis] : axes_before) {
+      if (world_.held_object() == name) continue;
+      const double turned_rad =
+          std::acos(std::clamp(axis.dot(world_.T_world_object(name).linear().col(2)), -1.0, 1.0));
+      if (turned_rad > 5.0 * kPi / 180.0)
+        *options_.trace << "    " << name << " tipped by " << turned_rad * 180.0 / kPi << " deg\n";
+    }
     if (error > options_.reach_tolerance_m) {
       const bool ik_failed = counts_.ik_failures > ik_failures_before;
       why = (ik_failed ? "IK unreachable: the tcp is " : "blocked: the tcp is ") + std::to_string(error) +
@@ -346,6 +359,53 @@ std::set<std::string> BulletSkillExecutor::objects_about(const sim::SkillPlan& p
     for (const sim::WorldObject& o : world_.objects())
       if (o.spec.name != c && inside(world_, c, world_.T_world_object(o.spec.name).translation())) about.insert(o.spec.name);
   return about;
+}
+
+SkillResult BulletSkillExecutor::clear_the_way(SkillResult failed, const sim::SkillPlan& plan,
+                                               const std::vector<std::string>& in_the_way) {
+  if (in_the_way.empty()) return failed;
+  const PredicateSet now = perceive();
+  std::map<std::string, std::vector<std::string>> on_cell;  // cell -> what stands on it
+  std::map<std::string, std::string> cell_of;              // item -> its cell
+  for (const MicroCell& c : micro_world_.cells) on_cell[c.name];
+  for (const pddl::Atom& atom : now)
+    if (atom.predicate == "on" && atom.args.size() == 2 && on_cell.count(atom.args[0]) && atom.args[1] != "air") {
+      on_cell[atom.args[0]].push_back(atom.args[1]);
+      cell_of[atom.args[1]] = atom.args[0];
+    }
+  const Eigen::Vector2d base = robot_.T_world_base().translation().head<2>();
+  const Eigen::Vector2d target = plan.T_world_target.translation().head<2>();
+  // Horizontal distance (m) of a point from the segment base-target.
+  const auto off_the_way = [&](const Eigen::Vector2d& p) {
+    const Eigen::Vector2d d = target - base;
+    const double t = d.squaredNorm() > 1e-12 ? std::clamp((p - base).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+    return (p - (base + t * d)).norm();
+  };
+  for (const std::string& name : in_the_way) {
+    const MicroItem* item = micro_world_.find_item(name);
+    const auto cell = cell_of.find(name);
+    if (!item || cell == cell_of.end() || on_cell[cell->second].size() != 1) continue;
+    std::string best;
+    double best_m = -1.0;
+    for (const MicroCell& c : micro_world_.cells) {
+      if (c.size != item->size || !on_cell[c.name].empty()) continue;
+      const std::optional<Eigen::Isometry3d> T = sim::target_frame(world_, c.name, robot_.T_world_base().translation());
+      if (!T) continue;
+      const double m = off_the_way(T->translation().head<2>());
+      if (m > best_m) {
+        best_m = m;
+        best = c.name;
+      }
+    }
+    if (best.empty()) continue;
+    failed.blocked_by = name;
+    failed.clear_to = best;
+    if (options_.trace)
+      *options_.trace << "  " << action_text_ << ": " << name << " is in the way; suggested: move it to " << best
+                      << "\n";
+    return failed;
+  }
+  return failed;
 }
 
 SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillContext& context) {
@@ -427,6 +487,15 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
     positions_before.emplace_back(o.spec.name, world_.T_world_object(o.spec.name).translation());
   const std::set<std::string> about = objects_about(*plan);
   const bool played = play(*ac, *plan, about, monitor, why);
+  // What the arm is pressed against when the motion failed, for a suggestion to clear the way.
+  std::vector<std::string> in_the_way;
+  if (!played)
+    for (const std::string& entry : robot_.contacts()) {
+      const std::string name = sim::contact_object(entry);
+      if (!name.empty() && !about.count(name)) in_the_way.push_back(name);
+    }
+  if (plan->unchecked) in_the_way.insert(in_the_way.end(), plan->blocked_by.begin(), plan->blocked_by.end());
+  const auto fail = [&](std::string reason) { return clear_the_way({false, std::move(reason)}, *plan, in_the_way); };
   for (const auto& [name, p] : positions_before) {
     const double moved = (world_.T_world_object(name).translation() - p).norm();
     if (moved > 0.02 && !about.count(name) && world_.held_object() != name) ++counts_.knocked;
@@ -444,13 +513,13 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
     pass_a->setIgnoreCollisionCheck(pass_b, false);
     pass_b->setIgnoreCollisionCheck(pass_a, false);
   }
-  if (!played) return {false, why};
+  if (!played) return fail(why);
 
   switch (plan->skill) {
     case sim::Skill::Pour:
     case sim::Skill::Sprinkle:
       if (monitor.pour_s < kPourNeeded_s)
-        return {false, "effect not achieved: the opening of " + plan->source + " was above " + plan->receiver +
+        return fail("effect not achieved: the opening of " + plan->source + " was above " + plan->receiver +
                            " and tilted for " + std::to_string(monitor.pour_s) + " s (needs " +
                            std::to_string(kPourNeeded_s) + " s); tilted at most " +
                            std::to_string(monitor.pour_max_tilt_rad * 180.0 / kPi) + " deg" +
@@ -458,18 +527,18 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
                                 ? ", the opening at best " + std::to_string(monitor.pour_beside_m) +
                                       " m from the receiver's axis, " + std::to_string(monitor.pour_above_m) +
                                       " m above its opening"
-                                : std::string())};
+                                : std::string()));
       break;
     case sim::Skill::Stir:
       if (monitor.stir_m < kStirNeeded_m)
-        return {false, "effect not achieved: the spoon moved " + std::to_string(monitor.stir_m) +
-                           " m inside " + plan->receiver};
+        return fail("effect not achieved: the spoon moved " + std::to_string(monitor.stir_m) +
+                           " m inside " + plan->receiver);
       break;
     case sim::Skill::Slice:
     case sim::Skill::Dice:
     case sim::Skill::Chop:
       if (monitor.cuts < 1)
-        return {false, "effect not achieved: the blade did not pass through " + plan->receiver};
+        return fail("effect not achieved: the blade did not pass through " + plan->receiver);
       break;
     default:
       break;
@@ -484,7 +553,7 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
   const PredicateSet after = perceive();
   for (const sim::ObjectPercept& p : perceiver_.last_percepts())
     if (p.support == sim::ObjectPercept::Support::Floor)
-      return {false, "object knocked off the workspace: " + p.name + " fell to the floor"};
+      return fail("object knocked off the workspace: " + p.name + " fell to the floor");
   for (const pddl::Atom& atom : after_expected) {
     if (before.count(atom) || after.count(atom)) continue;
     // Name what is perceived instead about the atom's first argument (a cell: what stands on it).
@@ -493,7 +562,7 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
       if (seen.predicate == atom.predicate && !seen.args.empty() && !atom.args.empty() &&
           seen.args.front() == atom.args.front())
         instead += (instead.empty() ? "; perceived instead: " : ", ") + to_string(seen);
-    return {false, "effect not achieved: " + to_string(atom) + " is not perceived after " + action.text() + instead};
+    return fail("effect not achieved: " + to_string(atom) + " is not perceived after " + action.text() + instead);
   }
   return {true, ""};
 }

@@ -218,27 +218,47 @@ HierarchicalResult HierarchicalPlanner::run(const MacroTranslation& macro, Perce
 
     // Attempts: the first plan, then one per micro repair.
     std::optional<Divergence> divergence;  // why the last attempt did not finish the step
+    std::vector<pddl::Atom> clearing;      // objects moved out of a skill's way (on cell object)
+    std::vector<pddl::Atom> to_clear;      // ... of which those not moved yet
+    std::vector<pddl::Atom> not_yet;       // the blocked skill's effects, kept off while clearing
+    std::set<std::string> cleared;
+    std::string clearing_detail;           // for the next repair record
     bool step_done = false;
     bool replan_macro = false;
     std::string macro_detail;
     for (std::size_t attempt = 0; !step_done; ++attempt) {
       if (attempt > 0) {
-        if (attempt > options_.max_micro_repairs) {
+        if (attempt > options_.max_micro_repairs + cleared.size()) {
           result.reason = divergence->reason.empty() ? divergence->text() : divergence->reason;
           if (options_.max_micro_repairs > 0)
             result.reason += " (after " + std::to_string(options_.max_micro_repairs) + " micro repairs)";
           return end_failed_step();
         }
       }
+      // An object in a skill's way is moved first, by a plan of its own (one
+      // plan for both could do the skill before the move); the step is then
+      // planned again with the object where it went.
+      const bool clearing_phase = !to_clear.empty();
+      const auto micro_problem = [&](const PredicateSet& state) {
+        pddl::Problem p = builder_.build(*action, state, "micro-" + macro_step.action, &layout, clearing);
+        if (clearing_phase) {
+          std::vector<pddl::Condition> goals;
+          for (const pddl::Atom& atom : to_clear) goals.push_back(pddl::Condition::make_atom(atom));
+          for (const pddl::Atom& atom : not_yet)
+            goals.push_back(pddl::Condition::make_not(pddl::Condition::make_atom(atom)));
+          p.goal = pddl::Condition::make_and(std::move(goals));
+        }
+        return p;
+      };
       const PredicateSet perceived = perceiver.perceive();
-      const pddl::Problem problem =
-          builder_.build(*action, perceived, "micro-" + macro_step.action, &layout);
+      const pddl::Problem problem = micro_problem(perceived);
       const std::string suffix = attempt == 0 ? "" : ".repair" + std::to_string(attempt);
       if (dir) pddl::write_text_file_atomically(*dir / (step_name + suffix + ".pddl"), pddl::write_problem(problem));
       const PlanResult micro_plan = micro_planner_.solve(micro_domain, problem);
       record.planning_s += micro_plan.wall_time_s;
       if (attempt > 0) {
-        RepairRecord repair{RepairRecord::Level::Micro, k, *divergence, micro_plan.solved(), ""};
+        RepairRecord repair{RepairRecord::Level::Micro, k, *divergence, micro_plan.solved(), clearing_detail};
+        clearing_detail.clear();
         result.repairs.push_back(repair);
         observer.on_repair(repair);
       }
@@ -294,8 +314,32 @@ HierarchicalResult HierarchicalPlanner::run(const MacroTranslation& macro, Perce
         if (!options_.monitor) continue;
         // Monitoring: what the plan expected after this action against what is perceived.
         const PredicateSet observed_raw = perceiver.perceive();
-        const pddl::Problem now = builder_.build(*action, observed_raw, "micro-" + macro_step.action, &layout);
+        const pddl::Problem now = micro_problem(observed_raw);
         const std::vector<pddl::PlanStep> prefix(micro_plan.steps.begin(), micro_plan.steps.begin() + m + 1);
+        if (!done.success && !done.blocked_by.empty() && !done.clear_to.empty() &&
+            world.find_item(done.blocked_by) && !cleared.count(done.blocked_by)) {
+          cleared.insert(done.blocked_by);
+          clearing.push_back({"on", {done.clear_to, done.blocked_by}});
+          to_clear.push_back(clearing.back());
+          // The clearing plan must not do the blocked skill to free the hand:
+          // what it would add (apart from the hand's atoms) stays false.
+          const std::vector<pddl::PlanStep> before_it(micro_plan.steps.begin(), micro_plan.steps.begin() + m);
+          const std::vector<pddl::Atom> state_before = expected_model.validate(before_it).final_state;
+          const std::vector<pddl::Atom> state_after = expected_model.validate(prefix).final_state;
+          const std::set<pddl::Atom> had(state_before.begin(), state_before.end());
+          for (const pddl::Atom& atom : state_after)
+            if (!had.count(atom) && !observed_raw.count(atom) &&
+                std::find(atom.args.begin(), atom.args.end(), "hand") == atom.args.end() &&
+                std::find(atom.args.begin(), atom.args.end(), "air") == atom.args.end())
+              not_yet.push_back(atom);
+          // What the hand holds is set down on the table first (not put into
+          // some container to free the hand).
+          for (const pddl::Atom& atom : observed_raw)
+            if (atom.predicate == "in" && atom.args.size() == 2 && atom.args[0] == "hand" && atom.args[1] != "air" &&
+                world.find_item(atom.args[1]))
+              to_clear.push_back({"on-table", {atom.args[1]}});
+          clearing_detail = "moving " + done.blocked_by + " out of the way to " + done.clear_to;
+        }
         const std::vector<pddl::PlanStep> rest(micro_plan.steps.begin() + m + 1, micro_plan.steps.end());
         const pddl::PlanValidation still = pddl::PlanValidator(micro_domain, now).validate(rest);
         if (done.success && still.valid) continue;
@@ -314,6 +358,16 @@ HierarchicalResult HierarchicalPlanner::run(const MacroTranslation& macro, Perce
         divergence = d;
       }
       if (divergence) continue;
+      if (clearing_phase) {
+        // Moved: the step's own plan next (the cap of repairs counts it as none).
+        to_clear.clear();
+        not_yet.clear();
+        Divergence d;
+        d.step = k;
+        d.reason = "moved out of the way: " + atoms_text(clearing, 12);
+        divergence = d;
+        continue;
+      }
       const PredicateSet after = world.completed(perceiver.perceive());
       std::vector<pddl::Atom> unmet;
       for (const pddl::Atom& atom : record.micro_goal)

@@ -69,7 +69,8 @@ std::vector<pddl::Atom> MicroProblemBuilder::grounded_preconditions(const pddl::
 pddl::Problem MicroProblemBuilder::build(const pddl::Action& macro_step,
                                          const PredicateSet& perceived,
                                          const std::string& problem_name,
-                                         const PredicateSet* layout) const {
+                                         const PredicateSet* layout,
+                                         const std::vector<pddl::Atom>& extra_goals) const {
   pddl::Problem problem;
   problem.name = problem_name;
   problem.domain_name = domain_.name;
@@ -94,6 +95,13 @@ pddl::Problem MicroProblemBuilder::build(const pddl::Action& macro_step,
     goal.push_back(pddl::Condition::make_atom(atom));
     named.insert(atom.args.begin(), atom.args.end());
   }
+  std::set<std::string> moved_to;  // the cells the extra goals put something on
+  for (const pddl::Atom& atom : extra_goals) {
+    if (atom.predicate == "on" && atom.args.size() == 2) moved_to.insert(atom.args[0]);
+    if (std::find(goal.begin(), goal.end(), pddl::Condition::make_atom(atom)) == goal.end())
+      goal.push_back(pddl::Condition::make_atom(atom));
+    named.insert(atom.args.begin(), atom.args.end());
+  }
   goal.push_back(pddl::Condition::make_atom({"in", {"hand", "air"}}));
   // Put back what the step only uses (when it is alone on its cell: an object
   // knocked onto an occupied cell leaves no free cell to put back into).
@@ -116,7 +124,7 @@ pddl::Problem MicroProblemBuilder::build(const pddl::Action& macro_step,
   std::map<std::string, int> items_on_before = items_per_cell(before);
   for (const pddl::Atom& atom : before) {
     if (atom.predicate != "on" || atom.args.size() != 2 || !cells.count(atom.args[0]) ||
-        !instances_.world().find_item(atom.args[1]) || named.count(atom.args[1]) ||
+        !instances_.world().find_item(atom.args[1]) || named.count(atom.args[1]) || moved_to.count(atom.args[0]) ||
         items_on_before[atom.args[0]] != 1)
       continue;
     // Now: the item stands there alone, or the cell is free and the item is

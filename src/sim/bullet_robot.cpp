@@ -413,6 +413,14 @@ void BulletRobot::release() {
   if (scene_world_) scene_world_->set_held_object(std::nullopt);
 }
 
+std::string contact_object(const std::string& entry) {
+  const std::string marker = " touches '";
+  const std::size_t at = entry.rfind(marker);
+  if (at == std::string::npos || entry.back() != '\'') return "";
+  const std::size_t from = at + marker.size();
+  return entry.substr(from, entry.size() - 1 - from);
+}
+
 std::vector<std::string> BulletRobot::contacts() const {
   std::vector<std::string> out;
   btDispatcher* dispatcher = const_cast<btMultiBodyDynamicsWorld&>(world_).getDispatcher();
@@ -525,7 +533,8 @@ std::vector<std::string> BulletRobot::collisions_at(const Eigen::VectorXd& q_arm
     held_body_->setWorldTransform(T_world_gripper * T_world_gripper_now.inverse() * T_world_held_now);
     TouchCollector collector;
     collector.self = held_body_;
-    collector.below_m = -0.003;
+    collector.below_m = query.held_clearance_m;
+    collector.m_closestDistanceThreshold = static_cast<btScalar>(std::max(0.0, query.held_clearance_m));
     world.contactTest(held_body_, collector);
     held_body_->setWorldTransform(T_world_held_now);
     const std::string held = name_of(held_body_);

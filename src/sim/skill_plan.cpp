@@ -29,6 +29,8 @@ constexpr double kHighReach_m = 0.60;
 constexpr double kCutPitch_rad = 0.44;      // 25 deg: the knife's far end down while cutting
 constexpr double kCutPointInset_m = 0.015;  // the cutting point of the blade, from the knife's far end
 constexpr double kArmClearance_m = 0.002;      // planned arm links keep this far from everything
+constexpr double kPourClearance_m = 0.01;      // a tilting source keeps this far from the receiver
+constexpr double kUntiltRise_m = 0.03;         // the untilt ends this much above where the tilt began
 constexpr double kCylinderYawCandidates_rad[] = {1.571, -1.571, 0.785, -0.785};  // besides 0
 constexpr double kLongGraspRoll_rad = 0.44;      // a long item's grasp may lean this far about its axis
 constexpr double kCutWristMargin_rad = 0.35;     // a knife grasp leaving A7 nearer its limit is swapped before a cut
@@ -81,6 +83,9 @@ struct Geometry {
   const SkillPlanOptions& options;
   Eigen::Vector3d p_base;
   double table_top_z;
+  /// Where the path checks count the objects they found in the way (name ->
+  /// rejected samples); none: not counted.
+  std::map<std::string, int>* path_blockers = nullptr;
 
   const WorldObject* object(const std::string& name) const { return world.object(name); }
   bool holds(const std::string& name) const { return world.held_object() == name; }
@@ -161,6 +166,8 @@ struct PathCollisions {
   std::vector<std::string> target;
   std::size_t target_held_from = std::numeric_limits<std::size_t>::max();
   std::vector<std::string> held_may_touch;
+  /// How near the held object may come to what it may not touch (m; ArmCollisionQuery).
+  double held_clearance_m = -0.003;
   /// Per pose of the path: the pads' gap (m) on the way to it; 0: as now.
   std::vector<double> finger_opening_m;
 };
@@ -216,12 +223,16 @@ bool path_reachable(const Geometry& g, const std::vector<Eigen::Isometry3d>& pos
         if (i >= collisions->target_held_from) query.links_may_touch = collisions->target;
         query.fingers_may_touch = collisions->target;
         query.held_may_touch = collisions->held_may_touch;
+        query.held_clearance_m = collisions->held_clearance_m;
         query.check_fingers = true;
         query.clearance_m = kArmClearance_m;
         if (i < collisions->finger_opening_m.size() && collisions->finger_opening_m[i] > 0)
           query.finger_opening_m = collisions->finger_opening_m[i];
         const std::vector<std::string> touching = g.robot.collisions_at(q, query);
         if (!touching.empty()) {
+          if (g.path_blockers)
+            for (const std::string& entry : touching)
+              if (const std::string name = contact_object(entry); !name.empty()) ++(*g.path_blockers)[name];
           if (trace) *trace << "    path check: " << touching.front() << " towards pose " << i << " of "
                             << poses.size() - 1 << " (sample " << k << "/" << n << ")\n";
           return false;
@@ -1102,8 +1113,13 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
       ++over_neighbour;
       continue;
     }
-    const PathCollisions collisions;
-    if (path_reachable(g, {pre, tilted, pre}, &collisions)) {
+    // The source keeps 1 cm off the receiver while it tilts and comes back
+    // (Bloody Mary seed 15: a shaker caught the glass's rim on the way back).
+    PathCollisions collisions;
+    collisions.held_clearance_m = kPourClearance_m;
+    Eigen::Isometry3d back = pre;  // the untilt ends 3 cm above where the tilt began
+    back.translation().z() += kUntiltRise_m;
+    if (path_reachable(g, {pre, tilted, back}, &collisions)) {
       T_pre = pre;
       T_tilt = tilted;
       found = true;
@@ -1124,14 +1140,14 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
     return std::nullopt;
   }
   Eigen::Isometry3d pre_above = T_pre;
-  pre_above.translation().z() += 0.03;
+  pre_above.translation().z() += kUntiltRise_m;
   // The receiver is not left out of the transport height: the way there may
   // pass over it (Bloody Mary seed 17: the bottle swept the glass 21 cm away).
   rise_and_transport(plan, g, now, pre_above, {source});
   add(plan, g, now, "approach", T_pre);
   const double hold = skill == Skill::Sprinkle ? g.options.pour_hold_s + 0.3 : g.options.pour_hold_s;
   add(plan, g, now, "tilt", T_tilt, GripperCommand::None, hold, SegmentCheck::Pour, 1.6);
-  add(plan, g, now, "untilt", T_pre, GripperCommand::None, 0.0, SegmentCheck::None, 1.2);
+  add(plan, g, now, "untilt", pre_above, GripperCommand::None, 0.0, SegmentCheck::None, 1.2);
   return plan;
 }
 
@@ -1526,14 +1542,16 @@ std::optional<SkillPlan> plan_skill(const pddl::PlanStep& action, const SkillCon
     why = action.text() + ": expected " + std::to_string(arity) + " arguments";
     return std::nullopt;
   }
+  std::map<std::string, int> blockers;  // what the rejected candidates would touch
   const auto plan_with = [&](const SkillPlanOptions& o) {
-    const Geometry g{world, robot, o, robot.T_world_base().translation(), world.scene().table.height_m};
+    const Geometry g{world, robot, o, robot.T_world_base().translation(), world.scene().table.height_m, &blockers};
     std::optional<SkillPlan> plan = plan_with_geometry(*skill, action, context, g, T_world_tcp_now, why);
     if (plan) plan->skill = *skill;
     return plan;
   };
   std::optional<SkillPlan> plan = plan_with(options);
-  const Geometry g{world, robot, options, robot.T_world_base().translation(), world.scene().table.height_m};
+  const Geometry g{world, robot, options, robot.T_world_base().translation(), world.scene().table.height_m,
+                   &blockers};
   if (plan && arm_follows(g, T_world_tcp_now, *plan)) return plan;
   if (!options.check_collisions) return plan;
   // A path that would touch something is planned again with more clearance
@@ -1561,7 +1579,8 @@ std::optional<SkillPlan> plan_skill(const pddl::PlanStep& action, const SkillCon
       SkillPlanOptions swung = options;
       swung.posture = standard;
       swung.posture[2] = a3_rad;
-      const Geometry g_swung{world, robot, swung, robot.T_world_base().translation(), world.scene().table.height_m};
+      const Geometry g_swung{world, robot, swung, robot.T_world_base().translation(), world.scene().table.height_m,
+                             &blockers};
       std::optional<SkillPlan> candidate = plan_with(swung);
       if (candidate && arm_follows(g_swung, T_world_tcp_now, *candidate)) {
         candidate->posture = swung.posture;
@@ -1576,10 +1595,24 @@ std::optional<SkillPlan> plan_skill(const pddl::PlanStep& action, const SkillCon
   unchecked.check_collisions = false;
   const Geometry g_unchecked{world, robot, unchecked, robot.T_world_base().translation(),
                              world.scene().table.height_m};
+  std::map<std::string, int> checked_blockers = blockers;
   std::optional<SkillPlan> candidate = plan_with(unchecked);
-  if (candidate && (!plan || arm_follows(g_unchecked, T_world_tcp_now, *candidate))) return candidate;
-  why = why_first;
-  return plan;
+  std::optional<SkillPlan> chosen = plan;
+  if (candidate && (!plan || arm_follows(g_unchecked, T_world_tcp_now, *candidate))) chosen = candidate;
+  else why = why_first;
+  if (chosen) {
+    // What stood in the way of the checked candidates, most often first, other
+    // than what the skill handles.
+    std::vector<std::pair<int, std::string>> ranked;
+    for (const auto& [name, count] : checked_blockers)
+      if (name != chosen->target && name != chosen->source && name != chosen->receiver &&
+          name != chosen->pass_through && !(world.held_object() && *world.held_object() == name))
+        ranked.emplace_back(-count, name);
+    std::sort(ranked.begin(), ranked.end());
+    for (const auto& r : ranked) chosen->blocked_by.push_back(r.second);
+    chosen->unchecked = true;
+  }
+  return chosen;
 }
 
 namespace {

@@ -204,6 +204,55 @@ TEST(HierarchicalPlanner, ASpilledIngredientEndsTheRunWithAReportNamingIt) {
   EXPECT_FALSE(result.repairs.back().replanned);
 }
 
+/// Refuses every pour while the box stands anywhere but cell_0_3, naming it
+/// as in the way (as a robot's executor does when its arm meets an object
+/// between its base and the glass).
+class BlockedByTheBoxExecutor : public SkillExecutor {
+ public:
+  explicit BlockedByTheBoxExecutor(SymbolicWorld& world) : world_(world) {}
+  SkillResult execute(const pddl::PlanStep& action) override {
+    if (action.action == "pour" && !world_.state().count({"on", {"cell_0_3", "box"}})) {
+      SkillResult blocked{false, "blocked: link_5 touches 'box'"};
+      blocked.blocked_by = "box";
+      blocked.clear_to = "cell_0_3";
+      return blocked;
+    }
+    return world_.execute(action);
+  }
+
+ private:
+  SymbolicWorld& world_;
+};
+
+TEST(HierarchicalPlanner, MovesAnObjectOutOfASkillsWayAndTriesTheSkillAgain) {
+  test::DrinksTable table(test::drinks_with_an_obstacle());
+  BlockedByTheBoxExecutor executor(table.world);
+  const HierarchicalResult result = table.run(executor);
+  ASSERT_TRUE(result.success) << result.failure_text();
+  // The box stays where it was moved to (no put-back), the drinks are made.
+  EXPECT_TRUE(table.world.state().count({"on", {"cell_0_3", "box"}}));
+  EXPECT_TRUE(table.world.state().count({"in", {"glass", "water"}}));
+  EXPECT_TRUE(table.world.state().count({"in", {"glass", "syrup"}}));
+  // The held jug was set down on a cell (not poured to free the hand), the
+  // box moved, the jug taken again and poured.
+  std::vector<std::string> done;
+  for (const pddl::PlanStep& step : table.world.history()) done.push_back(step.text());
+  const auto at = [&](const std::string& text) {
+    return std::find(done.begin(), done.end(), text) - done.begin();
+  };
+  const std::ptrdiff_t moved = at("(place-small box cell_0_3)");
+  ASSERT_LT(moved, static_cast<std::ptrdiff_t>(done.size()));
+  EXPECT_LT(at("(pick-from-cell box cell_0_4)"), moved);
+  EXPECT_LT(moved, at("(pour jug_water glass water)"));
+  EXPECT_EQ(std::count_if(done.begin(), done.end(),
+                          [](const std::string& t) { return t.rfind("(pour", 0) == 0; }),
+            2);
+  bool recorded = false;
+  for (const RepairRecord& repair : result.repairs)
+    recorded = recorded || repair.detail == "moving box out of the way to cell_0_3";
+  EXPECT_TRUE(recorded);
+}
+
 TEST(HierarchicalPlanner, MissingIngredientMakesGoalUnreachable) {
   Drinks d = drinks();
   d.world.items.pop_back();  // no syrup in the scene

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -116,19 +117,44 @@ foon_exec::SymbolicModeOptions bullet_bloody_mary_trial(int seed, const std::str
   return options;
 }
 
-// Bloody Mary seed 11: the glass, pushed into the celery's cell, stands with
-// the vodka bottle (28 cm) between it and the base. Every candidate path of
-// the insert put the forearm (links 5 and 6) on the bottle; the unchecked
-// fallback was blocked by it three times and the trial failed. With the
-// elbow swung aside in the IK's posture (plan_skill's last checked retry,
-// tracked with the same posture) the insert passes beside it.
-TEST(BulletMode, BloodyMarySeed11InsertsWithTheElbowSwungBesideTheVodkaBottle) {
-  const foon_exec::SymbolicModeOptions options = bullet_bloody_mary_trial(11, "bullet_bloody_mary_seed_11");
+// Runs a one-trial mode and checks that the trial succeeded (exit code 0, the report's one trial).
+void expect_the_trial_succeeds(const foon_exec::SymbolicModeOptions& options) {
   EXPECT_EQ(foon_exec::run_symbolic_mode(options), 0);
   std::ifstream in(options.json_path);
   const nlohmann::json report = nlohmann::json::parse(in);
   ASSERT_EQ(report["trials"].size(), 1u);
   EXPECT_TRUE(report["trials"][0]["success"].get<bool>()) << report["trials"][0]["failure"].dump();
+}
+
+// Bloody Mary seed 11: the glass stands with the vodka bottle (28 cm) between
+// it and the base. Every candidate path of the insert puts the forearm (links
+// 5 and 6) on the bottle, and the arm is blocked by it. The executor names
+// the bottle as in the way with a free cell off the line from the base to the
+// glass; the micro repair sets the celery down, moves the bottle there, takes
+// the celery again and inserts it.
+TEST(BulletMode, BloodyMarySeed11MovesTheVodkaBottleOutOfTheInsertsWay) {
+  foon_exec::SymbolicModeOptions options = bullet_bloody_mary_trial(11, "bullet_bloody_mary_seed_11");
+  const fs::path out = tmp_dir() / "out_bullet_seed_11";
+  fs::remove_all(out);
+  options.out_directory = out.string();
+  expect_the_trial_succeeds(options);
+  // The moving plan is one of the step's repairs: the bottle is picked and set down.
+  std::string plans;
+  for (const auto& entry : fs::directory_iterator(out / "trial_11"))
+    if (entry.path().filename().string().rfind("step_9_", 0) == 0 && entry.path().extension() == ".plan") {
+      std::ifstream plan(entry.path());
+      plans += std::string(std::istreambuf_iterator<char>(plan), {});
+    }
+  EXPECT_NE(plans.find("(pick-from-cell bottle_vodka"), std::string::npos) << plans;
+}
+
+// Bloody Mary seed 15: swung straight back from the tilt to where it began,
+// the salt shaker caught the glass's rim and tipped the glass 23 deg onto its
+// neighbour; the celery could not be inserted later. The untilt ends 3 cm
+// higher, and the tilt's path check keeps the source 1 cm off the receiver.
+TEST(BulletMode, BloodyMarySeed15SprinklesWithoutTippingTheGlass) {
+  const foon_exec::SymbolicModeOptions options = bullet_bloody_mary_trial(15, "bullet_bloody_mary_seed_15");
+  expect_the_trial_succeeds(options);
 }
 
 // The whole recipe on the simulated iiwa: two-level planning with real Fast

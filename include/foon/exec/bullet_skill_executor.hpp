@@ -135,6 +135,11 @@ class BulletSkillExecutor : public SkillExecutor, public Perceiver {
             Monitor& monitor, std::string& why);
   /// The objects a skill is about (objects_about: see BulletExecutionCounts::knocked).
   std::set<std::string> objects_about(const sim::SkillPlan& plan) const;
+  /// `failed` with SkillResult::blocked_by / clear_to set from the first of
+  /// `in_the_way` that stands alone on a cell, with the free cell of its size
+  /// farthest from the line between the base and the plan's target.
+  SkillResult clear_the_way(SkillResult failed, const sim::SkillPlan& plan,
+                            const std::vector<std::string>& in_the_way);
   void step_world(Monitor& monitor, const sim::SkillPlan& plan, sim::SegmentCheck check);
   void hold(double seconds, Monitor& monitor, const sim::SkillPlan& plan, sim::SegmentCheck check);
   /// Commands the arm towards T_world_tcp for one step; updates lag_m_.

@@ -20,7 +20,11 @@
 // Repair: on a divergence, or when the effects do not hold at the end of a
 // step, the step's micro problem is built again from the perceived state and
 // planned again (the macro plan stands), at most options.max_micro_repairs
-// times per macro step. When the micro problem has no plan, the step's own
+// times per macro step. A skill that failed with an object in its way
+// (SkillResult::blocked_by, clear_to) adds the goal (on clear_to blocked_by)
+// to the step's micro problems from then on, once per object and step: the
+// re-plan moves the object aside (the hand putting down what it holds
+// first) and tries the skill again. When the micro problem has no plan, the step's own
 // macro preconditions are grounded (as the goal is) and checked against
 // perception; the macro level is then planned again from the current symbolic
 // state: the macro init progressed by the steps done, minus the grounded

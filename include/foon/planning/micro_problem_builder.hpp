@@ -54,9 +54,13 @@ class MicroProblemBuilder {
   /// passes the state perceived when the step began; an item is then put
   /// back only where no other item stands now, and not when it lies on
   /// another cell now (knocked there: it is left where it lies).
+  /// `extra_goals`: more goal atoms (a repair moving an object out of the
+  /// arm's way: (on cell_1_0 bottle_vodka)); the items they name get no
+  /// put-back goal.
   pddl::Problem build(const pddl::Action& macro_step, const PredicateSet& perceived,
                       const std::string& problem_name = "micro-step",
-                      const PredicateSet* layout = nullptr) const;
+                      const PredicateSet* layout = nullptr,
+                      const std::vector<pddl::Atom>& extra_goals = {}) const;
 
   const pddl::Domain& domain() const { return domain_; }
   const InstanceMap& instances() const { return instances_; }

@@ -75,10 +75,18 @@ struct ArmCollisionQuery {
   std::vector<std::string> links_may_touch, fingers_may_touch, held_may_touch;
   bool check_fingers = false;
   double clearance_m = 0.0;
+  /// The held object touches a body nearer than this (m); negative: only when
+  /// it sinks that deep into it (the default tolerates 3 mm of contact).
+  double held_clearance_m = -0.003;
   /// The fingers opened to this gap between the pads (m) for the check; unset:
   /// as they stand now.
   std::optional<double> finger_opening_m;
 };
+
+/// The object an entry of BulletRobot::contacts() or collisions_at() names
+/// ("link_5 touches 'bottle_vodka'" -> "bottle_vodka"); empty for the table,
+/// the floor or an unnamed body.
+std::string contact_object(const std::string& entry);
 
 class BulletRobot {
  public:

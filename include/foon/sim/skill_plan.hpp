@@ -110,6 +110,12 @@ struct SkillPlan {
   /// The IK's null-space posture the path was checked with, for the
   /// executor to track it with (empty: skill_posture).
   Eigen::VectorXd posture;
+  /// No candidate passed the collision checks: this plan was made without
+  /// them (or is the first candidate, which they rejected) ...
+  bool unchecked = false;
+  /// ... and these objects, other than the skill's own, stood in the checked
+  /// candidates' way, the most often first.
+  std::vector<std::string> blocked_by;
   EIGEN_MAKE_ALIGNED_OPERATOR_NEW
 };
 

@@ -363,7 +363,10 @@ std::set<std::string> BulletSkillExecutor::objects_about(const sim::SkillPlan& p
 
 SkillResult BulletSkillExecutor::clear_the_way(SkillResult failed, const sim::SkillPlan& plan,
                                                const std::vector<std::string>& in_the_way) {
-  if (in_the_way.empty()) return failed;
+  // Only for a skill into a receiver (pour, sprinkle, stir, insert, cut): the
+  // object then goes off the line from the base to where the recipe's actions
+  // gather. Moved out of a pick's or a place's way, it could land in that line.
+  if (in_the_way.empty() || !world_.object(plan.receiver)) return failed;
   const PredicateSet now = perceive();
   std::map<std::string, std::vector<std::string>> on_cell;  // cell -> what stands on it
   std::map<std::string, std::string> cell_of;              // item -> its cell
@@ -374,7 +377,7 @@ SkillResult BulletSkillExecutor::clear_the_way(SkillResult failed, const sim::Sk
       cell_of[atom.args[1]] = atom.args[0];
     }
   const Eigen::Vector2d base = robot_.T_world_base().translation().head<2>();
-  const Eigen::Vector2d target = plan.T_world_target.translation().head<2>();
+  const Eigen::Vector2d target = world_.T_world_object(plan.receiver).translation().head<2>();
   // Horizontal distance (m) of a point from the segment base-target.
   const auto off_the_way = [&](const Eigen::Vector2d& p) {
     const Eigen::Vector2d d = target - base;

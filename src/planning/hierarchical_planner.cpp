@@ -223,21 +223,24 @@ HierarchicalResult HierarchicalPlanner::run(const MacroTranslation& macro, Perce
     std::vector<pddl::Atom> not_yet;       // the blocked skill's effects, kept off while clearing
     std::set<std::string> cleared;
     std::string clearing_detail;           // for the next repair record
+    bool just_cleared = false;             // the last attempt was a clearing plan that finished
     bool step_done = false;
     bool replan_macro = false;
     std::string macro_detail;
     for (std::size_t attempt = 0; !step_done; ++attempt) {
       if (attempt > 0) {
-        if (attempt > options_.max_micro_repairs + cleared.size()) {
+        // (An object just moved out of the way: the skill is tried again.)
+        if (attempt > options_.max_micro_repairs + cleared.size() && !just_cleared) {
           result.reason = divergence->reason.empty() ? divergence->text() : divergence->reason;
           if (options_.max_micro_repairs > 0)
-            result.reason += " (after " + std::to_string(options_.max_micro_repairs) + " micro repairs)";
+            result.reason += " (after " + std::to_string(attempt - 1) + " micro repairs)";
           return end_failed_step();
         }
       }
       // An object in a skill's way is moved first, by a plan of its own (one
       // plan for both could do the skill before the move); the step is then
       // planned again with the object where it went.
+      just_cleared = false;
       const bool clearing_phase = !to_clear.empty();
       const auto micro_problem = [&](const PredicateSet& state) {
         pddl::Problem p = builder_.build(*action, state, "micro-" + macro_step.action, &layout, clearing);
@@ -316,7 +319,7 @@ HierarchicalResult HierarchicalPlanner::run(const MacroTranslation& macro, Perce
         const PredicateSet observed_raw = perceiver.perceive();
         const pddl::Problem now = micro_problem(observed_raw);
         const std::vector<pddl::PlanStep> prefix(micro_plan.steps.begin(), micro_plan.steps.begin() + m + 1);
-        if (!done.success && !done.blocked_by.empty() && !done.clear_to.empty() &&
+        if (!done.success && options_.max_micro_repairs > 0 && !done.blocked_by.empty() && !done.clear_to.empty() &&
             world.find_item(done.blocked_by) && !cleared.count(done.blocked_by)) {
           cleared.insert(done.blocked_by);
           clearing.push_back({"on", {done.clear_to, done.blocked_by}});
@@ -362,6 +365,7 @@ HierarchicalResult HierarchicalPlanner::run(const MacroTranslation& macro, Perce
         // Moved: the step's own plan next (the cap of repairs counts it as none).
         to_clear.clear();
         not_yet.clear();
+        just_cleared = true;
         Divergence d;
         d.step = k;
         d.reason = "moved out of the way: " + atoms_text(clearing, 12);

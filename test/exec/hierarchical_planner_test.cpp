@@ -209,8 +209,13 @@ TEST(HierarchicalPlanner, ASpilledIngredientEndsTheRunWithAReportNamingIt) {
 /// between its base and the glass).
 class BlockedByTheBoxExecutor : public SkillExecutor {
  public:
-  explicit BlockedByTheBoxExecutor(SymbolicWorld& world) : world_(world) {}
+  /// `box_slips`: so many picks of the box fail first.
+  explicit BlockedByTheBoxExecutor(SymbolicWorld& world, int box_slips = 0) : world_(world), box_slips_(box_slips) {}
   SkillResult execute(const pddl::PlanStep& action) override {
+    if (action.action == "pick-from-cell" && action.args.front() == "box" && box_slips_ > 0) {
+      --box_slips_;
+      return {false, "gripper slipped"};
+    }
     if (action.action == "pour" && !world_.state().count({"on", {"cell_0_3", "box"}})) {
       SkillResult blocked{false, "blocked: link_5 touches 'box'"};
       blocked.blocked_by = "box";
@@ -222,6 +227,7 @@ class BlockedByTheBoxExecutor : public SkillExecutor {
 
  private:
   SymbolicWorld& world_;
+  int box_slips_ = 0;
 };
 
 TEST(HierarchicalPlanner, MovesAnObjectOutOfASkillsWayAndTriesTheSkillAgain) {
@@ -251,6 +257,30 @@ TEST(HierarchicalPlanner, MovesAnObjectOutOfASkillsWayAndTriesTheSkillAgain) {
   for (const RepairRecord& repair : result.repairs)
     recorded = recorded || repair.detail == "moving box out of the way to cell_0_3";
   EXPECT_TRUE(recorded);
+}
+
+TEST(HierarchicalPlanner, AfterMovingAnObjectOutOfTheWayTheSkillIsTriedAgainEvenAtTheRepairBound) {
+  // One repair allowed (and one more for the move): the first pick of the box
+  // slips, so the move takes two attempts and ends at the bound; the pour is
+  // still tried once more with the box out of the way.
+  test::DrinksTable table(test::drinks_with_an_obstacle());
+  BlockedByTheBoxExecutor executor(table.world, 1);
+  HierarchicalPlannerOptions options;
+  options.max_micro_repairs = 1;
+  const HierarchicalResult result = table.run(executor, options);
+  ASSERT_TRUE(result.success) << result.failure_text();
+  EXPECT_TRUE(table.world.state().count({"on", {"cell_0_3", "box"}}));
+
+  // Without repairs nothing is moved: the blocked pour ends the run.
+  test::DrinksTable open_loop_table(test::drinks_with_an_obstacle());
+  BlockedByTheBoxExecutor blocked(open_loop_table.world);
+  HierarchicalPlannerOptions open_loop;
+  open_loop.max_micro_repairs = 0;
+  open_loop.max_macro_replans = 0;
+  const HierarchicalResult once = open_loop_table.run(blocked, open_loop);
+  EXPECT_FALSE(once.success);
+  EXPECT_EQ(once.reason, "blocked: link_5 touches 'box'");
+  EXPECT_TRUE(open_loop_table.world.state().count({"on", {"cell_0_4", "box"}}));
 }
 
 TEST(HierarchicalPlanner, MissingIngredientMakesGoalUnreachable) {

@@ -137,7 +137,8 @@ class BulletSkillExecutor : public SkillExecutor, public Perceiver {
   std::set<std::string> objects_about(const sim::SkillPlan& plan) const;
   /// `failed` with SkillResult::blocked_by / clear_to set from the first of
   /// `in_the_way` that stands alone on a cell, with the free cell of its size
-  /// farthest from the line between the base and the plan's target.
+  /// farthest from the line between the base and the plan's receiver (a
+  /// skill without one: no suggestion).
   SkillResult clear_the_way(SkillResult failed, const sim::SkillPlan& plan,
                             const std::vector<std::string>& in_the_way);
   void step_world(Monitor& monitor, const sim::SkillPlan& plan, sim::SegmentCheck check);

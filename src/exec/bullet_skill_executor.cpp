@@ -439,6 +439,23 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
   const std::optional<sim::SkillPlan> plan =
       sim::plan_skill(action, context, world_, robot_, T_world_command_, why, options_.skills);
   if (!plan) return {false, why};
+  // A pour with no checked path, something movable in the way of all of
+  // them: it is moved first (once per object and trial) rather than brushed
+  // past by an unchecked path (Bloody Mary seed 7: the ice pour swept the
+  // vodka bottle 18 cm and a knife into the next cell). The held source is
+  // an upright container, set down and taken again as it stood.
+  if (plan->unchecked && !plan->blocked_by.empty() &&
+      (plan->skill == sim::Skill::Pour || plan->skill == sim::Skill::Sprinkle)) {
+    std::vector<std::string> not_asked;
+    for (const std::string& name : plan->blocked_by)
+      if (!asked_to_move_.count(name)) not_asked.push_back(name);
+    SkillResult blocked = clear_the_way(
+        {false, "no collision-free path: " + plan->blocked_by.front() + " stands in the way"}, *plan, not_asked);
+    if (!blocked.blocked_by.empty()) {
+      asked_to_move_.insert(blocked.blocked_by);
+      return blocked;
+    }
+  }
   // Tracked with the posture the path was checked with.
   {
     IkOptions o = ik_.options();

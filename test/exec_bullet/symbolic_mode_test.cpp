@@ -148,6 +148,16 @@ TEST(BulletMode, BloodyMarySeed11MovesTheVodkaBottleOutOfTheInsertsWay) {
   EXPECT_NE(plans.find("(pick-from-cell bottle_vodka"), std::string::npos) << plans;
 }
 
+// Bloody Mary seed 7: no checked path of the ice pour clears the vodka
+// bottle (link 6 on it in all of them). Brushed past by the unchecked
+// fallback, the bottle moved 18 cm and a knife 11 cm into the next cell,
+// where the Worcestershire cup could not be set down later. The executor
+// asks for the bottle to be moved before it pours (the cup set down, the
+// bottle carried off the line to the glass, the cup taken again).
+TEST(BulletMode, BloodyMarySeed7MovesTheVodkaBottleBeforeTheIcePour) {
+  expect_the_trial_succeeds(bullet_bloody_mary_trial(7, "bullet_bloody_mary_seed_7"));
+}
+
 // Bloody Mary seed 15: swung straight back from the tilt to where it began,
 // the salt shaker caught the glass's rim and tipped the glass 23 deg onto its
 // neighbour; the celery could not be inserted later. The untilt ends 3 cm

@@ -168,6 +168,7 @@ class BulletSkillExecutor : public SkillExecutor, public Perceiver {
   double simulated_s_ = 0.0;
   std::int64_t steps_ = 0;
   std::string action_text_;
+  std::set<std::string> asked_to_move_;  // objects a pour asked to move before it ran
 };
 
 }  // namespace foon

@@ -22,9 +22,11 @@
 // planned again (the macro plan stands), at most options.max_micro_repairs
 // times per macro step. A skill that failed with an object in its way
 // (SkillResult::blocked_by, clear_to) adds the goal (on clear_to blocked_by)
-// to the step's micro problems from then on, once per object and step: the
-// re-plan moves the object aside (the hand putting down what it holds
-// first) and tries the skill again. When the micro problem has no plan, the step's own
+// to the step's micro problems from then on, once per object and step: a
+// plan of its own first moves the object aside (what the hand holds set
+// down on the table, the skill's effects kept false), then the step is
+// planned again and the skill tried again (that attempt is made even at the
+// bound). When the micro problem has no plan, the step's own
 // macro preconditions are grounded (as the goal is) and checked against
 // perception; the macro level is then planned again from the current symbolic
 // state: the macro init progressed by the steps done, minus the grounded

@@ -362,7 +362,7 @@ HierarchicalResult HierarchicalPlanner::run(const MacroTranslation& macro, Perce
       }
       if (divergence) continue;
       if (clearing_phase) {
-        // Moved: the step's own plan next (the cap of repairs counts it as none).
+        // Moved: the step's own plan next (made even at the repair bound).
         to_clear.clear();
         not_yet.clear();
         just_cleared = true;

@@ -1543,15 +1543,17 @@ std::optional<SkillPlan> plan_skill(const pddl::PlanStep& action, const SkillCon
     return std::nullopt;
   }
   std::map<std::string, int> blockers;  // what the rejected candidates would touch
+  const auto geometry = [&](const SkillPlanOptions& o) {
+    return Geometry{world, robot, o, robot.T_world_base().translation(), world.scene().table.height_m, &blockers};
+  };
   const auto plan_with = [&](const SkillPlanOptions& o) {
-    const Geometry g{world, robot, o, robot.T_world_base().translation(), world.scene().table.height_m, &blockers};
+    const Geometry g = geometry(o);
     std::optional<SkillPlan> plan = plan_with_geometry(*skill, action, context, g, T_world_tcp_now, why);
     if (plan) plan->skill = *skill;
     return plan;
   };
   std::optional<SkillPlan> plan = plan_with(options);
-  const Geometry g{world, robot, options, robot.T_world_base().translation(), world.scene().table.height_m,
-                   &blockers};
+  const Geometry g = geometry(options);
   if (plan && arm_follows(g, T_world_tcp_now, *plan)) return plan;
   if (!options.check_collisions) return plan;
   // A path that would touch something is planned again with more clearance
@@ -1579,8 +1581,7 @@ std::optional<SkillPlan> plan_skill(const pddl::PlanStep& action, const SkillCon
       SkillPlanOptions swung = options;
       swung.posture = standard;
       swung.posture[2] = a3_rad;
-      const Geometry g_swung{world, robot, swung, robot.T_world_base().translation(), world.scene().table.height_m,
-                             &blockers};
+      const Geometry g_swung = geometry(swung);
       std::optional<SkillPlan> candidate = plan_with(swung);
       if (candidate && arm_follows(g_swung, T_world_tcp_now, *candidate)) {
         candidate->posture = swung.posture;
@@ -1593,9 +1594,7 @@ std::optional<SkillPlan> plan_skill(const pddl::PlanStep& action, const SkillCon
   // it may brush something, beats one it cannot.
   SkillPlanOptions unchecked = options;
   unchecked.check_collisions = false;
-  const Geometry g_unchecked{world, robot, unchecked, robot.T_world_base().translation(),
-                             world.scene().table.height_m};
-  std::map<std::string, int> checked_blockers = blockers;
+  const Geometry g_unchecked = geometry(unchecked);  // counts nothing: it checks no collisions
   std::optional<SkillPlan> candidate = plan_with(unchecked);
   std::optional<SkillPlan> chosen = plan;
   if (candidate && (!plan || arm_follows(g_unchecked, T_world_tcp_now, *candidate))) chosen = candidate;
@@ -1604,7 +1603,7 @@ std::optional<SkillPlan> plan_skill(const pddl::PlanStep& action, const SkillCon
     // What stood in the way of the checked candidates, most often first, other
     // than what the skill handles.
     std::vector<std::pair<int, std::string>> ranked;
-    for (const auto& [name, count] : checked_blockers)
+    for (const auto& [name, count] : blockers)
       if (name != chosen->target && name != chosen->source && name != chosen->receiver &&
           name != chosen->pass_through && !(world.held_object() && *world.held_object() == name))
         ranked.emplace_back(-count, name);

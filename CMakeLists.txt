@@ -103,6 +103,10 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/apps/foon_exec/main.cpp AND FOON_HAVE_BULLET_TAR
   pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # the report's snapshots and video frames
   add_library(foon_exec_app STATIC ${FOON_EXEC_APP_SOURCES})
   target_include_directories(foon_exec_app PUBLIC ${PROJECT_SOURCE_DIR}/apps/foon_exec)
+  # The last place data_root.cpp looks: the source tree, for build folders
+  # outside it (colcon); an installed tree finds <prefix>/share/foon first.
+  set_source_files_properties(apps/foon_exec/data_root.cpp PROPERTIES
+    COMPILE_DEFINITIONS "FOON_BUILD_TREE_DATA_ROOT=\"${PROJECT_SOURCE_DIR}\"")
   target_link_libraries(foon_exec_app PUBLIC foon::foon foon::bullet CLI11::CLI11
                         nlohmann_json::nlohmann_json PkgConfig::CAIRO PRIVATE foon_warnings)
   add_executable(foon_exec apps/foon_exec/main.cpp)

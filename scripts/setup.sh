@@ -5,7 +5,10 @@
 #      folder third_party/fast-downward/venv (skipped when present),
 #   3. configures and builds into build/ (incremental on a second run).
 # Environment: FOON_BUILD_DIR (default build), FOON_BUILD_TYPE (RelWithDebInfo),
-# FOON_WARNINGS_AS_ERRORS (OFF; CI sets ON), FOON_JOBS (nproc).
+# FOON_WARNINGS_AS_ERRORS (OFF; CI sets ON), FOON_JOBS (nproc),
+# FOON_CCACHE (ON: compile through ccache when it is installed; the cache lives
+# outside the clone, in CCACHE_DIR or ~/.cache/ccache, so it survives between
+# clones on one machine).
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -15,7 +18,7 @@ werror="${FOON_WARNINGS_AS_ERRORS:-OFF}"
 jobs="${FOON_JOBS:-$(nproc)}"
 
 packages=(
-  build-essential cmake ninja-build pkg-config git
+  build-essential cmake ninja-build pkg-config git ccache
   libeigen3-dev libbullet-dev liburdfdom-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev libcairo2-dev
   python3 python3-venv python3-pip graphviz
@@ -51,8 +54,15 @@ if [[ ! -f "$fd_stamp" ]]; then
   touch "$fd_stamp"
 fi
 
+launcher=()
+if [[ "${FOON_CCACHE:-ON}" == "ON" ]] && command -v ccache >/dev/null; then
+  # Hits across clones in different folders: paths relative to the clone.
+  export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$(dirname "$root")}"
+  export CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-1}"
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
 generator=()
 [[ -f "$build_dir/CMakeCache.txt" ]] || generator=(-G Ninja)
-cmake -S "$root" -B "$build_dir" "${generator[@]}" \
+cmake -S "$root" -B "$build_dir" "${generator[@]}" "${launcher[@]}" \
   -DCMAKE_BUILD_TYPE="$build_type" -DFOON_WARNINGS_AS_ERRORS="$werror" >/dev/null
 cmake --build "$build_dir" -j "$jobs"

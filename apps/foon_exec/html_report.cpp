@@ -15,6 +15,7 @@
 #include "foon/error.hpp"
 #include "foon/graph/foon_reader.hpp"
 #include "foon/pddl/writer.hpp"
+#include "data_root.hpp"
 #include "report_svg.hpp"
 #include "run_output.hpp"
 #include "scene_snapshot.hpp"
@@ -83,26 +84,18 @@ double rounded(double value, double unit) { return std::round(value / unit) * un
 
 // ---- inputs ---------------------------------------------------------------
 
-/// data/recipes/<recipe>.txt under FOON_DATA_ROOT or an ancestor of the
-/// executable, the working directory or the run's directory.
+/// data/recipes/<recipe>.txt under the data root (data_root.hpp), else under
+/// an ancestor of the run's directory.
 std::optional<fs::path> find_recipe_file(const std::string& recipe, const fs::path& out_dir) {
   const fs::path relative = fs::path("data") / "recipes" / (recipe + ".txt");
   std::error_code ec;
-  if (const char* root = std::getenv("FOON_DATA_ROOT");
-      root && *root && fs::is_regular_file(fs::path(root) / relative, ec))
-    return fs::path(root) / relative;
-  std::vector<fs::path> starts;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) starts.push_back(exe.parent_path());
-  starts.push_back(fs::current_path(ec));
-  starts.push_back(fs::absolute(out_dir, ec));
-  for (fs::path dir : starts) {
-    for (; !dir.empty(); dir = dir.parent_path()) {
-      if (fs::is_regular_file(dir / relative, ec)) return dir / relative;
-      if (fs::is_regular_file(dir / "share" / "foon" / relative, ec))
-        return dir / "share" / "foon" / relative;
-      if (dir == dir.parent_path()) break;
-    }
+  const fs::path root = find_data_root_or_empty();
+  if (!root.empty() && fs::is_regular_file(root / relative, ec)) return root / relative;
+  for (fs::path dir = fs::absolute(out_dir, ec); !dir.empty(); dir = dir.parent_path()) {
+    if (fs::is_regular_file(dir / relative, ec)) return dir / relative;
+    if (fs::is_regular_file(dir / "share" / "foon" / relative, ec))
+      return dir / "share" / "foon" / relative;
+    if (dir == dir.parent_path()) break;
   }
   return std::nullopt;
 }

@@ -15,6 +15,7 @@
 #include "foon/pddl/writer.hpp"
 #include "foon/sim/scene_loader.hpp"
 #include "foon/sim/symbolic_trial.hpp"
+#include "data_root.hpp"
 #include "progress.hpp"
 #include "report.hpp"
 #include "trial_recorder.hpp"
@@ -23,36 +24,6 @@
 namespace foon_exec {
 namespace fs = std::filesystem;
 namespace {
-
-bool is_data_root(const fs::path& dir) {
-  std::error_code ec;
-  return fs::is_directory(dir / "data" / "recipes", ec) &&
-         fs::exists(dir / "pddl" / "micro_domain.pddl", ec);
-}
-
-fs::path find_data_root(const std::string& given) {
-  if (!given.empty()) {
-    if (!is_data_root(given))
-      throw foon::IoError("--data-root " + given +
-                          " has no data/recipes and pddl/micro_domain.pddl");
-    return given;
-  }
-  if (const char* env = std::getenv("FOON_DATA_ROOT"); env && is_data_root(env)) return env;
-  std::vector<fs::path> starts;
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) starts.push_back(exe.parent_path());
-  starts.push_back(fs::current_path());
-  for (fs::path dir : starts) {
-    for (; !dir.empty(); dir = dir.parent_path()) {
-      if (is_data_root(dir)) return dir;
-      if (is_data_root(dir / "share" / "foon")) return dir / "share" / "foon";
-      if (dir == dir.parent_path()) break;
-    }
-  }
-  throw foon::IoError(
-      "cannot find the data root (data/recipes, pddl/micro_domain.pddl); set FOON_DATA_ROOT");
-}
 
 /// A run that cannot go on, with its exit code.
 struct RunFailure {

@@ -17,15 +17,31 @@ function(foon_add_layer_tests layer)
   target_link_libraries(${_target} PRIVATE ${_libs} GTest::gtest GTest::gtest_main
                         nlohmann_json::nlohmann_json foon_warnings)
   target_include_directories(${_target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
-  target_compile_definitions(${_target} PRIVATE
-    FOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    FOON_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-    FOON_TEST_LAYER_DIR="${CMAKE_CURRENT_SOURCE_DIR}/${layer}"
-    FOON_CLI_PATH="$<TARGET_FILE:foon_cli>")
+  # The paths a test uses live in one generated source per executable
+  # (support/test_paths.hpp), not in compile definitions: the test sources'
+  # compile commands then hold no absolute path, and ccache serves them to
+  # every clone.
+  set(_cli_path "$<TARGET_FILE:foon_cli>")
+  set(_exec_path "")
   add_dependencies(${_target} foon_cli)
   if(TARGET foon_exec)
     add_dependencies(${_target} foon_exec)
-    target_compile_definitions(${_target} PRIVATE FOON_EXEC_PATH="$<TARGET_FILE:foon_exec>")
+    set(_exec_path "$<TARGET_FILE:foon_exec>")
+  endif()
+  configure_file(${CMAKE_CURRENT_SOURCE_DIR}/support/test_paths.cpp.in
+                 ${CMAKE_CURRENT_BINARY_DIR}/${_target}_paths.cpp.in @ONLY)
+  file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${_target}_paths.cpp
+       INPUT ${CMAKE_CURRENT_BINARY_DIR}/${_target}_paths.cpp.in)
+  target_sources(${_target} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/${_target}_paths.cpp)
+  target_compile_options(${_target} PRIVATE -include support/test_paths.hpp)
+  target_compile_definitions(${_target} PRIVATE
+    "FOON_SOURCE_DIR=(::foon::test_paths::source_dir())"
+    "FOON_TEST_DATA_DIR=(::foon::test_paths::test_data_dir())"
+    "FOON_TEST_LAYER_DIR=(::foon::test_paths::test_layer_dir())"
+    "FOON_CLI_PATH=(::foon::test_paths::cli_path())")
+  if(TARGET foon_exec)
+    target_compile_definitions(${_target} PRIVATE
+      "FOON_EXEC_PATH=(::foon::test_paths::exec_path())")
   endif()
   gtest_discover_tests(${_target} DISCOVERY_TIMEOUT 60
                        PROPERTIES ENVIRONMENT "FOON_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp")

@@ -5,8 +5,15 @@ project(foon VERSION 0.1.0 LANGUAGES CXX
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-option(FOON_BUILD_TESTS "Build the test suite" ON)
-option(FOON_BUILD_BENCHMARKS "Build the benchmarks in bench/" ON)
+# The test suite follows CMake's BUILD_TESTING (include(CTest), ON by default);
+# FOON_BUILD_TESTS, the option's earlier name, still sets it when given.
+if(DEFINED FOON_BUILD_TESTS)
+  set(BUILD_TESTING ${FOON_BUILD_TESTS} CACHE BOOL "Build the testing tree." FORCE)
+endif()
+option(FOON_BUILD_BENCHMARKS "Build the benchmarks in bench/ (scripts/bench.sh turns it on)" OFF)
+# Static libraries by default; -DBUILD_SHARED_LIBS=ON builds libfoon.so and
+# libfoon_bullet.so (installed executables find them through a relative RPATH).
+option(BUILD_SHARED_LIBS "Build libfoon and libfoon_bullet as shared libraries" OFF)
 option(FOON_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (CI)" OFF)
 option(FOON_INSTALL_FAST_DOWNWARD "Copy the project's Fast Downward set-up into the install prefix" OFF)
 # FOON_SANITIZE=address,undefined: sanitizers on every target (preset `asan`)
@@ -21,6 +28,9 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+# Installed executables find the installed shared libraries wherever the
+# prefix is moved.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 # ---- dependencies (Debian packages) -----------------------------------------
 find_package(Threads REQUIRED)
@@ -142,8 +152,8 @@ if(FOON_INSTALL_FAST_DOWNWARD AND EXISTS "${PROJECT_SOURCE_DIR}/third_party/fast
 endif()
 
 # ---- tests and benchmarks ------------------------------------------------
-if(FOON_BUILD_TESTS)
-  include(CTest)  # enable_testing() plus the DartConfiguration colcon test expects
+include(CTest)  # BUILD_TESTING, enable_testing() and the DartConfiguration colcon test expects
+if(BUILD_TESTING)
   add_subdirectory(test)
 endif()
 if(FOON_BUILD_BENCHMARKS)

@@ -55,7 +55,7 @@ endif()
 set(_foon_fuzz_lib_flags -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
     -fno-omit-frame-pointer -g -O1)
 set(_foon_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-if(BUILD_TESTING OR FOON_BUILD_TESTS)
+if(BUILD_TESTING)
   enable_testing()
   set(_foon_fuzz_tests ON)
 endif()

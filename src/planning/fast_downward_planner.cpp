@@ -35,6 +35,7 @@
 #include <cstring>
 #include <string_view>
 #include <system_error>
+#include <vector>
 
 #include "foon/error.hpp"
 #include "foon/pddl/parser.hpp"
@@ -189,7 +190,32 @@ FastDownwardPlanner::FastDownwardPlanner(FastDownwardOptions options) : options_
   }
 }
 
-fs::path FastDownwardPlanner::built_in_driver() { return fs::path(FOON_BUILT_IN_FAST_DOWNWARD_DRIVER); }
+fs::path FastDownwardPlanner::installed_driver() {
+  // <prefix>/bin/<program> -> <prefix>/<libdir>/foon/fast-downward/venv/lib/python3.*/
+  // site-packages/up_fast_downward/downward/fast-downward.py
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec || exe.parent_path().empty()) return {};
+  const fs::path lib = exe.parent_path().parent_path() / FOON_INSTALL_LIBDIR / "foon" /
+                       "fast-downward" / "venv" / "lib";
+  if (!fs::is_directory(lib, ec)) return {};
+  std::vector<fs::path> found;
+  for (const fs::directory_entry& entry : fs::directory_iterator(lib, ec)) {
+    const fs::path driver = entry.path() / "site-packages" / "up_fast_downward" / "downward" /
+                            "fast-downward.py";
+    if (entry.path().filename().string().rfind("python3", 0) == 0 &&
+        fs::is_regular_file(driver, ec))
+      found.push_back(driver);
+  }
+  if (found.empty()) return {};
+  return *std::min_element(found.begin(), found.end());
+}
+
+fs::path FastDownwardPlanner::built_in_driver() {
+  fs::path installed = installed_driver();
+  if (!installed.empty()) return installed;
+  return fs::path(FOON_BUILT_IN_FAST_DOWNWARD_DRIVER);
+}
 
 fs::path FastDownwardPlanner::resolved_driver() const {
   if (!options_.driver.empty()) return options_.driver;

@@ -28,4 +28,20 @@ message(STATUS "${out}${err}")
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "consumer failed (${rc})")
 endif()
+
+# The installed tree is relocatable: moved to another prefix, its foon_exec
+# finds its recipes, scenes and micro domain in <prefix>/share/foon from its
+# own location, with no FOON_DATA_ROOT and the working directory outside both.
+if(EXISTS "${prefix}/bin/foon_exec")
+  set(moved "${WORK_DIR}/moved-prefix")
+  file(RENAME "${prefix}" "${moved}")
+  file(MAKE_DIRECTORY "${WORK_DIR}/elsewhere")
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=FOON_DATA_ROOT
+                          "${moved}/bin/foon_exec" --recipe greek_salad --symbolic --quiet
+                  WORKING_DIRECTORY "${WORK_DIR}/elsewhere"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "installed foon_exec, prefix moved, failed (${rc}):\n${out}\n${err}")
+  endif()
+endif()
 file(REMOVE_RECURSE "${WORK_DIR}")

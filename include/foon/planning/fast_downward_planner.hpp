@@ -108,8 +108,15 @@ class FastDownwardPlanner : public Planner {
   /// possibly not existing.
   std::filesystem::path resolved_search_binary() const;
 
-  /// The location baked in at build time ("" when none was configured).
+  /// The default driver: installed_driver() when there is one, else the
+  /// location baked in at build time ("" when none was configured).
   static std::filesystem::path built_in_driver();
+
+  /// The copy that `cmake --install` puts beside the program with
+  /// -DFOON_INSTALL_FAST_DOWNWARD=ON: <prefix>/<libdir>/foon/fast-downward/venv/...
+  /// /fast-downward.py, where <prefix> is the parent of the running
+  /// executable's folder (so a moved install keeps finding it); "" when absent.
+  static std::filesystem::path installed_driver();
 
   /// The search binary that belongs to a driver: <driver dir>/builds/release/bin/downward.
   static std::filesystem::path search_binary_for_driver(const std::filesystem::path& driver);

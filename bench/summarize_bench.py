@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Prints the figures of a scripts/bench.sh run, one labelled line each.
 
-    bench/summarize_bench.py RESULT...
+    bench/summarize_bench.py [--json OUT --machine TEXT --commit SHA] RESULT...
 
 Each RESULT is a file scripts/bench.sh wrote: a Google Benchmark JSON file
 (NAME.json, from --benchmark_out) or the aggregated CSV of
@@ -9,14 +9,42 @@ foon_hierarchical_vs_classical_bench (hierarchical_vs_classical_RECIPE.csv,
 told by its .csv extension). Figures are printed in the order of the files.
 Times are printed in the unit the benchmark reports; "wall" is Google
 Benchmark's real_time, "CPU" its cpu_time. A benchmark that reported an
-error is printed with its message. Exit: 0 printed, 2 no file given or a
-file that cannot be read or is not valid JSON / CSV (named, with the cause).
+error is printed with its message. With --json OUT, every figure is also
+written to OUT as a JSON list of objects {"name", "value", "unit", "machine",
+"commit"} (one per timing and per counter; scripts/bench-compare.sh compares
+two such files). Exit: 0 printed, 2 no file given or a file that cannot be
+read or is not valid JSON / CSV (named, with the cause).
 """
+import argparse
 import csv
 import json
+import os
 import re
 import sys
 from pathlib import Path
+
+# Every figure seen, as (name, value, unit), for --json.
+FIGURES = []
+
+# Google Benchmark's own keys of an entry; the others are user counters.
+STANDARD_KEYS = {
+    "name", "family_index", "per_family_instance_index", "run_name", "run_type", "repetitions",
+    "repetition_index", "threads", "iterations", "real_time", "cpu_time", "time_unit",
+    "aggregate_name", "aggregate_unit", "label", "error_occurred", "error_message",
+}
+
+
+def collect_entry(entry):
+    name = entry.get("name", "?")
+    if entry.get("error_occurred"):
+        return
+    unit = entry.get("time_unit", "")
+    for key, which in (("real_time", "wall"), ("cpu_time", "cpu")):
+        if isinstance(entry.get(key), (int, float)):
+            FIGURES.append((f"{name}/{which}", float(entry[key]), unit))
+    for key, value in entry.items():
+        if key not in STANDARD_KEYS and isinstance(value, (int, float)) and not isinstance(value, bool):
+            FIGURES.append((f"{name}/{key}", float(value), ""))
 
 # (pattern of the benchmark name, label, how to print it). Printers take the
 # benchmark's JSON entry and return the figure text.
@@ -107,6 +135,7 @@ def print_google_benchmark(path):
         name = entry.get("name", "?")
         if entry.get("run_type") == "aggregate" and entry.get("aggregate_name") != "median":
             continue
+        collect_entry(entry)
         for pattern, label, show in LABELS:
             match = re.match(pattern, name)
             if not match:
@@ -139,6 +168,11 @@ def print_planning_curve(path):
         foon = cells.get((largest, "foon", heuristic))
         if foon:
             mean = foon["mean_time_s"] or "-"
+            if foon["mean_time_s"]:
+                FIGURES.append((f"planning_curve/{recipe}/foon/{heuristic}/n:{largest}/mean_time",
+                                float(foon["mean_time_s"]), "s"))
+            FIGURES.append((f"planning_curve/{recipe}/foon/{heuristic}/n:{largest}/solved_fraction",
+                            float(foon["solved_fraction"]), ""))
             print(f"FOON-based planning, {recipe}, whole recipe (n = {largest}), {heuristic}: "
                   f"{mean} s mean, {float(foon['solved_fraction']):.0%} of scenes solved")
         solved_by_all = [n for (n, m, h), r in cells.items()
@@ -152,14 +186,31 @@ def print_planning_curve(path):
 
 
 def main():
-    if len(sys.argv) < 2:
-        fail("usage: summarize_bench.py RESULT... (Google Benchmark .json, planning-time .csv)")
-    for name in sys.argv[1:]:
+    parser = argparse.ArgumentParser(description="Prints the figures of a scripts/bench.sh run.")
+    parser.add_argument("--json", help="also write every figure to this JSON file")
+    parser.add_argument("--machine", default="", help="machine description stored with each figure")
+    parser.add_argument("--commit", default="", help="commit stored with each figure")
+    parser.add_argument("results", nargs="*")
+    args = parser.parse_args()
+    if not args.results:
+        fail("usage: summarize_bench.py [--json OUT] RESULT... (Google Benchmark .json, planning-time .csv)")
+    for name in args.results:
         path = Path(name)
         if path.suffix == ".csv":
             print_planning_curve(path)
         else:
             print_google_benchmark(path)
+    if args.json:
+        figures = [{"name": n, "value": v, "unit": u, "machine": args.machine, "commit": args.commit}
+                   for n, v, u in FIGURES]
+        tmp = args.json + ".tmp"
+        try:
+            with open(tmp, "w") as out:
+                json.dump(figures, out, indent=1)
+                out.write("\n")
+            os.replace(tmp, args.json)
+        except OSError as error:
+            fail(f"{args.json}: cannot write: {error}")
 
 
 if __name__ == "__main__":

@@ -11,7 +11,9 @@
 #   --out DIR        where the raw results go (default: BUILD_DIR/bench-results):
 #                    NAME.json (Google Benchmark JSON), NAME.log (console output),
 #                    hierarchical_vs_classical_RECIPE.csv and .log,
-#                    planning_time_RECIPE.svg, summary.txt (these files are replaced)
+#                    planning_time_RECIPE.svg, summary.txt, and figures.json (every
+#                    figure as {name, value, unit, machine, commit}, for
+#                    scripts/bench-compare.sh) (these files are replaced)
 #
 # Environment: FOON_DATASET_DIR (the public FOON dataset for the load + merge
 # figures; default ../shared/foon-dataset next to the repository when present),
@@ -86,7 +88,7 @@ cmake --build "$build_dir" -j "${FOON_JOBS:-$(nproc)}" --target "${targets[@]}"
 # ---- run ---------------------------------------------------------------------
 mkdir -p "$out_dir"
 # Only the files this script writes are replaced.
-rm -f "$out_dir/summary.txt"
+rm -f "$out_dir/summary.txt" "$out_dir/figures.json"
 for name in "${names[@]}"; do
   rm -f "$out_dir/$name.json" "$out_dir/$name.log"
   for recipe in bloody_mary greek_salad; do
@@ -133,7 +135,11 @@ done
 echo "# load average after the run: $(cut -d' ' -f1-3 /proc/loadavg)" >>"$out_dir/summary.txt"
 
 echo
-((${#results[@]})) && python3 "$root/bench/summarize_bench.py" "${results[@]}" | tee -a "$out_dir/summary.txt"
+machine="$(hostname), $(nproc) CPUs $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//'), $(awk '/MemTotal/ {printf "%.0f GiB", $2 / 1048576}' /proc/meminfo)"
+commit="$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)"
+git -C "$root" diff --quiet HEAD 2>/dev/null || commit="$commit+changes"
+((${#results[@]})) && python3 "$root/bench/summarize_bench.py" --json "$out_dir/figures.json" \
+  --machine "$machine" --commit "$commit" "${results[@]}" | tee -a "$out_dir/summary.txt"
 echo "bench.sh: raw results and logs in $out_dir"
 if ((${#failed[@]})); then
   echo "bench.sh: failed: ${failed[*]} (see their .log files)" >&2

@@ -101,8 +101,26 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/apps/foon_exec/main.cpp AND FOON_HAVE_BULLET_TAR
   file(GLOB FOON_EXEC_APP_SOURCES CONFIGURE_DEPENDS apps/foon_exec/*.cpp)
   list(FILTER FOON_EXEC_APP_SOURCES EXCLUDE REGEX "/main\\.cpp$")
   pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # the report's snapshots and video frames
-  add_library(foon_exec_app STATIC ${FOON_EXEC_APP_SOURCES})
-  target_include_directories(foon_exec_app PUBLIC ${PROJECT_SOURCE_DIR}/apps/foon_exec)
+  # The report page's HTML, CSS and JavaScript (apps/foon_exec/report/), kept as
+  # files to edit and lint, become string-literal headers at build time.
+  set(FOON_REPORT_EMBEDDED)
+  foreach(part "report.html.in;kReportHtml;report_html.hpp" "report.css;kReportCss;report_css.hpp"
+               "report.js;kReportJs;report_js.hpp")
+    list(GET part 0 part_file)
+    list(GET part 1 part_name)
+    list(GET part 2 part_header)
+    set(part_input ${PROJECT_SOURCE_DIR}/apps/foon_exec/report/${part_file})
+    set(part_output ${PROJECT_BINARY_DIR}/generated/foon_exec/${part_header})
+    add_custom_command(OUTPUT ${part_output}
+      COMMAND ${CMAKE_COMMAND} -DINPUT=${part_input} -DOUTPUT=${part_output} -DNAME=${part_name}
+              -P ${PROJECT_SOURCE_DIR}/apps/foon_exec/report/embed_text.cmake
+      DEPENDS ${part_input} ${PROJECT_SOURCE_DIR}/apps/foon_exec/report/embed_text.cmake
+      COMMENT "Embedding apps/foon_exec/report/${part_file}" VERBATIM)
+    list(APPEND FOON_REPORT_EMBEDDED ${part_output})
+  endforeach()
+  add_library(foon_exec_app STATIC ${FOON_EXEC_APP_SOURCES} ${FOON_REPORT_EMBEDDED})
+  target_include_directories(foon_exec_app PUBLIC ${PROJECT_SOURCE_DIR}/apps/foon_exec
+                             PRIVATE ${PROJECT_BINARY_DIR}/generated/foon_exec)
   # The last place data_root.cpp looks: the source tree, for build folders
   # outside it (colcon); an installed tree finds <prefix>/share/foon first.
   set_source_files_properties(apps/foon_exec/data_root.cpp PROPERTIES

@@ -18,6 +18,10 @@
 #include "data_root.hpp"
 #include "report_svg.hpp"
 #include "run_output.hpp"
+#include "report_css.hpp"
+#include "report_html.hpp"
+#include "report_js.hpp"
+#include "run_video.hpp"
 #include "scene_snapshot.hpp"
 
 namespace foon_exec {
@@ -28,6 +32,9 @@ namespace {
 
 constexpr std::size_t kMaxSnapshotTrials = 3;
 constexpr std::size_t kReplayPoseBudget = 60000;  // body poses over all replays
+// Moved farther over a step, an object no micro action of it names was knocked
+// (BulletExecutionCounts::knocked uses the same distance per action).
+constexpr double kKnockedDistance_m = 0.02;
 
 std::string html(const std::string& text) { return escape_xml(text); }
 
@@ -163,11 +170,18 @@ std::string success_table(const json& results) {
     out << ", wall " << fixed(s["wall_s_mean"], 2) << " s";
   if (member_or_null(s, "demonstrations_mean").is_number())
     out << ", " << fixed(s["demonstrations_mean"], 1) << " demonstrations";
-  out << " per trial</caption>\n<thead><tr><th>seed</th><th>result</th><th>macro "
+  out << " per trial";
+  if (member_or_null(s, "knocked_per_100_trials").is_number())
+    out << "; <span class=\"knocked\" id=\"knocked-summary\">knocked objects: "
+        << fixed(s["knocked_per_100_trials"], 1)
+        << " per 100 trials</span> (moved &gt; 2 cm by an action not about them)";
+  bool knocked_column = false;
+  for (const auto& t : results["trials"]) knocked_column = knocked_column || member_or_null(t, "knocked").is_number();
+  out << "</caption>\n<thead><tr><th>seed</th><th>result</th><th>macro "
          "steps</th><th>micro steps</th>"
          "<th>planning (s)</th><th>simulated (s)</th><th>wall "
-         "(s)</th><th>demonstrations</th><th>failure</th>"
-         "</tr></thead>\n<tbody>\n";
+         "(s)</th><th>demonstrations</th>"
+      << (knocked_column ? "<th>knocked</th>" : "") << "<th>failure</th></tr></thead>\n<tbody>\n";
   for (const auto& t : results["trials"]) {
     const bool ok = t["success"].get<bool>();
     out << "<tr class=\"" << (ok ? "ok" : "failed") << "\"><td><a href=\"#macro-plan-"
@@ -180,24 +194,47 @@ std::string success_table(const json& results) {
         << fixed(member_or_null(t, "sim_s"), 1) << "</td><td>"
         << fixed(member_or_null(t, "wall_s"), 2) << "</td><td>"
         << (member_or_null(t, "demonstrations").is_number() ? t["demonstrations"].dump() : "-")
-        << "</td><td>" << html(text_or(t, "failure", "")) << "</td></tr>\n";
+        << "</td>";
+    if (knocked_column)
+      out << "<td class=\"knocked\">"
+          << (member_or_null(t, "knocked").is_number() ? t["knocked"].dump() : "-") << "</td>";
+    out << "<td>" << html(text_or(t, "failure", "")) << "</td></tr>\n";
   }
   out << "</tbody></table></section>\n";
   return out.str();
 }
 
-std::string foon_graph_section(const std::string& recipe, const fs::path& out_dir) {
+/// The recipe file the run recorded: results.json's "recipe_file", else the
+/// first trial.json's (an absolute path; absent in runs written before it was).
+std::optional<fs::path> recorded_recipe_file(const json& results, const std::vector<TrialInput>& trials) {
+  if (results.contains("recipe_file") && results["recipe_file"].is_string())
+    return fs::path(results["recipe_file"].get<std::string>());
+  for (const auto& trial : trials)
+    if (trial.record && trial.record->contains("recipe_file") && (*trial.record)["recipe_file"].is_string())
+      return fs::path((*trial.record)["recipe_file"].get<std::string>());
+  return std::nullopt;
+}
+
+std::string foon_graph_section(const std::string& recipe, const std::optional<fs::path>& recorded,
+                               const fs::path& out_dir) {
   std::ostringstream out;
   out << "<section id=\"foon-graph-section\"><h2>FOON of " << html(recipe)
       << "</h2>\n<div id=\"foon-graph\" class=\"scroll\">";
-  const std::optional<fs::path> file = find_recipe_file(recipe, out_dir);
+  std::error_code ec;
+  const bool recorded_exists = recorded && fs::is_regular_file(*recorded, ec);
+  const std::optional<fs::path> file = recorded_exists ? recorded : find_recipe_file(recipe, out_dir);
   if (!file) {
-    out << "<p class=\"missing\">No recipe file data/recipes/" << html(recipe)
+    out << "<p class=\"missing\">";
+    if (recorded)
+      out << "The run's recipe file " << html(recorded->string()) << " is gone, and no ";
+    else
+      out << "No ";
+    out << "recipe file data/recipes/" << html(recipe)
         << ".txt was found (set FOON_DATA_ROOT to the folder holding data/).</p>";
   } else {
     const foon::FoonGraph graph = foon::read_foon_file(*file, foon::ReadOptions{true});
-    out << "<p class=\"note\">" << html(file->filename().string()) << ": " << graph.units().size()
-        << " functional units, " << graph.objects().size()
+    out << "<p class=\"note\" id=\"foon-graph-file\">" << html(file->string()) << ": "
+        << graph.units().size() << " functional units, " << graph.objects().size()
         << " object nodes. Green: only an input, purple: only an output, blue: both; double "
            "border: goal.</p>"
         << svg_foon_graph("foon-graph-svg", graph);
@@ -226,6 +263,47 @@ std::string atom_changes(const fs::path& dir, std::size_t step) {
   return out.str();
 }
 
+/// The objects macro step `step` knocked: trial.json's per-step "knocked"
+/// (names) when recorded, else those that moved more than kKnockedDistance_m
+/// between scene_<k>_before.json and scene_<k>_after.json although none of
+/// the step's micro actions names them; nullopt when neither is there.
+std::optional<std::vector<std::string>> step_knocked(const TrialInput& trial, const json& step) {
+  if (step.contains("knocked") && step["knocked"].is_array()) {
+    std::vector<std::string> names;
+    for (const auto& n : step["knocked"])
+      if (n.is_string()) names.push_back(n.get<std::string>());
+    return names;
+  }
+  const std::size_t k = step["index"].get<std::size_t>();
+  const fs::path before_file = scene_file(trial.dir, k, "before"), after_file = scene_file(trial.dir, k, "after");
+  std::error_code ec;
+  if (!fs::is_regular_file(before_file, ec) || !fs::is_regular_file(after_file, ec)) return std::nullopt;
+  const SnapshotScene before = parse_snapshot_scene(read_json_file(before_file), before_file.string());
+  const SnapshotScene after = parse_snapshot_scene(read_json_file(after_file), after_file.string());
+  std::set<std::string> named;
+  if (step.contains("micro_plan") && step["micro_plan"].is_array())
+    for (const auto& action : step["micro_plan"]) {
+      if (!action.is_string()) continue;
+      std::string token;
+      for (char c : action.get<std::string>() + " ") {
+        if (c == '(' || c == ')' || c == ' ' || c == '\t') {
+          if (!token.empty()) named.insert(token);
+          token.clear();
+        } else {
+          token += c;
+        }
+      }
+    }
+  std::vector<std::string> knocked;
+  for (const auto& o : before.objects) {
+    if (named.count(o.name)) continue;
+    for (const auto& p : after.objects)
+      if (p.name == o.name && (p.position_m - o.position_m).norm() > kKnockedDistance_m)
+        knocked.push_back(o.name);
+  }
+  return knocked;
+}
+
 std::string plan_section(const std::vector<TrialInput>& trials) {
   std::ostringstream out;
   out << "<section id=\"macro-plan\"><h2>Macro plan and micro plans</h2>\n";
@@ -244,6 +322,10 @@ std::string plan_section(const std::vector<TrialInput>& trials) {
     if (r.contains("mode") && r["mode"].is_string())
       out << " (" << html(r["mode"].get<std::string>()) << ")";
     out << "</p>\n";
+    if (member_or_null(trial.summary, "knocked").is_number())
+      out << "<p class=\"knocked\" id=\"knocked-" << trial.seed << "\">knocked objects: "
+          << trial.summary["knocked"].dump()
+          << " (objects an action moved by more than 2 cm though it was not about them)</p>\n";
     if (r.contains("failure") && r["failure"].is_string())
       out << "<p class=\"failure\">" << html(r["failure"].get<std::string>()) << "</p>\n";
     if (r.contains("repairs") && r["repairs"].is_array() && !r["repairs"].empty()) {
@@ -271,7 +353,8 @@ std::string plan_section(const std::vector<TrialInput>& trials) {
     }
     out << "<table class=\"steps\"><thead><tr><th>#</th><th>macro action</th><th>micro "
            "plan</th><th>planning (s)</th>"
-           "<th>simulated (s)</th><th>result</th><th>perceived changes</th></tr></thead><tbody>\n";
+           "<th>simulated (s)</th><th>result</th><th>perceived changes</th><th title=\"moved more than "
+           "2 cm though no micro action of the step names them\">knocked</th></tr></thead><tbody>\n";
     for (const auto& step : steps) {
       const std::size_t k = step["index"].get<std::size_t>();
       const bool ok = step.contains("success") && step["success"].is_boolean()
@@ -297,12 +380,20 @@ std::string plan_section(const std::vector<TrialInput>& trials) {
         out << "-";
       out << "</td><td>"
           << (ok ? "done" : "failed: " + html(text_or(step, "reason", "(no reason recorded)")))
-          << "</td><td>" << atom_changes(trial.dir, k) << "</td></tr>\n";
+          << "</td><td>" << atom_changes(trial.dir, k) << "</td><td class=\"knocked\">";
+      if (const auto knocked = step_knocked(trial, step)) {
+        if (knocked->empty()) out << "none";
+        for (std::size_t i = 0; i < knocked->size(); ++i)
+          out << (i ? ", " : "") << html((*knocked)[i]);
+      } else {
+        out << "-";
+      }
+      out << "</td></tr>\n";
     }
     for (std::size_t i = steps.size(); i < plan.size(); ++i)
       out << "<tr class=\"not-reached\"><td>" << i + 1 << "</td><td><code>"
           << html(plan[i].get<std::string>())
-          << "</code></td><td colspan=\"5\">not reached</td></tr>\n";
+          << "</code></td><td colspan=\"6\">not reached</td></tr>\n";
     out << "</tbody></table></div>\n";
   }
   out << "</section>\n";
@@ -443,8 +534,15 @@ std::string snapshot_section(const std::vector<TrialInput>& trials) {
   return out.str();
 }
 
-/// The replay data of one trial, or nullopt (with `why`) when it has none.
-std::optional<json> replay_data(const TrialInput& trial, std::string& why) {
+/// What a trial's replay is drawn from.
+struct ReplayInput {
+  const TrialInput* trial = nullptr;
+  SnapshotScene shapes;  ///< scene_1_before.json
+  PoseTrack track;       ///< poses.csv
+};
+
+/// The replay input of one trial, or nullopt (with `why`) when it has none.
+std::optional<ReplayInput> replay_input(const TrialInput& trial, std::string& why) {
   std::error_code ec;
   const fs::path poses_file = trial.dir / "poses.csv";
   const fs::path scene_path = scene_file(trial.dir, 1, "before");
@@ -456,46 +554,23 @@ std::optional<json> replay_data(const TrialInput& trial, std::string& why) {
     why = "no scene_1_before.json (the shapes of the objects)";
     return std::nullopt;
   }
-  const SnapshotScene scene = parse_snapshot_scene(read_json_file(scene_path), scene_path.string());
-  const PoseTrack track = read_poses_csv(poses_file);
-  if (track.times_s.empty()) {
+  ReplayInput input;
+  input.trial = &trial;
+  input.shapes = parse_snapshot_scene(read_json_file(scene_path), scene_path.string());
+  input.track = read_poses_csv(poses_file);
+  if (input.track.times_s.empty()) {
     why = "poses.csv has no samples";
     return std::nullopt;
   }
-  json objects = json::array();
-  std::vector<std::size_t> object_columns;
-  for (const auto& o : scene.objects) {
-    const auto column = track.body_index(o.name);
-    if (!column) continue;  // an object poses.csv does not track is left out of the replay
-    objects.push_back({{"name", o.name},
-                       {"shape", o.shape == SnapshotShape::Box        ? "box"
-                                 : o.shape == SnapshotShape::Cylinder ? "cylinder"
-                                                                      : "sphere"},
-                       {"size_m", {o.size_m.x(), o.size_m.y(), o.size_m.z()}}});
-    object_columns.push_back(*column);
-  }
-  json links = json::array();
-  std::vector<std::size_t> link_columns;
-  // Every other body is a robot link.
-  for (std::size_t b = 0; b < track.bodies.size(); ++b) {
-    if (std::find(object_columns.begin(), object_columns.end(), b) != object_columns.end())
-      continue;
-    links.push_back(track.bodies[b]);
-    link_columns.push_back(b);
-  }
-  json data{
-      {"seed", trial.seed},
-      {"table",
-       {{"size_m", {scene.table.size_m.x(), scene.table.size_m.y(), scene.table.size_m.z()}},
-        {"position_m",
-         {scene.table.position_m.x(), scene.table.position_m.y(), scene.table.position_m.z()}},
-        {"orientation_wxyz",
-         {scene.table.orientation.w(), scene.table.orientation.x(), scene.table.orientation.y(),
-          scene.table.orientation.z()}}}},
-      {"camera", snapshot_camera(scene.table, 640, 480).to_json()},
-      {"upright_min_axis_z", kUprightMinAxisZ},
-      {"objects", objects},
-      {"links", links}};
+  return input;
+}
+
+/// One trial's replay (see report.js): every `stride`-th pose sample (and the
+/// last) drawn by draw_scene, its groups of primitives stored once and each
+/// frame listing the groups it paints.
+json replay_data(const ReplayInput& input, std::size_t stride) {
+  const TrialInput& trial = *input.trial;
+  const SnapshotCamera camera = snapshot_camera(input.shapes.table, 640, 480);
   json steps = json::array();
   for (const auto& step : (*trial.record).value("steps", json::array()))
     if (member_or_null(step, "sim_s_start").is_number() &&
@@ -504,56 +579,48 @@ std::optional<json> replay_data(const TrialInput& trial, std::string& why) {
                        {"action", step["macro_action"]},
                        {"start_s", step["sim_s_start"]},
                        {"end_s", step["sim_s_end"]}});
-  data["steps"] = steps;
-  data["stride"] = 1;
-  // Every frame [t, object poses (x y z qw qx qy qz)..., link origins (x y z)...],
-  // rounded to 1 mm and 1e-3; replay_section thins them.
-  json frames = json::array();
-  for (std::size_t i = 0; i < track.times_s.size(); ++i) {
-    json frame = json::array();
-    frame.push_back(rounded(track.times_s[i], 0.001));
-    for (std::size_t c : object_columns) {
-      const BodyPose& p = track.frames[i][c];
-      for (int k = 0; k < 3; ++k) frame.push_back(rounded(p.position_m[k], 0.001));
-      frame.push_back(rounded(p.orientation.w(), 0.001));
-      frame.push_back(rounded(p.orientation.x(), 0.001));
-      frame.push_back(rounded(p.orientation.y(), 0.001));
-      frame.push_back(rounded(p.orientation.z(), 0.001));
+  const std::size_t samples = input.track.times_s.size();
+  std::vector<std::size_t> shown;
+  for (std::size_t i = 0; i < samples; i += stride) shown.push_back(i);
+  if (shown.back() != samples - 1) shown.push_back(samples - 1);
+  json groups = json::array(), frames = json::array();
+  std::map<std::string, std::size_t> group_index;
+  for (std::size_t i : shown) {
+    const SnapshotScene scene = posed_scene(input.shapes, input.track, i);
+    const SceneDrawing drawing =
+        draw_scene(scene, camera, frame_caption(trial.seed, scene.t_s, *trial.record));
+    json frame = json::array({rounded(scene.t_s, 0.001)});
+    for (const auto& group : drawing.groups) {
+      json items = group_to_json(group);
+      const auto [at, added] = group_index.emplace(items.dump(), groups.size());
+      if (added) groups.push_back(std::move(items));
+      frame.push_back(at->second);
     }
-    for (std::size_t c : link_columns)
-      for (int k = 0; k < 3; ++k) frame.push_back(rounded(track.frames[i][c].position_m[k], 0.001));
     frames.push_back(std::move(frame));
   }
-  data["frames"] = std::move(frames);
-  return data;
+  return json{{"seed", trial.seed},          {"width_px", camera.width_px},
+              {"height_px", camera.height_px}, {"stride", stride},
+              {"steps", steps},              {"groups", std::move(groups)},
+              {"frames", std::move(frames)}};
 }
 
 std::string replay_section(const std::vector<TrialInput>& trials) {
-  std::vector<json> replays;
+  std::vector<ReplayInput> inputs;
   std::vector<std::string> notes;
   for (const auto& trial : trials) {
     std::string why;
-    if (auto data = replay_data(trial, why))
-      replays.push_back(std::move(*data));
+    if (auto input = replay_input(trial, why))
+      inputs.push_back(std::move(*input));
     else if (trial.record)
       notes.push_back("Trial seed " + std::to_string(trial.seed) + ": " + why + ".");
   }
   // Thin every replay by the same stride so that all together stay within the budget.
   std::size_t poses = 0;
-  for (const auto& r : replays)
-    poses += r["frames"].size() * (r["objects"].size() + r["links"].size());
+  for (const auto& r : inputs) poses += r.track.times_s.size() * r.track.bodies.size();
   const std::size_t stride =
       std::max<std::size_t>(1, (poses + kReplayPoseBudget - 1) / kReplayPoseBudget);
-  for (auto& r : replays) {
-    if (stride > 1) {
-      json thinned = json::array();
-      const json& frames = r["frames"];
-      for (std::size_t i = 0; i < frames.size(); i += stride) thinned.push_back(frames[i]);
-      if ((frames.size() - 1) % stride != 0) thinned.push_back(frames.back());
-      r["frames"] = std::move(thinned);
-    }
-    r["stride"] = stride;
-  }
+  std::vector<json> replays;
+  for (const auto& r : inputs) replays.push_back(replay_data(r, stride));
   std::ostringstream out;
   out << "<section id=\"replay\"><h2>Replay</h2>\n";
   for (const auto& n : notes) out << "<p class=\"missing\">" << html(n) << "</p>\n";
@@ -587,228 +654,30 @@ std::string replay_section(const std::vector<TrialInput>& trials) {
   return out.str();
 }
 
-const char* const kStyle = R"CSS(
-body { font-family: sans-serif; margin: 0 auto; max-width: 1200px; padding: 0 16px 40px; color: #222; }
-h1 { font-size: 1.5em; } h2 { border-bottom: 1px solid #ccc; padding-bottom: 4px; margin-top: 2em; }
-nav a { margin-right: 1em; }
-table { border-collapse: collapse; margin: 8px 0; font-size: 0.9em; }
-th, td { border: 1px solid #ccc; padding: 3px 7px; text-align: left; vertical-align: top; }
-caption { text-align: left; padding: 4px 0; }
-tr.failed td { background: #fde8e8; } tr.not-reached td { color: #888; font-style: italic; }
-.failure { color: #a00; } .missing { color: #777; font-style: italic; } .note { color: #555; font-size: 0.9em; }
-.scroll { overflow-x: auto; }
-ol.micro, ul.atoms { margin: 2px 0; padding-left: 1.6em; } ul.atoms { list-style: none; padding-left: 0.3em; }
-li.added { color: #176317; } li.removed { color: #8c1a1a; }
-.snapshot-row { display: flex; flex-wrap: wrap; align-items: flex-start; gap: 8px; margin-bottom: 10px; }
-.snapshot-row h4 { width: 100%; margin: 6px 0 0; }
-img.snapshot { border: 1px solid #ddd; max-width: 49%; height: auto; }
-canvas#replay-canvas { border: 1px solid #ccc; }
-.replay-controls { margin: 8px 0; } #replay-slider { width: 360px; vertical-align: middle; }
-)CSS";
-
-const char* const kReplayScript = R"JS(
-(function () {
-  "use strict";
-  var root = document.documentElement;
-  var replays = JSON.parse(document.getElementById("replay-data").textContent);
-  var canvas = document.getElementById("replay-canvas");
-  if (!replays.length || !canvas) { root.setAttribute("data-replay", "none"); return; }
-  var ctx = canvas.getContext("2d");
-  var slider = document.getElementById("replay-slider");
-  var button = document.getElementById("replay-play");
-  var label = document.getElementById("replay-time");
-  var speed = document.getElementById("replay-speed");
-  var menu = document.getElementById("replay-trial");
-
-  function sub(a, b) { return [a[0] - b[0], a[1] - b[1], a[2] - b[2]]; }
-  function dot(a, b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-  function cross(a, b) { return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]; }
-  function unit(a) { var n = Math.sqrt(dot(a, a)); return [a[0] / n, a[1] / n, a[2] / n]; }
-  function rotate(q, v) {  // q = [w, x, y, z]
-    var u = [q[1], q[2], q[3]], t = cross(u, v);
-    t = [2 * t[0], 2 * t[1], 2 * t[2]];
-    var c = cross(u, t);
-    return [v[0] + q[0] * t[0] + c[0], v[1] + q[0] * t[1] + c[1], v[2] + q[0] * t[2] + c[2]];
+/// The page template with each marker <!--@NAME@--> replaced by values[NAME]
+/// (every marker must have a value and every value a marker: the template and
+/// this code change together).
+std::string fill_template(const std::string& page, const std::map<std::string, std::string>& values) {
+  static const std::string open = "<!--@", close = "@-->";
+  std::string out;
+  std::set<std::string> used;
+  std::size_t at = 0;
+  for (std::size_t start = page.find(open); start != std::string::npos; start = page.find(open, at)) {
+    const std::size_t end = page.find(close, start + open.size());
+    if (end == std::string::npos) break;
+    const std::string name = page.substr(start + open.size(), end - start - open.size());
+    const auto value = values.find(name);
+    if (value == values.end()) throw foon::Error("report.html.in: no value for the marker " + name);
+    out.append(page, at, start - at);
+    out += value->second;
+    used.insert(name);
+    at = end + close.size();
   }
-  // The pinhole camera of scene_snapshot.cpp.
-  function camera(c) {
-    var f = unit(sub(c.target_m, c.eye_m)), r = cross(f, [0, 0, 1]);
-    r = Math.sqrt(dot(r, r)) < 1e-9 ? [1, 0, 0] : unit(r);
-    var u = cross(r, f);
-    return function (p) {
-      var d = sub(p, c.eye_m), z = dot(d, f), s = Math.max(z, 1e-6);
-      return [c.width_px / 2 + c.focal_px * dot(d, r) / s, c.height_px / 2 - c.focal_px * dot(d, u) / s, z];
-    };
-  }
-  var RIM = 24;
-  function points(shape, size, pos, q) {
-    var h = [size[0] / 2, size[1] / 2, size[2] / 2], local = [], i, a;
-    if (shape === "box") {
-      for (i = 0; i < 8; i++) local.push([(i & 1 ? 1 : -1) * h[0], (i & 2 ? 1 : -1) * h[1], (i & 4 ? 1 : -1) * h[2]]);
-    } else if (shape === "cylinder") {
-      for (var rim = 0; rim < 2; rim++)
-        for (i = 0; i < RIM; i++) { a = 2 * Math.PI * i / RIM; local.push([h[0] * Math.cos(a), h[1] * Math.sin(a), rim ? h[2] : -h[2]]); }
-    } else {
-      for (var k = 0; k < 3; k++)
-        for (i = 0; i < RIM; i++) {
-          a = 2 * Math.PI * i / RIM;
-          var c = Math.cos(a), s = Math.sin(a);
-          local.push(k === 0 ? [h[0] * c, h[1] * s, 0] : k === 1 ? [h[0] * c, 0, h[2] * s] : [0, h[1] * c, h[2] * s]);
-        }
-    }
-    return local.map(function (p) { var w = rotate(q, p); return [w[0] + pos[0], w[1] + pos[1], w[2] + pos[2]]; });
-  }
-  function edges(shape) {
-    var out = [], i, a;
-    if (shape === "box") {
-      for (a = 0; a < 8; a++) [1, 2, 4].forEach(function (bit) { if (!(a & bit)) out.push({ idx: [a, a | bit], closed: false }); });
-    } else {
-      for (var rim = 0; rim < (shape === "cylinder" ? 2 : 1); rim++) {
-        var loop = [];
-        for (i = 0; i < RIM; i++) loop.push(rim * RIM + i);
-        out.push({ idx: loop, closed: true });
-      }
-    }
-    return out;
-  }
-  function hull(p) {
-    p = p.slice().sort(function (a, b) { return a[0] - b[0] || a[1] - b[1]; });
-    if (p.length < 3) return p;
-    function cr(o, a, b) { return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]); }
-    var lower = [], upper = [], i;
-    for (i = 0; i < p.length; i++) { while (lower.length >= 2 && cr(lower[lower.length - 2], lower[lower.length - 1], p[i]) <= 0) lower.pop(); lower.push(p[i]); }
-    for (i = p.length - 1; i >= 0; i--) { while (upper.length >= 2 && cr(upper[upper.length - 2], upper[upper.length - 1], p[i]) <= 0) upper.pop(); upper.push(p[i]); }
-    return lower.slice(0, -1).concat(upper.slice(0, -1));
-  }
-  function nameColour(name) {  // FNV-1a, as name_colour in scene_snapshot.cpp
-    var h = 2166136261, bytes = unescape(encodeURIComponent(name));
-    for (var i = 0; i < bytes.length; i++) h = Math.imul(h ^ bytes.charCodeAt(i), 16777619) >>> 0;
-    var hue = (h % 360) / 60, x = 1 - Math.abs((hue % 2) - 1);
-    var b = hue < 1 ? [1, x, 0] : hue < 2 ? [x, 1, 0] : hue < 3 ? [0, 1, x] : hue < 4 ? [0, x, 1] : hue < 5 ? [x, 0, 1] : [1, 0, x];
-    return [0.45 + 0.45 * b[0], 0.45 + 0.45 * b[1], 0.45 + 0.45 * b[2]];
-  }
-  function rgb(c, a) { return "rgba(" + Math.round(255 * c[0]) + "," + Math.round(255 * c[1]) + "," + Math.round(255 * c[2]) + "," + a + ")"; }
-  function path(pts, closed) {
-    ctx.beginPath();
-    pts.forEach(function (p, i) { if (i) ctx.lineTo(p[0], p[1]); else ctx.moveTo(p[0], p[1]); });
-    if (closed) ctx.closePath();
-  }
-  function drawBody(project, shape, size, pos, q, fill, name, upright, labels) {
-    var world = points(shape, size, pos, q), img = [], top = pos[2];
-    for (var i = 0; i < world.length; i++) {
-      var p = project(world[i]);
-      if (p[2] < 0.05) return;
-      img.push(p); top = Math.max(top, world[i][2]);
-    }
-    var line = upright ? [fill[0] * 0.45, fill[1] * 0.45, fill[2] * 0.45] : [0.85, 0.05, 0.05];
-    path(hull(img), true);
-    ctx.fillStyle = rgb(fill, 0.9); ctx.fill();
-    ctx.strokeStyle = rgb(line, 1); ctx.lineWidth = upright ? 1.2 : 2.5; ctx.stroke();
-    ctx.lineWidth = 0.8;
-    edges(shape).forEach(function (e) { path(e.idx.map(function (k) { return img[k]; }), e.closed); ctx.stroke(); });
-    if (labels) labels.push({ text: name, at: project([pos[0], pos[1], top]), colour: [line[0] * 0.7, line[1] * 0.7, line[2] * 0.7] });
-  }
-  function drawLabel(l) {  // after every body and the robot, as in scene_snapshot.cpp
-    ctx.font = "11px sans-serif";
-    var w = ctx.measureText(l.text).width, x = l.at[0] - w / 2, y = l.at[1] - 6;
-    ctx.fillStyle = "rgba(255,255,255,0.75)"; ctx.fillRect(x - 2, y - 11, w + 4, 14);
-    ctx.fillStyle = rgb(l.colour, 1); ctx.fillText(l.text, x, y);
-  }
-  function linkNumber(name) { var m = /^link_(\d+)$/.exec(name); return m ? parseInt(m[1], 10) : -1; }
-  function isFinger(name) { return name.indexOf("finger") >= 0 || name.indexOf("pad") >= 0; }
-
-  var current = 0, replay = null, project = null, frame = 0, playing = false, simTime = 0, last = null;
-  function select(index) {
-    replay = replays[index];
-    project = camera(replay.camera);
-    canvas.width = replay.camera.width_px; canvas.height = replay.camera.height_px;
-    slider.max = String(replay.frames.length - 1);
-    frame = 0; simTime = replay.frames[0][0];
-    draw();
-  }
-  function stepAt(t) {
-    for (var i = 0; i < replay.steps.length; i++)
-      if (t >= replay.steps[i].start_s && t <= replay.steps[i].end_s) return replay.steps[i];
-    return null;
-  }
-  function draw() {
-    var f = replay.frames[frame], t = f[0];
-    ctx.fillStyle = "#fff"; ctx.fillRect(0, 0, canvas.width, canvas.height);
-    var c = replay.table.position_m, i, k;
-    ctx.strokeStyle = "rgb(224,224,224)"; ctx.lineWidth = 1;
-    ctx.beginPath();
-    for (i = -6; i <= 6; i++) {
-      var d = 0.25 * i;
-      [[[c[0] + d, c[1] - 1.5, 0], [c[0] + d, c[1] + 1.5, 0]], [[c[0] - 1.5, c[1] + d, 0], [c[0] + 1.5, c[1] + d, 0]]].forEach(function (s) {
-        var a = project(s[0]), b = project(s[1]);
-        if (a[2] < 0.05 || b[2] < 0.05) return;
-        ctx.moveTo(a[0], a[1]); ctx.lineTo(b[0], b[1]);
-      });
-    }
-    ctx.stroke();
-    drawBody(project, "box", replay.table.size_m, replay.table.position_m, replay.table.orientation_wxyz, [0.87, 0.78, 0.62], null, true, null);
-    var bodies = [], labels = [];
-    replay.objects.forEach(function (o, n) {
-      var b = 1 + 7 * n;
-      bodies.push({ o: o, pos: [f[b], f[b + 1], f[b + 2]], q: [f[b + 3], f[b + 4], f[b + 5], f[b + 6]] });
-    });
-    bodies.sort(function (a, b) { return project(b.pos)[2] - project(a.pos)[2]; });
-    bodies.forEach(function (b) {
-      var axis = rotate(b.q, [0, 0, 1]);
-      drawBody(project, b.o.shape, b.o.size_m, b.pos, b.q, nameColour(b.o.name), b.o.name, axis[2] >= replay.upright_min_axis_z, labels);
-    });
-    var base = 1 + 7 * replay.objects.length, chain = [], hand = [], fingers = [], gripper = null;
-    replay.links.forEach(function (name, n) {
-      var p = [f[base + 3 * n], f[base + 3 * n + 1], f[base + 3 * n + 2]], num = linkNumber(name);
-      if (num >= 0) chain.push([num, p]); else if (isFinger(name)) fingers.push(p); else hand.push(p);
-      if (name === "gripper_base") gripper = p;
-    });
-    chain.sort(function (a, b) { return a[0] - b[0]; });
-    var pts = [];
-    chain.map(function (e) { return e[1]; }).concat(hand).forEach(function (p) { var q = project(p); if (q[2] >= 0.05) pts.push(q); });
-    if (pts.length) {
-      ctx.lineCap = "round"; ctx.lineJoin = "round";
-      ctx.strokeStyle = "rgb(245,140,26)"; ctx.lineWidth = 7; path(pts, false); ctx.stroke();
-      var wrist = gripper ? project(gripper) : pts[pts.length - 1];
-      ctx.strokeStyle = "rgb(64,64,64)"; ctx.lineWidth = 3;
-      fingers.forEach(function (p) { var q = project(p); if (q[2] < 0.05) return; ctx.beginPath(); ctx.moveTo(wrist[0], wrist[1]); ctx.lineTo(q[0], q[1]); ctx.stroke(); });
-      ctx.fillStyle = "rgb(64,64,64)";
-      pts.forEach(function (p) { ctx.beginPath(); ctx.arc(p[0], p[1], 3.5, 0, 2 * Math.PI); ctx.fill(); });
-    }
-    labels.forEach(drawLabel);
-    var step = stepAt(t), end = replay.frames[replay.frames.length - 1][0];
-    var caption = "seed " + replay.seed + "  t = " + t.toFixed(1) + " s" + (step ? "  step " + step.index + " " + step.action : "");
-    ctx.font = "bold 14px sans-serif"; ctx.fillStyle = "rgb(26,26,26)"; ctx.fillText(caption, 10, 22);
-    slider.value = String(frame);
-    label.textContent = "t = " + t.toFixed(1) + " s of " + end.toFixed(1) + " s" + (step ? ", step " + step.index + " " + step.action : "");
-  }
-  function tick(now) {
-    if (!playing) return;
-    if (last !== null) simTime += (now - last) / 1000 * parseFloat(speed.value);
-    last = now;
-    var frames = replay.frames;
-    while (frame + 1 < frames.length && frames[frame + 1][0] <= simTime) frame++;
-    draw();
-    if (frame + 1 >= frames.length) { playing = false; button.textContent = "play"; return; }
-    window.requestAnimationFrame(tick);
-  }
-  button.addEventListener("click", function () {
-    playing = !playing;
-    button.textContent = playing ? "pause" : "play";
-    if (playing) {
-      if (frame + 1 >= replay.frames.length) frame = 0;
-      simTime = replay.frames[frame][0]; last = null;
-      window.requestAnimationFrame(tick);
-    }
-  });
-  slider.addEventListener("input", function () {
-    frame = parseInt(slider.value, 10); simTime = replay.frames[frame][0]; last = null; draw();
-  });
-  if (menu) menu.addEventListener("change", function () { playing = false; button.textContent = "play"; select(parseInt(menu.value, 10)); });
-  select(current);
-  root.setAttribute("data-replay", "ready");
-})();
-)JS";
+  out.append(page, at, std::string::npos);
+  for (const auto& [name, value] : values)
+    if (!used.count(name)) throw foon::Error("report.html.in: no marker for " + name);
+  return out;
+}
 
 }  // namespace
 
@@ -830,32 +699,29 @@ void write_html_report(const fs::path& out_dir) {
     trials.push_back(std::move(trial));
   }
 
-  std::ostringstream page;
-  page << "<!DOCTYPE html>\n<html lang=\"en\" data-replay=\"loading\">\n<head>\n<meta "
-          "charset=\"utf-8\">\n"
-       << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-       << "<title>foon_exec: " << html(recipe) << "</title>\n<style>" << kStyle
-       << "</style>\n</head>\n<body>\n"
-       << "<header><h1>" << html(recipe) << " &mdash; "
-       << html(text_or(results["summary"], "execution", text_or(results, "mode", "")))
-       << "</h1>\n<p class=\"note\">" << results["trials"].size()
-       << (results["trials"].size() == 1 ? " trial" : " trials");
+  std::ostringstream run;
+  run << results["trials"].size() << (results["trials"].size() == 1 ? " trial" : " trials");
   if (results.contains("seed") && results["seed"].is_number())
-    page << " from seed " << results["seed"].dump();
+    run << " from seed " << results["seed"].dump();
   if (results.contains("shard") && results["shard"].is_string())
-    page << ", shard " << html(results["shard"].get<std::string>());
-  page << "; written by foon_exec from "
-       << html(fs::absolute(out_dir, ec).lexically_normal().string())
-       << ".</p>\n<nav><a href=\"#summary\">success</a><a href=\"#foon-graph-section\">FOON</a>"
-          "<a href=\"#macro-plan\">plans</a><a href=\"#planning-time-plot\">planning time</a>"
-          "<a href=\"#joint-plot\">joints</a><a href=\"#snapshots\">snapshots</a><a "
-          "href=\"#replay\">replay</a></nav>"
-          "</header>\n<main>\n";
-  page << success_table(results) << foon_graph_section(recipe, out_dir) << plan_section(trials)
-       << planning_time_section(trials) << joint_section(trials) << snapshot_section(trials)
-       << replay_section(trials);
-  page << "</main>\n<script>" << kReplayScript << "</script>\n</body>\n</html>\n";
-  foon::pddl::write_text_file_atomically(out_dir / "report.html", page.str());
+    run << ", shard " << html(results["shard"].get<std::string>());
+  run << "; written by foon_exec from "
+      << html(fs::absolute(out_dir, ec).lexically_normal().string()) << ".";
+  const std::string sections = success_table(results) +
+                               foon_graph_section(recipe, recorded_recipe_file(results, trials), out_dir) +
+                               plan_section(trials) + planning_time_section(trials) +
+                               joint_section(trials) + snapshot_section(trials) +
+                               replay_section(trials);
+  const std::string page = fill_template(
+      embedded::kReportHtml,
+      {{"TITLE", html(recipe)},
+       {"STYLE", embedded::kReportCss},
+       {"HEADING", html(recipe) + " &mdash; " +
+                       html(text_or(results["summary"], "execution", text_or(results, "mode", "")))},
+       {"RUN", run.str()},
+       {"SECTIONS", sections},
+       {"SCRIPT", embedded::kReportJs}});
+  foon::pddl::write_text_file_atomically(out_dir / "report.html", page);
 }
 
 }  // namespace foon_exec

@@ -8,6 +8,8 @@
 // Report (a JSON object):
 //   {"recipe": str, "mode": "symbolic"|"bullet", "partial": bool,
 //    "seed": int, "trials_requested": int,  (S and --trials of the run)
+//    "recipe_file": str (the recipe's FOON file, absolute; written by a run,
+//                   not by merge-results),
 //    "shard": "I/N" (only in a --shard run),
 //    "trials": [TRIAL...] (in trial order = by seed),
 //    "success_rate": number|null (null when there are no trials),

@@ -96,6 +96,13 @@ std::string step_caption(const json& trial, double t) {
 
 }  // namespace
 
+std::string frame_caption(std::uint64_t seed, double t_s, const json& trial) {
+  char time_text[48];
+  std::snprintf(time_text, sizeof time_text, "seed %llu  t = %.1f s",
+                static_cast<unsigned long long>(seed), t_s);
+  return time_text + step_caption(trial, t_s);
+}
+
 std::string find_on_path(const std::string& name) {
   const char* path = std::getenv("PATH");
   if (path == nullptr) return "";
@@ -189,28 +196,8 @@ void write_video(const fs::path& out_dir, std::uint64_t seed, const fs::path& mp
   bool delivered = true;
   try {
     for (std::size_t i = 0; i < track.times_s.size() && delivered; ++i) {
-      SnapshotScene scene = base;
-      scene.t_s = track.times_s[i];
-      for (auto& object : scene.objects) {
-        const auto column = track.body_index(object.name);
-        if (!column) continue;
-        const BodyPose& pose = track.frames[i][*column];
-        object.position_m = pose.position_m;
-        object.orientation = pose.orientation;
-        object.upright = (pose.orientation * Eigen::Vector3d::UnitZ()).z() >= kUprightMinAxisZ;
-      }
-      scene.robot_links.clear();
-      for (std::size_t b = 0; b < track.bodies.size(); ++b) {
-        const bool is_object =
-            std::any_of(base.objects.begin(), base.objects.end(),
-                        [&](const SnapshotBody& o) { return o.name == track.bodies[b]; });
-        if (!is_object)
-          scene.robot_links.push_back({track.bodies[b], track.frames[i][b].position_m});
-      }
-      char time_text[48];
-      std::snprintf(time_text, sizeof time_text, "seed %llu  t = %.1f s",
-                    static_cast<unsigned long long>(seed), scene.t_s);
-      render_snapshot_bgra(scene, camera, time_text + step_caption(trial, scene.t_s), frame);
+      const SnapshotScene scene = posed_scene(base, track, i);
+      render_snapshot_bgra(scene, camera, frame_caption(seed, scene.t_s, trial), frame);
       delivered = send_all(sockets[0], frame.data(), frame.size());
     }
   } catch (...) {

@@ -15,12 +15,17 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace foon_exec {
 
 /// The directory of PATH holding an executable `name`, or "" when there is none.
 std::string find_on_path(const std::string& name);
+
+/// A replay or video frame's caption: "seed S  t = T s" and, while a step of
+/// `trial` (its trial.json) runs, "  step K (ACTION)".
+std::string frame_caption(std::uint64_t seed, double t_s, const nlohmann::json& trial);
 
 /// Writes the video of trial `seed` of the run in `out_dir` to `mp4`.
 void write_video(const std::filesystem::path& out_dir, std::uint64_t seed,

@@ -7,7 +7,9 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <memory>
+#include <cstdio>
 #include <optional>
 
 #include "foon/error.hpp"
@@ -181,108 +183,130 @@ std::vector<Vector2d> convex_hull(std::vector<Vector2d> points) {
   return hull;
 }
 
-struct Rgb {
-  double r, g, b;
-};
+using SurfacePtr = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
+using ContextPtr = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
+
+// ---- the look of a scene -----------------------------------------------------
+
+constexpr double kNearestDepth_m = 0.05;  // points nearer the camera (or behind it) are not drawn
+constexpr DrawColour kBackground{1.0, 1.0, 1.0, 1.0};
+constexpr DrawColour kFloorLines{0.88, 0.88, 0.88, 1.0};
+constexpr DrawColour kTableColour{0.87, 0.78, 0.62, 1.0};
+constexpr DrawColour kPedestalColour{0.62, 0.63, 0.66, 1.0};
+constexpr DrawColour kNotUprightLine{0.85, 0.05, 0.05, 1.0};
+constexpr DrawColour kArmColour{0.96, 0.55, 0.10, 1.0};
+constexpr DrawColour kJointColour{0.25, 0.25, 0.25, 1.0};
+constexpr DrawColour kLabelBackground{1.0, 1.0, 1.0, 0.8};
+constexpr DrawColour kCaptionColour{0.1, 0.1, 0.1, 1.0};
+constexpr double kFloorSpacing_m = 0.25;
+constexpr int kFloorHalfLines = 6;
+constexpr double kArmWidth_px = 7.0;
+constexpr double kFingerWidth_px = 3.0;
+constexpr double kJointRadius_px = 3.5;
+constexpr double kCaptionFont_px = 14.0;
+constexpr double kCaptionX_px = 10.0, kCaptionBaseline_px = 22.0;
+constexpr double kLabelGap_px = 6.0;     // between a label and the top of its object
+constexpr double kLabelGrid_px = 4.0;    // the last resort's search grid
+constexpr double kLeaderWidth_px = 0.8;
 
 /// A pastel colour that depends only on the name (std::hash is not stable across
 /// libraries, so a small FNV-1a is used).
-Rgb name_colour(const std::string& name) {
+DrawColour name_colour(const std::string& name) {
   std::uint32_t h = 2166136261u;
   for (unsigned char c : name) h = (h ^ c) * 16777619u;
   const double hue = (h % 360) / 60.0;
   const double x = 1.0 - std::fabs(std::fmod(hue, 2.0) - 1.0);
-  Rgb base = hue < 1   ? Rgb{1, x, 0}
-             : hue < 2 ? Rgb{x, 1, 0}
-             : hue < 3 ? Rgb{0, 1, x}
-             : hue < 4 ? Rgb{0, x, 1}
-             : hue < 5 ? Rgb{x, 0, 1}
-                       : Rgb{1, 0, x};
-  return {0.45 + 0.45 * base.r, 0.45 + 0.45 * base.g, 0.45 + 0.45 * base.b};
+  const double r = hue < 1 || hue >= 5 ? 1 : hue < 2 || hue >= 4 ? x : 0;
+  const double g = hue < 1 ? x : hue < 3 ? 1 : hue < 4 ? x : 0;
+  const double b = hue < 2 ? 0 : hue < 3 ? x : hue < 5 ? 1 : x;
+  return {0.45 + 0.45 * r, 0.45 + 0.45 * g, 0.45 + 0.45 * b, 1.0};
 }
 
-using SurfacePtr = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
-using ContextPtr = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
-
-void draw_polyline(cairo_t* cr, const std::vector<Vector2d>& points, bool closed) {
-  if (points.empty()) return;
-  cairo_move_to(cr, points[0].x(), points[0].y());
-  for (std::size_t i = 1; i < points.size(); ++i) cairo_line_to(cr, points[i].x(), points[i].y());
-  if (closed) cairo_close_path(cr);
+DrawColour scaled(const DrawColour& c, double factor) {
+  return {c.r * factor, c.g * factor, c.b * factor, c.a};
 }
 
-void draw_floor(cairo_t* cr, const SnapshotScene& scene, const SnapshotCamera& camera) {
-  cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
-  cairo_set_line_width(cr, 1.0);
+DrawItem path_item(std::vector<Vector2d> points, bool closed, std::optional<DrawColour> fill,
+                   std::optional<DrawColour> stroke, double width_px) {
+  DrawItem item;
+  item.kind = DrawItem::Kind::Path;
+  item.points = std::move(points);
+  item.closed = closed;
+  item.fill = fill;
+  item.stroke = stroke;
+  item.width_px = width_px;
+  return item;
+}
+
+DrawItem text_item(const std::string& text, const Vector2d& baseline, double font_px, bool bold,
+                   const DrawColour& colour, double max_width_px) {
+  DrawItem item;
+  item.kind = DrawItem::Kind::Text;
+  item.points = {baseline};
+  item.text = text;
+  item.font_px = font_px;
+  item.bold = bold;
+  item.fill = colour;
+  item.max_width_px = max_width_px;
+  return item;
+}
+
+std::vector<DrawItem> floor_group(const SnapshotScene& scene, const SnapshotCamera& camera) {
+  std::vector<DrawItem> group;
+  group.push_back(path_item({{0, 0}, {camera.width_px, 0}, {camera.width_px, camera.height_px},
+                             {0, camera.height_px}},
+                            true, kBackground, std::nullopt, 0.0));
   const Vector3d c = scene.table.position_m;
-  for (int i = -6; i <= 6; ++i) {
-    const double d = 0.25 * i;
+  const double half = kFloorSpacing_m * kFloorHalfLines;
+  for (int i = -kFloorHalfLines; i <= kFloorHalfLines; ++i) {
+    const double d = kFloorSpacing_m * i;
     for (int axis = 0; axis < 2; ++axis) {
-      Vector3d a =
-          axis == 0 ? Vector3d(c.x() + d, c.y() - 1.5, 0) : Vector3d(c.x() - 1.5, c.y() + d, 0);
-      Vector3d b =
-          axis == 0 ? Vector3d(c.x() + d, c.y() + 1.5, 0) : Vector3d(c.x() + 1.5, c.y() + d, 0);
+      const Vector3d a =
+          axis == 0 ? Vector3d(c.x() + d, c.y() - half, 0) : Vector3d(c.x() - half, c.y() + d, 0);
+      const Vector3d b =
+          axis == 0 ? Vector3d(c.x() + d, c.y() + half, 0) : Vector3d(c.x() + half, c.y() + d, 0);
       const Vector3d pa = camera.project(a), pb = camera.project(b);
-      if (pa.z() < 0.05 || pb.z() < 0.05) continue;
-      cairo_move_to(cr, pa.x(), pa.y());
-      cairo_line_to(cr, pb.x(), pb.y());
+      if (pa.z() < kNearestDepth_m || pb.z() < kNearestDepth_m) continue;
+      group.push_back(path_item({pa.head<2>(), pb.head<2>()}, false, std::nullopt, kFloorLines, 1.0));
     }
   }
-  cairo_stroke(cr);
+  return group;
 }
 
-/// A body's name, drawn after every body and the robot so that none hides it.
-struct Label {
+/// The point a body's label names: the middle of its top, in the image.
+struct LabelRequest {
   std::string text;
-  Vector3d anchor;  ///< image position (x, y) of the top of the body
-  Rgb colour;
+  Vector2d anchor_px;
+  DrawColour colour;
 };
 
-void draw_label(cairo_t* cr, const Label& label) {
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, 11.0);
-  cairo_text_extents_t extents;
-  cairo_text_extents(cr, label.text.c_str(), &extents);
-  const double x = label.anchor.x() - extents.width / 2.0, y = label.anchor.y() - 6.0;
-  cairo_set_source_rgba(cr, 1, 1, 1, 0.75);
-  cairo_rectangle(cr, x - 2, y - extents.height - 2, extents.width + 4, extents.height + 5);
-  cairo_fill(cr);
-  cairo_set_source_rgb(cr, label.colour.r, label.colour.g, label.colour.b);
-  cairo_move_to(cr, x - extents.x_bearing, y);
-  cairo_show_text(cr, label.text.c_str());
-}
-
-/// Draws a body; appends its name to `labels` when given.
-void draw_body(cairo_t* cr, const SnapshotBody& body, const SnapshotCamera& camera, Rgb fill,
-               std::vector<Label>* labels) {
+/// A body's silhouette and outline edges; its label request when `label` is given.
+std::vector<DrawItem> body_group(const SnapshotBody& body, const SnapshotCamera& camera,
+                                 DrawColour fill, std::vector<LabelRequest>* labels) {
+  std::vector<DrawItem> group;
   const std::vector<Vector3d> world = body_points(body);
   std::vector<Vector2d> image;
   double top_z = body.position_m.z();
   for (const auto& p : world) {
     const Vector3d q = camera.project(p);
-    if (q.z() < 0.05) return;  // behind the camera
+    if (q.z() < kNearestDepth_m) return group;  // behind the camera
     image.emplace_back(q.x(), q.y());
     top_z = std::max(top_z, p.z());
   }
-  const Rgb line =
-      body.upright ? Rgb{fill.r * 0.45, fill.g * 0.45, fill.b * 0.45} : Rgb{0.85, 0.05, 0.05};
-  draw_polyline(cr, convex_hull(image), true);
-  cairo_set_source_rgba(cr, fill.r, fill.g, fill.b, 0.9);
-  cairo_fill_preserve(cr);
-  cairo_set_source_rgb(cr, line.r, line.g, line.b);
-  cairo_set_line_width(cr, body.upright ? 1.2 : 2.5);
-  cairo_stroke(cr);
-  cairo_set_line_width(cr, 0.8);
+  const DrawColour line = body.upright ? scaled(fill, 0.45) : kNotUprightLine;
+  fill.a = 0.9;
+  group.push_back(path_item(convex_hull(image), true, fill, line, body.upright ? 1.2 : 2.5));
   for (const auto& [indices, closed] : body_edges(body.shape)) {
     std::vector<Vector2d> points;
     for (int i : indices) points.push_back(image[static_cast<std::size_t>(i)]);
-    draw_polyline(cr, points, closed);
-    cairo_stroke(cr);
+    group.push_back(path_item(std::move(points), closed, std::nullopt, line, 0.8));
   }
   if (labels != nullptr)
-    labels->push_back({body.name,
-                       camera.project(Vector3d(body.position_m.x(), body.position_m.y(), top_z)),
-                       Rgb{line.r * 0.7, line.g * 0.7, line.b * 0.7}});
+    labels->push_back(
+        {body.name,
+         camera.project(Vector3d(body.position_m.x(), body.position_m.y(), top_z)).head<2>(),
+         scaled(line, 0.7)});
+  return group;
 }
 
 /// The link number of "link_<n>", or -1.
@@ -297,7 +321,10 @@ bool is_finger(const std::string& name) {
   return name.find("finger") != std::string::npos || name.find("pad") != std::string::npos;
 }
 
-void draw_robot(cairo_t* cr, const std::vector<SnapshotLink>& links, const SnapshotCamera& camera) {
+/// The robot as line segments through its link origins, the fingers from the gripper.
+std::vector<DrawItem> robot_group(const std::vector<SnapshotLink>& links,
+                                  const SnapshotCamera& camera) {
+  std::vector<DrawItem> group;
   std::vector<std::pair<int, Vector3d>> chain;
   std::vector<Vector3d> hand, fingers;
   std::optional<Vector3d> gripper;  // where the fingers are drawn from, when the robot has one
@@ -316,56 +343,158 @@ void draw_robot(cairo_t* cr, const std::vector<SnapshotLink>& links, const Snaps
   std::vector<Vector2d> path;
   auto add = [&](const Vector3d& p) {
     const Vector3d q = camera.project(p);
-    if (q.z() >= 0.05) path.emplace_back(q.x(), q.y());
+    if (q.z() >= kNearestDepth_m) path.emplace_back(q.x(), q.y());
   };
   for (const auto& [n, p] : chain) add(p);
   for (const auto& p : hand) add(p);
-  if (path.empty()) return;
-  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  cairo_set_source_rgb(cr, 0.96, 0.55, 0.10);
-  cairo_set_line_width(cr, 7.0);
-  draw_polyline(cr, path, false);
-  cairo_stroke(cr);
-  const Vector3d gripper_image =
-      gripper ? camera.project(*gripper) : Vector3d(path.back().x(), path.back().y(), 1.0);
-  const Vector2d wrist(gripper_image.x(), gripper_image.y());
-  cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
-  cairo_set_line_width(cr, 3.0);
+  if (path.empty()) return group;
+  DrawItem arm = path_item(path, false, std::nullopt, kArmColour, kArmWidth_px);
+  arm.round = true;
+  group.push_back(arm);
+  const Vector2d wrist = gripper ? camera.project(*gripper).head<2>() : path.back();
   for (const auto& p : fingers) {
     const Vector3d q = camera.project(p);
-    if (q.z() < 0.05) continue;
-    cairo_move_to(cr, wrist.x(), wrist.y());
-    cairo_line_to(cr, q.x(), q.y());
-    cairo_stroke(cr);
+    if (q.z() < kNearestDepth_m) continue;
+    DrawItem finger = path_item({wrist, q.head<2>()}, false, std::nullopt, kJointColour,
+                                kFingerWidth_px);
+    finger.round = true;
+    group.push_back(finger);
   }
   for (const auto& p : path) {
-    cairo_arc(cr, p.x(), p.y(), 3.5, 0, 2 * kPi);
-    cairo_fill(cr);
+    DrawItem joint;
+    joint.kind = DrawItem::Kind::Dot;
+    joint.points = {p};
+    joint.width_px = kJointRadius_px;
+    joint.fill = kJointColour;
+    group.push_back(joint);
   }
+  return group;
 }
 
-void draw_scene(cairo_t* cr, const SnapshotScene& scene, const SnapshotCamera& camera,
-                const std::string& caption) {
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-  draw_floor(cr, scene, camera);
-  draw_body(cr, scene.table, camera, Rgb{0.87, 0.78, 0.62}, nullptr);
+/// Text extents with Cairo's toy sans-serif (the font the painters use).
+struct TextMetrics {
+  double width_px = 0.0;    // advance
+  double ascent_px = 0.0;
+  double descent_px = 0.0;
+};
+
+TextMetrics measure_text(const std::string& text, double font_px, bool bold) {
+  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1), &cairo_surface_destroy);
+  ContextPtr cr(cairo_create(surface.get()), &cairo_destroy);
+  cairo_select_font_face(cr.get(), "sans-serif", CAIRO_FONT_SLANT_NORMAL,
+                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr.get(), font_px);
+  cairo_text_extents_t text_extents;
+  cairo_text_extents(cr.get(), text.c_str(), &text_extents);
+  cairo_font_extents_t font_extents;
+  cairo_font_extents(cr.get(), &font_extents);
+  return {std::max(text_extents.x_advance, text_extents.width), font_extents.ascent,
+          font_extents.descent};
+}
+
+LabelBox caption_box(const std::string& caption) {
+  if (caption.empty()) return {};
+  const TextMetrics m = measure_text(caption, kCaptionFont_px, true);
+  return {kCaptionX_px - kLabelPadding_px, kCaptionBaseline_px - m.ascent_px - kLabelPadding_px,
+          m.width_px + 2 * kLabelPadding_px, m.ascent_px + m.descent_px + 2 * kLabelPadding_px};
+}
+
+/// Overlap area of two boxes (0 when disjoint).
+double overlap_area(const LabelBox& a, const LabelBox& b) {
+  const double w = std::min(a.x + a.width, b.x + b.width) - std::max(a.x, b.x);
+  const double h = std::min(a.y + a.height, b.y + b.height) - std::max(a.y, b.y);
+  return w > 0 && h > 0 ? w * h : 0.0;
+}
+
+/// Distance from a point to a box (0 inside).
+double distance_to(const LabelBox& box, const Vector2d& p) {
+  const double dx = std::max({box.x - p.x(), 0.0, p.x() - (box.x + box.width)});
+  const double dy = std::max({box.y - p.y(), 0.0, p.y() - (box.y + box.height)});
+  return std::hypot(dx, dy);
+}
+
+/// The point of a box's outline nearest `p`.
+Vector2d nearest_on_box(const LabelBox& box, const Vector2d& p) {
+  return {std::clamp(p.x(), box.x, box.x + box.width), std::clamp(p.y(), box.y, box.y + box.height)};
+}
+
+std::vector<DrawItem> labels_group(const std::vector<PlacedLabel>& placed,
+                                   const std::vector<LabelRequest>& requests) {
+  std::vector<DrawItem> group;
+  for (std::size_t i = 0; i < placed.size(); ++i) {
+    const PlacedLabel& label = placed[i];
+    if (label.leader)
+      group.push_back(path_item({label.anchor_px, nearest_on_box(label.box, label.anchor_px)},
+                                false, std::nullopt, requests[i].colour, kLeaderWidth_px));
+    const LabelBox& b = label.box;
+    group.push_back(path_item({{b.x, b.y}, {b.x + b.width, b.y}, {b.x + b.width, b.y + b.height},
+                               {b.x, b.y + b.height}},
+                              true, kLabelBackground, std::nullopt, 0.0));
+    group.push_back(text_item(label.text, label.baseline_px, kLabelFont_px, false,
+                              requests[i].colour, b.width - 2 * kLabelPadding_px));
+  }
+  return group;
+}
+
+std::vector<PlacedLabel> place_labels(const std::vector<LabelRequest>& requests,
+                                      const SnapshotCamera& camera, const std::string& caption) {
+  std::vector<Vector2d> anchors, sizes;
+  std::vector<TextMetrics> metrics;
+  for (const auto& r : requests) {
+    metrics.push_back(measure_text(r.text, kLabelFont_px, false));
+    anchors.push_back(r.anchor_px);
+    sizes.emplace_back(metrics.back().width_px + 2 * kLabelPadding_px,
+                       metrics.back().ascent_px + metrics.back().descent_px + 2 * kLabelPadding_px);
+  }
+  std::vector<LabelBox> obstacles;
+  if (!caption.empty()) obstacles.push_back(caption_box(caption));
+  const std::vector<LabelBox> boxes =
+      layout_label_boxes(anchors, sizes, camera.width_px, camera.height_px, obstacles);
+  std::vector<PlacedLabel> placed;
+  for (std::size_t i = 0; i < requests.size(); ++i) {
+    PlacedLabel label;
+    label.text = requests[i].text;
+    label.box = boxes[i];
+    label.anchor_px = anchors[i];
+    label.baseline_px = {boxes[i].x + kLabelPadding_px,
+                         boxes[i].y + kLabelPadding_px + metrics[i].ascent_px};
+    label.leader = distance_to(boxes[i], anchors[i]) > kLabelGap_px + 1.0;
+    placed.push_back(label);
+  }
+  return placed;
+}
+
+/// Everything of a scene up to its labels: the groups, and the label requests in drawing order.
+std::vector<std::vector<DrawItem>> body_groups(const SnapshotScene& scene,
+                                               const SnapshotCamera& camera,
+                                               std::vector<LabelRequest>& labels) {
+  std::vector<std::vector<DrawItem>> groups;
+  groups.push_back(floor_group(scene, camera));
+  // The table and the pedestal, the farther first.
+  std::vector<std::pair<const SnapshotBody*, DrawColour>> fixtures = {{&scene.table, kTableColour}};
+  const std::optional<SnapshotBody> pedestal = robot_pedestal(scene);
+  if (pedestal) fixtures.emplace_back(&*pedestal, kPedestalColour);
+  std::stable_sort(fixtures.begin(), fixtures.end(), [&](const auto& a, const auto& b) {
+    return camera.project(a.first->position_m).z() > camera.project(b.first->position_m).z();
+  });
+  std::vector<DrawItem> fixed_bodies;
+  for (const auto& [body, colour] : fixtures) {
+    std::vector<DrawItem> items = body_group(*body, camera, colour, nullptr);
+    fixed_bodies.insert(fixed_bodies.end(), items.begin(), items.end());
+  }
+  groups.push_back(std::move(fixed_bodies));
   std::vector<const SnapshotBody*> order;
   for (const auto& o : scene.objects) order.push_back(&o);
   std::stable_sort(order.begin(), order.end(), [&](const SnapshotBody* a, const SnapshotBody* b) {
     return camera.project(a->position_m).z() > camera.project(b->position_m).z();  // far first
   });
-  std::vector<Label> labels;
-  for (const SnapshotBody* o : order) draw_body(cr, *o, camera, name_colour(o->name), &labels);
-  draw_robot(cr, scene.robot_links, camera);
-  for (const Label& label : labels) draw_label(cr, label);
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
-  cairo_set_font_size(cr, 14.0);
-  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-  cairo_move_to(cr, 10, 22);
-  cairo_show_text(cr, caption.c_str());
+  for (const SnapshotBody* o : order)
+    groups.push_back(body_group(*o, camera, name_colour(o->name), &labels));
+  groups.push_back(robot_group(scene.robot_links, camera));
+  return groups;
 }
+
+void set_source(cairo_t* cr, const DrawColour& c) { cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a); }
 
 SurfacePtr render_surface(const SnapshotScene& scene, const SnapshotCamera& camera,
                           const std::string& caption) {
@@ -380,13 +509,28 @@ SurfacePtr render_surface(const SnapshotScene& scene, const SnapshotCamera& came
     throw foon::Error(std::string("cairo: cannot create an image: ") +
                       cairo_status_to_string(cairo_surface_status(surface.get())));
   ContextPtr cr(cairo_create(surface.get()), &cairo_destroy);
-  draw_scene(cr.get(), scene, camera, caption);
+  paint_drawing(cr.get(), draw_scene(scene, camera, caption));
   if (cairo_status(cr.get()) != CAIRO_STATUS_SUCCESS)
     throw foon::Error(std::string("cairo: drawing failed: ") +
                       cairo_status_to_string(cairo_status(cr.get())));
   cairo_surface_flush(surface.get());
   return surface;
 }
+
+std::string css_colour(const DrawColour& c) {
+  auto byte = [](double v) { return static_cast<int>(std::lround(std::clamp(v, 0.0, 1.0) * 255)); };
+  char buffer[16];
+  if (byte(c.a) == 255)
+    std::snprintf(buffer, sizeof buffer, "#%02x%02x%02x", byte(c.r), byte(c.g), byte(c.b));
+  else
+    std::snprintf(buffer, sizeof buffer, "#%02x%02x%02x%02x", byte(c.r), byte(c.g), byte(c.b),
+                  byte(c.a));
+  return buffer;
+}
+
+json colour_json(const std::optional<DrawColour>& c) { return c ? json(css_colour(*c)) : json(nullptr); }
+
+double tenth(double v) { return std::round(v * 10.0) / 10.0; }
 
 cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned int length) {
   auto* out = static_cast<std::vector<unsigned char>*>(closure);
@@ -457,6 +601,195 @@ SnapshotCamera snapshot_camera(const SnapshotBody& table, int width_px, int heig
   camera.eye_m = camera.target_m + turn * Vector3d(1.75, -1.05, 1.25);
   camera.focal_px = 1.15 * width_px;
   return camera;
+}
+
+bool LabelBox::overlaps(const LabelBox& other) const { return overlap_area(*this, other) > 0.0; }
+
+std::vector<LabelBox> layout_label_boxes(const std::vector<Vector2d>& anchors,
+                                         const std::vector<Vector2d>& sizes, int width_px,
+                                         int height_px, const std::vector<LabelBox>& obstacles) {
+  if (anchors.size() != sizes.size())
+    throw foon::Error("layout_label_boxes: one size per anchor is needed");
+  std::vector<LabelBox> taken = obstacles, placed;
+  const auto clamped = [&](double x, double y, const Vector2d& size) {
+    LabelBox box{x, y, size.x(), size.y()};
+    box.x = std::max(0.0, std::min(box.x, width_px - box.width));
+    box.y = std::max(0.0, std::min(box.y, height_px - box.height));
+    return box;
+  };
+  const auto overlap = [&](const LabelBox& box) {
+    double total = 0.0;
+    for (const auto& t : taken) total += overlap_area(box, t);
+    return total;
+  };
+  constexpr double kRings_px[] = {16, 28, 42, 58, 76, 100, 130};
+  for (std::size_t i = 0; i < anchors.size(); ++i) {
+    const Vector2d a = anchors[i], size = sizes[i];
+    const double w = size.x(), h = size.y();
+    std::vector<LabelBox> candidates = {
+        clamped(a.x() - w / 2, a.y() - kLabelGap_px - h, size),  // above
+        clamped(a.x() - w / 2, a.y() + kLabelGap_px, size),      // below
+        clamped(a.x() + kLabelGap_px, a.y() - h / 2, size),      // right
+        clamped(a.x() - kLabelGap_px - w, a.y() - h / 2, size),  // left
+    };
+    for (double r : kRings_px)
+      for (int k = 0; k < 8; ++k) {
+        const double angle = -kPi / 2 + k * kPi / 4;  // up first, then clockwise
+        const Vector2d c(a.x() + r * std::cos(angle), a.y() + r * std::sin(angle));
+        candidates.push_back(clamped(c.x() - w / 2, c.y() - h / 2, size));
+      }
+    std::optional<LabelBox> chosen;
+    for (const auto& c : candidates)
+      if (overlap(c) == 0.0) {
+        chosen = c;
+        break;
+      }
+    if (!chosen) {  // the free spot of a grid nearest the anchor
+      double best = std::numeric_limits<double>::infinity();
+      for (double y = 0; y + h <= height_px; y += kLabelGrid_px)
+        for (double x = 0; x + w <= width_px; x += kLabelGrid_px) {
+          const LabelBox c{x, y, w, h};
+          const double d = distance_to(c, a);
+          if (d < best && overlap(c) == 0.0) best = d, chosen = c;
+        }
+    }
+    if (!chosen) {  // nowhere free: the candidate of least overlap
+      chosen = candidates.front();
+      for (const auto& c : candidates)
+        if (overlap(c) < overlap(*chosen)) chosen = c;
+    }
+    taken.push_back(*chosen);
+    placed.push_back(*chosen);
+  }
+  return placed;
+}
+
+std::optional<SnapshotBody> robot_pedestal(const SnapshotScene& scene) {
+  for (const auto& link : scene.robot_links) {
+    if (link.name != "link_0") continue;
+    const double height = link.position_m.z();
+    if (height <= 0.01) return std::nullopt;
+    SnapshotBody pedestal;
+    pedestal.name = "pedestal";
+    pedestal.shape = SnapshotShape::Cylinder;
+    pedestal.size_m = Vector3d(kPedestalDiameter_m, kPedestalDiameter_m, height);
+    pedestal.position_m = Vector3d(link.position_m.x(), link.position_m.y(), height / 2.0);
+    return pedestal;
+  }
+  return std::nullopt;
+}
+
+std::vector<PlacedLabel> scene_labels(const SnapshotScene& scene, const SnapshotCamera& camera,
+                                      const std::string& caption) {
+  std::vector<LabelRequest> requests;
+  body_groups(scene, camera, requests);
+  return place_labels(requests, camera, caption);
+}
+
+SceneDrawing draw_scene(const SnapshotScene& scene, const SnapshotCamera& camera,
+                        const std::string& caption) {
+  SceneDrawing drawing;
+  drawing.width_px = camera.width_px;
+  drawing.height_px = camera.height_px;
+  std::vector<LabelRequest> requests;
+  drawing.groups = body_groups(scene, camera, requests);
+  drawing.groups.push_back(labels_group(place_labels(requests, camera, caption), requests));
+  std::vector<DrawItem> caption_group;
+  if (!caption.empty())
+    caption_group.push_back(text_item(caption, {kCaptionX_px, kCaptionBaseline_px},
+                                      kCaptionFont_px, true, kCaptionColour, 0.0));
+  drawing.groups.push_back(std::move(caption_group));
+  return drawing;
+}
+
+json group_to_json(const std::vector<DrawItem>& group) {
+  json out = json::array();
+  for (const DrawItem& item : group) {
+    switch (item.kind) {
+      case DrawItem::Kind::Path: {
+        json points = json::array();
+        for (const auto& p : item.points) points.push_back(tenth(p.x())), points.push_back(tenth(p.y()));
+        out.push_back({"p", points, item.closed ? 1 : 0, item.round ? 1 : 0, colour_json(item.fill),
+                       colour_json(item.stroke), tenth(item.width_px)});
+        break;
+      }
+      case DrawItem::Kind::Dot:
+        out.push_back({"d", tenth(item.points[0].x()), tenth(item.points[0].y()),
+                       tenth(item.width_px), colour_json(item.fill)});
+        break;
+      case DrawItem::Kind::Text:
+        out.push_back({"t", tenth(item.points[0].x()), tenth(item.points[0].y()), item.text,
+                       tenth(item.font_px), item.bold ? 1 : 0, colour_json(item.fill),
+                       tenth(item.max_width_px)});
+        break;
+    }
+  }
+  return out;
+}
+
+void paint_drawing(cairo_t* cr, const SceneDrawing& drawing) {
+  for (const auto& group : drawing.groups)
+    for (const DrawItem& item : group) {
+      if (item.points.empty()) continue;
+      switch (item.kind) {
+        case DrawItem::Kind::Path:
+          cairo_move_to(cr, item.points[0].x(), item.points[0].y());
+          for (std::size_t i = 1; i < item.points.size(); ++i)
+            cairo_line_to(cr, item.points[i].x(), item.points[i].y());
+          if (item.closed) cairo_close_path(cr);
+          if (item.fill) {
+            set_source(cr, *item.fill);
+            cairo_fill_preserve(cr);
+          }
+          if (item.stroke) {
+            set_source(cr, *item.stroke);
+            cairo_set_line_width(cr, item.width_px);
+            cairo_set_line_cap(cr, item.round ? CAIRO_LINE_CAP_ROUND : CAIRO_LINE_CAP_BUTT);
+            cairo_set_line_join(cr, item.round ? CAIRO_LINE_JOIN_ROUND : CAIRO_LINE_JOIN_MITER);
+            cairo_stroke_preserve(cr);
+          }
+          cairo_new_path(cr);
+          break;
+        case DrawItem::Kind::Dot:
+          if (!item.fill) break;
+          set_source(cr, *item.fill);
+          cairo_new_sub_path(cr);
+          cairo_arc(cr, item.points[0].x(), item.points[0].y(), item.width_px, 0, 2 * kPi);
+          cairo_fill(cr);
+          break;
+        case DrawItem::Kind::Text:
+          if (!item.fill) break;
+          cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
+                                 item.bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+          cairo_set_font_size(cr, item.font_px);
+          set_source(cr, *item.fill);
+          cairo_move_to(cr, item.points[0].x(), item.points[0].y());
+          cairo_show_text(cr, item.text.c_str());
+          cairo_new_path(cr);
+          break;
+      }
+    }
+}
+
+SnapshotScene posed_scene(const SnapshotScene& shapes, const PoseTrack& track, std::size_t frame) {
+  SnapshotScene scene = shapes;
+  scene.t_s = track.times_s.at(frame);
+  for (auto& object : scene.objects) {
+    const auto column = track.body_index(object.name);
+    if (!column) continue;
+    const BodyPose& pose = track.frames[frame][*column];
+    object.position_m = pose.position_m;
+    object.orientation = pose.orientation;
+    object.upright = (pose.orientation * Vector3d::UnitZ()).z() >= kUprightMinAxisZ;
+  }
+  scene.robot_links.clear();
+  for (std::size_t b = 0; b < track.bodies.size(); ++b) {
+    const bool is_object =
+        std::any_of(shapes.objects.begin(), shapes.objects.end(),
+                    [&](const SnapshotBody& o) { return o.name == track.bodies[b]; });
+    if (!is_object) scene.robot_links.push_back({track.bodies[b], track.frames[frame][b].position_m});
+  }
+  return scene;
 }
 
 std::vector<unsigned char> render_snapshot_png(const SnapshotScene& scene,

@@ -323,9 +323,10 @@ int run_symbolic_mode(const SymbolicModeOptions& options) {
     display.clear();
     if (!options.quiet)
       std::cout << recipe_name << ": " << successes << "/" << trials.size() << " trials succeeded\n";
-    const nlohmann::json report =
+    nlohmann::json report =
         make_report(recipe_name, mode, options.partial, options.seed,
                     static_cast<std::uint64_t>(options.trials), options.shard, trials);
+    report["recipe_file"] = fs::absolute(recipe_file).lexically_normal().string();  // for --report
     print_summary(std::cout, report);
     std::cout.flush();
     if (!options.json_path.empty())

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <string>
@@ -73,6 +74,14 @@ std::vector<std::string> svg_elements(const std::string& page) {
     out.push_back(page.substr(at, end + 6 - at));
   }
   return out;
+}
+
+/// The parsed <script id="replay-data"> of a page.
+json replay_json(const std::string& page) {
+  const std::size_t start = page.find("<script type=\"application/json\" id=\"replay-data\">");
+  if (start == std::string::npos) return json();
+  const std::size_t body = page.find('>', start) + 1;
+  return json::parse(page.substr(body, page.find("</script>", body) - body));
 }
 
 struct DecodedPng {
@@ -236,17 +245,35 @@ TEST_F(HtmlReportTest, WritesOneSelfContainedPageWithEverySection) {
   // 7 joint series per joint plot.
   EXPECT_EQ(count(page, "<polyline"), 14u);
 
-  // The replay holds both bullet trials' poses (every 10 Hz sample) and shapes.
-  const std::size_t start = page.find("<script type=\"application/json\" id=\"replay-data\">");
-  ASSERT_NE(start, std::string::npos);
-  const std::size_t body = page.find('>', start) + 1;
-  const json replays = json::parse(page.substr(body, page.find("</script>", body) - body));
+  // The replay holds both bullet trials' frames (every 10 Hz sample), each a
+  // list of groups of primitives drawn by draw_scene (stored once each).
+  const json replays = replay_json(page);
   ASSERT_EQ(replays.size(), 2u);
   EXPECT_EQ(replays[0]["seed"], 7);
   EXPECT_EQ(replays[0]["frames"].size(), 61u);  // 0 .. 6 s at 10 Hz
-  EXPECT_EQ(replays[0]["objects"].size(), 4u);
-  EXPECT_EQ(replays[0]["links"].size(), 11u);
-  EXPECT_EQ(replays[0]["frames"][0].size(), 1u + 7 * 4 + 3 * 11);
+  EXPECT_EQ(replays[0]["width_px"], 640);
+  const json& groups = replays[0]["groups"];
+  for (const auto& frame : replays[0]["frames"]) {
+    ASSERT_GT(frame.size(), 1u);
+    for (std::size_t k = 1; k < frame.size(); ++k) ASSERT_LT(frame[k].get<std::size_t>(), groups.size());
+  }
+  // Objects at rest are drawn by the same group in every frame: far fewer groups than drawings.
+  EXPECT_LT(groups.size(), replays[0]["frames"].size() * replays[0]["frames"][0].size() / 2);
+  // The primitives of a frame name every object (its label) and its time (the caption).
+  std::string first_texts;
+  for (std::size_t k = 1; k < replays[0]["frames"][0].size(); ++k)
+    for (const auto& item : groups[replays[0]["frames"][0][k].get<std::size_t>()])
+      if (item[0] == "t") first_texts += item[3].get<std::string>() + "|";
+  for (const std::string name : {"drinking_glass", "bottle_vodka", "cup_ice", "knife", "seed 7  t = 0.0 s"})
+    EXPECT_NE(first_texts.find(name), std::string::npos) << name << " in " << first_texts;
+
+  // No big string literal in the code: the page's HTML, CSS and JavaScript are
+  // files in the tree, embedded at build time, and appear whole in the page.
+  for (const std::string part : {"report.css", "report.js"}) {
+    const std::string text = foon::test::slurp(fs::path(FOON_SOURCE_DIR) / "apps" / "foon_exec" / "report" / part);
+    EXPECT_NE(page.find(text), std::string::npos) << part;
+  }
+  EXPECT_EQ(page.find("<!--@"), std::string::npos);  // every marker of report.html.in filled
 
   // Written atomically: no temporary file is left next to it.
   for (const auto& entry : fs::directory_iterator(run_))
@@ -356,6 +383,105 @@ TEST_F(HtmlReportTest, RecipeNotFoundIsANoteNotACrash) {
   EXPECT_NE(page.find("id=\"foon-graph\""), std::string::npos);
 }
 
+// A recipe given as a path (--recipe path/to/file.txt): its name is the file's
+// stem, which data/recipes/ need not hold; the report draws the file the run
+// recorded (results.json "recipe_file", else trial.json's), and falls back to
+// the name only when the recorded file is gone.
+TEST_F(HtmlReportTest, RecipeGivenAsAPathIsDrawnFromTheRecordedFile) {
+  const fs::path elsewhere = dir_ / "my recipes" / "my_drink.txt";
+  fs::create_directories(elsewhere.parent_path());
+  fs::copy_file(fs::path(FOON_SOURCE_DIR) / "data" / "recipes" / "bloody_mary.txt", elsewhere);
+  json results = json::parse(foon::test::slurp(run_ / "results.json"));
+  results["recipe"] = "my_drink";
+  results["recipe_file"] = elsewhere.string();
+  write_file(run_ / "results.json", results.dump());
+  foon_exec::write_html_report(run_);
+  std::string page = report();
+  EXPECT_NE(page.find("id=\"foon-graph-svg\""), std::string::npos);
+  EXPECT_EQ(count(page, "<g class=\"motion-node\">"), 9u);
+  EXPECT_NE(page.find("my_drink.txt: 9 functional units"), std::string::npos);
+
+  // Recorded by the trials only.
+  results.erase("recipe_file");
+  write_file(run_ / "results.json", results.dump());
+  json trial = json::parse(foon::test::slurp(run_ / "trial_7" / "trial.json"));
+  trial["recipe_file"] = elsewhere.string();
+  write_file(run_ / "trial_7" / "trial.json", trial.dump());
+  foon_exec::write_html_report(run_);
+  EXPECT_EQ(count(report(), "<g class=\"motion-node\">"), 9u);
+
+  // The recorded file is gone: the name is looked up (and here not found: a note).
+  fs::remove(elsewhere);
+  foon_exec::write_html_report(run_);
+  page = report();
+  EXPECT_EQ(page.find("id=\"foon-graph-svg\""), std::string::npos);
+  EXPECT_NE(page.find("is gone, and no recipe file data/recipes/my_drink.txt was found"),
+            std::string::npos);
+  results["recipe"] = "bloody_mary";
+  write_file(run_ / "results.json", results.dump());
+  foon_exec::write_html_report(run_);
+  EXPECT_EQ(count(report(), "<g class=\"motion-node\">"), 9u);
+}
+
+#ifdef FOON_EXEC_PATH
+// End to end: the run records the recipe file it was given, the report draws it.
+TEST_F(HtmlReportTest, FoonExecWithARecipePathReportsItsGraph) {
+  const fs::path recipe = dir_ / "my_drink.txt";
+  fs::copy_file(fs::path(FOON_SOURCE_DIR) / "data" / "recipes" / "bloody_mary.txt", recipe);
+  const fs::path out = dir_ / "out";
+  const auto r = foon::test::run_program(
+      FOON_EXEC_PATH,
+      "--recipe '" + recipe.string() + "' --scene '" + FOON_SOURCE_DIR +
+          "/data/scenes/bloody_mary.yaml' --symbolic --trials 1 --quiet --out '" + out.string() +
+          "' --report",
+      dir_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json results = json::parse(foon::test::slurp(out / "results.json"));
+  EXPECT_EQ(results["recipe"], "my_drink");
+  EXPECT_EQ(results["recipe_file"], fs::absolute(recipe).lexically_normal().string());
+  const std::string page = foon::test::slurp(out / "report.html");
+  EXPECT_NE(page.find("id=\"foon-graph-svg\""), std::string::npos);
+  EXPECT_EQ(count(page, "<g class=\"motion-node\">"), 9u);
+}
+#endif
+
+// Knocked objects: the run's rate in the summary, each trial's count, and per
+// step the objects that moved more than 2 cm though no micro action of the
+// step names them (or the names trial.json records for the step).
+TEST_F(HtmlReportTest, KnockedObjectsAreShownInTheSummaryPerTrialAndPerStep) {
+  json results = json::parse(foon::test::slurp(run_ / "results.json"));
+  results["trials"][0]["knocked"] = 0;
+  results["trials"][1]["knocked"] = 2;
+  results["trials"][2]["knocked"] = 1;
+  results["summary"]["knocked_per_100_trials"] = 100.0;
+  write_file(run_ / "results.json", results.dump());
+  // Step 1 of trial 7 (pour vodka) also pushes the knife 5 cm; step 2 records its own names.
+  json after = json::parse(foon::test::slurp(run_ / "trial_7" / "scene_1_after.json"));
+  for (auto& o : after["objects"])
+    if (o["name"] == "knife") o["position_m"][1] = o["position_m"][1].get<double>() + 0.05;
+  write_file(run_ / "trial_7" / "scene_1_after.json", after.dump());
+  // Step 3 moves nothing it does not name.
+  fs::copy_file(run_ / "trial_7" / "scene_3_before.json", run_ / "trial_7" / "scene_3_after.json",
+                fs::copy_options::overwrite_existing);
+  json trial = json::parse(foon::test::slurp(run_ / "trial_7" / "trial.json"));
+  trial["steps"][1]["knocked"] = {"cup_ice"};
+  write_file(run_ / "trial_7" / "trial.json", trial.dump());
+
+  foon_exec::write_html_report(run_);
+  const std::string page = report();
+  EXPECT_NE(page.find("knocked objects: 100.0 per 100 trials"), std::string::npos);
+  EXPECT_NE(page.find("<th>knocked</th>"), std::string::npos);
+  EXPECT_NE(page.find("id=\"knocked-8\">knocked objects: 2 "), std::string::npos);
+  const auto row = [&](int seed, int step) {
+    const std::size_t at = page.find("id=\"step-" + std::to_string(seed) + "-" + std::to_string(step) + "\"");
+    return at == std::string::npos ? std::string() : page.substr(at, page.find("</tr>", at) - at);
+  };
+  EXPECT_NE(row(7, 1).find("<td class=\"knocked\">knife</td>"), std::string::npos) << row(7, 1);
+  EXPECT_NE(row(7, 2).find("<td class=\"knocked\">cup_ice</td>"), std::string::npos) << row(7, 2);
+  EXPECT_NE(row(7, 3).find("<td class=\"knocked\">none</td>"), std::string::npos) << row(7, 3);
+  EXPECT_NE(row(8, 2).find("<td class=\"knocked\">-</td>"), std::string::npos) << row(8, 2);  // no after scene
+}
+
 class SceneSnapshotTest : public HtmlReportTest {
  protected:
   json scene() const {
@@ -437,6 +563,101 @@ TEST_F(SceneSnapshotTest, WritesAPngFileAndNamesBadFields) {
   bad = scene();
   bad["robot"]["links"][2]["position_m"] = {0.1, 0.2};
   EXPECT_THROW(foon_exec::render_snapshot_png(bad, "s.json", ""), foon::InputError);
+}
+
+void expect_inside_and_disjoint(const std::vector<foon_exec::LabelBox>& boxes, int width, int height) {
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    const auto& b = boxes[i];
+    EXPECT_GE(b.x, 0.0) << i;
+    EXPECT_GE(b.y, 0.0) << i;
+    EXPECT_LE(b.x + b.width, width) << i;
+    EXPECT_LE(b.y + b.height, height) << i;
+    for (std::size_t j = 0; j < i; ++j) EXPECT_FALSE(b.overlaps(boxes[j])) << i << " and " << j;
+  }
+}
+
+// Labels of objects close together with long names, and of objects at the
+// image's edges: every box inside the image, no two overlapping, none over
+// the caption, the text measured (a long name gets a wider box).
+TEST_F(SceneSnapshotTest, LabelsNeitherOverlapNorLeaveTheImage) {
+  json crowded = scene();
+  crowded["objects"] = json::array();
+  const std::vector<std::string> names = {"cutting_board", "cutting_board_2", "mixing_bowl",
+                                          "bottle_olive_oil", "cup_ice", "drinking_glass",
+                                          "bottle_vodka", "knife"};
+  for (std::size_t i = 0; i < names.size(); ++i)
+    crowded["objects"].push_back({{"name", names[i]},
+                                  {"shape", "cylinder"},
+                                  {"size_m", {0.05, 0.05, 0.06}},
+                                  {"position_m", {0.01 * static_cast<double>(i % 3), 0.02 * static_cast<double>(i), 0.78}},
+                                  {"orientation_wxyz", {1, 0, 0, 0}},
+                                  {"upright", true}});
+  // One at each far end of the table: their names would be cut at the image's edge.
+  crowded["objects"].push_back({{"name", "cutting_board_at_the_left_edge"}, {"shape", "box"},
+                                {"size_m", {0.1, 0.1, 0.02}}, {"position_m", {0.1, -0.66, 0.76}},
+                                {"orientation_wxyz", {1, 0, 0, 0}}});
+  crowded["objects"].push_back({{"name", "cutting_board_at_the_right_edge"}, {"shape", "box"},
+                                {"size_m", {0.1, 0.1, 0.02}}, {"position_m", {-0.1, 0.66, 0.76}},
+                                {"orientation_wxyz", {1, 0, 0, 0}}});
+  for (const auto& [w, h] : std::vector<std::pair<int, int>>{{640, 480}, {320, 240}}) {
+    const foon_exec::SnapshotScene parsed = foon_exec::parse_snapshot_scene(crowded, "crowded.json");
+    const foon_exec::SnapshotCamera camera = foon_exec::snapshot_camera(parsed.table, w, h);
+    const std::string caption = "step 2 before, t = 12.00 s";
+    const auto labels = foon_exec::scene_labels(parsed, camera, caption);
+    ASSERT_EQ(labels.size(), names.size() + 2);
+    std::vector<foon_exec::LabelBox> boxes;
+    for (const auto& l : labels) boxes.push_back(l.box);
+    expect_inside_and_disjoint(boxes, w, h);
+    // Clear of the caption (bold 14 px from x = 10, baseline 22).
+    const foon_exec::LabelBox caption_area{10, 8, 180, 18};
+    for (const auto& b : boxes) EXPECT_FALSE(b.overlaps(caption_area));
+    std::map<std::string, double> width;
+    for (const auto& l : labels) width[l.text] = l.box.width;
+    EXPECT_GT(width["cutting_board"], width["knife"] * 1.8);
+    EXPECT_GT(width["cutting_board_2"], width["cutting_board"]);
+    // A label moved away from its object is joined to it by a leader line.
+    std::size_t leaders = 0;
+    for (const auto& l : labels) leaders += l.leader ? 1 : 0;
+    EXPECT_GT(leaders, 0u);
+  }
+  // The layout alone: boxes that would all sit on one spot, and at the corners.
+  const std::vector<Eigen::Vector2d> anchors = {{0, 0}, {0, 0}, {0, 0}, {200, 150}, {200, 150}, {199, 151}, {0, 300}};
+  const std::vector<Eigen::Vector2d> sizes(anchors.size(), Eigen::Vector2d(90, 16));
+  expect_inside_and_disjoint(foon_exec::layout_label_boxes(anchors, sizes, 200, 300, {}), 200, 300);
+}
+
+// The robot stands on a pedestal from the floor up to its base, in the
+// snapshots, the video and the replay (one drawing for all three).
+TEST_F(SceneSnapshotTest, TheRobotStandsOnAPedestal) {
+  const foon_exec::SnapshotScene parsed = foon_exec::parse_snapshot_scene(scene(), "scene.json");
+  const auto pedestal = foon_exec::robot_pedestal(parsed);
+  ASSERT_TRUE(pedestal.has_value());
+  EXPECT_NEAR(pedestal->position_m.z(), 0.75 / 2, 1e-9);  // link_0 at z = 0.75
+  EXPECT_NEAR(pedestal->size_m.z(), 0.75, 1e-9);
+  EXPECT_NEAR(pedestal->position_m.x(), -0.495, 1e-9);
+  // Drawn: the pixels under the base down to the floor change when it goes.
+  const foon_exec::SnapshotCamera camera = foon_exec::snapshot_camera(parsed.table);
+  foon_exec::SnapshotScene floating = parsed;
+  for (auto& link : floating.robot_links)
+    if (link.name == "link_0") link.name = "base_without_number";
+  EXPECT_FALSE(foon_exec::robot_pedestal(floating).has_value());
+  const DecodedPng with = decode_png(foon_exec::render_snapshot_png(parsed, camera, ""));
+  const DecodedPng without = decode_png(foon_exec::render_snapshot_png(floating, camera, ""));
+  const Eigen::Vector3d foot = camera.project(Eigen::Vector3d(-0.495, 0.0, 0.05));
+  const Eigen::Vector3d top = camera.project(Eigen::Vector3d(-0.495, 0.0, 0.7));
+  std::size_t changed = 0;
+  for (int y = static_cast<int>(top.y()); y <= static_cast<int>(foot.y()); ++y) {
+    const std::size_t at = static_cast<std::size_t>(y) * 640 + static_cast<std::size_t>(foot.x());
+    changed += with.pixels[at] != without.pixels[at] ? 1 : 0;
+  }
+  EXPECT_GT(changed, static_cast<std::size_t>((foot.y() - top.y()) / 3)) << "no pedestal under the base";
+  // The replay draws the same primitives: the pedestal's colour is in its groups.
+  foon_exec::write_html_report(run_);
+  const json replays = replay_json(report());
+  ASSERT_FALSE(replays.empty());
+  const foon_exec::SceneDrawing drawing = foon_exec::draw_scene(parsed, camera, "");
+  EXPECT_NE(replays[0]["groups"].dump().find(foon_exec::group_to_json(drawing.groups[1]).dump()), std::string::npos)
+      << "the replay's table and pedestal differ from the snapshot's";
 }
 
 TEST_F(HtmlReportTest, VideoWithoutFfmpegSaysSoAndWritesNothing) {

@@ -730,6 +730,14 @@ TEST_F(HtmlReportTest, HeadlessChromiumRendersThePageAndRunsItsScript) {
   EXPECT_NE(dom.out.find("data-replay=\"ready\""), std::string::npos)
       << "the replay script did not finish";
   EXPECT_NE(dom.out.find("<span id=\"replay-time\">t = 0.0 s of 6.0 s"), std::string::npos);
+  // The painter drew the first frame's primitives on the canvas.
+  std::smatch painted;
+  ASSERT_TRUE(std::regex_search(dom.out, painted, std::regex("data-painted=\"([0-9]+)\""))) << "nothing painted";
+  const json replays = replay_json(report());
+  std::size_t items = 0;
+  for (std::size_t k = 1; k < replays[0]["frames"][0].size(); ++k)
+    items += replays[0]["groups"][replays[0]["frames"][0][k].get<std::size_t>()].size();
+  EXPECT_EQ(std::stoul(painted[1].str()), items);
   for (const std::string id :
        {"success-table", "foon-graph-svg", "macro-plan-7", "planning-time-plot-7", "joint-plot-7",
         "snapshots-7", "replay-canvas"})

@@ -86,7 +86,12 @@
   function draw() {
     var f = replay.frames[frame], t = f[0];
     ctx.clearRect(0, 0, canvas.width, canvas.height);
-    for (var k = 1; k < f.length; k++) paint(replay.groups[f[k]]);
+    var painted = 0;
+    for (var k = 1; k < f.length; k++) {
+      paint(replay.groups[f[k]]);
+      painted += replay.groups[f[k]].length;
+    }
+    canvas.setAttribute("data-painted", String(painted));  // primitives of this frame (for tests)
     var step = stepAt(t), end = replay.frames[replay.frames.length - 1][0];
     slider.value = String(frame);
     label.textContent = "t = " + t.toFixed(1) + " s of " + end.toFixed(1) + " s" +

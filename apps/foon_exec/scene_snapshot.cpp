@@ -418,10 +418,12 @@ Vector2d nearest_on_box(const LabelBox& box, const Vector2d& p) {
   return {std::clamp(p.x(), box.x, box.x + box.width), std::clamp(p.y(), box.y, box.y + box.height)};
 }
 
-std::vector<DrawItem> labels_group(const std::vector<PlacedLabel>& placed,
-                                   const std::vector<LabelRequest>& requests) {
-  std::vector<DrawItem> group;
+/// One group per label (a replay stores the labels that did not move once).
+std::vector<std::vector<DrawItem>> label_groups(const std::vector<PlacedLabel>& placed,
+                                                const std::vector<LabelRequest>& requests) {
+  std::vector<std::vector<DrawItem>> groups;
   for (std::size_t i = 0; i < placed.size(); ++i) {
+    std::vector<DrawItem>& group = groups.emplace_back();
     const PlacedLabel& label = placed[i];
     if (label.leader)
       group.push_back(path_item({label.anchor_px, nearest_on_box(label.box, label.anchor_px)},
@@ -433,7 +435,7 @@ std::vector<DrawItem> labels_group(const std::vector<PlacedLabel>& placed,
     group.push_back(text_item(label.text, label.baseline_px, kLabelFont_px, false,
                               requests[i].colour, b.width - 2 * kLabelPadding_px));
   }
-  return group;
+  return groups;
 }
 
 std::vector<PlacedLabel> place_labels(const std::vector<LabelRequest>& requests,
@@ -693,7 +695,8 @@ SceneDrawing draw_scene(const SnapshotScene& scene, const SnapshotCamera& camera
   drawing.height_px = camera.height_px;
   std::vector<LabelRequest> requests;
   drawing.groups = body_groups(scene, camera, requests);
-  drawing.groups.push_back(labels_group(place_labels(requests, camera, caption), requests));
+  for (auto& group : label_groups(place_labels(requests, camera, caption), requests))
+    drawing.groups.push_back(std::move(group));
   std::vector<DrawItem> caption_group;
   if (!caption.empty())
     caption_group.push_back(text_item(caption, {kCaptionX_px, kCaptionBaseline_px},

@@ -111,8 +111,8 @@ struct DrawItem {
 };
 
 /// A scene as primitives painted in order, in groups: the background (floor),
-/// the table and the robot's pedestal, one group per object, the robot, the
-/// labels, the caption. This is the one place that decides what a scene looks
+/// the table and the robot's pedestal, one group per object, the robot, one
+/// group per label, the caption. This is the one place that decides what a scene looks
 /// like; paint_drawing (Cairo: PNG snapshots, video frames) and the report's
 /// JavaScript (drawing_to_json) only paint it.
 struct SceneDrawing {

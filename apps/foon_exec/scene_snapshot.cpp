@@ -280,7 +280,7 @@ struct LabelRequest {
   DrawColour colour;
 };
 
-/// A body's silhouette and outline edges; its label request when `label` is given.
+/// A body's silhouette and outline edges; its label request appended to `labels` when given.
 std::vector<DrawItem> body_group(const SnapshotBody& body, const SnapshotCamera& camera,
                                  DrawColour fill, std::vector<LabelRequest>* labels) {
   std::vector<DrawItem> group;
@@ -579,14 +579,6 @@ Eigen::Vector3d SnapshotCamera::project(const Vector3d& world_m) const {
   const double safe = std::max(depth, 1e-6);
   return Vector3d(width_px / 2.0 + focal_px * d.dot(right) / safe,
                   height_px / 2.0 - focal_px * d.dot(up) / safe, depth);
-}
-
-json SnapshotCamera::to_json() const {
-  return json{{"eye_m", {eye_m.x(), eye_m.y(), eye_m.z()}},
-              {"target_m", {target_m.x(), target_m.y(), target_m.z()}},
-              {"focal_px", focal_px},
-              {"width_px", width_px},
-              {"height_px", height_px}};
 }
 
 SnapshotCamera snapshot_camera(const SnapshotBody& table, int width_px, int height_px) {

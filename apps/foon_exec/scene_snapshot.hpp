@@ -80,8 +80,6 @@ struct SnapshotCamera {
 
   /// Pixel position of a world point and its depth along the view axis (m).
   Eigen::Vector3d project(const Eigen::Vector3d& world_m) const;
-  /// {"eye_m", "target_m", "focal_px", "width_px", "height_px"}: for the replay's JavaScript.
-  nlohmann::json to_json() const;
 };
 
 /// The fixed view of a scene: from above and beyond the table's far side

@@ -212,14 +212,22 @@ fs::path FastDownwardPlanner::resolved_search_binary() const {
 }
 
 PlanResult FastDownwardPlanner::solve(const pddl::Domain& domain, const pddl::Problem& problem) {
-  if (options_.backend == FastDownwardOptions::Backend::Sas) {
-    return solve_with_search_binary(&domain, &problem, nullptr, nullptr, nullptr);
-  }
-  return solve_with_driver(pddl::write_domain(domain), pddl::write_problem(problem), &domain, &problem,
-                           nullptr);
+  PlanResult result = options_.backend == FastDownwardOptions::Backend::Sas
+                          ? solve_with_search_binary(&domain, &problem, nullptr, nullptr, nullptr)
+                          : solve_with_driver(pddl::write_domain(domain), pddl::write_problem(problem), &domain,
+                                              &problem, nullptr);
+  if (options_.on_result) options_.on_result(result);
+  return result;
 }
 
 PlanResult FastDownwardPlanner::solve_text(const std::string& domain_pddl, const std::string& problem_pddl) {
+  PlanResult result = solve_text_unreported(domain_pddl, problem_pddl);
+  if (options_.on_result) options_.on_result(result);
+  return result;
+}
+
+PlanResult FastDownwardPlanner::solve_text_unreported(const std::string& domain_pddl,
+                                                      const std::string& problem_pddl) {
   const bool sas = options_.backend == FastDownwardOptions::Backend::Sas;
   if (!sas && !options_.validate_plans) {
     return solve_with_driver(domain_pddl, problem_pddl, nullptr, nullptr, nullptr);

@@ -7,7 +7,10 @@
 // where Linux has one, else polling every 10 ms), which leaves the child a
 // zombie: its pid, and so its process-group id, cannot be reused while
 // the parent sends SIGKILL to the group to remove whatever the child left
-// behind. Only then is the child reaped.
+// behind. Only then is the child reaped. From the fork until then the child's
+// group is in the termination-cleanup registry (termination_cleanup.hpp), so
+// that a signal to this process kills it too; the fork and the registration
+// happen with the termination signals blocked.
 #include "planning/subprocess.hpp"
 
 #include <fcntl.h>
@@ -30,6 +33,7 @@
 #include <system_error>
 
 #include "foon/error.hpp"
+#include "foon/planning/termination_cleanup.hpp"
 
 namespace foon::detail {
 namespace {
@@ -233,7 +237,7 @@ void wait_for_group_to_die(pid_t pgid, double max_wait_s) {
 /// The forked child until reaped: SIGKILL to its group and waitpid on every
 /// way out, exceptions included.
 struct Child {
-  explicit Child(pid_t p) : pid(p) {}
+  Child(pid_t p, int registry_slot) : pid(p), slot(registry_slot) {}
   ~Child() { kill_and_reap(); }
   Child(const Child&) = delete;
   Child& operator=(const Child&) = delete;
@@ -241,6 +245,7 @@ struct Child {
   void kill_and_reap() {
     if (reaped) return;
     kill_group(pid, SIGKILL);
+    cleanup::remove_process_group(slot);  // before the pid can be reused
     while (::waitpid(pid, &status, 0) < 0) {
       if (errno != EINTR) {
         lost = true;
@@ -251,6 +256,7 @@ struct Child {
   }
 
   pid_t pid;
+  int slot;  ///< in the termination-cleanup registry
   int status = 0;
   bool reaped = false;
   bool lost = false;
@@ -288,19 +294,25 @@ SubprocessResult run_subprocess(const SubprocessRequest& request) {
   Fd status_r(status_pipe[0]);
   Fd status_w(status_pipe[1]);
 
-  const pid_t pid = ::fork();
-  if (pid < 0) return spawn_failed("fork", errno);
-  if (pid == 0) {
-    child_main(argv.data(), cwd.empty() ? nullptr : cwd.c_str(), stdin_path.c_str(), out_w.get(),
-               status_w.get());
+  pid_t pid = -1;
+  int registry_slot = -1;
+  {
+    const TerminationSignalsBlocked blocked;  // the child unblocks them in child_main
+    pid = ::fork();
+    if (pid < 0) return spawn_failed("fork", errno);
+    if (pid == 0) {
+      child_main(argv.data(), cwd.empty() ? nullptr : cwd.c_str(), stdin_path.c_str(), out_w.get(),
+                 status_w.get());
+    }
+    ::setpgid(pid, pid);  // also done by the child; whichever runs first wins, EACCES after exec is fine
+    registry_slot = cleanup::add_process_group(pid);
   }
 
   result.pid = static_cast<int>(pid);
-  ::setpgid(pid, pid);  // also done by the child; whichever runs first wins, EACCES after exec is fine
   out_w.reset();
   status_w.reset();
 
-  Child child(pid);
+  Child child(pid, registry_slot);
   const Fd pidfd(open_pidfd(pid));
 
   // The status pipe reaches end of file at exec (close-on-exec) or after the
@@ -408,11 +420,13 @@ TemporaryDirectory::TemporaryDirectory(const std::string& prefix) {
                   "' (TMPDIR): " + std::strerror(err));
   }
   path_ = buf.data();
+  registry_slot_ = cleanup::add_directory(path_);
 }
 
 TemporaryDirectory::~TemporaryDirectory() {
   std::error_code ec;
   std::filesystem::remove_all(path_, ec);
+  cleanup::remove_directory(registry_slot_);
 }
 
 }  // namespace foon::detail

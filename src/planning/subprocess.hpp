@@ -47,6 +47,7 @@ struct SubprocessResult {
 
 /// Runs the program and always reaps it; on return no process of its process
 /// group is left running (everything in it got SIGKILL once the child ended).
+/// While it runs, its group is in the termination-cleanup registry.
 /// Throws only on misuse (empty argv) and std::bad_alloc.
 SubprocessResult run_subprocess(const SubprocessRequest& request);
 
@@ -54,7 +55,8 @@ SubprocessResult run_subprocess(const SubprocessRequest& request);
 std::filesystem::path find_executable_in_path(const std::string& name);
 
 /// A directory made with mkdtemp under $TMPDIR (else /tmp), removed with its
-/// contents by the destructor. Throws foon::IoError when it cannot be made.
+/// contents by the destructor, or by the termination cleanup on a signal
+/// (foon/planning/termination_cleanup.hpp). Throws foon::IoError when it cannot be made.
 class TemporaryDirectory {
  public:
   explicit TemporaryDirectory(const std::string& prefix);
@@ -66,6 +68,7 @@ class TemporaryDirectory {
 
  private:
   std::filesystem::path path_;
+  int registry_slot_ = -1;  ///< in the termination-cleanup registry
 };
 
 }  // namespace foon::detail

@@ -35,6 +35,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -79,6 +80,10 @@ struct FastDownwardOptions {
   /// Limits of the grounder (Sas backend); its time limit is at most what is
   /// left of timeout_s.
   pddl::GrounderOptions grounder;
+  /// Told of the outcome of every solve() and solve_text() call, before it is
+  /// returned (e.g. so that a caller that sees only a summary, like a trial,
+  /// can tell a planner failure from "no plan"); may be empty.
+  std::function<void(const PlanResult&)> on_result;
 };
 
 /// "sas", "pddl".
@@ -115,6 +120,7 @@ class FastDownwardPlanner : public Planner {
   static std::filesystem::path search_binary_for_driver(const std::filesystem::path& driver);
 
  private:
+  PlanResult solve_text_unreported(const std::string& domain_pddl, const std::string& problem_pddl);
   PlanResult solve_with_driver(const std::string& domain_pddl, const std::string& problem_pddl,
                                const pddl::Domain* domain, const pddl::Problem* problem,
                                const std::string* parse_error);

@@ -91,9 +91,24 @@ if(FOON_SIM_SOURCES)
 endif()
 
 # ---- apps ----------------------------------------------------------------
+# --version: the commit, written at build time (cmake/app_build_info.cmake) into
+# a header that only apps/common/build_info.cpp includes.
+set(FOON_APP_BUILD_INFO ${PROJECT_BINARY_DIR}/generated/foon_app_build_info.hpp)
+add_custom_target(foon_app_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+          -DOUT=${FOON_APP_BUILD_INFO} -P ${PROJECT_SOURCE_DIR}/cmake/app_build_info.cmake
+  BYPRODUCTS ${FOON_APP_BUILD_INFO}
+  COMMENT "Recording the git commit for --version")
+add_library(foon_app_common STATIC apps/common/build_info.cpp)
+add_dependencies(foon_app_common foon_app_build_info)
+target_include_directories(foon_app_common PUBLIC ${PROJECT_SOURCE_DIR}/apps/common
+                           PRIVATE ${PROJECT_BINARY_DIR}/generated)
+target_link_libraries(foon_app_common PUBLIC foon::foon PRIVATE foon_warnings)
+
 add_executable(foon_cli apps/foon/main.cpp)
 set_target_properties(foon_cli PROPERTIES OUTPUT_NAME foon)
-target_link_libraries(foon_cli PRIVATE foon::foon CLI11::CLI11 nlohmann_json::nlohmann_json foon_warnings)
+target_link_libraries(foon_cli PRIVATE foon::foon foon_app_common CLI11::CLI11 nlohmann_json::nlohmann_json
+                      foon_warnings)
 set(FOON_APPS foon_cli)
 if(EXISTS ${PROJECT_SOURCE_DIR}/apps/foon_exec/main.cpp AND FOON_HAVE_BULLET_TARGET)
   # Everything of foon_exec but main.cpp, in an internal static library that
@@ -107,7 +122,7 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/apps/foon_exec/main.cpp AND FOON_HAVE_BULLET_TAR
   # outside it (colcon); an installed tree finds <prefix>/share/foon first.
   set_source_files_properties(apps/foon_exec/data_root.cpp PROPERTIES
     COMPILE_DEFINITIONS "FOON_BUILD_TREE_DATA_ROOT=\"${PROJECT_SOURCE_DIR}\"")
-  target_link_libraries(foon_exec_app PUBLIC foon::foon foon::bullet CLI11::CLI11
+  target_link_libraries(foon_exec_app PUBLIC foon::foon foon::bullet foon_app_common CLI11::CLI11
                         nlohmann_json::nlohmann_json PkgConfig::CAIRO PRIVATE foon_warnings)
   add_executable(foon_exec apps/foon_exec/main.cpp)
   target_link_libraries(foon_exec PRIVATE foon_exec_app foon_warnings)

@@ -1,7 +1,14 @@
 // foon: command-line front end of libfoon's graph, PDDL and macro-planning layers.
 //
 // Exit codes: 0 success, 1 no plan / goal cannot be made / plan not valid,
-// 2 bad input, 3 planner or system error.
+// 2 bad input, 3 planner or system error; 130/143 after SIGINT/SIGTERM (the
+// planner's process group is killed and its temporary folder removed,
+// foon/planning/termination_cleanup.hpp).
+//
+// stdout carries results only (the FOON, DOT, plan, tables, JSON when
+// asked); progress, "wrote FILE" notes and warnings go to stderr. '-' is
+// stdout for every option that takes an output file; every output path is
+// checked before any work (cli_support.hpp).
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -35,16 +42,18 @@
 #include "foon/pddl/writer.hpp"
 #include "foon/planning/fast_downward_planner.hpp"
 #include "foon/planning/macro_translator.hpp"
+#include "foon/planning/termination_cleanup.hpp"
+#include "cli_support.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-constexpr int kExitOk = 0;
-constexpr int kExitNoPlan = 1;
-constexpr int kExitBadInput = 2;
-constexpr int kExitSystem = 3;
+using foon_cli::kExitBadInput;
+using foon_cli::kExitOk;
+using foon_cli::kExitSystem;
+constexpr int kExitNoPlan = foon_cli::kExitNotMade;
 
 /// An error the CLI reports with a chosen exit code.
 struct CliFailure {
@@ -153,13 +162,14 @@ void ensure_directory(const fs::path& dir) {
 
 int run_pddl(const std::vector<std::string>& files, const std::string& out_dir,
              const std::string& goal_text) {
+  foon_cli::check_output_directory("-o", out_dir);
   const auto translation = translate(read_plannable_graphs(files), goal_text);
   const std::string domain = foon::pddl::write_domain(translation.domain);
   const std::string problem = foon::pddl::write_problem(translation.problem);
   ensure_directory(out_dir);
   foon::pddl::write_text_file_atomically(fs::path(out_dir) / "domain.pddl", domain);
   foon::pddl::write_text_file_atomically(fs::path(out_dir) / "problem.pddl", problem);
-  std::cout << "wrote " << (fs::path(out_dir) / "domain.pddl").string() << " ("
+  std::cerr << "wrote " << (fs::path(out_dir) / "domain.pddl").string() << " ("
             << translation.domain.actions.size() << " operators) and "
             << (fs::path(out_dir) / "problem.pddl").string() << "\n";
   return kExitOk;
@@ -169,7 +179,7 @@ struct PlanArgs {
   std::vector<std::string> files;
   std::string search;
   std::string alias;
-  double timeout_s = 300.0;
+  std::string timeout = foon_cli::seconds_text(foon::FastDownwardOptions{}.timeout_s);
   bool as_json = false;
   std::string fast_downward;
   std::string goal;
@@ -178,25 +188,11 @@ struct PlanArgs {
   bool validate = foon::kValidatePlansByDefault;
 };
 
-int exit_code_for(foon::PlanStatus status) {
-  switch (status) {
-    case foon::PlanStatus::Solved:
-      return kExitOk;
-    case foon::PlanStatus::Unsolvable:
-    case foon::PlanStatus::Timeout:
-      return kExitNoPlan;
-    case foon::PlanStatus::PlannerMissing:
-    case foon::PlanStatus::InputRejected:
-    case foon::PlanStatus::PlannerError:
-      return kExitSystem;
-  }
-  return kExitSystem;
-}
-
 int run_plan(const PlanArgs& args) {
   if (!args.search.empty() && !args.alias.empty())
     throw CliFailure{kExitBadInput, "--search and --alias are mutually exclusive"};
-  if (!(args.timeout_s > 0.0)) throw CliFailure{kExitBadInput, "--timeout must be > 0 seconds"};
+  const double timeout_s = foon_cli::parse_seconds("--timeout", args.timeout);
+  if (!args.keep.empty()) foon_cli::check_output_directory("--keep", args.keep);
   const auto translation = translate(read_plannable_graphs(args.files), args.goal);
 
   const auto backend = foon::parse_backend(args.backend);
@@ -207,7 +203,7 @@ int run_plan(const PlanArgs& args) {
   options.validate_plans = args.validate;
   if (!args.search.empty()) options.search = args.search;
   options.alias = args.alias;
-  options.timeout_s = args.timeout_s;
+  options.timeout_s = timeout_s;
   if (!args.fast_downward.empty()) options.driver = args.fast_downward;
   if (!args.keep.empty()) options.keep_directory = fs::path(args.keep);
   foon::FastDownwardPlanner planner(options);
@@ -235,7 +231,7 @@ int run_plan(const PlanArgs& args) {
   }
   if (result.kept_directory && !args.as_json)
     std::cerr << "foon: planner files kept in " << result.kept_directory->string() << "\n";
-  return exit_code_for(result.status);
+  return foon_cli::exit_code_for(result.status);
 }
 
 int run_tree(const std::vector<std::string>& files, const std::string& goal_text,
@@ -291,8 +287,12 @@ int run_validate(const std::string& domain_file, const std::string& problem_file
   const foon::pddl::Plan plan = foon::pddl::parse_sas_plan(text.str(), plan_file);
   const foon::pddl::PlanValidation v = foon::pddl::validate_plan(domain, problem, plan);
   if (as_json) {
+    json steps = json::array();
+    for (const auto& s : plan.steps) steps.push_back(s.text());
+    // "steps" is the list of steps and "length" their count, as in `foon plan --json`.
     json out{{"valid", v.valid},
-             {"steps", plan.steps.size()},
+             {"length", plan.steps.size()},
+             {"steps", steps},
              {"failure", std::string(foon::pddl::to_string(v.failure))},
              {"message", v.message}};
     if (!v.valid) {
@@ -337,10 +337,18 @@ json atom_list(const foon::pddl::GroundTask& g, const std::vector<foon::pddl::At
 
 int run_ground(const std::string& domain_file, const std::string& problem_file, bool stats_only, bool as_json,
                const std::string& sas_file) {
+  foon_cli::OutputFile sas_to;
+  if (!sas_file.empty()) sas_to = foon_cli::check_output_file("--sas", sas_file);
+  if (sas_to.to_stdout && as_json)
+    throw CliFailure{kExitBadInput, "--sas - and --json both want stdout: give --sas a file"};
   const foon::pddl::Domain domain = foon::pddl::parse_domain_file(domain_file);
   const foon::pddl::Problem problem = foon::pddl::parse_problem_file(problem_file, domain);
   const foon::pddl::GroundTask g = foon::pddl::ground(domain, problem);
-  if (!sas_file.empty()) foon::pddl::write_text_file_atomically(sas_file, foon::pddl::write_sas(g));
+  if (sas_to.to_stdout) {  // the SAS task alone on stdout
+    std::cout << foon::pddl::write_sas(g);
+    return kExitOk;
+  }
+  if (!sas_file.empty()) foon::pddl::write_text_file_atomically(sas_to.path, foon::pddl::write_sas(g));
   if (as_json) {
     json out = ground_stats_json(domain, g);
     if (!g.solvable) out["unsolvable_reason"] = g.unsolvable_reason;
@@ -456,11 +464,18 @@ bool has_program(const std::string& name) {
 }
 
 int run_dot(const std::string& file, const std::string& out) {
+  const foon_cli::OutputFile target = foon_cli::check_output_file("-o", out);
+  if (!target.to_stdout && target.path.extension() == ".svg")
+    foon_cli::check_output_file("-o", fs::path(target.path).replace_extension(".dot").string());
   const foon::FoonGraph graph = read_graph(file);
-  const fs::path out_path(out);
+  if (target.to_stdout) {
+    std::cout << foon::to_dot(graph);
+    return kExitOk;
+  }
+  const fs::path out_path(target.path);
   if (out_path.extension() != ".svg") {
     foon::write_dot_file(graph, out_path);
-    std::cout << "wrote " << out_path.string() << "\n";
+    std::cerr << "wrote " << out_path.string() << "\n";
     return kExitOk;
   }
   if (!has_program("dot"))
@@ -485,18 +500,34 @@ int run_dot(const std::string& file, const std::string& out) {
     throw CliFailure{kExitSystem, "Graphviz 'dot' failed on " + dot_path.string()};
   }
   fs::rename(tmp_svg, out_path);
-  std::cout << "wrote " << dot_path.string() << " and " << out_path.string() << "\n";
+  std::cerr << "wrote " << dot_path.string() << " and " << out_path.string() << "\n";
   return kExitOk;
+}
+
+/// Writes a FOON graph to the checked output `out` ('-': stdout); a note on stderr.
+void write_graph_output(const foon::FoonGraph& graph, const foon_cli::OutputFile& out, const std::string& note) {
+  if (out.to_stdout) {
+    std::cout << foon::write_foon_string(graph);
+    return;
+  }
+  foon::write_foon_file(graph, out.path);
+  std::cerr << "wrote " << out.path.string() << note << "\n";
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  foon::install_termination_cleanup();
   CLI::App app{"foon: read, merge, translate and plan FOON recipes (libfoon)"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", [] {
+    std::string text = foon_cli::version_text("foon", foon::FastDownwardOptions{});
+    if (!text.empty() && text.back() == '\n') text.pop_back();
+    return text;
+  }, "Print the version, the git commit and the Fast Downward it will call, and exit");
   app.footer(
       "Exit codes: 0 success, 1 no plan / goal cannot be made / plan not valid, 2 bad input, "
-      "3 planner or system error.\nEnvironment: FOON_FAST_DOWNWARD overrides the Fast Downward "
+      "3 planner or system error, 130/143 after SIGINT/SIGTERM. '-' as an output file is stdout.\nEnvironment: FOON_FAST_DOWNWARD overrides the Fast Downward "
       "driver (fast-downward.py); FOON_DOWNWARD its search binary (downward, for --backend sas).");
 
   std::vector<std::string> files;
@@ -510,11 +541,11 @@ int main(int argc, char** argv) {
 
   auto* merge = app.add_subcommand("merge", "Write the universal FOON of several files");
   merge->add_option("files", files, "FOON files")->required()->check(CLI::ExistingFile);
-  merge->add_option("-o,--output", out, "Output FOON file")->required();
+  merge->add_option("-o,--output", out, "Output FOON file ('-': stdout)")->required();
 
   auto* convert = app.add_subcommand("convert", "Read a FOON file and write it back normalized");
   convert->add_option("file", files, "FOON file")->required()->expected(1)->check(CLI::ExistingFile);
-  convert->add_option("-o,--output", out, "Output FOON file")->required();
+  convert->add_option("-o,--output", out, "Output FOON file ('-': stdout)")->required();
 
   auto* pddl = app.add_subcommand("pddl", "Write the macro PDDL domain.pddl and problem.pddl");
   pddl->add_option("files", files, "FOON file(s); several are merged")->required()->check(CLI::ExistingFile);
@@ -526,7 +557,7 @@ int main(int argc, char** argv) {
   plan->add_option("files", plan_args.files, "FOON file(s); several are merged")->required()->check(CLI::ExistingFile);
   auto* search_opt = plan->add_option("--search", plan_args.search, "Fast Downward search (default astar(lmcut()))");
   plan->add_option("--alias", plan_args.alias, "Fast Downward alias, e.g. lama-first")->excludes(search_opt);
-  plan->add_option("--timeout", plan_args.timeout_s, "Wall-clock limit in seconds")->capture_default_str();
+  plan->add_option("--timeout", plan_args.timeout, "Wall-clock limit in seconds")->capture_default_str();
   plan->add_flag("--json", plan_args.as_json, "Print the result as JSON");
   plan->add_option("--fast-downward", plan_args.fast_downward, "Path of fast-downward.py (overrides FOON_FAST_DOWNWARD)");
   plan->add_option("--goal", plan_args.goal, "Goal object TYPE[:STATE,...]");
@@ -555,7 +586,9 @@ int main(int argc, char** argv) {
   bool ground_json = false;
   ground->add_flag("--stats", ground_stats, "Print the counts (atoms, actions per schema) and the time only");
   ground->add_flag("--json", ground_json, "Print the result as JSON");
-  ground->add_option("--sas", ground_sas, "Also write the task in Fast Downward's SAS format to this file");
+  ground->add_option("--sas", ground_sas,
+                     "Also write the task in Fast Downward's SAS format to this file ('-': only the SAS task, "
+                     "on stdout)");
 
   std::string kitchen;
   auto* tree = app.add_subcommand("tree", "Retrieve the task tree that makes a goal object");
@@ -566,7 +599,7 @@ int main(int argc, char** argv) {
 
   auto* dot = app.add_subcommand("dot", "Export Graphviz DOT (or SVG when OUT ends in .svg)");
   dot->add_option("file", files, "FOON file")->required()->expected(1)->check(CLI::ExistingFile);
-  dot->add_option("-o,--output", out, "Output .dot or .svg")->required();
+  dot->add_option("-o,--output", out, "Output .dot or .svg ('-': DOT on stdout)")->required();
 
   auto* lint = app.add_subcommand(
       "lint",
@@ -589,17 +622,18 @@ int main(int argc, char** argv) {
   try {
     if (*info) return run_info(files, as_json);
     if (*merge) {
+      const foon_cli::OutputFile target = foon_cli::check_output_file("-o", out);
       std::vector<foon::FoonGraph> graphs;
       for (const auto& f : files) graphs.push_back(read_graph(f));
       const foon::FoonGraph merged = foon::merge_universal(graphs);
-      foon::write_foon_file(merged, out);
-      std::cout << "wrote " << out << ": " << merged.units().size() << " functional units, "
-                << merged.objects().size() << " object nodes\n";
+      write_graph_output(merged, target,
+                         ": " + std::to_string(merged.units().size()) + " functional units, " +
+                             std::to_string(merged.objects().size()) + " object nodes");
       return kExitOk;
     }
     if (*convert) {
-      foon::write_foon_file(read_graph(files.front()), out);
-      std::cout << "wrote " << out << "\n";
+      const foon_cli::OutputFile target = foon_cli::check_output_file("-o", out);
+      write_graph_output(read_graph(files.front()), target, "");
       return kExitOk;
     }
     if (*pddl) return run_pddl(files, out, goal);
@@ -624,6 +658,8 @@ int main(int argc, char** argv) {
   } catch (const foon::Error& e) {
     std::cerr << "foon: error: " << e.what() << "\n";
     return kExitSystem;
+  } catch (const fs::filesystem_error& e) {  // a symbolic link loop is bad input naming the path
+    return foon_cli::report_filesystem_error(e, "foon: error: ");
   } catch (const std::exception& e) {
     std::cerr << "foon: internal error: " << e.what() << "\n";
     return kExitSystem;

@@ -52,13 +52,30 @@
 //     Merges --json reports of one recipe, mode and partial setting (see
 //     merge_results.hpp) and prints the summary table.
 //
+//   foon_exec --version
+//     Prints the version, the git commit it was built from and the Fast
+//     Downward driver and search binary it will call.
+//
 // Modes are flags of one command line (plus the merge-results subcommand):
 // exactly one mode flag is given; each mode is one run_* function below. `--json` takes an optional
-// file: without one, JSON goes to stdout (perceive mode); the symbolic mode
-// needs a file.
+// file: without one, JSON goes to stdout (perceive mode); the trials need a
+// file or '-' (stdout: the per-trial lines and the summary then go to stderr).
 //
-// Exit codes: 0 success (every trial succeeded), 1 some trial failed, 2 bad input (a scene's problems are printed with
-// FILE:LINE:COLUMN), 3 system error (I/O, physics that does not come to rest, a --jobs worker that crashed).
+// Output: stdout carries results only (the per-trial "seed S: ..." lines, the
+// plan of a single trial, the summary table, JSON when asked); progress, logs
+// and warnings go to stderr. '-' is stdout for every option that takes an
+// output file; every output path (--json, --out, --contexts, --keep-pddl,
+// --video) is checked before any trial runs: a path that exists and is not a
+// regular file (a folder for --out/--keep-pddl) is bad input (2), one that
+// cannot be written a system error (3). Numbers out of their range are bad
+// input (2), named in the option's terms (cli_support.hpp). --timeout limits
+// every planner call (macro and micro) in seconds.
+//
+// Exit codes: 0 success (every trial succeeded), 1 some trial failed (the robot did not make the recipe), 2 bad
+// input (a scene's problems are printed with FILE:LINE:COLUMN; a symbolic link loop names its path), 3 system error
+// (I/O, a planner that is missing, crashes or answers garbage, physics that does not come to rest, a --jobs worker
+// that crashed). After SIGINT or SIGTERM the planner process groups and the --jobs workers are killed, the temporary
+// folders removed, and the exit code is 130 or 143 (foon/planning/termination_cleanup.hpp).
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -66,15 +83,18 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <optional>
-#include <regex>
 #include <string>
 #include <vector>
+
+#include "cli_support.hpp"
 
 #include "foon/error.hpp"
 #include "foon/exec/fault_injection.hpp"
 #include "foon/pddl/writer.hpp"
 #include "foon/perceiver.hpp"
+#include "foon/planning/termination_cleanup.hpp"
 #include "foon/sim/bullet_perceiver.hpp"
 #include "foon/sim/bullet_world.hpp"
 #include "foon/sim/scene.hpp"
@@ -88,9 +108,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kExitOk = 0;
-constexpr int kExitBadInput = 2;
-constexpr int kExitSystem = 3;
+using foon_cli::kExitBadInput;
+using foon_cli::kExitNotMade;
+using foon_cli::kExitOk;
+using foon_cli::kExitSystem;
 
 /// An error reported with a chosen exit code.
 struct ExecFailure {
@@ -104,6 +125,8 @@ struct Options {
   bool json = false;
   std::string json_path;  ///< --json OUT; empty = stdout
   double settle_s = 5.0;
+  /// --timeout: wall-clock limit of each planner call (s).
+  double timeout_s = foon::FastDownwardOptions{}.timeout_s;
   std::string recipe;
   int trials = 1;
   bool partial = false;
@@ -129,22 +152,32 @@ struct Options {
   bool shard_given = false;
 };
 
-/// --shard I/N: the trial indices k in 0..trials-1 with k % N == I - 1.
-std::vector<int> shard_indices(const std::string& shard, int trials) {
-  static const std::regex form("([0-9]{1,9})/([0-9]{1,9})");
-  std::smatch m;
-  const std::string usage = "--shard takes I/N with 1 <= I <= N (e.g. 2/4), not '" + shard + "'";
-  if (!std::regex_match(shard, m, form)) throw ExecFailure{kExitBadInput, usage};
-  const int i = std::stoi(m[1].str());
-  const int n = std::stoi(m[2].str());
-  if (n < 1 || i < 1 || i > n) throw ExecFailure{kExitBadInput, usage};
-  std::vector<int> out;
-  for (int k = i - 1; k < trials; k += n) out.push_back(k);
-  return out;
+/// The numbers of the command line as typed (parsed by read_numbers()).
+struct NumberTexts {
+  std::string seed;
+  std::string trials = "1";
+  std::string jobs = "1";
+  std::string settle_s = "5";
+  std::string timeout_s = foon_cli::seconds_text(foon::FastDownwardOptions{}.timeout_s);
+};
+
+/// Reads the numbers into `o`; bad input (foon::InputError) names the option and its range.
+void read_numbers(const NumberTexts& t, bool seed_given, Options& o) {
+  if (seed_given) o.seed = foon_cli::parse_whole_number("--seed", t.seed, 0, std::numeric_limits<std::uint64_t>::max());
+  o.trials = foon_cli::parse_count("--trials", t.trials, 1);
+  o.jobs = foon_cli::parse_count("--jobs", t.jobs, 1);
+  o.settle_s = foon_cli::parse_seconds("--settle-s", t.settle_s);
+  o.timeout_s = foon_cli::parse_seconds("--timeout", t.timeout_s);
+  const std::uint64_t last_offset = static_cast<std::uint64_t>(o.trials) - 1;
+  if (o.seed && *o.seed > std::numeric_limits<std::uint64_t>::max() - last_offset)
+    throw foon::InputError("--seed " + std::to_string(*o.seed) + " with --trials " + std::to_string(o.trials) +
+                           ": trial k uses seed S + k, and the last one would be past " +
+                           std::to_string(std::numeric_limits<std::uint64_t>::max()));
 }
 
 foon::sim::Scene load_scene(const Options& o) {
   if (o.scene_file.empty()) throw ExecFailure{kExitBadInput, "--scene FILE is required"};
+  foon_cli::check_input_path("--scene", o.scene_file);
   foon::sim::Scene scene = foon::sim::load_scene_file(o.scene_file);
   if (o.seed) scene = foon::sim::randomized(scene, *o.seed);
   return scene;
@@ -159,6 +192,8 @@ void settle(foon::sim::BulletWorld& world, double max_s) {
 }
 
 int run_perceive(const Options& o) {
+  std::optional<foon_cli::OutputFile> json_file;
+  if (o.json && !o.json_path.empty()) json_file = foon_cli::check_output_file("--json", o.json_path);
   const foon::sim::Scene scene = load_scene(o);
   foon::sim::BulletWorld world(scene);
   settle(world, o.settle_s);
@@ -167,10 +202,10 @@ int run_perceive(const Options& o) {
   if (o.json) {
     nlohmann::json list = nlohmann::json::array();
     for (const auto& a : atoms) list.push_back(foon::to_string(a));
-    if (o.json_path.empty()) {
+    if (!json_file || json_file->to_stdout) {
       std::cout << list.dump(2) << "\n";
     } else {
-      foon::pddl::write_text_file_atomically(o.json_path, list.dump(2) + "\n");
+      foon::pddl::write_text_file_atomically(json_file->path, list.dump(2) + "\n");
     }
   } else {
     for (const auto& a : atoms) std::cout << foon::to_string(a) << "\n";
@@ -178,18 +213,46 @@ int run_perceive(const Options& o) {
   return kExitOk;
 }
 
+/// Checks every output path of a run before any trial (cli_support.hpp) and
+/// fills in where the JSON goes.
+void check_outputs(const Options& o, foon_exec::SymbolicModeOptions& s) {
+  if (o.json) {
+    const foon_cli::OutputFile json = foon_cli::check_output_file("--json", o.json_path);
+    s.json_to_stdout = json.to_stdout;
+    s.json_path = json.to_stdout ? std::string() : json.path.string();
+  }
+  if (!s.out_directory.empty()) foon_cli::check_output_directory("--out", s.out_directory);
+  if (!o.keep_pddl.empty()) foon_cli::check_output_directory("--keep-pddl", o.keep_pddl);
+  if (!o.video.empty()) {
+    const foon_cli::OutputFile video = foon_cli::check_output_file("--video", o.video);
+    if (video.to_stdout) throw foon::InputError("--video needs a FILE.mp4, not '-'");
+  }
+  if (!o.contexts.empty()) {
+    if (o.contexts == "-")
+      throw foon::InputError("--contexts names a file that is read and, with --learn, written; '-' is not accepted");
+    if (o.learn) {
+      (void)foon_cli::check_output_file("--contexts", o.contexts);
+    } else {
+      std::error_code ec;
+      const fs::file_status status = fs::status(o.contexts, ec);
+      if (fs::exists(status) && !fs::is_regular_file(status))
+        throw foon::InputError("--contexts " + o.contexts + ": exists and is " +
+                               foon_cli::file_type_text(status.type()) + ", not a regular file");
+    }
+  }
+}
+
 int run_symbolic(const Options& o) {
   if (o.recipe.empty()) throw ExecFailure{kExitBadInput, "give --recipe NAME (or --perceive --scene FILE)"};
-  if (o.trials < 1) throw ExecFailure{kExitBadInput, "--trials must be at least 1"};
   if (o.json && o.json_path.empty())
-    throw ExecFailure{kExitBadInput, "trials write their JSON to a file: --json OUT"};
+    throw ExecFailure{kExitBadInput, "trials write their JSON to a file or to stdout: --json OUT, --json -"};
   foon_exec::SymbolicModeOptions s;
   s.recipe = o.recipe;
   s.scene_path = o.scene_file;
   s.trials = o.trials;
   s.seed = o.seed.value_or(1);
   s.partial = o.partial;
-  s.json_path = o.json_path;
+  s.planner_timeout_s = o.timeout_s;
   s.keep_pddl_directory = o.keep_pddl;
   s.physics = !o.symbolic;
   s.learn = o.learn;
@@ -205,15 +268,18 @@ int run_symbolic(const Options& o) {
     throw ExecFailure{kExitBadInput, "--video needs the simulated robot (leave out --symbolic)"};
   if (!o.video.empty() && fs::path(o.video).extension() != ".mp4")
     throw ExecFailure{kExitBadInput, "--video " + o.video + ": expected a .mp4 file name"};
+  check_outputs(o, s);
+  foon_cli::check_input_path("--recipe", o.recipe);
+  foon_cli::check_input_path("--scene", o.scene_file);
+  foon_cli::check_input_path("--contexts", o.contexts);
   s.quiet = o.quiet;
   s.worker = o.worker;
   s.inject = o.inject;
   for (const std::string& spec : o.inject) (void)foon::parse_fault_spec(spec);  // bad input before any trial
-  if (o.jobs < 1) throw ExecFailure{kExitBadInput, "--jobs must be at least 1"};
   if (o.shard_given) {
     if (o.trial_indices_given)
       throw ExecFailure{kExitBadInput, "give --shard or --trial-indices, not both"};
-    s.trial_indices = shard_indices(o.shard, o.trials);
+    s.trial_indices = foon_cli::shard_indices(foon_cli::parse_shard("--shard", o.shard), o.trials);
     s.shard = o.shard;
     if (o.learn && o.shard != "1/1")
       throw ExecFailure{kExitBadInput,
@@ -223,10 +289,10 @@ int run_symbolic(const Options& o) {
     s.trial_indices = o.trial_indices;
   }
   const int code = foon_exec::run_symbolic_mode(s);
-  if (code != kExitOk && code != 1) return code;  // no recorded run to show
+  if (code != kExitOk && code != kExitNotMade) return code;  // no recorded run to show
   if (o.report) {
     foon_exec::write_html_report(s.out_directory);
-    if (!o.quiet) std::cout << "report: " << (fs::path(s.out_directory) / "report.html").string() << "\n";
+    if (!o.quiet) std::cerr << "report: " << (fs::path(s.out_directory) / "report.html").string() << "\n";
   }
   if (!o.video.empty()) {
     try {
@@ -238,7 +304,7 @@ int run_symbolic(const Options& o) {
     } catch (const foon::Error& e) {  // ffmpeg missing or failing
       throw ExecFailure{kExitSystem, e.what()};
     }
-    if (!o.quiet) std::cout << "video: " << o.video << "\n";
+    if (!o.quiet) std::cerr << "video: " << o.video << "\n";
   }
   return code;
 }
@@ -246,7 +312,6 @@ int run_symbolic(const Options& o) {
 int run(const Options& o) {
   if (o.perceive && o.symbolic)
     throw ExecFailure{kExitBadInput, "give one mode: --perceive, --symbolic, or neither (Bullet)"};
-  if (!(o.settle_s > 0.0)) throw ExecFailure{kExitBadInput, "--settle-s must be positive"};
   if (!o.perceive) return run_symbolic(o);
   if (o.trial_options_given || o.trial_indices_given)
     throw ExecFailure{kExitBadInput, "--jobs and --shard run --recipe trials, not --perceive"};
@@ -259,24 +324,36 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  foon::install_termination_cleanup();
   CLI::App app{"foon_exec: libfoon's simulated robot world (Bullet)"};
+  app.footer(
+      "Exit codes: 0 every trial succeeded, 1 some trial failed, 2 bad input, 3 planner or system error, "
+      "130/143 after SIGINT/SIGTERM.\nEnvironment: FOON_FAST_DOWNWARD overrides the Fast Downward driver, "
+      "FOON_DOWNWARD its search binary, FOON_DATA_ROOT the data folder.");
+  app.set_version_flag("--version", [] {
+    std::string text = foon_cli::version_text("foon_exec", foon::FastDownwardOptions{});
+    if (!text.empty() && text.back() == '\n') text.pop_back();
+    return text;
+  }, "print the version, the git commit and the Fast Downward it will call, and exit");
   Options o;
+  NumberTexts numbers;
   app.add_option("--scene", o.scene_file, "scene file (YAML, data/scenes/*.yaml)");
-  std::uint64_t seed = 0;
   CLI::Option* seed_option = app.add_option(
-      "--seed", seed, "randomize the scene with this seed (its randomization block)");
+      "--seed", numbers.seed, "randomize the scene with this seed (its randomization block; 0 to 2^64-1)");
   CLI::Option* json_option =
-      app.add_option("--json", o.json_path, "JSON output: to stdout, or to the file OUT")
+      app.add_option("--json", o.json_path, "JSON output: to stdout, or to the file OUT ('-': stdout)")
           ->expected(0, 1);
-  app.add_option("--settle-s", o.settle_s,
+  app.add_option("--settle-s", numbers.settle_s,
                  "longest simulated time to let the scene come to rest (s)")
+      ->capture_default_str();
+  app.add_option("--timeout", numbers.timeout_s, "wall-clock limit of each planner call (macro and micro), s")
       ->capture_default_str();
   app.add_flag("--perceive", o.perceive,
                "mode: print the perceived predicates of the settled scene");
   app.add_flag("--symbolic", o.symbolic,
                "mode: plan and execute --recipe in a symbolic world (no physics)");
   app.add_option("--recipe", o.recipe, "greek_salad, bloody_mary, or a FOON file");
-  app.add_option("--trials", o.trials, "number of randomized trials (seeds S, S+1, ...)")
+  app.add_option("--trials", numbers.trials, "number of randomized trials (seeds S, S+1, ...)")
       ->capture_default_str();
   app.add_flag("--partial", o.partial, "leave out a random subset of the ingredients");
   app.add_flag("--learn", o.learn,
@@ -289,7 +366,7 @@ int main(int argc, char** argv) {
                  "action-context library (YAML); default data/action_contexts/<recipe>.yaml");
   app.add_option("--keep-pddl", o.keep_pddl, "keep the macro and micro PDDL and plans here");
   CLI::Option* jobs_option =
-      app.add_option("--jobs", o.jobs, "run the trials in J worker processes (same results as 1)")
+      app.add_option("--jobs", numbers.jobs, "run the trials in J worker processes (same results as 1)")
           ->capture_default_str();
   CLI::Option* shard_option = app.add_option(
       "--shard", o.shard, "run only slice I of N of the trials (k % N == I - 1), e.g. 2/4");
@@ -317,10 +394,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> merge_files;
   std::string merge_json;
   merge->add_option("files", merge_files, "the --json files of the runs")->required();
-  merge->add_option("--json", merge_json, "write the merged report to OUT (default: stdout)");
+  merge->add_option("--json", merge_json, "write the merged report to OUT (default and '-': stdout)");
   try {
     app.parse(argc, argv);
-    if (seed_option->count() > 0) o.seed = seed;
     o.json = json_option->count() > 0;
     o.trial_options_given = jobs_option->count() > 0 || shard_option->count() > 0;
     o.trial_indices_given = indices_option->count() > 0;
@@ -330,7 +406,15 @@ int main(int argc, char** argv) {
     return code == 0 ? kExitOk : kExitBadInput;
   }
   try {
-    if (merge->parsed()) return foon_exec::run_merge_results(merge_files, merge_json);
+    if (merge->parsed()) {
+      std::string merged_to;  // empty: stdout
+      if (!merge_json.empty()) {
+        const foon_cli::OutputFile file = foon_cli::check_output_file("--json", merge_json);
+        if (!file.to_stdout) merged_to = file.path.string();
+      }
+      return foon_exec::run_merge_results(merge_files, merged_to);
+    }
+    read_numbers(numbers, seed_option->count() > 0, o);
     return run(o);
   } catch (const ExecFailure& f) {
     std::cerr << "foon_exec: " << f.message << "\n";
@@ -341,6 +425,8 @@ int main(int argc, char** argv) {
   } catch (const foon::Error& e) {  // ParseError, SceneError, InputError
     std::cerr << "foon_exec: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const fs::filesystem_error& e) {  // a symbolic link loop is bad input naming the path
+    return foon_cli::report_filesystem_error(e, "foon_exec: ");
   } catch (const std::exception& e) {
     std::cerr << "foon_exec: internal error: " << e.what() << "\n";
     return kExitSystem;

@@ -113,6 +113,8 @@ int run_merge_results(const std::vector<std::string>& files, const std::string& 
         doc = nlohmann::json::parse(text);
       } catch (const nlohmann::json::parse_error& e) {
         bad(file, std::string("not JSON (") + e.what() + "); " + kReportShape);
+      } catch (const nlohmann::json::exception& e) {  // a number beyond double, e.g. 1e400
+        bad(file, std::string("a value JSON cannot hold (") + e.what() + ")");
       }
       check_report(file, doc);
       const std::string file_recipe = doc["recipe"].get<std::string>();

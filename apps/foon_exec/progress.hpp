@@ -1,13 +1,14 @@
-// foon_exec's progress output while trials run.
+// foon_exec's progress output while trials run, on stderr (stdout carries
+// the results only).
 //
 // Three styles (progress_style()):
-// * Live (stdout is a terminal, no --verbose): one status line rewritten in
+// * Live (stderr is a terminal, no --verbose): one status line rewritten in
 //   place ("\r", text, "\x1b[K" = clear to the end of the line), cut to the
 //   terminal's width, e.g.
 //     trial 1/3 seed 11 | step 4/9 pour_vodka_0 | 12.3 s, sim 45.6 s | (pick-from-cell cup cell_0_1)
 //   erased before any other line is printed (clear()) and when the display
 //   goes away.
-// * Lines (stdout is not a terminal, or --verbose, whose traces scroll on
+// * Lines (stderr is not a terminal, or --verbose, whose traces scroll on
 //   stderr): plain lines, no "\r": one when a trial starts, per macro plan,
 //   per macro step start and end, per repair. They start with "trial k/N",
 //   never with "seed " (the per-trial result lines do).
@@ -43,10 +44,11 @@ namespace foon_exec {
 
 enum class ProgressStyle { Live, Lines, Quiet };
 
-/// Quiet with --quiet; Live when stdout is a terminal and --verbose is off; else Lines.
+/// Quiet with --quiet; Live when stderr (where progress goes) is a terminal and
+/// --verbose is off; else Lines.
 inline ProgressStyle progress_style(bool quiet, bool verbose) {
   if (quiet) return ProgressStyle::Quiet;
-  return ::isatty(STDOUT_FILENO) == 1 && !verbose ? ProgressStyle::Live : ProgressStyle::Lines;
+  return ::isatty(STDERR_FILENO) == 1 && !verbose ? ProgressStyle::Live : ProgressStyle::Lines;
 }
 
 /// "12.3" (digits after the point)
@@ -90,7 +92,7 @@ class ProgressDisplay {
  private:
   static std::size_t terminal_width() {
     winsize size{};
-    if (::ioctl(STDOUT_FILENO, TIOCGWINSZ, &size) == 0 && size.ws_col > 0) return size.ws_col;
+    if (::ioctl(STDERR_FILENO, TIOCGWINSZ, &size) == 0 && size.ws_col > 0) return size.ws_col;
     return 80;
   }
 

@@ -149,6 +149,8 @@ json read_json_file(const fs::path& file) {
       }
     }
     throw foon::ParseError(file.string(), line, column, json_error_text(e.what()));
+  } catch (const json::exception& e) {  // a number beyond double, e.g. 1e400
+    throw foon::InputError(file.string() + ": " + json_error_text(e.what()));
   }
 }
 

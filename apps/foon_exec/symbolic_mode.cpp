@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli_support.hpp"
 #include "foon/error.hpp"
 #include "foon/exec/bullet_trial.hpp"
 #include "foon/pddl/writer.hpp"
@@ -120,6 +121,7 @@ nlohmann::json run_in_workers(const SymbolicModeOptions& options, const fs::path
                 "--recipe", options.recipe,
                 "--trials", std::to_string(options.trials),
                 "--seed", std::to_string(options.seed),
+                "--timeout", foon_cli::seconds_text(options.planner_timeout_s),
                 "--trial-indices", std::to_string(k),
                 "--json", base.string() + ".json",
                 "--worker", "--quiet"};
@@ -161,7 +163,8 @@ nlohmann::json run_in_workers(const SymbolicModeOptions& options, const fs::path
     if (!outcome.started) break;  // a failure stopped the run; reported below
     const std::string err = read_text(jobs[j].stderr_file);
     if (!outcome.ok()) {
-      const int code = outcome.exited && outcome.exit_code == 2 ? 2 : 3;
+      const int code = outcome.exited && outcome.exit_code == foon_cli::kExitBadInput ? foon_cli::kExitBadInput
+                                                                                     : foon_cli::kExitSystem;
       std::string message = trial + ": worker " + outcome.describe();
       if (!err.empty()) message += ":\n" + err;
       if (!message.empty() && message.back() == '\n') message.pop_back();
@@ -230,6 +233,7 @@ int run_symbolic_mode(const SymbolicModeOptions& options) {
       trial_options.recipe_files.push_back(recipe_file);
     trial_options.goal_recipe = recipe_file;
     trial_options.micro_domain = root / "pddl" / "micro_domain.pddl";
+    trial_options.planner.timeout_s = options.planner_timeout_s;
     trial_options.partial = options.partial;
     for (const std::string& spec : options.inject) trial_options.faults.push_back(foon::parse_fault_spec(spec));
     if (!options.keep_pddl_directory.empty())
@@ -246,13 +250,15 @@ int run_symbolic_mode(const SymbolicModeOptions& options) {
       trial_options.problem_folder_prefix = "trial_";
     }
     const std::string mode = options.physics ? "bullet" : "symbolic";
-    ProgressDisplay display(std::cout, options.worker ? ProgressStyle::Quiet
+    ProgressDisplay display(std::cerr, options.worker ? ProgressStyle::Quiet
                                                       : progress_style(options.quiet, options.verbose));
+    // Results on stdout, unless the JSON report is printed there.
+    std::ostream& results = options.json_to_stdout ? std::cerr : std::cout;
     nlohmann::json trials = nlohmann::json::array();
     if (options.jobs > 1 && indices.size() > 1) {
       trials = run_in_workers(options, root, indices, display);
       if (!options.quiet)
-        for (const auto& entry : trials) std::cout << trial_line(entry) << "\n";
+        for (const auto& entry : trials) results << trial_line(entry) << "\n";
     } else {
       foon::ActionContextLibrary library;
       if (options.physics && fs::exists(contexts_file))
@@ -271,6 +277,10 @@ int run_symbolic_mode(const SymbolicModeOptions& options) {
         observers.add(recorder ? &*recorder : nullptr);
         foon::sim::SymbolicTrialOptions this_trial = trial_options;
         this_trial.observer = &observers;
+        std::optional<foon::PlanResult> planner_failure;  // the first of this trial
+        this_trial.planner.on_result = [&planner_failure](const foon::PlanResult& r) {
+          if (!planner_failure && foon_cli::is_planner_failure(r.status)) planner_failure = r;
+        };
         if (options.physics) {
           foon::BulletTrialOptions bullet_options;
           bullet_options.plan = this_trial;
@@ -296,6 +306,13 @@ int run_symbolic_mode(const SymbolicModeOptions& options) {
         } else {
           trial = foon::sim::run_symbolic_trial(scene, this_trial, seed);
         }
+        if (planner_failure) {
+          display.clear();
+          throw RunFailure{foon_cli::kExitSystem,
+                           "trial " + std::to_string(k) + " (seed " + std::to_string(seed) + "): the planner failed (" +
+                               std::string(foon::to_string(planner_failure->status)) +
+                               "): " + planner_failure->message};
+        }
         if (recorder) {
           recorder->finish(trial);
           if (!options.keep_pddl_directory.empty())
@@ -306,15 +323,16 @@ int run_symbolic_mode(const SymbolicModeOptions& options) {
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const nlohmann::json entry = trial_entry(trial, options.physics ? &physical : nullptr, wall_s);
         display.clear();
-        if (!options.quiet) std::cout << trial_line(entry) << "\n";
+        if (!options.quiet) results << trial_line(entry) << "\n";
         if (options.trials == 1 && !options.quiet) {
           // One trial: show the plan, each macro step with the micro plan that realised it.
           for (const foon::MacroStepRecord& step : trial.steps) {
-            std::cout << "  " << step.index + 1 << ". " << step.macro_action << "\n";
+            results << "  " << step.index + 1 << ". " << step.macro_action << "\n";
             for (const foon::pddl::PlanStep& micro : step.micro_plan)
-              std::cout << "       " << micro.text() << "\n";
+              results << "       " << micro.text() << "\n";
           }
         }
+        results.flush();
         trials.push_back(entry);
       }
     }
@@ -322,14 +340,14 @@ int run_symbolic_mode(const SymbolicModeOptions& options) {
     for (const auto& t : trials) successes += t["success"].get<bool>() ? 1 : 0;
     display.clear();
     if (!options.quiet)
-      std::cout << recipe_name << ": " << successes << "/" << trials.size() << " trials succeeded\n";
+      results << recipe_name << ": " << successes << "/" << trials.size() << " trials succeeded\n";
     const nlohmann::json report =
         make_report(recipe_name, mode, options.partial, options.seed,
                     static_cast<std::uint64_t>(options.trials), options.shard, trials);
-    print_summary(std::cout, report);
-    std::cout.flush();
-    if (!options.json_path.empty())
-      foon::pddl::write_text_file_atomically(options.json_path, report.dump(2) + "\n");
+    print_summary(results, report);
+    results.flush();
+    // The recorded run first: a --json file that cannot be written (checked
+    // before the trials, but the disk may fill) does not lose results.json.
     if (!out_dir.empty() && !options.worker) {
       foon::pddl::write_text_file_atomically(out_dir / "results.json", report.dump(2) + "\n");
       if (!options.shard.empty()) {  // "2/4": shards sharing DIR each keep their own report too
@@ -338,16 +356,22 @@ int run_symbolic_mode(const SymbolicModeOptions& options) {
         foon::pddl::write_text_file_atomically(out_dir / name, report.dump(2) + "\n");
       }
     }
-    return successes == trials.size() ? 0 : 1;
+    if (!options.json_path.empty())
+      foon::pddl::write_text_file_atomically(options.json_path, report.dump(2) + "\n");
+    if (options.json_to_stdout) {
+      std::cout << report.dump(2) << "\n";
+      std::cout.flush();
+    }
+    return successes == trials.size() ? foon_cli::kExitOk : foon_cli::kExitNotMade;
   } catch (const RunFailure& f) {
     std::cerr << "foon_exec: " << f.message << "\n";
     return f.exit_code;
   } catch (const foon::IoError& e) {
     std::cerr << "foon_exec: " << e.what() << "\n";
-    return 3;
+    return foon_cli::kExitSystem;
   } catch (const foon::Error& e) {
     std::cerr << "foon_exec: " << e.what() << "\n";
-    return 2;
+    return foon_cli::kExitBadInput;
   }
 }
 

@@ -7,8 +7,14 @@
 //
 // Trial k (0-based) uses seed S + k, so a trial's outcome does not depend on
 // which other trials run or where. Prints one line per trial, the success rate
-// and the summary table (report.hpp). With --json OUT writes the report
-// described in report.hpp (atomically).
+// and the summary table (report.hpp) on stdout; progress goes to stderr. With
+// --json OUT writes the report described in report.hpp (atomically); with
+// json_to_stdout prints it on stdout and the lines above go to stderr.
+//
+// A planner call that ends in a planner failure (missing, rejecting its
+// input, crashing or answering garbage; not "no plan" or a time-out) stops
+// the run after its trial: exit code 3 naming the trial, the planner's status
+// and message, and no report is written.
 //
 // trial_indices selects the trials to run (--shard, and the workers of
 // --jobs); jobs > 1 runs each trial in its own worker process (the foon_exec
@@ -30,8 +36,8 @@
 // cannot be created or written is a system error (3) before any trial runs.
 //
 // Returns 0 when every trial succeeded, 1 when some failed, 2 on bad input,
-// 3 on a system error (I/O, a worker that crashed); the error is printed to
-// stderr.
+// 3 on a system error (I/O, a planner failure, a worker that crashed); the
+// error is printed to stderr.
 #pragma once
 
 #include <cstdint>
@@ -49,8 +55,13 @@ struct SymbolicModeOptions {
   int trials = 1;
   std::uint64_t seed = 1;
   bool partial = false;
-  /// Where to write the JSON report; empty = none.
+  /// Where to write the JSON report; empty = none (see json_to_stdout).
   std::string json_path;
+  /// Print the JSON report on stdout (--json -); the per-trial lines and the
+  /// summary then go to stderr, so that stdout is the JSON alone.
+  bool json_to_stdout = false;
+  /// Wall-clock limit of each planner call, macro and micro (s, > 0).
+  double planner_timeout_s = 300.0;
   /// When not empty, the macro and micro PDDL of each trial are kept under it.
   std::string keep_pddl_directory;
   /// Directory holding data/recipes, data/scenes and pddl/; empty = found from

@@ -1,11 +1,16 @@
 // foon_exec --jobs: runs worker processes (the foon_exec binary itself, one
 // per trial), at most N at a time, each with its stdout and stderr in files.
 //
-// Header-only for the same reason as report.hpp. POSIX (posix_spawn, waitpid).
+// On SIGINT/SIGTERM (foon/planning/termination_cleanup.hpp) the running
+// workers get SIGTERM and are waited for, and the temporary folder is removed:
+// workers are registered from their spawn until they are reaped.
+//
+// Header-only for the same reason as report.hpp. POSIX (posix_spawn, waitid).
 #pragma once
 
 #include <errno.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <stdlib.h>
 #include <sys/types.h>
@@ -21,6 +26,7 @@
 #include <vector>
 
 #include "foon/error.hpp"
+#include "foon/planning/termination_cleanup.hpp"
 
 extern char** environ;
 
@@ -46,20 +52,24 @@ struct WorkerOutcome {
   }
 };
 
-/// A temporary directory, removed (with its contents) when this goes away.
+/// A temporary directory, removed (with its contents) when this goes away or on
+/// a termination signal.
 class TempDirectory {
  public:
   TempDirectory() {
-    std::string tmpl = (std::filesystem::temp_directory_path() / "foon_exec.XXXXXX").string();
+    std::string tmpl =
+        (std::filesystem::absolute(std::filesystem::temp_directory_path()) / "foon_exec.XXXXXX").string();
     std::vector<char> buf(tmpl.begin(), tmpl.end());
     buf.push_back('\0');
     if (!::mkdtemp(buf.data()))
       throw foon::IoError("cannot create a temporary directory " + tmpl + ": " + std::strerror(errno));
     path_ = buf.data();
+    registry_slot_ = foon::cleanup::add_directory(path_);
   }
   ~TempDirectory() {
     std::error_code ec;
     std::filesystem::remove_all(path_, ec);
+    foon::cleanup::remove_directory(registry_slot_);
   }
   TempDirectory(const TempDirectory&) = delete;
   TempDirectory& operator=(const TempDirectory&) = delete;
@@ -67,6 +77,7 @@ class TempDirectory {
 
  private:
   std::filesystem::path path_;
+  int registry_slot_ = -1;
 };
 
 /// The environment of this process with `name` set to `value`.
@@ -93,7 +104,7 @@ inline std::vector<WorkerOutcome> run_workers(const std::vector<WorkerJob>& jobs
   std::vector<char*> envp;
   for (const std::string& e : environment) envp.push_back(const_cast<char*>(e.c_str()));
   envp.push_back(nullptr);
-  std::map<pid_t, std::size_t> running;
+  std::map<pid_t, std::pair<std::size_t, int>> running;  // pid -> job, registry slot
   std::size_t next = 0;
   bool stop = false;
   std::string spawn_error;
@@ -110,8 +121,25 @@ inline std::vector<WorkerOutcome> run_workers(const std::vector<WorkerJob>& jobs
                                        O_WRONLY | O_CREAT | O_TRUNC, 0644);
       posix_spawn_file_actions_addopen(&actions, 2, job.stderr_file.c_str(),
                                        O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      // The worker starts with the default dispositions and no signal blocked.
+      posix_spawnattr_t attributes;
+      posix_spawnattr_init(&attributes);
+      sigset_t none, defaults;
+      sigemptyset(&none);
+      sigemptyset(&defaults);
+      for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&defaults, sig);
+      posix_spawnattr_setsigmask(&attributes, &none);
+      posix_spawnattr_setsigdefault(&attributes, &defaults);
+      posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
       pid_t pid = 0;
-      const int rc = ::posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), envp.data());
+      int rc = 0;
+      int slot = -1;
+      {
+        const foon::TerminationSignalsBlocked blocked;  // spawned and registered, or neither
+        rc = ::posix_spawn(&pid, argv[0], &actions, &attributes, argv.data(), envp.data());
+        if (rc == 0) slot = foon::cleanup::add_worker(pid);
+      }
+      posix_spawnattr_destroy(&attributes);
       posix_spawn_file_actions_destroy(&actions);
       if (rc != 0) {
         spawn_error = "cannot run " + job.argv[0] + ": " + std::strerror(rc);
@@ -119,20 +147,26 @@ inline std::vector<WorkerOutcome> run_workers(const std::vector<WorkerJob>& jobs
         break;
       }
       outcomes[next].started = true;
-      running.emplace(pid, next);
+      running.emplace(pid, std::make_pair(next, slot));
       if (on_event) on_event(next, false);
       ++next;
     }
     if (running.empty()) break;
-    int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, 0);
-    if (pid < 0) {
+    // Which child ended, left a zombie (WNOWAIT) so that its pid is not reused
+    // before it leaves the registry; then reaped.
+    siginfo_t info{};
+    if (::waitid(P_ALL, 0, &info, WEXITED | WNOWAIT) != 0) {
       if (errno == EINTR) continue;
-      throw foon::IoError(std::string("waitpid: ") + std::strerror(errno));
+      throw foon::IoError(std::string("waitid: ") + std::strerror(errno));
     }
+    const pid_t pid = info.si_pid;
     const auto it = running.find(pid);
+    if (it != running.end()) foon::cleanup::remove_worker(it->second.second);
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
     if (it == running.end()) continue;  // not one of ours
-    const std::size_t index = it->second;
+    const std::size_t index = it->second.first;
     WorkerOutcome& outcome = outcomes[index];
     running.erase(it);
     if (WIFEXITED(status)) {

@@ -48,6 +48,14 @@
 //                              |      | kinematic_model_test, urdf_multibody_test
 // unreadable / missing URDF    | 3    | here (missing: foon_exec Bullet mode; unreadable, i.e. a
 //                              |      | directory: motion/ and sim/urdf_bad_input_test)
+// number out of range          | 2    | cli_contract_test NumbersOutOfRangeAreBadInputInTheOptionsTerms
+//                              |      | (--seed -1, --trials 0, --timeout inf, --shard 3/2, ...)
+// symbolic link loop           | 2    | cli_contract_test SymbolicLinkLoopIsBadInputNamingThePath
+// output path that is a device | 2    | cli_contract_test DevicesAndFoldersAreRefusedAsOutputFiles
+//   or a folder                |      | ('-' is stdout: DashIsStdoutForEveryOutputFile)
+// JSON number beyond double    | 2    | cli_contract_test MergeResultsWithANumberBeyondDouble...
+// Fast Downward missing,       | 3    | foon_exec: cli_contract_test PlannerFailureIsExitThreeNotAFailedTrial
+//   crashing or garbage        |      | (also with --jobs)
 // Fast Downward missing        | 3    | here (driver not executable); foon_cli_test
 //                              |      | PlanWithMissingPlannerExitsThreeAndSaysHowToInstall,
 //                              |      | PlanBackendErrors; planning/fast_downward_planner_test
@@ -334,7 +342,7 @@ TEST_F(BadInputCatalogueTest, FoonFileOutputBelowARegularFileNamesTheFileAndTheC
     const fs::path target = regular_file() / (sub == "dot" ? "graph.dot" : "recipe.txt");
     const RunResult r = foon(sub + " " + recipe + " -o " + quoted(target));
     EXPECT_EQ(r.exit_code, 3) << sub << ": " << r.err;
-    EXPECT_NE(r.err.find("cannot write " + target.string()), std::string::npos) << sub << ": " << r.err;
+    EXPECT_NE(r.err.find("cannot write '" + target.string() + "'"), std::string::npos) << sub << ": " << r.err;
     EXPECT_NE(r.err.find("Not a directory"), std::string::npos) << sub << ": the cause is missing: " << r.err;
   }
   expect_nothing_written();

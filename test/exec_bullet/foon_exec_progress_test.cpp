@@ -1,7 +1,8 @@
 // End-to-end tests of foon_exec's progress output (apps/foon_exec/progress.hpp),
-// --quiet and --out with --jobs: plain lines (no '\r') when stdout is not a
-// terminal, a status line rewritten in place when it is, only the summary
-// with --quiet, an --out that cannot be created is exit code 3 leaving nothing.
+// --quiet and --out with --jobs: progress on stderr (stdout holds the results
+// only), plain lines (no '\r') when stderr is not a terminal, a status line
+// rewritten in place when it is, only the summary with --quiet, an --out that
+// cannot be created is exit code 3 leaving nothing.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -52,22 +53,26 @@ class FoonExecProgressTest : public ::testing::Test {
 TEST_F(FoonExecProgressTest, PipedOutputHasPlainProgressLines) {
   const RunResult r = run("--recipe bloody_mary --symbolic --trials 2 --seed 3");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(r.out.find('\r'), std::string::npos) << r.out;
-  EXPECT_EQ(r.out.find('\x1b'), std::string::npos) << r.out;
-  const std::vector<std::string> out = lines(r.out);
-  EXPECT_TRUE(contains(out, "trial 1/2 (seed 3): started")) << r.out;
-  EXPECT_TRUE(contains(out, "trial 2/2 (seed 4): started")) << r.out;
+  for (const std::string* stream : {&r.out, &r.err}) {
+    EXPECT_EQ(stream->find('\r'), std::string::npos) << *stream;
+    EXPECT_EQ(stream->find('\x1b'), std::string::npos) << *stream;
+  }
+  const std::vector<std::string> err = lines(r.err);
+  EXPECT_TRUE(contains(err, "trial 1/2 (seed 3): started")) << r.err;
+  EXPECT_TRUE(contains(err, "trial 2/2 (seed 4): started")) << r.err;
+  EXPECT_TRUE(starting_with(r.out, "trial ").empty()) << r.out;  // progress is not a result
   // One line when each macro step starts and one when it ends, for both trials.
   for (const char* trial : {"trial 1/2 (seed 3): step ", "trial 2/2 (seed 4): step "}) {
-    const std::vector<std::string> steps = starting_with(r.out, trial);
+    const std::vector<std::string> steps = starting_with(r.err, trial);
     const auto count = [&](const std::string& word) {
       return std::count_if(steps.begin(), steps.end(),
                            [&](const std::string& l) { return l.find(word) != std::string::npos; });
     };
-    EXPECT_EQ(count(") started"), 9) << r.out;  // Bloody Mary: 9 macro steps
-    EXPECT_EQ(count(") done after "), 9) << r.out;
+    EXPECT_EQ(count(") started"), 9) << r.err;  // Bloody Mary: 9 macro steps
+    EXPECT_EQ(count(") done after "), 9) << r.err;
   }
-  // The per-trial result lines are unchanged: "seed S: ...".
+  // The per-trial result lines are unchanged and on stdout: "seed S: ...".
+  const std::vector<std::string> out = lines(r.out);
   const std::vector<std::string> results = starting_with(r.out, "seed ");
   ASSERT_EQ(results.size(), 2u) << r.out;
   EXPECT_EQ(results[0].rfind("seed 3: success, macro 9 steps, micro ", 0), 0u) << results[0];
@@ -109,9 +114,9 @@ TEST_F(FoonExecProgressTest, OutWithJobs) {
       run("--recipe bloody_mary --symbolic --trials 3 --seed 5 --jobs 2 --out '" + out.string() + "' --json '" +
           (dir_ / "r.json").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(r.out.find('\r'), std::string::npos) << r.out;
-  EXPECT_EQ(starting_with(r.out, "trials done ").size(), 3u) << r.out;
-  EXPECT_EQ(starting_with(r.out, "trials done 3/3: seed ").size(), 1u) << r.out;
+  EXPECT_EQ(r.err.find('\r'), std::string::npos) << r.err;
+  EXPECT_EQ(starting_with(r.err, "trials done ").size(), 3u) << r.err;
+  EXPECT_EQ(starting_with(r.err, "trials done 3/3: seed ").size(), 1u) << r.err;
   EXPECT_EQ(starting_with(r.out, "seed ").size(), 3u) << r.out;
   const nlohmann::json report = nlohmann::json::parse(slurp(out / "results.json"));
   EXPECT_EQ(report, nlohmann::json::parse(slurp(dir_ / "r.json")));

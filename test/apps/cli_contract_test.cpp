@@ -23,12 +23,14 @@
 #include <thread>
 #include <vector>
 
+#include "support/process_gone.hpp"
 #include "support/run_program.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using foon::test::lines;
+using foon::test::process_gone;
 using foon::test::RunResult;
 using foon::test::slurp;
 using nlohmann::json;
@@ -41,17 +43,6 @@ fs::path fake_planner(const std::string& name) {
 
 std::string recipe_file(const std::string& name) {
   return quoted(fs::path(FOON_SOURCE_DIR) / "data" / "recipes" / (name + ".txt"));
-}
-
-/// Whether process `pid` is gone (no such process, or a zombie waiting for init).
-bool process_gone(pid_t pid) {
-  if (::kill(pid, 0) != 0) return errno == ESRCH;
-  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
-  std::string line;
-  if (!std::getline(stat, line)) return true;
-  const std::size_t close = line.rfind(')');
-  return close != std::string::npos && close + 2 < line.size() &&
-         (line[close + 2] == 'Z' || line[close + 2] == 'X');
 }
 
 class CliContractTest : public ::testing::Test {

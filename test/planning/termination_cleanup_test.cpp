@@ -15,19 +15,12 @@
 #include <fstream>
 #include <string>
 
+#include "support/process_gone.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
-
-/// Whether process `pid` is gone (no such process, or a zombie left for init).
-bool process_gone(pid_t pid) {
-  if (::kill(pid, 0) != 0) return errno == ESRCH;
-  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
-  std::string line;
-  if (!std::getline(stat, line)) return true;
-  const std::size_t close = line.rfind(')');
-  return close != std::string::npos && close + 2 < line.size() && (line[close + 2] == 'Z' || line[close + 2] == 'X');
-}
+using foon::test::process_gone;
 
 /// In the forked child: what the tool would have running and on disk, then the signals.
 [[noreturn]] void child(const fs::path& base) {

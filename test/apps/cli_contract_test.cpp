@@ -151,6 +151,14 @@ TEST_F(CliContractTest, DashIsStdoutForEveryOutputFile) {
   const RunResult convert = foon("convert " + recipe_file("greek_salad") + " -o -");
   ASSERT_EQ(convert.exit_code, 0) << convert.err;
   EXPECT_NE(convert.out.find("//"), std::string::npos) << convert.out;  // FOON units end with "//"
+  const RunResult merge_foon = foon("merge " + recipe_file("greek_salad") + " " + recipe_file("bloody_mary") + " -o -");
+  ASSERT_EQ(merge_foon.exit_code, 0) << merge_foon.err;
+  EXPECT_NE(merge_foon.out.find("//"), std::string::npos) << merge_foon.out;
+  const fs::path data = fs::path(FOON_TEST_DATA_DIR) / "planning";
+  const RunResult sas = foon("ground " + quoted(data / "micro_pick_place_domain.pddl") + " " +
+                             quoted(data / "micro_pick_place_problem.pddl") + " --sas -");
+  ASSERT_EQ(sas.exit_code, 0) << sas.err;
+  EXPECT_EQ(sas.out.rfind("begin_version", 0), 0u) << sas.out;  // the SAS task alone
   const RunResult dot = foon("dot " + recipe_file("greek_salad") + " -o -");
   ASSERT_EQ(dot.exit_code, 0) << dot.err;
   EXPECT_EQ(dot.out.rfind("digraph", 0), 0u) << dot.out;

@@ -306,18 +306,18 @@ int run_symbolic_mode(const SymbolicModeOptions& options) {
         } else {
           trial = foon::sim::run_symbolic_trial(scene, this_trial, seed);
         }
-        if (planner_failure) {
-          display.clear();
-          throw RunFailure{foon_cli::kExitSystem,
-                           "trial " + std::to_string(k) + " (seed " + std::to_string(seed) + "): the planner failed (" +
-                               std::string(foon::to_string(planner_failure->status)) +
-                               "): " + planner_failure->message};
-        }
         if (recorder) {
           recorder->finish(trial);
           if (!options.keep_pddl_directory.empty())
             copy_pddl_files(recorder->directory(),
                             fs::path(options.keep_pddl_directory) / ("seed_" + std::to_string(seed)));
+        }
+        if (planner_failure) {  // after the recorder: its trial folder is whole
+          display.clear();
+          throw RunFailure{foon_cli::kExitSystem,
+                           "trial " + std::to_string(k) + " (seed " + std::to_string(seed) + "): the planner failed (" +
+                               std::string(foon::to_string(planner_failure->status)) +
+                               "): " + planner_failure->message};
         }
         const double wall_s =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -14,7 +14,8 @@
 // A planner call that ends in a planner failure (missing, rejecting its
 // input, crashing or answering garbage; not "no plan" or a time-out) stops
 // the run after its trial: exit code 3 naming the trial, the planner's status
-// and message, and no report is written.
+// and message; no report is written (with out_directory, the trial's own
+// folder is recorded whole, results.json is not written).
 //
 // trial_indices selects the trials to run (--shard, and the workers of
 // --jobs); jobs > 1 runs each trial in its own worker process (the foon_exec

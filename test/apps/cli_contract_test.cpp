@@ -263,8 +263,11 @@ TEST_F(CliContractTest, PlannerFailureIsExitThreeNotAFailedTrial) {
                         Case{downward("fake_downward.sh") + " FOON_FAKE_OUTPUT=garbage FOON_FAKE_PLAN='(no such'",
                              "planner-error"}}) {
     for (const std::string jobs : {"", " --trials 2 --jobs 2"}) {
-      const RunResult r =
-          foon_exec("--recipe greek_salad --symbolic --json " + quoted(report) + jobs, c.env);
+      const fs::path out = dir_ / "run";
+      fs::remove_all(out);
+      const RunResult r = foon_exec(
+          "--recipe greek_salad --symbolic --json " + quoted(report) + " --out " + quoted(out) + jobs, c.env);
+      EXPECT_FALSE(fs::exists(out / "results.json")) << c.env << jobs;
       EXPECT_EQ(r.exit_code, 3) << c.env << jobs << "\n" << r.out << r.err;
       EXPECT_NE(r.err.find("the planner failed (" + c.status + ")"), std::string::npos) << c.env << "\n" << r.err;
       EXPECT_FALSE(fs::exists(report)) << c.env;

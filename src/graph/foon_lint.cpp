@@ -22,6 +22,8 @@
 #include <unordered_map>
 #include <utility>
 
+#include "foon/printable.hpp"
+
 namespace foon {
 namespace {
 
@@ -150,7 +152,8 @@ class Linter {
     f.file = file_;
     f.line = line;
     f.code = code;
-    f.message = std::move(message);
+    // Types, states and motions are quoted as written: show their control characters.
+    f.message = printable(message);
     findings_.push_back(std::move(f));
   }
 
@@ -307,7 +310,7 @@ std::string format_finding(const LintFinding& finding) {
   }
   out += ": ";
   out += to_string(finding.severity);
-  out += ": " + finding.message + " [" + finding.code + "]";
+  out += ": " + printable(finding.message) + " [" + finding.code + "]";
   return out;
 }
 
@@ -345,7 +348,7 @@ LintFinding lint_finding_from(const ParseError& error) {
   f.line = error.line();
   f.column = error.column();
   f.code = "syntax-error";
-  f.message = error.message();
+  f.message = printable(error.message());
   return f;
 }
 

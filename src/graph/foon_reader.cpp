@@ -19,7 +19,6 @@
 //    one M line; with ReadOptions::skip_invalid_units such a unit is left out.
 #include "foon/graph/foon_reader.hpp"
 
-#include <cstdio>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -27,6 +26,7 @@
 #include <utility>
 
 #include "foon/error.hpp"
+#include "foon/printable.hpp"
 
 namespace foon {
 namespace {
@@ -40,26 +40,12 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-/// Human-readable quote of (the start of) some text: 'abc', tab, end of line, byte 0x00.
-std::string quote(std::string_view text, std::size_t max_chars = 24) {
+/// Human-readable quote of (the start of) some text up to a tab: 'abc' (through
+/// foon::printable: \r, \x00, ...), tab, end of line.
+std::string quote(std::string_view text, std::size_t max_bytes = 24) {
   if (text.empty()) return "end of line";
   if (text.front() == '\t') return "tab";
-  std::string out = "'";
-  std::size_t shown = 0;
-  for (char c : text) {
-    if (c == '\t' || shown == max_chars) break;
-    const auto u = static_cast<unsigned char>(c);
-    if (u >= 0x20 && u < 0x7f) {
-      out += c;
-    } else {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", u);
-      out += buf;
-    }
-    ++shown;
-  }
-  if (shown == max_chars && text.size() > max_chars) out += "...";
-  return out + "'";
+  return "'" + printable(text.substr(0, text.find('\t')), max_bytes) + "'";
 }
 
 /// One character, for "found X" of a line start.

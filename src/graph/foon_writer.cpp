@@ -14,6 +14,7 @@
 #include <system_error>
 
 #include "foon/error.hpp"
+#include "foon/printable.hpp"
 
 namespace foon {
 namespace {
@@ -21,7 +22,8 @@ namespace {
 bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
 
 [[noreturn]] void cannot_write(const std::string& what, const std::string& why) {
-  throw InputError("cannot write FOON: " + what + " " + why);
+  // `what` and `why` quote the value: show its tabs and line breaks as \t, \n.
+  throw InputError("cannot write FOON: " + printable(what + " " + why));
 }
 
 void check_id(const std::string& what, const std::string& id) {

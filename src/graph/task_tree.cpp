@@ -19,6 +19,7 @@
 #include <unordered_set>
 
 #include "foon/error.hpp"
+#include "foon/printable.hpp"
 
 namespace foon {
 namespace {
@@ -39,7 +40,7 @@ ObjectGoal ObjectGoal::parse(const std::string& text) {
   const auto colon = text.find(':');
   goal.type = trim(text.substr(0, colon));
   if (goal.type.empty())
-    throw InputError("goal '" + text + "': expected an object type (TYPE[:STATE,...])");
+    throw InputError("goal '" + printable(text) + "': expected an object type (TYPE[:STATE,...])");
   if (colon != std::string::npos) {
     std::size_t p = colon + 1;
     while (true) {

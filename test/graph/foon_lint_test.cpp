@@ -182,6 +182,34 @@ TEST(FoonLint, DuplicateObjectIdNamingTwoTypes) {
       << found[0].message;
 }
 
+TEST(FoonLint, ControlCharactersInNamesAreEscapedInFindings) {
+  // A type, a state and a motion holding a carriage return (only trailing ones
+  // are trimmed): the findings show \r, never the raw byte, which would send
+  // the terminal back to the start of the line.
+  const auto findings = lint(
+      "O5\tbowl\t1\nS1\tempty\n"
+      "O5\tc\rup\t0\n"  // 3
+      "S1\tempty\nM1\tstack\nO5\tbowl\t1\t!\nS2\tin\t[cup]\n"
+      "O5\tc\rup\t0\nS3\tunder\t[bowl]\n//\n"
+      "O1\tpot\t1\nS1\tho\rt\nM2\twa\x1bit\nO1\tpot\t1\nS1\tho\rt\n//\n");  // 11-16
+  const auto ids = with_code(findings, "duplicate-object-id");
+  ASSERT_EQ(ids.size(), 1u) << all(findings);
+  EXPECT_NE(ids[0].message.find("O5 names 'c\\rup' here but 'bowl'"), std::string::npos)
+      << ids[0].message;
+  const auto same = with_code(findings, "unit-changes-nothing");
+  ASSERT_EQ(same.size(), 1u) << all(findings);
+  EXPECT_NE(same[0].message.find("'wa\\x1bit'"), std::string::npos) << same[0].message;
+  ASSERT_GE(findings.size(), 2u);
+  for (const auto& f : findings) {
+    const std::string line = format_finding(f);
+    for (char c : line)
+      EXPECT_GE(static_cast<unsigned char>(c), 0x20) << "raw control byte " << int(c) << ": " << line;
+  }
+  // A finding made from a reader error is escaped as well.
+  LintFinding from_error = lint_finding_from(ParseError("t.txt", 1, 1, "found 'a\rb'"));
+  EXPECT_EQ(from_error.message, "found 'a\\rb'");
+}
+
 TEST(FoonLint, GoalThatNoUnitMakes) {
   const auto findings = lint(
       "O1\ttomato\t1\t!\n"  // 1

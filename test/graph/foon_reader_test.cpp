@@ -265,6 +265,16 @@ TEST(FoonReaderErrors, OtherStateLineErrors) {
             "t.txt:2:11: expected end of line after ']' but found '[b]'");
 }
 
+TEST(FoonReaderErrors, QuotedTextShowsControlCharactersAndKeepsUtf8) {
+  EXPECT_EQ(error_of("O1\tbowl\t2\r5\n"),
+            "t.txt:1:9: expected motion identifier '0' or '1' but found '2\\r5'");
+  EXPECT_EQ(error_of("O1\tbowl\t\xc3\xa9\n"),
+            "t.txt:1:9: expected motion identifier '0' or '1' but found '\xc3\xa9'");
+  // Shortened on a character boundary: no half of a character is shown.
+  const std::string message = error_of("O1\tbowl\t" + std::string(23, 'z') + "\xc3\xa9zz\n");
+  EXPECT_NE(message.find("'" + std::string(23, 'z') + "...'"), std::string::npos) << message;
+}
+
 TEST(FoonReaderErrors, LongValuesAreShortenedInMessages) {
   const std::string message = error_of("O1\tbowl\t" + std::string(100000, 'z') + "\n");
   EXPECT_LT(message.size(), 200u);

@@ -113,6 +113,17 @@ FoonGraph changed(Change change) {
   return out;
 }
 
+TEST(FoonWriter, RefusalsShowTheValueWithoutRawControlCharacters) {
+  using Nodes = std::vector<ObjectNode>;
+  try {
+    write_foon_string(changed([](Nodes& n, FunctionalUnit&) { n[0].type = "a\tb\rc"; }));
+    FAIL() << "written";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "cannot write FOON: object type 'a\\tb\\rc' contains a tab or line break");
+  }
+}
+
 TEST(FoonWriter, RefusesValuesTheFormatCannotHold) {
   using Nodes = std::vector<ObjectNode>;
   EXPECT_NO_THROW(write_foon_string(changed([](Nodes&, FunctionalUnit&) {})));

@@ -52,6 +52,7 @@ struct LintFinding {
 };
 
 /// "FILE:LINE: warning: MESSAGE [code]" (":COLUMN" after LINE when known).
+/// MESSAGE is foon::printable(message): no control character is printed raw.
 std::string format_finding(const LintFinding& finding);
 
 /// Checks a graph read from `file`. `lines` gives where each unit is written
@@ -70,6 +71,8 @@ std::vector<LintFinding> lint_foon_string(std::string_view text, const std::stri
 std::vector<LintFinding> lint_foon_file(const std::filesystem::path& path);
 
 /// The reader's error as an error finding with code "syntax-error".
+/// Every finding's message, here and from lint_foon(), quotes the input's text
+/// through foon::printable() (a type holding '\r' shows as \r).
 LintFinding lint_finding_from(const ParseError& error);
 
 }  // namespace foon

@@ -4,10 +4,15 @@
 #include <algorithm>
 #include <utility>
 
+#include "foon/printable.hpp"
+
 namespace foon::sim {
 namespace {
 
+/// Sorted, each message through foon::printable (they quote names and values
+/// as written, which may hold control characters).
 std::vector<SceneProblem> sorted(std::vector<SceneProblem> problems) {
+  for (SceneProblem& p : problems) p.message = printable(p.message);
   std::stable_sort(problems.begin(), problems.end(),
                    [](const SceneProblem& a, const SceneProblem& b) {
                      // Problems with no line go last.

@@ -9,6 +9,7 @@
 // reported twice.
 #include "foon/sim/scene_loader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -16,34 +17,24 @@
 #include <fstream>
 #include <initializer_list>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
+#include <string_view>
 #include <system_error>
 #include <utility>
 
 #include "foon/error.hpp"
+#include "foon/printable.hpp"
 
 namespace foon::sim {
 namespace {
 
-/// What a node is, for messages: a scalar quoted, its bytes outside printable
-/// ASCII as \xNN and cut after 40 of them (a binary file is one long scalar).
+/// What a node is, for messages: a scalar quoted (through foon::printable) and
+/// cut after 40 bytes (a binary file is one long scalar).
 std::string quoted_scalar(const YAML::Node& n) {
-  if (n.IsScalar()) {
-    constexpr std::size_t kShown = 40;
-    static const char* const kHex = "0123456789abcdef";
-    const std::string& text = n.Scalar();
-    std::string out = "'";
-    for (std::size_t i = 0; i < text.size() && i < kShown; ++i) {
-      const auto c = static_cast<unsigned char>(text[i]);
-      if (c >= 0x20 && c < 0x7f) {
-        out += static_cast<char>(c);
-      } else {
-        out += {'\\', 'x', kHex[c >> 4], kHex[c & 0xf]};
-      }
-    }
-    return out + (text.size() > kShown ? "...'" : "'");
-  }
+  constexpr std::size_t kShownBytes = 40;
+  if (n.IsScalar()) return "'" + printable(n.Scalar(), kShownBytes) + "'";
   if (n.IsSequence()) return "a list";
   if (n.IsMap()) return "a mapping";
   return "nothing";
@@ -482,6 +473,54 @@ class Reader {
   }
 };
 
+/// Records where the documents of a YAML text start (and nothing else).
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> marks;
+  void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+/// Whether a line of the text starts with `---` or `...`: only then can it
+/// hold a document marker, and so a second document.
+bool has_marker_like_line(std::string_view text) {
+  for (std::size_t start = 0; start < text.size();) {
+    const std::string_view head = text.substr(start, 3);
+    if (head == "---" || head == "...") return true;
+    const std::size_t end = text.find_first_of("\r\n", start);
+    if (end == std::string_view::npos) break;
+    start = end + 1;
+  }
+  return false;
+}
+
+/// Where a second YAML document begins (its `---`, or its first token after a
+/// `...`), if the text has one. YAML::Load reads the first document only.
+std::optional<YAML::Mark> second_document(const std::string& yaml_text) {
+  if (!has_marker_like_line(yaml_text)) return std::nullopt;  // no second parse needed
+  std::istringstream in(yaml_text);
+  YAML::Parser parser(in);
+  DocumentStarts starts;
+  try {
+    // The first document parsed again, then the second one's start.
+    if (parser.HandleNextDocument(starts)) parser.HandleNextDocument(starts);
+  } catch (const YAML::Exception&) {
+    // A syntax error inside the second document: its start is recorded.
+  }
+  if (starts.marks.size() < 2) return std::nullopt;
+  return starts.marks[1];
+}
+
 }  // namespace
 
 Scene load_scene_string(const std::string& yaml_text, const std::string& file_name) {
@@ -501,6 +540,11 @@ Scene load_scene_string(const std::string& yaml_text, const std::string& file_na
     reader.problems.push_back({static_cast<std::size_t>(e.mark.line) + 1,
                                static_cast<std::size_t>(e.mark.column) + 1, "YAML: " + e.msg});
   }
+  if (const auto second = second_document(yaml_text))
+    reader.problems.push_back(
+        {static_cast<std::size_t>(second->line) + 1, static_cast<std::size_t>(second->column) + 1,
+         "a second YAML document starts here; a scene file holds one document (its `---` "
+         "and what follows would be ignored)"});
   scene.source_file = file_name;
   std::vector<SceneProblem> problems = reader.problems;
   for (SceneProblem& p : scene_problems(scene))

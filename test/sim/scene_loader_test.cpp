@@ -456,6 +456,57 @@ TEST(SceneLoaderErrors, CodeBuiltScenesAreValidatedToo) {
   }
 }
 
+TEST(SceneLoaderErrors, ASecondYamlDocumentIsAnError) {
+  // A scene is one document: what follows a second `---` would otherwise be
+  // dropped without a word.
+  const std::string one = test_scene_yaml(R"(
+  - {name: cup, type: cup, category: small, shape: cylinder, radius: 0.035, length: 0.08, mass: 0.1, cell: cell_0_0}
+)");
+  const std::size_t marker_line = test_scene_first_object_line() + 1;
+  const auto p = problems_of(one + "---\nscene: other\n");
+  EXPECT_TRUE(has_problem(p, marker_line, "a second YAML document starts here")) << dump(p);
+  // Also an empty second document, and one after an end marker `...`.
+  EXPECT_TRUE(has_problem(problems_of(one + "---\n"), marker_line, "second YAML document"));
+  EXPECT_TRUE(has_problem(problems_of(one + "...\n---\nscene: other\n"), marker_line + 1,
+                          "second YAML document"));
+  // An explicit start of the one document and an end marker are fine.
+  EXPECT_NO_THROW(load_scene_string("---\n" + one + "...\n", "test.yaml"));
+  try {
+    load_scene_string(one + "---\nscene: other\n", "two.yaml");
+    FAIL() << "the scene loaded";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.file(), "two.yaml");
+    EXPECT_EQ(e.line(), marker_line);
+    EXPECT_EQ(e.column(), 1u);
+  }
+}
+
+TEST(SceneLoaderErrors, ControlCharactersInInputAreEscapedInMessages) {
+  // YAML double quotes make a carriage return, a tab and an escape character
+  // part of a name; the messages show them as \r, \t, \x1b.
+  const std::string yaml = test_scene_yaml(R"(
+  - {name: "cu\rp", type: cup, category: small, shape: cylinder, radius: 0.035, length: 0.08, mass: 0.1, cell: cell_0_0, colour: "re\td"}
+  - {name: mug, type: cup, category: small, shape: cylinder, radius: 0.035, length: 0.08, mass: 0.1, cell: "cell_0\e[2J"}
+  - {name: jug, type: cup, category: small, shape: cylinder, radius: 0.035, length: 0.08, mass: "\r", cell: cell_0_2}
+)");
+  const std::size_t first = test_scene_first_object_line();
+  const auto p = problems_of(yaml);
+  EXPECT_TRUE(has_problem(p, first, "object 'cu\\rp': unknown key 'colour'")) << dump(p);
+  EXPECT_TRUE(has_problem(p, first + 1, "unknown cell 'cell_0\\x1b[2J'")) << dump(p);
+  EXPECT_TRUE(has_problem(p, first + 2, "mass: expected a number (kg), got '\\r'")) << dump(p);
+  try {
+    load_scene_string(yaml, "test.yaml");
+    FAIL() << "the scene loaded";
+  } catch (const SceneError& e) {
+    const std::string what = e.what();
+    for (char c : what)
+      EXPECT_TRUE(c == '\n' || static_cast<unsigned char>(c) >= 0x20) << "raw control byte "
+                                                                      << int(c) << " in " << what;
+    for (const SceneProblem& problem : e.problems())
+      EXPECT_EQ(problem.message.find_first_of("\r\n\t\x1b"), std::string::npos) << problem.message;
+  }
+}
+
 // ---- randomization -------------------------------------------------------------
 
 std::string layout(const Scene& s) {

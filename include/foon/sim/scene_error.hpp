@@ -1,4 +1,4 @@
-// foon::sim::SceneError: every problem of a scene, reported at once.
+// foon::sim::SceneError: every problem of a scene at once (messages through foon::printable).
 #pragma once
 
 #include <cstddef>

@@ -45,7 +45,8 @@
 //     stack: {targets: [drinking_glass, cup_ice], probability: 0.3}
 //     between: {probability: 0.3}
 //
-// Loading checks everything: YAML syntax, unknown and duplicate keys, missing
+// Loading checks everything: YAML syntax, a second YAML document (a scene is
+// one document), unknown and duplicate keys, missing
 // keys, wrong types, non-positive sizes and masses, walls too thick for their
 // object, unknown cells and objects, duplicate names, two objects on one cell or
 // one object, an object's category differing from its cell's, stacking cycles,
@@ -53,7 +54,8 @@
 // too long or too many for the table, cell centres beyond the robot's reach or inside its
 // min_reach, and the
 // randomization's references and probabilities. All problems are reported at
-// once in one SceneError.
+// once in one SceneError, their quoted input through foon::printable(). Work is
+// linear in the number of objects however they are stacked, with no recursion.
 #pragma once
 
 #include <string>

@@ -4,11 +4,17 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
+#include <optional>
 #include <regex>
 #include <set>
 #include <sstream>
+#include <string_view>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "foon/error.hpp"
+#include "foon/printable.hpp"
 #include "sim/scene_rng.hpp"
 
 namespace foon::sim {
@@ -235,6 +241,8 @@ void robot_problems(Problems& out, const Scene& s) {
 
 void object_problems(Problems& out, const Scene& s) {
   std::map<std::string, const SceneObject*> by_name;
+  std::map<std::string, const Cell*> cell_by_name;
+  for (const Cell& cell : s.cells) cell_by_name.emplace(cell.name, &cell);
   std::map<std::string, std::string> cell_owner;
   std::map<std::string, std::string> support_owner;
   for (const SceneObject& o : s.objects) {
@@ -260,7 +268,8 @@ void object_problems(Problems& out, const Scene& s) {
       continue;
     }
     if (!o.cell.empty()) {
-      const Cell* cell = s.find_cell(o.cell);
+      const auto found_cell = cell_by_name.find(o.cell);
+      const Cell* cell = found_cell == cell_by_name.end() ? nullptr : found_cell->second;
       if (cell == nullptr) {
         out.push_back(w + "unknown cell '" + o.cell + "' (the grid has cell_0_0 .. " +
                       (s.cells.empty() ? std::string("none") : s.cells.back().name) + ")");
@@ -293,40 +302,53 @@ void object_problems(Problems& out, const Scene& s) {
                       "' (one object on another at the start)");
     }
   }
-  // Stacking cycles: follow on_object from each object.
-  std::set<std::string> reported;
-  for (const SceneObject& o : s.objects) {
-    std::vector<std::string> chain{o.name};
-    const SceneObject* cur = &o;
-    while (cur != nullptr && !cur->on_object.empty()) {
-      auto it = by_name.find(cur->on_object);
-      if (it == by_name.end()) break;
-      const auto seen = std::find(chain.begin(), chain.end(), it->first);
-      if (seen != chain.end()) {
-        std::vector<std::string> cycle(seen, chain.end());
-        std::vector<std::string> key = cycle;
-        std::sort(key.begin(), key.end());
-        std::string key_text;
-        for (const auto& k : key) key_text += k + ",";
-        if (reported.insert(key_text).second) {
-          std::string text;
-          for (const auto& n : cycle) text += n + " on ";
-          out.line = by_name[cycle.front()]->source_line;
-          out.push_back(where(*by_name[cycle.front()]) + "stacking cycle: " + text + cycle.front());
-        }
+  // Stacking cycles. Each object is walked over once: a walk follows `on` from
+  // an object not yet seen until it reaches an object with no support, one an
+  // earlier walk finished (no cycle there) or one of its own chain (a cycle,
+  // reported at the object where the walk entered it). Linear in the objects,
+  // and iterative: a stack as tall as the file allows costs no recursion.
+  // Objects with a duplicate name (reported above) stand for the first one.
+  enum class Walk : unsigned char { Unseen, OnChain, Done };
+  std::vector<Walk> walk(s.objects.size(), Walk::Unseen);
+  const auto index_of = [&](const SceneObject* o) {
+    return static_cast<std::size_t>(o - s.objects.data());
+  };
+  std::vector<std::size_t> chain;
+  for (std::size_t start = 0; start < s.objects.size(); ++start) {
+    if (by_name.at(s.objects[start].name) != &s.objects[start]) continue;
+    chain.clear();
+    std::optional<std::size_t> closes;  // the object where the chain runs into itself
+    for (std::size_t cur = start;;) {
+      if (walk[cur] != Walk::Unseen) {
+        if (walk[cur] == Walk::OnChain) closes = cur;
         break;
       }
-      chain.push_back(it->first);
-      cur = it->second;
+      walk[cur] = Walk::OnChain;
+      chain.push_back(cur);
+      const auto below = by_name.find(s.objects[cur].on_object);
+      if (s.objects[cur].on_object.empty() || below == by_name.end()) break;
+      cur = index_of(below->second);
     }
+    if (closes) {
+      const SceneObject& entry = s.objects[*closes];
+      std::string text;
+      for (auto it = std::find(chain.begin(), chain.end(), *closes); it != chain.end(); ++it)
+        text += s.objects[*it].name + " on ";
+      out.line = entry.source_line;
+      out.push_back(where(entry) + "stacking cycle: " + text + entry.name);
+    }
+    for (std::size_t i : chain) walk[i] = Walk::Done;
   }
 }
 
 void randomization_problems(Problems& out, const Scene& s) {
   const Randomization& r = s.randomization;
   out.line = r.source_line;
+  std::set<std::string> names;
+  for (const SceneObject& o : s.objects) names.insert(o.name);
+  const std::set<std::string> targets(r.stack_targets.begin(), r.stack_targets.end());
   auto known = [&](const std::string& list, const std::string& name) {
-    if (s.find_object(name) == nullptr)
+    if (names.count(name) == 0)
       out.push_back("randomization: " + list + " names unknown object '" + name + "'");
   };
   if (!(r.yaw_min_rad <= r.yaw_max_rad) || !std::isfinite(r.yaw_min_rad) ||
@@ -340,7 +362,7 @@ void randomization_problems(Problems& out, const Scene& s) {
     known("obstacles", n);
     if (!seen.insert(n).second)
       out.push_back("randomization: obstacle '" + n + "' is listed twice");
-    if (std::find(r.stack_targets.begin(), r.stack_targets.end(), n) != r.stack_targets.end())
+    if (targets.count(n) != 0)
       out.push_back("randomization: obstacle '" + n + "' cannot also be a stack target");
   }
   check_probability(out, "tip probability", r.tip_probability);
@@ -454,7 +476,8 @@ bool InnerVolume::contains(const Eigen::Vector3d& p, double below_bottom_m) cons
 }
 
 InnerVolume inner_volume(const SceneObject& object) {
-  if (!object.container) throw InputError("object '" + object.name + "' is not a container");
+  if (!object.container)
+    throw InputError("object '" + printable(object.name) + "' is not a container");
   const ContainerSpec& c = *object.container;
   const Eigen::Vector3d ext = object.shape.extents_m();
   const double inner_x = ext.x() - 2 * c.wall_thickness_m;
@@ -544,7 +567,8 @@ Eigen::Isometry3d T_world_robot_base(const RobotMount& robot) {
 Eigen::Isometry3d T_world_cell(const Scene& scene, const std::string& cell_name) {
   const Cell* cell = scene.find_cell(cell_name);
   if (cell == nullptr)
-    throw InputError("scene '" + scene.name + "' has no cell '" + cell_name + "'");
+    throw InputError("scene '" + printable(scene.name) + "' has no cell '" + printable(cell_name) +
+                     "'");
   Eigen::Isometry3d T_table_cell = Eigen::Isometry3d::Identity();
   T_table_cell.translation() =
       Eigen::Vector3d(cell->centre_table_m.x(), cell->centre_table_m.y(), 0.0);
@@ -564,20 +588,26 @@ double resting_half_height_m(const SceneObject& object) {
 
 Eigen::Isometry3d initial_T_world_object(const Scene& scene, const std::string& object_name,
                                          double clearance_m) {
-  std::vector<std::string> chain;
-  const SceneObject* o = scene.find_object(object_name);
-  if (o == nullptr)
-    throw InputError("scene '" + scene.name + "' has no object '" + object_name + "'");
+  // By name, the first object of each (as Scene::find_object): the walk down a
+  // stack then costs one look-up per object in it, not a search of the scene.
+  std::unordered_map<std::string_view, const SceneObject*> by_name;
+  by_name.reserve(scene.objects.size());
+  for (const SceneObject& object : scene.objects) by_name.emplace(object.name, &object);
+  const auto found = by_name.find(object_name);
+  if (found == by_name.end())
+    throw InputError("scene '" + printable(scene.name) + "' has no object '" +
+                     printable(object_name) + "'");
   // Walk down to the object standing on a cell.
-  std::vector<const SceneObject*> stack{o};
+  std::vector<const SceneObject*> stack{found->second};
+  std::unordered_set<const SceneObject*> in_stack{found->second};
   while (!stack.back()->on_object.empty()) {
-    const SceneObject* below = scene.find_object(stack.back()->on_object);
-    if (below == nullptr)
-      throw InputError("object '" + stack.back()->name + "' stands on unknown object '" +
-                       stack.back()->on_object + "'");
-    if (std::find(stack.begin(), stack.end(), below) != stack.end())
-      throw InputError("stacking cycle through object '" + below->name + "'");
-    stack.push_back(below);
+    const auto below = by_name.find(stack.back()->on_object);
+    if (below == by_name.end())
+      throw InputError("object '" + printable(stack.back()->name) + "' stands on unknown object '" +
+                       printable(stack.back()->on_object) + "'");
+    if (!in_stack.insert(below->second).second)
+      throw InputError("stacking cycle through object '" + printable(below->second->name) + "'");
+    stack.push_back(below->second);
   }
   const SceneObject* bottom = stack.back();
   Eigen::Isometry3d T = T_world_cell(scene, bottom->cell);
@@ -701,7 +731,8 @@ std::string resolve_data_path(const Scene& scene, const std::string& relative) {
   const fs::path rel(relative);
   if (rel.is_absolute()) {
     if (fs::is_regular_file(rel)) return rel.string();
-    throw IoError("file '" + relative + "' (from scene '" + scene.name + "') does not exist");
+    throw IoError("file '" + printable(relative) + "' (from scene '" + printable(scene.name) +
+                  "') does not exist");
   }
   std::error_code ec;
   fs::path dir = scene.source_file.empty()
@@ -711,10 +742,10 @@ std::string resolve_data_path(const Scene& scene, const std::string& relative) {
   for (; !dir.empty(); dir = dir.parent_path()) {
     const fs::path candidate = dir / rel;
     if (fs::is_regular_file(candidate, ec)) return candidate.lexically_normal().string();
-    looked += "\n  " + candidate.string();
+    looked += "\n  " + printable(candidate.string());
     if (dir == dir.parent_path()) break;
   }
-  throw IoError("file '" + relative + "' (from scene '" + scene.name +
+  throw IoError("file '" + printable(relative) + "' (from scene '" + printable(scene.name) +
                 "') not found; looked for:" + looked);
 }
 

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <pthread.h>
 #include <set>
 #include <string>
 #include <vector>
@@ -505,6 +506,67 @@ TEST(SceneLoaderErrors, ControlCharactersInInputAreEscapedInMessages) {
     for (const SceneProblem& problem : e.problems())
       EXPECT_EQ(problem.message.find_first_of("\r\n\t\x1b"), std::string::npos) << problem.message;
   }
+}
+
+/// A scene whose objects stand in one stack `height` objects tall on cell_0_0.
+std::string stack_scene_yaml(std::size_t height) {
+  std::string objects = "\n";
+  for (std::size_t i = 0; i < height; ++i) {
+    objects += "  - {name: box_" + std::to_string(i) +
+               ", type: box, category: small, shape: box, size: [0.05, 0.05, 0.01], mass: 0.1, ";
+    objects += i == 0 ? std::string("cell: cell_0_0}\n") : "on: box_" + std::to_string(i - 1) + "}\n";
+  }
+  return test_scene_yaml(objects);
+}
+
+/// Runs `body` on a thread with a stack of `stack_bytes` (a recursion as deep as
+/// the input overflows it). Returns false when the thread could not be started.
+template <typename Body>
+bool run_with_stack(std::size_t stack_bytes, Body body) {
+  pthread_attr_t attributes;
+  if (pthread_attr_init(&attributes) != 0) return false;
+  const bool sized = pthread_attr_setstacksize(&attributes, stack_bytes) == 0;
+  pthread_t thread;
+  const bool started = sized && pthread_create(&thread, &attributes, [](void* arg) -> void* {
+                                  (*static_cast<Body*>(arg))();
+                                  return nullptr;
+                                }, &body) == 0;
+  pthread_attr_destroy(&attributes);
+  if (started) pthread_join(thread, nullptr);
+  return started;
+}
+
+TEST(SceneLoader, ATallStackLoadsWithoutRecursionOrCubicWork) {
+  // Checking the stacking for cycles walked each object's whole support chain
+  // and searched it per step: a 20,000-object stack took minutes. It loads now
+  // in linear work, on a 1 MiB stack (no recursion as deep as the stack).
+  constexpr std::size_t kHeight = 20000;
+  const std::string yaml = stack_scene_yaml(kHeight);
+  std::size_t loaded = 0;
+  double top_z = 0.0;
+  std::string error;
+  ASSERT_TRUE(run_with_stack(1u << 20, [&] {
+    try {
+      const Scene s = load_scene_string(yaml, "stack.yaml");
+      loaded = s.objects.size();
+      top_z = initial_T_world_object(s, "box_" + std::to_string(kHeight - 1), 0.0).translation().z();
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+  }));
+  EXPECT_EQ(error, "");
+  EXPECT_EQ(loaded, kHeight);
+  EXPECT_NEAR(top_z, 0.75 + 0.01 * (kHeight - 0.5), 1e-6);
+  // A cycle at the top of a tall stack is still found, once, where it closes.
+  std::string cyclic = stack_scene_yaml(kHeight);
+  cyclic += "  - {name: lid_a, type: box, category: small, shape: box, size: [0.05, 0.05, 0.01], "
+            "mass: 0.1, on: lid_b}\n"
+            "  - {name: lid_b, type: box, category: small, shape: box, size: [0.05, 0.05, 0.01], "
+            "mass: 0.1, on: lid_a}\n";
+  const auto p = problems_of(cyclic);
+  ASSERT_EQ(p.size(), 1u) << dump(p);
+  EXPECT_EQ(p[0].line, test_scene_first_object_line() + kHeight);
+  EXPECT_EQ(p[0].message, "object 'lid_a': stacking cycle: lid_a on lid_b on lid_a");
 }
 
 // ---- randomization -------------------------------------------------------------

@@ -244,7 +244,7 @@ Eigen::Matrix3d placement_rotation(const SceneObject& object);
 double resting_half_height_m(const SceneObject& object);
 /// The object's initial pose: on its cell (bottom `clearance_m` above the
 /// table top) or centred on top of the object it is stacked on. Throws
-/// foon::InputError for unknown names or a stacking cycle.
+/// foon::InputError for unknown names or a stacking cycle. Linear, no recursion.
 Eigen::Isometry3d initial_T_world_object(const Scene& scene, const std::string& object_name,
                                          double clearance_m = 0.0005);
 

@@ -543,8 +543,8 @@ Scene load_scene_string(const std::string& yaml_text, const std::string& file_na
   if (const auto second = second_document(yaml_text))
     reader.problems.push_back(
         {static_cast<std::size_t>(second->line) + 1, static_cast<std::size_t>(second->column) + 1,
-         "a second YAML document starts here; a scene file holds one document (its `---` "
-         "and what follows would be ignored)"});
+         "a second YAML document starts here; a scene file holds one document (this one and "
+         "any after it would be ignored)"});
   scene.source_file = file_name;
   std::vector<SceneProblem> problems = reader.problems;
   for (SceneProblem& p : scene_problems(scene))

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <pthread.h>
 #include <set>
 #include <string>
 #include <vector>
@@ -454,6 +455,118 @@ TEST(SceneLoaderErrors, CodeBuiltScenesAreValidatedToo) {
               std::string::npos)
         << e.what();
   }
+}
+
+TEST(SceneLoaderErrors, ASecondYamlDocumentIsAnError) {
+  // A scene is one document: what follows a second `---` would otherwise be
+  // dropped without a word.
+  const std::string one = test_scene_yaml(R"(
+  - {name: cup, type: cup, category: small, shape: cylinder, radius: 0.035, length: 0.08, mass: 0.1, cell: cell_0_0}
+)");
+  const std::size_t marker_line = test_scene_first_object_line() + 1;
+  const auto p = problems_of(one + "---\nscene: other\n");
+  EXPECT_TRUE(has_problem(p, marker_line, "a second YAML document starts here")) << dump(p);
+  // Also an empty second document, and one after an end marker `...`.
+  EXPECT_TRUE(has_problem(problems_of(one + "---\n"), marker_line, "second YAML document"));
+  EXPECT_TRUE(has_problem(problems_of(one + "...\n---\nscene: other\n"), marker_line + 1,
+                          "second YAML document"));
+  // An explicit start of the one document and an end marker are fine.
+  EXPECT_NO_THROW(load_scene_string("---\n" + one + "...\n", "test.yaml"));
+  try {
+    load_scene_string(one + "---\nscene: other\n", "two.yaml");
+    FAIL() << "the scene loaded";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.file(), "two.yaml");
+    EXPECT_EQ(e.line(), marker_line);
+    EXPECT_EQ(e.column(), 1u);
+  }
+}
+
+TEST(SceneLoaderErrors, ControlCharactersInInputAreEscapedInMessages) {
+  // YAML double quotes make a carriage return, a tab and an escape character
+  // part of a name; the messages show them as \r, \t, \x1b.
+  const std::string yaml = test_scene_yaml(R"(
+  - {name: "cu\rp", type: cup, category: small, shape: cylinder, radius: 0.035, length: 0.08, mass: 0.1, cell: cell_0_0, colour: "re\td"}
+  - {name: mug, type: cup, category: small, shape: cylinder, radius: 0.035, length: 0.08, mass: 0.1, cell: "cell_0\e[2J"}
+  - {name: jug, type: cup, category: small, shape: cylinder, radius: 0.035, length: 0.08, mass: "\r", cell: cell_0_2}
+)");
+  const std::size_t first = test_scene_first_object_line();
+  const auto p = problems_of(yaml);
+  EXPECT_TRUE(has_problem(p, first, "object 'cu\\rp': unknown key 'colour'")) << dump(p);
+  EXPECT_TRUE(has_problem(p, first + 1, "unknown cell 'cell_0\\x1b[2J'")) << dump(p);
+  EXPECT_TRUE(has_problem(p, first + 2, "mass: expected a number (kg), got '\\r'")) << dump(p);
+  try {
+    load_scene_string(yaml, "test.yaml");
+    FAIL() << "the scene loaded";
+  } catch (const SceneError& e) {
+    const std::string what = e.what();
+    for (char c : what)
+      EXPECT_TRUE(c == '\n' || static_cast<unsigned char>(c) >= 0x20) << "raw control byte "
+                                                                      << int(c) << " in " << what;
+    for (const SceneProblem& problem : e.problems())
+      EXPECT_EQ(problem.message.find_first_of("\r\n\t\x1b"), std::string::npos) << problem.message;
+  }
+}
+
+/// A scene whose objects stand in one stack `height` objects tall on cell_0_0.
+std::string stack_scene_yaml(std::size_t height) {
+  std::string objects = "\n";
+  for (std::size_t i = 0; i < height; ++i) {
+    objects += "  - {name: box_" + std::to_string(i) +
+               ", type: box, category: small, shape: box, size: [0.05, 0.05, 0.01], mass: 0.1, ";
+    objects += i == 0 ? std::string("cell: cell_0_0}\n") : "on: box_" + std::to_string(i - 1) + "}\n";
+  }
+  return test_scene_yaml(objects);
+}
+
+/// Runs `body` on a thread with a stack of `stack_bytes` (a recursion as deep as
+/// the input overflows it). Returns false when the thread could not be started.
+template <typename Body>
+bool run_with_stack(std::size_t stack_bytes, Body body) {
+  pthread_attr_t attributes;
+  if (pthread_attr_init(&attributes) != 0) return false;
+  const bool sized = pthread_attr_setstacksize(&attributes, stack_bytes) == 0;
+  pthread_t thread;
+  const bool started = sized && pthread_create(&thread, &attributes, [](void* arg) -> void* {
+                                  (*static_cast<Body*>(arg))();
+                                  return nullptr;
+                                }, &body) == 0;
+  pthread_attr_destroy(&attributes);
+  if (started) pthread_join(thread, nullptr);
+  return started;
+}
+
+TEST(SceneLoader, ATallStackLoadsWithoutRecursionOrCubicWork) {
+  // Checking the stacking for cycles walked each object's whole support chain
+  // and searched it per step: a 20,000-object stack took minutes. It loads now
+  // in linear work, on a 1 MiB stack (no recursion as deep as the stack).
+  constexpr std::size_t kHeight = 20000;
+  const std::string yaml = stack_scene_yaml(kHeight);
+  std::size_t loaded = 0;
+  double top_z = 0.0;
+  std::string error;
+  ASSERT_TRUE(run_with_stack(1u << 20, [&] {
+    try {
+      const Scene s = load_scene_string(yaml, "stack.yaml");
+      loaded = s.objects.size();
+      top_z = initial_T_world_object(s, "box_" + std::to_string(kHeight - 1), 0.0).translation().z();
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+  }));
+  EXPECT_EQ(error, "");
+  EXPECT_EQ(loaded, kHeight);
+  EXPECT_NEAR(top_z, 0.75 + 0.01 * (kHeight - 0.5), 1e-6);
+  // A cycle at the top of a tall stack is still found, once, where it closes.
+  std::string cyclic = stack_scene_yaml(kHeight);
+  cyclic += "  - {name: lid_a, type: box, category: small, shape: box, size: [0.05, 0.05, 0.01], "
+            "mass: 0.1, on: lid_b}\n"
+            "  - {name: lid_b, type: box, category: small, shape: box, size: [0.05, 0.05, 0.01], "
+            "mass: 0.1, on: lid_a}\n";
+  const auto p = problems_of(cyclic);
+  ASSERT_EQ(p.size(), 1u) << dump(p);
+  EXPECT_EQ(p[0].line, test_scene_first_object_line() + kHeight);
+  EXPECT_EQ(p[0].message, "object 'lid_a': stacking cycle: lid_a on lid_b on lid_a");
 }
 
 // ---- randomization -------------------------------------------------------------

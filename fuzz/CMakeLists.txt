@@ -105,7 +105,8 @@ find_package(Eigen3 3.3 QUIET NO_MODULE)
 find_package(yaml-cpp QUIET)
 if(TARGET Eigen3::Eigen AND TARGET yaml-cpp)
   foon_add_fuzz_library(foon_fuzz_scene "${_foon_root}/src/sim/scene_loader.cpp"
-                        "${_foon_root}/src/sim/scene.cpp" "${_foon_root}/src/sim/scene_error.cpp")
+                        "${_foon_root}/src/sim/scene.cpp" "${_foon_root}/src/sim/scene_error.cpp"
+                        "${_foon_root}/src/graph/printable.cpp")
   target_link_libraries(foon_fuzz_scene PRIVATE Eigen3::Eigen yaml-cpp)
   foon_add_fuzzer(scene_loader scene foon_fuzz_scene)
   target_link_libraries(foon_scene_loader_fuzz PRIVATE Eigen3::Eigen yaml-cpp)

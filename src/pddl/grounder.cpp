@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "foon/error.hpp"
+#include "foon/pddl/parser.hpp"
 
 namespace foon::pddl {
 namespace {
@@ -40,16 +41,35 @@ using Clock = std::chrono::steady_clock;
 struct World {
   std::vector<std::string> object_names;
   std::unordered_map<std::string, int> object_id;
-  std::vector<std::string> type_names;                 ///< 0 is the root `object`
-  std::unordered_map<std::string, int> type_id;        ///< "" and "object" -> 0
-  std::vector<std::vector<int>> type_objects;          ///< sorted object ids
-  std::vector<std::vector<char>> type_member;          ///< [type][object]
+  std::vector<std::string> type_names;           ///< 0 is the root `object`
+  std::unordered_map<std::string, int> type_id;  ///< "" and "object" -> 0
+  /// The type tree in depth-first order: type u is t or below it exactly when
+  /// type_first[t] <= type_first[u] < type_end[t].
+  std::vector<std::size_t> type_first, type_end;
+  std::vector<std::size_t> object_type_first;  ///< type_first of each object's declared type
+  /// Object ids ordered by type_first of their type (then id): the objects of
+  /// type t and its subtypes are typed_objects[type_objects_begin[t] ..
+  /// type_objects_end[t]).
+  std::vector<int> typed_objects;
+  std::vector<std::size_t> type_objects_begin, type_objects_end;
   std::vector<std::string> pred_names;
   std::vector<std::size_t> pred_arity;
   std::unordered_map<std::string, int> pred_id;
   std::vector<char> fluent;
 
   std::size_t objects() const { return object_names.size(); }
+  /// Whether an object is of type t or of one of its subtypes.
+  bool is_of_type(int object, int type) const {
+    const std::size_t at = object_type_first[static_cast<std::size_t>(object)];
+    return type_first[static_cast<std::size_t>(type)] <= at && at < type_end[static_cast<std::size_t>(type)];
+  }
+  /// The objects of type t and of its subtypes.
+  const int* type_objects(int type) const {
+    return typed_objects.data() + type_objects_begin[static_cast<std::size_t>(type)];
+  }
+  std::size_t type_object_count(int type) const {
+    return type_objects_end[static_cast<std::size_t>(type)] - type_objects_begin[static_cast<std::size_t>(type)];
+  }
 };
 
 World make_world(const Domain& domain, const Problem& problem) {
@@ -65,25 +85,42 @@ World make_world(const Domain& domain, const Problem& problem) {
     w.type_names.push_back(t.name);
     parent_name.push_back(t.type);
   }
-  std::vector<int> parent(w.type_names.size(), -1);
-  for (std::size_t i = 1; i < w.type_names.size(); ++i) {
+  const std::size_t types = w.type_names.size();
+  std::vector<std::vector<std::size_t>> children(types);
+  for (std::size_t i = 1; i < types; ++i) {
     const auto it = w.type_id.find(parent_name[i]);
     if (it == w.type_id.end()) {
       throw InputError("domain :types: type '" + w.type_names[i] + "' has the undefined parent type '" +
                        parent_name[i] + "'");
     }
-    parent[i] = it->second;
+    children[static_cast<std::size_t>(it->second)].push_back(i);
   }
-  for (std::size_t i = 1; i < w.type_names.size(); ++i) {
-    int t = static_cast<int>(i);
-    for (std::size_t steps = 0; t != 0; ++steps) {
-      if (steps > w.type_names.size()) {
-        throw InputError("domain :types: type '" + w.type_names[i] + "' is its own ancestor (cycle)");
+  // Depth-first numbering from the root, with an explicit stack (a chain of
+  // types is as deep as it is long); a type not reached has a cycle above it.
+  constexpr std::size_t kNotReached = SIZE_MAX;
+  w.type_first.assign(types, kNotReached);
+  w.type_end.assign(types, kNotReached);
+  {
+    std::vector<std::pair<std::size_t, std::size_t>> stack{{0, 0}};  // (type, next child)
+    std::size_t counter = 0;
+    w.type_first[0] = counter++;
+    while (!stack.empty()) {
+      auto& [t, next] = stack.back();
+      if (next < children[t].size()) {
+        const std::size_t c = children[t][next++];
+        w.type_first[c] = counter++;
+        stack.emplace_back(c, 0);
+      } else {
+        w.type_end[t] = counter;
+        stack.pop_back();
       }
-      t = parent[static_cast<std::size_t>(t)];
     }
   }
-  w.type_objects.assign(w.type_names.size(), {});
+  for (std::size_t i = 1; i < types; ++i) {
+    if (w.type_first[i] == kNotReached) {
+      throw InputError("domain :types: type '" + w.type_names[i] + "' is its own ancestor (cycle)");
+    }
+  }
   auto add_object = [&](const TypedName& o, const char* where) {
     if (o.name.empty() || o.name[0] == '?') {
       throw InputError(std::string(where) + ": '" + o.name + "' is not an object name");
@@ -98,16 +135,26 @@ World make_world(const Domain& domain, const Problem& problem) {
     const int id = static_cast<int>(w.object_names.size());
     w.object_id[o.name] = id;
     w.object_names.push_back(o.name);
-    for (int t = ti->second;; t = parent[static_cast<std::size_t>(t)]) {
-      w.type_objects[static_cast<std::size_t>(t)].push_back(id);
-      if (t == 0) break;
-    }
+    w.object_type_first.push_back(w.type_first[static_cast<std::size_t>(ti->second)]);
   };
   for (const TypedName& c : domain.constants) add_object(c, "domain :constants");
   for (const TypedName& o : problem.objects) add_object(o, "problem :objects");
-  w.type_member.assign(w.type_names.size(), std::vector<char>(w.objects(), 0));
-  for (std::size_t t = 0; t < w.type_names.size(); ++t) {
-    for (int o : w.type_objects[t]) w.type_member[t][static_cast<std::size_t>(o)] = 1;
+  w.typed_objects.resize(w.objects());
+  for (std::size_t o = 0; o < w.objects(); ++o) w.typed_objects[o] = static_cast<int>(o);
+  std::stable_sort(w.typed_objects.begin(), w.typed_objects.end(), [&](int a, int b) {
+    return w.object_type_first[static_cast<std::size_t>(a)] < w.object_type_first[static_cast<std::size_t>(b)];
+  });
+  std::vector<std::size_t> keys(w.objects());
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    keys[i] = w.object_type_first[static_cast<std::size_t>(w.typed_objects[i])];
+  }
+  w.type_objects_begin.resize(types);
+  w.type_objects_end.resize(types);
+  for (std::size_t t = 0; t < types; ++t) {
+    w.type_objects_begin[t] =
+        static_cast<std::size_t>(std::lower_bound(keys.begin(), keys.end(), w.type_first[t]) - keys.begin());
+    w.type_objects_end[t] =
+        static_cast<std::size_t>(std::lower_bound(keys.begin(), keys.end(), w.type_end[t]) - keys.begin());
   }
   for (const PredicateSchema& p : domain.predicates) {
     if (w.pred_id.count(p.name)) throw InputError("domain :predicates: predicate '" + p.name + "' is declared twice");
@@ -173,7 +220,20 @@ class ConditionCompiler {
 
   void bind(const std::string& name, Term t) { scope_.emplace_back(name, t); }
 
+  /// The condition in negation normal form (negated when !positive). The
+  /// recursion follows the nesting of `c`, at most kMaxNesting levels (the
+  /// parser's limit; a model built in code is held to it here).
   Formula compile(const Condition& c, bool positive) {
+    if (depth_ >= kMaxNesting) {
+      fail("the condition is nested deeper than " + std::to_string(kMaxNesting) + " levels (pddl::kMaxNesting)");
+    }
+    ++depth_;
+    Formula f = compile_level(c, positive);
+    --depth_;
+    return f;
+  }
+
+  Formula compile_level(const Condition& c, bool positive) {
     using K = Condition::Kind;
     Formula f;
     switch (c.kind) {
@@ -223,7 +283,7 @@ class ConditionCompiler {
           // Existential variables become variables of the disjuncts; one with
           // no object to take makes the whole exists false.
           for (int t : types) {
-            if (w_.type_objects[static_cast<std::size_t>(t)].empty()) {
+            if (w_.type_object_count(t) == 0) {
               f.kind = Formula::Kind::False;
               return f;
             }
@@ -239,7 +299,7 @@ class ConditionCompiler {
         }
         // not exists = for all objects: not child
         f.kind = Formula::Kind::And;
-        expand_forall(c, types, 0, f);
+        expand_forall(c, types, f);
         return f;
       }
     }
@@ -316,15 +376,31 @@ class ConditionCompiler {
     return Term{false, it->second};
   }
 
-  void expand_forall(const Condition& c, const std::vector<int>& types, std::size_t i, Formula& out) {
-    if (i == types.size()) {
-      out.children.push_back(compile(c.children.front(), false));
-      return;
+  /// One conjunct per combination of objects for the variables (the last
+  /// variable varies fastest), enumerated like an odometer: any number of
+  /// variables without recursion.
+  void expand_forall(const Condition& c, const std::vector<int>& types, Formula& out) {
+    const std::size_t n = types.size();
+    for (int t : types) {
+      if (w_.type_object_count(t) == 0) return;  // no combination: an empty conjunction
     }
-    for (int o : w_.type_objects[static_cast<std::size_t>(types[i])]) {
-      bind(c.variables[i].name, Term{false, o});
-      expand_forall(c, types, i + 1, out);
-      scope_.pop_back();
+    const std::size_t mark = scope_.size();
+    std::vector<std::size_t> at(n, 0);
+    for (std::size_t i = 0; i < n; ++i) bind(c.variables[i].name, Term{false, w_.type_objects(types[i])[0]});
+    for (;;) {
+      out.children.push_back(compile(c.children.front(), false));
+      std::size_t i = n;
+      for (;;) {
+        if (i == 0) {
+          scope_.resize(mark);
+          return;
+        }
+        --i;
+        const bool carry = ++at[i] == w_.type_object_count(types[i]);
+        if (carry) at[i] = 0;
+        scope_[mark + i].second = Term{false, w_.type_objects(types[i])[at[i]]};
+        if (!carry) break;
+      }
     }
   }
 
@@ -343,6 +419,7 @@ class ConditionCompiler {
   std::size_t max_disjuncts_;
   std::vector<std::pair<std::string, Term>> scope_;
   std::size_t literals_ = 0;
+  std::size_t depth_ = 0;
 };
 
 struct AtomTemplate {
@@ -402,9 +479,20 @@ struct PredFacts {
   std::size_t count = 0;
   std::vector<int> args;  ///< flat, arity per fact
   std::unordered_map<std::vector<int>, std::uint32_t, VecHash> ids;  ///< committed and pending
-  std::vector<std::vector<std::vector<std::uint32_t>>> index;  ///< [position][object] -> fact ids
-  std::vector<int> pending;                                     ///< flat, not yet committed
+  /// [position]: object -> ids of the committed facts with it there, ascending
+  /// (sparse: memory in proportion to the facts, not to predicates x objects).
+  std::vector<std::unordered_map<int, std::vector<std::uint32_t>>> index;
+  std::vector<int> pending;  ///< flat, not yet committed
   std::size_t old_end = 0, cur_end = 0;
+  /// Ground-join variants waiting for a fact not committed yet (see explore()).
+  std::unordered_map<std::vector<int>, std::vector<std::uint32_t>, VecHash> waiting;
+
+  /// The committed facts with `object` at `position` (none: nullptr).
+  const std::vector<std::uint32_t>* with(std::size_t position, int object) const {
+    const auto& at = index[position];
+    const auto it = at.find(object);
+    return it == at.end() ? nullptr : &it->second;
+  }
 
   const int* fact(std::size_t i) const { return args.data() + i * arity; }
   bool contains(const std::vector<int>& key) const { return ids.count(key) > 0; }
@@ -427,8 +515,11 @@ class Grounder {
   void plan_joins(Variant& v) const;
   void explore();
   void run_plan(std::size_t variant_index, const Variant& v, const JoinPlan& plan);
-  void join(const Variant& v, const JoinPlan& plan, std::size_t step);
-  void enumerate_free(const Variant& v, const JoinPlan& plan, std::size_t k);
+  void join(const Variant& v, const JoinPlan& plan);
+  void open_step(const Variant& v, const JoinPlan& plan, std::size_t step);
+  bool bind_fact(const Variant& v, const AtomTemplate& atom, const PredFacts& f, std::size_t id);
+  void unbind_fresh(std::size_t from);
+  void enumerate_free(const Variant& v, const JoinPlan& plan);
   bool check(const Variant& v, const std::vector<std::size_t>& checks);
   void emit(const Variant& v);
   int value(const Term& t) const { return t.var ? binding_[static_cast<std::size_t>(t.id)] : t.id; }
@@ -466,8 +557,26 @@ class Grounder {
   // join state
   std::vector<int> binding_;
   std::vector<int> key_;
-  std::vector<std::vector<int>> lookup_keys_;  ///< one per join depth
-  std::vector<char> fired_;                    ///< ground_join variants instantiated
+  /// The join as an explicit stack (its depth is the number of precondition
+  /// atoms, which the input sets): one frame per step, candidates drawn from
+  /// [*next, *end) of an index list (below hi) or from the ids [id, hi).
+  struct JoinFrame {
+    const std::uint32_t* next = nullptr;
+    const std::uint32_t* end = nullptr;
+    std::size_t id = 0, hi = 0;
+    bool from_list = false;
+    std::size_t fresh_begin = 0;  ///< into join_fresh_: variables this step bound
+  };
+  std::vector<JoinFrame> join_frames_;
+  std::vector<int> join_fresh_;        ///< variables bound by the steps, in order
+  std::vector<std::size_t> free_at_;   ///< enumerate_free(): position per free variable
+  std::vector<std::size_t> non_ground_variants_;  ///< variants with variables in their join
+  std::vector<std::size_t> missing_;              ///< ground-join variant: join atoms not committed yet
+  std::vector<std::size_t> ready_ground_;         ///< ground-join variants to run in this layer
+  std::size_t ground_atoms_ = 0;     ///< facts added (committed and pending)
+  std::size_t ground_literals_ = 0;  ///< atoms of the instances emitted
+  std::vector<std::size_t> dirty_;  ///< predicates with pending facts
+  std::vector<std::size_t> fresh_;  ///< predicates with facts new in this layer
   std::size_t current_variant_ = 0;
   bool goal_pass_ = false;
 
@@ -485,7 +594,7 @@ void Grounder::load_init() {
   facts_.resize(w_.pred_names.size());
   for (std::size_t p = 0; p < facts_.size(); ++p) {
     facts_[p].arity = w_.pred_arity[p];
-    facts_[p].index.assign(facts_[p].arity, std::vector<std::vector<std::uint32_t>>(w_.objects()));
+    facts_[p].index.resize(facts_[p].arity);
   }
   std::vector<int> args;
   for (const Atom& a : problem_.init) {
@@ -507,33 +616,52 @@ void Grounder::load_init() {
     add_fact(it->second, args);
   }
   commit();
-  for (PredFacts& f : facts_) f.old_end = 0;  // layer 0: everything is new
+  for (std::size_t p : fresh_) facts_[p].old_end = 0;  // layer 0: everything is new
 }
 
 bool Grounder::add_fact(int pred, const std::vector<int>& args) {
   PredFacts& f = facts_[static_cast<std::size_t>(pred)];
   if (f.ids.find(args) != f.ids.end()) return false;  // (emplace would allocate first)
+  if (++ground_atoms_ > options_.max_ground_atoms) {
+    throw InputError("grounding: more than " + std::to_string(options_.max_ground_atoms) +
+                     " reachable ground atoms (GrounderOptions::max_ground_atoms)");
+  }
+  if (f.pending_count() == 0) dirty_.push_back(static_cast<std::size_t>(pred));
   const std::uint32_t id = static_cast<std::uint32_t>(f.count + f.pending_count());
   f.ids.emplace(args, id);
   f.pending.insert(f.pending.end(), args.begin(), args.end());
   return true;
 }
 
+// Only the predicates that changed are visited: a layer costs what it adds.
 void Grounder::commit() {
-  for (PredFacts& f : facts_) {
+  for (std::size_t p : fresh_) facts_[p].old_end = facts_[p].cur_end;  // last layer's new facts are old now
+  fresh_.clear();
+  std::vector<int> key;
+  for (std::size_t p : dirty_) {
+    PredFacts& f = facts_[p];
     f.old_end = f.cur_end;
     const std::size_t n = f.pending_count();
     for (std::size_t k = 0; k < n; ++k) {
       const std::uint32_t id = static_cast<std::uint32_t>(f.count + k);
-      for (std::size_t p = 0; p < f.arity; ++p) {
-        f.index[p][static_cast<std::size_t>(f.pending[k * f.arity + p])].push_back(id);
+      for (std::size_t a = 0; a < f.arity; ++a) f.index[a][f.pending[k * f.arity + a]].push_back(id);
+      if (f.waiting.empty()) continue;
+      key.assign(f.pending.begin() + static_cast<std::ptrdiff_t>(k * f.arity),
+                 f.pending.begin() + static_cast<std::ptrdiff_t>((k + 1) * f.arity));
+      const auto w = f.waiting.find(key);
+      if (w == f.waiting.end()) continue;
+      for (std::uint32_t vi : w->second) {
+        if (--missing_[vi] == 0) ready_ground_.push_back(vi);
       }
+      f.waiting.erase(w);
     }
     f.args.insert(f.args.end(), f.pending.begin(), f.pending.end());
     f.pending.clear();
     f.count += n;
     f.cur_end = f.count;
+    if (f.cur_end > f.old_end) fresh_.push_back(p);
   }
+  dirty_.clear();
 }
 
 void Grounder::add_variants(int schema, const Condition& condition, const std::vector<TypedName>& params,
@@ -593,7 +721,7 @@ bool Grounder::make_variant(Variant& v, const Clause& clause_in, const std::vect
         const Term var = a.var ? a : b;
         const Term obj = a.var ? b : a;
         const std::size_t vi = static_cast<std::size_t>(var.id);
-        if (!w_.type_member[static_cast<std::size_t>(all_var_types[vi])][static_cast<std::size_t>(obj.id)]) {
+        if (!w_.is_of_type(obj.id, all_var_types[vi])) {
           return false;
         }
         if (prebound[vi] >= 0 && prebound[vi] != obj.id) return false;
@@ -717,28 +845,71 @@ std::vector<int> vars_of(const Constraint& c) {
 
 constexpr int kAllBound = 1 << 20;
 
+/// Which variables a join plan has bound so far, and which constraints are
+/// scheduled: a constraint is checked as soon as all its variables are bound.
+class CheckSchedule {
+ public:
+  explicit CheckSchedule(const Variant& v) : v_(v), bound_(v.var_types.size(), 0), scheduled_(v.constraints.size(), 0) {
+    for (std::size_t i = 0; i < bound_.size(); ++i) bound_[i] = v.prebound[i] >= 0;
+  }
+  bool bound(std::size_t x) const { return bound_[x] != 0; }
+  void bind(std::size_t x) { bound_[x] = 1; }
+  /// The constraints not scheduled yet whose variables are all bound now.
+  void ready(std::vector<std::size_t>& into) {
+    for (std::size_t c = 0; c < v_.constraints.size(); ++c) {
+      if (scheduled_[c]) continue;
+      const std::vector<int> vars = vars_of(v_.constraints[c]);
+      if (std::all_of(vars.begin(), vars.end(), [&](int x) { return bound_[static_cast<std::size_t>(x)]; })) {
+        scheduled_[c] = 1;
+        into.push_back(c);
+      }
+    }
+  }
+  /// The variables still unbound become the free ones, each with its checks.
+  void schedule_free(JoinPlan& plan) {
+    for (std::size_t x = 0; x < bound_.size(); ++x) {
+      if (bound_[x]) continue;
+      plan.free_vars.push_back(static_cast<int>(x));
+      bound_[x] = 1;
+      plan.free_checks.emplace_back();
+      ready(plan.free_checks.back());
+    }
+  }
+
+ private:
+  const Variant& v_;
+  std::vector<char> bound_;
+  std::vector<char> scheduled_;
+};
+
 void Grounder::plan_joins(Variant& v) const {
   const std::size_t n = v.join.size();
   v.ground_join = std::all_of(v.join.begin(), v.join.end(), [](const AtomTemplate& a) {
     return std::none_of(a.args.begin(), a.args.end(), [](const Term& t) { return t.var; });
   });
-  const std::size_t plans = n == 0 || v.ground_join ? 1 : n;
-  for (std::size_t first = 0; first < plans; ++first) {
+  if (v.ground_join) {
+    // Every step is a look-up and binds nothing: the atoms in order, any
+    // number of them (time and memory linear in the atoms).
     JoinPlan plan;
-    std::vector<char> bound(v.var_types.size(), 0);
-    for (std::size_t i = 0; i < bound.size(); ++i) bound[i] = v.prebound[i] >= 0;
-    std::vector<char> scheduled(v.constraints.size(), 0);
-    auto ready = [&](std::vector<std::size_t>& into) {
-      for (std::size_t c = 0; c < v.constraints.size(); ++c) {
-        if (scheduled[c]) continue;
-        const std::vector<int> vars = vars_of(v.constraints[c]);
-        if (std::all_of(vars.begin(), vars.end(), [&](int x) { return bound[static_cast<std::size_t>(x)]; })) {
-          scheduled[c] = 1;
-          into.push_back(c);
-        }
-      }
-    };
-    ready(plan.initial_checks);
+    CheckSchedule schedule(v);
+    schedule.ready(plan.initial_checks);
+    for (std::size_t j = 0; j < n; ++j) plan.steps.push_back(JoinStep{j, 2, {}});
+    schedule.schedule_free(plan);
+    v.plans.push_back(std::move(plan));
+    return;
+  }
+  // One plan per join atom, each ordering all of them: quadratic, hence the limit.
+  if (n > options_.max_join_atoms) {
+    const std::string where =
+        v.schema >= 0 ? "action '" + domain_.actions[static_cast<std::size_t>(v.schema)].name + "'" : "problem :goal";
+    throw InputError(where + ": a disjunct of the condition has " + std::to_string(n) +
+                     " positive atoms and variables, more than " + std::to_string(options_.max_join_atoms) +
+                     " (GrounderOptions::max_join_atoms; a condition without variables has no such limit)");
+  }
+  for (std::size_t first = 0; first < n; ++first) {
+    JoinPlan plan;
+    CheckSchedule schedule(v);
+    schedule.ready(plan.initial_checks);
     std::vector<char> used(n, 0);
     for (std::size_t s = 0; s < n; ++s) {
       std::size_t pick = first;
@@ -751,7 +922,7 @@ void Grounder::plan_joins(Variant& v) const {
           int score = 0;
           bool all = true;
           for (const Term& t : v.join[j].args) {
-            const bool b = !t.var || bound[static_cast<std::size_t>(t.id)];
+            const bool b = !t.var || schedule.bound(static_cast<std::size_t>(t.id));
             score += b ? 4 : 0;
             all = all && b;
           }
@@ -766,20 +937,14 @@ void Grounder::plan_joins(Variant& v) const {
       used[pick] = 1;
       JoinStep step;
       step.atom = pick;
-      step.range = v.ground_join ? 2 : (pick < first ? 0 : pick == first ? 1 : 2);
+      step.range = pick < first ? 0 : pick == first ? 1 : 2;
       for (const Term& t : v.join[pick].args) {
-        if (t.var) bound[static_cast<std::size_t>(t.id)] = 1;
+        if (t.var) schedule.bind(static_cast<std::size_t>(t.id));
       }
-      ready(step.checks);
+      schedule.ready(step.checks);
       plan.steps.push_back(std::move(step));
     }
-    for (std::size_t x = 0; x < bound.size(); ++x) {
-      if (bound[x]) continue;
-      plan.free_vars.push_back(static_cast<int>(x));
-      bound[x] = 1;
-      plan.free_checks.emplace_back();
-      ready(plan.free_checks.back());
-    }
+    schedule.schedule_free(plan);
     v.plans.push_back(std::move(plan));
   }
 }
@@ -823,101 +988,172 @@ bool Grounder::check(const Variant& v, const std::vector<std::size_t>& checks) {
 
 void Grounder::run_plan(std::size_t variant_index, const Variant& v, const JoinPlan& plan) {
   current_variant_ = variant_index;
-  if (lookup_keys_.size() < plan.steps.size()) lookup_keys_.resize(plan.steps.size());
   binding_.assign(v.var_types.size(), -1);
   for (std::size_t i = 0; i < binding_.size(); ++i) binding_[i] = v.prebound[i];
   if (!check(v, plan.initial_checks)) return;
-  join(v, plan, 0);
+  join(v, plan);
 }
 
-void Grounder::join(const Variant& v, const JoinPlan& plan, std::size_t step) {
-  if (step == plan.steps.size()) {
-    enumerate_free(v, plan, 0);
-    return;
-  }
+// Candidates of a step: the shortest index list of a bound argument, else the
+// whole id range; an atom whose arguments are all bound is looked up.
+void Grounder::open_step(const Variant& v, const JoinPlan& plan, std::size_t step) {
+  JoinFrame& frame = join_frames_[step];
+  frame = JoinFrame{};
+  frame.fresh_begin = join_fresh_.size();
   const JoinStep& js = plan.steps[step];
   const AtomTemplate& atom = v.join[js.atom];
   const PredFacts& f = facts_[static_cast<std::size_t>(atom.pred)];
   const std::size_t lo = js.range == 1 ? f.old_end : 0;
   const std::size_t hi = js.range == 0 ? f.old_end : f.cur_end;
-  if (lo >= hi) return;
-  const std::size_t arity = f.arity;
-
-  // Candidates: the shortest index list of a bound argument, else the range;
-  // an atom whose arguments are all bound is looked up.
+  if (lo >= hi) return;  // (id == hi: no candidate)
   const std::vector<std::uint32_t>* list = nullptr;
   bool all_bound = true;
-  for (std::size_t p = 0; p < arity; ++p) {
+  for (std::size_t p = 0; p < f.arity; ++p) {
     const int val = value(atom.args[p]);
     if (val < 0) {
       all_bound = false;
       continue;
     }
-    const std::vector<std::uint32_t>& l = f.index[p][static_cast<std::size_t>(val)];
-    if (list == nullptr || l.size() < list->size()) list = &l;
+    const std::vector<std::uint32_t>* l = f.with(p, val);
+    if (l == nullptr) return;  // no fact has this object here
+    if (list == nullptr || l->size() < list->size()) list = l;
   }
   if (all_bound) {
-    std::vector<int>& key = lookup_keys_[step];
-    ground_args(atom, key);
-    const auto it = f.ids.find(key);
-    if (it != f.ids.end() && it->second >= lo && it->second < hi && check(v, js.checks)) join(v, plan, step + 1);
+    ground_args(atom, key_);
+    const auto it = f.ids.find(key_);
+    if (it != f.ids.end() && it->second >= lo && it->second < hi) {
+      frame.id = it->second;
+      frame.hi = it->second + std::size_t{1};
+    }
     return;
   }
-  int newly[16];
-  std::vector<int> newly_big;
-  const bool small = arity <= 16;
-  if (!small) newly_big.resize(arity);
-  int* fresh = small ? newly : newly_big.data();
-
-  auto try_fact = [&](std::size_t id) {
-    tick();
-    const int* args = f.fact(id);
-    std::size_t n_fresh = 0;
-    bool ok = true;
-    for (std::size_t p = 0; p < arity && ok; ++p) {
-      const Term& t = atom.args[p];
-      if (!t.var) {
-        ok = t.id == args[p];
-        continue;
-      }
-      int& b = binding_[static_cast<std::size_t>(t.id)];
-      if (b >= 0) {
-        ok = b == args[p];
-        continue;
-      }
-      if (!w_.type_member[static_cast<std::size_t>(v.var_types[static_cast<std::size_t>(t.id)])]
-                         [static_cast<std::size_t>(args[p])]) {
-        ok = false;
-        continue;
-      }
-      b = args[p];
-      fresh[n_fresh++] = t.id;
-    }
-    if (ok && check(v, js.checks)) join(v, plan, step + 1);
-    for (std::size_t k = 0; k < n_fresh; ++k) binding_[static_cast<std::size_t>(fresh[k])] = -1;
-  };
-
   if (list != nullptr) {
-    auto it = std::lower_bound(list->begin(), list->end(), static_cast<std::uint32_t>(lo));
     // the list may grow only in commit(), never during a join
-    for (; it != list->end() && *it < hi; ++it) try_fact(*it);
-  } else {
-    for (std::size_t id = lo; id < hi; ++id) try_fact(id);
+    frame.from_list = true;
+    frame.next = list->data() + (std::lower_bound(list->begin(), list->end(), static_cast<std::uint32_t>(lo)) -
+                                 list->begin());
+    frame.end = list->data() + list->size();
+    frame.hi = hi;
+    return;
+  }
+  frame.id = lo;
+  frame.hi = hi;
+}
+
+/// Binds the step's variables to fact `id` if it matches (types, constants,
+/// values bound before); the new bindings are recorded in join_fresh_.
+bool Grounder::bind_fact(const Variant& v, const AtomTemplate& atom, const PredFacts& f, std::size_t id) {
+  const int* args = f.fact(id);
+  for (std::size_t p = 0; p < f.arity; ++p) {
+    const Term& t = atom.args[p];
+    if (!t.var) {
+      if (t.id != args[p]) return false;
+      continue;
+    }
+    int& b = binding_[static_cast<std::size_t>(t.id)];
+    if (b >= 0) {
+      if (b != args[p]) return false;
+      continue;
+    }
+    if (!w_.is_of_type(args[p], v.var_types[static_cast<std::size_t>(t.id)])) return false;
+    b = args[p];
+    join_fresh_.push_back(t.id);
+  }
+  return true;
+}
+
+void Grounder::unbind_fresh(std::size_t from) {
+  for (std::size_t k = from; k < join_fresh_.size(); ++k) binding_[static_cast<std::size_t>(join_fresh_[k])] = -1;
+  join_fresh_.resize(from);
+}
+
+// Depth-first over the steps without recursion: a frame per step, advanced to
+// its next matching candidate; past the last step the free variables are
+// enumerated, and an exhausted frame returns to the one before.
+void Grounder::join(const Variant& v, const JoinPlan& plan) {
+  const std::size_t n = plan.steps.size();
+  if (n == 0) {
+    enumerate_free(v, plan);
+    return;
+  }
+  if (join_frames_.size() < n) join_frames_.resize(n);
+  join_fresh_.clear();
+  open_step(v, plan, 0);
+  std::size_t depth = 0;
+  for (;;) {
+    JoinFrame& frame = join_frames_[depth];
+    const JoinStep& js = plan.steps[depth];
+    const AtomTemplate& atom = v.join[js.atom];
+    const PredFacts& f = facts_[static_cast<std::size_t>(atom.pred)];
+    unbind_fresh(frame.fresh_begin);
+    bool matched = false;
+    for (;;) {
+      std::size_t id = 0;
+      if (frame.from_list) {
+        if (frame.next == frame.end || *frame.next >= frame.hi) break;
+        id = *frame.next++;
+      } else {
+        if (frame.id >= frame.hi) break;
+        id = frame.id++;
+      }
+      tick();
+      if (bind_fact(v, atom, f, id) && check(v, js.checks)) {
+        matched = true;
+        break;
+      }
+      unbind_fresh(frame.fresh_begin);
+    }
+    if (!matched) {
+      if (depth == 0) return;
+      --depth;
+      continue;
+    }
+    if (depth + 1 == n) {
+      enumerate_free(v, plan);  // then the next candidate of this step
+      continue;
+    }
+    ++depth;
+    open_step(v, plan, depth);
   }
 }
 
-void Grounder::enumerate_free(const Variant& v, const JoinPlan& plan, std::size_t k) {
-  if (k == plan.free_vars.size()) {
+// The free variables (in no join atom) over their types' objects, like an
+// odometer (the last one fastest), without recursion.
+void Grounder::enumerate_free(const Variant& v, const JoinPlan& plan) {
+  const std::size_t n = plan.free_vars.size();
+  if (n == 0) {
     emit(v);
     return;
   }
-  const std::size_t x = static_cast<std::size_t>(plan.free_vars[k]);
-  for (int o : w_.type_objects[static_cast<std::size_t>(v.var_types[x])]) {
-    tick();
-    binding_[x] = o;
-    if (check(v, plan.free_checks[k])) enumerate_free(v, plan, k + 1);
+  free_at_.assign(n, 0);
+  std::size_t k = 0;
+  for (;;) {
+    const std::size_t x = static_cast<std::size_t>(plan.free_vars[k]);
+    const int type = v.var_types[x];
+    const int* objects = w_.type_objects(type);
+    const std::size_t count = w_.type_object_count(type);
+    bool placed = false;
+    while (free_at_[k] < count) {
+      tick();
+      binding_[x] = objects[free_at_[k]++];
+      if (check(v, plan.free_checks[k])) {
+        placed = true;
+        break;
+      }
+    }
+    if (!placed) {
+      binding_[x] = -1;
+      if (k == 0) return;
+      --k;
+      continue;
+    }
+    if (k + 1 == n) {
+      emit(v);
+      continue;
+    }
+    ++k;
+    free_at_[k] = 0;
   }
-  binding_[x] = -1;
 }
 
 void Grounder::emit(const Variant& v) {
@@ -927,6 +1163,12 @@ void Grounder::emit(const Variant& v) {
         v.schema >= 0 ? "action '" + domain_.actions[static_cast<std::size_t>(v.schema)].name + "'" : "the goal";
     throw InputError("grounding " + what + ": more than " + std::to_string(options_.max_ground_actions) +
                      " ground actions (GrounderOptions::max_ground_actions)");
+  }
+  ground_literals_ += v.join.size() + v.negative.size() + v.add.size() + v.del.size();
+  if (ground_literals_ > options_.max_ground_literals) {
+    throw InputError("grounding: more than " + std::to_string(options_.max_ground_literals) +
+                     " atoms in the preconditions and effects of the ground actions together "
+                     "(GrounderOptions::max_ground_literals)");
   }
   Instance inst{static_cast<std::uint32_t>(current_variant_), static_cast<std::uint32_t>(instance_values_.size())};
   instance_values_.insert(instance_values_.end(), binding_.begin(), binding_.end());
@@ -941,40 +1183,44 @@ void Grounder::emit(const Variant& v) {
   }
 }
 
+// A layer costs what is new in it: variants without variables in their
+// join wait (missing_, PredFacts::waiting) until their last atom is
+// committed and run once; those with variables run once per join atom whose
+// predicate has new facts.
 void Grounder::explore() {
-  fired_.assign(variants_.size(), 0);
+  missing_.assign(variants_.size(), 0);
+  for (std::size_t vi = 0; vi < variants_.size(); ++vi) {
+    const Variant& v = variants_[vi];
+    if (v.join.empty()) {
+      ready_ground_.push_back(vi);
+      continue;
+    }
+    if (!v.ground_join) {
+      non_ground_variants_.push_back(vi);
+      continue;
+    }
+    for (const AtomTemplate& a : v.join) {
+      ground_args(a, key_);
+      PredFacts& f = facts_[static_cast<std::size_t>(a.pred)];
+      if (f.ids.count(key_)) continue;  // committed in load_init()
+      ++missing_[vi];
+      f.waiting[key_].push_back(static_cast<std::uint32_t>(vi));
+    }
+    if (missing_[vi] == 0) ready_ground_.push_back(vi);
+  }
+  std::vector<std::size_t> ready;
   for (layers_ = 0;; ++layers_) {
-    for (std::size_t vi = 0; vi < variants_.size(); ++vi) {
+    ready.swap(ready_ground_);
+    ready_ground_.clear();
+    for (std::size_t vi : ready) run_plan(vi, variants_[vi], variants_[vi].plans.front());
+    for (std::size_t vi : non_ground_variants_) {
       const Variant& v = variants_[vi];
-      if (v.join.empty()) {
-        if (layers_ == 0) run_plan(vi, v, v.plans.front());
-        continue;
-      }
-      if (v.ground_join) {
-        // once, in the first layer where all its atoms are there
-        if (fired_[vi]) continue;
-        bool all = true;
-        for (const AtomTemplate& a : v.join) {
-          ground_args(a, key_);
-          const PredFacts& f = facts_[static_cast<std::size_t>(a.pred)];
-          const auto it = f.ids.find(key_);
-          all = it != f.ids.end() && it->second < f.cur_end;
-          if (!all) break;
-        }
-        if (all) {
-          fired_[vi] = 1;
-          run_plan(vi, v, v.plans.front());
-        }
-        continue;
-      }
       for (std::size_t i = 0; i < v.join.size(); ++i) {
         const PredFacts& f = facts_[static_cast<std::size_t>(v.join[i].pred)];
         if (f.cur_end > f.old_end) run_plan(vi, v, v.plans[i]);
       }
     }
-    bool grew = false;
-    for (const PredFacts& f : facts_) grew = grew || f.pending_count() > 0;
-    if (!grew) break;
+    if (dirty_.empty()) break;
     commit();
   }
   ++layers_;

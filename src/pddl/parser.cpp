@@ -458,17 +458,24 @@ std::vector<Parser::TypedItem> Parser::typed_list(bool variables, std::string_vi
 void Parser::finish_headers() {
   headers_done_ = true;
   for (const auto& [token, type] : deferred_types_) check_type(token, type);
-  // Cycles: walking up from any type must reach `object` within |types| steps.
+  // Cycles: walking up from any type must reach `object`. A walk stops at a
+  // type an earlier walk reached `object` from, so each type is walked over
+  // once (linear in the types, however deep the hierarchy).
+  enum class Walk : char { OnThisWalk, ReachesObject };
+  std::unordered_map<std::string, Walk> walked;
+  std::vector<const std::string*> walk;
   for (const std::string& name : type_order_) {
     const std::size_t token = types_.at(name);
-    std::string t = name;
-    std::size_t steps = 0;
-    while (!t.empty()) {
-      if (++steps > types_.size()) {
-        fail(toks_[token], "type '" + name + "' is its own ancestor (cycle in :types)");
-      }
-      t = type_parent_.at(t);
+    const std::string* t = &name;
+    walk.clear();
+    while (!t->empty()) {
+      const auto [it, fresh] = walked.emplace(*t, Walk::OnThisWalk);
+      if (!fresh && it->second == Walk::ReachesObject) break;
+      if (!fresh) fail(toks_[token], "type '" + name + "' is its own ancestor (cycle in :types)");
+      walk.push_back(t);
+      t = &type_parent_.at(*t);
     }
+    for (const std::string* w : walk) walked[*w] = Walk::ReachesObject;
   }
 }
 

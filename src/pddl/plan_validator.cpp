@@ -38,6 +38,8 @@ class Binding {
     entries_.emplace_back(&variable, &value);
   }
   void pop(std::size_t n = 1) { entries_.resize(entries_.size() - n); }
+  /// Rebinds the entry at `index` (as counted by size()) to another value.
+  void set(std::size_t index, const std::string& value) { entries_[index].second = &value; }
   std::size_t size() const { return entries_.size(); }
   /// The value of a variable, the term itself for a name or an unbound variable.
   const std::string& resolve(const std::string& term) const {
@@ -183,7 +185,10 @@ std::string GroundLiteral::text() const {
 struct PlanValidator::Impl {
   std::vector<Action> actions;
   std::unordered_map<std::string, std::size_t> action_index;
-  std::unordered_map<std::string, std::string> type_parent;
+  /// The declared types in depth-first order from `object` (""): u is t or
+  /// below it exactly when span[t].first <= span[u].first < span[t].second.
+  /// Types on a cycle have no span.
+  std::unordered_map<std::string, std::pair<std::size_t, std::size_t>> type_span;
   std::vector<TypedName> objects;  ///< constants, then problem objects
   std::unordered_map<std::string, std::string> object_type;
   std::unordered_map<std::string, std::vector<const std::string*>> objects_of_type;
@@ -191,16 +196,11 @@ struct PlanValidator::Impl {
   Condition goal;
 
   bool is_subtype(const std::string& type, const std::string& of) const {
-    if (of.empty()) return true;
-    std::string t = type;
-    for (std::size_t steps = 0; steps <= type_parent.size() + 1; ++steps) {
-      if (t == of) return true;
-      if (t.empty()) return false;
-      const auto it = type_parent.find(t);
-      if (it == type_parent.end()) return false;
-      t = it->second;
-    }
-    return false;  // cycle
+    if (of.empty() || type == of) return true;
+    const auto t = type_span.find(type);
+    const auto o = type_span.find(of);
+    if (t == type_span.end() || o == type_span.end()) return false;
+    return o->second.first <= t->second.first && t->second.first < o->second.second;
   }
 
   /// Objects of `type` or a subtype (every type the domain and problem
@@ -234,26 +234,44 @@ struct PlanValidator::Impl {
         }
         return false;
       case K::Exists:
-        return !c.children.empty() && exists(c, 0, b, s, key, nullptr);
+        return !c.children.empty() && exists(c, b, s, key, nullptr);
     }
     return false;
   }
 
-  /// Tries the bindings of c.variables[i...]; on success, when `witness` is
-  /// set, leaves the satisfying values pushed on `b` (and reports how many).
-  bool exists(const Condition& c, std::size_t i, Binding& b, const State& s, std::string& key,
-              std::size_t* witness) const {
-    if (i == c.variables.size()) return holds(c.children.front(), b, s, key);
-    for (const std::string* value : candidates(c.variables[i].type)) {
-      b.push(c.variables[i].name, *value);
-      if (exists(c, i + 1, b, s, key, witness)) {
-        if (witness) ++*witness;
-        else b.pop();
+  /// Tries the bindings of c.variables (the last one varying fastest, like an
+  /// odometer: any number of variables without recursion); on success, when
+  /// `witness` is set, leaves the satisfying values pushed on `b` (and adds
+  /// how many to *witness).
+  bool exists(const Condition& c, Binding& b, const State& s, std::string& key, std::size_t* witness) const {
+    const std::size_t n = c.variables.size();
+    std::vector<const std::vector<const std::string*>*> lists(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      lists[i] = &candidates(c.variables[i].type);
+      if (lists[i]->empty()) return false;
+    }
+    const std::size_t mark = b.size();
+    for (std::size_t i = 0; i < n; ++i) b.push(c.variables[i].name, *lists[i]->front());
+    std::vector<std::size_t> at(n, 0);
+    for (;;) {
+      if (holds(c.children.front(), b, s, key)) {
+        if (witness) *witness += n;
+        else b.pop(n);
         return true;
       }
-      b.pop();
+      std::size_t i = n;
+      for (;;) {
+        if (i == 0) {
+          b.pop(n);
+          return false;
+        }
+        --i;
+        const bool carry = ++at[i] == lists[i]->size();
+        if (carry) at[i] = 0;
+        b.set(mark + i, *(*lists[i])[at[i]]);
+        if (!carry) break;
+      }
     }
-    return false;
   }
 
   /// Precondition: holds(c) != want. Finds the part that is to blame.
@@ -309,7 +327,7 @@ struct PlanValidator::Impl {
           return;
         }
         std::size_t pushed = 0;
-        if (!c.children.empty() && exists(c, 0, b, s, key, &pushed)) {
+        if (!c.children.empty() && exists(c, b, s, key, &pushed)) {
           explain(c.children.front(), false, b, s, out);
           b.pop(pushed);
         }
@@ -332,18 +350,39 @@ PlanValidator::PlanValidator(const Domain& domain, const Problem& problem) {
   for (std::size_t i = 0; i < impl->actions.size(); ++i) {
     impl->action_index.emplace(impl->actions[i].name, i);
   }
-  for (const auto& t : domain.types) impl->type_parent.emplace(t.name, t.type);
+  {
+    // Depth-first numbering with an explicit stack (a chain of types is as
+    // deep as it is long).
+    std::unordered_map<std::string, std::vector<const std::string*>> children;
+    for (const auto& t : domain.types) {
+      if (!t.name.empty()) children[t.type].push_back(&t.name);
+    }
+    static const std::string root;
+    std::vector<std::pair<const std::string*, std::size_t>> stack{{&root, 0}};
+    std::size_t counter = 0;
+    impl->type_span[root].first = counter++;
+    while (!stack.empty()) {
+      auto& [type, next] = stack.back();
+      const auto it = children.find(*type);
+      if (it != children.end() && next < it->second.size()) {
+        const std::string* child = it->second[next++];
+        if (impl->type_span.count(*child)) continue;  // declared twice
+        impl->type_span[*child].first = counter++;
+        stack.emplace_back(child, 0);
+      } else {
+        impl->type_span[*type].second = counter;
+        stack.pop_back();
+      }
+    }
+  }
   for (const auto& c : domain.constants) {
     if (impl->object_type.emplace(c.name, c.type).second) impl->objects.push_back(c);
   }
   for (const auto& o : problem.objects) {
     if (impl->object_type.emplace(o.name, o.type).second) impl->objects.push_back(o);
   }
-  // Candidate objects per type, for `exists`: every type that is declared,
-  // given to an object or to an exists variable.
+  // Candidate objects per type of an exists variable (the only use).
   std::unordered_set<std::string> types = {""};
-  for (const auto& t : domain.types) types.insert(t.name);
-  for (const auto& o : impl->objects) types.insert(o.type);
   for (const auto& a : domain.actions) collect_exists_types(a.precondition, types);
   collect_exists_types(problem.goal, types);
   for (const auto& t : types) {

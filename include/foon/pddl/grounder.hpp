@@ -20,6 +20,13 @@
 //   arguments, so plans map back to PDDL steps); `=` is decided here.
 //   An or/exists goal becomes goal actions (see ground_task.hpp).
 //
+// Size: no recursion deeper than a condition's nesting (at most kMaxNesting,
+// foon/pddl/parser.hpp, as the parser allows), whatever the number of atoms,
+// variables, objects or types; memory linear in the reachable atoms and the
+// ground actions' atoms (the fact index is sparse), type checks linear in the
+// type hierarchy however deep. Precondition disjuncts with variables are
+// joined with a plan per atom (quadratic in their atoms: max_join_atoms).
+//
 // Throws foon::InputError naming the action (or :init, :goal) on a model the
 // parser would reject (undefined predicate / constant / type, wrong arity, an
 // unbound variable) and when a size limit of GrounderOptions is exceeded;
@@ -37,8 +44,21 @@ namespace foon::pddl {
 struct GrounderOptions {
   /// At most this many ground actions (before duplicates are removed).
   std::size_t max_ground_actions = 2'000'000;
+  /// At most this many relaxed-reachable ground atoms (static ones included).
+  std::size_t max_ground_atoms = 10'000'000;
+  /// At most this many atoms in the preconditions and effects of all ground
+  /// actions together (before duplicates are removed). With the two limits
+  /// above it bounds the grounder's memory (roughly 100 bytes per atom and
+  /// 20 per literal, a few GB at the limits) so that a task too large is an
+  /// error naming the limit, not an exhausted memory.
+  std::size_t max_ground_literals = 50'000'000;
   /// At most this many disjuncts in the normal form of one precondition or goal.
   std::size_t max_disjuncts = 10'000;
+  /// At most this many positive atoms in one disjunct of a precondition (or
+  /// goal) that has variables: its joins are planned once per atom, in time
+  /// and memory quadratic in this number. A disjunct without variables (a
+  /// FOON operator) has no such limit: it costs time and memory linear in its atoms.
+  std::size_t max_join_atoms = 1'000;
   /// Wall-clock limit in seconds; 0 = none.
   double max_time_s = 0.0;
 };

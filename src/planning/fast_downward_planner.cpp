@@ -354,7 +354,9 @@ PlanResult FastDownwardPlanner::solve_with_driver(const std::string& domain_pddl
       interpret_exit(result, run.exit_code, work.path());
       break;
   }
-  if (options_.validate_plans && result.solved()) {
+  if (!options_.validate_plans && domain != nullptr && problem != nullptr) {
+    check_plan_steps(result, *domain, *problem);
+  } else if (options_.validate_plans && result.solved()) {
     if (domain != nullptr && problem != nullptr) {
       validate_plan_result(result, *domain, *problem);
     } else {

@@ -10,9 +10,12 @@
 #include <fstream>
 #include <sstream>
 #include <system_error>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "foon/error.hpp"
 #include "foon/pddl/plan_validator.hpp"
+#include "foon/pddl/writer.hpp"
 
 namespace foon::detail {
 namespace {
@@ -342,13 +345,13 @@ void keep_files(const fs::path& from, const fs::path& keep) {
     const std::string name = e.path().filename().string();
     if (is_plan_file_name(name, number) || name == "output.sas") fs::remove(e.path(), ec);
   }
+  // Each file whole or not at all (temporary file + rename, as every output
+  // of foon): a full disk leaves the previous copy, never a truncated one.
   for (const fs::directory_entry& e : fs::directory_iterator(from)) {
     if (!e.is_regular_file()) continue;
-    fs::copy_file(e.path(), keep / e.path().filename(), fs::copy_options::overwrite_existing, ec);
-    if (ec) {
-      throw IoError("cannot copy '" + e.path().string() + "' to '" + keep.string() + "': " +
-                    ec.message());
-    }
+    const std::optional<std::string> text = read_file(e.path());
+    if (!text) throw IoError("cannot read '" + e.path().string() + "' to keep it in '" + keep.string() + "'");
+    pddl::write_text_file_atomically(keep / e.path().filename(), *text);
   }
 }
 
@@ -391,6 +394,39 @@ void validate_plan_result(PlanResult& result, const pddl::Domain& domain, const 
   result.status = PlanStatus::PlannerError;
   result.message = "Fast Downward returned a plan that is not valid (" + std::string(pddl::to_string(v.failure)) +
                    "): " + v.message;
+  result.steps.clear();
+  result.cost = 0.0;
+}
+
+void check_plan_steps(PlanResult& result, const pddl::Domain& domain, const pddl::Problem& problem) {
+  if (!result.solved()) return;
+  std::unordered_map<std::string, std::size_t> arity;
+  for (const pddl::Action& a : domain.actions) arity.emplace(a.name, a.parameters.size());
+  std::unordered_set<std::string> names;
+  for (const pddl::TypedName& c : domain.constants) names.insert(c.name);
+  for (const pddl::TypedName& o : problem.objects) names.insert(o.name);
+  std::string why;
+  for (std::size_t i = 0; i < result.steps.size() && why.empty(); ++i) {
+    const pddl::PlanStep& s = result.steps[i];
+    const std::string step = "step " + std::to_string(i + 1) + " " + s.text();
+    const auto it = arity.find(s.action);
+    if (it == arity.end()) {
+      why = step + " names no action of the domain";
+    } else if (it->second != s.args.size()) {
+      why = step + " has " + std::to_string(s.args.size()) + " arguments; action '" + s.action + "' takes " +
+            std::to_string(it->second);
+    } else {
+      for (const std::string& arg : s.args) {
+        if (names.count(arg) == 0) {
+          why = step + ": '" + arg + "' is neither an object of the problem nor a constant of the domain";
+          break;
+        }
+      }
+    }
+  }
+  if (why.empty()) return;
+  result.status = PlanStatus::PlannerError;
+  result.message = "Fast Downward returned a plan that does not fit the task: " + why;
   result.steps.clear();
   result.cost = 0.0;
 }

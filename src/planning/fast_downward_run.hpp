@@ -67,12 +67,21 @@ struct PlanFile {
 PlanFile read_last_plan(const std::filesystem::path& dir);
 
 /// Copies the call's files into `keep` (created if needed), first removing plan
-/// and SAS files of an earlier call there. Throws foon::IoError.
+/// and SAS files of an earlier call there. Each file is written atomically
+/// (foon::pddl::write_text_file_atomically): when writing fails (a full disk),
+/// `keep` holds the earlier copy of that file or none, never a truncated one.
+/// Throws foon::IoError.
 void keep_files(const std::filesystem::path& from, const std::filesystem::path& keep);
 
 /// Replays a Solved result's plan with foon::pddl::PlanValidator; a plan that
 /// is not valid turns the result into a PlannerError with the validator's message.
 void validate_plan_result(PlanResult& result, const pddl::Domain& domain, const pddl::Problem& problem);
+
+/// The check without validation: every step of a Solved result names an
+/// action of the domain, with as many arguments as it has parameters, each an
+/// object of the problem or a constant of the domain; otherwise the result
+/// becomes a PlannerError saying which step does not fit.
+void check_plan_steps(PlanResult& result, const pddl::Domain& domain, const pddl::Problem& problem);
 
 /// PlannerMissing with `message` and how to install Fast Downward.
 PlanResult planner_missing(std::string message);

@@ -2,8 +2,9 @@
 // with Fast Downward's translator) and the Planner interface: outcomes with
 // the real Fast Downward (solved, unsolvable, input rejected) and with fake
 // drivers (test/planning/fake_planners/*.sh) for timeouts, crashes, resource
-// errors, missing drivers, kept directories and driver resolution. The sas
-// backend is tested in fast_downward_sas_backend_test.cpp.
+// errors, missing drivers, kept directories (keep_files, also on a full disk)
+// and driver resolution. The sas backend is tested in
+// fast_downward_sas_backend_test.cpp.
 //
 // Every test runs with a private TMPDIR and checks that the planner left
 // nothing in it.
@@ -11,10 +12,13 @@
 
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -22,13 +26,16 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "foon/error.hpp"
+#include "foon/pddl/parser.hpp"
 #include "foon/pddl/writer.hpp"
 #include "foon/planning/planner.hpp"
 
 #include "planner_test_support.hpp"
+#include "planning/fast_downward_run.hpp"
 
 namespace {
 
@@ -449,6 +456,60 @@ TEST_F(FastDownwardTest, FakePlanIsValidatedWhenAsked) {
   EXPECT_NE(u.message.find("validate_plans = false"), std::string::npos) << u.message;
 }
 
+// Plans were checked only on request, and validation was off in release
+// builds: `foon plan --backend pddl` printed a plan naming actions the domain
+// does not have and exited 0. Now validation is on by default in every build.
+TEST_F(FastDownwardTest, PlansAreValidatedByDefault) {
+  EXPECT_TRUE(FastDownwardOptions{}.validate_plans);
+  EXPECT_TRUE(foon::kValidatePlansByDefault);
+  FastDownwardOptions options;
+  options.backend = FastDownwardOptions::Backend::Pddl;
+  options.driver = fake_planner("solved.sh");
+  const foon::pddl::Domain domain = foon::pddl::parse_domain(pddl_data("move_domain.pddl"), "domain.pddl");
+  const foon::pddl::Problem problem =
+      foon::pddl::parse_problem(pddl_data("move_problem.pddl"), domain, "problem.pddl");
+  const PlanResult r = FastDownwardPlanner(options).solve(domain, problem);
+  ASSERT_EQ(r.status, PlanStatus::PlannerError) << describe(r);
+  EXPECT_NE(r.message.find("not valid (unknown-action)"), std::string::npos) << r.message;
+  EXPECT_TRUE(r.steps.empty());
+}
+
+// Without validation the steps are still checked against the model: an
+// action the domain lacks, a wrong number of arguments, an unknown object.
+TEST_F(FastDownwardTest, UnvalidatedPlanMustStillNameTheDomainsActions) {
+  FastDownwardOptions options = driver_options();
+  options.driver = fake_planner("solved.sh");  // (pick egg table) (put egg bowl)
+  auto model = [](const std::string& actions, const std::string& objects) {
+    const foon::pddl::Domain d = foon::pddl::parse_domain(
+        "(define (domain kitchen) (:predicates (on ?x ?y) (done))\n" + actions + ")\n", "domain.pddl");
+    const foon::pddl::Problem p = foon::pddl::parse_problem(
+        "(define (problem k) (:domain kitchen) (:objects " + objects + ") (:init) (:goal (done)))\n", d,
+        "problem.pddl");
+    return std::make_pair(d, p);
+  };
+  const std::string pick2 = "(:action pick :parameters (?x ?y) :precondition (and) :effect (done))\n";
+  const std::string put2 = "(:action put :parameters (?x ?y) :precondition (and) :effect (done))\n";
+  struct Case {
+    std::string actions, objects, expected;
+  };
+  const std::vector<Case> cases = {
+      {put2, "egg table bowl", "step 1 (pick egg table) names no action of the domain"},
+      {pick2 + "(:action put :parameters (?x) :precondition (and) :effect (done))\n", "egg table bowl",
+       "step 2 (put egg bowl) has 2 arguments; action 'put' takes 1"},
+      {pick2 + put2, "egg table", "step 2 (put egg bowl): 'bowl' is neither an object"},
+  };
+  for (const Case& c : cases) {
+    const auto [domain, problem] = model(c.actions, c.objects);
+    const PlanResult r = FastDownwardPlanner(options).solve(domain, problem);
+    ASSERT_EQ(r.status, PlanStatus::PlannerError) << describe(r);
+    EXPECT_NE(r.message.find(c.expected), std::string::npos) << r.message;
+    EXPECT_TRUE(r.steps.empty());
+  }
+  const auto [domain, problem] = model(pick2 + put2, "egg table bowl");
+  const PlanResult ok = FastDownwardPlanner(options).solve(domain, problem);
+  EXPECT_EQ(ok.status, PlanStatus::Solved) << describe(ok);
+}
+
 TEST_F(FastDownwardTest, FakeAnytimeSearchTakesTheLastPlan) {
   const PlanResult r = solve_fake("anytime.sh");
   ASSERT_EQ(r.status, PlanStatus::Solved) << describe(r);
@@ -759,6 +820,69 @@ TEST_F(FastDownwardTest, ConcurrentCallsAreIndependent) {
   for (std::size_t i = 0; i < results.size(); ++i) {
     ASSERT_EQ(results[i].status, PlanStatus::Solved) << describe(results[i]);
     EXPECT_EQ(results[i].steps.size(), i % 2 == 0 ? 2u : 1u);
+  }
+}
+
+// ---- keep_files (FastDownwardOptions::keep_directory, `foon plan --keep`) ----------
+// A file is replaced whole or not at all, also when the disk is full: a child
+// process with a file-size limit (RLIMIT_FSIZE; writes past it fail with
+// EFBIG, as writes to a full disk fail with ENOSPC).
+
+TEST(KeepFiles, CopiesEveryFile) {
+  ScratchDir scratch("keep-copies");
+  const fs::path from = scratch.path() / "run";
+  const fs::path keep = scratch.path() / "kept";
+  fs::create_directories(from);
+  write_text(from / "domain.pddl", "(define (domain d))\n");
+  write_text(from / "sas_plan", "(a)\n; cost = 1 (unit cost)\n");
+  foon::detail::keep_files(from, keep);
+  EXPECT_EQ(read_text(keep / "domain.pddl"), "(define (domain d))\n");
+  EXPECT_EQ(read_text(keep / "sas_plan"), "(a)\n; cost = 1 (unit cost)\n");
+  std::size_t entries = 0;
+  for (const auto& e : fs::directory_iterator(keep)) {
+    ++entries;
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+  }
+  EXPECT_EQ(entries, 2u);
+}
+
+// The files were copied in place (fs::copy_file): a full disk left a
+// truncated domain.pddl over the earlier, complete one.
+TEST(KeepFiles, AFullDiskLeavesTheEarlierFileNotATruncatedOne) {
+  constexpr rlim_t kFileSizeLimit = 4096;
+  ScratchDir scratch("keep-full");
+  const fs::path from = scratch.path() / "run";
+  const fs::path keep = scratch.path() / "kept";
+  fs::create_directories(from);
+  fs::create_directories(keep);
+  const std::string earlier = "(define (domain earlier))\n";
+  write_text(keep / "domain.pddl", earlier);
+  write_text(from / "domain.pddl", "(define (domain d)\n" + std::string(4 * kFileSizeLimit, ';') + "\n)\n");
+
+  std::fflush(nullptr);
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    ::signal(SIGXFSZ, SIG_IGN);  // a write past the limit fails (EFBIG) instead of killing
+    const rlimit limit{kFileSizeLimit, kFileSizeLimit};
+    if (::setrlimit(RLIMIT_FSIZE, &limit) != 0) ::_exit(3);
+    try {
+      foon::detail::keep_files(from, keep);
+      ::_exit(1);
+    } catch (const foon::IoError&) {
+      ::_exit(0);
+    } catch (...) {
+      ::_exit(2);
+    }
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status)) << "signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "1: no IoError, 2: another exception, 3: setrlimit failed";
+  const std::string kept = read_text(keep / "domain.pddl");
+  EXPECT_TRUE(kept == earlier) << "domain.pddl is not the earlier copy: " << kept.size() << " bytes";
+  for (const auto& e : fs::directory_iterator(keep)) {
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << "left behind: " << e.path();
   }
 }
 

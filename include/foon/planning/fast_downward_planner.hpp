@@ -29,9 +29,13 @@
 // Fast Downward's bands: 0-9 plan, 10-19 no plan (proven unsolvable), 20-29
 // resource limits, 30-39 input or critical errors.
 //
-// With validate_plans, every plan is replayed with foon::pddl::PlanValidator
-// before it is returned; a plan that is not valid is a PlannerError carrying
-// the validator's message.
+// Every plan is checked before it is returned, whichever the backend. With
+// validate_plans (the default) it is replayed with foon::pddl::PlanValidator;
+// without, each step must still name an action of the task with fitting
+// arguments (Sas: one of the ground operators; Pddl: an action of the domain
+// with as many arguments as parameters, each an object or constant, when the
+// call has the model: solve(), or solve_text() that parsed it). A plan that
+// fails is a PlannerError (foon plan: exit 3) carrying the reason.
 #pragma once
 
 #include <filesystem>
@@ -45,12 +49,9 @@
 
 namespace foon {
 
-/// Default of FastDownwardOptions::validate_plans: on in debug builds (NDEBUG undefined).
-#ifdef NDEBUG
-inline constexpr bool kValidatePlansByDefault = false;
-#else
+/// Default of FastDownwardOptions::validate_plans: on in every build (a
+/// replay costs far less than the search that found the plan).
 inline constexpr bool kValidatePlansByDefault = true;
-#endif
 
 struct FastDownwardOptions {
   enum class Backend {
@@ -74,7 +75,8 @@ struct FastDownwardOptions {
   Backend backend = Backend::Sas;
   /// Path of the search binary `downward` (Sas backend); empty = see above.
   std::filesystem::path search_binary;
-  /// Validate every plan with foon::pddl::PlanValidator (invalid: PlannerError).
+  /// Validate every plan with foon::pddl::PlanValidator (invalid: PlannerError);
+  /// off, only the steps' names and arguments are checked (see above).
   bool validate_plans = kValidatePlansByDefault;
   /// Limits of the grounder (Sas backend); its time limit is at most what is
   /// left of timeout_s.

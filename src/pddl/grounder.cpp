@@ -225,7 +225,7 @@ class ConditionCompiler {
   /// parser's limit; a model built in code is held to it here).
   Formula compile(const Condition& c, bool positive) {
     if (depth_ >= kMaxNesting) {
-      fail("the condition is nested deeper than " + std::to_string(kMaxNesting) + " levels (pddl::kMaxNesting)");
+      fail_limit("the condition is nested deeper than " + std::to_string(kMaxNesting) + " levels (pddl::kMaxNesting)");
     }
     ++depth_;
     Formula f = compile_level(c, positive);
@@ -360,6 +360,7 @@ class ConditionCompiler {
   }
 
   [[noreturn]] void fail(const std::string& what) const { throw InputError(where_ + ": " + what); }
+  [[noreturn]] void fail_limit(const std::string& what) const { throw GroundingLimitExceeded(where_ + ": " + what); }
 
  private:
   Term term(const std::string& name) {
@@ -405,12 +406,12 @@ class ConditionCompiler {
   }
 
   [[noreturn]] void too_many_disjuncts() const {
-    fail("the condition has more than " + std::to_string(max_disjuncts_) +
-         " disjuncts in disjunctive normal form (GrounderOptions::max_disjuncts)");
+    fail_limit("the condition has more than " + std::to_string(max_disjuncts_) +
+               " disjuncts in disjunctive normal form (GrounderOptions::max_disjuncts)");
   }
   [[noreturn]] void too_large() const {
-    fail("the condition expands to more than " + std::to_string(kMaxExpandedLiterals) +
-         " literals ('not exists' is expanded over the objects)");
+    fail_limit("the condition expands to more than " + std::to_string(kMaxExpandedLiterals) +
+               " literals ('not exists' is expanded over the objects)");
   }
 
   const World& w_;
@@ -623,7 +624,7 @@ bool Grounder::add_fact(int pred, const std::vector<int>& args) {
   PredFacts& f = facts_[static_cast<std::size_t>(pred)];
   if (f.ids.find(args) != f.ids.end()) return false;  // (emplace would allocate first)
   if (++ground_atoms_ > options_.max_ground_atoms) {
-    throw InputError("grounding: more than " + std::to_string(options_.max_ground_atoms) +
+    throw GroundingLimitExceeded("grounding: more than " + std::to_string(options_.max_ground_atoms) +
                      " reachable ground atoms (GrounderOptions::max_ground_atoms)");
   }
   if (f.pending_count() == 0) dirty_.push_back(static_cast<std::size_t>(pred));
@@ -902,7 +903,7 @@ void Grounder::plan_joins(Variant& v) const {
   if (n > options_.max_join_atoms) {
     const std::string where =
         v.schema >= 0 ? "action '" + domain_.actions[static_cast<std::size_t>(v.schema)].name + "'" : "problem :goal";
-    throw InputError(where + ": a disjunct of the condition has " + std::to_string(n) +
+    throw GroundingLimitExceeded(where + ": a disjunct of the condition has " + std::to_string(n) +
                      " positive atoms and variables, more than " + std::to_string(options_.max_join_atoms) +
                      " (GrounderOptions::max_join_atoms; a condition without variables has no such limit)");
   }
@@ -1161,12 +1162,12 @@ void Grounder::emit(const Variant& v) {
   if (total >= options_.max_ground_actions) {
     const std::string what =
         v.schema >= 0 ? "action '" + domain_.actions[static_cast<std::size_t>(v.schema)].name + "'" : "the goal";
-    throw InputError("grounding " + what + ": more than " + std::to_string(options_.max_ground_actions) +
+    throw GroundingLimitExceeded("grounding " + what + ": more than " + std::to_string(options_.max_ground_actions) +
                      " ground actions (GrounderOptions::max_ground_actions)");
   }
   ground_literals_ += v.join.size() + v.negative.size() + v.add.size() + v.del.size();
   if (ground_literals_ > options_.max_ground_literals) {
-    throw InputError("grounding: more than " + std::to_string(options_.max_ground_literals) +
+    throw GroundingLimitExceeded("grounding: more than " + std::to_string(options_.max_ground_literals) +
                      " atoms in the preconditions and effects of the ground actions together "
                      "(GrounderOptions::max_ground_literals)");
   }

@@ -244,6 +244,8 @@ PlanResult FastDownwardPlanner::solve_with_search_binary(const pddl::Domain* dom
   } catch (const pddl::GroundingTimeout& e) {
     return failure(PlanStatus::Timeout, "foon's grounder did not finish within the time limit of " +
                                             format_seconds(options_.timeout_s) + " s (" + e.what() + ")");
+  } catch (const pddl::GroundingLimitExceeded& e) {
+    return failure(PlanStatus::InputRejected, std::string("the task is too large for foon's grounder: ") + e.what());
   } catch (const InputError& e) {
     return failure(PlanStatus::InputRejected, std::string("foon's grounder rejected the task: ") + e.what());
   }

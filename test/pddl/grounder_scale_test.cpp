@@ -187,8 +187,8 @@ TEST(GrounderScale, TooManyAtomsWithVariablesIsAClearError) {
   p.goal = Condition::make_atom(atom("done", {"i0"}));
   try {
     ground(d, p, options);
-    FAIL() << "expected an InputError";
-  } catch (const foon::InputError& e) {
+    FAIL() << "expected a GroundingLimitExceeded";
+  } catch (const GroundingLimitExceeded& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("action 'gather'"), std::string::npos) << what;
     EXPECT_NE(what.find("GrounderOptions::max_join_atoms"), std::string::npos) << what;
@@ -219,8 +219,8 @@ TEST(GrounderScale, ConditionNestedDeeperThanTheParserAllowsIsAClearError) {
   p.goal = Condition::make_atom(atom("done"));
   try {
     ground(d, p);
-    FAIL() << "expected an InputError";
-  } catch (const foon::InputError& e) {
+    FAIL() << "expected a GroundingLimitExceeded";
+  } catch (const GroundingLimitExceeded& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("action 'deep'"), std::string::npos) << what;
     EXPECT_NE(what.find("kMaxNesting"), std::string::npos) << what;

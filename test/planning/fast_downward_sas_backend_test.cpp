@@ -204,6 +204,18 @@ TEST_F(SasBackendTest, ModelTheGrounderRejectsIsInputRejected) {
   EXPECT_EQ(r.message, "foon's grounder rejected the task: action 'move': undefined predicate 'nowhere'");
 }
 
+TEST_F(SasBackendTest, TaskOverAGrounderLimitIsInputRejectedNamingTheLimit) {
+  ASSERT_TRUE(search_binary_available());
+  const Task t = move_task();
+  FastDownwardOptions options = sas_options();
+  options.grounder.max_ground_atoms = 1;
+  const PlanResult r = FastDownwardPlanner(options).solve(t.domain, t.problem);
+  ASSERT_EQ(r.status, PlanStatus::InputRejected) << describe(r);
+  EXPECT_NE(r.message.find("the task is too large for foon's grounder"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("GrounderOptions::max_ground_atoms"), std::string::npos) << r.message;
+  EXPECT_FALSE(r.statistics.exit_code.has_value());  // nothing was run
+}
+
 TEST_F(SasBackendTest, UnsolvableProvedByTheGrounderOrByTheSearch) {
   ASSERT_TRUE(search_binary_available());
   FastDownwardPlanner planner(sas_options());

@@ -29,8 +29,8 @@
 //
 // Throws foon::InputError naming the action (or :init, :goal) on a model the
 // parser would reject (undefined predicate / constant / type, wrong arity, an
-// unbound variable) and when a size limit of GrounderOptions is exceeded;
-// GroundingTimeout when its time limit is.
+// unbound variable); GroundingLimitExceeded (an InputError) when a size limit
+// of GrounderOptions is exceeded; GroundingTimeout when its time limit is.
 #pragma once
 
 #include <cstddef>
@@ -61,6 +61,14 @@ struct GrounderOptions {
   std::size_t max_join_atoms = 1'000;
   /// Wall-clock limit in seconds; 0 = none.
   double max_time_s = 0.0;
+};
+
+/// A size limit of GrounderOptions (or kMaxNesting) was exceeded: the task is
+/// too large for the grounder, not malformed. An InputError, so callers that
+/// treat all bad input alike need not know it.
+class GroundingLimitExceeded : public InputError {
+ public:
+  using InputError::InputError;
 };
 
 /// Grounding took longer than GrounderOptions::max_time_s.

@@ -198,6 +198,33 @@ TEST(GrounderScale, TooManyAtomsWithVariablesIsAClearError) {
   EXPECT_NO_THROW(ground(d, p, options));
 }
 
+// Past the size limits that bound the grounder's memory: an error naming the
+// limit (a task too large), not an exhausted memory.
+TEST(GrounderScale, SizeLimitsAreClearErrors) {
+  const Task t = many_states(100);  // 101 atoms; one action with 100 + 100 + 1 atoms
+  struct Case {
+    const char* limit;
+    GrounderOptions options;
+  };
+  GrounderOptions atoms;
+  atoms.max_ground_atoms = 100;
+  GrounderOptions literals;
+  literals.max_ground_literals = 200;
+  for (const Case& c : {Case{"GrounderOptions::max_ground_atoms", atoms},
+                        Case{"GrounderOptions::max_ground_literals", literals}}) {
+    try {
+      ground(t.domain, t.problem, c.options);
+      ADD_FAILURE() << "expected a GroundingLimitExceeded naming " << c.limit;
+    } catch (const GroundingLimitExceeded& e) {
+      EXPECT_NE(std::string(e.what()).find(c.limit), std::string::npos) << e.what();
+    }
+  }
+  atoms.max_ground_atoms = 101;
+  literals.max_ground_literals = 201;
+  EXPECT_NO_THROW(ground(t.domain, t.problem, atoms));
+  EXPECT_NO_THROW(ground(t.domain, t.problem, literals));
+}
+
 // A condition built in code is held to the parser's nesting limit.
 TEST(GrounderScale, ConditionNestedDeeperThanTheParserAllowsIsAClearError) {
   Domain d;

@@ -99,12 +99,13 @@ Task chain(std::size_t steps) {
 
 // The fact index had a list per (predicate, argument position, object):
 // quadratic in a chain, 2.4 GB for a FOON of 10,000 units (here 5,000 steps
-// needed 1.2 GB). Now sparse: the chain grounds within 256 MB more address space.
+// needed 1.2 GB). Now sparse: the chain grounds within 512 MB more address
+// space (room for sanitizer builds).
 // The exploration has one layer per step, each costing what is new in it
 // (before, every layer visited every action and every predicate).
 TEST(GrounderScale, LongChainGroundsInLittleMemory) {
   constexpr std::size_t kSteps = 5'000;
-  constexpr rlim_t kMemoryBudget = rlim_t{256} << 20;
+  constexpr rlim_t kMemoryBudget = rlim_t{512} << 20;
   const Task t = chain(kSteps);
   foon::test::ChildLimits limits;
   limits.memory_budget_bytes = kMemoryBudget;

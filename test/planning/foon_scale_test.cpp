@@ -52,10 +52,12 @@ TEST(FoonScale, ObjectWithFiftyThousandStates) {
 }
 
 // The grounder's fact index was quadratic in a chain (a list per predicate,
-// argument position and object): 230 MB for 3,000 units, 2.4 GB for 10,000.
+// argument position and object): 230 MB for 3,000 units, 2.4 GB for 10,000,
+// about 600 MB for the index alone with 5,000. The budget leaves room for
+// sanitizer builds (redzones, quarantine of freed memory).
 TEST(FoonScale, ChainOfUnitsFitsAGenerousMemoryBudget) {
-  constexpr std::size_t kUnits = 3'000;
-  constexpr rlim_t kMemoryBudget = rlim_t{128} << 20;
+  constexpr std::size_t kUnits = 5'000;
+  constexpr rlim_t kMemoryBudget = rlim_t{256} << 20;
   const std::string text = chain_of_units(kUnits);
   foon::test::ChildLimits limits;
   limits.memory_budget_bytes = kMemoryBudget;

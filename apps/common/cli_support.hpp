@@ -50,7 +50,8 @@ inline constexpr int kExitSystem = 3;
 inline constexpr int kExitSignalBase = 128;
 
 /// The exit code of a planner outcome: 0 solved, 1 no plan (unsolvable, time-out),
-/// 3 a planner that is missing, rejects its input or fails.
+/// 2 a task past the grounder's documented size limits, 3 a planner that is
+/// missing, rejects its input or fails.
 inline int exit_code_for(foon::PlanStatus status) {
   switch (status) {
     case foon::PlanStatus::Solved:
@@ -58,6 +59,8 @@ inline int exit_code_for(foon::PlanStatus status) {
     case foon::PlanStatus::Unsolvable:
     case foon::PlanStatus::Timeout:
       return kExitNotMade;
+    case foon::PlanStatus::TaskTooLarge:
+      return kExitBadInput;
     case foon::PlanStatus::PlannerMissing:
     case foon::PlanStatus::InputRejected:
     case foon::PlanStatus::PlannerError:
@@ -68,6 +71,13 @@ inline int exit_code_for(foon::PlanStatus status) {
 
 /// A planner outcome that is a system failure (exit 3), not "no plan".
 inline bool is_planner_failure(foon::PlanStatus status) { return exit_code_for(status) == kExitSystem; }
+
+/// A planner outcome that stops a run as a failure of the tool rather than of
+/// the trial: a planner failure (exit 3) or a task too large (exit 2).
+inline bool stops_the_run(foon::PlanStatus status) {
+  const int code = exit_code_for(status);
+  return code == kExitSystem || code == kExitBadInput;
+}
 
 // ---- numbers ------------------------------------------------------------------
 

@@ -568,7 +568,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"sas", "pddl"}))
       ->capture_default_str();
   plan->add_flag("--validate,!--no-validate", plan_args.validate,
-                 "Check the plan with foon's plan validator (default: on in debug builds)");
+                 "Check the plan with foon's plan validator (default: on)");
 
   auto* validate = app.add_subcommand("validate", "Check a plan (sas_plan format) against a PDDL domain and problem");
   std::string validate_domain, validate_problem, validate_plan;

@@ -279,7 +279,7 @@ int run_symbolic_mode(const SymbolicModeOptions& options) {
         this_trial.observer = &observers;
         std::optional<foon::PlanResult> planner_failure;  // the first of this trial
         this_trial.planner.on_result = [&planner_failure](const foon::PlanResult& r) {
-          if (!planner_failure && foon_cli::is_planner_failure(r.status)) planner_failure = r;
+          if (!planner_failure && foon_cli::stops_the_run(r.status)) planner_failure = r;
         };
         if (options.physics) {
           foon::BulletTrialOptions bullet_options;
@@ -314,7 +314,7 @@ int run_symbolic_mode(const SymbolicModeOptions& options) {
         }
         if (planner_failure) {  // after the recorder: its trial folder is whole
           display.clear();
-          throw RunFailure{foon_cli::kExitSystem,
+          throw RunFailure{foon_cli::exit_code_for(planner_failure->status),
                            "trial " + std::to_string(k) + " (seed " + std::to_string(seed) + "): the planner failed (" +
                                std::string(foon::to_string(planner_failure->status)) +
                                "): " + planner_failure->message};

@@ -188,6 +188,10 @@ FastDownwardPlanner::FastDownwardPlanner(FastDownwardOptions options) : options_
     throw Error("FastDownwardOptions::timeout_s must be a positive number of seconds, got " +
                 format_seconds(options_.timeout_s));
   }
+  if (options_.stack_bytes != 0 && options_.stack_bytes < (std::size_t{1} << 20)) {
+    throw Error("FastDownwardOptions::stack_bytes must be 0 (inherit) or at least 1 MiB, got " +
+                std::to_string(options_.stack_bytes));
+  }
 }
 
 fs::path FastDownwardPlanner::installed_driver() {
@@ -349,6 +353,7 @@ PlanResult FastDownwardPlanner::solve_with_driver(const std::string& domain_pddl
   request.argv = argv;
   request.working_directory = work.path();
   request.timeout_s = std::max(options_.timeout_s - elapsed(), 0.001);
+  request.stack_bytes = options_.stack_bytes;
   const detail::SubprocessResult run = detail::run_subprocess(request);
 
   PlanResult result;

@@ -245,7 +245,7 @@ PlanResult FastDownwardPlanner::solve_with_search_binary(const pddl::Domain* dom
     return failure(PlanStatus::Timeout, "foon's grounder did not finish within the time limit of " +
                                             format_seconds(options_.timeout_s) + " s (" + e.what() + ")");
   } catch (const pddl::GroundingLimitExceeded& e) {
-    return failure(PlanStatus::InputRejected, std::string("the task is too large for foon's grounder: ") + e.what());
+    return failure(PlanStatus::TaskTooLarge, std::string("the task is too large for foon's grounder: ") + e.what());
   } catch (const InputError& e) {
     return failure(PlanStatus::InputRejected, std::string("foon's grounder rejected the task: ") + e.what());
   }
@@ -287,6 +287,7 @@ PlanResult FastDownwardPlanner::solve_with_search_binary(const pddl::Domain* dom
     request.working_directory = work.path();
     request.stdin_path = work.path() / "output.sas";
     request.timeout_s = std::max(options_.timeout_s - elapsed(), 0.001);
+    request.stack_bytes = options_.stack_bytes;
     const SubprocessResult run = run_subprocess(request);
     result.log = run.output;
     parse_statistics(result.log, result.statistics);

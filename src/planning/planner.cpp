@@ -19,6 +19,8 @@ std::string_view to_string(PlanStatus status) {
       return "input-rejected";
     case PlanStatus::PlannerError:
       return "planner-error";
+    case PlanStatus::TaskTooLarge:
+      return "task-too-large";
   }
   return "unknown";
 }

@@ -16,6 +16,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/syscall.h>
 #include <sys/types.h>
 #include <sys/wait.h>
@@ -64,7 +65,7 @@ const char* step_name(std::int32_t step) {
 
 /// Runs in the forked child: async-signal-safe calls only, never returns.
 [[noreturn]] void child_main(char* const* argv, const char* cwd, const char* stdin_path, int out_fd,
-                             int status_fd) {
+                             int status_fd, std::size_t stack_bytes) {
   auto fail = [status_fd](std::int32_t step) {
     const std::int32_t msg[2] = {step, static_cast<std::int32_t>(errno)};
     ssize_t ignored = ::write(status_fd, msg, sizeof msg);
@@ -83,6 +84,17 @@ const char* step_name(std::int32_t step) {
   sigemptyset(&none);
   ::sigprocmask(SIG_SETMASK, &none, nullptr);
 
+  if (stack_bytes > 0) {  // raise the soft limit towards the request, within the hard limit
+    struct rlimit stack {};
+    if (::getrlimit(RLIMIT_STACK, &stack) == 0) {
+      rlim_t wanted = static_cast<rlim_t>(stack_bytes);
+      if (stack.rlim_max != RLIM_INFINITY && wanted > stack.rlim_max) wanted = stack.rlim_max;
+      if (stack.rlim_cur != RLIM_INFINITY && wanted > stack.rlim_cur) {
+        stack.rlim_cur = wanted;
+        ::setrlimit(RLIMIT_STACK, &stack);  // best effort: the old limit stays on failure
+      }
+    }
+  }
   if (cwd != nullptr && ::chdir(cwd) != 0) fail(kStepChdir);
   const int in_fd = ::open(stdin_path, O_RDONLY);
   if (in_fd < 0) fail(kStepStdin);
@@ -302,7 +314,7 @@ SubprocessResult run_subprocess(const SubprocessRequest& request) {
     if (pid < 0) return spawn_failed("fork", errno);
     if (pid == 0) {
       child_main(argv.data(), cwd.empty() ? nullptr : cwd.c_str(), stdin_path.c_str(), out_w.get(),
-                 status_w.get());
+                 status_w.get(), request.stack_bytes);
     }
     ::setpgid(pid, pid);  // also done by the child; whichever runs first wins, EACCES after exec is fine
     registry_slot = cleanup::add_process_group(pid);

@@ -25,6 +25,9 @@ struct SubprocessRequest {
   double terminate_grace_s = 1.0;
   /// Output beyond this is dropped from the front (the end of a log matters most).
   std::size_t max_output_bytes = std::size_t{64} << 20;
+  /// The child's stack limit (RLIMIT_STACK soft limit) in bytes, raised to at
+  /// most the hard limit and never lowered; 0 = inherited unchanged.
+  std::size_t stack_bytes = 0;
 };
 
 struct SubprocessResult {

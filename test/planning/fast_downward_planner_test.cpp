@@ -174,6 +174,7 @@ TEST(PlanStatusTest, NamesAreStable) {
   EXPECT_EQ(foon::to_string(PlanStatus::PlannerMissing), "planner-missing");
   EXPECT_EQ(foon::to_string(PlanStatus::InputRejected), "input-rejected");
   EXPECT_EQ(foon::to_string(PlanStatus::PlannerError), "planner-error");
+  EXPECT_EQ(foon::to_string(PlanStatus::TaskTooLarge), "task-too-large");
 }
 
 class RecordingPlanner : public foon::Planner {

@@ -204,13 +204,15 @@ TEST_F(SasBackendTest, ModelTheGrounderRejectsIsInputRejected) {
   EXPECT_EQ(r.message, "foon's grounder rejected the task: action 'move': undefined predicate 'nowhere'");
 }
 
-TEST_F(SasBackendTest, TaskOverAGrounderLimitIsInputRejectedNamingTheLimit) {
+// A task over a documented limit is the user's input being too large (exit 2
+// in the tools), not the planner rejecting foon's PDDL (exit 3).
+TEST_F(SasBackendTest, TaskOverAGrounderLimitIsTaskTooLargeNamingTheLimit) {
   ASSERT_TRUE(search_binary_available());
   const Task t = move_task();
   FastDownwardOptions options = sas_options();
   options.grounder.max_ground_atoms = 1;
   const PlanResult r = FastDownwardPlanner(options).solve(t.domain, t.problem);
-  ASSERT_EQ(r.status, PlanStatus::InputRejected) << describe(r);
+  ASSERT_EQ(r.status, PlanStatus::TaskTooLarge) << describe(r);
   EXPECT_NE(r.message.find("the task is too large for foon's grounder"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("GrounderOptions::max_ground_atoms"), std::string::npos) << r.message;
   EXPECT_FALSE(r.statistics.exit_code.has_value());  // nothing was run

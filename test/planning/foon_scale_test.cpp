@@ -5,11 +5,13 @@
 // quadratic grounder does not); never a duration.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 #include "foon/graph/foon_reader.hpp"
 #include "foon/pddl/grounder.hpp"
 #include "foon/pddl/sas_writer.hpp"
+#include "foon/planning/fast_downward_planner.hpp"
 #include "foon/planning/macro_translator.hpp"
 #include "pddl/limited_child.hpp"
 
@@ -49,6 +51,25 @@ TEST(FoonScale, ObjectWithFiftyThousandStates) {
   EXPECT_GE(g.actions[0].pre.size(), 50'000u);
   EXPECT_TRUE(g.solvable);
   EXPECT_FALSE(foon::pddl::write_sas(g).empty());
+}
+
+// The same FOON planned end to end: Fast Downward's search builds its
+// successor generator with one level of recursion per precondition, and died
+// on the default 8 MiB stack (`foon plan` exit 3: the planner crashed); it now
+// runs with FastDownwardOptions::stack_bytes.
+TEST(FoonScale, ObjectWithFiftyThousandStatesIsPlanned) {
+  const foon::MacroTranslation t =
+      foon::MacroTranslator().translate(foon::read_foon_string(object_with_many_states(50'000), "generated"));
+  foon::FastDownwardOptions options;
+  options.timeout_s = 120;
+  foon::FastDownwardPlanner planner(options);
+  std::error_code ec;
+  ASSERT_TRUE(std::filesystem::is_regular_file(planner.resolved_search_binary(), ec))
+      << "Fast Downward's search binary is needed (run scripts/setup.sh): "
+      << planner.resolved_search_binary();
+  const foon::PlanResult r = planner.solve(t.domain, t.problem);
+  ASSERT_EQ(r.status, foon::PlanStatus::Solved) << r.message << "\n" << r.log.substr(0, 2000);
+  EXPECT_EQ(r.steps.size(), 1u);
 }
 
 // The grounder's fact index was quadratic in a chain (a list per predicate,

@@ -82,6 +82,12 @@ struct FastDownwardOptions {
   /// Limits of the grounder (Sas backend); its time limit is at most what is
   /// left of timeout_s.
   pddl::GrounderOptions grounder;
+  /// Stack size, in bytes, that Fast Downward's processes are given (raised up
+  /// to the hard limit; 0 = inherit this process's). Its search builds the
+  /// successor generator recursively, one level per precondition: the 8 MiB
+  /// default stack ends at about 30,000 preconditions in one operator.
+  /// 0 or at least 1 MiB (FastDownwardPlanner's constructor checks).
+  std::size_t stack_bytes = std::size_t{1} << 30;
   /// Told of the outcome of every solve() and solve_text() call, before it is
   /// returned (e.g. so that a caller that sees only a summary, like a trial,
   /// can tell a planner failure from "no plan"); may be empty.

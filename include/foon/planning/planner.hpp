@@ -22,9 +22,12 @@ enum class PlanStatus {
   PlannerMissing,  ///< the planner executable was not found
   InputRejected,   ///< the planner rejected the PDDL (its error lines are in `message`)
   PlannerError,    ///< the planner crashed or ran out of memory or failed otherwise
+  TaskTooLarge,    ///< the task passes a documented size limit of foon's grounder
+                   ///< (pddl::GrounderOptions): bad input, not a planner failure
 };
 
-/// "solved", "unsolvable", "timeout", "planner-missing", "input-rejected", "planner-error".
+/// "solved", "unsolvable", "timeout", "planner-missing", "input-rejected", "planner-error",
+/// "task-too-large".
 std::string_view to_string(PlanStatus status);
 
 /// What the planner reported about its search (absent values stay empty).

@@ -30,7 +30,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using foon::test::lines;
-using foon::test::process_gone;
+using foon::test::process_gone_soon;
 using foon::test::RunResult;
 using foon::test::slurp;
 using nlohmann::json;
@@ -445,7 +445,7 @@ TEST_F(CliContractTest, SignalKillsThePlannerGroupRemovesTemporariesAndExits128P
     EXPECT_FALSE(temporaries().empty());  // the planner's folder exists while it runs
     ASSERT_EQ(::kill(tool, c.signal), 0);
     EXPECT_EQ(wait_exit_code(tool), 128 + c.signal) << c.program << " " << c.args.size();
-    for (pid_t p : planner) EXPECT_TRUE(process_gone(p)) << "planner process " << p << " is still running";
+    for (pid_t p : planner) EXPECT_TRUE(process_gone_soon(p)) << "planner process " << p << " is still running";
     EXPECT_TRUE(temporaries().empty()) << "left behind: " << temporaries().front();
     for (pid_t p : planner) ::kill(p, SIGKILL);  // in case the test failed: leave nothing running
   }

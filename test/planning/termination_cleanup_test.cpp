@@ -21,6 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using foon::test::process_gone;
+using foon::test::process_gone_soon;
 
 /// In the forked child: what the tool would have running and on disk, then the signals.
 [[noreturn]] void child(const fs::path& base) {
@@ -64,7 +65,7 @@ TEST(TerminationCleanup, SigtermKillsTheGroupRemovesTheFolderAndExits143) {
   pid_t leader = 0;
   std::ifstream(base / "leader.pid") >> leader;
   ASSERT_GT(leader, 0);
-  EXPECT_TRUE(process_gone(leader));
+  EXPECT_TRUE(process_gone_soon(leader));
   EXPECT_FALSE(fs::exists(fs::symlink_status(base / "work")));
   EXPECT_EQ(std::ifstream(base / "outside" / "keep").peek(), 'n');  // the link was not followed
   if (!process_gone(leader)) ::kill(leader, SIGKILL);

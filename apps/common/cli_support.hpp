@@ -69,9 +69,6 @@ inline int exit_code_for(foon::PlanStatus status) {
   return kExitSystem;
 }
 
-/// A planner outcome that is a system failure (exit 3), not "no plan".
-inline bool is_planner_failure(foon::PlanStatus status) { return exit_code_for(status) == kExitSystem; }
-
 /// A planner outcome that stops a run as a failure of the tool rather than of
 /// the trial: a planner failure (exit 3) or a task too large (exit 2).
 inline bool stops_the_run(foon::PlanStatus status) {

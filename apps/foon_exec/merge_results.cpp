@@ -10,6 +10,7 @@
 #include <optional>
 #include <sstream>
 
+#include "cli_support.hpp"
 #include "foon/error.hpp"
 #include "foon/pddl/writer.hpp"
 #include "report.hpp"
@@ -183,13 +184,13 @@ int run_merge_results(const std::vector<std::string>& files, const std::string& 
     }
     table << recipe << ": " << successes << "/" << trials.size() << " trials succeeded\n";
     print_summary(table, report);
-    return successes == trials.size() ? 0 : 1;
+    return successes == trials.size() ? foon_cli::kExitOk : foon_cli::kExitNotMade;
   } catch (const MergeError& e) {
     std::cerr << "foon_exec: merge-results: " << e.message << "\n";
-    return 2;
+    return foon_cli::kExitBadInput;
   } catch (const foon::Error& e) {
     std::cerr << "foon_exec: merge-results: " << e.what() << "\n";
-    return 3;
+    return foon_cli::kExitSystem;
   }
 }
 

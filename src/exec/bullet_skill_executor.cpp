@@ -441,8 +441,8 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
   if (!plan) return {false, why};
   // A pour with no checked path, something movable in the way of all of
   // them: it is moved first (once per object and trial) rather than brushed
-  // past by an unchecked path (Bloody Mary seed 7: the ice pour swept the
-  // vodka bottle 18 cm and a knife into the next cell). The held source is
+  // past by an unchecked path (which can sweep a neighbour into the next
+  // cell). The held source is
   // an upright container, set down and taken again as it stood.
   if (plan->unchecked && !plan->blocked_by.empty() &&
       (plan->skill == sim::Skill::Pour || plan->skill == sim::Skill::Sprinkle)) {

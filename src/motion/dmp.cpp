@@ -18,7 +18,7 @@ constexpr double kPi = 3.14159265358979323846;
 // "degenerate": its forcing is not rescaled by new start/goal pairs. Below a
 // millimetre the forcing is mostly the demonstration's wobble, not its shape:
 // a descent demonstrated 10 um sideways, played from a start 1 mm off, would
-// scale it by 100 (Greek salad seeds 11 and 18: the hand swung 1 cm sideways).
+// scale it by 100 (the hand would swing about 1 cm sideways).
 constexpr double kDegenerateAmplitude = 1e-3;
 
 // Basis widths h_i = kWidthFactor / d_i^2 (d_i: distance to the next centre):

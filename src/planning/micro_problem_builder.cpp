@@ -136,8 +136,7 @@ pddl::Problem MicroProblemBuilder::build(const pddl::Action& macro_step,
   }
   // An item no micro action can reach back to its cell from where it lies now
   // (knocked into a container, leaning on something: no pick applies) is left
-  // there: its put-back goal would leave the step without a plan (Greek salad
-  // seeds 21, 23, 26, 27, 29). Judged by relaxed reachability (the grounder's).
+  // there: its put-back goal would leave the step without a plan. Judged by relaxed reachability (the grounder's).
   if (!put_back.empty()) {
     pddl::Problem relaxed = problem;
     relaxed.goal = pddl::Condition::make_true();

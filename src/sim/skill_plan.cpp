@@ -438,10 +438,9 @@ Eigen::Matrix3d tool_side(const Eigen::Vector3d& approach, double pitch_rad) {
 /// `p` moved horizontally onto the object's upright axis (the body axis
 /// nearest the world vertical, through its origin) at p's height, when that is
 /// more than kLeanShift_m away: a leaning object (one resting against a
-/// neighbour) is gripped about its body, not beside it. Greek salad seed 22:
-/// the oil bottle leant 10 deg on a box; 11 cm above its centre its body was
-/// 1.8 cm off the vertical through it, and a pad landed on the bottle (7.5 mm
-/// clearance each side). Shifts under kLeanShift_m are left, so that an
+/// neighbour) is gripped about its body, not beside it: a bottle leaning
+/// 10 deg is 1.8 cm off the vertical through its centre 11 cm up, more than
+/// a pad's clearance (7.5 mm each side). Shifts under kLeanShift_m are left, so that an
 /// upright object is grasped exactly as before.
 Eigen::Vector3d onto_upright_axis(const Eigen::Isometry3d& T_world_obj, const Eigen::Vector3d& p) {
   constexpr double kLeanShift_m = 0.003;
@@ -544,7 +543,7 @@ std::optional<SkillPlan> plan_pick(const pddl::PlanStep& action, const SkillCont
     case Grasp::Top: {
       Eigen::Vector3d p(c.x(), c.y(), 0.0);
       // A long item lying is grasped near one end; one standing on an end
-      // (the celery fallen against the glass, Bloody Mary seeds 15 and 27) at
+      // (fallen against a container) at
       // its top, like a bottle.
       const bool long_item = o->spec.category == SizeCategory::Long && !stands_on_end(*o, T_obj);
       if (long_item && is_tipped(*o, T_obj) && shape.kind == Shape::Kind::Box) {
@@ -609,8 +608,8 @@ std::optional<SkillPlan> plan_pick(const pddl::PlanStep& action, const SkillCont
   // the same line, the one nearer the hand's orientation now (less turning,
   // A7 farther from its limits) -- unless the other leaves A7 much farther
   // from its limits (a container about to be poured from: the
-  // wrist must still turn; Greek salad seeds 2 and 9: a shaker picked with A7
-  // 0.4 rad from its limit could not be tilted over the bowl).
+  // wrist must still turn: with A7 0.4 rad from its limit a source cannot
+  // be tilted over the receiver).
   Eigen::Isometry3d T_flipped = T_grasp;
   T_flipped.linear() = T_grasp.linear() * Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   if (grasp != Grasp::Side && rotation_angle(now.linear(), T_flipped.linear()) <
@@ -618,10 +617,9 @@ std::optional<SkillPlan> plan_pick(const pddl::PlanStep& action, const SkillCont
     std::swap(T_grasp, T_flipped);
   // A knife about to cut: the cut turns the hand a quarter or an eighth turn
   // either way to find a free path, so a grasp leaving A7 (nearly) at a
-  // limit is swapped for the other (Greek salad seed 29: A7 at its limit
-  // through the slice and the dice; the dice fell back to an unchecked path
-  // that knocked the mixing bowl over). Only then: otherwise the grasp nearer
-  // the hand's orientation cuts as well (seed 23).
+  // limit is swapped for the other (with A7 at its limit no cut candidate
+  // passes the checks). Only then: otherwise the grasp nearer the hand's
+  // orientation cuts as well.
   const bool pours = pours_next(context, name);
   if (grasp != Grasp::Side && (pours || cuts_with_next(context, name))) {
     const std::optional<double> margin = wrist_roll_margin_at(g, T_grasp);
@@ -1048,7 +1046,7 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
       t->spec.is_container() ? std::max(0.0, 0.5 * t->spec.container->opening_m.minCoeff() - 0.05) : 0.0;
   // What lies in the receiver (food put in before) may stand above its rim:
   // the tilted source must pass above it, but not with the margin kept from
-  // the neighbours (Greek salad seed 9: a tomato 4 cm above the bowl's rim).
+  // the neighbours (food may stand a few cm above a bowl's rim).
   std::vector<std::string> not_beneath = {source, receiver};
   double contents_top = -1e9;
   for (const WorldObject* o : g.contents_of(receiver)) {
@@ -1094,7 +1092,7 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
     const Eigen::Vector3d body_end = T_obj_tilted * bottom_obj;
     const double lowest_body_z = std::min(body_end.z(), p_open.z()) - s_radius;
     // (Exact footprints: the generous ones put a bottle in the next cell beneath
-    // every side of the glass, Bloody Mary seed 7.)
+    // every side of a narrow receiver.)
     const double beneath =
         g.highest_near(p_open, body_end, g.exact_footprint_radius(*s) + 0.01, not_beneath, true);
     // The hand (the gripper and the wrist behind the tcp, about 5 cm thick) must
@@ -1114,7 +1112,7 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
       continue;
     }
     // The source keeps 1 cm off the receiver while it tilts and comes back
-    // (Bloody Mary seed 15: a shaker caught the glass's rim on the way back).
+    // (so that the source does not catch the receiver's rim on the way back).
     PathCollisions collisions;
     collisions.held_clearance_m = kPourClearance_m;
     Eigen::Isometry3d back = pre;  // the untilt ends 3 cm above where the tilt began
@@ -1142,7 +1140,7 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
   Eigen::Isometry3d pre_above = T_pre;
   pre_above.translation().z() += kUntiltRise_m;
   // The receiver is not left out of the transport height: the way there may
-  // pass over it (Bloody Mary seed 17: the bottle swept the glass 21 cm away).
+  // pass over it, and a held source too low sweeps it away.
   rise_and_transport(plan, g, now, pre_above, {source});
   add(plan, g, now, "approach", T_pre);
   const double hold = skill == Skill::Sprinkle ? g.options.pour_hold_s + 0.3 : g.options.pour_hold_s;
@@ -1321,9 +1319,8 @@ std::optional<SkillPlan> plan_cut_turned(const pddl::PlanStep& action, Skill ski
 /// Cuts with the knife as it is held, else turned a quarter turn either way,
 /// an eighth, or half a turn about the food (the hand and the knife's body on
 /// another side of it, clear of a tall neighbour): the first whose whole tcp
-/// path the arm can follow without touching anything (Greek salad seed 9:
-/// the knife held towards the robot swept the olive oil bottle in front of
-/// the board off the table).
+/// path the arm can follow without touching anything (a knife held towards
+/// the robot can sweep what stands in front of the board).
 std::optional<SkillPlan> plan_cut(const pddl::PlanStep& action, Skill skill, const Geometry& g,
                                   const Eigen::Isometry3d& now, std::string& why) {
   std::optional<SkillPlan> first = plan_cut_turned(action, skill, g, now, 0.0, why);
@@ -1412,8 +1409,8 @@ std::optional<SkillPlan> plan_rotate_with(const pddl::PlanStep& action, const Ge
 /// directions (away from the robot, then turned up to 90 deg to either side)
 /// whose whole tcp path the arm can follow from where it is. The steepest
 /// pitches (70 and 80 deg below horizontal) come last: they keep the wrist
-/// over an object lying at the edge of the reach (Greek salad seeds 7, 24,
-/// 29, 30: a pepper shaker 0.73 m from the base axis), and stand it up held
+/// over an object lying at the edge of the reach (about 0.73 m from the base
+/// axis for this arm), and stand it up held
 /// from the side with the tool nearly horizontal.
 std::optional<SkillPlan> plan_rotate(const pddl::PlanStep& action, const Geometry& g, const Eigen::Isometry3d& now,
                                      std::string& why) {

@@ -140,7 +140,7 @@ struct SkillPlanOptions {
   /// arm, not the hand by the least in the world. plan_skill retries with this
   /// when no candidate passes the checks: a hand whose A7 stands near a
   /// limit may reach the other grasp of the two the symmetric fingers allow
-  /// only the long way round in the world (Greek salad seed 19).
+  /// only the long way round in the world.
   bool turn_with_azimuth = false;
   /// The null-space posture of the IK that checks the paths (empty:
   /// skill_posture). plan_skill retries with the elbow swung to either side

@@ -67,6 +67,7 @@ file(GLOB FOON_GRAPH_SOURCES CONFIGURE_DEPENDS src/graph/*.cpp)
 file(GLOB FOON_PDDL_SOURCES CONFIGURE_DEPENDS src/pddl/*.cpp)
 file(GLOB FOON_PLANNING_SOURCES CONFIGURE_DEPENDS src/planning/*.cpp)
 file(GLOB FOON_MOTION_SOURCES CONFIGURE_DEPENDS src/motion/*.cpp)
+file(GLOB FOON_SKILLS_SOURCES CONFIGURE_DEPENDS src/skills/*.cpp)
 file(GLOB FOON_EXEC_SOURCES CONFIGURE_DEPENDS src/exec/*.cpp)
 list(FILTER FOON_EXEC_SOURCES EXCLUDE REGEX "/bullet_[^/]*\\.cpp$")
 file(GLOB FOON_SIM_SOURCES CONFIGURE_DEPENDS src/sim/*.cpp src/exec/bullet_*.cpp)
@@ -74,7 +75,7 @@ file(GLOB FOON_SIM_SOURCES CONFIGURE_DEPENDS src/sim/*.cpp src/exec/bullet_*.cpp
 configure_file(cmake/build_config.hpp.in ${PROJECT_BINARY_DIR}/generated/foon_build_config.hpp @ONLY)
 
 add_library(foon ${FOON_GRAPH_SOURCES} ${FOON_PDDL_SOURCES} ${FOON_PLANNING_SOURCES}
-            ${FOON_MOTION_SOURCES} ${FOON_EXEC_SOURCES})
+            ${FOON_MOTION_SOURCES} ${FOON_SKILLS_SOURCES} ${FOON_EXEC_SOURCES})
 add_library(foon::foon ALIAS foon)
 set_target_properties(foon PROPERTIES EXPORT_NAME foon VERSION ${PROJECT_VERSION} SOVERSION 0)
 target_include_directories(foon

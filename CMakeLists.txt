@@ -14,6 +14,9 @@ option(FOON_BUILD_BENCHMARKS "Build the benchmarks in bench/ (scripts/bench.sh t
 # Static libraries by default; -DBUILD_SHARED_LIBS=ON builds libfoon.so and
 # libfoon_bullet.so (installed executables find them through a relative RPATH).
 option(BUILD_SHARED_LIBS "Build libfoon and libfoon_bullet as shared libraries" OFF)
+# OFF: no Bullet at all (not even looked for): foon::foon, the `foon` tool and
+# `foon_exec --symbolic` only (scripts/check-no-bullet.sh builds it so).
+option(FOON_WITH_BULLET "Build the Bullet simulation (foon::bullet and foon_exec's Bullet modes)" ON)
 option(FOON_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (CI)" OFF)
 option(FOON_INSTALL_FAST_DOWNWARD "Copy the project's Fast Downward set-up into the install prefix" OFF)
 # FOON_SANITIZE=address,undefined: sanitizers on every target (preset `asan`)
@@ -28,6 +31,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+# compile_commands.json: scripts/run-clang-tidy.sh and scripts/check-no-bullet.sh read it.
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Installed executables find the installed shared libraries wherever the
 # prefix is moved.
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
@@ -36,7 +41,9 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+if(FOON_WITH_BULLET)
+  pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+endif()
 find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -62,43 +69,52 @@ add_library(foon_warnings INTERFACE)
 target_compile_options(foon_warnings INTERFACE -Wall -Wextra -Wpedantic -Wswitch
                        $<$<BOOL:${FOON_WARNINGS_AS_ERRORS}>:-Werror>)
 
-# ---- foon::foon: layers 1-4 ----------------------------------------------
-file(GLOB FOON_GRAPH_SOURCES CONFIGURE_DEPENDS src/graph/*.cpp)
-file(GLOB FOON_PDDL_SOURCES CONFIGURE_DEPENDS src/pddl/*.cpp)
-file(GLOB FOON_PLANNING_SOURCES CONFIGURE_DEPENDS src/planning/*.cpp)
-file(GLOB FOON_MOTION_SOURCES CONFIGURE_DEPENDS src/motion/*.cpp)
-file(GLOB FOON_SKILLS_SOURCES CONFIGURE_DEPENDS src/skills/*.cpp)
-file(GLOB FOON_EXEC_SOURCES CONFIGURE_DEPENDS src/exec/*.cpp)
-list(FILTER FOON_EXEC_SOURCES EXCLUDE REGEX "/bullet_[^/]*\\.cpp$")
-file(GLOB FOON_SIM_SOURCES CONFIGURE_DEPENDS src/sim/*.cpp src/exec/bullet_*.cpp)
+# ---- the layers, and the libraries made of them ----------------------------
+# cmake/FoonLayers.cmake: one OBJECT library foon_layer_<name> per folder of
+# src/, in this order, each seeing only its own and the lower layers' headers
+# (an upward include does not compile). Users link foon::foon (every
+# Bullet-free layer, libfoon) and foon::bullet (the sim layer, libfoon_bullet).
+include(${PROJECT_SOURCE_DIR}/cmake/FoonLayers.cmake)
 
 configure_file(cmake/build_config.hpp.in ${PROJECT_BINARY_DIR}/generated/foon_build_config.hpp @ONLY)
 
-add_library(foon ${FOON_GRAPH_SOURCES} ${FOON_PDDL_SOURCES} ${FOON_PLANNING_SOURCES}
-            ${FOON_MOTION_SOURCES} ${FOON_SKILLS_SOURCES} ${FOON_EXEC_SOURCES})
+set(FOON_LAYERS)
+foon_add_layer(graph TOP_HEADERS error.hpp printable.hpp)
+foon_add_layer(pddl BELOW graph)
+foon_add_layer(planning BELOW pddl TOP_HEADERS perceiver.hpp skill_executor.hpp LIBRARIES Threads::Threads)
+foon_add_layer(motion BELOW planning TOP_HEADERS demonstrator.hpp
+               LIBRARIES Eigen3::Eigen urdfdom::urdfdom_model yaml-cpp)
+foon_add_layer(skills BELOW motion)
+foon_add_layer(scene BELOW skills LIBRARIES Eigen3::Eigen yaml-cpp)
+foon_add_layer(exec BELOW scene)
+set(FOON_BULLET_FREE_LAYERS ${FOON_LAYERS})
+if(FOON_WITH_BULLET)
+  foon_add_layer(sim BELOW exec LIBRARIES PkgConfig::BULLET Eigen3::Eigen urdfdom::urdfdom_model yaml-cpp)
+endif()
+
+foon_layer_objects(_foon_objects ${FOON_BULLET_FREE_LAYERS})
+add_library(foon ${_foon_objects})
 add_library(foon::foon ALIAS foon)
 set_target_properties(foon PROPERTIES EXPORT_NAME foon VERSION ${PROJECT_VERSION} SOVERSION 0)
 target_include_directories(foon
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_BINARY_DIR}/generated)
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(foon PUBLIC Eigen3::Eigen urdfdom::urdfdom_model
-                      PRIVATE Threads::Threads yaml-cpp $<BUILD_INTERFACE:foon_warnings>)
+                      PRIVATE Threads::Threads yaml-cpp)
 target_compile_features(foon PUBLIC cxx_std_17)
 
-# ---- foon::bullet: layers 5-6 on Bullet (sim and the Bullet executor) ------
+# ---- foon::bullet: the sim layer (the Bullet world, robot, skills and executor)
 set(FOON_HAVE_BULLET_TARGET OFF)
-if(FOON_SIM_SOURCES)
+if(FOON_WITH_BULLET AND TARGET foon_layer_sim)
   set(FOON_HAVE_BULLET_TARGET ON)
-  add_library(foon_bullet ${FOON_SIM_SOURCES})
+  foon_layer_objects(_foon_bullet_objects sim)
+  add_library(foon_bullet ${_foon_bullet_objects})
   add_library(foon::bullet ALIAS foon_bullet)
   set_target_properties(foon_bullet PROPERTIES EXPORT_NAME bullet VERSION ${PROJECT_VERSION} SOVERSION 0)
   target_include_directories(foon_bullet
     PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-    PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_BINARY_DIR}/generated)
-  target_link_libraries(foon_bullet PUBLIC foon::foon PkgConfig::BULLET yaml-cpp
-                        PRIVATE $<BUILD_INTERFACE:foon_warnings>)
+           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(foon_bullet PUBLIC foon::foon PkgConfig::BULLET yaml-cpp)
 endif()
 
 # ---- apps ----------------------------------------------------------------
@@ -121,7 +137,9 @@ set_target_properties(foon_cli PROPERTIES OUTPUT_NAME foon)
 target_link_libraries(foon_cli PRIVATE foon::foon foon_app_common CLI11::CLI11 nlohmann_json::nlohmann_json
                       foon_warnings)
 set(FOON_APPS foon_cli)
-if(EXISTS ${PROJECT_SOURCE_DIR}/apps/foon_exec/main.cpp AND FOON_HAVE_BULLET_TARGET)
+# Without Bullet (FOON_WITH_BULLET=OFF) foon_exec runs --symbolic trials (and
+# merge-results, the report) only; FOON_WITH_BULLET=0 leaves the Bullet modes out.
+if(EXISTS ${PROJECT_SOURCE_DIR}/apps/foon_exec/main.cpp)
   # Everything of foon_exec but main.cpp, in an internal static library that
   # the tests link too (compiled once, not once per target).
   file(GLOB FOON_EXEC_APP_SOURCES CONFIGURE_DEPENDS apps/foon_exec/*.cpp)
@@ -151,27 +169,40 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/apps/foon_exec/main.cpp AND FOON_HAVE_BULLET_TAR
   # outside it (colcon); an installed tree finds <prefix>/share/foon first.
   set_source_files_properties(apps/foon_exec/data_root.cpp PROPERTIES
     COMPILE_DEFINITIONS "FOON_BUILD_TREE_DATA_ROOT=\"${PROJECT_SOURCE_DIR}\"")
-  target_link_libraries(foon_exec_app PUBLIC foon::foon foon::bullet foon_app_common CLI11::CLI11
+  target_link_libraries(foon_exec_app PUBLIC foon::foon foon_app_common CLI11::CLI11
                         nlohmann_json::nlohmann_json PkgConfig::CAIRO PRIVATE foon_warnings)
+  if(FOON_HAVE_BULLET_TARGET)
+    target_link_libraries(foon_exec_app PUBLIC foon::bullet)
+  endif()
+  target_compile_definitions(foon_exec_app PUBLIC FOON_WITH_BULLET=$<BOOL:${FOON_HAVE_BULLET_TARGET}>)
   add_executable(foon_exec apps/foon_exec/main.cpp)
   target_link_libraries(foon_exec PRIVATE foon_exec_app foon_warnings)
   list(APPEND FOON_APPS foon_exec)
 endif()
 
 # ---- install -------------------------------------------------------------
-set(FOON_LIBRARIES foon)
-if(FOON_HAVE_BULLET_TARGET)
-  list(APPEND FOON_LIBRARIES foon_bullet)
-endif()
-install(TARGETS ${FOON_LIBRARIES} EXPORT foonTargets
+# Two export sets: foonTargets (foon::foon) and foonBulletTargets
+# (foon::bullet), which the package config loads only when Bullet is found, so
+# a project that links foon::foon needs no Bullet (cmake/foonConfig.cmake.in).
+install(TARGETS foon EXPORT foonTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(FOON_HAVE_BULLET_TARGET)
+  install(TARGETS foon_bullet EXPORT foonBulletTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(EXPORT foonBulletTargets NAMESPACE foon:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/foon)
+endif()
 install(TARGETS ${FOON_APPS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/foon DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+if(FOON_HAVE_BULLET_TARGET)
+  install(DIRECTORY include/foon DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+else()  # the sim layer's headers only with the library that implements them
+  install(DIRECTORY include/foon DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN sim EXCLUDE)
+endif()
 install(DIRECTORY data pddl robots DESTINATION ${CMAKE_INSTALL_DATADIR}/foon)
 install(EXPORT foonTargets NAMESPACE foon:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/foon)
-set(FOON_CONFIG_HAS_BULLET ${FOON_HAVE_BULLET_TARGET})
 configure_package_config_file(cmake/foonConfig.cmake.in ${PROJECT_BINARY_DIR}/foonConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/foon
                               PATH_VARS CMAKE_INSTALL_DATADIR)

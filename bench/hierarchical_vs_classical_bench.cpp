@@ -53,8 +53,8 @@
 #include "foon/pddl/parser.hpp"
 #include "foon/planning/fast_downward_planner.hpp"
 #include "foon/planning/hierarchical_planner.hpp"
-#include "foon/sim/scene_loader.hpp"
-#include "foon/sim/symbolic_scene.hpp"
+#include "foon/scene/scene_loader.hpp"
+#include "foon/scene/symbolic_scene.hpp"
 #include "plot_svg.hpp"
 
 namespace {

@@ -33,7 +33,7 @@
 #include "foon/motion/inverse_kinematics.hpp"
 #include "foon/sim/bullet_robot.hpp"
 #include "foon/sim/bullet_world.hpp"
-#include "foon/sim/scene_loader.hpp"
+#include "foon/scene/scene_loader.hpp"
 
 namespace {
 

@@ -1,6 +1,6 @@
 // Wall time of whole recipe trials on the simulated robot, as
 // `foon_exec --recipe NAME --trials 1 --seed S` runs them
-// (foon::run_bullet_trial, include/foon/exec/bullet_trial.hpp): the scene
+// (foon::run_bullet_trial, include/foon/sim/bullet_trial.hpp): the scene
 // randomized with the seed, settled in Bullet, the macro plan over the
 // universal FOON of data/recipes/, one micro problem per macro step, each
 // micro action played as DMPs at 1 kHz through IK, headless. The action
@@ -34,9 +34,9 @@
 #include <vector>
 
 #include "foon/error.hpp"
-#include "foon/exec/bullet_trial.hpp"
+#include "foon/sim/bullet_trial.hpp"
 #include "foon/motion/action_context.hpp"
-#include "foon/sim/scene_loader.hpp"
+#include "foon/scene/scene_loader.hpp"
 
 namespace {
 

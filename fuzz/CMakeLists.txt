@@ -26,7 +26,7 @@
 # checks: test/data/pddl/fuzz/ (test/pddl/fuzz_regression_test.cpp),
 # test/data/graph/fuzz/ (test/graph/foon_fuzz_regression_test.cpp),
 # test/data/pddl/plan_fuzz/ (test/pddl/plan_fuzz_regression_test.cpp),
-# test/data/sim/fuzz/ (test/sim/scene_fuzz_regression_test.cpp).
+# test/data/sim/fuzz/ (test/scene/scene_fuzz_regression_test.cpp).
 cmake_minimum_required(VERSION 3.22)
 
 if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
@@ -104,8 +104,8 @@ foon_add_fuzzer(sas_plan sas_plan foon_fuzz_pddl)
 find_package(Eigen3 3.3 QUIET NO_MODULE)
 find_package(yaml-cpp QUIET)
 if(TARGET Eigen3::Eigen AND TARGET yaml-cpp)
-  foon_add_fuzz_library(foon_fuzz_scene "${_foon_root}/src/sim/scene_loader.cpp"
-                        "${_foon_root}/src/sim/scene.cpp" "${_foon_root}/src/sim/scene_error.cpp"
+  foon_add_fuzz_library(foon_fuzz_scene "${_foon_root}/src/scene/scene_loader.cpp"
+                        "${_foon_root}/src/scene/scene.cpp" "${_foon_root}/src/scene/scene_error.cpp"
                         "${_foon_root}/src/graph/printable.cpp")
   target_link_libraries(foon_fuzz_scene PRIVATE Eigen3::Eigen yaml-cpp)
   foon_add_fuzzer(scene_loader scene foon_fuzz_scene)

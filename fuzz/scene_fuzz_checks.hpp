@@ -1,5 +1,5 @@
 // The checks of fuzz/scene_loader_fuzz.cpp, shared with the regression test of
-// the inputs the fuzzer found (test/sim/scene_fuzz_regression_test.cpp).
+// the inputs the fuzzer found (test/scene/scene_fuzz_regression_test.cpp).
 //
 // check_scene_input(text), for any bytes:
 // * load_scene_string throws nothing but foon::sim::SceneError, whose every
@@ -22,9 +22,9 @@
 
 #include "check_failure.hpp"
 #include "foon/error.hpp"
-#include "foon/sim/scene.hpp"
-#include "foon/sim/scene_error.hpp"
-#include "foon/sim/scene_loader.hpp"
+#include "foon/scene/scene.hpp"
+#include "foon/scene/scene_error.hpp"
+#include "foon/scene/scene_loader.hpp"
 
 namespace foon::fuzz {
 

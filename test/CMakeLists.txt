@@ -5,13 +5,19 @@ include(GoogleTest)
 # its own ctest test, so `ctest -R` selects cases.
 function(foon_add_layer_tests layer)
   file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp)
+  if(layer STREQUAL "apps" AND NOT TARGET foon::bullet)
+    # Built without Bullet: the tools' tests that run foon_exec on the
+    # simulated robot are left out; foon_exec --symbolic is checked by
+    # scripts/check-no-bullet.sh.
+    list(FILTER _sources INCLUDE REGEX "/foon_cli_test\\.cpp$")
+  endif()
   if(NOT _sources)
     return()
   endif()
   set(_target foon_${layer}_tests)
   add_executable(${_target} ${_sources})
   set(_libs foon::foon)
-  if(layer STREQUAL "sim" OR layer STREQUAL "exec_bullet")
+  if(layer STREQUAL "sim")
     set(_libs foon::bullet)
   endif()
   target_link_libraries(${_target} PRIVATE ${_libs} GTest::gtest GTest::gtest_main
@@ -47,17 +53,18 @@ function(foon_add_layer_tests layer)
                        PROPERTIES ENVIRONMENT "FOON_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp")
 endfunction()
 
-foreach(layer graph pddl planning motion sim exec exec_bullet apps)
+# test/<layer>/ for each layer of src/ (test/sim: the Bullet ones) and test/apps.
+set(_foon_test_layers graph pddl planning motion skills scene exec apps)
+if(TARGET foon::bullet)
+  list(APPEND _foon_test_layers sim)
+endif()
+foreach(layer IN LISTS _foon_test_layers)
   foon_add_layer_tests(${layer})
 endforeach()
 
-# foon_exec's symbolic mode (apps/foon_exec/symbolic_mode.cpp) is tested in-process.
-if(TARGET foon_exec_bullet_tests AND TARGET foon_exec_app)
-  target_link_libraries(foon_exec_bullet_tests PRIVATE foon_exec_app)
-endif()
-
-# foon_exec's HTML report and video (apps/foon_exec/html_report.cpp and the files it
-# uses) are tested in-process; the headless-Chromium and video cases only when found.
+# foon_exec's symbolic mode, trial recorder, HTML report and video
+# (apps/foon_exec/*.cpp) are tested in-process; the headless-Chromium and video
+# cases only when found.
 if(TARGET foon_apps_tests AND TARGET foon_exec_app)
   target_link_libraries(foon_apps_tests PRIVATE foon_exec_app)
   find_program(FOON_CHROMIUM NAMES chromium chromium-browser google-chrome)
@@ -95,3 +102,36 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/src/motion/dmp.cpp)
   gtest_discover_tests(foon_dmp_no_malloc_check DISCOVERY_TIMEOUT 60)
 endif()
 # ---- end DMP allocation check ----
+
+# ---- layering: a layer sees its own and the lower layers' headers only ----
+# (cmake/FoonLayers.cmake). Each case compiles test/layering/include_one_header.cpp
+# with one layer's include directories and one header: a downward or own include
+# compiles, an upward include fails with the header not found.
+function(foon_add_layering_test layer header expect)
+  string(REGEX REPLACE "^foon/|\\.hpp$" "" _what "${header}")
+  string(REPLACE "/" "_" _what "${_what}")
+  if(expect STREQUAL "compiles")
+    set(_name layering.${layer}_sees_${_what})
+  else()
+    set(_name layering.${layer}_cannot_include_${_what})
+  endif()
+  add_test(NAME ${_name}
+           COMMAND ${CMAKE_COMMAND} -DCOMPILER=${CMAKE_CXX_COMPILER}
+                   -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/layering/include_one_header.cpp
+                   -DLAYER_INCLUDE_DIRS=${FOON_LAYER_INCLUDE_ROOT}/${layer}.include-dirs
+                   -DHEADER=${header} -DEXPECT=${expect}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layer_include.cmake)
+endfunction()
+foon_add_layering_test(graph foon/graph/foon_graph.hpp compiles)
+foon_add_layering_test(graph foon/error.hpp compiles)
+foon_add_layering_test(graph foon/planning/planner.hpp fails)
+foon_add_layering_test(graph foon/perceiver.hpp fails)
+foon_add_layering_test(planning foon/graph/foon_graph.hpp compiles)
+foon_add_layering_test(planning foon/perceiver.hpp compiles)
+foon_add_layering_test(pddl foon/planning/planner.hpp fails)
+foon_add_layering_test(skills foon/motion/kinematic_model.hpp compiles)
+foon_add_layering_test(skills foon/scene/scene.hpp fails)
+foon_add_layering_test(scene foon/scene/scene.hpp compiles)
+foon_add_layering_test(scene foon/exec/symbolic_trial.hpp fails)
+foon_add_layering_test(exec foon/scene/symbolic_scene.hpp compiles)
+foon_add_layering_test(exec foon/sim/bullet_world.hpp fails)

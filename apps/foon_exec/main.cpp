@@ -95,10 +95,12 @@
 #include "foon/pddl/writer.hpp"
 #include "foon/perceiver.hpp"
 #include "foon/planning/termination_cleanup.hpp"
+#if FOON_WITH_BULLET
 #include "foon/sim/bullet_perceiver.hpp"
 #include "foon/sim/bullet_world.hpp"
-#include "foon/sim/scene.hpp"
-#include "foon/sim/scene_loader.hpp"
+#endif
+#include "foon/scene/scene.hpp"
+#include "foon/scene/scene_loader.hpp"
 #include "html_report.hpp"
 #include "merge_results.hpp"
 #include "run_video.hpp"
@@ -175,6 +177,7 @@ void read_numbers(const NumberTexts& t, bool seed_given, Options& o) {
                            std::to_string(std::numeric_limits<std::uint64_t>::max()));
 }
 
+#if FOON_WITH_BULLET
 foon::sim::Scene load_scene(const Options& o) {
   if (o.scene_file.empty()) throw ExecFailure{kExitBadInput, "--scene FILE is required"};
   foon_cli::check_input_path("--scene", o.scene_file);
@@ -212,6 +215,8 @@ int run_perceive(const Options& o) {
   }
   return kExitOk;
 }
+
+#endif  // FOON_WITH_BULLET
 
 /// Checks every output path of a run before any trial (cli_support.hpp) and
 /// fills in where the JSON goes.
@@ -312,13 +317,22 @@ int run_symbolic(const Options& o) {
 int run(const Options& o) {
   if (o.perceive && o.symbolic)
     throw ExecFailure{kExitBadInput, "give one mode: --perceive, --symbolic, or neither (Bullet)"};
+#if !FOON_WITH_BULLET
+  if (!o.symbolic)
+    throw ExecFailure{kExitBadInput, "this foon_exec is built without Bullet (FOON_WITH_BULLET=OFF): "
+                                     "--perceive and the simulated robot are not available; use --symbolic"};
+#endif
   if (!o.perceive) return run_symbolic(o);
   if (o.trial_options_given || o.trial_indices_given)
     throw ExecFailure{kExitBadInput, "--jobs and --shard run --recipe trials, not --perceive"};
   if (!o.out.empty() || o.quiet || o.report || !o.video.empty() || !o.inject.empty())
     throw ExecFailure{kExitBadInput,
                       "--out, --quiet, --report, --video and --inject are for --recipe trials, not --perceive"};
+#if FOON_WITH_BULLET
   return run_perceive(o);
+#else
+  return kExitBadInput;  // not reached: without Bullet, --perceive is refused above
+#endif
 }
 
 }  // namespace

@@ -12,10 +12,10 @@
 
 #include "cli_support.hpp"
 #include "foon/error.hpp"
-#include "foon/exec/bullet_trial.hpp"
+#include "foon/sim/bullet_trial.hpp"
 #include "foon/pddl/writer.hpp"
-#include "foon/sim/scene_loader.hpp"
-#include "foon/sim/symbolic_trial.hpp"
+#include "foon/scene/scene_loader.hpp"
+#include "foon/exec/symbolic_trial.hpp"
 #include "data_root.hpp"
 #include "progress.hpp"
 #include "report.hpp"
@@ -282,6 +282,7 @@ int run_symbolic_mode(const SymbolicModeOptions& options) {
           if (!planner_failure && foon_cli::stops_the_run(r.status)) planner_failure = r;
         };
         if (options.physics) {
+#if FOON_WITH_BULLET
           foon::BulletTrialOptions bullet_options;
           bullet_options.plan = this_trial;
           bullet_options.executor.learn = options.learn;
@@ -303,6 +304,10 @@ int run_symbolic_mode(const SymbolicModeOptions& options) {
           physical = foon::run_bullet_trial(scene, bullet_options, seed, library);
           if (options.learn) library.save(contexts_file);
           trial = physical.result;
+#else
+          throw RunFailure{foon_cli::kExitBadInput,
+                           "built without Bullet (FOON_WITH_BULLET=OFF): no simulated robot; use --symbolic"};
+#endif
         } else {
           trial = foon::sim::run_symbolic_trial(scene, this_trial, seed);
         }

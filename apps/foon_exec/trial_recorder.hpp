@@ -61,8 +61,8 @@
 #include "foon/planning/hierarchical_planner.hpp"
 #include "foon/sim/bullet_robot.hpp"
 #include "foon/sim/bullet_world.hpp"
-#include "foon/sim/scene.hpp"
-#include "foon/sim/symbolic_trial.hpp"
+#include "foon/scene/scene.hpp"
+#include "foon/exec/symbolic_trial.hpp"
 #include "foon/sim/urdf_multibody.hpp"
 #include "report.hpp"
 
@@ -194,16 +194,24 @@ class TrialRecorder : public foon::HierarchicalObserver {
     StepTimes& times = steps_[step];
     times = StepTimes{};
     times.macro_action = macro_step.action;
+#if FOON_WITH_BULLET  // without Bullet no world is attached
     if (world_) times.sim_start_s = sim_time(world_->time_s());
+#endif
     write_atoms(step, "before", perceived);
+#if FOON_WITH_BULLET
     if (world_) write_scene(step, "before", perceived);
+#endif
   }
   void on_step_end(std::size_t step, const foon::PredicateSet& perceived, bool success) override {
     StepTimes& times = steps_[step];
     times.success = success;
+#if FOON_WITH_BULLET  // without Bullet no world is attached
     if (world_) times.sim_end_s = sim_time(world_->time_s());
+#endif
     write_atoms(step, "after", perceived);
+#if FOON_WITH_BULLET
     if (world_) write_scene(step, "after", perceived);
+#endif
   }
 
   /// Writes trial.json and macro_plan.txt and puts the CSV files in place.

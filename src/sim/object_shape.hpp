@@ -7,7 +7,7 @@
 
 #include <Eigen/Geometry>
 
-#include "foon/sim/scene.hpp"
+#include "foon/scene/scene.hpp"
 
 class btCollisionShape;
 

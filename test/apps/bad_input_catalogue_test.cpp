@@ -42,7 +42,7 @@
 // scene YAML: wrong types,     | 2    | here (foon_exec --recipe --symbolic --scene: every problem
 //   unknown keys, negative     |      | with FILE:LINE; empty and binary scene files via --perceive);
 //   sizes, missing cell, two   |      | --perceive: sim/foon_exec_test BadSceneIsExit2WithEveryProblemsLine;
-//   objects in one cell        |      | loader: sim/scene_loader_test SceneLoaderErrors.*
+//   objects in one cell        |      | loader: scene/scene_loader_test SceneLoaderErrors.*
 // invalid URDF                 | 2    | here (foon_exec Bullet mode on a scene naming it); library:
 //                              |      | motion/urdf_bad_input_test, sim/urdf_bad_input_test,
 //                              |      | kinematic_model_test, urdf_multibody_test
@@ -67,7 +67,7 @@
 //                              |      | fast_downward_sas_backend_test TimeoutKillsTheSearch
 // unreachable object for IK    | 2    | here: a scene whose cells lie beyond the arm's reach is
 //                              |      | refused before any trial, naming the robot's line; loader:
-//                              |      | sim/scene_loader_test GridBeyondTheTableOrTheReach,
+//                              |      | scene/scene_loader_test GridBeyondTheTableOrTheReach,
 //                              |      | CellsInsideTheMinimumReach. Within the reach, a pose IK cannot
 //                              |      | reach fails the Bullet trial (exit 1, "IK unreachable" in its
 //                              |      | reason; not tested here). Solver: inverse_kinematics_test

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "foon/perceiver.hpp"
-#include "sim_test_scenes.hpp"
+#include "scene/sim_test_scenes.hpp"
 
 namespace {
 

@@ -10,7 +10,7 @@
 #include <stdexcept>
 
 #include "foon/error.hpp"
-#include "sim_test_scenes.hpp"
+#include "scene/sim_test_scenes.hpp"
 
 namespace {
 

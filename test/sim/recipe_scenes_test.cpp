@@ -14,7 +14,7 @@
 #include "foon/perceiver.hpp"
 #include "foon/sim/bullet_perceiver.hpp"
 #include "foon/sim/bullet_world.hpp"
-#include "foon/sim/scene_loader.hpp"
+#include "foon/scene/scene_loader.hpp"
 
 namespace {
 

@@ -2,7 +2,7 @@
 # Planning and Execution with Functional Object-Oriented Networks" (RA-L 2023),
 # for data/recipes/bloody_mary.txt: a one-armed robot facing the middle of a
 # table's long edge, the ingredients in their containers on a grid of cells.
-# Format: include/foon/sim/scene_loader.hpp. Metres, radians, kilograms.
+# Format: include/foon/scene/scene_loader.hpp. Metres, radians, kilograms.
 #
 # Cells (row 0 nearest the robot; s = small 0.12 x 0.12, L = long 0.25 x 0.12
 # lying along the row):

@@ -3,7 +3,7 @@
 # data/recipes/greek_salad.txt: a one-armed robot facing the middle of a
 # table's long edge, a cutting board and a mixing bowl in wide cells, the
 # ingredients and tools around them.
-# Format: include/foon/sim/scene_loader.hpp. Metres, radians, kilograms.
+# Format: include/foon/scene/scene_loader.hpp. Metres, radians, kilograms.
 #
 # Cells (row 0 nearest the robot; s = small 0.12 x 0.12, L = long 0.25 x 0.12
 # (along the row in row 0, across it in row 1), W = wide 0.25 x 0.25):

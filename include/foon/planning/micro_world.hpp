@@ -5,7 +5,7 @@
 // It is the part of a scene that perception does not report: which PDDL type
 // an instance has, its static roles (container, shaker, board, cutter,
 // stirrer, food), the ingredients in its containers. Built from a
-// foon::sim::Scene by foon/sim/symbolic_scene.hpp, or in code.
+// foon::sim::Scene by foon/scene/symbolic_scene.hpp, or in code.
 //
 // Ingredient names are FOON names sanitized with MacroTranslator::sanitize
 // ("tomato juice" -> tomato_juice), so that macro and micro atoms agree.

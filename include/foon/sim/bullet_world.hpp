@@ -54,7 +54,7 @@
 
 #include <Eigen/Geometry>
 
-#include "foon/sim/scene.hpp"
+#include "foon/scene/scene.hpp"
 
 class btBroadphaseInterface;
 class btCollisionConfiguration;
@@ -123,7 +123,7 @@ class BulletWorld {
   /// The body of a scene object; nullptr when there is none of that name.
   btRigidBody* body(const std::string& name);
   const btRigidBody* body(const std::string& name) const;
-  /// Pose of a scene object's frame in the world (see foon/sim/scene.hpp).
+  /// Pose of a scene object's frame in the world (see foon/scene/scene.hpp).
   /// Throws foon::InputError for an unknown name.
   Eigen::Isometry3d T_world_object(const std::string& name) const;
   /// Moves an object (its object frame) to a pose and stops it. Throws

@@ -1,14 +1,14 @@
 // The two recipes end to end in the symbolic world built from their scene
 // files: 25 randomized scenes each, whole and partial; and symbolic_scene().
-#include "foon/sim/symbolic_trial.hpp"
+#include "foon/exec/symbolic_trial.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdint>
 
-#include "foon/sim/scene_loader.hpp"
-#include "foon/sim/symbolic_scene.hpp"
+#include "foon/scene/scene_loader.hpp"
+#include "foon/scene/symbolic_scene.hpp"
 
 namespace foon::sim {
 namespace {

@@ -8,10 +8,10 @@
 #include <cstdint>
 #include <iostream>
 
-#include "foon/exec/bullet_trial.hpp"
+#include "foon/sim/bullet_trial.hpp"
 #include "foon/exec/fault_injection.hpp"
-#include "foon/sim/scene_loader.hpp"
-#include "foon/sim/symbolic_trial.hpp"
+#include "foon/scene/scene_loader.hpp"
+#include "foon/exec/symbolic_trial.hpp"
 
 namespace foon {
 namespace {

@@ -1,4 +1,4 @@
-// foon::sim::symbolic_scene(): a Scene (foon/sim/scene.hpp) as the initial
+// foon::sim::symbolic_scene(): a Scene (foon/scene/scene.hpp) as the initial
 // state of a symbolic world (foon/exec/symbolic_world.hpp), without physics.
 //
 // * Items: every scene object, with its instance name, FOON type, foon_name
@@ -17,7 +17,7 @@
 
 #include "foon/perceiver.hpp"
 #include "foon/planning/micro_world.hpp"
-#include "foon/sim/scene.hpp"
+#include "foon/scene/scene.hpp"
 
 namespace foon::sim {
 

@@ -1,5 +1,5 @@
 // run_symbolic_trial(): randomized scene -> symbolic world -> hierarchical plan.
-#include "foon/sim/symbolic_trial.hpp"
+#include "foon/exec/symbolic_trial.hpp"
 
 #include <random>
 #include <set>
@@ -10,7 +10,7 @@
 #include "foon/graph/foon_reader.hpp"
 #include "foon/pddl/parser.hpp"
 #include "foon/planning/hierarchical_planner.hpp"
-#include "foon/sim/symbolic_scene.hpp"
+#include "foon/scene/symbolic_scene.hpp"
 
 namespace foon::sim {
 

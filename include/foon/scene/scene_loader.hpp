@@ -60,8 +60,8 @@
 
 #include <string>
 
-#include "foon/sim/scene.hpp"
-#include "foon/sim/scene_error.hpp"
+#include "foon/scene/scene.hpp"
+#include "foon/scene/scene_error.hpp"
 
 namespace foon::sim {
 

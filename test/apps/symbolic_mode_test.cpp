@@ -17,8 +17,8 @@
 #include <vector>
 
 #include "foon/exec/symbolic_world.hpp"
-#include "foon/sim/scene_loader.hpp"
-#include "foon/sim/symbolic_trial.hpp"
+#include "foon/scene/scene_loader.hpp"
+#include "foon/exec/symbolic_trial.hpp"
 #include "support/run_program.hpp"
 
 namespace {

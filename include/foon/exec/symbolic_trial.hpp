@@ -25,8 +25,8 @@
 #include "foon/exec/fault_injection.hpp"
 #include "foon/planning/fast_downward_planner.hpp"
 #include "foon/planning/hierarchical_planner.hpp"
-#include "foon/sim/scene.hpp"
-#include "foon/sim/symbolic_scene.hpp"
+#include "foon/scene/scene.hpp"
+#include "foon/scene/symbolic_scene.hpp"
 
 namespace foon::sim {
 

@@ -122,7 +122,7 @@ class BulletSkillExecutor : public SkillExecutor, public Perceiver {
   /// The non-perceivable atoms now.
   const PredicateSet& ledger() const { return ledger_; }
   /// The ingredients in `container` are gone (it fell over: they spilled);
-  /// returns their names. Fault injection (foon/exec/bullet_faults.hpp) calls it.
+  /// returns their names. Fault injection (foon/sim/bullet_faults.hpp) calls it.
   std::vector<std::string> spill(const std::string& container);
   /// Simulated seconds this executor has stepped the world.
   double simulated_s() const { return simulated_s_; }

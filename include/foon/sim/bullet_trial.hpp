@@ -21,10 +21,10 @@
 #include <string>
 #include <vector>
 
-#include "foon/exec/bullet_skill_executor.hpp"
+#include "foon/sim/bullet_skill_executor.hpp"
 #include "foon/motion/action_context.hpp"
-#include "foon/sim/scene.hpp"
-#include "foon/sim/symbolic_trial.hpp"
+#include "foon/scene/scene.hpp"
+#include "foon/exec/symbolic_trial.hpp"
 
 namespace foon {
 

@@ -1,5 +1,5 @@
 // Scene geometry (cells, placements), validation and randomization.
-#include "foon/sim/scene.hpp"
+#include "foon/scene/scene.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,7 +15,7 @@
 
 #include "foon/error.hpp"
 #include "foon/printable.hpp"
-#include "sim/scene_rng.hpp"
+#include "scene/scene_rng.hpp"
 
 namespace foon::sim {
 namespace {

@@ -1,7 +1,7 @@
 // foon::sim::Scene: a table-top scene for one recipe, as data.
 //
 // A Scene is what data/scenes/*.yaml describe (the loader is
-// foon/sim/scene_loader.hpp): a table whose top is divided into a grid of
+// foon/scene/scene_loader.hpp): a table whose top is divided into a grid of
 // cells, the robot's mount, the objects on the cells (or stacked on one
 // another) and how to randomize the layout. BulletWorld (foon/sim/bullet_world.hpp)
 // builds the physical world from it.
@@ -44,7 +44,7 @@
 
 #include <Eigen/Geometry>
 
-#include "foon/sim/scene_error.hpp"
+#include "foon/scene/scene_error.hpp"
 
 namespace foon::sim {
 

@@ -5,8 +5,8 @@
 #include <cstddef>
 #include <string>
 
-#include "foon/sim/scene.hpp"
-#include "foon/sim/scene_loader.hpp"
+#include "foon/scene/scene.hpp"
+#include "foon/scene/scene_loader.hpp"
 
 namespace foon::sim {
 

@@ -7,7 +7,7 @@
 // (object, table, grid row, robot, randomization block) with a structural
 // problem is left out of the second pass's report, so one mistake is not
 // reported twice.
-#include "foon/sim/scene_loader.hpp"
+#include "foon/scene/scene_loader.hpp"
 
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>

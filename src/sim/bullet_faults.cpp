@@ -1,5 +1,5 @@
 // BulletFaults: faults made by the environment in the Bullet world.
-#include "foon/exec/bullet_faults.hpp"
+#include "foon/sim/bullet_faults.hpp"
 
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 

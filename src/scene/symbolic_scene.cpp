@@ -1,5 +1,5 @@
 // symbolic_scene(): Scene -> MicroWorld + initial atoms.
-#include "foon/sim/symbolic_scene.hpp"
+#include "foon/scene/symbolic_scene.hpp"
 
 #include <algorithm>
 #include <set>

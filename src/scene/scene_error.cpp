@@ -1,5 +1,5 @@
 // SceneError: one message listing every problem of a scene.
-#include "foon/sim/scene_error.hpp"
+#include "foon/scene/scene_error.hpp"
 
 #include <algorithm>
 #include <utility>

@@ -12,8 +12,8 @@
 #include "foon/pddl/parser.hpp"
 #include "foon/pddl/plan_validator.hpp"
 #include "foon/planning/fast_downward_planner.hpp"
-#include "foon/sim/scene_loader.hpp"
-#include "foon/sim/symbolic_trial.hpp"
+#include "foon/scene/scene_loader.hpp"
+#include "foon/exec/symbolic_trial.hpp"
 
 namespace foon::sim {
 namespace {

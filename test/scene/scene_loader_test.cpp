@@ -1,7 +1,7 @@
 // Tests of the scene files and their loader: the two recipe scenes' contents,
 // the cell grid, every class of error (reported together, with lines), and
 // randomization (deterministic per seed, valid, doing what its block says).
-#include "foon/sim/scene_loader.hpp"
+#include "foon/scene/scene_loader.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "foon/error.hpp"
-#include "foon/sim/scene.hpp"
+#include "foon/scene/scene.hpp"
 #include "sim_test_scenes.hpp"
 
 namespace {

@@ -14,12 +14,12 @@
 #include <memory>
 #include <string>
 
-#include "foon/exec/bullet_skill_executor.hpp"
-#include "foon/exec/bullet_trial.hpp"
+#include "foon/sim/bullet_skill_executor.hpp"
+#include "foon/sim/bullet_trial.hpp"
 #include "foon/pddl/parser.hpp"
-#include "foon/sim/scene_loader.hpp"
+#include "foon/scene/scene_loader.hpp"
 #include "foon/sim/scripted_teacher.hpp"
-#include "foon/sim/symbolic_scene.hpp"
+#include "foon/scene/symbolic_scene.hpp"
 
 namespace foon {
 namespace {

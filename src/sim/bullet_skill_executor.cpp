@@ -1,5 +1,5 @@
 // BulletSkillExecutor: action context -> DMPs at 1 kHz -> IK -> Bullet.
-#include "foon/exec/bullet_skill_executor.hpp"
+#include "foon/sim/bullet_skill_executor.hpp"
 
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 

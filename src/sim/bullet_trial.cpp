@@ -1,10 +1,10 @@
 // run_bullet_trial(): randomized scene -> Bullet world + iiwa -> hierarchical plan and execution.
-#include "foon/exec/bullet_trial.hpp"
+#include "foon/sim/bullet_trial.hpp"
 
 #include <chrono>
 
 #include "foon/error.hpp"
-#include "foon/exec/bullet_faults.hpp"
+#include "foon/sim/bullet_faults.hpp"
 #include "foon/exec/fault_injection.hpp"
 #include "foon/motion/inverse_kinematics.hpp"
 #include "foon/planning/hierarchical_planner.hpp"

@@ -90,6 +90,7 @@ foon_add_layer(exec BELOW scene)
 set(FOON_BULLET_FREE_LAYERS ${FOON_LAYERS})
 if(FOON_WITH_BULLET)
   foon_add_layer(sim BELOW exec LIBRARIES PkgConfig::BULLET Eigen3::Eigen urdfdom::urdfdom_model yaml-cpp)
+  foon_check_layer_headers(sim)
 endif()
 
 foon_layer_objects(_foon_objects ${FOON_BULLET_FREE_LAYERS})

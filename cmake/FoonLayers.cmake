@@ -110,3 +110,21 @@ function(foon_layer_objects out)
   endforeach()
   set(${out} ${_objects} PARENT_SCOPE)
 endfunction()
+
+# foon_check_layer_headers(TOP_LAYER): every top-level header include/foon/*.hpp
+# and every folder include/foon/<dir>/ belongs to a layer up to TOP_LAYER (a
+# new one that belongs to none would be visible to no layer).
+function(foon_check_layer_headers top)
+  file(GLOB _entries RELATIVE ${PROJECT_SOURCE_DIR}/include/foon ${PROJECT_SOURCE_DIR}/include/foon/*)
+  foreach(_entry IN LISTS _entries)
+    if(IS_DIRECTORY ${PROJECT_SOURCE_DIR}/include/foon/${_entry})
+      set(_known FOON_LAYER_${top}_VISIBLE)
+    else()
+      set(_known FOON_LAYER_${top}_TOP_HEADERS)
+    endif()
+    if(NOT _entry IN_LIST ${_known})
+      message(FATAL_ERROR "include/foon/${_entry} belongs to no layer: add it to a foon_add_layer() "
+                          "in CMakeLists.txt (TOP_HEADERS for a top-level header) or make it a layer")
+    endif()
+  endforeach()
+endfunction()

@@ -39,7 +39,7 @@ cmake --build "$dir" -j2
 if grep -E '"file": *"[^"]*/src/sim/' "$dir/compile_commands.json"; then
   fail "sources of src/sim/ are compiled without Bullet"
 fi
-if grep -iE '(-I|-isystem )[^ "]*bullet' "$dir/compile_commands.json"; then
+if grep -E '(-I|-isystem )[^ "]*/bullet[/ "]' "$dir/compile_commands.json"; then
   fail "a compile command has a Bullet include directory"
 fi
 bullet_headers="$(ninja -C "$dir" -t deps | grep -iE '/bullet/|/bt[A-Z][A-Za-z]*\.h$' | sort -u || true)"

@@ -3,8 +3,8 @@
 # and include/) with the repository's .clang-tidy files (the root one, and
 # src/{skills,exec,planning}/.clang-tidy with the function-size limit), using
 # the compile_commands.json of a build folder. Time-boxed: files are checked
-# two at a time, src/skills, src/exec and src/planning first, until the time is
-# up; the files left unchecked are named. Warnings are printed, not fatal; the
+# two at a time, src/skills, src/exec, src/planning and src/sim first (in that
+# order), until the time is up; the files left unchecked are named. Warnings are printed, not fatal; the
 # exit code is 1 only for errors (clang-tidy could not compile a file, or a
 # check is an error), 0 otherwise.
 # Usage: scripts/run-clang-tidy.sh [BUILD_DIR]   (default: build)
@@ -47,8 +47,8 @@ for e in entries:
     if f.startswith(root + "/src/") and f.endswith(".cpp") and f not in files:
         files.append(f)
 json.dump(kept, open(dst, "w"))
-first = ("/src/skills/", "/src/exec/", "/src/planning/")
-files.sort(key=lambda f: (not any(p in f for p in first), f))
+first = ("/src/skills/", "/src/exec/", "/src/planning/", "/src/sim/")
+files.sort(key=lambda f: (next((i for i, p in enumerate(first) if p in f), len(first)), f))
 open(files_out, "w").write("\n".join(files) + "\n")
 PY
 mapfile -t files <"$work/files"

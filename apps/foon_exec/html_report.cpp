@@ -36,8 +36,6 @@ constexpr std::size_t kReplayPoseBudget = 60000;  // body poses over all replays
 // (BulletExecutionCounts::knocked uses the same distance per action).
 constexpr double kKnockedDistance_m = 0.02;
 
-std::string html(const std::string& text) { return escape_xml(text); }
-
 std::string fixed(const json& value, int digits) {
   if (!value.is_number()) return "-";
   char buffer[64];
@@ -153,8 +151,8 @@ std::string success_table(const json& results) {
   const json& s = results["summary"];
   std::ostringstream out;
   out << "<section id=\"summary\"><h2>Success</h2>\n<table id=\"success-table\">\n<caption>"
-      << html(text_or(results, "recipe", "?")) << ", "
-      << html(text_or(s, "execution", text_or(results, "mode", ""))) << ": "
+      << escape_xml(text_or(results, "recipe", "?")) << ", "
+      << escape_xml(text_or(s, "execution", text_or(results, "mode", ""))) << ": "
       << (s.contains("successes") ? s["successes"].dump() : "?") << " of "
       << (s.contains("trials") ? s["trials"].dump() : std::to_string(results["trials"].size()))
       << " trials succeeded";
@@ -198,7 +196,7 @@ std::string success_table(const json& results) {
     if (knocked_column)
       out << "<td class=\"knocked\">"
           << (member_or_null(t, "knocked").is_number() ? t["knocked"].dump() : "-") << "</td>";
-    out << "<td>" << html(text_or(t, "failure", "")) << "</td></tr>\n";
+    out << "<td>" << escape_xml(text_or(t, "failure", "")) << "</td></tr>\n";
   }
   out << "</tbody></table></section>\n";
   return out.str();
@@ -218,7 +216,7 @@ std::optional<fs::path> recorded_recipe_file(const json& results, const std::vec
 std::string foon_graph_section(const std::string& recipe, const std::optional<fs::path>& recorded,
                                const fs::path& out_dir) {
   std::ostringstream out;
-  out << "<section id=\"foon-graph-section\"><h2>FOON of " << html(recipe)
+  out << "<section id=\"foon-graph-section\"><h2>FOON of " << escape_xml(recipe)
       << "</h2>\n<div id=\"foon-graph\" class=\"scroll\">";
   std::error_code ec;
   const bool recorded_exists = recorded && fs::is_regular_file(*recorded, ec);
@@ -226,14 +224,14 @@ std::string foon_graph_section(const std::string& recipe, const std::optional<fs
   if (!file) {
     out << "<p class=\"missing\">";
     if (recorded)
-      out << "The run's recipe file " << html(recorded->string()) << " is gone, and no ";
+      out << "The run's recipe file " << escape_xml(recorded->string()) << " is gone, and no ";
     else
       out << "No ";
-    out << "recipe file data/recipes/" << html(recipe)
+    out << "recipe file data/recipes/" << escape_xml(recipe)
         << ".txt was found (set FOON_DATA_ROOT to the folder holding data/).</p>";
   } else {
     const foon::FoonGraph graph = foon::read_foon_file(*file, foon::ReadOptions{true});
-    out << "<p class=\"note\" id=\"foon-graph-file\">" << html(file->string()) << ": "
+    out << "<p class=\"note\" id=\"foon-graph-file\">" << escape_xml(file->string()) << ": "
         << graph.units().size() << " functional units, " << graph.objects().size()
         << " object nodes. Green: only an input, purple: only an output, blue: both; double "
            "border: goal.</p>"
@@ -254,10 +252,10 @@ std::string atom_changes(const fs::path& dir, std::size_t step) {
   std::size_t changes = 0;
   std::ostringstream list;
   for (const auto& atom : a)
-    if (!b.count(atom)) list << "<li class=\"added\">+ " << html(atom) << "</li>", ++changes;
+    if (!b.count(atom)) list << "<li class=\"added\">+ " << escape_xml(atom) << "</li>", ++changes;
   for (const auto& atom : b)
     if (!a.count(atom))
-      list << "<li class=\"removed\">&minus; " << html(atom) << "</li>", ++changes;
+      list << "<li class=\"removed\">&minus; " << escape_xml(atom) << "</li>", ++changes;
   out << "<details><summary>" << changes << " changed of " << a.size()
       << "</summary><ul class=\"atoms\">" << list.str() << "</ul></details>";
   return out.str();
@@ -304,6 +302,31 @@ std::optional<std::vector<std::string>> step_knocked(const TrialInput& trial, co
   return knocked;
 }
 
+/// The skill searches of a step (trial.json's "micro_actions", skill_search.hpp):
+/// for each micro action that rejected candidates or was played under a
+/// strategy other than the first, the candidates with their strategy and why,
+/// and that strategy. "" when there is none.
+std::string skill_search_html(const json& step) {
+  if (!step.contains("micro_actions") || !step["micro_actions"].is_array()) return "";
+  std::ostringstream out;
+  for (const auto& action : step["micro_actions"]) {
+    if (!action.is_object()) continue;
+    const json rejected =
+        action.contains("rejected") && action["rejected"].is_array() ? action["rejected"] : json::array();
+    const std::string strategy = text_or(action, "strategy", "");
+    if (rejected.empty() && strategy.empty()) continue;
+    out << "<li><code>" << escape_xml(text_or(action, "action", "?")) << "</code>";
+    if (!strategy.empty()) out << " played under the strategy <b>" << escape_xml(strategy) << "</b>";
+    out << "; " << rejected.size() << " candidate" << (rejected.size() == 1 ? "" : "s") << " rejected<ul>";
+    for (const auto& c : rejected)
+      out << "<li>[" << escape_xml(text_or(c, "strategy", "?")) << "] " << escape_xml(text_or(c, "candidate", "?")) << ": "
+          << escape_xml(text_or(c, "reason", "")) << "</li>";
+    out << "</ul></li>";
+  }
+  const std::string items = out.str();
+  return items.empty() ? "" : "<ul class=\"skill-search\">" + items + "</ul>";
+}
+
 std::string plan_section(const std::vector<TrialInput>& trials) {
   std::ostringstream out;
   out << "<section id=\"macro-plan\"><h2>Macro plan and micro plans</h2>\n";
@@ -312,7 +335,7 @@ std::string plan_section(const std::vector<TrialInput>& trials) {
         << trial.seed << ": " << (trial.summary["success"].get<bool>() ? "success" : "failure")
         << "</h3>\n";
     if (!trial.record) {
-      out << "<p class=\"missing\">No directory " << html(trial.dir.filename().string())
+      out << "<p class=\"missing\">No directory " << escape_xml(trial.dir.filename().string())
           << " in the run's output.</p></div>\n";
       continue;
     }
@@ -320,26 +343,26 @@ std::string plan_section(const std::vector<TrialInput>& trials) {
     out << "<p>macro plan: " << (r.contains("macro_plan") ? r["macro_plan"].size() : 0)
         << " steps, planned in " << fixed(member_or_null(r, "macro_planning_s"), 3) << " s";
     if (r.contains("mode") && r["mode"].is_string())
-      out << " (" << html(r["mode"].get<std::string>()) << ")";
+      out << " (" << escape_xml(r["mode"].get<std::string>()) << ")";
     out << "</p>\n";
     if (member_or_null(trial.summary, "knocked").is_number())
       out << "<p class=\"knocked\" id=\"knocked-" << trial.seed << "\">knocked objects: "
           << trial.summary["knocked"].dump()
           << " (objects an action moved by more than 2 cm though it was not about them)</p>\n";
     if (r.contains("failure") && r["failure"].is_string())
-      out << "<p class=\"failure\">" << html(r["failure"].get<std::string>()) << "</p>\n";
+      out << "<p class=\"failure\">" << escape_xml(r["failure"].get<std::string>()) << "</p>\n";
     if (r.contains("repairs") && r["repairs"].is_array() && !r["repairs"].empty()) {
       out << "<p>repairs:</p><ul class=\"repairs\">";
       for (const auto& repair : r["repairs"]) {
         if (!repair.is_object()) continue;
-        out << "<li>" << html(text_or(repair, "level", "?")) << " level, step "
+        out << "<li>" << escape_xml(text_or(repair, "level", "?")) << " level, step "
             << (member_or_null(repair, "step").is_number() ? repair["step"].dump() : "?") << ": "
-            << html(text_or(repair, "cause", "")) << " &rarr; "
+            << escape_xml(text_or(repair, "cause", "")) << " &rarr; "
             << (member_or_null(repair, "replanned").is_boolean() && repair["replanned"].get<bool>()
                     ? "replanned"
                     : "not replanned");
         const std::string detail = text_or(repair, "detail", "");
-        if (!detail.empty()) out << " (" << html(detail) << ")";
+        if (!detail.empty()) out << " (" << escape_xml(detail) << ")";
         out << "</li>";
       }
       out << "</ul>\n";
@@ -361,7 +384,7 @@ std::string plan_section(const std::vector<TrialInput>& trials) {
                           ? step["success"].get<bool>()
                           : true;
       out << "<tr class=\"" << (ok ? "ok" : "failed") << "\" id=\"step-" << trial.seed << "-" << k
-          << "\"><td>" << k << "</td><td><code>" << html(step["macro_action"].get<std::string>())
+          << "\"><td>" << k << "</td><td><code>" << escape_xml(step["macro_action"].get<std::string>())
           << "</code></td><td>";
       const json micro = step.contains("micro_plan") && step["micro_plan"].is_array()
                              ? step["micro_plan"]
@@ -369,9 +392,10 @@ std::string plan_section(const std::vector<TrialInput>& trials) {
       out << "<details" << (micro.size() <= 6 ? " open" : "") << "><summary>" << micro.size()
           << " actions</summary><ol class=\"micro\">";
       for (const auto& action : micro)
-        out << "<li><code>" << html(action.is_string() ? action.get<std::string>() : action.dump())
+        out << "<li><code>" << escape_xml(action.is_string() ? action.get<std::string>() : action.dump())
             << "</code></li>";
-      out << "</ol></details></td><td>" << fixed(member_or_null(step, "planning_s"), 3)
+      out << "</ol>" << skill_search_html(step) << "</details></td><td>"
+          << fixed(member_or_null(step, "planning_s"), 3)
           << "</td><td>";
       if (member_or_null(step, "sim_s_start").is_number() &&
           member_or_null(step, "sim_s_end").is_number())
@@ -379,12 +403,12 @@ std::string plan_section(const std::vector<TrialInput>& trials) {
       else
         out << "-";
       out << "</td><td>"
-          << (ok ? "done" : "failed: " + html(text_or(step, "reason", "(no reason recorded)")))
+          << (ok ? "done" : "failed: " + escape_xml(text_or(step, "reason", "(no reason recorded)")))
           << "</td><td>" << atom_changes(trial.dir, k) << "</td><td class=\"knocked\">";
       if (const auto knocked = step_knocked(trial, step)) {
         if (knocked->empty()) out << "none";
         for (std::size_t i = 0; i < knocked->size(); ++i)
-          out << (i ? ", " : "") << html((*knocked)[i]);
+          out << (i ? ", " : "") << escape_xml((*knocked)[i]);
       } else {
         out << "-";
       }
@@ -392,7 +416,7 @@ std::string plan_section(const std::vector<TrialInput>& trials) {
     }
     for (std::size_t i = steps.size(); i < plan.size(); ++i)
       out << "<tr class=\"not-reached\"><td>" << i + 1 << "</td><td><code>"
-          << html(plan[i].get<std::string>())
+          << escape_xml(plan[i].get<std::string>())
           << "</code></td><td colspan=\"6\">not reached</td></tr>\n";
     out << "</tbody></table></div>\n";
   }
@@ -497,12 +521,12 @@ std::string snapshot_section(const std::vector<TrialInput>& trials) {
     for (const auto& step : steps) {
       const std::size_t k = step["index"].get<std::size_t>();
       const std::string action = step["macro_action"].get<std::string>();
-      out << "<div class=\"snapshot-row\"><h4>" << k << ". <code>" << html(action)
+      out << "<div class=\"snapshot-row\"><h4>" << k << ". <code>" << escape_xml(action)
           << "</code></h4>";
       for (const std::string side : {"before", "after"}) {
         const fs::path file = scene_file(trial.dir, k, side);
         if (!fs::is_regular_file(file, ec)) {
-          out << "<p class=\"missing snapshot-missing\">no " << html(file.filename().string())
+          out << "<p class=\"missing snapshot-missing\">no " << escape_xml(file.filename().string())
               << "</p>";
           continue;
         }
@@ -515,7 +539,7 @@ std::string snapshot_section(const std::vector<TrialInput>& trials) {
             render_snapshot_png(scene, file.string(), caption, 560, 420);
         out << "<img class=\"snapshot\" data-step=\"" << k << "\" data-side=\"" << side
             << "\" width=\"560\" height=\"420\" alt=\""
-            << html("step " + std::to_string(k) + " (" + action + ") " + side)
+            << escape_xml("step " + std::to_string(k) + " (" + action + ") " + side)
             << "\" src=\"data:image/png;base64," << base64(png) << "\">";
       }
       out << "</div>\n";
@@ -623,7 +647,7 @@ std::string replay_section(const std::vector<TrialInput>& trials) {
   for (const auto& r : inputs) replays.push_back(replay_data(r, stride));
   std::ostringstream out;
   out << "<section id=\"replay\"><h2>Replay</h2>\n";
-  for (const auto& n : notes) out << "<p class=\"missing\">" << html(n) << "</p>\n";
+  for (const auto& n : notes) out << "<p class=\"missing\">" << escape_xml(n) << "</p>\n";
   if (replays.empty()) {
     out << "<p class=\"missing\">Nothing to replay: no trial has poses.csv and scene_1_before.json "
            "(a symbolic run has neither).</p>\n";
@@ -704,9 +728,9 @@ void write_html_report(const fs::path& out_dir) {
   if (results.contains("seed") && results["seed"].is_number())
     run << " from seed " << results["seed"].dump();
   if (results.contains("shard") && results["shard"].is_string())
-    run << ", shard " << html(results["shard"].get<std::string>());
+    run << ", shard " << escape_xml(results["shard"].get<std::string>());
   run << "; written by foon_exec from "
-      << html(fs::absolute(out_dir, ec).lexically_normal().string()) << ".";
+      << escape_xml(fs::absolute(out_dir, ec).lexically_normal().string()) << ".";
   const std::string sections = success_table(results) +
                                foon_graph_section(recipe, recorded_recipe_file(results, trials), out_dir) +
                                plan_section(trials) + planning_time_section(trials) +
@@ -714,10 +738,10 @@ void write_html_report(const fs::path& out_dir) {
                                replay_section(trials);
   const std::string page = fill_template(
       embedded::kReportHtml,
-      {{"TITLE", html(recipe)},
+      {{"TITLE", escape_xml(recipe)},
        {"STYLE", embedded::kReportCss},
-       {"HEADING", html(recipe) + " &mdash; " +
-                       html(text_or(results["summary"], "execution", text_or(results, "mode", "")))},
+       {"HEADING", escape_xml(recipe) + " &mdash; " +
+                       escape_xml(text_or(results["summary"], "execution", text_or(results, "mode", "")))},
        {"RUN", run.str()},
        {"SECTIONS", sections},
        {"SCRIPT", embedded::kReportJs}});

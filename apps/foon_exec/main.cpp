@@ -48,6 +48,15 @@
 //     merge-results). Refused with --learn (the library carries state from
 //     trial to trial).
 //
+//   foon_exec --print-tuning [--tuning FILE.yaml]
+//   foon_exec --recipe NAME ... --tuning FILE.yaml
+//     --print-tuning prints every skill tuning parameter (foon/skills/tuning.hpp)
+//     as a tuning file: name, current value, unit, default, bounds, help; exit 0.
+//     --tuning reads overrides (foon/skills/tuning_file.hpp) for the simulated
+//     robot's skills; an unreadable file, an unknown name, a value that is not
+//     a number or is out of bounds is bad input (2, "FILE:LINE: why"), before
+//     any trial runs.
+//
 //   foon_exec merge-results A.json B.json ... [--json OUT]
 //     Merges --json reports of one recipe, mode and partial setting (see
 //     merge_results.hpp) and prints the summary table.
@@ -99,6 +108,7 @@
 #include "foon/sim/bullet_world.hpp"
 #include "foon/sim/scene.hpp"
 #include "foon/sim/scene_loader.hpp"
+#include "foon/skills/tuning_file.hpp"
 #include "html_report.hpp"
 #include "merge_results.hpp"
 #include "run_video.hpp"
@@ -148,6 +158,8 @@ struct Options {
   bool report = false;              ///< --report
   std::string video;                ///< --video FILE.mp4
   bool worker = false;  ///< --worker (internal: a --jobs worker process)
+  bool print_tuning = false;  ///< --print-tuning
+  std::string tuning;         ///< --tuning FILE.yaml; empty = the defaults
   bool trial_options_given = false;  ///< --jobs or --shard given
   bool shard_given = false;
 };
@@ -242,6 +254,18 @@ void check_outputs(const Options& o, foon_exec::SymbolicModeOptions& s) {
   }
 }
 
+/// --tuning FILE read onto the defaults (the defaults without it). A file
+/// that cannot be used is bad input (2): "FILE:LINE: why".
+foon::skills::SkillTuning read_tuning(const Options& o) {
+  if (o.tuning.empty()) return {};
+  foon_cli::check_input_path("--tuning", o.tuning);
+  try {
+    return foon::skills::load_tuning_file(o.tuning);
+  } catch (const foon::skills::TuningFileError& e) {
+    throw ExecFailure{kExitBadInput, e.what()};
+  }
+}
+
 int run_symbolic(const Options& o) {
   if (o.recipe.empty()) throw ExecFailure{kExitBadInput, "give --recipe NAME (or --perceive --scene FILE)"};
   if (o.json && o.json_path.empty())
@@ -276,6 +300,8 @@ int run_symbolic(const Options& o) {
   s.worker = o.worker;
   s.inject = o.inject;
   for (const std::string& spec : o.inject) (void)foon::parse_fault_spec(spec);  // bad input before any trial
+  s.tuning_path = o.tuning;
+  s.tuning = read_tuning(o);  // bad input before any trial
   if (o.shard_given) {
     if (o.trial_indices_given)
       throw ExecFailure{kExitBadInput, "give --shard or --trial-indices, not both"};
@@ -309,7 +335,16 @@ int run_symbolic(const Options& o) {
   return code;
 }
 
+/// --print-tuning: every skill tuning parameter, with the --tuning file's values when one is given.
+int run_print_tuning(const Options& o) {
+  const foon::skills::SkillTuning tuning = read_tuning(o);
+  foon::skills::print_tuning(std::cout, tuning);
+  std::cout.flush();
+  return kExitOk;
+}
+
 int run(const Options& o) {
+  if (o.print_tuning) return run_print_tuning(o);
   if (o.perceive && o.symbolic)
     throw ExecFailure{kExitBadInput, "give one mode: --perceive, --symbolic, or neither (Bullet)"};
   if (!o.perceive) return run_symbolic(o);
@@ -358,7 +393,9 @@ int main(int argc, char** argv) {
   app.add_flag("--partial", o.partial, "leave out a random subset of the ingredients");
   app.add_flag("--learn", o.learn,
                "keep the action contexts learned from demonstrations and save them (--contexts)");
-  app.add_flag("--verbose", o.verbose, "Bullet: print each motion segment of each skill on stderr");
+  app.add_flag("--verbose", o.verbose,
+               "Bullet: print each motion segment of each skill, and the candidates each skill search "
+               "rejected, on stderr");
   app.add_flag("--avoid-obstacles", o.avoid_obstacles,
                "Bullet: DMP obstacle avoidance round the objects an action is not about, on the segments between "
                "places (the JSON's \"knocked\" counts what actions moved anyway)");
@@ -387,6 +424,12 @@ int main(int argc, char** argv) {
   app.add_option("--video", o.video,
                  "Bullet: render the first trial to FILE.mp4 with ffmpeg (recorded under --out, default ./<recipe>_run)");
   app.add_flag("--worker", o.worker, "internal: a --jobs worker process")->group("");
+  app.add_flag("--print-tuning", o.print_tuning,
+               "print every skill tuning parameter (name, current value, unit, default, bounds, help) as a "
+               "--tuning file, and exit");
+  app.add_option("--tuning", o.tuning,
+                 "Bullet: override skill tuning parameters from FILE.yaml (name: value per line; see "
+                 "--print-tuning); an unknown name or a value out of bounds is bad input (2)");
   CLI::App* merge = app.add_subcommand(
       "merge-results",
       "merge --json reports of one recipe, mode and partial setting (e.g. shards) and print the "

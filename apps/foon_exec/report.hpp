@@ -19,8 +19,12 @@
 //                "knocked_per_100_trials" (simulated robot; null otherwise),
 //                "faults_injected", "faults_recoverable", "faults_recovered", "repairs"}}
 //   TRIAL: {"seed", "success", "macro_length", "micro_length", "planning_s",
-//           "wall_s", "failure": str|null, "failed_step": int|null (1-based macro
-//           step), "failed_macro_action": str|null, "failure_reason": str|null,
+//           "wall_s", "failure": str|null, "failure_kind": str|null (the failed
+//           skill's SkillFailure name, "no-candidate"...; when no skill failed
+//           the HierarchicalStatus name, "micro-unsolvable"...; null on success),
+//           "failed_step": int|null (1-based macro step; null on success and when
+//           macro planning failed), "failed_macro_action": str|null,
+//           "failure_reason": str|null (failure without its macro-step head),
 //           "left_out": [str], "repairs": int (re-plans made: micro and macro),
 //           "injected", "recoverable", "recovered": int (--inject faults: made,
 //           recoverable, got past), "faults": [{"kind", "step" (1-based),
@@ -50,20 +54,6 @@ namespace foon_exec {
 /// "whole, symbolic", "partial, bullet", ...
 inline std::string execution_type(bool partial, const std::string& mode) {
   return std::string(partial ? "partial" : "whole") + ", " + mode;
-}
-
-/// The part of a trial's failure text after "macro step N (ACTION)" or
-/// "macro planning" (and the ": " or ", " that follows it).
-inline std::string failure_reason(const std::string& failure) {
-  std::size_t start = 0;
-  if (failure.rfind("macro step ", 0) == 0) {
-    const std::size_t close = failure.find(')');
-    if (close != std::string::npos) start = close + 1;
-  } else if (failure.rfind("macro planning", 0) == 0) {
-    start = std::string("macro planning").size();
-  }
-  if (failure.compare(start, 2, ": ") == 0 || failure.compare(start, 2, ", ") == 0) start += 2;
-  return failure.substr(start);
 }
 
 /// The line printed for one trial (from its JSON entry).
@@ -247,10 +237,13 @@ inline void print_summary(std::ostream& out, const nlohmann::json& report) {
       step = std::to_string(t["failed_step"].get<std::uint64_t>());
       if (t.contains("failed_macro_action") && t["failed_macro_action"].is_string())
         step += " (" + t["failed_macro_action"].get<std::string>() + ")";
-    } else if (failure.rfind("macro planning", 0) == 0) {
-      step = "macro planning";
+    } else if (t.contains("failure") && t["failure"].is_string()) {
+      step = "macro planning";  // a failure with no macro step: no macro plan was found
     }
-    failed.push_back({std::to_string(t.at("seed").get<std::uint64_t>()), step, failure_reason(failure)});
+    const std::string reason = t.contains("failure_reason") && t["failure_reason"].is_string()
+                                   ? t["failure_reason"].get<std::string>()
+                                   : failure;
+    failed.push_back({std::to_string(t.at("seed").get<std::uint64_t>()), step, reason});
   }
   if (failed.size() > 1) {
     out << "failed trials:\n";

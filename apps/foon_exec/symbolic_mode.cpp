@@ -19,6 +19,7 @@
 #include "data_root.hpp"
 #include "progress.hpp"
 #include "report.hpp"
+#include "skill_search.hpp"
 #include "trial_recorder.hpp"
 #include "workers.hpp"
 
@@ -44,13 +45,13 @@ nlohmann::json trial_entry(const foon::sim::SymbolicTrial& trial, const foon::Bu
       {"wall_s", physical ? physical->wall_s : wall_s},
       {"left_out", trial.left_out},
       {"failure", trial.failure ? nlohmann::json(*trial.failure) : nlohmann::json(nullptr)},
+      {"failure_kind", trial.success ? nlohmann::json(nullptr) : nlohmann::json(trial.failure_kind)},
       {"failed_step", nullptr},
       {"failed_macro_action", nullptr},
-      {"failure_reason", trial.failure ? nlohmann::json(failure_reason(*trial.failure))
-                                       : nlohmann::json(nullptr)}};
-  if (trial.failure && !trial.steps.empty() && trial.failure->rfind("macro step ", 0) == 0) {
-    entry["failed_step"] = trial.steps.back().index + 1;
-    entry["failed_macro_action"] = trial.steps.back().macro_action;
+      {"failure_reason", trial.failure_reason ? nlohmann::json(*trial.failure_reason) : nlohmann::json(nullptr)}};
+  if (!trial.success && trial.failed_step) {
+    entry["failed_step"] = *trial.failed_step + 1;
+    entry["failed_macro_action"] = trial.failed_macro_action;
   }
   std::size_t repairs = 0, recoverable = 0, recovered = 0;
   for (const foon::RepairRecord& r : trial.repairs) repairs += r.replanned ? 1 : 0;
@@ -137,6 +138,7 @@ nlohmann::json run_in_workers(const SymbolicModeOptions& options, const fs::path
     add("--scene", options.scene_path);
     add("--keep-pddl", options.keep_pddl_directory);
     add("--contexts", options.contexts_path);
+    add("--tuning", options.tuning_path);
     for (const std::string& spec : options.inject) add("--inject", spec);
     if (!options.out_directory.empty()) add("--out", fs::absolute(options.out_directory).string());
     job.stdout_file = base.string() + ".out";
@@ -275,6 +277,8 @@ int run_symbolic_mode(const SymbolicModeOptions& options) {
         foon::HierarchicalObserverList observers;
         observers.add(&progress);
         observers.add(recorder ? &*recorder : nullptr);
+        SkillSearchTrace search_trace(std::cerr);
+        if (options.verbose) observers.add(&search_trace);
         foon::sim::SymbolicTrialOptions this_trial = trial_options;
         this_trial.observer = &observers;
         std::optional<foon::PlanResult> planner_failure;  // the first of this trial
@@ -286,6 +290,7 @@ int run_symbolic_mode(const SymbolicModeOptions& options) {
           bullet_options.plan = this_trial;
           bullet_options.executor.learn = options.learn;
           bullet_options.executor.avoid_obstacles = options.avoid_obstacles;
+          bullet_options.tuning = options.tuning;
           if (options.verbose)
             bullet_options.executor.trace = bullet_options.executor.skills.trace = &std::cerr;
           double robot_start_s = 0.0;  // world time when the robot started

@@ -41,6 +41,8 @@
 // error is printed to stderr.
 #pragma once
 
+#include "foon/skills/tuning.hpp"
+
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -101,6 +103,10 @@ struct SymbolicModeOptions {
   /// This process is a --jobs worker: no progress, and with out_directory only
   /// the trial folders (the parent writes results.json).
   bool worker = false;
+  /// Bullet: the skills' tuning (BulletTrialOptions::tuning), read from
+  /// tuning_path (--tuning FILE, passed on to the workers) or the defaults.
+  foon::skills::SkillTuning tuning;
+  std::string tuning_path;
 };
 
 int run_symbolic_mode(const SymbolicModeOptions& options);

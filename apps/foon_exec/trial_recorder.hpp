@@ -7,7 +7,9 @@
 //                    "macro_planning_s",
 //                    "steps": [{"index": 1-based, "macro_action", "micro_plan": ["(...)", ...],
 //                               "planning_s", "sim_s_start", "sim_s_end" (null in symbolic mode),
-//                               "success", "reason": str|null}],
+//                               "success", "reason": str|null,
+//                               "micro_actions": [...] (skill_search.hpp: each micro action tried,
+//                                                with its failure kind, strategy and rejected candidates)}],
 //                    "repairs": [{"level": "micro"|"macro", "step": 1-based, "cause": str,
 //                                 "replanned": bool, "detail": str}]}
 //   macro_plan.txt  the macro plan in force at the end, one "(action)" per line (empty: none found)
@@ -65,6 +67,7 @@
 #include "foon/sim/symbolic_trial.hpp"
 #include "foon/sim/urdf_multibody.hpp"
 #include "report.hpp"
+#include "skill_search.hpp"
 
 namespace foon_exec {
 
@@ -234,8 +237,9 @@ class TrialRecorder : public foon::HierarchicalObserver {
                        {"sim_s_start", times != steps_.end() ? number(times->second.sim_start_s) : nlohmann::json(nullptr)},
                        {"sim_s_end", times != steps_.end() ? number(times->second.sim_end_s) : nlohmann::json(nullptr)},
                        {"success", success},
-                       {"reason", !success && trial.failure ? nlohmann::json(failure_reason(*trial.failure))
-                                                            : nlohmann::json(nullptr)}});
+                       {"reason", !success && trial.failure_reason ? nlohmann::json(*trial.failure_reason)
+                                                                   : nlohmann::json(nullptr)},
+                       {"micro_actions", micro_actions_json(record)}});
     }
     nlohmann::json repairs = nlohmann::json::array();
     for (const foon::RepairRecord& repair : trial.repairs)

@@ -1,6 +1,8 @@
 // SymbolicFaults: faults as changes of a SymbolicWorld's atoms.
 #include "foon/exec/symbolic_faults.hpp"
 
+#include "foon/planning/micro_vocabulary.hpp"
+
 #include <algorithm>
 #include <map>
 #include <set>
@@ -26,12 +28,12 @@ Layout layout_of(const SymbolicWorld& world) {
   std::set<std::string> cells;
   for (const MicroCell& c : world.world().cells) cells.insert(c.name);
   for (const pddl::Atom& atom : world.state()) {
-    if (atom.predicate == "on" && atom.args.size() == 2 && cells.count(atom.args[0]) &&
+    if (atom.predicate == micro::kOn && atom.args.size() == 2 && cells.count(atom.args[0]) &&
         world.world().find_item(atom.args[1])) {
       layout.items_on_cell[atom.args[0]].push_back(atom.args[1]);
       layout.cell_of[atom.args[1]] = atom.args[0];
     }
-    if (atom.predicate == "in" && atom.args.size() == 2 && atom.args[0] == "hand" && atom.args[1] != "air")
+    if (atom.predicate == micro::kIn && atom.args.size() == 2 && atom.args[0] == micro::kHand && atom.args[1] != micro::kAir)
       layout.held = atom.args[1];
   }
   return layout;
@@ -45,7 +47,7 @@ std::vector<std::string> free_cells(const SymbolicWorld& world, const Layout& la
 }
 
 bool nothing_on(const SymbolicWorld& world, const std::string& item) {
-  return world.state().count({"on", {item, "air"}}) > 0;
+  return world.state().count({micro::kOn, {item, micro::kAir}}) > 0;
 }
 
 /// Items alone on a cell with nothing on them and not named by `action`.
@@ -63,12 +65,12 @@ std::vector<std::string> movable_items(const SymbolicWorld& world, const Layout&
 
 void move_atoms(const std::string& item, const std::string& from, const std::string& to, Atoms& removed,
                 Atoms& added) {
-  removed.push_back({"on", {from, item}});
-  removed.push_back({"under", {item, from}});
-  added.push_back({"on", {from, "air"}});
-  removed.push_back({"on", {to, "air"}});
-  added.push_back({"on", {to, item}});
-  added.push_back({"under", {item, to}});
+  removed.push_back({micro::kOn, {from, item}});
+  removed.push_back({micro::kUnder, {item, from}});
+  added.push_back({micro::kOn, {from, micro::kAir}});
+  removed.push_back({micro::kOn, {to, micro::kAir}});
+  added.push_back({micro::kOn, {to, item}});
+  added.push_back({micro::kUnder, {item, to}});
 }
 
 }  // namespace
@@ -92,9 +94,9 @@ std::optional<std::string> SymbolicFaults::make_fault(FaultKind kind, const pddl
       const std::vector<std::string> cells = free_cells(world_, layout, item->size);
       if (cells.empty()) return std::nullopt;
       const std::string& cell = draw(cells, random);
-      removed = {{"in", {"hand", *layout.held}}, {"under", {*layout.held, "hand"}}, {"on", {cell, "air"}}};
-      added = {{"in", {"hand", "air"}}, {"on", {cell, *layout.held}}, {"under", {*layout.held, cell}},
-               {"is-upright", {*layout.held}}};
+      removed = {{micro::kIn, {micro::kHand, *layout.held}}, {micro::kUnder, {*layout.held, micro::kHand}}, {micro::kOn, {cell, micro::kAir}}};
+      added = {{micro::kIn, {micro::kHand, micro::kAir}}, {micro::kOn, {cell, *layout.held}}, {micro::kUnder, {*layout.held, cell}},
+               {micro::kIsUpright, {*layout.held}}};
       description = std::string(kind == FaultKind::Slip ? "the grasp broke: " : "a push broke the grasp: ") +
                     *layout.held + " fell onto " + cell;
       break;
@@ -139,17 +141,17 @@ std::optional<std::string> SymbolicFaults::make_fault(FaultKind kind, const pddl
         const MicroItem* m = world_.world().find_item(item);
         if (!m || !m->container || m->board) continue;
         if (std::find(action.args.begin(), action.args.end(), item) != action.args.end()) continue;
-        if (world_.state().count({"is-upright", {item}}) && nothing_on(world_, item)) candidates.push_back(item);
+        if (world_.state().count({micro::kIsUpright, {item}}) && nothing_on(world_, item)) candidates.push_back(item);
       }
       if (candidates.empty()) return std::nullopt;
       const std::string& item = draw(candidates, random);
-      removed.push_back({"is-upright", {item}});
+      removed.push_back({micro::kIsUpright, {item}});
       std::string spilled;
       for (const pddl::Atom& atom : world_.state())
-        if (atom.predicate == "in" && atom.args.size() == 2 && atom.args[0] == item &&
-            !world_.world().find_item(atom.args[1]) && atom.args[1] != "air") {
+        if (atom.predicate == micro::kIn && atom.args.size() == 2 && atom.args[0] == item &&
+            !world_.world().find_item(atom.args[1]) && atom.args[1] != micro::kAir) {
           removed.push_back(atom);
-          removed.push_back({"under", {atom.args[1], item}});
+          removed.push_back({micro::kUnder, {atom.args[1], item}});
           spilled += (spilled.empty() ? "" : ", ") + atom.args[1];
         }
       description = item + " fell over" + (spilled.empty() ? " (empty)" : "; spilled " + spilled);

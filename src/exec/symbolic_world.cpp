@@ -3,9 +3,20 @@
 
 #include <utility>
 
-#include "foon/pddl/plan_validator.hpp"
+#include "foon/planning/ground_action.hpp"
+#include "foon/planning/micro_vocabulary.hpp"
 
 namespace foon {
+namespace {
+
+/// The failure kind of a refused step: an action the domain lacks, or a
+/// step that does not apply (wrong arguments, a precondition false).
+SkillFailure failure_of(const pddl::PlanValidation& validation) {
+  return validation.failure == pddl::PlanFailure::UnknownAction ? SkillFailure::UnknownAction
+                                                                : SkillFailure::PreconditionFalse;
+}
+
+}  // namespace
 
 SymbolicWorld::SymbolicWorld(pddl::Domain micro_domain, MicroWorld world,
                              const PredicateSet& initial)
@@ -17,23 +28,21 @@ SymbolicWorld::SymbolicWorld(pddl::Domain micro_domain, MicroWorld world,
 }
 
 SkillResult SymbolicWorld::execute(const pddl::PlanStep& action) {
-  pddl::Problem problem;
-  problem.name = "symbolic-world-step";
-  problem.domain_name = domain_.name;
-  problem.objects = objects_;
-  problem.init.assign(state_.begin(), state_.end());
-  problem.goal = pddl::Condition::make_true();
-  const pddl::PlanValidation validation = pddl::validate_plan(domain_, problem, {action});
-  if (!validation.valid) return {false, validation.message};
+  const pddl::PlanValidation validation = apply_ground_action(domain_, objects_, state_, action);
+  if (!validation.valid) {
+    SkillResult refused(failure_of(validation), validation.message);
+    if (validation.failure == pddl::PlanFailure::PreconditionFailed) refused.missing_atom = validation.failed_condition;
+    return refused;
+  }
   state_ = PredicateSet(validation.final_state.begin(), validation.final_state.end());
   history_.push_back(action);
-  return {true, ""};
+  return {SkillFailure::None, ""};
 }
 
 void SymbolicWorld::disturb(const std::vector<pddl::Atom>& removed, const std::vector<pddl::Atom>& added) {
   PredicateSet base;
   for (const pddl::Atom& atom : state_)
-    if (atom.predicate != "on-table" && atom.predicate != "clutter-free") base.insert(atom);
+    if (atom.predicate != micro::kOnTable && atom.predicate != micro::kClutterFree) base.insert(atom);
   for (const pddl::Atom& atom : removed) base.erase(atom);
   for (const pddl::Atom& atom : added) base.insert(atom);
   state_ = world_.completed(base);

@@ -500,6 +500,34 @@ struct PredFacts {
   std::size_t pending_count() const { return arity == 0 ? (ids.size() - count) : pending.size() / arity; }
 };
 
+struct ActionDraft {
+  int schema;
+  std::vector<int> args;  ///< object ids of the parameters
+  std::vector<std::uint32_t> pre, neg, add, del;  ///< global fact ids
+  bool dropped = false;
+};
+
+/// What build_task() works on, phase by phase: global fact ids (per
+/// predicate offsets, the goal atom's id), the drafted actions, which facts
+/// hold initially, are constant or unreachable, and their task ids.
+struct TaskBuild {
+  std::vector<std::size_t> offset;
+  bool goal_actions = false;
+  std::uint32_t goal_fact = 0;
+  std::size_t total = 0;
+  std::vector<ActionDraft> drafts;
+  std::vector<char> init, constant, unreachable;
+  std::vector<std::uint32_t> id_of;
+  std::optional<AtomId> goal_atom;
+};
+
+constexpr std::uint32_t kNoFact = UINT32_MAX;
+
+void sort_unique(std::vector<std::uint32_t>& v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+
 class Grounder {
  public:
   Grounder(const Domain& d, const Problem& p, const GrounderOptions& o)
@@ -531,6 +559,16 @@ class Grounder {
   bool add_fact(int pred, const std::vector<int>& args);
   void commit();
   GroundTask build_task();
+  // The phases of build_task().
+  void number_facts(TaskBuild& b) const;
+  std::uint32_t global_fact(const TaskBuild& b, const AtomTemplate& t, const std::vector<int>& values);
+  ActionDraft draft_of(const TaskBuild& b, const Variant& v, const int* values);
+  void draft_actions(TaskBuild& b);
+  void mark_initial_facts(TaskBuild& b) const;
+  static void drop_constant_and_unreachable(TaskBuild& b);
+  void number_task_atoms(TaskBuild& b, GroundTask& task) const;
+  void add_task_actions(TaskBuild& b, GroundTask& task) const;
+  void set_task_goal(const TaskBuild& b, GroundTask& task);
 
   /// Every 4096 calls: throws GroundingTimeout once max_time_s is over.
   void tick() {
@@ -1235,141 +1273,168 @@ void Grounder::explore() {
   }
 }
 
-struct ActionDraft {
-  int schema;
-  std::vector<int> args;  ///< object ids of the parameters
-  std::vector<std::uint32_t> pre, neg, add, del;  ///< global fact ids
-  bool dropped = false;
-};
-
-void sort_unique(std::vector<std::uint32_t>& v) {
-  std::sort(v.begin(), v.end());
-  v.erase(std::unique(v.begin(), v.end()), v.end());
-}
-
+// build_task(): the explored facts and instances become the GroundTask, phase
+// by phase (fact ids, drafted actions, initial facts, constant and
+// unreachable atoms pruned, task atoms, actions, goal).
 GroundTask Grounder::build_task() {
   GroundTask task;
+  TaskBuild b;
+  number_facts(b);
+  draft_actions(b);
+  mark_initial_facts(b);
+  drop_constant_and_unreachable(b);
+  number_task_atoms(b, task);
+  add_task_actions(b, task);
+  for (std::size_t g = 0; g < b.total; ++g) {
+    if (b.init[g] && b.id_of[g] != kNoFact) task.init.push_back(b.id_of[g]);
+  }
+  std::sort(task.init.begin(), task.init.end());
+  set_task_goal(b, task);
+  task.statistics.schemas = domain_.actions.size();
+  task.statistics.static_predicates =
+      static_cast<std::size_t>(std::count(w_.fluent.begin(), w_.fluent.end(), 0));
+  task.statistics.relaxed_layers = layers_;
+  return task;
+}
+
+void Grounder::number_facts(TaskBuild& b) const {
   // Global ids for the facts of fluent predicates (+1 for the goal atom).
-  std::vector<std::size_t> offset(facts_.size(), 0);
+  b.offset.assign(facts_.size(), 0);
   std::size_t n = 0;
   for (std::size_t p = 0; p < facts_.size(); ++p) {
-    offset[p] = n;
+    b.offset[p] = n;
     if (w_.fluent[p]) n += facts_[p].count;
   }
-  const std::uint32_t no_fact = UINT32_MAX;
-  auto global = [&](const AtomTemplate& t, const std::vector<int>& values) -> std::uint32_t {
-    key_.clear();
-    for (const Term& a : t.args) key_.push_back(a.var ? values[static_cast<std::size_t>(a.id)] : a.id);
-    const PredFacts& f = facts_[static_cast<std::size_t>(t.pred)];
-    const auto it = f.ids.find(key_);
-    if (it == f.ids.end()) return no_fact;
-    return static_cast<std::uint32_t>(offset[static_cast<std::size_t>(t.pred)] + it->second);
-  };
-  const bool goal_actions = !goal_is_simple_ && !goal_false_;
-  const std::uint32_t goal_fact = static_cast<std::uint32_t>(n);
-  const std::size_t total = n + (goal_actions ? 1 : 0);
+  b.goal_actions = !goal_is_simple_ && !goal_false_;
+  b.goal_fact = static_cast<std::uint32_t>(n);
+  b.total = n + (b.goal_actions ? 1 : 0);
+}
 
-  std::vector<ActionDraft> drafts;
-  drafts.reserve(instances_.size() + goal_instances_.size());
-  std::vector<int> values;
-  auto draft_of = [&](const Variant& v, const int* values_ptr) {
-    values.assign(values_ptr, values_ptr + v.var_types.size());
-    ActionDraft d;
-    d.schema = v.schema;
-    d.args.assign(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(v.params));
-    d.pre.reserve(v.join.size());
-    d.neg.reserve(v.negative.size() + 1);  // (+ the goal atom)
-    d.add.reserve(v.add.size() + 1);
-    d.del.reserve(v.del.size());
-    for (std::size_t j = 0; j < v.join.size(); ++j) {
-      if (v.join_fluent[j]) d.pre.push_back(global(v.join[j], values));
-    }
-    for (const AtomTemplate& t : v.negative) {
-      const std::uint32_t g = global(t, values);
-      if (g != no_fact) d.neg.push_back(g);  // an unreachable atom is always false
-    }
-    for (const AtomTemplate& t : v.add) d.add.push_back(global(t, values));
-    for (const AtomTemplate& t : v.del) {
-      const std::uint32_t g = global(t, values);
-      if (g != no_fact) d.del.push_back(g);
-    }
-    sort_unique(d.pre);
-    sort_unique(d.neg);
-    sort_unique(d.add);
-    sort_unique(d.del);
-    // delete-then-add: an atom both deleted and added ends up true
-    d.del.erase(std::remove_if(d.del.begin(), d.del.end(),
-                               [&](std::uint32_t g) { return std::binary_search(d.add.begin(), d.add.end(), g); }),
-                d.del.end());
-    d.dropped = std::any_of(d.neg.begin(), d.neg.end(),
-                            [&](std::uint32_t g) { return std::binary_search(d.pre.begin(), d.pre.end(), g); });
-    return d;
-  };
+std::uint32_t Grounder::global_fact(const TaskBuild& b, const AtomTemplate& t, const std::vector<int>& values) {
+  key_.clear();
+  for (const Term& a : t.args) key_.push_back(a.var ? values[static_cast<std::size_t>(a.id)] : a.id);
+  const PredFacts& f = facts_[static_cast<std::size_t>(t.pred)];
+  const auto it = f.ids.find(key_);
+  if (it == f.ids.end()) return kNoFact;
+  return static_cast<std::uint32_t>(b.offset[static_cast<std::size_t>(t.pred)] + it->second);
+}
+
+ActionDraft Grounder::draft_of(const TaskBuild& b, const Variant& v, const int* values_ptr) {
+  const std::vector<int> values(values_ptr, values_ptr + v.var_types.size());
+  ActionDraft d;
+  d.schema = v.schema;
+  d.args.assign(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(v.params));
+  d.pre.reserve(v.join.size());
+  d.neg.reserve(v.negative.size() + 1);  // (+ the goal atom)
+  d.add.reserve(v.add.size() + 1);
+  d.del.reserve(v.del.size());
+  for (std::size_t j = 0; j < v.join.size(); ++j) {
+    if (v.join_fluent[j]) d.pre.push_back(global_fact(b, v.join[j], values));
+  }
+  for (const AtomTemplate& t : v.negative) {
+    const std::uint32_t g = global_fact(b, t, values);
+    if (g != kNoFact) d.neg.push_back(g);  // an unreachable atom is always false
+  }
+  for (const AtomTemplate& t : v.add) d.add.push_back(global_fact(b, t, values));
+  for (const AtomTemplate& t : v.del) {
+    const std::uint32_t g = global_fact(b, t, values);
+    if (g != kNoFact) d.del.push_back(g);
+  }
+  sort_unique(d.pre);
+  sort_unique(d.neg);
+  sort_unique(d.add);
+  sort_unique(d.del);
+  // delete-then-add: an atom both deleted and added ends up true
+  d.del.erase(std::remove_if(d.del.begin(), d.del.end(),
+                             [&](std::uint32_t g) { return std::binary_search(d.add.begin(), d.add.end(), g); }),
+              d.del.end());
+  d.dropped = std::any_of(d.neg.begin(), d.neg.end(),
+                          [&](std::uint32_t g) { return std::binary_search(d.pre.begin(), d.pre.end(), g); });
+  return d;
+}
+
+void Grounder::draft_actions(TaskBuild& b) {
+  b.drafts.reserve(instances_.size() + goal_instances_.size());
   for (const Instance& inst : instances_) {
-    drafts.push_back(draft_of(variants_[inst.variant], instance_values_.data() + inst.offset));
+    b.drafts.push_back(draft_of(b, variants_[inst.variant], instance_values_.data() + inst.offset));
   }
   for (const Instance& inst : goal_instances_) {
-    ActionDraft d = draft_of(goal_variants_[inst.variant], instance_values_.data() + inst.offset);
-    d.add.push_back(goal_fact);
-    drafts.push_back(std::move(d));
+    ActionDraft d = draft_of(b, goal_variants_[inst.variant], instance_values_.data() + inst.offset);
+    d.add.push_back(b.goal_fact);
+    b.drafts.push_back(std::move(d));
   }
+}
 
-  std::vector<char> init(total, 0);
-  {
-    std::vector<int> args;
-    for (const Atom& a : problem_.init) {
-      const int p = w_.pred_id.at(a.predicate);
-      if (!w_.fluent[static_cast<std::size_t>(p)]) continue;
-      args.clear();
-      for (const std::string& name : a.args) args.push_back(w_.object_id.at(name));
-      init[offset[static_cast<std::size_t>(p)] + facts_[static_cast<std::size_t>(p)].ids.at(args)] = 1;
-    }
+void Grounder::mark_initial_facts(TaskBuild& b) const {
+  b.init.assign(b.total, 0);
+  std::vector<int> args;
+  for (const Atom& a : problem_.init) {
+    const int p = w_.pred_id.at(a.predicate);
+    if (!w_.fluent[static_cast<std::size_t>(p)]) continue;
+    args.clear();
+    for (const std::string& name : a.args) args.push_back(w_.object_id.at(name));
+    b.init[b.offset[static_cast<std::size_t>(p)] + facts_[static_cast<std::size_t>(p)].ids.at(args)] = 1;
   }
+}
 
-  // Constant and unreachable atoms, until nothing changes. Only effects that
-  // can change the state count: deleting an atom the action needs false, or
-  // adding one it needs true or that is constant-true, changes nothing. An
-  // action that can change nothing is dropped (no plan needs it, and the
-  // search rejects operators without effects).
-  std::vector<char> added(total), deleted(total), constant(total, 0), unreachable(total, 0);
-  auto in = [](const std::vector<std::uint32_t>& sorted, std::uint32_t g) {
-    return std::binary_search(sorted.begin(), sorted.end(), g);
-  };
+namespace {
+
+bool in_sorted(const std::vector<std::uint32_t>& sorted, std::uint32_t g) {
+  return std::binary_search(sorted.begin(), sorted.end(), g);
+}
+
+}  // namespace
+
+// Constant and unreachable atoms, until nothing changes. Only effects that
+// can change the state count: deleting an atom the action needs false, or
+// adding one it needs true or that is constant-true, changes nothing. An
+// action that can change nothing is dropped (no plan needs it, and the
+// search rejects operators without effects).
+void Grounder::drop_constant_and_unreachable(TaskBuild& b) {
+  std::vector<char> added(b.total), deleted(b.total);
+  b.constant.assign(b.total, 0);
+  b.unreachable.assign(b.total, 0);
+  std::vector<char>& constant = b.constant;
+  std::vector<char>& unreachable = b.unreachable;
   for (bool changed = true; changed;) {
     changed = false;
     std::fill(added.begin(), added.end(), 0);
     std::fill(deleted.begin(), deleted.end(), 0);
-    for (const ActionDraft& d : drafts) {
+    for (const ActionDraft& d : b.drafts) {
       if (d.dropped) continue;
       for (std::uint32_t g : d.add) {
-        if (!in(d.pre, g) && !constant[g]) added[g] = 1;
+        if (!in_sorted(d.pre, g) && !constant[g]) added[g] = 1;
       }
       for (std::uint32_t g : d.del) {
-        if (!in(d.neg, g)) deleted[g] = 1;
+        if (!in_sorted(d.neg, g)) deleted[g] = 1;
       }
     }
-    for (std::size_t g = 0; g < total; ++g) {
-      const char c = init[g] && !deleted[g];
-      const char u = !init[g] && !added[g];
+    for (std::size_t g = 0; g < b.total; ++g) {
+      const char c = b.init[g] && !deleted[g];
+      const char u = !b.init[g] && !added[g];
       changed = changed || c != constant[g] || u != unreachable[g];
       constant[g] = c;
       unreachable[g] = u;
     }
-    for (ActionDraft& d : drafts) {
+    for (ActionDraft& d : b.drafts) {
       if (d.dropped) continue;
       const bool impossible =
           std::any_of(d.pre.begin(), d.pre.end(), [&](std::uint32_t g) { return unreachable[g] != 0; }) ||
           std::any_of(d.neg.begin(), d.neg.end(), [&](std::uint32_t g) { return constant[g] != 0; });
       const bool changes =
-          std::any_of(d.add.begin(), d.add.end(), [&](std::uint32_t g) { return !in(d.pre, g) && !constant[g]; }) ||
-          std::any_of(d.del.begin(), d.del.end(), [&](std::uint32_t g) { return !in(d.neg, g) && !unreachable[g]; });
+          std::any_of(d.add.begin(), d.add.end(),
+                      [&](std::uint32_t g) { return !in_sorted(d.pre, g) && !constant[g]; }) ||
+          std::any_of(d.del.begin(), d.del.end(),
+                      [&](std::uint32_t g) { return !in_sorted(d.neg, g) && !unreachable[g]; });
       if (impossible || !changes) {
         d.dropped = true;
         changed = true;
       }
     }
   }
+}
 
+void Grounder::number_task_atoms(TaskBuild& b, GroundTask& task) const {
   // The task's atoms: fluent facts that are neither constant nor unreachable, sorted.
   std::vector<std::pair<Atom, std::uint32_t>> kept;
   std::size_t reachable = 0, constants = 0;
@@ -1377,35 +1442,41 @@ GroundTask Grounder::build_task() {
     if (!w_.fluent[p]) continue;
     const PredFacts& f = facts_[p];
     for (std::size_t i = 0; i < f.count; ++i) {
-      const std::uint32_t g = static_cast<std::uint32_t>(offset[p] + i);
+      const std::uint32_t g = static_cast<std::uint32_t>(b.offset[p] + i);
       ++reachable;
-      if (constant[g]) ++constants;
-      if (constant[g] || unreachable[g]) continue;
+      if (b.constant[g]) ++constants;
+      if (b.constant[g] || b.unreachable[g]) continue;
       Atom a;
       a.predicate = w_.pred_names[p];
       for (std::size_t k = 0; k < f.arity; ++k) a.args.push_back(w_.object_names[static_cast<std::size_t>(f.fact(i)[k])]);
       kept.emplace_back(std::move(a), g);
     }
   }
-  if (goal_actions && !unreachable[goal_fact]) kept.emplace_back(Atom{kGoalAtomPredicate, {}}, goal_fact);
-  std::sort(kept.begin(), kept.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<std::uint32_t> id_of(total, no_fact);
+  if (b.goal_actions && !b.unreachable[b.goal_fact]) kept.emplace_back(Atom{kGoalAtomPredicate, {}}, b.goal_fact);
+  std::sort(kept.begin(), kept.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  b.id_of.assign(b.total, kNoFact);
   for (std::size_t i = 0; i < kept.size(); ++i) {
-    id_of[kept[i].second] = static_cast<std::uint32_t>(i);
+    b.id_of[kept[i].second] = static_cast<std::uint32_t>(i);
     task.atoms.push_back(std::move(kept[i].first));
   }
+  task.statistics.reachable_atoms = reachable;
+  task.statistics.constant_atoms = constants;
+  if (b.goal_actions && b.id_of[b.goal_fact] != kNoFact) b.goal_atom = b.id_of[b.goal_fact];
+}
+
+void Grounder::add_task_actions(TaskBuild& b, GroundTask& task) const {
   // Constant-true and unreachable atoms have no id: a constant-true
   // precondition holds, an unreachable atom is false (and no live action
   // needs it true), adding a constant-true atom changes nothing.
   auto map_ids = [&](const std::vector<std::uint32_t>& in) {
     std::vector<AtomId> out;
     for (std::uint32_t g : in) {
-      if (id_of[g] != no_fact) out.push_back(id_of[g]);
+      if (b.id_of[g] != kNoFact) out.push_back(b.id_of[g]);
     }
     std::sort(out.begin(), out.end());
     return out;
   };
-
+  std::vector<ActionDraft>& drafts = b.drafts;
   // Actions, sorted by schema then arguments, duplicates (same everything) removed.
   std::vector<std::size_t> order;
   for (std::size_t i = 0; i < drafts.size(); ++i) {
@@ -1420,26 +1491,23 @@ GroundTask Grounder::build_task() {
   }
   auto schema_rank = [](int s) { return s < 0 ? INT32_MAX : s; };
   std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) {
-    const ActionDraft& a = drafts[i];
-    const ActionDraft& b = drafts[j];
-    if (a.schema != b.schema) return schema_rank(a.schema) < schema_rank(b.schema);
-    if (a.args != b.args) return a.args < b.args;
-    if (a.pre != b.pre) return a.pre < b.pre;
-    if (a.neg != b.neg) return a.neg < b.neg;
-    if (a.add != b.add) return a.add < b.add;
-    return a.del < b.del;
+    const ActionDraft& x = drafts[i];
+    const ActionDraft& y = drafts[j];
+    if (x.schema != y.schema) return schema_rank(x.schema) < schema_rank(y.schema);
+    if (x.args != y.args) return x.args < y.args;
+    if (x.pre != y.pre) return x.pre < y.pre;
+    if (x.neg != y.neg) return x.neg < y.neg;
+    if (x.add != y.add) return x.add < y.add;
+    return x.del < y.del;
   });
   order.erase(std::unique(order.begin(), order.end(),
                           [&](std::size_t i, std::size_t j) {
-                            const ActionDraft& a = drafts[i];
-                            const ActionDraft& b = drafts[j];
-                            return a.schema == b.schema && a.args == b.args && a.pre == b.pre && a.neg == b.neg &&
-                                   a.add == b.add && a.del == b.del;
+                            const ActionDraft& x = drafts[i];
+                            const ActionDraft& y = drafts[j];
+                            return x.schema == y.schema && x.args == y.args && x.pre == y.pre && x.neg == y.neg &&
+                                   x.add == y.add && x.del == y.del;
                           }),
               order.end());
-
-  std::optional<AtomId> goal_atom;
-  if (goal_actions && id_of[goal_fact] != no_fact) goal_atom = id_of[goal_fact];
   task.statistics.actions_per_schema.assign(domain_.actions.size(), 0);
   task.actions.reserve(order.size());
   for (std::size_t i : order) {
@@ -1448,7 +1516,7 @@ GroundTask Grounder::build_task() {
     if (d.schema >= 0) {
       a.name = domain_.actions[static_cast<std::size_t>(d.schema)].name;
       ++task.statistics.actions_per_schema[static_cast<std::size_t>(d.schema)];
-      if (goal_atom) d.neg.insert(std::lower_bound(d.neg.begin(), d.neg.end(), *goal_atom), *goal_atom);
+      if (b.goal_atom) d.neg.insert(std::lower_bound(d.neg.begin(), d.neg.end(), *b.goal_atom), *b.goal_atom);
     } else {
       a.name = kGoalActionName;
       ++task.statistics.goal_actions;
@@ -1460,12 +1528,9 @@ GroundTask Grounder::build_task() {
     a.del = std::move(d.del);
     task.actions.push_back(std::move(a));
   }
-  for (std::size_t g = 0; g < total; ++g) {
-    if (init[g] && id_of[g] != no_fact) task.init.push_back(id_of[g]);
-  }
-  std::sort(task.init.begin(), task.init.end());
+}
 
-  // The goal.
+void Grounder::set_task_goal(const TaskBuild& b, GroundTask& task) {
   auto unsolvable = [&](std::string why) {
     task.solvable = false;
     task.unsolvable_reason = std::move(why);
@@ -1485,42 +1550,34 @@ GroundTask Grounder::build_task() {
     const std::vector<int> none;
     for (const AtomTemplate& t : g.join) {
       if (!task.solvable) break;
-      const std::uint32_t fact = global(t, none);
-      if (fact == no_fact || unreachable[fact]) {
+      const std::uint32_t fact = global_fact(b, t, none);
+      if (fact == kNoFact || b.unreachable[fact]) {
         unsolvable("the goal atom " + fact_text(t.pred, t.args) + " is not reachable (not even ignoring deletes)");
-      } else if (id_of[fact] != no_fact) {
-        task.goal.push_back(id_of[fact]);
+      } else if (b.id_of[fact] != kNoFact) {
+        task.goal.push_back(b.id_of[fact]);
       }
     }
     for (const AtomTemplate& t : g.negative) {
       if (!task.solvable) break;
-      const std::uint32_t fact = global(t, none);
-      if (fact == no_fact || unreachable[fact]) continue;
-      if (constant[fact]) {
+      const std::uint32_t fact = global_fact(b, t, none);
+      if (fact == kNoFact || b.unreachable[fact]) continue;
+      if (b.constant[fact]) {
         unsolvable("the goal requires (not " + fact_text(t.pred, t.args) +
                    ") but it holds initially and no reachable action deletes it");
       } else {
-        task.goal_negative.push_back(id_of[fact]);
+        task.goal_negative.push_back(b.id_of[fact]);
       }
     }
     std::sort(task.goal.begin(), task.goal.end());
     std::sort(task.goal_negative.begin(), task.goal_negative.end());
-  } else if (!goal_atom) {
+  } else if (!b.goal_atom) {
     unsolvable("no disjunct of the goal is reachable (not even ignoring deletes)");
   } else {
     // (A goal action without preconditions means the goal always holds: the
     // plan is that one step, which is no PDDL step.)
-    task.goal_atom = goal_atom;
-    task.goal.push_back(*goal_atom);
+    task.goal_atom = b.goal_atom;
+    task.goal.push_back(*b.goal_atom);
   }
-
-  task.statistics.schemas = domain_.actions.size();
-  task.statistics.static_predicates =
-      static_cast<std::size_t>(std::count(w_.fluent.begin(), w_.fluent.end(), 0));
-  task.statistics.reachable_atoms = reachable;
-  task.statistics.constant_atoms = constants;
-  task.statistics.relaxed_layers = layers_;
-  return task;
 }
 
 GroundTask Grounder::run() {

@@ -9,6 +9,7 @@
 #include "foon/graph/universal_merge.hpp"
 #include "foon/pddl/plan_validator.hpp"
 #include "foon/pddl/writer.hpp"
+#include "foon/planning/micro_vocabulary.hpp"
 
 namespace foon {
 namespace {
@@ -110,11 +111,34 @@ double HierarchicalResult::micro_planning_s() const {
 
 std::string HierarchicalResult::failure_text() const {
   if (success) return "";
-  std::string out = failed_step ? "macro step " + std::to_string(*failed_step + 1) + " (" +
-                                      failed_macro_action + ")"
-                                : std::string("macro planning");
-  if (failed_micro_action) out += ", micro action " + failed_micro_action->text();
-  return out + ": " + reason;
+  const std::string head = failed_step ? "macro step " + std::to_string(*failed_step + 1) + " (" +
+                                             failed_macro_action + ")"
+                                       : std::string("macro planning");
+  return head + (failed_micro_action ? ", " : ": ") + failure_reason();
+}
+
+std::string HierarchicalResult::failure_reason() const {
+  if (success) return "";
+  if (failed_micro_action) return "micro action " + failed_micro_action->text() + ": " + reason;
+  return reason;
+}
+
+std::string HierarchicalResult::failure_kind() const {
+  if (failed_micro_action && skill_failure != SkillFailure::None) return skill_failure_name(skill_failure);
+  return to_string(status);
+}
+
+const char* to_string(HierarchicalStatus status) {
+  switch (status) {
+    case HierarchicalStatus::Success: return "success";
+    case HierarchicalStatus::MacroUnsolvable: return "macro-unsolvable";
+    case HierarchicalStatus::MicroUnsolvable: return "micro-unsolvable";
+    case HierarchicalStatus::SkillFailed: return "skill-failed";
+    case HierarchicalStatus::Diverged: return "diverged";
+    case HierarchicalStatus::RepairsExhausted: return "repairs-exhausted";
+    case HierarchicalStatus::PlannerError: return "planner-error";
+  }
+  return "planner-error";
 }
 
 HierarchicalPlanner::HierarchicalPlanner(Planner& macro_planner, Planner& micro_planner,
@@ -123,7 +147,9 @@ HierarchicalPlanner::HierarchicalPlanner(Planner& macro_planner, Planner& micro_
     : macro_planner_(macro_planner),
       micro_planner_(micro_planner),
       builder_(std::move(builder)),
-      options_(std::move(options)) {}
+      options_(std::move(options)) {
+  micro::check_micro_vocabulary(builder_.domain());
+}
 
 namespace {
 
@@ -157,252 +183,431 @@ std::size_t HierarchicalResult::repaired() const {
   return n;
 }
 
-HierarchicalResult HierarchicalPlanner::run(const MacroTranslation& macro, Perceiver& perceiver,
-                                            SkillExecutor& executor) const {
-  HierarchicalResult result;
-  HierarchicalObserver no_observer;
-  HierarchicalObserver& observer = options_.observer ? *options_.observer : no_observer;
-  const auto& dir = options_.problem_directory;
-  if (dir) {
+namespace {
+
+/// A planner outcome that is neither a plan nor a proof that there is none.
+bool planner_failed(PlanStatus status) {
+  return status != PlanStatus::Solved && status != PlanStatus::Unsolvable;
+}
+
+/// What a step's attempts move out of a skill's way (see the top of the header).
+struct ClearingState {
+  std::vector<pddl::Atom> moved;     ///< (on cell object): every object moved out of the way in this step
+  std::vector<pddl::Atom> to_clear;  ///< ... of which those not moved yet, and the held item set down
+  std::vector<pddl::Atom> not_yet;   ///< the blocked skill's effects, kept false while clearing
+  std::set<std::string> cleared;     ///< objects asked to move (once each per step)
+  std::string detail;                ///< for the next repair record
+  bool just_cleared = false;         ///< the last attempt was a clearing plan that finished
+};
+
+/// The macro step being worked on, and what its attempts found.
+struct StepWork {
+  std::size_t k = 0;  ///< 0-based position in the macro plan in force
+  pddl::PlanStep macro_step;
+  std::size_t action = 0;  ///< its operator's index in the macro domain in force
+  PredicateSet layout;     ///< perceived when the step began, for put-back goals
+  std::string step_name;   ///< "step_<k+1>_<action>", the stem of its PDDL files
+  MacroStepRecord record;
+  std::optional<Divergence> divergence;  ///< why the last attempt did not finish the step
+  ClearingState clearing;
+  bool clearing_phase = false;  ///< the attempt under way plans the clearing moves only
+  bool replan_macro = false;    ///< the step's micro problem had no plan: a macro repair may follow
+  std::string macro_detail;     ///< the step's preconditions perception contradicts
+};
+
+enum class AttemptOutcome { StepDone, Diverged, NoMicroPlan, RunEnds };
+enum class StepOutcome { Done, MacroRepaired, RunEnds };
+
+/// One HierarchicalPlanner::run: a worklist of macro steps, each worked on by
+/// micro attempts with monitoring (clearing the way when a skill is blocked),
+/// and a macro repair when a step's micro problem has no plan.
+class HierarchicalRun {
+ public:
+  HierarchicalRun(Planner& macro_planner, Planner& micro_planner, const MicroProblemBuilder& builder,
+                  const HierarchicalPlannerOptions& options, const MacroTranslation& macro, Perceiver& perceiver,
+                  SkillExecutor& executor)
+      : macro_planner_(macro_planner),
+        micro_planner_(micro_planner),
+        builder_(builder),
+        options_(options),
+        macro_(macro),
+        perceiver_(perceiver),
+        executor_(executor),
+        observer_(options.observer ? *options.observer : no_observer_),
+        macro_domain_(macro.domain) {}
+
+  HierarchicalResult run() {
+    write_run_files();
+    if (!plan_macro()) return result_;
+    std::size_t k = 0;
+    while (k < result_.macro_plan.size()) {
+      const StepOutcome outcome = run_step(k);
+      if (outcome == StepOutcome::RunEnds) return result_;
+      if (outcome == StepOutcome::Done) ++k;  // after a macro repair, position k again under the new plan
+    }
+    result_.failed_step.reset();
+    result_.failed_macro_action.clear();
+    result_.failed_micro_action.reset();
+    result_.skill_failure = SkillFailure::None;
+    result_.reason.clear();
+    result_.success = true;
+    result_.status = HierarchicalStatus::Success;
+    return result_;
+  }
+
+ private:
+  void write_run_files() const {
+    const auto& dir = options_.problem_directory;
+    if (!dir) return;
     std::error_code ec;
     std::filesystem::create_directories(*dir, ec);
     if (ec) throw IoError("cannot create directory '" + dir->string() + "': " + ec.message());
-    pddl::write_text_file_atomically(*dir / "macro_domain.pddl", pddl::write_domain(macro.domain));
-    pddl::write_text_file_atomically(*dir / "macro_problem.pddl",
-                                     pddl::write_problem(macro.problem));
-    pddl::write_text_file_atomically(*dir / "micro_domain.pddl",
-                                     pddl::write_domain(builder_.domain()));
+    pddl::write_text_file_atomically(*dir / "macro_domain.pddl", pddl::write_domain(macro_.domain));
+    pddl::write_text_file_atomically(*dir / "macro_problem.pddl", pddl::write_problem(macro_.problem));
+    pddl::write_text_file_atomically(*dir / "micro_domain.pddl", pddl::write_domain(builder_.domain()));
   }
-  const PlanResult macro_plan = macro_planner_.solve(macro.domain, macro.problem);
-  result.macro_planning_s = macro_plan.wall_time_s;
-  if (!macro_plan.solved()) {
-    result.reason =
-        "no macro plan: " + std::string(to_string(macro_plan.status)) + " " + macro_plan.message;
-    return result;
-  }
-  result.macro_plan = macro_plan.steps;
-  observer.on_macro_plan(result.macro_plan, macro_plan.wall_time_s, 0);
-  // The macro domain in force: a macro repair may forbid an operator whose
-  // micro problem has no plan although its preconditions hold.
-  pddl::Domain macro_domain = macro.domain;
-  std::size_t macro_replans = 0;
-  std::optional<pddl::PlanStep> previous_micro;  // the last micro action executed
-  const pddl::Domain& micro_domain = builder_.domain();
-  const MicroWorld& world = builder_.instances().world();
 
-  for (std::size_t k = 0; k < result.macro_plan.size(); ++k) {
-    const pddl::PlanStep macro_step = result.macro_plan[k];
-    const auto action =
-        std::find_if(macro_domain.actions.begin(), macro_domain.actions.end(),
-                     [&](const pddl::Action& a) { return a.name == macro_step.action; });
-    MacroStepRecord record;
-    record.index = k;
-    record.macro_action = macro_step.action;
-    result.failed_step = k;
-    result.failed_macro_action = macro_step.action;
-    result.failed_micro_action.reset();
-    if (action == macro_domain.actions.end()) {
-      result.reason = "the macro plan names an unknown operator";
-      result.steps.push_back(record);
-      return result;
+  void write_file(const std::string& name, const std::string& text) const {
+    if (options_.problem_directory) pddl::write_text_file_atomically(*options_.problem_directory / name, text);
+  }
+
+  /// Stage 1: the first macro plan.
+  bool plan_macro() {
+    const PlanResult macro_plan = macro_planner_.solve(macro_.domain, macro_.problem);
+    result_.macro_planning_s = macro_plan.wall_time_s;
+    if (!macro_plan.solved()) {
+      result_.reason = "no macro plan: " + std::string(to_string(macro_plan.status)) + " " + macro_plan.message;
+      result_.status = planner_failed(macro_plan.status) ? HierarchicalStatus::PlannerError
+                                                         : HierarchicalStatus::MacroUnsolvable;
+      return false;
     }
-    record.micro_goal = builder_.micro_goal(*action);
-    const PredicateSet layout = perceiver.perceive();  // the step's start, for put-back goals
-    observer.on_step_start(k, macro_step, layout);
-    const std::string step_name = "step_" + std::to_string(k + 1) + "_" + macro_step.action;
-    const auto end_failed_step = [&]() -> HierarchicalResult& {
-      result.steps.push_back(record);
-      observer.on_step_end(k, perceiver.perceive(), false);
-      return result;
-    };
+    result_.macro_plan = macro_plan.steps;
+    observer_.on_macro_plan(result_.macro_plan, macro_plan.wall_time_s, 0);
+    return true;
+  }
 
-    // Attempts: the first plan, then one per micro repair.
-    std::optional<Divergence> divergence;  // why the last attempt did not finish the step
-    std::vector<pddl::Atom> clearing;      // objects moved out of a skill's way (on cell object)
-    std::vector<pddl::Atom> to_clear;      // ... of which those not moved yet
-    std::vector<pddl::Atom> not_yet;       // the blocked skill's effects, kept off while clearing
-    std::set<std::string> cleared;
-    std::string clearing_detail;           // for the next repair record
-    bool just_cleared = false;             // the last attempt was a clearing plan that finished
-    bool step_done = false;
-    bool replan_macro = false;
-    std::string macro_detail;
-    for (std::size_t attempt = 0; !step_done; ++attempt) {
-      if (attempt > 0) {
-        // (An object just moved out of the way: the skill is tried again.)
-        if (attempt > options_.max_micro_repairs + cleared.size() && !just_cleared) {
-          result.reason = divergence->reason.empty() ? divergence->text() : divergence->reason;
-          if (options_.max_micro_repairs > 0)
-            result.reason += " (after " + std::to_string(attempt - 1) + " micro repairs)";
-          return end_failed_step();
-        }
+  /// One macro step: micro attempts until its effects hold, the run ends, or
+  /// its micro problem has no plan (then a macro repair, when one is left).
+  StepOutcome run_step(std::size_t k) {
+    StepWork work;
+    work.k = k;
+    work.macro_step = result_.macro_plan[k];
+    work.record.index = k;
+    work.record.macro_action = work.macro_step.action;
+    result_.failed_step = k;
+    result_.failed_macro_action = work.macro_step.action;
+    result_.failed_micro_action.reset();
+    result_.skill_failure = SkillFailure::None;
+    const auto action = std::find_if(macro_domain_.actions.begin(), macro_domain_.actions.end(),
+                                     [&](const pddl::Action& a) { return a.name == work.macro_step.action; });
+    if (action == macro_domain_.actions.end()) {
+      result_.reason = "the macro plan names an unknown operator";
+      result_.status = HierarchicalStatus::PlannerError;
+      result_.steps.push_back(work.record);
+      return StepOutcome::RunEnds;
+    }
+    work.action = static_cast<std::size_t>(action - macro_domain_.actions.begin());
+    work.record.micro_goal = builder_.micro_goal(*action);
+    work.layout = perceiver_.perceive();
+    observer_.on_step_start(k, work.macro_step, work.layout);
+    work.step_name = "step_" + std::to_string(k + 1) + "_" + work.macro_step.action;
+    for (std::size_t attempt = 0;; ++attempt) {
+      const AttemptOutcome outcome = attempt_micro(work, attempt);
+      if (outcome == AttemptOutcome::StepDone) {
+        result_.steps.push_back(work.record);
+        observer_.on_step_end(k, perceiver_.perceive(), true);
+        return StepOutcome::Done;
       }
-      // An object in a skill's way is moved first, by a plan of its own (one
-      // plan for both could do the skill before the move); the step is then
-      // planned again with the object where it went.
-      just_cleared = false;
-      const bool clearing_phase = !to_clear.empty();
-      const auto micro_problem = [&](const PredicateSet& state) {
-        pddl::Problem p = builder_.build(*action, state, "micro-" + macro_step.action, &layout, clearing);
-        if (clearing_phase) {
-          std::vector<pddl::Condition> goals;
-          for (const pddl::Atom& atom : to_clear) goals.push_back(pddl::Condition::make_atom(atom));
-          for (const pddl::Atom& atom : not_yet)
-            goals.push_back(pddl::Condition::make_not(pddl::Condition::make_atom(atom)));
-          p.goal = pddl::Condition::make_and(std::move(goals));
-        }
-        return p;
-      };
-      const PredicateSet perceived = perceiver.perceive();
-      const pddl::Problem problem = micro_problem(perceived);
-      const std::string suffix = attempt == 0 ? "" : ".repair" + std::to_string(attempt);
-      if (dir) pddl::write_text_file_atomically(*dir / (step_name + suffix + ".pddl"), pddl::write_problem(problem));
-      const PlanResult micro_plan = micro_planner_.solve(micro_domain, problem);
-      record.planning_s += micro_plan.wall_time_s;
-      if (attempt > 0) {
-        RepairRecord repair{RepairRecord::Level::Micro, k, *divergence, micro_plan.solved(), clearing_detail};
-        clearing_detail.clear();
-        result.repairs.push_back(repair);
-        observer.on_repair(repair);
-      }
-      if (!micro_plan.solved()) {
-        result.reason =
-            "no micro plan: " + std::string(to_string(micro_plan.status)) + " " + micro_plan.message;
-        // Which of the step's own preconditions perception contradicted when
-        // the step began, or contradicts now without the step consuming them
-        // itself (its delete effects).
-        const PredicateSet at_start = world.completed(layout);
-        const PredicateSet now = world.completed(perceived);
-        std::set<pddl::Atom> consumed;
-        for (const pddl::Atom& atom : action->del) {
-          try {
-            for (const pddl::Atom& g : builder_.ground(atom)) consumed.insert(g);
-          } catch (const InputError&) {
-          }
-        }
-        std::vector<pddl::Atom> contradicted;
-        for (const pddl::Atom& atom : builder_.grounded_preconditions(*action))
-          if (!at_start.count(atom) || (!now.count(atom) && !consumed.count(atom))) contradicted.push_back(atom);
-        if (!contradicted.empty()) {
-          macro_detail = "no longer holds: " + atoms_text(contradicted, 12);
-          result.reason += " (" + macro_detail + ")";
-        }
-        replan_macro = options_.max_macro_replans > 0;
-        break;
-      }
-      record.micro_plan = micro_plan.steps;
-      observer.on_micro_plan(k, micro_plan.steps, micro_plan.wall_time_s);
-      if (dir) {
-        std::string text;
-        for (const pddl::PlanStep& step : micro_plan.steps) text += step.text() + "\n";
-        pddl::write_text_file_atomically(*dir / (step_name + suffix + ".plan"), text);
-      }
-      divergence.reset();
-      const pddl::PlanValidator expected_model(micro_domain, problem);
-      for (std::size_t m = 0; m < micro_plan.steps.size() && !divergence; ++m) {
-        const pddl::PlanStep& micro_step = micro_plan.steps[m];
-        SkillContext context;
-        context.previous = previous_micro;
-        if (m + 1 < micro_plan.steps.size()) context.next = micro_plan.steps[m + 1];
-        observer.on_micro_action(k, micro_step);
-        const SkillResult done = executor.execute_in_context(micro_step, context);
-        observer.on_micro_action_done(k, micro_step, done);
-        previous_micro = micro_step;
-        if (done.success) record.executed.push_back(micro_step);
-        if (!done.success && !options_.monitor) {
-          result.failed_micro_action = micro_step;
-          result.reason = done.reason;
-          return end_failed_step();
-        }
-        if (!options_.monitor) continue;
-        // Monitoring: what the plan expected after this action against what is perceived.
-        const PredicateSet observed_raw = perceiver.perceive();
-        const pddl::Problem now = micro_problem(observed_raw);
-        const std::vector<pddl::PlanStep> prefix(micro_plan.steps.begin(), micro_plan.steps.begin() + m + 1);
-        if (!done.success && options_.max_micro_repairs > 0 && !done.blocked_by.empty() && !done.clear_to.empty() &&
-            world.find_item(done.blocked_by) && !cleared.count(done.blocked_by)) {
-          cleared.insert(done.blocked_by);
-          clearing.push_back({"on", {done.clear_to, done.blocked_by}});
-          to_clear.push_back(clearing.back());
-          // The clearing plan must not do the blocked skill to free the hand:
-          // what it would add (apart from the hand's atoms) stays false.
-          const std::vector<pddl::PlanStep> before_it(micro_plan.steps.begin(), micro_plan.steps.begin() + m);
-          const std::vector<pddl::Atom> state_before = expected_model.validate(before_it).final_state;
-          const std::vector<pddl::Atom> state_after = expected_model.validate(prefix).final_state;
-          const std::set<pddl::Atom> had(state_before.begin(), state_before.end());
-          for (const pddl::Atom& atom : state_after)
-            if (!had.count(atom) && !observed_raw.count(atom) &&
-                std::find(atom.args.begin(), atom.args.end(), "hand") == atom.args.end() &&
-                std::find(atom.args.begin(), atom.args.end(), "air") == atom.args.end())
-              not_yet.push_back(atom);
-          // What the hand holds is set down on the table first (not put into
-          // some container to free the hand).
-          for (const pddl::Atom& atom : observed_raw)
-            if (atom.predicate == "in" && atom.args.size() == 2 && atom.args[0] == "hand" && atom.args[1] != "air" &&
-                world.find_item(atom.args[1]))
-              to_clear.push_back({"on-table", {atom.args[1]}});
-          clearing_detail = "moving " + done.blocked_by + " out of the way to " + done.clear_to;
-        }
-        const std::vector<pddl::PlanStep> rest(micro_plan.steps.begin() + m + 1, micro_plan.steps.end());
-        const pddl::PlanValidation still = pddl::PlanValidator(micro_domain, now).validate(rest);
-        if (done.success && still.valid) continue;
-        Divergence d;
-        d.step = k;
-        d.micro_action = micro_step;
-        const std::vector<pddl::Atom> expected_state = expected_model.validate(prefix).final_state;
-        const std::set<pddl::Atom> expected(expected_state.begin(), expected_state.end());
-        const std::set<pddl::Atom> observed(now.init.begin(), now.init.end());
-        for (const pddl::Atom& atom : expected)
-          if (!observed.count(atom)) d.expected_not_observed.push_back(atom);
-        for (const pddl::Atom& atom : observed)
-          if (!expected.count(atom)) d.observed_not_expected.push_back(atom);
-        d.reason = !done.success ? done.reason : "the rest of the plan fails: " + still.message;
-        if (!done.success) result.failed_micro_action = micro_step;
-        divergence = d;
-      }
-      if (divergence) continue;
-      if (clearing_phase) {
-        // Moved: the step's own plan next (made even at the repair bound).
-        to_clear.clear();
-        not_yet.clear();
-        just_cleared = true;
-        Divergence d;
-        d.step = k;
-        d.reason = "moved out of the way: " + atoms_text(clearing, 12);
-        divergence = d;
-        continue;
-      }
-      const PredicateSet after = world.completed(perceiver.perceive());
-      std::vector<pddl::Atom> unmet;
-      for (const pddl::Atom& atom : record.micro_goal)
-        if (!after.count(atom)) unmet.push_back(atom);
-      if (unmet.empty()) {
-        step_done = true;
-        break;
-      }
+      if (outcome == AttemptOutcome::RunEnds) return StepOutcome::RunEnds;
+      if (outcome == AttemptOutcome::NoMicroPlan) break;
+    }
+    end_failed_step(work);
+    if (!work.replan_macro || macro_replans_ >= options_.max_macro_replans) return StepOutcome::RunEnds;
+    return repair_macro(work) ? StepOutcome::MacroRepaired : StepOutcome::RunEnds;
+  }
+
+  void end_failed_step(const StepWork& work) {
+    result_.steps.push_back(work.record);
+    observer_.on_step_end(work.k, perceiver_.perceive(), false);
+  }
+
+  const pddl::Action& macro_action(const StepWork& work) const { return macro_domain_.actions[work.action]; }
+
+  /// The step's micro problem from `state`; while clearing, its goal is the
+  /// clearing moves with the blocked skill's effects kept false.
+  pddl::Problem micro_problem(const StepWork& work, const PredicateSet& state) const {
+    pddl::Problem p = builder_.build(macro_action(work), state, "micro-" + work.macro_step.action, &work.layout,
+                                     work.clearing.moved);
+    if (work.clearing_phase) {
+      std::vector<pddl::Condition> goals;
+      for (const pddl::Atom& atom : work.clearing.to_clear) goals.push_back(pddl::Condition::make_atom(atom));
+      for (const pddl::Atom& atom : work.clearing.not_yet)
+        goals.push_back(pddl::Condition::make_not(pddl::Condition::make_atom(atom)));
+      p.goal = pddl::Condition::make_and(std::move(goals));
+    }
+    return p;
+  }
+
+  /// Stage 2: one micro attempt (the first plan, or a micro repair), with
+  /// monitoring. An object in a skill's way is moved first, by a plan of its
+  /// own (one plan for both could do the skill before the move); the step is
+  /// then planned again with the object where it went.
+  AttemptOutcome attempt_micro(StepWork& work, std::size_t attempt) {
+    ClearingState& clearing = work.clearing;
+    // (An object just moved out of the way: the skill is tried again.)
+    if (attempt > 0 && attempt > options_.max_micro_repairs + clearing.cleared.size() && !clearing.just_cleared) {
+      end_repairs_exhausted(work, attempt);
+      return AttemptOutcome::RunEnds;
+    }
+    clearing.just_cleared = false;
+    work.clearing_phase = !clearing.to_clear.empty();
+    const PredicateSet perceived = perceiver_.perceive();
+    const pddl::Problem problem = micro_problem(work, perceived);
+    const std::string suffix = attempt == 0 ? "" : ".repair" + std::to_string(attempt);
+    if (options_.problem_directory)
+      write_file(work.step_name + suffix + ".pddl", pddl::write_problem(problem));
+    const PlanResult micro_plan = micro_planner_.solve(builder_.domain(), problem);
+    work.record.planning_s += micro_plan.wall_time_s;
+    if (attempt > 0) {
+      RepairRecord repair{RepairRecord::Level::Micro, work.k, *work.divergence, micro_plan.solved(), clearing.detail};
+      clearing.detail.clear();
+      result_.repairs.push_back(repair);
+      observer_.on_repair(repair);
+    }
+    if (!micro_plan.solved()) {
+      note_no_micro_plan(work, micro_plan, perceived);
+      return AttemptOutcome::NoMicroPlan;
+    }
+    work.record.micro_plan = micro_plan.steps;
+    observer_.on_micro_plan(work.k, micro_plan.steps, micro_plan.wall_time_s);
+    if (options_.problem_directory) {
+      std::string text;
+      for (const pddl::PlanStep& step : micro_plan.steps) text += step.text() + "\n";
+      write_file(work.step_name + suffix + ".plan", text);
+    }
+    work.divergence.reset();
+    if (!execute_micro_plan(work, problem, micro_plan.steps)) return AttemptOutcome::RunEnds;
+    if (work.divergence) return AttemptOutcome::Diverged;
+    if (work.clearing_phase) {
+      // Moved: the step's own plan next (made even at the repair bound).
+      clearing.to_clear.clear();
+      clearing.not_yet.clear();
+      clearing.just_cleared = true;
       Divergence d;
-      d.step = k;
-      d.expected_not_observed = unmet;
-      d.reason = "effect " + to_string(unmet.front()) + " does not hold after the micro plan";
-      if (!options_.monitor) {
-        result.reason = d.reason;
-        return end_failed_step();
+      d.step = work.k;
+      d.reason = "moved out of the way: " + atoms_text(clearing.moved, 12);
+      work.divergence = d;
+      return AttemptOutcome::Diverged;
+    }
+    return check_step_effects(work);
+  }
+
+  /// The micro repairs are used up (or none are allowed): the run ends with the last divergence.
+  void end_repairs_exhausted(StepWork& work, std::size_t attempt) {
+    const Divergence& divergence = *work.divergence;
+    result_.reason = divergence.reason.empty() ? divergence.text() : divergence.reason;
+    if (options_.max_micro_repairs > 0) {
+      result_.reason += " (after " + std::to_string(attempt - 1) + " micro repairs)";
+      result_.status = HierarchicalStatus::RepairsExhausted;
+    } else {
+      result_.status = divergence.skill_failure != SkillFailure::None ? HierarchicalStatus::SkillFailed
+                                                                      : HierarchicalStatus::Diverged;
+    }
+    end_failed_step(work);
+  }
+
+  /// The micro problem has no plan: why, naming which of the step's own
+  /// preconditions perception contradicted when the step began, or
+  /// contradicts now without the step consuming them itself (its delete
+  /// effects). A macro repair may follow.
+  void note_no_micro_plan(StepWork& work, const PlanResult& micro_plan, const PredicateSet& perceived) {
+    result_.reason = "no micro plan: " + std::string(to_string(micro_plan.status)) + " " + micro_plan.message;
+    result_.status = planner_failed(micro_plan.status) ? HierarchicalStatus::PlannerError
+                                                       : HierarchicalStatus::MicroUnsolvable;
+    const MicroWorld& world = builder_.instances().world();
+    const PredicateSet at_start = world.completed(work.layout);
+    const PredicateSet now = world.completed(perceived);
+    std::set<pddl::Atom> consumed;
+    for (const pddl::Atom& atom : macro_action(work).del) {
+      try {
+        for (const pddl::Atom& g : builder_.ground(atom)) consumed.insert(g);
+      } catch (const InputError&) {
       }
-      divergence = d;
     }
-    if (step_done) {
-      result.steps.push_back(record);
-      observer.on_step_end(k, perceiver.perceive(), true);
-      continue;
+    std::vector<pddl::Atom> contradicted;
+    for (const pddl::Atom& atom : builder_.grounded_preconditions(macro_action(work)))
+      if (!at_start.count(atom) || (!now.count(atom) && !consumed.count(atom))) contradicted.push_back(atom);
+    if (!contradicted.empty()) {
+      work.macro_detail = "no longer holds: " + atoms_text(contradicted, 12);
+      result_.reason += " (" + work.macro_detail + ")";
     }
-    // Macro repair: plan again from the current symbolic state.
-    end_failed_step();
-    if (!replan_macro || macro_replans >= options_.max_macro_replans) return result;
-    ++macro_replans;
-    const std::vector<pddl::PlanStep> done(result.macro_plan.begin(), result.macro_plan.begin() + k);
-    std::vector<pddl::Atom> state = progressed_state(macro.domain, macro.problem, done);
-    // Drop what perception contradicts: the step's precondition atoms whose grounding fails.
-    const PredicateSet now = world.completed(perceiver.perceive());
+    work.replan_macro = options_.max_macro_replans > 0;
+  }
+
+  /// Executes the micro plan, monitoring after each action (options.monitor).
+  /// Stops at the first divergence (work.divergence). False: the run ends
+  /// (a skill failed without monitoring).
+  bool execute_micro_plan(StepWork& work, const pddl::Problem& problem, const std::vector<pddl::PlanStep>& plan) {
+    const pddl::PlanValidator expected_model(builder_.domain(), problem);
+    for (std::size_t m = 0; m < plan.size() && !work.divergence; ++m) {
+      const pddl::PlanStep& micro_step = plan[m];
+      SkillContext context;
+      context.previous = previous_micro_;
+      if (m + 1 < plan.size()) context.next = plan[m + 1];
+      observer_.on_micro_action(work.k, micro_step);
+      const SkillResult done = executor_.execute_in_context(micro_step, context);
+      observer_.on_micro_action_done(work.k, micro_step, done);
+      previous_micro_ = micro_step;
+      work.record.actions.push_back({micro_step, done});
+      if (done.success) work.record.executed.push_back(micro_step);
+      if (!done.success && !options_.monitor) {
+        result_.failed_micro_action = micro_step;
+        result_.skill_failure = done.failure;
+        result_.reason = done.reason;
+        result_.status = HierarchicalStatus::SkillFailed;
+        end_failed_step(work);
+        return false;
+      }
+      if (options_.monitor) monitor_after(work, expected_model, plan, m, done);
+    }
+    return true;
+  }
+
+  /// Monitoring after micro action m: what the plan expected against what is
+  /// perceived; sets work.divergence when the action failed or the rest of
+  /// the plan no longer applies or no longer reaches the step's goal.
+  void monitor_after(StepWork& work, const pddl::PlanValidator& expected_model,
+                     const std::vector<pddl::PlanStep>& plan, std::size_t m, const SkillResult& done) {
+    const pddl::PlanStep& micro_step = plan[m];
+    const PredicateSet observed_raw = perceiver_.perceive();
+    const pddl::Problem now = micro_problem(work, observed_raw);
+    const std::vector<pddl::PlanStep> prefix(plan.begin(), plan.begin() + m + 1);
+    const ClearingState& clearing = work.clearing;
+    if (!done.success && options_.max_micro_repairs > 0 && !done.blocked_by.empty() && !done.clear_to.empty() &&
+        builder_.instances().world().find_item(done.blocked_by) && !clearing.cleared.count(done.blocked_by))
+      start_clearing(work, expected_model, plan, m, observed_raw, done);
+    const std::vector<pddl::PlanStep> rest(plan.begin() + m + 1, plan.end());
+    const pddl::PlanValidation still = pddl::PlanValidator(builder_.domain(), now).validate(rest);
+    if (done.success && still.valid) return;
+    Divergence d;
+    d.step = work.k;
+    d.micro_action = micro_step;
+    const std::vector<pddl::Atom> expected_state = expected_model.validate(prefix).final_state;
+    const std::set<pddl::Atom> expected(expected_state.begin(), expected_state.end());
+    const std::set<pddl::Atom> observed(now.init.begin(), now.init.end());
+    for (const pddl::Atom& atom : expected)
+      if (!observed.count(atom)) d.expected_not_observed.push_back(atom);
+    for (const pddl::Atom& atom : observed)
+      if (!expected.count(atom)) d.observed_not_expected.push_back(atom);
+    d.reason = !done.success ? done.reason : "the rest of the plan fails: " + still.message;
+    if (!done.success) {
+      d.skill_failure = done.failure;
+      result_.failed_micro_action = micro_step;
+      result_.skill_failure = done.failure;
+    }
+    work.divergence = d;
+  }
+
+  /// Stage 3, clearing the way: micro action m failed with an object in its
+  /// way; the goal (on clear_to blocked_by) joins the step's micro problems.
+  void start_clearing(StepWork& work, const pddl::PlanValidator& expected_model,
+                      const std::vector<pddl::PlanStep>& plan, std::size_t m, const PredicateSet& observed_raw,
+                      const SkillResult& done) {
+    ClearingState& clearing = work.clearing;
+    const MicroWorld& world = builder_.instances().world();
+    clearing.cleared.insert(done.blocked_by);
+    clearing.moved.push_back({micro::kOn, {done.clear_to, done.blocked_by}});
+    clearing.to_clear.push_back(clearing.moved.back());
+    // The clearing plan must not do the blocked skill to free the hand:
+    // what it would add (apart from the hand's atoms) stays false.
+    const std::vector<pddl::PlanStep> before_it(plan.begin(), plan.begin() + m);
+    const std::vector<pddl::PlanStep> prefix(plan.begin(), plan.begin() + m + 1);
+    const std::vector<pddl::Atom> state_before = expected_model.validate(before_it).final_state;
+    const std::vector<pddl::Atom> state_after = expected_model.validate(prefix).final_state;
+    const std::set<pddl::Atom> had(state_before.begin(), state_before.end());
+    const auto names = [](const pddl::Atom& atom, const char* word) {
+      return std::find(atom.args.begin(), atom.args.end(), word) != atom.args.end();
+    };
+    for (const pddl::Atom& atom : state_after)
+      if (!had.count(atom) && !observed_raw.count(atom) && !names(atom, micro::kHand) && !names(atom, micro::kAir))
+        clearing.not_yet.push_back(atom);
+    // What the hand holds is set down on the table first (not put into
+    // some container to free the hand).
+    for (const pddl::Atom& atom : observed_raw)
+      if (atom.predicate == micro::kIn && atom.args.size() == 2 && atom.args[0] == micro::kHand &&
+          atom.args[1] != micro::kAir && world.find_item(atom.args[1]))
+        clearing.to_clear.push_back({micro::kOnTable, {atom.args[1]}});
+    clearing.detail = "moving " + done.blocked_by + " out of the way to " + done.clear_to;
+  }
+
+  /// The micro plan ran: do the step's effects hold by perception?
+  AttemptOutcome check_step_effects(StepWork& work) {
+    const PredicateSet after = builder_.instances().world().completed(perceiver_.perceive());
+    std::vector<pddl::Atom> unmet;
+    for (const pddl::Atom& atom : work.record.micro_goal)
+      if (!after.count(atom)) unmet.push_back(atom);
+    if (unmet.empty()) return AttemptOutcome::StepDone;
+    Divergence d;
+    d.step = work.k;
+    d.expected_not_observed = unmet;
+    d.reason = "effect " + to_string(unmet.front()) + " does not hold after the micro plan";
+    if (!options_.monitor) {
+      result_.reason = d.reason;
+      result_.status = HierarchicalStatus::Diverged;
+      end_failed_step(work);
+      return AttemptOutcome::RunEnds;
+    }
+    work.divergence = d;
+    return AttemptOutcome::Diverged;
+  }
+
+  /// Stage 4, macro repair: plan again from the current symbolic state (the
+  /// macro init progressed by the steps done, minus what perception
+  /// contradicts; minus the failing operator when nothing is contradicted).
+  /// True: the plan from position k on is replaced.
+  bool repair_macro(StepWork& work) {
+    const std::size_t k = work.k;
+    ++macro_replans_;
+    const std::vector<pddl::PlanStep> done(result_.macro_plan.begin(), result_.macro_plan.begin() + k);
+    std::vector<pddl::Atom> state = progressed_state(macro_.domain, macro_.problem, done);
+    const bool contradicted = drop_contradicted(state);
+    RepairRecord repair;
+    repair.level = RepairRecord::Level::Macro;
+    repair.step = k;
+    repair.cause.step = k;
+    repair.cause.reason = result_.reason;
+    repair.detail = work.macro_detail;
+    if (!contradicted) {
+      // Everything the step needs holds, yet its micro problem has no plan: choose another unit.
+      macro_domain_.actions.erase(macro_domain_.actions.begin() + static_cast<std::ptrdiff_t>(work.action));
+      repair.detail +=
+          (repair.detail.empty() ? "" : "; ") + std::string("operator ") + work.macro_step.action + " left out";
+    }
+    pddl::Problem replanned = macro_.problem;
+    replanned.init = state;
+    const PlanResult again = macro_planner_.solve(macro_domain_, replanned);
+    result_.macro_planning_s += again.wall_time_s;
+    repair.replanned = again.solved();
+    result_.repairs.push_back(repair);
+    observer_.on_repair(repair);
+    if (!again.solved()) {
+      result_.reason += "; macro re-plan from the current state: " + std::string(to_string(again.status)) +
+                        (again.message.empty() ? "" : " " + again.message);
+      result_.status =
+          planner_failed(again.status) ? HierarchicalStatus::PlannerError : HierarchicalStatus::MacroUnsolvable;
+      return false;
+    }
+    result_.macro_plan.resize(k);
+    result_.macro_plan.insert(result_.macro_plan.end(), again.steps.begin(), again.steps.end());
+    result_.steps.pop_back();  // the step is attempted again under the new plan
+    observer_.on_macro_plan(again.steps, again.wall_time_s, k);
+    return true;
+  }
+
+  /// Drops from the macro `state` the atoms whose grounding perception
+  /// contradicts; true when there was one.
+  bool drop_contradicted(std::vector<pddl::Atom>& state) const {
+    const PredicateSet now = builder_.instances().world().completed(perceiver_.perceive());
     bool contradicted = false;
     state.erase(std::remove_if(state.begin(), state.end(),
                                [&](const pddl::Atom& atom) {
@@ -420,41 +625,31 @@ HierarchicalResult HierarchicalPlanner::run(const MacroTranslation& macro, Perce
                                  return false;
                                }),
                 state.end());
-    RepairRecord repair;
-    repair.level = RepairRecord::Level::Macro;
-    repair.step = k;
-    repair.cause.step = k;
-    repair.cause.reason = result.reason;
-    repair.detail = macro_detail;
-    if (!contradicted) {
-      // Everything the step needs holds, yet its micro problem has no plan: choose another unit.
-      macro_domain.actions.erase(action);
-      repair.detail += (repair.detail.empty() ? "" : "; ") + std::string("operator ") + macro_step.action + " left out";
-    }
-    pddl::Problem replanned = macro.problem;
-    replanned.init = state;
-    const PlanResult again = macro_planner_.solve(macro_domain, replanned);
-    result.macro_planning_s += again.wall_time_s;
-    repair.replanned = again.solved();
-    result.repairs.push_back(repair);
-    observer.on_repair(repair);
-    if (!again.solved()) {
-      result.reason += "; macro re-plan from the current state: " + std::string(to_string(again.status)) +
-                       (again.message.empty() ? "" : " " + again.message);
-      return result;
-    }
-    result.macro_plan.resize(k);
-    result.macro_plan.insert(result.macro_plan.end(), again.steps.begin(), again.steps.end());
-    result.steps.pop_back();  // the step is attempted again under the new plan
-    observer.on_macro_plan(again.steps, again.wall_time_s, k);
-    --k;  // the loop's ++k brings it back to position k
+    return contradicted;
   }
-  result.failed_step.reset();
-  result.failed_macro_action.clear();
-  result.failed_micro_action.reset();
-  result.reason.clear();
-  result.success = true;
-  return result;
+
+  Planner& macro_planner_;
+  Planner& micro_planner_;
+  const MicroProblemBuilder& builder_;
+  const HierarchicalPlannerOptions& options_;
+  const MacroTranslation& macro_;
+  Perceiver& perceiver_;
+  SkillExecutor& executor_;
+  HierarchicalObserver no_observer_;
+  HierarchicalObserver& observer_;
+  /// The macro domain in force: a macro repair may forbid an operator whose
+  /// micro problem has no plan although its preconditions hold.
+  pddl::Domain macro_domain_;
+  std::size_t macro_replans_ = 0;
+  std::optional<pddl::PlanStep> previous_micro_;  ///< the last micro action executed
+  HierarchicalResult result_;
+};
+
+}  // namespace
+
+HierarchicalResult HierarchicalPlanner::run(const MacroTranslation& macro, Perceiver& perceiver,
+                                            SkillExecutor& executor) const {
+  return HierarchicalRun(macro_planner_, micro_planner_, builder_, options_, macro, perceiver, executor).run();
 }
 
 }  // namespace foon

@@ -8,6 +8,7 @@
 
 #include "foon/error.hpp"
 #include "foon/pddl/grounder.hpp"
+#include "foon/planning/micro_vocabulary.hpp"
 
 namespace foon {
 
@@ -19,19 +20,19 @@ std::vector<pddl::Atom> MicroProblemBuilder::ground(const pddl::Atom& atom) cons
   if (atom.predicate == "under" || a.empty()) return {};
   if (a.size() == 2 && (a[0] == "air" || a[1] == "air")) return {};
   if (atom.predicate == "on" && a.size() == 2) {
-    if (a[0] == "table") return {{"on-table", {instances_.resolve(a[1])}}};
-    return {{"on", {instances_.resolve(a[0]), instances_.resolve(a[1])}}};
+    if (a[0] == "table") return {{micro::kOnTable, {instances_.resolve(a[1])}}};
+    return {{micro::kOn, {instances_.resolve(a[0]), instances_.resolve(a[1])}}};
   }
   if (atom.predicate == "in" && a.size() == 2) {
     if (instances_.is_ingredient(a[1]) && instances_.candidates(a[1]).empty())
-      return {{"in", {instances_.resolve(a[0], a[1]), a[1]}}};
+      return {{micro::kIn, {instances_.resolve(a[0], a[1]), a[1]}}};
     if (!instances_.candidates(a[1]).empty()) {
       const std::string container = instances_.resolve(a[0]);
       const std::string thing = instances_.resolve(a[1]);
       const MicroItem* item = instances_.world().find_item(container);
-      return {{item && item->board ? "on" : "in", {container, thing}}};
+      return {{item && item->board ? micro::kOn : micro::kIn, {container, thing}}};
     }
-    return {{"is-mixed", {instances_.resolve(a[0])}}};
+    return {{micro::kIsMixed, {instances_.resolve(a[0])}}};
   }
   if (a.size() == 1) {
     for (const pddl::PredicateSchema& p : domain_.predicates)
@@ -97,12 +98,12 @@ pddl::Problem MicroProblemBuilder::build(const pddl::Action& macro_step,
   }
   std::set<std::string> moved_to;  // the cells the extra goals put something on
   for (const pddl::Atom& atom : extra_goals) {
-    if (atom.predicate == "on" && atom.args.size() == 2) moved_to.insert(atom.args[0]);
+    if (atom.predicate == micro::kOn && atom.args.size() == 2) moved_to.insert(atom.args[0]);
     if (std::find(goal.begin(), goal.end(), pddl::Condition::make_atom(atom)) == goal.end())
       goal.push_back(pddl::Condition::make_atom(atom));
     named.insert(atom.args.begin(), atom.args.end());
   }
-  goal.push_back(pddl::Condition::make_atom({"in", {"hand", "air"}}));
+  goal.push_back(pddl::Condition::make_atom({micro::kIn, {micro::kHand, micro::kAir}}));
   // Put back what the step only uses (when it is alone on its cell: an object
   // knocked onto an occupied cell leaves no free cell to put back into).
   std::set<std::string> cells;
@@ -110,7 +111,7 @@ pddl::Problem MicroProblemBuilder::build(const pddl::Action& macro_step,
   const auto items_per_cell = [&](const auto& atoms) {
     std::map<std::string, int> count;
     for (const pddl::Atom& atom : atoms)
-      if (atom.predicate == "on" && atom.args.size() == 2 && cells.count(atom.args[0]) &&
+      if (atom.predicate == micro::kOn && atom.args.size() == 2 && cells.count(atom.args[0]) &&
           instances_.world().find_item(atom.args[1]))
         ++count[atom.args[0]];
     return count;
@@ -118,12 +119,12 @@ pddl::Problem MicroProblemBuilder::build(const pddl::Action& macro_step,
   std::map<std::string, int> items_on_now = items_per_cell(init);
   std::set<std::string> on_a_cell_now;
   for (const pddl::Atom& atom : init)
-    if (atom.predicate == "on" && atom.args.size() == 2 && cells.count(atom.args[0])) on_a_cell_now.insert(atom.args[1]);
+    if (atom.predicate == micro::kOn && atom.args.size() == 2 && cells.count(atom.args[0])) on_a_cell_now.insert(atom.args[1]);
   const PredicateSet& before = layout ? *layout : perceived;
   std::vector<pddl::Atom> put_back;
   std::map<std::string, int> items_on_before = items_per_cell(before);
   for (const pddl::Atom& atom : before) {
-    if (atom.predicate != "on" || atom.args.size() != 2 || !cells.count(atom.args[0]) ||
+    if (atom.predicate != micro::kOn || atom.args.size() != 2 || !cells.count(atom.args[0]) ||
         !instances_.world().find_item(atom.args[1]) || named.count(atom.args[1]) || moved_to.count(atom.args[0]) ||
         items_on_before[atom.args[0]] != 1)
       continue;

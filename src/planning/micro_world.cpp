@@ -5,20 +5,9 @@
 #include <set>
 
 #include "foon/planning/macro_translator.hpp"
+#include "foon/planning/micro_vocabulary.hpp"
 
 namespace foon {
-
-const char* to_string(SizeClass size) {
-  switch (size) {
-    case SizeClass::Small:
-      return "small";
-    case SizeClass::Long:
-      return "long";
-    case SizeClass::Wide:
-      return "wide";
-  }
-  return "small";
-}
 
 const MicroItem* MicroWorld::find_item(const std::string& name) const {
   for (const MicroItem& item : items)
@@ -37,22 +26,22 @@ std::vector<std::string> MicroWorld::ingredients() const {
 std::vector<pddl::TypedName> MicroWorld::pddl_objects() const {
   std::vector<pddl::TypedName> out;
   for (const MicroCell& cell : cells)
-    out.push_back({cell.name, std::string(to_string(cell.size)) + "-cell"});
+    out.push_back({cell.name, std::string(to_string(cell.size)) + micro::kCellTypeSuffix});
   for (const MicroItem& item : items)
-    out.push_back({item.name, std::string(to_string(item.size)) + "-item"});
-  for (const std::string& ingredient : ingredients()) out.push_back({ingredient, "ingredient"});
+    out.push_back({item.name, std::string(to_string(item.size)) + micro::kItemTypeSuffix});
+  for (const std::string& ingredient : ingredients()) out.push_back({ingredient, micro::kIngredientType});
   return out;
 }
 
 PredicateSet MicroWorld::static_facts() const {
   PredicateSet out;
   for (const MicroItem& item : items) {
-    if (item.container) out.insert({"container", {item.name}});
-    if (item.shaker) out.insert({"shaker", {item.name}});
-    if (item.board) out.insert({"board", {item.name}});
-    if (item.cutter) out.insert({"cutter", {item.name}});
-    if (item.stirrer) out.insert({"stirrer", {item.name}});
-    if (item.food) out.insert({"food", {item.name}});
+    if (item.container) out.insert({micro::kContainer, {item.name}});
+    if (item.shaker) out.insert({micro::kShaker, {item.name}});
+    if (item.board) out.insert({micro::kBoard, {item.name}});
+    if (item.cutter) out.insert({micro::kCutter, {item.name}});
+    if (item.stirrer) out.insert({micro::kStirrer, {item.name}});
+    if (item.food) out.insert({micro::kFood, {item.name}});
   }
   return out;
 }
@@ -69,18 +58,18 @@ PredicateSet MicroWorld::helper_facts(const PredicateSet& perceived) const {
   for (const MicroCell& cell : cells) cell_names.insert(cell.name);
   PredicateSet out;
   for (const pddl::Atom& atom : perceived) {
-    if (atom.predicate == "on" && atom.args.size() == 2 && cell_names.count(atom.args[0]) &&
+    if (atom.predicate == micro::kOn && atom.args.size() == 2 && cell_names.count(atom.args[0]) &&
         find_item(atom.args[1]))
-      out.insert({"on-table", {atom.args[1]}});
+      out.insert({micro::kOnTable, {atom.args[1]}});
   }
   for (const MicroItem& item : items) {
     bool clutter_free = true;
     for (const pddl::Atom& atom : perceived) {
-      if (atom.predicate != "on" || atom.args.size() != 2 || atom.args[0] != item.name) continue;
+      if (atom.predicate != micro::kOn || atom.args.size() != 2 || atom.args[0] != item.name) continue;
       const MicroItem* on_top = find_item(atom.args[1]);
       if (on_top && !on_top->food) clutter_free = false;
     }
-    if (clutter_free) out.insert({"clutter-free", {item.name}});
+    if (clutter_free) out.insert({micro::kClutterFree, {item.name}});
   }
   return out;
 }

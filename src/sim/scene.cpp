@@ -444,25 +444,6 @@ bool place_between(Scene& s, SceneObject& obstacle, const SceneObject& target) {
 
 // ---- small helpers -------------------------------------------------------------
 
-const char* to_string(SizeCategory category) {
-  switch (category) {
-    case SizeCategory::Small:
-      return "small";
-    case SizeCategory::Long:
-      return "long";
-    case SizeCategory::Wide:
-      return "wide";
-  }
-  return "?";
-}
-
-std::optional<SizeCategory> size_category_from_string(const std::string& text) {
-  if (text == "small") return SizeCategory::Small;
-  if (text == "long") return SizeCategory::Long;
-  if (text == "wide") return SizeCategory::Wide;
-  return std::nullopt;
-}
-
 Eigen::Vector3d Shape::extents_m() const {
   if (kind == Kind::Box) return box_size_m;
   if (axis == Axis::Z) return Eigen::Vector3d(2 * radius_m, 2 * radius_m, length_m);

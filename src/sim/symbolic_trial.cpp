@@ -73,7 +73,13 @@ void record_result(const HierarchicalResult& result, const FaultInjectingExecuto
   trial.macro_length = result.macro_plan.size();
   trial.micro_length = result.micro_length();
   trial.planning_s = result.macro_planning_s + result.micro_planning_s();
-  if (!result.success) trial.failure = result.failure_text();
+  if (!result.success) {
+    trial.failure = result.failure_text();
+    trial.failure_reason = result.failure_reason();
+    trial.failure_kind = result.failure_kind();
+    trial.failed_step = result.failed_step;
+    trial.failed_macro_action = result.failed_macro_action;
+  }
   trial.steps = result.steps;
   trial.macro_plan = result.macro_plan;
   trial.macro_planning_s = result.macro_planning_s;

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <functional>
 
+#include "foon/error.hpp"
 #include "foon/exec/symbolic_world.hpp"
 #include "foon/graph/foon_reader.hpp"
 #include "drinks_world.hpp"
@@ -29,7 +30,12 @@ class RefusingExecutor : public SkillExecutor {
   RefusingExecutor(SkillExecutor& inner, std::string refused)
       : inner_(inner), refused_(std::move(refused)) {}
   SkillResult execute(const pddl::PlanStep& action) override {
-    if (action.action == refused_) return {false, "gripper slipped"};
+    if (action.action == refused_) {
+      SkillResult slipped(SkillFailure::GraspMissed, "gripper slipped");
+      slipped.strategy = "more-clearance";
+      slipped.rejected = {{"checked", "top grasp", "link_5 touches 'box'", "box"}};
+      return slipped;
+    }
     return inner_.execute(action);
   }
 
@@ -110,6 +116,27 @@ TEST(HierarchicalPlanner, ReportsFailingMacroStepMicroActionAndReason) {
   }
   EXPECT_NE(result.failure_text().find("macro step 1 (" + result.macro_plan[0].action + ")"),
             std::string::npos);
+  // The same as fields: the status, the skill's failure kind, the reason without the step.
+  EXPECT_EQ(result.status, HierarchicalStatus::RepairsExhausted);
+  EXPECT_EQ(result.skill_failure, SkillFailure::GraspMissed);
+  EXPECT_EQ(result.failure_kind(), "grasp-missed");
+  EXPECT_EQ(result.failed_macro_action, result.macro_plan[0].action);
+  EXPECT_EQ(result.failure_reason(), "micro action (pour jug_water glass water): gripper slipped (after 3 micro repairs)");
+  EXPECT_EQ(result.failure_text(), "macro step 1 (" + result.macro_plan[0].action + "), " + result.failure_reason());
+  for (const RepairRecord& repair : result.repairs) EXPECT_EQ(repair.cause.skill_failure, SkillFailure::GraspMissed);
+  // Every micro action tried is kept with its result: four refused pours, each
+  // with the strategy and the candidates its search rejected.
+  ASSERT_FALSE(result.steps.empty());
+  std::size_t refused = 0;
+  for (const MicroActionRecord& tried : result.steps.back().actions) {
+    if (tried.result.success) continue;
+    ++refused;
+    EXPECT_EQ(tried.action.text(), "(pour jug_water glass water)");
+    EXPECT_EQ(tried.result.strategy, "more-clearance");
+    ASSERT_EQ(tried.result.rejected.size(), 1u);
+    EXPECT_EQ(tried.result.rejected[0].blocking_object, "box");
+  }
+  EXPECT_EQ(refused, 4u);
 
   // Without repairs the first refusal ends the run.
   HierarchicalPlannerOptions open_loop;
@@ -121,6 +148,68 @@ TEST(HierarchicalPlanner, ReportsFailingMacroStepMicroActionAndReason) {
   const HierarchicalResult once = no_repair.run(macro, fresh, refusing_fresh);
   EXPECT_EQ(once.reason, "gripper slipped");
   EXPECT_TRUE(once.repairs.empty());
+  EXPECT_EQ(once.status, HierarchicalStatus::SkillFailed);
+  EXPECT_EQ(once.failure_kind(), "grasp-missed");
+
+  // Without monitoring too.
+  HierarchicalPlannerOptions unmonitored;
+  unmonitored.monitor = false;
+  const HierarchicalPlanner blind(planner, planner, MicroProblemBuilder(test::micro_domain(), map), unmonitored);
+  SymbolicWorld third(test::micro_domain(), d.world, d.state);
+  RefusingExecutor refusing_third(third, "pour");
+  const HierarchicalResult blind_result = blind.run(macro, third, refusing_third);
+  EXPECT_EQ(blind_result.status, HierarchicalStatus::SkillFailed);
+  EXPECT_EQ(blind_result.skill_failure, SkillFailure::GraspMissed);
+  ASSERT_TRUE(blind_result.failed_step.has_value());
+  EXPECT_EQ(*blind_result.failed_step, 0u);
+}
+
+TEST(HierarchicalPlanner, ASuccessfulRunHasStatusSuccessAndNoFailureFields) {
+  const Drinks d = drinks();
+  const InstanceMap map(d.world);
+  const FoonGraph water = read_foon_file(kData + "water_glass.txt");
+  const FoonGraph syrup = read_foon_file(kData + "syrup_glass.txt");
+  const MacroTranslation macro = scene_macro_problem({water, syrup}, syrup, map);
+  FastDownwardPlanner planner(test::validating_options());
+  HierarchicalPlanner hierarchical(planner, planner, MicroProblemBuilder(test::micro_domain(), map));
+  SymbolicWorld world(test::micro_domain(), d.world, d.state);
+  const HierarchicalResult result = hierarchical.run(macro, world, world);
+  ASSERT_TRUE(result.success) << result.failure_text();
+  EXPECT_EQ(result.status, HierarchicalStatus::Success);
+  EXPECT_EQ(result.failure_kind(), "success");
+  EXPECT_EQ(result.failure_reason(), "");
+  EXPECT_FALSE(result.failed_step.has_value());
+  EXPECT_EQ(result.skill_failure, SkillFailure::None);
+  // Each step keeps its micro actions with their results, in order.
+  for (const MacroStepRecord& step : result.steps) {
+    ASSERT_EQ(step.actions.size(), step.executed.size());
+    for (std::size_t i = 0; i < step.actions.size(); ++i) {
+      EXPECT_EQ(step.actions[i].action, step.executed[i]);
+      EXPECT_TRUE(step.actions[i].result.success);
+      EXPECT_EQ(step.actions[i].result.failure, SkillFailure::None);
+    }
+  }
+}
+
+TEST(HierarchicalPlanner, AMicroDomainWithoutAWordTheCodeUsesIsRefusedNamingIt) {
+  const Drinks d = drinks();
+  const InstanceMap map(d.world);
+  FastDownwardPlanner planner(test::validating_options());
+  pddl::Domain domain = test::micro_domain();
+  domain.predicates.erase(std::remove_if(domain.predicates.begin(), domain.predicates.end(),
+                                         [](const pddl::PredicateSchema& p) { return p.name == "on-table"; }),
+                          domain.predicates.end());
+  try {
+    HierarchicalPlanner hierarchical(planner, planner, MicroProblemBuilder(domain, map));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("lacks the predicate (on-table ?a)"), std::string::npos) << e.what();
+  }
+  pddl::Domain no_hand = test::micro_domain();
+  no_hand.constants.erase(std::remove_if(no_hand.constants.begin(), no_hand.constants.end(),
+                                         [](const pddl::TypedName& c) { return c.name == "hand"; }),
+                          no_hand.constants.end());
+  EXPECT_THROW(HierarchicalPlanner(planner, planner, MicroProblemBuilder(no_hand, map)), InputError);
 }
 
 /// Before the n-th action (1-based) it executes, changes the world by `disturb`.
@@ -199,6 +288,8 @@ TEST(HierarchicalPlanner, ASpilledIngredientEndsTheRunWithAReportNamingIt) {
   EXPECT_NE(result.reason.find("no longer holds: (in cup_syrup syrup)"), std::string::npos) << result.reason;
   EXPECT_NE(result.reason.find("macro re-plan from the current state: unsolvable"), std::string::npos)
       << result.reason;
+  EXPECT_EQ(result.status, HierarchicalStatus::MacroUnsolvable);
+  EXPECT_EQ(result.failure_kind(), "macro-unsolvable");
   ASSERT_FALSE(result.repairs.empty());
   EXPECT_EQ(result.repairs.back().level, RepairRecord::Level::Macro);
   EXPECT_FALSE(result.repairs.back().replanned);
@@ -300,6 +391,9 @@ TEST(HierarchicalPlanner, MissingIngredientMakesGoalUnreachable) {
   EXPECT_FALSE(result.failed_step.has_value());
   EXPECT_NE(result.failure_text().find("no macro plan: unsolvable"), std::string::npos)
       << result.failure_text();
+  EXPECT_EQ(result.status, HierarchicalStatus::MacroUnsolvable);
+  EXPECT_EQ(result.failure_reason(), result.reason);
+  EXPECT_EQ(result.failure_text(), "macro planning: " + result.reason);
   // Partial recipe: leaving syrup out, the water alone is planned.
   const MacroTranslation partial = scene_macro_problem({water, syrup}, syrup, map, {"syrup"});
   const HierarchicalResult partial_result = hierarchical.run(partial, world, world);

@@ -40,6 +40,8 @@ TEST(SymbolicWorld, RefusesActionWithFailingPreconditionAndKeepsState) {
   const SkillResult result = world.execute({"pick-from-cell", {"cup_ice", "cell_0_0"}});
   EXPECT_FALSE(result.success);
   EXPECT_NE(result.reason.find("(on cup_ice air)"), std::string::npos) << result.reason;
+  EXPECT_EQ(result.failure, SkillFailure::PreconditionFalse);
+  EXPECT_EQ(result.missing_atom, "(on cup_ice air)");
   EXPECT_EQ(world.state(), before);
   EXPECT_TRUE(world.history().empty());
 }
@@ -63,6 +65,8 @@ TEST(SymbolicWorld, UnknownActionIsRefused) {
   const SkillResult result = world.execute({"teleport", {"cup_ice"}});
   EXPECT_FALSE(result.success);
   EXPECT_NE(result.reason.find("teleport"), std::string::npos) << result.reason;
+  EXPECT_EQ(result.failure, SkillFailure::UnknownAction);
+  EXPECT_TRUE(result.missing_atom.empty());
 }
 
 }  // namespace

@@ -49,6 +49,10 @@ TEST_F(TrialRecorderTest, AFailedStepAfterAMacroRepair) {
   foon::sim::SymbolicTrial trial;
   trial.seed = 4;
   trial.failure = "macro step 2 (pour_c), micro action (pick-from-cell cup cell_0_1): IK unreachable";
+  trial.failure_reason = "micro action (pick-from-cell cup cell_0_1): IK unreachable";
+  trial.failure_kind = "ik-unreachable";
+  trial.failed_step = 1;
+  trial.failed_macro_action = "pour_c";
   trial.macro_plan = {step("pour_a"), step("pour_c")};
   trial.macro_planning_s = 0.2;
   foon::MacroStepRecord first;
@@ -59,6 +63,16 @@ TEST_F(TrialRecorderTest, AFailedStepAfterAMacroRepair) {
   foon::MacroStepRecord second = first;
   second.index = 1;
   second.macro_action = "pour_c";
+  // The pick found no motion: its search's rejected candidates are kept.
+  foon::SkillResult unreachable(foon::SkillFailure::IkUnreachable, "IK unreachable");
+  unreachable.rejected = {{"checked", "top grasp, yaw 0 deg", "no IK solution for the approach", ""},
+                          {"more-clearance", "top grasp, yaw 90 deg", "link_5 touches bottle", "bottle"}};
+  foon::SkillResult played_later;
+  played_later.success = true;
+  played_later.strategy = "turn-about-base";
+  played_later.rejected = {{"checked", "side grasp", "link_4 touches bowl", "bowl"}};
+  second.actions = {{step("pick-from-cell", {"cup", "cell_0_1"}), played_later},
+                    {step("pick-from-cell", {"cup", "cell_0_1"}), unreachable}};
   trial.steps = {first, second};
   foon::RepairRecord repair;
   repair.level = foon::RepairRecord::Level::Macro;
@@ -84,6 +98,22 @@ TEST_F(TrialRecorderTest, AFailedStepAfterAMacroRepair) {
   EXPECT_EQ(doc["steps"][1]["macro_action"], "pour_c");
   EXPECT_EQ(doc["steps"][1]["success"], false);
   EXPECT_EQ(doc["steps"][1]["reason"], "micro action (pick-from-cell cup cell_0_1): IK unreachable");
+  EXPECT_EQ(doc["steps"][0]["micro_actions"], nlohmann::json::array());
+  const nlohmann::json& tried = doc["steps"][1]["micro_actions"];
+  ASSERT_EQ(tried.size(), 2u);
+  EXPECT_EQ(tried[0]["success"], true);
+  EXPECT_EQ(tried[0]["strategy"], "turn-about-base");  // not the first strategy tried: shown
+  EXPECT_EQ(tried[0]["rejected"].size(), 1u);
+  EXPECT_EQ(tried[1]["action"], "(pick-from-cell cup cell_0_1)");
+  EXPECT_EQ(tried[1]["success"], false);
+  EXPECT_EQ(tried[1]["failure_kind"], "ik-unreachable");
+  EXPECT_EQ(tried[1]["reason"], "IK unreachable");
+  EXPECT_TRUE(tried[1]["strategy"].is_null());
+  ASSERT_EQ(tried[1]["rejected"].size(), 2u);
+  EXPECT_EQ(tried[1]["rejected"][1]["strategy"], "more-clearance");
+  EXPECT_EQ(tried[1]["rejected"][1]["candidate"], "top grasp, yaw 90 deg");
+  EXPECT_EQ(tried[1]["rejected"][1]["reason"], "link_5 touches bottle");
+  EXPECT_EQ(tried[1]["rejected"][1]["blocking_object"], "bottle");
   EXPECT_TRUE(doc["steps"][1]["sim_s_start"].is_null());
   ASSERT_EQ(doc["repairs"].size(), 1u);
   EXPECT_EQ(doc["repairs"][0]["level"], "macro");

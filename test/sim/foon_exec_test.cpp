@@ -134,6 +134,9 @@ TEST_F(FoonExecTest, SymbolicModeRunsBothRecipesAndWritesTheReport) {
       EXPECT_EQ(t["seed"], 5 + k);
       EXPECT_EQ(t["success"], true);
       EXPECT_TRUE(t["failure"].is_null());
+      ASSERT_TRUE(t.contains("failure_kind"));
+      EXPECT_TRUE(t["failure_kind"].is_null());
+      EXPECT_TRUE(t["failed_step"].is_null());
       EXPECT_GE(t["macro_length"].get<int>(), recipe == "greek_salad" ? 12 : 9);
       EXPECT_GT(t["micro_length"].get<int>(), t["macro_length"].get<int>());
       EXPECT_TRUE(t["planning_s"].is_number());
@@ -147,6 +150,57 @@ TEST_F(FoonExecTest, SymbolicModeUsageErrors) {
   EXPECT_EQ(run("--recipe greek_salad --symbolic --trials 0").exit_code, 2);
   EXPECT_EQ(run("--recipe no_such_recipe --symbolic").exit_code, 2);
   EXPECT_EQ(run("--recipe greek_salad --symbolic --perceive --scene " + scene("greek_salad")).exit_code, 2);
+}
+
+/// The parameter lines of --print-tuning ("name: value  # unit; default ...").
+std::vector<std::string> tuning_lines(const std::string& printed) {
+  std::vector<std::string> out;
+  for (const std::string& line : lines(printed))
+    if (!line.empty() && line[0] != '#') out.push_back(line);
+  return out;
+}
+
+TEST_F(FoonExecTest, PrintTuningListsEveryParameterAsATuningFile) {
+  const RunResult r = run("--print-tuning");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<std::string> parameters = tuning_lines(r.out);
+  ASSERT_FALSE(parameters.empty()) << r.out;
+  for (const std::string& line : parameters) {
+    EXPECT_NE(line.find(": "), std::string::npos) << line;
+    EXPECT_NE(line.find("; default "), std::string::npos) << line;
+    EXPECT_NE(line.find("; bounds ["), std::string::npos) << line;
+  }
+  // Its output is a valid tuning file, printed back the same.
+  const fs::path printed = dir_ / "printed.yaml";
+  std::ofstream(printed) << r.out;
+  const RunResult again = run("--print-tuning --tuning '" + printed.string() + "'");
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(again.out, r.out);
+}
+
+TEST_F(FoonExecTest, ABadTuningFileIsExit2WithFileAndLineBeforeAnyTrial) {
+  const std::vector<std::string> parameters = tuning_lines(run("--print-tuning").out);
+  ASSERT_FALSE(parameters.empty());
+  const std::string name = parameters.front().substr(0, parameters.front().find(':'));
+  const fs::path unknown = dir_ / "unknown.yaml";
+  std::ofstream(unknown) << "# overrides\n" << parameters.front() << "\nno_such_knob_m: 1\n";
+  const fs::path json = dir_ / "report.json";
+  const RunResult r =
+      run("--recipe greek_salad --symbolic --tuning '" + unknown.string() + "' --json '" + json.string() + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(unknown.string() + ":3: unknown tuning parameter 'no_such_knob_m'"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(json));  // nothing ran
+  const fs::path out_of_bounds = dir_ / "bounds.yaml";
+  std::ofstream(out_of_bounds) << "\n" << name << ": 1e300\n";
+  const RunResult b = run("--print-tuning --tuning '" + out_of_bounds.string() + "'");
+  EXPECT_EQ(b.exit_code, 2);
+  EXPECT_NE(b.err.find(out_of_bounds.string() + ":2: '" + name + "': 1e300"), std::string::npos) << b.err;
+  EXPECT_NE(b.err.find("is out of its bounds"), std::string::npos) << b.err;
+  const fs::path not_a_number = dir_ / "nan.yaml";
+  std::ofstream(not_a_number) << name << ": high\n";
+  EXPECT_EQ(run("--print-tuning --tuning '" + not_a_number.string() + "'").exit_code, 2);
+  EXPECT_EQ(run("--print-tuning --tuning '" + (dir_ / "missing.yaml").string() + "'").exit_code, 2);
 }
 
 // The trials of a report without the wall-clock fields (which differ from run to run).

@@ -2,10 +2,12 @@
 // in the micro domain's vocabulary (pddl/micro_domain.pddl); executing an
 // action applies the action's effects from the parsed domain (delete list,
 // then add list), after checking its precondition with
-// foon::pddl::PlanValidator. A step whose precondition does not hold (or that
-// names an unknown action or object) is refused: SkillResult{false, reason}
-// with the validator's message naming the failing atom, and the state is
-// unchanged.
+// foon::pddl::PlanValidator (foon::apply_ground_action). A step whose
+// precondition does not hold (or that names an unknown object) is refused
+// with SkillFailure::PreconditionFalse, missing_atom the condition that does
+// not hold (precondition only); one naming an action the domain lacks with
+// SkillFailure::UnknownAction. The reason is the validator's message naming
+// the failing atom, and the state is unchanged.
 //
 // perceive() returns the whole state: what a perception would see (support,
 // upright, hand) and the symbolic facts it cannot (ingredients in containers,

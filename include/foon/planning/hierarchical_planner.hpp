@@ -38,7 +38,10 @@
 // in the result.
 //
 // The first failure that cannot be repaired ends the run; the result says
-// which macro step, which micro action (if any) and why. Outcomes are values;
+// which macro step, which micro action (if any) and why, as fields (status,
+// failed_step, failed_macro_action, failed_micro_action, skill_failure) and
+// as text (failure_text()). Every micro action tried is kept with its
+// SkillResult (MacroStepRecord::actions). Outcomes are values;
 // the InstanceMap may throw foon::InputError for a scene that does not fit
 // the recipe, and foon::IoError is thrown when options.problem_directory
 // cannot be created or written.
@@ -74,12 +77,20 @@ MacroTranslation scene_macro_problem(const std::vector<FoonGraph>& recipes,
                                      const FoonGraph& goal_recipe, const InstanceMap& instances,
                                      const std::set<std::string>& missing = {});
 
+/// One micro action the SkillExecutor was asked to do, and its outcome
+/// (with the strategy it was done under and the candidates rejected first).
+struct MicroActionRecord {
+  pddl::PlanStep action;
+  SkillResult result;
+};
+
 struct MacroStepRecord {
   std::size_t index = 0;               ///< 0-based position in the macro plan
   std::string macro_action;            ///< "pour_vodka_0"
   std::vector<pddl::Atom> micro_goal;  ///< grounded effects checked after execution
   std::vector<pddl::PlanStep> micro_plan;  ///< the micro plan last in force (after repairs, the last one)
   std::vector<pddl::PlanStep> executed;    ///< the micro actions that succeeded, in order, over all attempts
+  std::vector<MicroActionRecord> actions;  ///< every micro action tried (succeeded or not), in order, over all attempts
   double planning_s = 0.0;
 };
 
@@ -90,6 +101,8 @@ struct Divergence {
   std::vector<pddl::Atom> expected_not_observed;  ///< the plan expected them, perception lacks them
   std::vector<pddl::Atom> observed_not_expected;  ///< perceived, the plan expected them not to hold
   std::string reason;  ///< the skill's failure reason, or why the rest of the plan fails
+  /// The failure kind of the skill that failed (None: the skill succeeded, or none ran).
+  SkillFailure skill_failure = SkillFailure::None;
   /// "after (pick-from-cell cup cell_0_1): expected (in hand cup), observed (in hand air): REASON"
   std::string text() const;
 };
@@ -169,8 +182,24 @@ class HierarchicalObserverList : public HierarchicalObserver {
   std::vector<HierarchicalObserver*> observers_;
 };
 
+/// How a run ended. The printable name (to_string) is the run reports'
+/// `failure_kind` when no skill failed.
+enum class HierarchicalStatus {
+  Success,           ///< every macro step's effects hold
+  MacroUnsolvable,   ///< no macro plan (at the start, or on a macro re-plan)
+  MicroUnsolvable,   ///< a step's micro problem has no plan and no macro re-plan is left
+  SkillFailed,       ///< a micro action failed and no repair was allowed (no monitoring, or no micro repairs)
+  Diverged,          ///< the world differs from what the micro plan needs and no repair was allowed
+  RepairsExhausted,  ///< a step still diverged after options.max_micro_repairs micro repairs
+  PlannerError,      ///< a planner failed (time-out, crash, rejected input) or a plan names an unknown operator
+};
+/// "success", "macro-unsolvable", "micro-unsolvable", "skill-failed",
+/// "diverged", "repairs-exhausted", "planner-error".
+const char* to_string(HierarchicalStatus status);
+
 struct HierarchicalResult {
   bool success = false;
+  HierarchicalStatus status = HierarchicalStatus::PlannerError;
   std::vector<pddl::PlanStep> macro_plan;
   double macro_planning_s = 0.0;
   std::vector<MacroStepRecord> steps;  ///< the steps attempted (the last is the failing one)
@@ -178,6 +207,9 @@ struct HierarchicalResult {
   std::optional<std::size_t> failed_step;
   std::string failed_macro_action;
   std::optional<pddl::PlanStep> failed_micro_action;
+  /// The failure kind of the SkillResult of failed_micro_action (None when no
+  /// micro action failed).
+  SkillFailure skill_failure = SkillFailure::None;
   std::string reason;
   std::vector<RepairRecord> repairs;  ///< in order
   /// Repairs whose re-plan was found.
@@ -187,6 +219,14 @@ struct HierarchicalResult {
   /// "macro step 3 (pour_ice_1), micro action (pick-from-cell cup_ice cell_0_1): REASON"; "" on
   /// success.
   std::string failure_text() const;
+  /// failure_text() without its "macro step N (ACTION)" or "macro planning"
+  /// head: "micro action (pick-from-cell cup_ice cell_0_1): REASON" or
+  /// "REASON"; "" on success.
+  std::string failure_reason() const;
+  /// The skill's failure kind (skill_failure_name) when a micro action
+  /// failed, else the status (to_string(status)): "no-candidate",
+  /// "micro-unsolvable", ...; "success" on success.
+  std::string failure_kind() const;
 };
 
 struct HierarchicalPlannerOptions {
@@ -206,7 +246,8 @@ struct HierarchicalPlannerOptions {
 
 class HierarchicalPlanner {
  public:
-  /// The planners must outlive this object.
+  /// The planners must outlive this object. Throws foon::InputError when the
+  /// builder's micro domain lacks a word of foon/planning/micro_vocabulary.hpp.
   HierarchicalPlanner(Planner& macro_planner, Planner& micro_planner, MicroProblemBuilder builder,
                       HierarchicalPlannerOptions options = {});
   HierarchicalResult run(const MacroTranslation& macro, Perceiver& perceiver,

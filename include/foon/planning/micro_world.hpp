@@ -17,13 +17,9 @@
 
 #include "foon/pddl/model.hpp"
 #include "foon/perceiver.hpp"
+#include "foon/planning/size_class.hpp"
 
 namespace foon {
-
-/// Size class of cells and items: an item goes only onto a cell of its size.
-enum class SizeClass { Small, Long, Wide };
-/// "small", "long", "wide".
-const char* to_string(SizeClass size);
 
 struct MicroCell {
   std::string name;  ///< "cell_0_3"

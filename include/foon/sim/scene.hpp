@@ -44,19 +44,18 @@
 
 #include <Eigen/Geometry>
 
+#include "foon/planning/size_class.hpp"
 #include "foon/sim/scene_error.hpp"
 
 namespace foon::sim {
 
-/// The size class of objects and cells: an object goes only into a cell of its
-/// category. small: cups, bottles, shakers; long: knives, spoons, a celery
-/// stick; wide: cutting boards, mixing bowls.
-enum class SizeCategory { Small, Long, Wide };
-
-/// "small", "long", "wide".
-const char* to_string(SizeCategory category);
+/// The size class of objects and cells (foon/planning/size_class.hpp; its
+/// to_string names it): an object goes only into a cell of its category.
+using SizeCategory = foon::SizeClass;
 /// The inverse of to_string(SizeCategory); std::nullopt for any other text.
-std::optional<SizeCategory> size_category_from_string(const std::string& text);
+inline std::optional<SizeCategory> size_category_from_string(const std::string& text) {
+  return size_class_from_string(text);
+}
 
 /// The outer collision shape of an object, in the object frame.
 struct Shape {

@@ -58,6 +58,12 @@ struct SymbolicTrial {
   std::size_t micro_length = 0;
   double planning_s = 0.0;  ///< macro + all micro planner calls, wall clock
   std::optional<std::string> failure;
+  /// On failure, from the HierarchicalResult's fields: failure_reason(),
+  /// failure_kind(), the failed macro step (0-based; none: macro planning) and its action.
+  std::optional<std::string> failure_reason;
+  std::string failure_kind;
+  std::optional<std::size_t> failed_step;
+  std::string failed_macro_action;
   std::vector<std::string> left_out;  ///< ingredients left out (partial)
   /// Each attempted macro step with its micro plan (the last is the failing one).
   std::vector<MacroStepRecord> steps;

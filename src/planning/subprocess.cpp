@@ -274,6 +274,39 @@ struct Child {
   bool lost = false;
 };
 
+/// Reads the child's status pipe until end of file, which comes at exec
+/// (close-on-exec) or after the child wrote why it could not get there: true
+/// and `msg` (step, errno) in that case.
+bool read_exec_failure(const Fd& status_r, std::int32_t (&msg)[2]) {
+  std::size_t got = 0;
+  while (got < sizeof msg) {
+    const ssize_t n = ::read(status_r.get(), reinterpret_cast<char*>(msg) + got, sizeof msg - got);
+    if (n > 0) {
+      got += static_cast<std::size_t>(n);
+    } else if (n == 0 || errno != EINTR) {
+      break;
+    }
+  }
+  return got == sizeof msg;
+}
+
+/// result.end, exit_code and signal from how the child ended.
+void set_how_it_ended(SubprocessResult& result, bool timed_out, bool lost, int wait_status) {
+  if (timed_out) {
+    result.end = SubprocessResult::End::TimedOut;
+    if (!lost && WIFSIGNALED(wait_status)) result.signal = WTERMSIG(wait_status);
+    if (!lost && WIFEXITED(wait_status)) result.exit_code = WEXITSTATUS(wait_status);
+  } else if (lost) {
+    result.end = SubprocessResult::End::StatusLost;
+  } else if (WIFEXITED(wait_status)) {
+    result.end = SubprocessResult::End::Exited;
+    result.exit_code = WEXITSTATUS(wait_status);
+  } else {
+    result.end = SubprocessResult::End::Signaled;
+    result.signal = WIFSIGNALED(wait_status) ? WTERMSIG(wait_status) : 0;
+  }
+}
+
 }  // namespace
 
 SubprocessResult run_subprocess(const SubprocessRequest& request) {
@@ -327,20 +360,10 @@ SubprocessResult run_subprocess(const SubprocessRequest& request) {
   Child child(pid, registry_slot);
   const Fd pidfd(open_pidfd(pid));
 
-  // The status pipe reaches end of file at exec (close-on-exec) or after the
-  // child wrote why it could not get there.
   std::int32_t msg[2] = {0, 0};
-  std::size_t got = 0;
-  while (got < sizeof msg) {
-    const ssize_t n = ::read(status_r.get(), reinterpret_cast<char*>(msg) + got, sizeof msg - got);
-    if (n > 0) {
-      got += static_cast<std::size_t>(n);
-    } else if (n == 0 || errno != EINTR) {
-      break;
-    }
-  }
+  const bool exec_failed = read_exec_failure(status_r, msg);
   status_r.reset();
-  if (got == sizeof msg) {
+  if (exec_failed) {
     child.kill_and_reap();
     return spawn_failed(step_name(msg[0]), msg[1]);
   }
@@ -379,19 +402,7 @@ SubprocessResult run_subprocess(const SubprocessRequest& request) {
 
   result.output = output.take();
   result.wall_time_s = seconds_since(start);
-  if (timed_out) {
-    result.end = SubprocessResult::End::TimedOut;
-    if (!lost && WIFSIGNALED(wait_status)) result.signal = WTERMSIG(wait_status);
-    if (!lost && WIFEXITED(wait_status)) result.exit_code = WEXITSTATUS(wait_status);
-  } else if (lost) {
-    result.end = SubprocessResult::End::StatusLost;
-  } else if (WIFEXITED(wait_status)) {
-    result.end = SubprocessResult::End::Exited;
-    result.exit_code = WEXITSTATUS(wait_status);
-  } else {
-    result.end = SubprocessResult::End::Signaled;
-    result.signal = WIFSIGNALED(wait_status) ? WTERMSIG(wait_status) : 0;
-  }
+  set_how_it_ended(result, timed_out, lost, wait_status);
   return result;
 }
 

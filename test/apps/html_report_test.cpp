@@ -482,6 +482,42 @@ TEST_F(HtmlReportTest, KnockedObjectsAreShownInTheSummaryPerTrialAndPerStep) {
   EXPECT_NE(row(8, 2).find("<td class=\"knocked\">-</td>"), std::string::npos) << row(8, 2);  // no after scene
 }
 
+TEST_F(HtmlReportTest, EachMicroActionShowsTheCandidatesItsSkillSearchRejected) {
+  json trial = json::parse(foon::test::slurp(run_ / "trial_7" / "trial.json"));
+  trial["steps"][0]["micro_actions"] = json::array(
+      {{{"action", "(pick-from-cell bottle_vodka cell_0_1)"},
+        {"success", true},
+        {"failure_kind", "none"},
+        {"reason", nullptr},
+        {"strategy", "more-clearance"},
+        {"rejected", json::array({{{"strategy", "checked"},
+                                   {"candidate", "top grasp, yaw <90> deg"},
+                                   {"reason", "link_5 touches cup_ice"},
+                                   {"blocking_object", "cup_ice"}}})}},
+       {{"action", "(place-small bottle_vodka cell_0_1)"},
+        {"success", true},
+        {"failure_kind", "none"},
+        {"reason", nullptr},
+        {"strategy", nullptr},
+        {"rejected", json::array()}}});
+  write_file(run_ / "trial_7" / "trial.json", trial.dump());
+  foon_exec::write_html_report(run_);
+  const std::string page = report();
+  const std::size_t at = page.find("id=\"step-7-1\"");
+  ASSERT_NE(at, std::string::npos);
+  const std::string row = page.substr(at, page.find("</tr>", at) - at);
+  EXPECT_NE(row.find("<ul class=\"skill-search\">"), std::string::npos) << row;
+  EXPECT_NE(row.find("played under the strategy <b>more-clearance</b>"), std::string::npos) << row;
+  EXPECT_NE(row.find("[checked] top grasp, yaw &lt;90&gt; deg: link_5 touches cup_ice"), std::string::npos) << row;
+  const std::size_t list = row.find("<ul class=\"skill-search\">");
+  const std::string search = list == std::string::npos ? std::string() : row.substr(list, row.find("</details>", list) - list);
+  EXPECT_EQ(search.find("place-small"), std::string::npos) << "an action with nothing rejected is not listed: " << search;
+  // A step without the key (an older run) shows no search.
+  const std::size_t other = page.find("id=\"step-7-2\"");
+  ASSERT_NE(other, std::string::npos);
+  EXPECT_EQ(page.substr(other, page.find("</tr>", other) - other).find("skill-search"), std::string::npos);
+}
+
 class SceneSnapshotTest : public HtmlReportTest {
  protected:
   json scene() const {

@@ -3,7 +3,9 @@
 // as its problem_directory):
 //
 //   trial.json      {"seed", "recipe", "mode": "symbolic"|"bullet", "success",
-//                    "failure": str|null, "left_out": [str], "macro_plan": ["(pour_vodka_0)", ...],
+//                    "failure": str|null, "failure_kind": str|null, "failed_step": int|null
+//                    (1-based; as in the --json report, report.hpp),
+//                    "left_out": [str], "macro_plan": ["(pour_vodka_0)", ...],
 //                    "macro_planning_s",
 //                    "steps": [{"index": 1-based, "macro_action", "micro_plan": ["(...)", ...],
 //                               "planning_s", "sim_s_start", "sim_s_end" (null in symbolic mode),
@@ -254,6 +256,9 @@ class TrialRecorder : public foon::HierarchicalObserver {
         {"mode", mode_},
         {"success", trial.success},
         {"failure", trial.failure ? nlohmann::json(*trial.failure) : nlohmann::json(nullptr)},
+        {"failure_kind", trial.success ? nlohmann::json(nullptr) : nlohmann::json(trial.failure_kind)},
+        {"failed_step", !trial.success && trial.failed_step ? nlohmann::json(*trial.failed_step + 1)
+                                                            : nlohmann::json(nullptr)},
         {"left_out", trial.left_out},
         {"macro_plan", macro_plan},
         {"macro_planning_s", trial.macro_planning_s},

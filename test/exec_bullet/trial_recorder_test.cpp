@@ -89,6 +89,8 @@ TEST_F(TrialRecorderTest, AFailedStepAfterAMacroRepair) {
   EXPECT_EQ(doc["mode"], "symbolic");
   EXPECT_EQ(doc["success"], false);
   EXPECT_EQ(doc["failure"], *trial.failure);
+  EXPECT_EQ(doc["failure_kind"], "ik-unreachable");
+  EXPECT_EQ(doc["failed_step"], 2);
   EXPECT_EQ(doc["macro_plan"], nlohmann::json::array({"(pour_a)", "(pour_c)"}));
   ASSERT_EQ(doc["steps"].size(), 2u);
   EXPECT_EQ(doc["steps"][0]["success"], true);

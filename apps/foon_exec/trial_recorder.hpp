@@ -3,11 +3,15 @@
 // as its problem_directory):
 //
 //   trial.json      {"seed", "recipe", "mode": "symbolic"|"bullet", "success",
-//                    "failure": str|null, "left_out": [str], "macro_plan": ["(pour_vodka_0)", ...],
+//                    "failure": str|null, "failure_kind": str|null, "failed_step": int|null
+//                    (1-based; as in the --json report, report.hpp),
+//                    "left_out": [str], "macro_plan": ["(pour_vodka_0)", ...],
 //                    "macro_planning_s",
 //                    "steps": [{"index": 1-based, "macro_action", "micro_plan": ["(...)", ...],
 //                               "planning_s", "sim_s_start", "sim_s_end" (null in symbolic mode),
-//                               "success", "reason": str|null}],
+//                               "success", "reason": str|null,
+//                               "micro_actions": [...] (skill_search.hpp: each micro action tried,
+//                                                with its failure kind, strategy and rejected candidates)}],
 //                    "repairs": [{"level": "micro"|"macro", "step": 1-based, "cause": str,
 //                                 "replanned": bool, "detail": str}]}
 //   macro_plan.txt  the macro plan in force at the end, one "(action)" per line (empty: none found)
@@ -65,6 +69,7 @@
 #include "foon/exec/symbolic_trial.hpp"
 #include "foon/sim/urdf_multibody.hpp"
 #include "report.hpp"
+#include "skill_search.hpp"
 
 namespace foon_exec {
 
@@ -242,8 +247,9 @@ class TrialRecorder : public foon::HierarchicalObserver {
                        {"sim_s_start", times != steps_.end() ? number(times->second.sim_start_s) : nlohmann::json(nullptr)},
                        {"sim_s_end", times != steps_.end() ? number(times->second.sim_end_s) : nlohmann::json(nullptr)},
                        {"success", success},
-                       {"reason", !success && trial.failure ? nlohmann::json(failure_reason(*trial.failure))
-                                                            : nlohmann::json(nullptr)}});
+                       {"reason", !success && trial.failure_reason ? nlohmann::json(*trial.failure_reason)
+                                                                   : nlohmann::json(nullptr)},
+                       {"micro_actions", micro_actions_json(record)}});
     }
     nlohmann::json repairs = nlohmann::json::array();
     for (const foon::RepairRecord& repair : trial.repairs)
@@ -258,6 +264,9 @@ class TrialRecorder : public foon::HierarchicalObserver {
         {"mode", mode_},
         {"success", trial.success},
         {"failure", trial.failure ? nlohmann::json(*trial.failure) : nlohmann::json(nullptr)},
+        {"failure_kind", trial.success ? nlohmann::json(nullptr) : nlohmann::json(trial.failure_kind)},
+        {"failed_step", !trial.success && trial.failed_step ? nlohmann::json(*trial.failed_step + 1)
+                                                            : nlohmann::json(nullptr)},
         {"left_out", trial.left_out},
         {"macro_plan", macro_plan},
         {"macro_planning_s", trial.macro_planning_s},

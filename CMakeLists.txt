@@ -84,9 +84,11 @@ foon_add_layer(pddl BELOW graph)
 foon_add_layer(planning BELOW pddl TOP_HEADERS perceiver.hpp skill_executor.hpp LIBRARIES Threads::Threads)
 foon_add_layer(motion BELOW planning TOP_HEADERS demonstrator.hpp
                LIBRARIES Eigen3::Eigen urdfdom::urdfdom_model yaml-cpp)
-foon_add_layer(skills BELOW motion)
-foon_add_layer(scene BELOW skills LIBRARIES Eigen3::Eigen yaml-cpp)
-foon_add_layer(exec BELOW scene)
+# The scene model (objects, shapes, cells) is what the skills reason about, so
+# it sits below them; the skills' world queries answer in its terms.
+foon_add_layer(scene BELOW motion LIBRARIES Eigen3::Eigen yaml-cpp)
+foon_add_layer(skills BELOW scene)
+foon_add_layer(exec BELOW skills)
 set(FOON_BULLET_FREE_LAYERS ${FOON_LAYERS})
 if(FOON_WITH_BULLET)
   foon_add_layer(sim BELOW exec LIBRARIES PkgConfig::BULLET Eigen3::Eigen urdfdom::urdfdom_model yaml-cpp)

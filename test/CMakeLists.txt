@@ -47,7 +47,7 @@ function(foon_add_layer_tests layer)
                        PROPERTIES ENVIRONMENT "FOON_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp")
 endfunction()
 
-foreach(layer graph pddl planning motion sim exec exec_bullet apps)
+foreach(layer graph pddl planning motion skills sim exec exec_bullet apps)
   foon_add_layer_tests(${layer})
 endforeach()
 

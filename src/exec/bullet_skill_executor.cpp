@@ -93,7 +93,7 @@ BulletSkillExecutor::BulletSkillExecutor(sim::BulletWorld& world, sim::BulletRob
       geometry_(world),
       ik_(robot.arm(), [&robot] {
         IkOptions o;
-        o.posture = sim::skill_posture(robot.arm());
+        o.posture = sim::skill_posture(robot);
         o.max_iterations = 20;
         // Small steps per iteration: from the (possibly lagging) command the
         // solution moves continuously and cannot jump to another configuration.
@@ -118,10 +118,15 @@ PredicateSet BulletSkillExecutor::perceive() {
   return micro_world_.completed(state);
 }
 
-SkillResult BulletSkillExecutor::execute(const pddl::PlanStep& action) { return run(action, {}); }
+SkillResult BulletSkillExecutor::execute(const pddl::PlanStep& action) { return execute_in_context(action, {}); }
 
 SkillResult BulletSkillExecutor::execute_in_context(const pddl::PlanStep& action, const SkillContext& context) {
-  return run(action, context);
+  planned_strategy_.clear();
+  planned_rejected_.clear();
+  SkillResult result = run(action, context);
+  result.strategy = planned_strategy_;
+  result.rejected = planned_rejected_;
+  return result;
 }
 
 bool BulletSkillExecutor::track(const Eigen::Isometry3d& T_world_tcp, double dt_s) {
@@ -304,6 +309,11 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
       why = (ik_failed ? "IK unreachable: the tcp is " : "blocked: the tcp is ") + std::to_string(error) +
             " m off the '" + k.label + "' pose";
       const std::vector<std::string> touching = robot_.contacts();
+      play_failure_ = SkillResult(ik_failed ? SkillFailure::IkUnreachable : SkillFailure::Blocked, "");
+      if (!touching.empty()) {
+        play_failure_.blocking_object = sim::contact_object(touching.front());
+        play_failure_.blocking_link = skills::contact_link(touching.front());
+      }
       for (std::size_t c = 0; c < touching.size(); ++c) why += (c == 0 ? "; " : ", ") + touching[c];
       return false;
     }
@@ -324,6 +334,7 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
       const sim::GraspResult grasp = robot_.grasp();
       if (!grasp.grasped() || grasp.object_name != plan.target) {
         why = "grasp missed: " + (grasp.grasped() ? "grasped " + grasp.object_name + " instead" : grasp.message);
+        play_failure_ = SkillResult(SkillFailure::GraspMissed, "");
         robot_.open_gripper();
         return false;
       }
@@ -423,7 +434,11 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
   problem.init.assign(before.begin(), before.end());
   problem.goal = pddl::Condition::make_true();
   const pddl::PlanValidation expected = pddl::validate_plan(domain_, problem, {action});
-  if (!expected.valid) return {false, "perceived state: " + expected.message};
+  if (!expected.valid) {
+    SkillResult failed(SkillFailure::PreconditionFalse, "perceived state: " + expected.message);
+    failed.missing_atom = expected.failed_condition;
+    return failed;
+  }
   const PredicateSet after_expected(expected.final_state.begin(), expected.final_state.end());
 
   // 2. Keypoints.
@@ -438,7 +453,9 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
   std::string why;
   const std::optional<sim::SkillPlan> plan =
       sim::plan_skill(action, context, world_, robot_, T_world_command_, why, options_.skills);
-  if (!plan) return {false, why};
+  if (!plan) return {skills::skill_of(action.action) ? SkillFailure::NoCandidate : SkillFailure::UnknownAction, why};
+  planned_strategy_ = plan->strategy;
+  planned_rejected_ = plan->rejected;
   // A pour with no checked path, something movable in the way of all of
   // them: it is moved first (once per object and trial) rather than brushed
   // past by an unchecked path (which can sweep a neighbour into the next
@@ -449,8 +466,10 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
     std::vector<std::string> not_asked;
     for (const std::string& name : plan->blocked_by)
       if (!asked_to_move_.count(name)) not_asked.push_back(name);
-    SkillResult blocked = clear_the_way(
-        {false, "no collision-free path: " + plan->blocked_by.front() + " stands in the way"}, *plan, not_asked);
+    SkillResult in_the_way(SkillFailure::Blocked,
+                           "no collision-free path: " + plan->blocked_by.front() + " stands in the way");
+    in_the_way.blocking_object = plan->blocked_by.front();
+    SkillResult blocked = clear_the_way(in_the_way, *plan, not_asked);
     if (!blocked.blocked_by.empty()) {
       asked_to_move_.insert(blocked.blocked_by);
       return blocked;
@@ -460,7 +479,7 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
   {
     IkOptions o = ik_.options();
     const bool planned_posture = plan->posture.size() == static_cast<Eigen::Index>(robot_.arm().dof());
-    o.posture = planned_posture ? plan->posture : sim::skill_posture(robot_.arm());
+    o.posture = planned_posture ? plan->posture : sim::skill_posture(robot_);
     const Eigen::VectorXd& now = ik_.options().posture;
     if (o.posture.size() != now.size() || (now.size() > 0 && (o.posture - now).cwiseAbs().maxCoeff() > 0))
       ik_ = IkSolver(robot_.arm(), o);
@@ -478,10 +497,10 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
     ++(found->match == ContextMatch::Exact ? counts_.exact_matches : counts_.generalized_matches);
   } else {
     const std::optional<Demonstration> demo = demonstrator_.demonstrate(action, context, why);
-    if (!demo) return {false, "no demonstration: " + why};
+    if (!demo) return {SkillFailure::NoCandidate, "no demonstration: " + why};
     ++counts_.demonstrations;
     learned = learn_action_context(context.previous, action, context.next, *demo, geometry_, options_.basis_count);
-    if (!fits(learned)) return {false, "the demonstration does not fit the skill's segments"};
+    if (!fits(learned)) return {SkillFailure::NoCandidate, "the demonstration does not fit the skill's segments"};
     if (options_.learn) {
       library_.add(learned);
       ac = &library_.contexts().back();
@@ -506,6 +525,7 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
   for (const sim::WorldObject& o : world_.objects())
     positions_before.emplace_back(o.spec.name, world_.T_world_object(o.spec.name).translation());
   const std::set<std::string> about = objects_about(*plan);
+  play_failure_ = SkillResult(SkillFailure::Blocked, "");
   const bool played = play(*ac, *plan, about, monitor, why);
   // What the arm is pressed against when the motion failed, for a suggestion to clear the way.
   std::vector<std::string> in_the_way;
@@ -515,7 +535,11 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
       if (!name.empty() && !about.count(name)) in_the_way.push_back(name);
     }
   if (plan->unchecked) in_the_way.insert(in_the_way.end(), plan->blocked_by.begin(), plan->blocked_by.end());
-  const auto fail = [&](std::string reason) { return clear_the_way({false, std::move(reason)}, *plan, in_the_way); };
+  const auto fail = [&](SkillFailure kind, std::string reason, std::string missing_atom = {}) {
+    SkillResult failed(kind, std::move(reason));
+    failed.missing_atom = std::move(missing_atom);
+    return clear_the_way(failed, *plan, in_the_way);
+  };
   for (const auto& [name, p] : positions_before) {
     const double moved = (world_.T_world_object(name).translation() - p).norm();
     if (moved > 0.02 && !about.count(name) && world_.held_object() != name) ++counts_.knocked;
@@ -533,13 +557,17 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
     pass_a->setIgnoreCollisionCheck(pass_b, false);
     pass_b->setIgnoreCollisionCheck(pass_a, false);
   }
-  if (!played) return fail(why);
+  if (!played) {
+    SkillResult failed = play_failure_;
+    failed.reason = why;
+    return clear_the_way(failed, *plan, in_the_way);
+  }
 
   switch (plan->skill) {
     case sim::Skill::Pour:
     case sim::Skill::Sprinkle:
       if (monitor.pour_s < kPourNeeded_s)
-        return fail("effect not achieved: the opening of " + plan->source + " was above " + plan->receiver +
+        return fail(SkillFailure::EffectNotAchieved, "effect not achieved: the opening of " + plan->source + " was above " + plan->receiver +
                            " and tilted for " + std::to_string(monitor.pour_s) + " s (needs " +
                            std::to_string(kPourNeeded_s) + " s); tilted at most " +
                            std::to_string(monitor.pour_max_tilt_rad * 180.0 / kPi) + " deg" +
@@ -551,14 +579,14 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
       break;
     case sim::Skill::Stir:
       if (monitor.stir_m < kStirNeeded_m)
-        return fail("effect not achieved: the spoon moved " + std::to_string(monitor.stir_m) +
+        return fail(SkillFailure::EffectNotAchieved, "effect not achieved: the spoon moved " + std::to_string(monitor.stir_m) +
                            " m inside " + plan->receiver);
       break;
     case sim::Skill::Slice:
     case sim::Skill::Dice:
     case sim::Skill::Chop:
       if (monitor.cuts < 1)
-        return fail("effect not achieved: the blade did not pass through " + plan->receiver);
+        return fail(SkillFailure::EffectNotAchieved, "effect not achieved: the blade did not pass through " + plan->receiver);
       break;
     default:
       break;
@@ -573,7 +601,7 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
   const PredicateSet after = perceive();
   for (const sim::ObjectPercept& p : perceiver_.last_percepts())
     if (p.support == sim::ObjectPercept::Support::Floor)
-      return fail("object knocked off the workspace: " + p.name + " fell to the floor");
+      return fail(SkillFailure::KnockedOff, "object knocked off the workspace: " + p.name + " fell to the floor");
   for (const pddl::Atom& atom : after_expected) {
     if (before.count(atom) || after.count(atom)) continue;
     // Name what is perceived instead about the atom's first argument (a cell: what stands on it).
@@ -582,7 +610,9 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
       if (seen.predicate == atom.predicate && !seen.args.empty() && !atom.args.empty() &&
           seen.args.front() == atom.args.front())
         instead += (instead.empty() ? "; perceived instead: " : ", ") + to_string(seen);
-    return fail("effect not achieved: " + to_string(atom) + " is not perceived after " + action.text() + instead);
+    return fail(SkillFailure::EffectNotAchieved,
+                "effect not achieved: " + to_string(atom) + " is not perceived after " + action.text() + instead,
+                to_string(atom));
   }
   return {true, ""};
 }

@@ -47,11 +47,13 @@ BulletTrial run_bullet_trial(const sim::Scene& scene, const BulletTrialOptions& 
   world.step(300);
   if (options.on_world_ready) options.on_world_ready(trial_scene, world, robot);
 
+  BulletSkillExecutorOptions executor_options = options.executor;
+  executor_options.skills.tuning = options.tuning;
   BulletSkillExecutor* executor_ptr = nullptr;
   sim::ScriptedTeacher teacher(world, robot, [&] { return executor_ptr->T_world_command(); },
-                               options.executor.skills);
+                               executor_options.skills);
   BulletSkillExecutor executor(world, robot, setup.micro_domain, setup.symbolic.world,
-                               setup.symbolic.initial_state, library, teacher, options.executor);
+                               setup.symbolic.initial_state, library, teacher, executor_options);
   executor_ptr = &executor;
 
   FastDownwardPlanner planner(options.plan.planner);

@@ -69,7 +69,8 @@ BulletRobot::BulletRobot(btMultiBodyDynamicsWorld& world, BulletWorld* scene_wor
     : world_(world),
       scene_world_(scene_world),
       options_(std::move(options)),
-      arm_(chain(*model, urdf_file, "", options_.tcp_link)) {
+      arm_(chain(*model, urdf_file, "", options_.tcp_link)),
+      description_(robot_description_for_urdf(urdf_file)) {
   if (!(options_.time_step_s > 0) || !(options_.position_gain_1_s > 0) || !(options_.grip_force_n > 0) ||
       !(options_.contact_distance_m >= 0)) {
     throw InputError("BulletRobotOptions out of range (time step, gain and grip force > 0, contact distance >= 0)");
@@ -411,14 +412,6 @@ void BulletRobot::release() {
   held_body_->activate(true);
   held_body_ = nullptr;
   if (scene_world_) scene_world_->set_held_object(std::nullopt);
-}
-
-std::string contact_object(const std::string& entry) {
-  const std::string marker = " touches '";
-  const std::size_t at = entry.rfind(marker);
-  if (at == std::string::npos || entry.back() != '\'') return "";
-  const std::size_t from = at + marker.size();
-  return entry.substr(from, entry.size() - 1 - from);
 }
 
 std::vector<std::string> BulletRobot::contacts() const {

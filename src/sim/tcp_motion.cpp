@@ -9,13 +9,6 @@
 
 namespace foon::sim {
 
-Eigen::Isometry3d interpolate_pose(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double s) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() = (1.0 - s) * a.translation() + s * b.translation();
-  T.linear() = Eigen::Quaterniond(a.linear()).slerp(s, Eigen::Quaterniond(b.linear())).toRotationMatrix();
-  return T;
-}
-
 TcpMotion::TcpMotion(BulletRobot& robot, std::function<void()> step_world, TcpMotionOptions options)
     : robot_(robot), step_world_(std::move(step_world)), options_(std::move(options)), ik_(robot.arm(), options_.ik) {
   if (!step_world_) throw InputError("TcpMotion: no step function");

@@ -134,9 +134,9 @@ TEST(BulletSkillExecutor, PlansFromJointsAHairPastTheirLimits) {
 TEST(BulletSkillExecutor, AMotionFasterThanTheJointsIsSlowedToTheirSpeed) {
   ActionContextLibrary library;
   BulletSkillExecutorOptions fast;
-  fast.skills.speed_m_s = 1.5;
+  fast.skills.tuning.segment_speed_m_s = 1.5;
   fast.skills.turn_speed_rad_s = 6.0;
-  fast.skills.min_duration_s = 0.1;
+  fast.skills.tuning.segment_min_duration_s = 0.1;
   Rig rig(library, fast);
   const std::string cell = rig.cell_of("bottle_vodka");
   ASSERT_FALSE(cell.empty());

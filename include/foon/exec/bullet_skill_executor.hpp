@@ -71,6 +71,8 @@ struct BulletSkillExecutorOptions {
   std::size_t basis_count = 30;
   double settle_s = 0.15;          ///< after each segment's DMP duration
   double reach_tolerance_m = 0.01; ///< commanded vs measured tcp at a segment's end
+  /// The skills' options; skills.tuning: every number that tunes them
+  /// (BulletTrialOptions::tuning is copied here by run_bullet_trial).
   sim::SkillPlanOptions skills;
   sim::PerceptionTolerances perception;
   /// Called every `log_every_steps` world steps (trajectory logs, replays).
@@ -168,6 +170,11 @@ class BulletSkillExecutor : public SkillExecutor, public Perceiver {
   double simulated_s_ = 0.0;
   std::int64_t steps_ = 0;
   std::string action_text_;
+  /// The failure kind and detail of the last play() that failed.
+  SkillResult play_failure_;
+  /// The strategy and the rejected candidates of the plan of the action running.
+  std::string planned_strategy_;
+  std::vector<RejectedCandidate> planned_rejected_;
   std::set<std::string> asked_to_move_;  // objects a pour asked to move before it ran
 };
 

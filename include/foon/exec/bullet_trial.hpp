@@ -24,6 +24,7 @@
 #include "foon/exec/bullet_skill_executor.hpp"
 #include "foon/motion/action_context.hpp"
 #include "foon/sim/scene.hpp"
+#include "foon/skills/tuning.hpp"
 #include "foon/sim/symbolic_trial.hpp"
 
 namespace foon {
@@ -32,6 +33,9 @@ struct BulletTrialOptions {
   sim::SymbolicTrialOptions plan;  ///< recipes, goal, micro domain, randomize, partial, planner, PDDL dir, observer
   /// executor.on_sample is the per-step recording hook (every log_every_steps 1 ms steps).
   BulletSkillExecutorOptions executor;
+  /// Every number that tunes the skills (foon/skills/tuning.hpp); copied into
+  /// executor.skills.tuning for the executor and the scripted teacher.
+  skills::SkillTuning tuning;
   /// Called once the world has settled and the arm stands at home, before
   /// planning, with the randomized scene; the world and robot live until
   /// run_bullet_trial returns (recorders keep pointers to them). May be empty.

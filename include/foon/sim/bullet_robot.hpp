@@ -46,6 +46,8 @@
 #include <Eigen/Geometry>
 
 #include "foon/motion/kinematic_model.hpp"
+#include "foon/motion/robot_description.hpp"
+#include "foon/skills/world_query.hpp"
 #include "foon/sim/grasp_result.hpp"
 #include "foon/sim/urdf_multibody.hpp"
 
@@ -70,23 +72,11 @@ struct BulletRobotOptions {
   UrdfMultiBodyOptions multibody;
 };
 
-/// What BulletRobot::collisions_at checks and what it leaves out.
-struct ArmCollisionQuery {
-  std::vector<std::string> links_may_touch, fingers_may_touch, held_may_touch;
-  bool check_fingers = false;
-  double clearance_m = 0.0;
-  /// The held object touches a body nearer than this (m); negative: only when
-  /// it sinks that deep into it (the default tolerates 3 mm of contact).
-  double held_clearance_m = -0.003;
-  /// The fingers opened to this gap between the pads (m) for the check; unset:
-  /// as they stand now.
-  std::optional<double> finger_opening_m;
-};
-
-/// The object an entry of BulletRobot::contacts() or collisions_at() names
-/// ("link_5 touches 'bottle_vodka'" -> "bottle_vodka"); empty for the table,
-/// the floor or an unnamed body.
-std::string contact_object(const std::string& entry);
+/// What BulletRobot::collisions_at checks and what it leaves out (the
+/// skills' path-validity query).
+using skills::ArmCollisionQuery;
+/// The object an entry of BulletRobot::contacts() or collisions_at() names.
+using skills::contact_object;
 
 class BulletRobot {
  public:
@@ -106,6 +96,9 @@ class BulletRobot {
   const KinematicModel& arm() const { return arm_; }
   std::size_t arm_dof() const { return arm_.dof(); }
   const BulletRobotOptions& options() const { return options_; }
+  /// What the skills need beyond the URDF: robot.yaml beside the URDF
+  /// (foon::robot_description_for_urdf), else the defaults.
+  const RobotDescription& description() const { return description_; }
 
   // ---- arm --------------------------------------------------------------
   /// Joint positions (rad) and velocities (rad/s) of the arm, in arm() order.
@@ -205,6 +198,7 @@ class BulletRobot {
     double multiplier = 1.0, offset = 0.0;  // of the gripper command
   };
   std::vector<FingerMotor> finger_motors_;
+  RobotDescription description_;
   double opening_min_m_ = 0.0, opening_max_m_ = 0.0;  // at the leading finger joint's limits
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors_;
   int gripper_link_ = 0, left_pad_ = 0, right_pad_ = 0;  // Bullet link indices

@@ -26,12 +26,12 @@
 
 #include "foon/motion/inverse_kinematics.hpp"
 #include "foon/sim/bullet_robot.hpp"
+#include "foon/skills/pose_interpolation.hpp"
 
 namespace foon::sim {
 
-/// The pose at s in [0, 1] on the straight line from a to b (s = 0: a,
-/// s = 1: b): position linearly, orientation by spherical interpolation.
-Eigen::Isometry3d interpolate_pose(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double s);
+/// The pose at s in [0, 1] on the straight line from a to b (foon/skills/pose_interpolation.hpp).
+using skills::interpolate_pose;
 
 struct TcpMotionOptions {
   IkOptions ik;                             ///< of the per-step solves (warm started)

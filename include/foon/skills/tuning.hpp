@@ -20,8 +20,43 @@ namespace foon::skills {
 
 struct SkillTuning {
   // Each field: a default here and one row in src/skills/tuning.cpp.
-  double transport_clearance_m = 0.05;  ///< transport height above what lies near the path
-  double upright_min_cos = 0.7;         ///< an object whose z axis makes a cosine below this with world z is tipped
+  double transport_clearance_m = 0.05;  ///< transport height above what lies near the path (m)
+  double upright_min_cos = 0.7;  ///< an object whose z axis makes a cosine below this with world z is tipped (lies on a side) (1)
+  double stands_upright_min_cos = 0.95;  ///< a held object whose z axis is this near world z stands upright: it may be set down turned about its vertical (1)
+  double footprint_upright_min_cos = 0.98;  ///< an upright cylinder or box this near world z has its exact footprint (else its world AABB's) (1)
+  double segment_speed_m_s = 0.30;  ///< segment durations: tcp speed along the segment (m/s)
+  double segment_turn_speed_rad_s = 1.2;  ///< segment durations: tcp turning speed (rad/s)
+  double segment_min_duration_s = 0.5;  ///< shortest segment (s)
+  double max_segment_turn_rad = 2.4;  ///< a segment turning the hand farther is split in two halves (rad)
+  double approach_backoff_m = 0.08;  ///< pre-grasp and post-release poses back off this far along the tool axis (m)
+  double place_gap_m = 0.004;  ///< a placed object's bottom above the surface when released (m)
+  double place_in_container_gap_m = 0.015;  ///< a placed object's bottom above the container's top when released into it (m)
+  double transport_cap_m = 0.45;  ///< highest tcp above the table top during a transport (m)
+  double high_transport_m = 0.25;  ///< a transport this high above the table ... (m)
+  double high_reach_m = 0.60;  ///< ... keeps the tcp this close to the base axis (horizontally) (m)
+  double min_transport_radius_m = 0.50;  ///< transports keep the tcp this far from the base axis (else they go round it) (m)
+  double arc_step_rad = 0.35;  ///< a transport round the base goes along an arc in steps of at most this (rad)
+  double transport_corridor_m = 0.06;  ///< half width of the corridor along a transport whose objects the height clears (m)
+  double arm_clearance_m = 0.002;  ///< planned arm links keep this far from everything (m)
+  double path_sample_step_m = 0.01;  ///< path checks sample the tcp path every this far ... (m)
+  double path_sample_step_rad = 0.05;  ///< ... and every this much turn (rad)
+  double path_max_joint_jump_rad = 0.08;  ///< a path sample whose IK solution jumps by more in a joint counts as unreachable (rad)
+  double side_grasp_pitch_rad = 0.52;  ///< side grasps point this far down: the wrist clears the table (rad)
+  double long_grasp_roll_rad = 0.44;  ///< a long item's grasp may lean this far about its axis (rad)
+  double cylinder_grasp_lean_rad = 0.35;  ///< a top grasp of an upright cylinder may lean this far (rad)
+  double cylinder_turn_large_rad = 1.571;  ///< an upright cylinder is grasped or set down turned by +-this about its axis ... (rad)
+  double cylinder_turn_small_rad = 0.785;  ///< ... then by +-this (rad)
+  double cut_wrist_margin_rad = 0.35;  ///< a knife grasp leaving the last joint nearer its limit than this is swapped before a cut (rad)
+  double pour_wrist_margin_gain_rad = 0.3;  ///< the other grasp of a source or knife is taken when it leaves the last joint this much farther from its limits (rad)
+  double cut_pitch_rad = 0.44;  ///< the knife's far end points down this far while cutting (rad)
+  double cut_point_inset_m = 0.015;  ///< the cutting point of the blade, from the knife's far end (m)
+  double pour_tilt_side_grasp_rad = 2.0;  ///< pour tilt about the tool axis of a side grasp (pitched down: the source tilts about 88 deg) (rad)
+  double pour_tilt_top_grasp_rad = 1.31;  ///< pour tilt of a top or rim grasp (rad)
+  double pour_hold_s = 1.2;  ///< a pour holds the tilt this long (s)
+  double sprinkle_extra_hold_s = 0.3;  ///< a sprinkle holds the tilt this much longer than a pour (s)
+  double pour_clearance_m = 0.01;  ///< a tilting source keeps this far from the receiver (m)
+  double untilt_rise_m = 0.03;  ///< the untilt ends this much above where the tilt began (m)
+  double rotate_grasp_pitch_rad = 0.87;  ///< righting a tipped object: the first grasp pitch (from vertical) (rad)
 };
 
 /// One tunable number: a field of SkillTuning with its description.

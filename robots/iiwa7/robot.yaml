@@ -1,0 +1,12 @@
+# What the skills need of this robot beyond iiwa7.urdf (robots/README.md).
+name: iiwa7
+gripper:
+  graspable_width_m: 0.080  # the pads open to 0.085 m; less a margin
+  pad_reach_m: 0.019        # pads extend this far along the tool axis from the tcp
+  hang_m: 0.045             # tcp to the lowest point of the empty gripper, tool down
+elbow:
+  joint: 2                  # A3 (0-based): swung aside when the forearm meets a tall object
+  swing_rad: 0.8
+# A2 and A6 bent, A4 at -1.4 rad: the shoulder (A2 = 0) and the wrist (A6 = 0)
+# stay off their singularities.
+skill_posture_rad: [0.0, 0.7, 0.0, -1.4, 0.0, 0.9, 0.0]

@@ -1,0 +1,61 @@
+// Reading robot.yaml (foon/motion/robot_description.hpp).
+#include <gtest/gtest.h>
+
+#include "foon/error.hpp"
+#include "foon/motion/robot_description.hpp"
+#include "foon/motion/kinematic_model.hpp"
+#include "foon/skills/skill_plan.hpp"
+
+namespace foon {
+namespace {
+
+TEST(RobotDescription, TheIiwaFileGivesTheGripperElbowAndPosture) {
+  const RobotDescription d = load_robot_description(std::string(FOON_SOURCE_DIR) + "/robots/iiwa7/robot.yaml");
+  EXPECT_EQ(d.name, "iiwa7");
+  EXPECT_DOUBLE_EQ(d.gripper_graspable_width_m, 0.080);
+  EXPECT_DOUBLE_EQ(d.gripper_pad_reach_m, 0.019);
+  EXPECT_DOUBLE_EQ(d.gripper_hang_m, 0.045);
+  EXPECT_EQ(d.elbow_joint, 2);
+  EXPECT_DOUBLE_EQ(d.elbow_swing_rad, 0.8);
+  EXPECT_EQ(d.skill_posture_rad, (std::vector<double>{0.0, 0.7, 0.0, -1.4, 0.0, 0.9, 0.0}));
+}
+
+TEST(RobotDescription, TheFileBesideTheUrdfIsFoundAndTheDefaultsWithout) {
+  const RobotDescription d = robot_description_for_urdf(std::string(FOON_SOURCE_DIR) + "/robots/iiwa7/iiwa7.urdf");
+  EXPECT_EQ(d.name, "iiwa7");
+  const RobotDescription none = robot_description_for_urdf("/nonexistent/folder/arm.urdf");
+  EXPECT_EQ(none.name, "");
+  EXPECT_EQ(none.skill_posture_rad.size(), 7u);
+}
+
+TEST(RobotDescription, AnUnknownKeyIsAnErrorWithItsLine) {
+  const std::string text = "name: arm\ngripper:\n  graspable_width_m: 0.05\n  pad_lenght_m: 0.02\n";
+  try {
+    (void)parse_robot_description(text, "robot.yaml");
+    FAIL() << "expected a ParseError";
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.file(), "robot.yaml");
+    EXPECT_EQ(e.line(), 4u);
+    EXPECT_NE(std::string(e.what()).find("pad_lenght_m"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RobotDescription, AValueOutOfRangeIsAnErrorWithItsLine) {
+  try {
+    (void)parse_robot_description("elbow:\n  joint: 2\n  swing_rad: 9.0\n", "robot.yaml");
+    FAIL() << "expected a ParseError";
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.line(), 3u);
+  }
+}
+
+TEST(RobotDescription, TheSkillPostureAppliesOnlyToAnArmWithAsManyJoints) {
+  const KinematicModel arm = KinematicModel::from_file(std::string(FOON_SOURCE_DIR) + "/robots/iiwa7/iiwa7_arm.urdf");
+  RobotDescription d;
+  EXPECT_EQ(skills::skill_posture(d, arm).size(), 7);
+  d.skill_posture_rad = {0.0, 0.5};
+  EXPECT_EQ(skills::skill_posture(d, arm).size(), 0);
+}
+
+}  // namespace
+}  // namespace foon

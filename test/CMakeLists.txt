@@ -11,7 +11,9 @@ function(foon_add_layer_tests layer)
   set(_target foon_${layer}_tests)
   add_executable(${_target} ${_sources})
   set(_libs foon::foon)
-  if(layer STREQUAL "sim" OR layer STREQUAL "exec_bullet")
+  # skills: the planner uses the scene model (shapes, cells), compiled into
+  # foon::bullet until the scene moves into the Bullet-free library.
+  if(layer STREQUAL "sim" OR layer STREQUAL "exec_bullet" OR layer STREQUAL "skills")
     set(_libs foon::bullet)
   endif()
   target_link_libraries(${_target} PRIVATE ${_libs} GTest::gtest GTest::gtest_main

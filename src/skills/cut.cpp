@@ -54,7 +54,7 @@ std::optional<SkillPlan> plan_cut_turned(const pddl::PlanStep& action, Skill ski
   rise_and_transport(plan, g, now, pose(R, p_pre), {knife, food, board});
   add(plan, g, now, "above", pose(R, p_pre));
   for (int i = 0; i < strokes; ++i) {
-    const double offset = (i - 0.5 * (strokes - 1)) * 0.015;
+    const double offset = (i - 0.5 * (strokes - 1)) * g.tuning().cut_stroke_spacing_m;
     Eigen::Vector3d blade_cut = f_c + offset * stroke_dir;
     // The dipped tip just above the board.
     blade_cut.z() = b_top + 0.006 + (g.tuning().cut_point_inset_m + 0.005) * std::sin(g.tuning().cut_pitch_rad);

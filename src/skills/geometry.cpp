@@ -105,12 +105,12 @@ double pregrasp_opening(const Geometry& g, const ObjectView& o, const Eigen::Vec
     const Eigen::Vector3d e = shape.extents_m();
     for (int i = 0; i < 3; ++i) width += std::abs(closing.normalized().dot(R.col(i))) * e[i];
   }
-  return std::clamp(width + 0.03, 0.04, g.robot.max_gripper_opening_m());
+  return std::clamp(width + g.tuning().pregrasp_margin_m, g.tuning().pregrasp_min_opening_m, g.robot.max_gripper_opening_m());
 }
 
 /// The pads' gap to open to when releasing what the hand holds: 3 cm wider than now.
 double release_opening(const Geometry& g) {
-  return std::min(g.robot.gripper_opening_m() + 0.03, g.robot.max_gripper_opening_m());
+  return std::min(g.robot.gripper_opening_m() + g.tuning().release_margin_m, g.robot.max_gripper_opening_m());
 }
 
 bool pours_next(const SkillContext& context, const std::string& item) {

@@ -45,7 +45,7 @@ std::optional<SkillPlan> plan_insert_towards(const pddl::PlanStep& action, const
                                  now.translation().z()),
                         g.table_top_z + g.tuning().transport_cap_m + 0.05);
   Eigen::Vector3d p_above = glass_c - R * end_tcp;
-  p_above.z() = glass_top + 0.03 + hang;
+  p_above.z() = glass_top + g.tuning().insert_above_rim_m + hang;
   if (turn_where == InsertTurn::AboveGlassHigh) {
     // Carried as held (turned with the base azimuth), turned over the glass.
     const Eigen::Vector3d p_high(p_above.x(), p_above.y(), p_turn.z());
@@ -67,7 +67,7 @@ std::optional<SkillPlan> plan_insert_towards(const pddl::PlanStep& action, const
   }
   add(plan, g, now, "above", pose(R, p_above));
   Eigen::Vector3d p_in = p_above;
-  p_in.z() = inner_bottom + 0.02 + hang;
+  p_in.z() = inner_bottom + g.tuning().insert_above_bottom_m + hang;
   add(plan, g, now, "insert", pose(R, p_in), GripperCommand::Open, 0.5, SegmentCheck::None, 1.0);
   plan.keypoints.back().opening_m = release_opening(g);
   Eigen::Isometry3d back = pose(R, p_in - 0.10 * u);
@@ -100,11 +100,11 @@ SkillPlan plan_insert_hanging(const pddl::PlanStep& action, const Geometry& g, c
   const double glass_top = g.top_z(*c);
   const double inner_bottom = glass_c.z() + inner_volume(c->spec).bottom_z_m;
   Eigen::Vector3d p_above = glass_c - R * end_tcp;
-  p_above.z() = glass_top + 0.03 + hang;
+  p_above.z() = glass_top + g.tuning().insert_above_rim_m + hang;
   rise_and_transport(plan, g, now, pose(R, p_above + Eigen::Vector3d(0, 0, 0.02)), {item});
   add(plan, g, now, "above", pose(R, p_above));
   Eigen::Vector3d p_in = p_above;
-  p_in.z() = inner_bottom + 0.02 + hang;
+  p_in.z() = inner_bottom + g.tuning().insert_above_bottom_m + hang;
   add(plan, g, now, "insert", pose(R, p_in), GripperCommand::Open, 0.5, SegmentCheck::None, 1.0);
   plan.keypoints.back().opening_m = release_opening(g);
   add(plan, g, now, "retreat", pose(R, Eigen::Vector3d(p_in.x(), p_in.y(), p_in.z() + 0.10)));

@@ -56,13 +56,13 @@ Eigen::Isometry3d top_grasp(PickSubject& s, const SkillPlan& plan, const SkillCo
   }
   if (long_item) {
     const double half = 0.5 * (shape.kind == Shape::Kind::Box ? shape.box_size_m.x() : shape.length_m);
-    const double along = half - 0.035;
+    const double along = half - g.tuning().long_grasp_end_inset_m;
     s.long_shift = (inserted_next(context, s.name) ? along : -along) * s.x;
     p += s.long_shift;
   }
   // Pads reach down to just above the support, and grip the upper part of tall objects.
-  const double grip_depth = std::min(0.03, 0.5 * (s.top - s.bottom));
-  p.z() = std::max(s.top - grip_depth, s.bottom + 0.002 + g.robot.description().gripper_pad_reach_m);
+  const double grip_depth = std::min(g.tuning().grip_depth_m, 0.5 * (s.top - s.bottom));
+  p.z() = std::max(s.top - grip_depth, s.bottom + g.tuning().pad_floor_clearance_m + g.robot.description().gripper_pad_reach_m);
   return pose(tool_down(s.y), onto_upright_axis(s.T_obj, p));
 }
 
@@ -81,7 +81,7 @@ Eigen::Isometry3d side_grasp(const PickSubject& s, const Geometry& g) {
     back.translation() -= g.tuning().approach_backoff_m * candidate.linear().col(2);
     if (reachable(g, candidate) && reachable(g, back)) return candidate;
   }
-  Eigen::Vector3d p(s.c.x(), s.c.y(), s.top - std::min(0.03, 0.5 * h));
+  Eigen::Vector3d p(s.c.x(), s.c.y(), s.top - std::min(g.tuning().grip_depth_m, 0.5 * h));
   return pose(tool_down(s.y), onto_upright_axis(s.T_obj, p));
 }
 
@@ -90,7 +90,7 @@ Eigen::Isometry3d rim_grasp(const PickSubject& s, const Geometry& g) {
   const Eigen::Vector3d r = g.radial(s.c);
   const double wall = s.o->spec.container->wall_thickness_m;
   Eigen::Vector3d p = s.c - (s.o->spec.shape.radius_m - 0.5 * wall) * r;
-  p.z() = s.top - 0.012;
+  p.z() = s.top - g.tuning().rim_grasp_depth_m;
   return pose(tool_down(r), p);
 }
 
@@ -128,15 +128,16 @@ SkillPlan pick_with(const SkillPlan& plan, const PickSubject& s, const Geometry&
   above.translation() -= g.tuning().approach_backoff_m * T.linear().col(2);  // back along the approach
   const double opening =
       s.grasp == Grasp::Rim
-          ? std::min(s.o->spec.container->wall_thickness_m + 0.05, g.robot.max_gripper_opening_m())
+          ? std::min(s.o->spec.container->wall_thickness_m + g.tuning().rim_pregrasp_margin_m, g.robot.max_gripper_opening_m())
           : pregrasp_opening(g, *s.o, T.linear().col(1));
   rise_and_transport(out, g, now, above, {s.name}, GripperCommand::Open, opening);
   add(out, g, now, "approach", above);
-  add(out, g, now, "grasp", T, GripperCommand::Close, 0.6, SegmentCheck::None, 0.8);
+  add(out, g, now, "grasp", T, GripperCommand::Close, g.tuning().grasp_hold_s, SegmentCheck::None,
+      g.tuning().grasp_min_duration_s);
   // Lift until the object's bottom clears its neighbours.
   const double hang = T.translation().z() - s.bottom;
-  const double neighbours = g.highest_near(s.c, s.c, g.footprint_radius(*s.o) + 0.04, {s.name});
-  const double lift_z = std::max(T.translation().z() + 0.08, neighbours + 0.03 + hang);
+  const double neighbours = g.highest_near(s.c, s.c, g.footprint_radius(*s.o) + g.tuning().lift_corridor_m, {s.name});
+  const double lift_z = std::max(T.translation().z() + g.tuning().lift_min_rise_m, neighbours + g.tuning().lift_clearance_m + hang);
   add(out, g, now, "lift", at_height(T, std::min(lift_z, g.table_top_z + g.tuning().transport_cap_m)));
   return out;
 }

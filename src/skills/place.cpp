@@ -14,13 +14,13 @@ void place_at(SkillPlan& plan, const Geometry& g, const Eigen::Isometry3d& now, 
               const Eigen::Vector3d& p_tcp, const std::vector<std::string>& exclude, double hold_s = 0.5) {
   const Eigen::Isometry3d T_release = pose(R_tcp, p_tcp);
   Eigen::Isometry3d above = T_release;
-  above.translation().z() += 0.06;
+  above.translation().z() += g.tuning().place_above_m;
   rise_and_transport(plan, g, now, above, exclude);
   add(plan, g, now, "lower", above);
-  add(plan, g, now, "release", T_release, GripperCommand::Open, hold_s, SegmentCheck::None, 0.6);
+  add(plan, g, now, "release", T_release, GripperCommand::Open, hold_s, SegmentCheck::None, g.tuning().release_min_duration_s);
   plan.keypoints.back().opening_m = release_opening(g);
   Eigen::Isometry3d back = T_release;
-  back.translation() -= 0.06 * R_tcp.col(2);
+  back.translation() -= g.tuning().release_retreat_m * R_tcp.col(2);
   add(plan, g, now, "retreat", back);
   Eigen::Isometry3d high = back;
   high.translation().z() = std::max(back.translation().z() + 0.05,

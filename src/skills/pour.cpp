@@ -55,9 +55,9 @@ PourSetup pour_setup(const std::string& source, const std::string& receiver, con
       now.linear();
   p.side_grasp = std::abs(p.R_follow.col(2).z()) < 0.8;  // top and rim grasps point straight down
   p.tilt = p.side_grasp ? g.tuning().pour_tilt_side_grasp_rad : g.tuning().pour_tilt_top_grasp_rad;
-  p.gap = p.s_radius + p.t_radius + 0.02;
+  p.gap = p.s_radius + p.t_radius + g.tuning().pour_gap_m;
   p.reach_in_m =
-      p.t->spec.is_container() ? std::max(0.0, 0.5 * p.t->spec.container->opening_m.minCoeff() - 0.05) : 0.0;
+      p.t->spec.is_container() ? std::max(0.0, 0.5 * p.t->spec.container->opening_m.minCoeff() - g.tuning().pour_reach_in_m) : 0.0;
   // What lies in the receiver (food put in before) may stand above its rim:
   // the tilted source must pass above it, but not with the margin kept from
   // the neighbours (food may stand a few cm above a bowl's rim).
@@ -202,8 +202,10 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
   add(plan, g, now, "approach", chosen.pre);
   const double hold =
       g.tuning().pour_hold_s + (skill == Skill::Sprinkle ? g.tuning().sprinkle_extra_hold_s : 0.0);
-  add(plan, g, now, "tilt", chosen.tilted, GripperCommand::None, hold, SegmentCheck::Pour, 1.6);
-  add(plan, g, now, "untilt", pre_above, GripperCommand::None, 0.0, SegmentCheck::None, 1.2);
+  add(plan, g, now, "tilt", chosen.tilted, GripperCommand::None, hold, SegmentCheck::Pour,
+      g.tuning().pour_tilt_min_duration_s);
+  add(plan, g, now, "untilt", pre_above, GripperCommand::None, 0.0, SegmentCheck::None,
+      g.tuning().pour_untilt_min_duration_s);
   return plan;
 }
 

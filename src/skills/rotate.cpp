@@ -43,7 +43,7 @@ std::optional<SkillPlan> plan_rotate_with(const pddl::PlanStep& action, const Ge
   Eigen::Vector3d p = c;
   // A little above the axis, so that the tilted palm clears the body; the pads
   // still cover its widest part.
-  p.z() = std::max(c.z() + 0.012, bottom + 0.002 + g.robot.description().gripper_pad_reach_m * std::sin(pitch)) + higher_m;
+  p.z() = std::max(c.z() + 0.012, bottom + g.tuning().pad_floor_clearance_m + g.robot.description().gripper_pad_reach_m * std::sin(pitch)) + higher_m;
   // Off the middle along the body (the wrist leans over one end).
   p += shift_m * o_axis;
   const Eigen::Isometry3d T_grasp = pose(R_grasp, p);
@@ -51,7 +51,8 @@ std::optional<SkillPlan> plan_rotate_with(const pddl::PlanStep& action, const Ge
   above.translation() -= g.tuning().approach_backoff_m * z_tool;
   rise_and_transport(plan, g, now, above, {name}, GripperCommand::Open, pregrasp_opening(g, *o, closing));
   add(plan, g, now, "approach", above);
-  add(plan, g, now, "grasp", T_grasp, GripperCommand::Close, 0.6, SegmentCheck::None, 0.8);
+  add(plan, g, now, "grasp", T_grasp, GripperCommand::Close, g.tuning().grasp_hold_s, SegmentCheck::None,
+      g.tuning().grasp_min_duration_s);
   const double length = o->spec.shape.extents_m().z();
   Eigen::Isometry3d lifted = T_grasp;
   lifted.translation().z() += 0.5 * length + 0.06;

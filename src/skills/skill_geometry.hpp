@@ -120,7 +120,8 @@ struct Geometry {
   double duration(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to) const {
     const double d = (to.translation() - from.translation()).norm();
     const double a = rotation_angle(from.linear(), to.linear());
-    return std::max({options.tuning.segment_min_duration_s, d / options.tuning.segment_speed_m_s, a / options.tuning.segment_turn_speed_rad_s});
+    return std::max({options.tuning.segment_min_duration_s, d / options.tuning.segment_speed_m_s,
+                     a / options.tuning.segment_turn_speed_rad_s});
   }
 };
 
@@ -129,14 +130,6 @@ std::optional<Eigen::Isometry3d> target_frame_with(const Geometry& g, const std:
                                                    const Eigen::Vector3d& p_world_base);
 
 
-/// Can the arm follow the straight tcp path through `poses` (position linearly,
-/// orientation by slerp), starting from an IK solution of the first pose found
-/// from the current configuration (a few restarts)? Samples every 1 cm / 3 deg,
-/// each solved warm-started from the previous sample; a sample whose solution
-/// jumps by more than 0.08 rad in a joint counts as unreachable (the arm would
-/// have to swing through another configuration). With `collisions`, every
-/// sample after the first is also checked for collisions of the arm and the
-/// held object (RobotQuery::collisions_at).
 /// What a path may touch: the target once the plan has grasped it (from pose
 /// `target_held_from` on), and what the held object may touch.
 struct PathCollisions {

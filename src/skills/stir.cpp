@@ -69,8 +69,8 @@ std::optional<SkillPlan> plan_stir_towards(const pddl::PlanStep& action, const G
   add(plan, g, now, "dip", pose(R, p_dip), GripperCommand::None, 0.0, SegmentCheck::Stir, 1.0);
   SkillRhythm rhythm;
   rhythm.after_segment = plan.keypoints.size() - 1;
-  rhythm.period_s = 1.0;
-  rhythm.duration_s = 3.0;
+  rhythm.period_s = g.tuning().stir_period_s;
+  rhythm.duration_s = g.tuning().stir_duration_s;
   const double radius = narrow ? 0.008 : 0.03;
   const int samples = 100;
   rhythm.tcp_positions_world.resize(samples, 3);

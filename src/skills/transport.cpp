@@ -119,7 +119,7 @@ void rise_and_transport(SkillPlan& plan, const Geometry& g, const Eigen::Isometr
   };
   const Eigen::Isometry3d rise = pulled_in(now);
   const Eigen::Isometry3d arrive = pulled_in(goal_above);
-  add(plan, g, now, "rise", rise, after_rise, after_rise == GripperCommand::Open ? 0.3 : 0.0);
+  add(plan, g, now, "rise", rise, after_rise, after_rise == GripperCommand::Open ? g.tuning().open_while_rising_hold_s : 0.0);
   plan.keypoints.back().opening_m = opening_m;
   for (std::size_t i = 0; i < route.size(); ++i) {
     // The orientation turns with the arm about the base axis: interpolated in
@@ -137,7 +137,7 @@ void rise_and_transport(SkillPlan& plan, const Geometry& g, const Eigen::Isometr
   }
   add(plan, g, now, "transport", arrive);
   if ((arrive.translation() - at_height(goal_above, z).translation()).norm() > 1e-6)
-    add(plan, g, now, "reach", at_height(goal_above, std::max(goal_above.translation().z(), z - 0.10)));
+    add(plan, g, now, "reach", at_height(goal_above, std::max(goal_above.translation().z(), z - g.tuning().reach_drop_m)));
 }
 
 

@@ -107,6 +107,9 @@ TEST(BulletSkillExecutor, RefusesAnActionWhosePreconditionIsNotPerceived) {
   const SkillResult r = rig.executor->execute(step("pour", {"bottle_vodka", "drinking_glass", "vodka"}));
   EXPECT_FALSE(r);
   EXPECT_NE(r.reason.find("(in hand bottle_vodka)"), std::string::npos) << r.reason;
+  EXPECT_EQ(r.failure, SkillFailure::PreconditionFalse);
+  EXPECT_EQ(r.missing_atom, "(in hand bottle_vodka)");
+  EXPECT_EQ(r.strategy, "");  // nothing was planned
   EXPECT_EQ(rig.executor->counts().demonstrations, 0u);
   EXPECT_EQ(rig.executor->simulated_s(), 0.0);
 }
@@ -135,7 +138,7 @@ TEST(BulletSkillExecutor, AMotionFasterThanTheJointsIsSlowedToTheirSpeed) {
   ActionContextLibrary library;
   BulletSkillExecutorOptions fast;
   fast.skills.tuning.segment_speed_m_s = 1.5;
-  fast.skills.turn_speed_rad_s = 6.0;
+  fast.skills.tuning.segment_turn_speed_rad_s = 6.0;
   fast.skills.tuning.segment_min_duration_s = 0.1;
   Rig rig(library, fast);
   const std::string cell = rig.cell_of("bottle_vodka");
@@ -149,6 +152,9 @@ TEST(BulletSkillExecutor, AMotionFasterThanTheJointsIsSlowedToTheirSpeed) {
   for (const sim::SkillKeypoint& k : plan->keypoints) planned_s += k.duration_s + k.hold_s + fast.settle_s;
   const SkillResult r = rig.executor->execute(pick);
   ASSERT_TRUE(r) << r.reason;
+  // The result names the strategy the played motion was planned under.
+  EXPECT_EQ(r.strategy, plan->strategy);
+  EXPECT_FALSE(r.strategy.empty());
   EXPECT_TRUE(rig.executor->perceive().count(pddl::Atom{"in", {"hand", "bottle_vodka"}}));
   EXPECT_GT(rig.executor->simulated_s(), planned_s + 0.2);
 }
@@ -241,6 +247,9 @@ TEST(BulletSkillExecutor, APickOpensTheFingersOnlyAsWideAsTheObjectNeeds) {
   // Executed: the fingers arrive at that aperture, close from it and hold the spoon.
   const SkillResult r = rig.executor->execute(pick);
   ASSERT_TRUE(r) << r.reason;
+  // The result names the strategy the played motion was planned under.
+  EXPECT_EQ(r.strategy, plan->strategy);
+  EXPECT_FALSE(r.strategy.empty());
   EXPECT_TRUE(rig.executor->perceive().count(pddl::Atom{"in", {"hand", "spoon"}}));
   EXPECT_NEAR(opening_on_arrival_m, opening_m, 0.003);
 }

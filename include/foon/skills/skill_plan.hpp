@@ -31,7 +31,7 @@
 // * rim grasp: tool down on the near rim of a container too wide for the
 //   fingers (a bowl), fingers straddling the wall.
 // Transport happens at a height that clears every object near the straight
-// path (and the held object's lowest point) by clearance_m.
+// path (and the held object's lowest point) by SkillTuning::transport_clearance_m.
 //
 // Frames: world. Units: metres, radians, seconds. Failures (a target that is
 // not in the world, an object too big for the gripper) are results: nullopt

@@ -11,10 +11,12 @@ function(foon_add_layer_tests layer)
   set(_target foon_${layer}_tests)
   add_executable(${_target} ${_sources})
   set(_libs foon::foon)
-  # skills: the planner uses the scene model (shapes, cells), compiled into
-  # foon::bullet until the scene moves into the Bullet-free library.
-  if(layer STREQUAL "sim" OR layer STREQUAL "exec_bullet" OR layer STREQUAL "skills")
+  if(layer STREQUAL "sim" OR layer STREQUAL "exec_bullet")
     set(_libs foon::bullet)
+  elseif(layer STREQUAL "skills")
+    # The planner uses the scene model (shapes, cells), compiled into
+    # foon::bullet until the scene moves into the Bullet-free library.
+    set(_libs foon::foon foon::bullet)
   endif()
   target_link_libraries(${_target} PRIVATE ${_libs} GTest::gtest GTest::gtest_main
                         nlohmann_json::nlohmann_json foon_warnings)

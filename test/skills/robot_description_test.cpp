@@ -50,7 +50,7 @@ TEST(RobotDescription, AValueOutOfRangeIsAnErrorWithItsLine) {
 }
 
 TEST(RobotDescription, TheSkillPostureAppliesOnlyToAnArmWithAsManyJoints) {
-  const KinematicModel arm = KinematicModel::from_file(std::string(FOON_SOURCE_DIR) + "/robots/iiwa7/iiwa7_arm.urdf");
+  const KinematicModel arm = KinematicModel::from_file(std::string(FOON_SOURCE_DIR) + "/robots/iiwa7/iiwa7.urdf");
   RobotDescription d;
   EXPECT_EQ(skills::skill_posture(d, arm).size(), 7);
   d.skill_posture_rad = {0.0, 0.5};

@@ -58,7 +58,7 @@ TEST(SkillSearch, AStopEndsTheSearchWithoutARejection) {
 }
 
 TEST(SkillStrategies, AreDeclaredInOrderWithTheUncheckedLastResortLast) {
-  const KinematicModel arm = KinematicModel::from_file(std::string(FOON_SOURCE_DIR) + "/robots/iiwa7/iiwa7_arm.urdf");
+  const KinematicModel arm = KinematicModel::from_file(std::string(FOON_SOURCE_DIR) + "/robots/iiwa7/iiwa7.urdf");
   const RobotDescription iiwa;
   std::vector<std::string> names;
   for (const PlanStrategy& s : plan_strategies(iiwa, arm)) names.push_back(s.name);

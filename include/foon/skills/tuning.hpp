@@ -2,8 +2,10 @@
 // (clearances, back-offs, heights, tilt angles, speeds, thresholds such as
 // "upright" and "knocked"), declared once. Each field has one entry in
 // skill_tuning_parameters(): its name (the key of a --tuning YAML file), unit,
-// default, bounds and one line of help. One field per concept: code that needs
-// "upright" reads upright_min_cos, never a literal.
+// default, bounds and one line of help. One field per concept, named by what
+// it means: "tipped" (upright_min_cos), "stands upright, may be set down
+// turned" (stands_upright_min_cos), "upright enough for the exact footprint"
+// (footprint_upright_min_cos) are three concepts, not one threshold.
 //
 // Robot-specific numbers (the gripper's opening and finger geometry, which
 // joint is the elbow) are not tuning: they come from the robot description

@@ -21,17 +21,19 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kPourTilt_rad = 60.0 * kPi / 180.0;
 constexpr double kPourNeeded_s = 0.5;
-constexpr double kPourHeight_m = 0.20;  // highest opening above the receiver's that still pours into it
+constexpr double kPourHeight_m =
+    0.20;  // highest opening above the receiver's that still pours into it
 constexpr double kStirNeeded_m = 0.04;
 // A pick follows its target until the fingers close: at the start of each
 // segment the plan's frame moves with the target's perceived position, by up
 // to this much (an object creeping on a round support; farther means re-plan).
 constexpr double kMaxTargetFollow_m = 0.03;
-constexpr double kMaxJointStep_rad = 0.003;  // per 1 ms step: 3 rad/s, about the iiwa's joint speed limits
-constexpr double kMaxJointJump_rad = 1.0;    // per 1 ms step: another IK branch
+constexpr double kMaxJointStep_rad =
+    0.003;  // per 1 ms step: 3 rad/s, about the iiwa's joint speed limits
+constexpr double kMaxJointJump_rad = 1.0;  // per 1 ms step: another IK branch
 constexpr double kIkStepPerIteration_rad = 0.02;
-constexpr double kLagScale_m = 0.005;        // phase stopping: half speed at this lag, a tenth at 3x
-constexpr double kMaxPhaseStretch = 4.0;     // a segment takes at most this many times its duration
+constexpr double kLagScale_m = 0.005;     // phase stopping: half speed at this lag, a tenth at 3x
+constexpr double kMaxPhaseStretch = 4.0;  // a segment takes at most this many times its duration
 
 /// Is the atom one perception cannot see (a state of matter or mixing, an ingredient's place)?
 bool ledger_atom(const pddl::Atom& atom, const std::set<std::string>& ingredients) {
@@ -44,20 +46,24 @@ bool ledger_atom(const pddl::Atom& atom, const std::set<std::string>& ingredient
 }
 
 /// Is a world point inside a container's inner volume?
-bool inside(const sim::BulletWorld& world, const std::string& container, const Eigen::Vector3d& p_world) {
+bool inside(const sim::BulletWorld& world, const std::string& container,
+            const Eigen::Vector3d& p_world) {
   const sim::WorldObject* c = world.object(container);
   if (!c || !c->spec.is_container()) return false;
-  return sim::inner_volume(c->spec).contains(world.T_world_object(container).inverse() * p_world, 0.002);
+  return sim::inner_volume(c->spec).contains(world.T_world_object(container).inverse() * p_world,
+                                             0.002);
 }
 
 /// Is a world point inside an object's outer shape?
-bool inside_shape(const sim::BulletWorld& world, const std::string& name, const Eigen::Vector3d& p_world) {
+bool inside_shape(const sim::BulletWorld& world, const std::string& name,
+                  const Eigen::Vector3d& p_world) {
   const sim::WorldObject* o = world.object(name);
   if (!o) return false;
   const Eigen::Vector3d p = world.T_world_object(name).inverse() * p_world;
   const sim::Shape& s = o->spec.shape;
   if (s.kind == sim::Shape::Kind::Box) return (p.cwiseAbs() - 0.5 * s.box_size_m).maxCoeff() <= 0.0;
-  if (s.axis == sim::Shape::Axis::Z) return std::abs(p.z()) <= 0.5 * s.length_m && p.head<2>().norm() <= s.radius_m;
+  if (s.axis == sim::Shape::Axis::Z)
+    return std::abs(p.z()) <= 0.5 * s.length_m && p.head<2>().norm() <= s.radius_m;
   return std::abs(p.x()) <= 0.5 * s.length_m && p.tail<2>().norm() <= s.radius_m;
 }
 
@@ -66,7 +72,8 @@ bool inside_shape(const sim::BulletWorld& world, const std::string& name, const 
 struct BulletSkillExecutor::Monitor {
   double pour_s = 0.0;
   double pour_max_tilt_rad = 0.0;
-  double pour_beside_m = 1e9, pour_above_m = 0.0;  // the opening, nearest while tilted past the threshold
+  double pour_beside_m = 1e9,
+         pour_above_m = 0.0;  // the opening, nearest while tilted past the threshold
   double stir_m = 0.0;
   std::optional<Eigen::Vector3d> last_tip;
   int cuts = 0;
@@ -76,7 +83,8 @@ struct BulletSkillExecutor::Monitor {
 BulletSkillExecutor::BulletSkillExecutor(sim::BulletWorld& world, sim::BulletRobot& robot,
                                          pddl::Domain micro_domain, MicroWorld micro_world,
                                          const PredicateSet& initial, ActionContextLibrary& library,
-                                         Demonstrator& demonstrator, BulletSkillExecutorOptions options)
+                                         Demonstrator& demonstrator,
+                                         BulletSkillExecutorOptions options)
     : world_(world),
       robot_(robot),
       domain_(std::move(micro_domain)),
@@ -118,9 +126,12 @@ PredicateSet BulletSkillExecutor::perceive() {
   return micro_world_.completed(state);
 }
 
-SkillResult BulletSkillExecutor::execute(const pddl::PlanStep& action) { return execute_in_context(action, {}); }
+SkillResult BulletSkillExecutor::execute(const pddl::PlanStep& action) {
+  return execute_in_context(action, {});
+}
 
-SkillResult BulletSkillExecutor::execute_in_context(const pddl::PlanStep& action, const SkillContext& context) {
+SkillResult BulletSkillExecutor::execute_in_context(const pddl::PlanStep& action,
+                                                    const SkillContext& context) {
   planned_strategy_.clear();
   planned_rejected_.clear();
   SkillResult result = run(action, context);
@@ -137,14 +148,18 @@ bool BulletSkillExecutor::track(const Eigen::Isometry3d& T_world_tcp, double dt_
   // (a jump of more than kMaxJointJump_rad) is not followed and counts as a failure.
   const double step = (q_command_ - q_before).cwiseAbs().maxCoeff();
   const bool jumped = step > kMaxJointJump_rad;
-  if (jumped) q_command_ = q_before;
-  else if (step > kMaxJointStep_rad) q_command_ = q_before + (q_command_ - q_before) * (kMaxJointStep_rad / step);
+  if (jumped)
+    q_command_ = q_before;
+  else if (step > kMaxJointStep_rad)
+    q_command_ = q_before + (q_command_ - q_before) * (kMaxJointStep_rad / step);
   if (!r.converged || jumped) ++counts_.ik_failures;
   robot_.set_joint_targets(q_command_, (q_command_ - q_previous_) / dt_s);
   q_previous_ = q_command_;
   T_world_command_ = T_world_tcp;
-  const Eigen::Isometry3d T_world_commanded = robot_.T_world_base() * tip_pose(robot_.arm(), q_command_);
-  const double angle = Eigen::AngleAxisd(T_world_commanded.linear().transpose() * T_world_tcp.linear()).angle();
+  const Eigen::Isometry3d T_world_commanded =
+      robot_.T_world_base() * tip_pose(robot_.arm(), q_command_);
+  const double angle =
+      Eigen::AngleAxisd(T_world_commanded.linear().transpose() * T_world_tcp.linear()).angle();
   lag_m_ = (T_world_commanded.translation() - T_world_tcp.translation()).norm() + 0.1 * angle;
   return r.converged && !jumped;
 }
@@ -157,12 +172,14 @@ double BulletSkillExecutor::phase_dt(double dt_s) const {
   return dt_s / (1.0 + r * r);
 }
 
-void BulletSkillExecutor::step_world(Monitor& monitor, const sim::SkillPlan& plan, sim::SegmentCheck check) {
+void BulletSkillExecutor::step_world(Monitor& monitor, const sim::SkillPlan& plan,
+                                     sim::SegmentCheck check) {
   world_.step();
   simulated_s_ += sim::BulletWorld::kTimeStep_s;
   ++steps_;
   if (options_.on_sample && steps_ % std::max(1, options_.log_every_steps) == 0)
-    options_.on_sample(world_.time_s(), robot_.T_world_tcp(), robot_.arm_positions(), robot_.gripper_opening_m());
+    options_.on_sample(world_.time_s(), robot_.T_world_tcp(), robot_.arm_positions(),
+                       robot_.gripper_opening_m());
   const double dt = sim::BulletWorld::kTimeStep_s;
   switch (check) {
     case sim::SegmentCheck::None:
@@ -174,12 +191,15 @@ void BulletSkillExecutor::step_world(Monitor& monitor, const sim::SkillPlan& pla
       const Eigen::Isometry3d T_s = world_.T_world_object(plan.source);
       const Eigen::Isometry3d T_t = world_.T_world_object(plan.receiver);
       const double tilt = std::acos(std::clamp(T_s.linear().col(2).z(), -1.0, 1.0));
-      const Eigen::Vector3d opening = T_s * Eigen::Vector3d(0, 0, 0.5 * s->spec.shape.extents_m().z());
-      const Eigen::Vector3d t_open = T_t * Eigen::Vector3d(0, 0, 0.5 * t->spec.shape.extents_m().z());
+      const Eigen::Vector3d opening =
+          T_s * Eigen::Vector3d(0, 0, 0.5 * s->spec.shape.extents_m().z());
+      const Eigen::Vector3d t_open =
+          T_t * Eigen::Vector3d(0, 0, 0.5 * t->spec.shape.extents_m().z());
       const double radius = 0.5 * t->spec.container->opening_m.x();
       const double horizontal = (opening - t_open).head<2>().norm();
       const double above = opening.z() - t_open.z();
-      if (tilt > kPourTilt_rad && horizontal < radius + 0.01 && above > -0.005 && above < kPourHeight_m)
+      if (tilt > kPourTilt_rad && horizontal < radius + 0.01 && above > -0.005 &&
+          above < kPourHeight_m)
         monitor.pour_s += dt;
       monitor.pour_max_tilt_rad = std::max(monitor.pour_max_tilt_rad, tilt);
       if (tilt > kPourTilt_rad && horizontal < monitor.pour_beside_m) {
@@ -233,14 +253,16 @@ void BulletSkillExecutor::hold(double seconds, Monitor& monitor, const sim::Skil
 }
 
 bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& plan,
-                               const std::set<std::string>& about, Monitor& monitor, std::string& why) {
+                               const std::set<std::string>& about, Monitor& monitor,
+                               std::string& why) {
   const double dt = sim::BulletWorld::kTimeStep_s;
   Eigen::Isometry3d T_world_target = plan.T_world_target;
   Eigen::Isometry3d T_target_world = T_world_target.inverse();
   const Eigen::Isometry3d T_plan_world = T_target_world;  // the frame the keypoints were planned in
-  const bool follows_target = (plan.skill == sim::Skill::PickFromCell || plan.skill == sim::Skill::PickFromObject ||
-                               plan.skill == sim::Skill::PickFromBoard) &&
-                              world_.object(plan.target) != nullptr;
+  const bool follows_target =
+      (plan.skill == sim::Skill::PickFromCell || plan.skill == sim::Skill::PickFromObject ||
+       plan.skill == sim::Skill::PickFromBoard) &&
+      world_.object(plan.target) != nullptr;
   bool target_grasped = false;
   std::vector<Eigen::Vector3d> obstacles_target;  // top centres, in the target frame
   if (options_.avoid_obstacles) {
@@ -294,8 +316,9 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
     const double error = (robot_.T_world_tcp().translation() - T_world_goal.translation()).norm();
     if (options_.trace)
       *options_.trace << "  " << action_text_ << " [" << k.label << "] goal "
-                      << k.T_world_tcp.translation().transpose() << ", tcp off by " << error << " m, "
-                      << counts_.ik_failures << " IK failures so far, gripper " << robot_.gripper_opening_m() << " m\n";
+                      << k.T_world_tcp.translation().transpose() << ", tcp off by " << error
+                      << " m, " << counts_.ik_failures << " IK failures so far, gripper "
+                      << robot_.gripper_opening_m() << " m\n";
     // An object that tipped (more than 5 deg) in this segment, other than the held one.
     for (const auto& [name, axis] : axes_before) {
       if (world_.held_object() == name) continue;
@@ -306,10 +329,11 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
     }
     if (error > options_.reach_tolerance_m) {
       const bool ik_failed = counts_.ik_failures > ik_failures_before;
-      why = (ik_failed ? "IK unreachable: the tcp is " : "blocked: the tcp is ") + std::to_string(error) +
-            " m off the '" + k.label + "' pose";
+      why = (ik_failed ? "IK unreachable: the tcp is " : "blocked: the tcp is ") +
+            std::to_string(error) + " m off the '" + k.label + "' pose";
       const std::vector<std::string> touching = robot_.contacts();
-      play_failure_ = SkillResult(ik_failed ? SkillFailure::IkUnreachable : SkillFailure::Blocked, "");
+      play_failure_ =
+          SkillResult(ik_failed ? SkillFailure::IkUnreachable : SkillFailure::Blocked, "");
       if (!touching.empty()) {
         play_failure_.blocking_object = sim::contact_object(touching.front());
         play_failure_.blocking_link = skills::contact_link(touching.front());
@@ -321,8 +345,10 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
       case GripperCommand::None:
         break;
       case GripperCommand::Open:
-        if (k.opening_m > 0) robot_.open_gripper(k.opening_m);
-        else robot_.open_gripper();
+        if (k.opening_m > 0)
+          robot_.open_gripper(k.opening_m);
+        else
+          robot_.open_gripper();
         break;
       case GripperCommand::Close:
         robot_.close_gripper();
@@ -333,7 +359,8 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
     if (k.gripper_after == GripperCommand::Close) {
       const sim::GraspResult grasp = robot_.grasp();
       if (!grasp.grasped() || grasp.object_name != plan.target) {
-        why = "grasp missed: " + (grasp.grasped() ? "grasped " + grasp.object_name + " instead" : grasp.message);
+        why = "grasp missed: " +
+              (grasp.grasped() ? "grasped " + grasp.object_name + " instead" : grasp.message);
         play_failure_ = SkillResult(SkillFailure::GraspMissed, "");
         robot_.open_gripper();
         return false;
@@ -368,7 +395,8 @@ std::set<std::string> BulletSkillExecutor::objects_about(const sim::SkillPlan& p
   if (const std::optional<std::string> held = world_.held_object()) about.insert(*held);
   for (const std::string& c : {plan.target, plan.receiver})
     for (const sim::WorldObject& o : world_.objects())
-      if (o.spec.name != c && inside(world_, c, world_.T_world_object(o.spec.name).translation())) about.insert(o.spec.name);
+      if (o.spec.name != c && inside(world_, c, world_.T_world_object(o.spec.name).translation()))
+        about.insert(o.spec.name);
   return about;
 }
 
@@ -380,10 +408,11 @@ SkillResult BulletSkillExecutor::clear_the_way(SkillResult failed, const sim::Sk
   if (in_the_way.empty() || !world_.object(plan.receiver)) return failed;
   const PredicateSet now = perceive();
   std::map<std::string, std::vector<std::string>> on_cell;  // cell -> what stands on it
-  std::map<std::string, std::string> cell_of;              // item -> its cell
+  std::map<std::string, std::string> cell_of;               // item -> its cell
   for (const MicroCell& c : micro_world_.cells) on_cell[c.name];
   for (const pddl::Atom& atom : now)
-    if (atom.predicate == "on" && atom.args.size() == 2 && on_cell.count(atom.args[0]) && atom.args[1] != "air") {
+    if (atom.predicate == "on" && atom.args.size() == 2 && on_cell.count(atom.args[0]) &&
+        atom.args[1] != "air") {
       on_cell[atom.args[0]].push_back(atom.args[1]);
       cell_of[atom.args[1]] = atom.args[0];
     }
@@ -392,7 +421,8 @@ SkillResult BulletSkillExecutor::clear_the_way(SkillResult failed, const sim::Sk
   // Horizontal distance (m) of a point from the segment base-target.
   const auto off_the_way = [&](const Eigen::Vector2d& p) {
     const Eigen::Vector2d d = target - base;
-    const double t = d.squaredNorm() > 1e-12 ? std::clamp((p - base).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+    const double t =
+        d.squaredNorm() > 1e-12 ? std::clamp((p - base).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
     return (p - (base + t * d)).norm();
   };
   for (const std::string& name : in_the_way) {
@@ -403,7 +433,8 @@ SkillResult BulletSkillExecutor::clear_the_way(SkillResult failed, const sim::Sk
     double best_m = -1.0;
     for (const MicroCell& c : micro_world_.cells) {
       if (c.size != item->size || !on_cell[c.name].empty()) continue;
-      const std::optional<Eigen::Isometry3d> T = sim::target_frame(world_, c.name, robot_.T_world_base().translation());
+      const std::optional<Eigen::Isometry3d> T =
+          sim::target_frame(world_, c.name, robot_.T_world_base().translation());
       if (!T) continue;
       const double m = off_the_way(T->translation().head<2>());
       if (m > best_m) {
@@ -415,8 +446,8 @@ SkillResult BulletSkillExecutor::clear_the_way(SkillResult failed, const sim::Sk
     failed.blocked_by = name;
     failed.clear_to = best;
     if (options_.trace)
-      *options_.trace << "  " << action_text_ << ": " << name << " is in the way; suggested: move it to " << best
-                      << "\n";
+      *options_.trace << "  " << action_text_ << ": " << name
+                      << " is in the way; suggested: move it to " << best << "\n";
     return failed;
   }
   return failed;
@@ -442,18 +473,23 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
   const PredicateSet after_expected(expected.final_state.begin(), expected.final_state.end());
 
   // 2. Keypoints.
-  if (options_.trace)
-  {
-    *options_.trace << "  " << action_text_ << " starts at q = " << robot_.arm_positions().transpose() << " rad\n";
+  if (options_.trace) {
+    *options_.trace << "  " << action_text_
+                    << " starts at q = " << robot_.arm_positions().transpose() << " rad\n";
     for (const std::string& argument : action.args)
       if (world_.object(argument))
-        *options_.trace << "    " << argument << " at " << world_.T_world_object(argument).translation().transpose()
-                        << " m, its z axis " << world_.T_world_object(argument).linear().col(2).transpose() << "\n";
+        *options_.trace << "    " << argument << " at "
+                        << world_.T_world_object(argument).translation().transpose()
+                        << " m, its z axis "
+                        << world_.T_world_object(argument).linear().col(2).transpose() << "\n";
   }
   std::string why;
   const std::optional<sim::SkillPlan> plan =
       sim::plan_skill(action, context, world_, robot_, T_world_command_, why, options_.skills);
-  if (!plan) return {skills::skill_of(action.action) ? SkillFailure::NoCandidate : SkillFailure::UnknownAction, why};
+  if (!plan)
+    return {
+        skills::skill_of(action.action) ? SkillFailure::NoCandidate : SkillFailure::UnknownAction,
+        why};
   planned_strategy_ = plan->strategy;
   planned_rejected_ = plan->rejected;
   // A pour with no checked path, something movable in the way of all of
@@ -466,8 +502,9 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
     std::vector<std::string> not_asked;
     for (const std::string& name : plan->blocked_by)
       if (!asked_to_move_.count(name)) not_asked.push_back(name);
-    SkillResult in_the_way(SkillFailure::Blocked,
-                           "no collision-free path: " + plan->blocked_by.front() + " stands in the way");
+    SkillResult in_the_way(
+        SkillFailure::Blocked,
+        "no collision-free path: " + plan->blocked_by.front() + " stands in the way");
     in_the_way.blocking_object = plan->blocked_by.front();
     SkillResult blocked = clear_the_way(in_the_way, *plan, not_asked);
     if (!blocked.blocked_by.empty()) {
@@ -478,10 +515,12 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
   // Tracked with the posture the path was checked with.
   {
     IkOptions o = ik_.options();
-    const bool planned_posture = plan->posture.size() == static_cast<Eigen::Index>(robot_.arm().dof());
+    const bool planned_posture =
+        plan->posture.size() == static_cast<Eigen::Index>(robot_.arm().dof());
     o.posture = planned_posture ? plan->posture : sim::skill_posture(robot_);
     const Eigen::VectorXd& now = ik_.options().posture;
-    if (o.posture.size() != now.size() || (now.size() > 0 && (o.posture - now).cwiseAbs().maxCoeff() > 0))
+    if (o.posture.size() != now.size() ||
+        (now.size() > 0 && (o.posture - now).cwiseAbs().maxCoeff() > 0))
       ik_ = IkSolver(robot_.arm(), o);
   }
 
@@ -489,7 +528,8 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
   const ActionContext* ac = nullptr;
   ActionContext learned;
   const auto fits = [&](const ActionContext& c) {
-    return c.segments.size() == plan->keypoints.size() && c.rhythm.has_value() == plan->rhythm.has_value();
+    return c.segments.size() == plan->keypoints.size() &&
+           c.rhythm.has_value() == plan->rhythm.has_value();
   };
   if (const auto found = library_.lookup(context.previous, action, context.next, geometry_);
       found && fits(*found->context)) {
@@ -499,8 +539,10 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
     const std::optional<Demonstration> demo = demonstrator_.demonstrate(action, context, why);
     if (!demo) return {SkillFailure::NoCandidate, "no demonstration: " + why};
     ++counts_.demonstrations;
-    learned = learn_action_context(context.previous, action, context.next, *demo, geometry_, options_.basis_count);
-    if (!fits(learned)) return {SkillFailure::NoCandidate, "the demonstration does not fit the skill's segments"};
+    learned = learn_action_context(context.previous, action, context.next, *demo, geometry_,
+                                   options_.basis_count);
+    if (!fits(learned))
+      return {SkillFailure::NoCandidate, "the demonstration does not fit the skill's segments"};
     if (options_.learn) {
       library_.add(learned);
       ac = &library_.contexts().back();
@@ -534,7 +576,8 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
       const std::string name = sim::contact_object(entry);
       if (!name.empty() && !about.count(name)) in_the_way.push_back(name);
     }
-  if (plan->unchecked) in_the_way.insert(in_the_way.end(), plan->blocked_by.begin(), plan->blocked_by.end());
+  if (plan->unchecked)
+    in_the_way.insert(in_the_way.end(), plan->blocked_by.begin(), plan->blocked_by.end());
   const auto fail = [&](SkillFailure kind, std::string reason, std::string missing_atom = {}) {
     SkillResult failed(kind, std::move(reason));
     failed.missing_atom = std::move(missing_atom);
@@ -543,7 +586,8 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
   for (const auto& [name, p] : positions_before) {
     const double moved = (world_.T_world_object(name).translation() - p).norm();
     if (moved > 0.02 && !about.count(name) && world_.held_object() != name) ++counts_.knocked;
-    if (options_.trace && moved > 0.01 && name != plan->target && name != plan->source && world_.held_object() != name)
+    if (options_.trace && moved > 0.01 && name != plan->target && name != plan->source &&
+        world_.held_object() != name)
       *options_.trace << "  " << action_text_ << " moved " << name << " by " << moved << " m\n";
   }
   if (options_.trace && plan->skill == sim::Skill::Rotate && world_.object(plan->target)) {
@@ -567,26 +611,29 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
     case sim::Skill::Pour:
     case sim::Skill::Sprinkle:
       if (monitor.pour_s < kPourNeeded_s)
-        return fail(SkillFailure::EffectNotAchieved, "effect not achieved: the opening of " + plan->source + " was above " + plan->receiver +
-                           " and tilted for " + std::to_string(monitor.pour_s) + " s (needs " +
-                           std::to_string(kPourNeeded_s) + " s); tilted at most " +
-                           std::to_string(monitor.pour_max_tilt_rad * 180.0 / kPi) + " deg" +
-                           (monitor.pour_beside_m < 1e8
-                                ? ", the opening at best " + std::to_string(monitor.pour_beside_m) +
-                                      " m from the receiver's axis, " + std::to_string(monitor.pour_above_m) +
-                                      " m above its opening"
-                                : std::string()));
+        return fail(SkillFailure::EffectNotAchieved,
+                    "effect not achieved: the opening of " + plan->source + " was above " +
+                        plan->receiver + " and tilted for " + std::to_string(monitor.pour_s) +
+                        " s (needs " + std::to_string(kPourNeeded_s) + " s); tilted at most " +
+                        std::to_string(monitor.pour_max_tilt_rad * 180.0 / kPi) + " deg" +
+                        (monitor.pour_beside_m < 1e8
+                             ? ", the opening at best " + std::to_string(monitor.pour_beside_m) +
+                                   " m from the receiver's axis, " +
+                                   std::to_string(monitor.pour_above_m) + " m above its opening"
+                             : std::string()));
       break;
     case sim::Skill::Stir:
       if (monitor.stir_m < kStirNeeded_m)
-        return fail(SkillFailure::EffectNotAchieved, "effect not achieved: the spoon moved " + std::to_string(monitor.stir_m) +
-                           " m inside " + plan->receiver);
+        return fail(SkillFailure::EffectNotAchieved, "effect not achieved: the spoon moved " +
+                                                         std::to_string(monitor.stir_m) +
+                                                         " m inside " + plan->receiver);
       break;
     case sim::Skill::Slice:
     case sim::Skill::Dice:
     case sim::Skill::Chop:
       if (monitor.cuts < 1)
-        return fail(SkillFailure::EffectNotAchieved, "effect not achieved: the blade did not pass through " + plan->receiver);
+        return fail(SkillFailure::EffectNotAchieved,
+                    "effect not achieved: the blade did not pass through " + plan->receiver);
       break;
     default:
       break;
@@ -601,7 +648,8 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
   const PredicateSet after = perceive();
   for (const sim::ObjectPercept& p : perceiver_.last_percepts())
     if (p.support == sim::ObjectPercept::Support::Floor)
-      return fail(SkillFailure::KnockedOff, "object knocked off the workspace: " + p.name + " fell to the floor");
+      return fail(SkillFailure::KnockedOff,
+                  "object knocked off the workspace: " + p.name + " fell to the floor");
   for (const pddl::Atom& atom : after_expected) {
     if (before.count(atom) || after.count(atom)) continue;
     // Name what is perceived instead about the atom's first argument (a cell: what stands on it).
@@ -611,7 +659,8 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
           seen.args.front() == atom.args.front())
         instead += (instead.empty() ? "; perceived instead: " : ", ") + to_string(seen);
     return fail(SkillFailure::EffectNotAchieved,
-                "effect not achieved: " + to_string(atom) + " is not perceived after " + action.text() + instead,
+                "effect not achieved: " + to_string(atom) + " is not perceived after " +
+                    action.text() + instead,
                 to_string(atom));
   }
   return {true, ""};
@@ -621,10 +670,10 @@ std::vector<std::string> BulletSkillExecutor::spill(const std::string& container
   std::vector<std::string> spilled;
   for (auto it = ledger_.begin(); it != ledger_.end();) {
     const pddl::Atom& atom = *it;
-    const bool in_it = atom.predicate == "in" && atom.args.size() == 2 && atom.args[0] == container &&
-                       ingredients_.count(atom.args[1]);
-    const bool under_it = atom.predicate == "under" && atom.args.size() == 2 && atom.args[1] == container &&
-                          ingredients_.count(atom.args[0]);
+    const bool in_it = atom.predicate == "in" && atom.args.size() == 2 &&
+                       atom.args[0] == container && ingredients_.count(atom.args[1]);
+    const bool under_it = atom.predicate == "under" && atom.args.size() == 2 &&
+                          atom.args[1] == container && ingredients_.count(atom.args[0]);
     if (in_it) spilled.push_back(atom.args[1]);
     it = in_it || under_it ? ledger_.erase(it) : std::next(it);
   }

@@ -16,14 +16,17 @@ ScriptedTeacher::ScriptedTeacher(const BulletWorld& world, const BulletRobot& ro
       sample_period_s_(sample_period_s) {}
 
 std::optional<Demonstration> ScriptedTeacher::demonstrate(const pddl::PlanStep& action,
-                                                          const SkillContext& context, std::string& why) {
+                                                          const SkillContext& context,
+                                                          std::string& why) {
   const Eigen::Isometry3d start = command_();
-  const std::optional<SkillPlan> plan = plan_skill(action, context, world_, robot_, start, why, options_);
+  const std::optional<SkillPlan> plan =
+      plan_skill(action, context, world_, robot_, start, why, options_);
   if (!plan) return std::nullopt;
   return demonstrate(*plan, start, sample_period_s_);
 }
 
-Demonstration ScriptedTeacher::demonstrate(const SkillPlan& plan, const Eigen::Isometry3d& T_world_tcp_start,
+Demonstration ScriptedTeacher::demonstrate(const SkillPlan& plan,
+                                           const Eigen::Isometry3d& T_world_tcp_start,
                                            double sample_period_s) {
   Demonstration demo;
   demo.target = plan.target;
@@ -36,7 +39,8 @@ Demonstration ScriptedTeacher::demonstrate(const SkillPlan& plan, const Eigen::I
     segment.gripper_after = k.gripper_after;
     segment.hold_s = k.hold_s;
     const Eigen::Quaterniond q0(from.linear()), q1_raw(to.linear());
-    const Eigen::Quaterniond q1 = q0.dot(q1_raw) < 0 ? Eigen::Quaterniond(-q1_raw.coeffs()) : q1_raw;
+    const Eigen::Quaterniond q1 =
+        q0.dot(q1_raw) < 0 ? Eigen::Quaterniond(-q1_raw.coeffs()) : q1_raw;
     const int n = std::max(3, static_cast<int>(std::ceil(k.duration_s / sample_period_s)) + 1);
     for (int i = 0; i < n; ++i) {
       const double tau = static_cast<double>(i) / (n - 1);
@@ -55,7 +59,8 @@ Demonstration ScriptedTeacher::demonstrate(const SkillPlan& plan, const Eigen::I
     rhythm.samples.resize(plan.rhythm->tcp_positions_world.rows(), 3);
     for (Eigen::Index i = 0; i < rhythm.samples.rows(); ++i)
       rhythm.samples.row(i) =
-          (T_target_world * Eigen::Vector3d(plan.rhythm->tcp_positions_world.row(i).transpose())).transpose();
+          (T_target_world * Eigen::Vector3d(plan.rhythm->tcp_positions_world.row(i).transpose()))
+              .transpose();
     demo.rhythm = rhythm;
   }
   return demo;

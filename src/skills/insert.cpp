@@ -41,9 +41,10 @@ std::optional<SkillPlan> plan_insert_towards(const pddl::PlanStep& action, const
   const double hang = -(R * end_tcp).z();
   // Turn free end down where it is, high enough that the end clears everything.
   Eigen::Vector3d p_turn = now.translation();
-  p_turn.z() = std::min(std::max(g.highest_near(now.translation(), glass_c, 0.08, {item}) + 0.04 + hang,
-                                 now.translation().z()),
-                        g.table_top_z + g.tuning().transport_cap_m + 0.05);
+  p_turn.z() =
+      std::min(std::max(g.highest_near(now.translation(), glass_c, 0.08, {item}) + 0.04 + hang,
+                        now.translation().z()),
+               g.table_top_z + g.tuning().transport_cap_m + 0.05);
   Eigen::Vector3d p_above = glass_c - R * end_tcp;
   p_above.z() = glass_top + g.tuning().insert_above_rim_m + hang;
   if (turn_where == InsertTurn::AboveGlassHigh) {
@@ -80,8 +81,9 @@ std::optional<SkillPlan> plan_insert_towards(const pddl::PlanStep& action, const
 /// along the tool axis (a celery picked standing on an end, by its top):
 /// carried so, the end over the glass, lowered into it, released, and the
 /// hand goes straight up.
-SkillPlan plan_insert_hanging(const pddl::PlanStep& action, const Geometry& g, const Eigen::Isometry3d& now,
-                              const Eigen::Vector3d& end_tcp, double yaw_rad) {
+SkillPlan plan_insert_hanging(const pddl::PlanStep& action, const Geometry& g,
+                              const Eigen::Isometry3d& now, const Eigen::Vector3d& end_tcp,
+                              double yaw_rad) {
   const std::string& item = action.args[0];
   const std::string& glass = action.args[1];
   const ObjectView* c = g.object(glass);
@@ -93,7 +95,8 @@ SkillPlan plan_insert_hanging(const pddl::PlanStep& action, const Geometry& g, c
   // The end straight below the tcp: the hand's turn that makes it so, then
   // the base azimuth's turn from here to the glass and `yaw_rad` about the vertical.
   const Eigen::Vector3d end_world = (now.linear() * end_tcp).normalized();
-  const Eigen::Matrix3d R_level = Eigen::Quaterniond::FromTwoVectors(end_world, -up()).toRotationMatrix();
+  const Eigen::Matrix3d R_level =
+      Eigen::Quaterniond::FromTwoVectors(end_world, -up()).toRotationMatrix();
   const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw_rad, up()).toRotationMatrix() *
                             follow_azimuth(g, now.translation(), glass_c) * R_level * now.linear();
   const double hang = -(R * end_tcp).z();
@@ -150,7 +153,8 @@ std::optional<SkillPlan> plan_insert(const pddl::PlanStep& action, const Geometr
       // Hanging from the hand along the tool axis: the tool cannot be turned
       // horizontal with the end down; lowered into the glass as held.
       for (const double yaw : {0.0, kPi / 2, -kPi / 2, kPi})
-        if (SkillPlan plan = plan_insert_hanging(action, g, now, end_tcp, yaw); arm_follows(g, now, plan, "hanging, turned " + std::to_string(yaw) + " rad"))
+        if (SkillPlan plan = plan_insert_hanging(action, g, now, end_tcp, yaw);
+            arm_follows(g, now, plan, "hanging, turned " + std::to_string(yaw) + " rad"))
           return plan;
       return plan_insert_hanging(action, g, now, end_tcp, 0.0);  // none checks out: the first
     }
@@ -159,11 +163,16 @@ std::optional<SkillPlan> plan_insert(const pddl::PlanStep& action, const Geometr
   const Eigen::Vector3d side = up().cross(u);
   std::optional<SkillPlan> first;
   const Eigen::Vector3d d1 = (u + side).normalized(), d2 = (u - side).normalized();
-  for (const InsertTurn turn_where : {InsertTurn::WhereLifted, InsertTurn::AboveGlassHigh, InsertTurn::AboveGlassLow})
-    for (const Eigen::Vector3d& direction : {u, Eigen::Vector3d(-u), side, Eigen::Vector3d(-side), d1, d2}) {
-      std::optional<SkillPlan> plan = plan_insert_towards(action, g, now, direction, turn_where, why);
+  for (const InsertTurn turn_where :
+       {InsertTurn::WhereLifted, InsertTurn::AboveGlassHigh, InsertTurn::AboveGlassLow})
+    for (const Eigen::Vector3d& direction :
+         {u, Eigen::Vector3d(-u), side, Eigen::Vector3d(-side), d1, d2}) {
+      std::optional<SkillPlan> plan =
+          plan_insert_towards(action, g, now, direction, turn_where, why);
       if (!plan) return plan;
-      if (arm_follows(g, now, *plan, "tool along " + describe_direction(direction) + ", " + insert_turn_name(turn_where)))
+      if (arm_follows(
+              g, now, *plan,
+              "tool along " + describe_direction(direction) + ", " + insert_turn_name(turn_where)))
         return plan;
       if (!first) first = std::move(plan);
     }

@@ -10,8 +10,9 @@
 namespace foon::skills::detail {
 
 std::optional<SkillPlan> plan_stir_towards(const pddl::PlanStep& action, const Geometry& g,
-                                           const Eigen::Isometry3d& now, const Eigen::Vector3d* heading,
-                                           double tilt_change_rad, double nearer_m, std::string& why) {
+                                           const Eigen::Isometry3d& now,
+                                           const Eigen::Vector3d* heading, double tilt_change_rad,
+                                           double nearer_m, std::string& why) {
   const std::string& spoon = action.args[0];
   const std::string& container = action.args[1];
   const ObjectView* s = g.object(spoon);
@@ -44,19 +45,21 @@ std::optional<SkillPlan> plan_stir_towards(const pddl::PlanStep& action, const G
   const double yaw = h_now.norm() > 1e-3 ? std::atan2(h_now.cross(h).z(), h_now.dot(h)) : 0.0;
   const Eigen::Matrix3d R_yaw = Eigen::AngleAxisd(yaw, up()).toRotationMatrix();
   const Eigen::Matrix3d R =
-      Eigen::Quaterniond::FromTwoVectors(R_yaw * d_now, d_goal).toRotationMatrix() * R_yaw * now.linear();
+      Eigen::Quaterniond::FromTwoVectors(R_yaw * d_now, d_goal).toRotationMatrix() * R_yaw *
+      now.linear();
   const Eigen::Vector3d c_pos = g.T(container).translation();
   const double inner_bottom = c_pos.z() + inner.bottom_z_m;
   const double top = g.top_z(*c);
   // The tip in the middle, or (wide containers) nearer the robot.
-  Eigen::Vector3d tip_goal = c_pos - std::min(nearer_m, std::max(0.0, 0.5 * inner.size_m.x() - 0.05)) *
-                                         g.radial(c_pos);
+  Eigen::Vector3d tip_goal =
+      c_pos - std::min(nearer_m, std::max(0.0, 0.5 * inner.size_m.x() - 0.05)) * g.radial(c_pos);
   tip_goal.z() = inner_bottom + (narrow ? 0.05 : 0.03);
   // Food lying in the container (whole pieces put in before) is stirred from
   // just above, not pushed down into: the tip stays inside, above the contents.
   if (!narrow) {
     double contents_top = -1e9;
-    for (const ObjectView* o : g.contents_of(container)) contents_top = std::max(contents_top, g.top_z(*o));
+    for (const ObjectView* o : g.contents_of(container))
+      contents_top = std::max(contents_top, g.top_z(*o));
     tip_goal.z() = std::clamp(contents_top + 0.005, tip_goal.z(), top - 0.025);
   }
   const Eigen::Vector3d tip_tcp = T_tcp_obj * tip_obj;
@@ -76,7 +79,8 @@ std::optional<SkillPlan> plan_stir_towards(const pddl::PlanStep& action, const G
   rhythm.tcp_positions_world.resize(samples, 3);
   for (int i = 0; i < samples; ++i) {
     const double phi = 2 * kPi * i / samples;
-    const Eigen::Vector3d p = p_dip + radius * Eigen::Vector3d(std::cos(phi) - 1.0, std::sin(phi), 0.0);
+    const Eigen::Vector3d p =
+        p_dip + radius * Eigen::Vector3d(std::cos(phi) - 1.0, std::sin(phi), 0.0);
     rhythm.tcp_positions_world.row(i) = p.transpose();
   }
   plan.rhythm = rhythm;
@@ -86,10 +90,13 @@ std::optional<SkillPlan> plan_stir_towards(const pddl::PlanStep& action, const G
   // transport starts from an ordinary pose; the tip swings up, out of the way.
   // Level: the spoon's axis horizontal again even if this stir began tilted
   // (a stir repeated after one that stopped part-way).
-  const Eigen::Vector3d d_level = horizontal(d_now).norm() > 1e-3 ? horizontal(d_now).normalized() : h;
-  const Eigen::Matrix3d R_level = Eigen::Quaterniond::FromTwoVectors(d_now, d_level).toRotationMatrix() * now.linear();
+  const Eigen::Vector3d d_level =
+      horizontal(d_now).norm() > 1e-3 ? horizontal(d_now).normalized() : h;
+  const Eigen::Matrix3d R_level =
+      Eigen::Quaterniond::FromTwoVectors(d_now, d_level).toRotationMatrix() * now.linear();
   add(plan, g, now, "level",
-      pose(follow_azimuth(g, now.translation(), p_above) * R_level, p_above + Eigen::Vector3d(0, 0, 0.08)));
+      pose(follow_azimuth(g, now.translation(), p_above) * R_level,
+           p_above + Eigen::Vector3d(0, 0, 0.08)));
   return plan;
 }
 
@@ -98,8 +105,8 @@ std::optional<SkillPlan> plan_stir_towards(const pddl::PlanStep& action, const G
 /// as steeply as the container needs, then 20 deg flatter, then 15 deg
 /// steeper, its tip in the middle, then (wide containers) 5 cm nearer the
 /// robot: the first whose whole tcp path the arm can follow.
-std::optional<SkillPlan> plan_stir(const pddl::PlanStep& action, const Geometry& g, const Eigen::Isometry3d& now,
-                                   std::string& why) {
+std::optional<SkillPlan> plan_stir(const pddl::PlanStep& action, const Geometry& g,
+                                   const Eigen::Isometry3d& now, std::string& why) {
   std::optional<SkillPlan> first = plan_stir_towards(action, g, now, nullptr, 0.0, 0.0, why);
   if (!first) return first;
   if (arm_follows(g, now, *first, "the spoon's heading now")) return first;
@@ -107,17 +114,19 @@ std::optional<SkillPlan> plan_stir(const pddl::PlanStep& action, const Geometry&
   const Eigen::Vector3d u = g.radial(g.T(c->spec.name).translation());
   const Eigen::Vector3d side = up().cross(u);
   for (const double nearer_m : {0.0, 0.05})
-  for (const double tilt_change : {0.0, -0.35, 0.26})
-    for (const Eigen::Vector3d& h : {u, Eigen::Vector3d(-u), side, Eigen::Vector3d(-side), Eigen::Vector3d(u + side),
-                                     Eigen::Vector3d(u - side), Eigen::Vector3d(-u + side), Eigen::Vector3d(-u - side)}) {
-      std::optional<SkillPlan> plan = plan_stir_towards(action, g, now, &h, tilt_change, nearer_m, why);
-      if (plan && arm_follows(g, now, *plan,
-                              "heading (" + std::to_string(h.x()) + ", " + std::to_string(h.y()) + "), tilt " +
-                                  std::to_string(tilt_change) + " rad, " + std::to_string(nearer_m) + " m nearer"))
-        return plan;
-    }
+    for (const double tilt_change : {0.0, -0.35, 0.26})
+      for (const Eigen::Vector3d& h :
+           {u, Eigen::Vector3d(-u), side, Eigen::Vector3d(-side), Eigen::Vector3d(u + side),
+            Eigen::Vector3d(u - side), Eigen::Vector3d(-u + side), Eigen::Vector3d(-u - side)}) {
+        std::optional<SkillPlan> plan =
+            plan_stir_towards(action, g, now, &h, tilt_change, nearer_m, why);
+        if (plan && arm_follows(g, now, *plan,
+                                "heading (" + std::to_string(h.x()) + ", " + std::to_string(h.y()) +
+                                    "), tilt " + std::to_string(tilt_change) + " rad, " +
+                                    std::to_string(nearer_m) + " m nearer"))
+          return plan;
+      }
   return first;  // none checks out: the executor reports where the arm stops
 }
-
 
 }  // namespace foon::skills::detail

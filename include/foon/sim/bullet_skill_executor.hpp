@@ -27,8 +27,9 @@
 //    containers, is-sliced, is-mixed, ...) are kept in a ledger;
 // 6. perceive again: every atom the action adds must hold, and no object may
 //    have left the table.
-// A failure is a SkillResult with the reason: "IK unreachable", "blocked" (the tcp held off its path with IK converging; names what the robot touches), "grasp missed",
-// "object knocked off the workspace", "effect not achieved" (with details).
+// A failure is a SkillResult with the reason: "IK unreachable", "blocked" (the tcp held off its
+// path with IK converging; names what the robot touches), "grasp missed", "object knocked off the
+// workspace", "effect not achieved" (with details).
 //
 // perceive(): BulletPerceiver's atoms + the ledger + the MicroWorld's static
 // and helper facts (what the micro problem builder needs).
@@ -41,8 +42,8 @@
 #include <cstddef>
 #include <functional>
 #include <memory>
-#include <ostream>
 #include <optional>
+#include <ostream>
 #include <set>
 #include <string>
 #include <vector>
@@ -69,8 +70,8 @@ struct BulletSkillExecutorOptions {
   /// are used once and forgotten).
   bool learn = true;
   std::size_t basis_count = 30;
-  double settle_s = 0.15;          ///< after each segment's DMP duration
-  double reach_tolerance_m = 0.01; ///< commanded vs measured tcp at a segment's end
+  double settle_s = 0.15;           ///< after each segment's DMP duration
+  double reach_tolerance_m = 0.01;  ///< commanded vs measured tcp at a segment's end
   /// The skills' options; skills.tuning: every number that tunes them
   /// (BulletTrialOptions::tuning is copied here by run_bullet_trial).
   sim::SkillPlanOptions skills;
@@ -110,12 +111,14 @@ class BulletSkillExecutor : public SkillExecutor, public Perceiver {
   /// foon::sim::symbolic_scene(scene).initial_state (the atoms of other
   /// kinds are ignored).
   BulletSkillExecutor(sim::BulletWorld& world, sim::BulletRobot& robot, pddl::Domain micro_domain,
-                      MicroWorld micro_world, const PredicateSet& initial, ActionContextLibrary& library,
-                      Demonstrator& demonstrator, BulletSkillExecutorOptions options = {});
+                      MicroWorld micro_world, const PredicateSet& initial,
+                      ActionContextLibrary& library, Demonstrator& demonstrator,
+                      BulletSkillExecutorOptions options = {});
   ~BulletSkillExecutor() override;
 
   SkillResult execute(const pddl::PlanStep& action) override;
-  SkillResult execute_in_context(const pddl::PlanStep& action, const SkillContext& context) override;
+  SkillResult execute_in_context(const pddl::PlanStep& action,
+                                 const SkillContext& context) override;
   PredicateSet perceive() override;
 
   /// The commanded tcp pose (the start of the next motion).

@@ -43,8 +43,6 @@ struct BulletTrialOptions {
   std::function<void(const sim::Scene& trial_scene, sim::BulletWorld& world,
                      sim::BulletRobot& robot)>
       on_world_ready;
-  skills::SkillTuning
-      tuning;  ///< the skills' tuning (foon_exec --tuning FILE); the defaults unless overridden
 };
 
 struct BulletTrial {

@@ -10,3 +10,8 @@ elbow:
 # A2 and A6 bent, A4 at -1.4 rad: the shoulder (A2 = 0) and the wrist (A6 = 0)
 # stay off their singularities.
 skill_posture_rad: [0.0, 0.7, 0.0, -1.4, 0.0, 0.9, 0.0]
+# The home pose a trial starts from, tool down: the tcp this far in front of
+# the base and this high above the table top.
+home:
+  reach_m: 0.52
+  above_table_m: 0.30

@@ -55,6 +55,17 @@ void read_elbow(const std::string& file, const YAML::Node& elbow, RobotDescripti
   }
 }
 
+void read_home(const std::string& file, const YAML::Node& home, RobotDescription& out) {
+  if (!home.IsMap()) fail(file, home, "home: expected a mapping");
+  for (auto it = home.begin(); it != home.end(); ++it) {
+    const std::string key = it->first.as<std::string>();
+    const YAML::Node value = it->second;
+    if (key == "reach_m") out.home_reach_m = number(file, value, "home.reach_m", 0.0, 2.0);
+    else if (key == "above_table_m") out.home_above_table_m = number(file, value, "home.above_table_m", 0.0, 2.0);
+    else fail(file, it->first, "home: unknown key '" + key + "' (reach_m, above_table_m)");
+  }
+}
+
 }  // namespace
 
 RobotDescription parse_robot_description(const std::string& yaml_text, const std::string& file) {
@@ -65,7 +76,7 @@ RobotDescription parse_robot_description(const std::string& yaml_text, const std
     throw ParseError(file, static_cast<std::size_t>(e.mark.line) + 1, static_cast<std::size_t>(e.mark.column) + 1,
                      e.msg);
   }
-  if (!root.IsMap()) throw ParseError(file, 1, 0, "expected a mapping (name, gripper, elbow, skill_posture_rad)");
+  if (!root.IsMap()) throw ParseError(file, 1, 0, "expected a mapping (name, gripper, elbow, skill_posture_rad, home)");
   RobotDescription out;
   for (auto it = root.begin(); it != root.end(); ++it) {
     const std::string key = it->first.as<std::string>();
@@ -77,12 +88,14 @@ RobotDescription parse_robot_description(const std::string& yaml_text, const std
       read_gripper(file, value, out);
     } else if (key == "elbow") {
       read_elbow(file, value, out);
+    } else if (key == "home") {
+      read_home(file, value, out);
     } else if (key == "skill_posture_rad") {
       if (!value.IsSequence()) fail(file, value, "skill_posture_rad: expected a list of joint positions");
       out.skill_posture_rad.clear();
       for (const YAML::Node& q : value) out.skill_posture_rad.push_back(number(file, q, "skill_posture_rad", -7.0, 7.0));
     } else {
-      fail(file, it->first, "unknown key '" + key + "' (name, gripper, elbow, skill_posture_rad)");
+      fail(file, it->first, "unknown key '" + key + "' (name, gripper, elbow, skill_posture_rad, home)");
     }
   }
   return out;

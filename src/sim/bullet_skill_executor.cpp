@@ -13,6 +13,7 @@
 #include "foon/error.hpp"
 #include "foon/motion/forward_kinematics.hpp"
 #include "foon/pddl/plan_validator.hpp"
+#include "foon/sim/bullet_world_query.hpp"
 #include "sim/shape_extent.hpp"
 
 namespace foon {
@@ -452,10 +453,10 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
   }
   std::string why;
   const std::optional<sim::SkillPlan> plan =
-      sim::plan_skill(action, context, world_, robot_, T_world_command_, why, options_.skills);
+      skills::plan_skill(action, context, sim::BulletWorldQuery(world_), sim::BulletRobotQuery(robot_),
+                         T_world_command_, why, options_.skills, &planned_rejected_);
   if (!plan) return {skills::skill_of(action.action) ? SkillFailure::NoCandidate : SkillFailure::UnknownAction, why};
   planned_strategy_ = plan->strategy;
-  planned_rejected_ = plan->rejected;
   // A pour with no checked path, something movable in the way of all of
   // them: it is moved first (once per object and trial) rather than brushed
   // past by an unchecked path (which can sweep a neighbour into the next

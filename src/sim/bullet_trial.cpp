@@ -9,6 +9,7 @@
 #include "foon/motion/inverse_kinematics.hpp"
 #include "foon/planning/hierarchical_planner.hpp"
 #include "foon/sim/scripted_teacher.hpp"
+#include "foon/sim/skill_plan.hpp"
 
 namespace foon {
 
@@ -16,13 +17,15 @@ Eigen::VectorXd home_configuration(const sim::BulletRobot& robot, const sim::Sce
   const Eigen::Vector3d base = robot.T_world_base().translation();
   Eigen::Isometry3d T_world_home = Eigen::Isometry3d::Identity();
   T_world_home.linear() << 0, 1, 0, 1, 0, 0, 0, 0, -1;  // tool down, closing along world x
-  T_world_home.translation() = Eigen::Vector3d(base.x() + 0.52, base.y(), scene.table.height_m + 0.30);
+  const RobotDescription& description = robot.description();
+  T_world_home.translation() = Eigen::Vector3d(base.x() + description.home_reach_m, base.y(),
+                                               scene.table.height_m + description.home_above_table_m);
   IkOptions options;
   options.max_restarts = 30;
   IkSolver ik(robot.arm(), options);
-  Eigen::VectorXd q(robot.arm_dof());
-  q.setZero();
-  if (q.size() == 7) q << 0.0, 0.7, 0.0, -1.4, 0.0, 0.9, 0.0;  // sim::skill_posture: off the singularities
+  // The IK starts from the skill posture (off the singularities), else from zero.
+  Eigen::VectorXd q = sim::skill_posture(robot);
+  if (q.size() != static_cast<Eigen::Index>(robot.arm_dof())) q = Eigen::VectorXd::Zero(robot.arm_dof());
   if (!ik.solve(robot.T_world_base().inverse() * T_world_home, q).converged)
     throw InputError("the robot cannot reach its home pose above the table");
   return q;

@@ -142,7 +142,7 @@ Eigen::VectorXd skill_posture(const RobotDescription& robot, const KinematicMode
 std::optional<SkillPlan> plan_skill(const pddl::PlanStep& action, const SkillContext& context,
                                     const WorldQuery& world, const RobotQuery& robot,
                                     const Eigen::Isometry3d& T_world_tcp_now, std::string& why,
-                                    const SkillPlanOptions& options) {
+                                    const SkillPlanOptions& options, std::vector<RejectedCandidate>* rejected) {
   const auto skill = skill_of(action.action);
   if (!skill) {
     why = "unknown skill " + action.action;
@@ -158,6 +158,7 @@ std::optional<SkillPlan> plan_skill(const pddl::PlanStep& action, const SkillCon
   const std::string first_name = options.check_collisions ? strategies.front().name : strategies.back().name;
   auto [plan, follows] = search.plan(first_name, options);
   const auto finish = [&](std::optional<SkillPlan> chosen) {
+    if (rejected) *rejected = search.rejected();
     if (chosen) chosen->rejected = search.rejected();
     return chosen;
   };

@@ -35,6 +35,10 @@ struct RobotDescription {
   /// The IK's preferred configuration while skills run (rad, arm order); used
   /// only when it has one entry per arm joint (else the middle of the limits).
   std::vector<double> skill_posture_rad = {0.0, 0.7, 0.0, -1.4, 0.0, 0.9, 0.0};
+  /// The home pose a trial starts from: the tcp this far in front of the base
+  /// (along world x, m) and this high above the table top (m), tool down.
+  double home_reach_m = 0.52;
+  double home_above_table_m = 0.30;
 };
 
 /// Parses a robot description from YAML text; `file` names it in errors.

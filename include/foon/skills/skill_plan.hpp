@@ -158,10 +158,13 @@ Eigen::VectorXd skill_posture(const RobotDescription& robot, const KinematicMode
 
 /// The keypoints of `action` from the tcp pose `T_world_tcp_now`, in the
 /// world as it is now (nullopt and `why` when the action cannot be planned).
+/// When `rejected` is not null it receives every rejected candidate (the
+/// same list as the returned plan's `rejected`), also when no plan is found.
 std::optional<SkillPlan> plan_skill(const pddl::PlanStep& action, const SkillContext& context,
                                     const WorldQuery& world, const RobotQuery& robot,
                                     const Eigen::Isometry3d& T_world_tcp_now, std::string& why,
-                                    const SkillPlanOptions& options = {});
+                                    const SkillPlanOptions& options = {},
+                                    std::vector<RejectedCandidate>* rejected = nullptr);
 
 /// The target frame of an object or cell (see the file comment); nullopt for an unknown name.
 std::optional<Eigen::Isometry3d> target_frame(const WorldQuery& world, const std::string& name,

@@ -13,6 +13,7 @@
 #include "foon/error.hpp"
 #include "foon/motion/forward_kinematics.hpp"
 #include "foon/pddl/plan_validator.hpp"
+#include "foon/planning/ground_action.hpp"
 #include "foon/sim/bullet_world_query.hpp"
 #include "sim/shape_extent.hpp"
 
@@ -20,19 +21,10 @@ namespace foon {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kPourTilt_rad = 60.0 * kPi / 180.0;
-constexpr double kPourNeeded_s = 0.5;
-constexpr double kPourHeight_m = 0.20;  // highest opening above the receiver's that still pours into it
-constexpr double kStirNeeded_m = 0.04;
-// A pick follows its target until the fingers close: at the start of each
-// segment the plan's frame moves with the target's perceived position, by up
-// to this much (an object creeping on a round support; farther means re-plan).
-constexpr double kMaxTargetFollow_m = 0.03;
+// The thresholds of the effect checks and of the tracking are skill tuning
+// (foon/skills/tuning.hpp: pour_*, stir_needed_m, target_follow_max_m,
+// knocked_min_move_m, ik_*, track_lag_*, max_phase_stretch).
 constexpr double kMaxJointStep_rad = 0.003;  // per 1 ms step: 3 rad/s, about the iiwa's joint speed limits
-constexpr double kMaxJointJump_rad = 1.0;    // per 1 ms step: another IK branch
-constexpr double kIkStepPerIteration_rad = 0.02;
-constexpr double kLagScale_m = 0.005;        // phase stopping: half speed at this lag, a tenth at 3x
-constexpr double kMaxPhaseStretch = 4.0;     // a segment takes at most this many times its duration
 
 /// Is the atom one perception cannot see (a state of matter or mixing, an ingredient's place)?
 bool ledger_atom(const pddl::Atom& atom, const std::set<std::string>& ingredients) {
@@ -45,10 +37,11 @@ bool ledger_atom(const pddl::Atom& atom, const std::set<std::string>& ingredient
 }
 
 /// Is a world point inside a container's inner volume?
-bool inside(const sim::BulletWorld& world, const std::string& container, const Eigen::Vector3d& p_world) {
+bool inside(const sim::BulletWorld& world, const std::string& container, const Eigen::Vector3d& p_world,
+            double tolerance_m) {
   const sim::WorldObject* c = world.object(container);
   if (!c || !c->spec.is_container()) return false;
-  return sim::inner_volume(c->spec).contains(world.T_world_object(container).inverse() * p_world, 0.002);
+  return sim::inner_volume(c->spec).contains(world.T_world_object(container).inverse() * p_world, tolerance_m);
 }
 
 /// Is a world point inside an object's outer shape?
@@ -92,13 +85,13 @@ BulletSkillExecutor::BulletSkillExecutor(sim::BulletWorld& world, sim::BulletRob
       options_(std::move(options)),
       perceiver_(world, options_.perception),
       geometry_(world),
-      ik_(robot.arm(), [&robot] {
+      ik_(robot.arm(), [this, &robot] {
         IkOptions o;
         o.posture = sim::skill_posture(robot);
         o.max_iterations = 20;
         // Small steps per iteration: from the (possibly lagging) command the
         // solution moves continuously and cannot jump to another configuration.
-        o.max_step = kIkStepPerIteration_rad;
+        o.max_step = options_.skills.tuning.ik_step_per_iteration_rad;
         o.position_tolerance_m = 1e-4;
         o.orientation_tolerance_rad = 1e-3;
         return o;
@@ -135,9 +128,9 @@ bool BulletSkillExecutor::track(const Eigen::Isometry3d& T_world_tcp, double dt_
   const IkResult r = ik_.solve(robot_.T_world_base().inverse() * T_world_tcp, q_command_);
   // The command moves at most kMaxJointStep_rad per joint and step (the arm lags
   // near singularities and catches up); a solution in another configuration
-  // (a jump of more than kMaxJointJump_rad) is not followed and counts as a failure.
+  // (a jump of more than ik_max_joint_jump_rad) is not followed and counts as a failure.
   const double step = (q_command_ - q_before).cwiseAbs().maxCoeff();
-  const bool jumped = step > kMaxJointJump_rad;
+  const bool jumped = step > options_.skills.tuning.ik_max_joint_jump_rad;
   if (jumped) q_command_ = q_before;
   else if (step > kMaxJointStep_rad) q_command_ = q_before + (q_command_ - q_before) * (kMaxJointStep_rad / step);
   if (!r.converged || jumped) ++counts_.ik_failures;
@@ -146,7 +139,7 @@ bool BulletSkillExecutor::track(const Eigen::Isometry3d& T_world_tcp, double dt_
   T_world_command_ = T_world_tcp;
   const Eigen::Isometry3d T_world_commanded = robot_.T_world_base() * tip_pose(robot_.arm(), q_command_);
   const double angle = Eigen::AngleAxisd(T_world_commanded.linear().transpose() * T_world_tcp.linear()).angle();
-  lag_m_ = (T_world_commanded.translation() - T_world_tcp.translation()).norm() + 0.1 * angle;
+  lag_m_ = (T_world_commanded.translation() - T_world_tcp.translation()).norm() + options_.skills.tuning.track_lag_m_per_rad * angle;
   return r.converged && !jumped;
 }
 
@@ -154,7 +147,7 @@ double BulletSkillExecutor::phase_dt(double dt_s) const {
   // Phase stopping (Ijspeert et al. 2013): while the arm's command lags the
   // trajectory (joint speed limits, a slow IK convergence), time runs slower
   // for the DMP, so the arm follows the path instead of cutting across it.
-  const double r = lag_m_ / kLagScale_m;
+  const double r = lag_m_ / options_.skills.tuning.track_lag_scale_m;
   return dt_s / (1.0 + r * r);
 }
 
@@ -180,10 +173,12 @@ void BulletSkillExecutor::step_world(Monitor& monitor, const sim::SkillPlan& pla
       const double radius = 0.5 * t->spec.container->opening_m.x();
       const double horizontal = (opening - t_open).head<2>().norm();
       const double above = opening.z() - t_open.z();
-      if (tilt > kPourTilt_rad && horizontal < radius + 0.01 && above > -0.005 && above < kPourHeight_m)
+      const skills::SkillTuning& tuning = options_.skills.tuning;
+      if (tilt > tuning.pour_min_tilt_rad && horizontal < radius + tuning.pour_over_opening_margin_m &&
+          above > -tuning.pour_below_opening_m && above < tuning.pour_max_height_m)
         monitor.pour_s += dt;
       monitor.pour_max_tilt_rad = std::max(monitor.pour_max_tilt_rad, tilt);
-      if (tilt > kPourTilt_rad && horizontal < monitor.pour_beside_m) {
+      if (tilt > tuning.pour_min_tilt_rad && horizontal < monitor.pour_beside_m) {
         monitor.pour_beside_m = horizontal;
         monitor.pour_above_m = above;
       }
@@ -194,9 +189,10 @@ void BulletSkillExecutor::step_world(Monitor& monitor, const sim::SkillPlan& pla
       if (!s) break;
       const Eigen::Isometry3d T_s = world_.T_world_object(plan.source);
       const double half = 0.5 * s->spec.shape.extents_m().x();
-      for (const double end : {half - 0.01, -(half - 0.01)}) {
+      const double inset = options_.skills.tuning.stir_tip_inset_m;
+      for (const double end : {half - inset, -(half - inset)}) {
         const Eigen::Vector3d tip = T_s * Eigen::Vector3d(end, 0, 0);
-        if (!inside(world_, plan.receiver, tip)) continue;
+        if (!inside(world_, plan.receiver, tip, options_.skills.tuning.container_inside_tolerance_m)) continue;
         if (monitor.last_tip) monitor.stir_m += (tip - *monitor.last_tip).norm();
         monitor.last_tip = tip;
         return;
@@ -233,6 +229,45 @@ void BulletSkillExecutor::hold(double seconds, Monitor& monitor, const sim::Skil
   }
 }
 
+void BulletSkillExecutor::play_rhythm(const RhythmicSegment& learned, const sim::SkillPlan& plan,
+                                      const Eigen::Isometry3d& T_world_target,
+                                      const Eigen::Isometry3d& T_target_world, Monitor& monitor) {
+  const double dt = sim::BulletWorld::kTimeStep_s;
+  RhythmicDmp rhythm(learned.dmp);
+  const Eigen::MatrixXd& samples_world = plan.rhythm->tcp_positions_world;
+  Eigen::Vector3d anchor_world = samples_world.colwise().mean().transpose();
+  const Eigen::Vector3d anchor = T_target_world * anchor_world;
+  const Eigen::Vector3d begin = T_target_world * T_world_command_.translation();
+  rhythm.reset(begin, anchor, 1.0, plan.rhythm->period_s);
+  const int m = static_cast<int>(std::ceil(options_.skills.tuning.max_phase_stretch * plan.rhythm->duration_s / dt));
+  Eigen::Isometry3d T = T_target_world * T_world_command_;
+  lag_m_ = 0.0;
+  double phase_s = 0.0;
+  for (int s = 0; s < m && phase_s < plan.rhythm->duration_s; ++s) {
+    const double dt_phase = phase_dt(dt);
+    phase_s += dt_phase;
+    rhythm.step(dt_phase);
+    T.translation() = rhythm.position();
+    track(T_world_target * T, dt);
+    step_world(monitor, plan, sim::SegmentCheck::Stir);
+  }
+}
+
+void BulletSkillExecutor::trace_segment(const sim::SkillKeypoint& k, double error_m,
+                                        const std::vector<std::pair<std::string, Eigen::Vector3d>>& axes_before) const {
+  if (!options_.trace) return;
+  *options_.trace << "  " << action_text_ << " [" << k.label << "] goal " << k.T_world_tcp.translation().transpose()
+                  << ", tcp off by " << error_m << " m, " << counts_.ik_failures << " IK failures so far, gripper "
+                  << robot_.gripper_opening_m() << " m\n";
+  // An object that tipped (more than 5 deg) in this segment, other than the held one.
+  for (const auto& [name, axis] : axes_before) {
+    if (world_.held_object() == name) continue;
+    const double turned_rad = std::acos(std::clamp(axis.dot(world_.T_world_object(name).linear().col(2)), -1.0, 1.0));
+    if (turned_rad > 5.0 * kPi / 180.0)
+      *options_.trace << "    " << name << " tipped by " << turned_rad * 180.0 / kPi << " deg\n";
+  }
+}
+
 bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& plan,
                                const std::set<std::string>& about, Monitor& monitor, std::string& why) {
   const double dt = sim::BulletWorld::kTimeStep_s;
@@ -257,7 +292,7 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
     if (follows_target && !target_grasped) {
       const Eigen::Vector3d shift =
           world_.T_world_object(plan.target).translation() - plan.T_world_target.translation();
-      if (shift.norm() <= kMaxTargetFollow_m) {
+      if (shift.norm() <= options_.skills.tuning.target_follow_max_m) {
         T_world_target.translation() = plan.T_world_target.translation() + shift;
         T_target_world = T_world_target.inverse();
       }
@@ -274,7 +309,7 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
     if (q_start.dot(q_goal) < 0) q_goal.coeffs() = -q_goal.coeffs();
     dmp.reset(start.translation(), q_start, goal.translation(), q_goal, k.duration_s);
     const double phase_end_s = k.duration_s + options_.settle_s;
-    const int n = static_cast<int>(std::ceil(kMaxPhaseStretch * phase_end_s / dt));
+    const int n = static_cast<int>(std::ceil(options_.skills.tuning.max_phase_stretch * phase_end_s / dt));
     const std::size_t ik_failures_before = counts_.ik_failures;
     std::vector<std::pair<std::string, Eigen::Vector3d>> axes_before;
     if (options_.trace)
@@ -293,18 +328,7 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
       step_world(monitor, plan, k.check);
     }
     const double error = (robot_.T_world_tcp().translation() - T_world_goal.translation()).norm();
-    if (options_.trace)
-      *options_.trace << "  " << action_text_ << " [" << k.label << "] goal "
-                      << k.T_world_tcp.translation().transpose() << ", tcp off by " << error << " m, "
-                      << counts_.ik_failures << " IK failures so far, gripper " << robot_.gripper_opening_m() << " m\n";
-    // An object that tipped (more than 5 deg) in this segment, other than the held one.
-    for (const auto& [name, axis] : axes_before) {
-      if (world_.held_object() == name) continue;
-      const double turned_rad =
-          std::acos(std::clamp(axis.dot(world_.T_world_object(name).linear().col(2)), -1.0, 1.0));
-      if (turned_rad > 5.0 * kPi / 180.0)
-        *options_.trace << "    " << name << " tipped by " << turned_rad * 180.0 / kPi << " deg\n";
-    }
+    trace_segment(k, error, axes_before);
     if (error > options_.reach_tolerance_m) {
       const bool ik_failed = counts_.ik_failures > ik_failures_before;
       why = (ik_failed ? "IK unreachable: the tcp is " : "blocked: the tcp is ") + std::to_string(error) +
@@ -340,26 +364,8 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
         return false;
       }
     }
-    if (ac.rhythm && ac.rhythm->after_segment == i && plan.rhythm) {
-      RhythmicDmp rhythm(ac.rhythm->dmp);
-      const Eigen::MatrixXd& samples_world = plan.rhythm->tcp_positions_world;
-      Eigen::Vector3d anchor_world = samples_world.colwise().mean().transpose();
-      const Eigen::Vector3d anchor = T_target_world * anchor_world;
-      const Eigen::Vector3d begin = T_target_world * T_world_command_.translation();
-      rhythm.reset(begin, anchor, 1.0, plan.rhythm->period_s);
-      const int m = static_cast<int>(std::ceil(kMaxPhaseStretch * plan.rhythm->duration_s / dt));
-      Eigen::Isometry3d T = T_target_world * T_world_command_;
-      lag_m_ = 0.0;
-      double phase_s = 0.0;
-      for (int s = 0; s < m && phase_s < plan.rhythm->duration_s; ++s) {
-        const double dt_phase = phase_dt(dt);
-        phase_s += dt_phase;
-        rhythm.step(dt_phase);
-        T.translation() = rhythm.position();
-        track(T_world_target * T, dt);
-        step_world(monitor, plan, sim::SegmentCheck::Stir);
-      }
-    }
+    if (ac.rhythm && ac.rhythm->after_segment == i && plan.rhythm)
+      play_rhythm(*ac.rhythm, plan, T_world_target, T_target_world, monitor);
   }
   return true;
 }
@@ -369,7 +375,8 @@ std::set<std::string> BulletSkillExecutor::objects_about(const sim::SkillPlan& p
   if (const std::optional<std::string> held = world_.held_object()) about.insert(*held);
   for (const std::string& c : {plan.target, plan.receiver})
     for (const sim::WorldObject& o : world_.objects())
-      if (o.spec.name != c && inside(world_, c, world_.T_world_object(o.spec.name).translation())) about.insert(o.spec.name);
+      if (o.spec.name != c && inside(world_, c, world_.T_world_object(o.spec.name).translation(),
+                                          options_.skills.tuning.container_inside_tolerance_m)) about.insert(o.spec.name);
   return about;
 }
 
@@ -423,100 +430,80 @@ SkillResult BulletSkillExecutor::clear_the_way(SkillResult failed, const sim::Sk
   return failed;
 }
 
-SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillContext& context) {
-  ++counts_.actions;
-  action_text_ = action.text();
-  // 1. The precondition on what is perceived, and the atoms the action adds.
-  const PredicateSet before = perceive();
-  pddl::Problem problem;
-  problem.name = "bullet-step";
-  problem.domain_name = domain_.name;
-  problem.objects = objects_;
-  problem.init.assign(before.begin(), before.end());
-  problem.goal = pddl::Condition::make_true();
-  const pddl::PlanValidation expected = pddl::validate_plan(domain_, problem, {action});
-  if (!expected.valid) {
-    SkillResult failed(SkillFailure::PreconditionFalse, "perceived state: " + expected.message);
-    failed.missing_atom = expected.failed_condition;
-    return failed;
-  }
-  const PredicateSet after_expected(expected.final_state.begin(), expected.final_state.end());
+void BulletSkillExecutor::trace_start(const pddl::PlanStep& action) const {
+  if (!options_.trace) return;
+  *options_.trace << "  " << action_text_ << " starts at q = " << robot_.arm_positions().transpose() << " rad\n";
+  for (const std::string& argument : action.args)
+    if (world_.object(argument))
+      *options_.trace << "    " << argument << " at " << world_.T_world_object(argument).translation().transpose()
+                      << " m, its z axis " << world_.T_world_object(argument).linear().col(2).transpose() << "\n";
+}
 
-  // 2. Keypoints.
-  if (options_.trace)
-  {
-    *options_.trace << "  " << action_text_ << " starts at q = " << robot_.arm_positions().transpose() << " rad\n";
-    for (const std::string& argument : action.args)
-      if (world_.object(argument))
-        *options_.trace << "    " << argument << " at " << world_.T_world_object(argument).translation().transpose()
-                        << " m, its z axis " << world_.T_world_object(argument).linear().col(2).transpose() << "\n";
-  }
-  std::string why;
-  const std::optional<sim::SkillPlan> plan =
-      skills::plan_skill(action, context, sim::BulletWorldQuery(world_), sim::BulletRobotQuery(robot_),
-                         T_world_command_, why, options_.skills, &planned_rejected_);
-  if (!plan) return {skills::skill_of(action.action) ? SkillFailure::NoCandidate : SkillFailure::UnknownAction, why};
-  planned_strategy_ = plan->strategy;
+std::optional<SkillResult> BulletSkillExecutor::ask_to_clear_first(const sim::SkillPlan& plan) {
   // A pour with no checked path, something movable in the way of all of
   // them: it is moved first (once per object and trial) rather than brushed
   // past by an unchecked path (which can sweep a neighbour into the next
   // cell). The held source is
   // an upright container, set down and taken again as it stood.
-  if (plan->unchecked && !plan->blocked_by.empty() &&
-      (plan->skill == sim::Skill::Pour || plan->skill == sim::Skill::Sprinkle)) {
-    std::vector<std::string> not_asked;
-    for (const std::string& name : plan->blocked_by)
-      if (!asked_to_move_.count(name)) not_asked.push_back(name);
-    SkillResult in_the_way(SkillFailure::Blocked,
-                           "no collision-free path: " + plan->blocked_by.front() + " stands in the way");
-    in_the_way.blocking_object = plan->blocked_by.front();
-    SkillResult blocked = clear_the_way(in_the_way, *plan, not_asked);
-    if (!blocked.blocked_by.empty()) {
-      asked_to_move_.insert(blocked.blocked_by);
-      return blocked;
-    }
-  }
-  // Tracked with the posture the path was checked with.
-  {
-    IkOptions o = ik_.options();
-    const bool planned_posture = plan->posture.size() == static_cast<Eigen::Index>(robot_.arm().dof());
-    o.posture = planned_posture ? plan->posture : sim::skill_posture(robot_);
-    const Eigen::VectorXd& now = ik_.options().posture;
-    if (o.posture.size() != now.size() || (now.size() > 0 && (o.posture - now).cwiseAbs().maxCoeff() > 0))
-      ik_ = IkSolver(robot_.arm(), o);
-  }
+  if (!plan.unchecked || plan.blocked_by.empty() ||
+      (plan.skill != sim::Skill::Pour && plan.skill != sim::Skill::Sprinkle))
+    return std::nullopt;
+  std::vector<std::string> not_asked;
+  for (const std::string& name : plan.blocked_by)
+    if (!asked_to_move_.count(name)) not_asked.push_back(name);
+  SkillResult in_the_way(SkillFailure::Blocked, "no collision-free path: " + plan.blocked_by.front() + " stands in the way");
+  in_the_way.blocking_object = plan.blocked_by.front();
+  SkillResult blocked = clear_the_way(in_the_way, plan, not_asked);
+  if (blocked.blocked_by.empty()) return std::nullopt;
+  asked_to_move_.insert(blocked.blocked_by);
+  return blocked;
+}
 
-  // 3. The action context, or a demonstration.
-  const ActionContext* ac = nullptr;
-  ActionContext learned;
+void BulletSkillExecutor::track_with_posture_of(const sim::SkillPlan& plan) {
+  // Tracked with the posture the path was checked with.
+  IkOptions o = ik_.options();
+  const bool planned_posture = plan.posture.size() == static_cast<Eigen::Index>(robot_.arm().dof());
+  o.posture = planned_posture ? plan.posture : sim::skill_posture(robot_);
+  const Eigen::VectorXd& now = ik_.options().posture;
+  if (o.posture.size() != now.size() || (now.size() > 0 && (o.posture - now).cwiseAbs().maxCoeff() > 0))
+    ik_ = IkSolver(robot_.arm(), o);
+}
+
+const ActionContext* BulletSkillExecutor::action_context_for(const pddl::PlanStep& action, const SkillContext& context,
+                                                             const sim::SkillPlan& plan, ActionContext& learned,
+                                                             SkillResult& failed, std::string& why) {
   const auto fits = [&](const ActionContext& c) {
-    return c.segments.size() == plan->keypoints.size() && c.rhythm.has_value() == plan->rhythm.has_value();
+    return c.segments.size() == plan.keypoints.size() && c.rhythm.has_value() == plan.rhythm.has_value();
   };
   if (const auto found = library_.lookup(context.previous, action, context.next, geometry_);
       found && fits(*found->context)) {
-    ac = found->context;
     ++(found->match == ContextMatch::Exact ? counts_.exact_matches : counts_.generalized_matches);
-  } else {
-    const std::optional<Demonstration> demo = demonstrator_.demonstrate(action, context, why);
-    if (!demo) return {SkillFailure::NoCandidate, "no demonstration: " + why};
-    ++counts_.demonstrations;
-    learned = learn_action_context(context.previous, action, context.next, *demo, geometry_, options_.basis_count);
-    if (!fits(learned)) return {SkillFailure::NoCandidate, "the demonstration does not fit the skill's segments"};
-    if (options_.learn) {
-      library_.add(learned);
-      ac = &library_.contexts().back();
-    } else {
-      ac = &learned;
-    }
+    return found->context;
   }
+  const std::optional<Demonstration> demo = demonstrator_.demonstrate(action, context, why);
+  if (!demo) {
+    failed = {SkillFailure::NoCandidate, "no demonstration: " + why};
+    return nullptr;
+  }
+  ++counts_.demonstrations;
+  learned = learn_action_context(context.previous, action, context.next, *demo, geometry_, options_.basis_count);
+  if (!fits(learned)) {
+    failed = {SkillFailure::NoCandidate, "the demonstration does not fit the skill's segments"};
+    return nullptr;
+  }
+  if (!options_.learn) return &learned;
+  library_.add(learned);
+  return &library_.contexts().back();
+}
 
-  // 4. and 5. Play it, checking the geometric effects.
-  Monitor monitor;
+bool BulletSkillExecutor::play_watched(const ActionContext& ac, const sim::SkillPlan& plan,
+                                       const std::set<std::string>& about, Monitor& monitor, std::string& why) {
+  // The held knife passes through the food it cuts.
   btRigidBody* pass_a = nullptr;
   btRigidBody* pass_b = nullptr;
-  if (!plan->pass_through.empty() && world_.held_object()) {
+  if (!plan.pass_through.empty() && world_.held_object()) {
     pass_a = world_.body(*world_.held_object());
-    pass_b = world_.body(plan->pass_through);
+    pass_b = world_.body(plan.pass_through);
     if (pass_a && pass_b) {
       pass_a->setIgnoreCollisionCheck(pass_b, true);
       pass_b->setIgnoreCollisionCheck(pass_a, true);
@@ -525,84 +512,84 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
   std::vector<std::pair<std::string, Eigen::Vector3d>> positions_before;
   for (const sim::WorldObject& o : world_.objects())
     positions_before.emplace_back(o.spec.name, world_.T_world_object(o.spec.name).translation());
-  const std::set<std::string> about = objects_about(*plan);
   play_failure_ = SkillResult(SkillFailure::Blocked, "");
-  const bool played = play(*ac, *plan, about, monitor, why);
-  // What the arm is pressed against when the motion failed, for a suggestion to clear the way.
-  std::vector<std::string> in_the_way;
-  if (!played)
-    for (const std::string& entry : robot_.contacts()) {
-      const std::string name = sim::contact_object(entry);
-      if (!name.empty() && !about.count(name)) in_the_way.push_back(name);
-    }
-  if (plan->unchecked) in_the_way.insert(in_the_way.end(), plan->blocked_by.begin(), plan->blocked_by.end());
-  const auto fail = [&](SkillFailure kind, std::string reason, std::string missing_atom = {}) {
-    SkillResult failed(kind, std::move(reason));
-    failed.missing_atom = std::move(missing_atom);
-    return clear_the_way(failed, *plan, in_the_way);
-  };
-  for (const auto& [name, p] : positions_before) {
-    const double moved = (world_.T_world_object(name).translation() - p).norm();
-    if (moved > 0.02 && !about.count(name) && world_.held_object() != name) ++counts_.knocked;
-    if (options_.trace && moved > 0.01 && name != plan->target && name != plan->source && world_.held_object() != name)
-      *options_.trace << "  " << action_text_ << " moved " << name << " by " << moved << " m\n";
-  }
-  if (options_.trace && plan->skill == sim::Skill::Rotate && world_.object(plan->target)) {
-    const Eigen::Isometry3d T = world_.T_world_object(plan->target);
-    *options_.trace << "  " << action_text_ << " leaves " << plan->target << " at "
-                    << T.translation().transpose() << ", its axis "
-                    << std::acos(std::clamp(T.linear().col(2).z(), -1.0, 1.0)) * 180.0 / kPi
-                    << " deg from vertical\n";
-  }
+  const bool played = play(ac, plan, about, monitor, why);
+  count_knocked(plan, about, positions_before);
   if (pass_a && pass_b) {
     pass_a->setIgnoreCollisionCheck(pass_b, false);
     pass_b->setIgnoreCollisionCheck(pass_a, false);
   }
-  if (!played) {
-    SkillResult failed = play_failure_;
-    failed.reason = why;
-    return clear_the_way(failed, *plan, in_the_way);
-  }
+  return played;
+}
 
-  switch (plan->skill) {
+void BulletSkillExecutor::count_knocked(const sim::SkillPlan& plan, const std::set<std::string>& about,
+                                        const std::vector<std::pair<std::string, Eigen::Vector3d>>& positions_before) {
+  for (const auto& [name, p] : positions_before) {
+    const double moved = (world_.T_world_object(name).translation() - p).norm();
+    if (moved > options_.skills.tuning.knocked_min_move_m && !about.count(name) && world_.held_object() != name)
+      ++counts_.knocked;
+    if (options_.trace && moved > 0.01 && name != plan.target && name != plan.source && world_.held_object() != name)
+      *options_.trace << "  " << action_text_ << " moved " << name << " by " << moved << " m\n";
+  }
+  if (options_.trace && plan.skill == sim::Skill::Rotate && world_.object(plan.target)) {
+    const Eigen::Isometry3d T = world_.T_world_object(plan.target);
+    *options_.trace << "  " << action_text_ << " leaves " << plan.target << " at " << T.translation().transpose()
+                    << ", its axis " << std::acos(std::clamp(T.linear().col(2).z(), -1.0, 1.0)) * 180.0 / kPi
+                    << " deg from vertical\n";
+  }
+}
+
+std::optional<SkillResult> BulletSkillExecutor::effect_missed(const sim::SkillPlan& plan, const Monitor& monitor) const {
+  const skills::SkillTuning& t = options_.skills.tuning;
+  switch (plan.skill) {
     case sim::Skill::Pour:
     case sim::Skill::Sprinkle:
-      if (monitor.pour_s < kPourNeeded_s)
-        return fail(SkillFailure::EffectNotAchieved, "effect not achieved: the opening of " + plan->source + " was above " + plan->receiver +
-                           " and tilted for " + std::to_string(monitor.pour_s) + " s (needs " +
-                           std::to_string(kPourNeeded_s) + " s); tilted at most " +
-                           std::to_string(monitor.pour_max_tilt_rad * 180.0 / kPi) + " deg" +
-                           (monitor.pour_beside_m < 1e8
-                                ? ", the opening at best " + std::to_string(monitor.pour_beside_m) +
-                                      " m from the receiver's axis, " + std::to_string(monitor.pour_above_m) +
-                                      " m above its opening"
-                                : std::string()));
+      if (monitor.pour_s < t.pour_needed_s)
+        return SkillResult(SkillFailure::EffectNotAchieved,
+                           "effect not achieved: the opening of " + plan.source + " was above " + plan.receiver +
+                               " and tilted for " + std::to_string(monitor.pour_s) + " s (needs " +
+                               std::to_string(t.pour_needed_s) + " s); tilted at most " +
+                               std::to_string(monitor.pour_max_tilt_rad * 180.0 / kPi) + " deg" +
+                               (monitor.pour_beside_m < 1e8
+                                    ? ", the opening at best " + std::to_string(monitor.pour_beside_m) +
+                                          " m from the receiver's axis, " + std::to_string(monitor.pour_above_m) +
+                                          " m above its opening"
+                                    : std::string()));
       break;
     case sim::Skill::Stir:
-      if (monitor.stir_m < kStirNeeded_m)
-        return fail(SkillFailure::EffectNotAchieved, "effect not achieved: the spoon moved " + std::to_string(monitor.stir_m) +
-                           " m inside " + plan->receiver);
+      if (monitor.stir_m < t.stir_needed_m)
+        return SkillResult(SkillFailure::EffectNotAchieved, "effect not achieved: the spoon moved " +
+                                                                std::to_string(monitor.stir_m) + " m inside " +
+                                                                plan.receiver);
       break;
     case sim::Skill::Slice:
     case sim::Skill::Dice:
     case sim::Skill::Chop:
       if (monitor.cuts < 1)
-        return fail(SkillFailure::EffectNotAchieved, "effect not achieved: the blade did not pass through " + plan->receiver);
+        return SkillResult(SkillFailure::EffectNotAchieved,
+                           "effect not achieved: the blade did not pass through " + plan.receiver);
       break;
     default:
       break;
   }
+  return std::nullopt;
+}
+
+void BulletSkillExecutor::update_ledger(const PredicateSet& before, const PredicateSet& after_expected) {
   // The states physics does not model follow the action's effects.
   for (const pddl::Atom& atom : before)
     if (ledger_atom(atom, ingredients_) && !after_expected.count(atom)) ledger_.erase(atom);
   for (const pddl::Atom& atom : after_expected)
     if (ledger_atom(atom, ingredients_)) ledger_.insert(atom);
+}
 
-  // 6. Perceive the result.
+std::optional<SkillResult> BulletSkillExecutor::perceived_wrong(const pddl::PlanStep& action,
+                                                                const PredicateSet& before,
+                                                                const PredicateSet& after_expected) {
   const PredicateSet after = perceive();
   for (const sim::ObjectPercept& p : perceiver_.last_percepts())
     if (p.support == sim::ObjectPercept::Support::Floor)
-      return fail(SkillFailure::KnockedOff, "object knocked off the workspace: " + p.name + " fell to the floor");
+      return SkillResult(SkillFailure::KnockedOff, "object knocked off the workspace: " + p.name + " fell to the floor");
   for (const pddl::Atom& atom : after_expected) {
     if (before.count(atom) || after.count(atom)) continue;
     // Name what is perceived instead about the atom's first argument (a cell: what stands on it).
@@ -611,10 +598,68 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
       if (seen.predicate == atom.predicate && !seen.args.empty() && !atom.args.empty() &&
           seen.args.front() == atom.args.front())
         instead += (instead.empty() ? "; perceived instead: " : ", ") + to_string(seen);
-    return fail(SkillFailure::EffectNotAchieved,
-                "effect not achieved: " + to_string(atom) + " is not perceived after " + action.text() + instead,
-                to_string(atom));
+    SkillResult failed(SkillFailure::EffectNotAchieved,
+                       "effect not achieved: " + to_string(atom) + " is not perceived after " + action.text() + instead);
+    failed.missing_atom = to_string(atom);
+    return failed;
   }
+  return std::nullopt;
+}
+
+SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillContext& context) {
+  ++counts_.actions;
+  action_text_ = action.text();
+  // 1. The precondition on what is perceived, and the atoms the action adds.
+  const PredicateSet before = perceive();
+  const pddl::PlanValidation expected = apply_ground_action(domain_, objects_, before, action);
+  if (!expected.valid) {
+    SkillResult failed(SkillFailure::PreconditionFalse, "perceived state: " + expected.message);
+    failed.missing_atom = expected.failed_condition;
+    return failed;
+  }
+  const PredicateSet after_expected(expected.final_state.begin(), expected.final_state.end());
+
+  // 2. Keypoints.
+  trace_start(action);
+  std::string why;
+  const std::optional<sim::SkillPlan> plan =
+      skills::plan_skill(action, context, sim::BulletWorldQuery(world_), sim::BulletRobotQuery(robot_),
+                         T_world_command_, why, options_.skills, &planned_rejected_);
+  if (!plan) return {skills::skill_of(action.action) ? SkillFailure::NoCandidate : SkillFailure::UnknownAction, why};
+  planned_strategy_ = plan->strategy;
+  if (std::optional<SkillResult> blocked = ask_to_clear_first(*plan)) return *blocked;
+  track_with_posture_of(*plan);
+
+  // 3. The action context, or a demonstration.
+  ActionContext learned;
+  SkillResult no_context;
+  const ActionContext* ac = action_context_for(action, context, *plan, learned, no_context, why);
+  if (!ac) return no_context;
+
+  // 4. and 5. Play it, checking the geometric effects.
+  Monitor monitor;
+  const std::set<std::string> about = objects_about(*plan);
+  const bool played = play_watched(*ac, *plan, about, monitor, why);
+  // What the arm is pressed against when the motion failed, for a suggestion to clear the way.
+  std::vector<std::string> in_the_way;
+  if (!played)
+    for (const std::string& entry : robot_.contacts()) {
+      const std::string name = sim::contact_object(entry);
+      if (!name.empty() && !about.count(name)) in_the_way.push_back(name);
+    }
+  if (plan->unchecked) in_the_way.insert(in_the_way.end(), plan->blocked_by.begin(), plan->blocked_by.end());
+  if (!played) {
+    SkillResult failed = play_failure_;
+    failed.reason = why;
+    return clear_the_way(failed, *plan, in_the_way);
+  }
+  if (std::optional<SkillResult> missed = effect_missed(*plan, monitor))
+    return clear_the_way(*missed, *plan, in_the_way);
+  update_ledger(before, after_expected);
+
+  // 6. Perceive the result.
+  if (std::optional<SkillResult> wrong = perceived_wrong(action, before, after_expected))
+    return clear_the_way(*wrong, *plan, in_the_way);
   return {true, ""};
 }
 

@@ -49,7 +49,7 @@ std::optional<SkillPlan> plan_cut_turned(const pddl::PlanStep& action, Skill ski
   const int strokes = skill == Skill::Dice ? 3 : 2;
   const Eigen::Vector3d stroke_dir = f->spec.category == SizeCategory::Long ? tx : ty;
   Eigen::Vector3d blade_pre = f_c;
-  blade_pre.z() = f_top + 0.03;
+  blade_pre.z() = f_top + g.tuning().cut_above_food_m;
   const Eigen::Vector3d p_pre = blade_pre - R * blade_tcp;
   rise_and_transport(plan, g, now, pose(R, p_pre), {knife, food, board});
   add(plan, g, now, "above", pose(R, p_pre));
@@ -57,14 +57,17 @@ std::optional<SkillPlan> plan_cut_turned(const pddl::PlanStep& action, Skill ski
     const double offset = (i - 0.5 * (strokes - 1)) * g.tuning().cut_stroke_spacing_m;
     Eigen::Vector3d blade_cut = f_c + offset * stroke_dir;
     // The dipped tip just above the board.
-    blade_cut.z() = b_top + 0.006 + (g.tuning().cut_point_inset_m + 0.005) * std::sin(g.tuning().cut_pitch_rad);
+    blade_cut.z() = b_top + g.tuning().cut_above_board_m +
+                    (g.tuning().cut_point_inset_m + g.tuning().cut_tip_beyond_point_m) * std::sin(g.tuning().cut_pitch_rad);
     Eigen::Vector3d blade_up = blade_cut;
-    blade_up.z() = f_top + 0.02;
-    add(plan, g, now, "cut", pose(R, blade_cut - R * blade_tcp), GripperCommand::None, 0.0, SegmentCheck::Cut, 0.8);
-    add(plan, g, now, "up", pose(R, blade_up - R * blade_tcp), GripperCommand::None, 0.0, SegmentCheck::None, 0.6);
+    blade_up.z() = f_top + g.tuning().cut_stroke_rise_m;
+    add(plan, g, now, "cut", pose(R, blade_cut - R * blade_tcp), GripperCommand::None, 0.0, SegmentCheck::Cut,
+        g.tuning().cut_stroke_min_duration_s);
+    add(plan, g, now, "up", pose(R, blade_up - R * blade_tcp), GripperCommand::None, 0.0, SegmentCheck::None,
+        g.tuning().cut_up_min_duration_s);
   }
   // Level the knife again while rising: it is set down flat.
-  const Eigen::Vector3d blade_clear = blade_pre + Eigen::Vector3d(0, 0, 0.04);
+  const Eigen::Vector3d blade_clear = blade_pre + Eigen::Vector3d(0, 0, g.tuning().cut_clear_rise_m);
   add(plan, g, now, "clear", pose(R_level, blade_clear - R_level * blade_tcp));
   return plan;
 }

@@ -41,9 +41,10 @@ std::optional<SkillPlan> plan_insert_towards(const pddl::PlanStep& action, const
   const double hang = -(R * end_tcp).z();
   // Turn free end down where it is, high enough that the end clears everything.
   Eigen::Vector3d p_turn = now.translation();
-  p_turn.z() = std::min(std::max(g.highest_near(now.translation(), glass_c, 0.08, {item}) + 0.04 + hang,
+  p_turn.z() = std::min(std::max(g.highest_near(now.translation(), glass_c, g.tuning().insert_turn_corridor_m, {item}) +
+                                     g.tuning().insert_turn_clearance_m + hang,
                                  now.translation().z()),
-                        g.table_top_z + g.tuning().transport_cap_m + 0.05);
+                        g.table_top_z + g.tuning().transport_cap_m + g.tuning().insert_turn_above_cap_m);
   Eigen::Vector3d p_above = glass_c - R * end_tcp;
   p_above.z() = glass_top + g.tuning().insert_above_rim_m + hang;
   if (turn_where == InsertTurn::AboveGlassHigh) {
@@ -57,7 +58,7 @@ std::optional<SkillPlan> plan_insert_towards(const pddl::PlanStep& action, const
     // Carried as held, only as high as the item lying in the hand needs (an
     // ordinary transport), and turned just above the glass: a glass at the far
     // edge of the reach cannot be reached 0.5 m above the table.
-    const Eigen::Vector3d p_low(p_above.x(), p_above.y(), p_above.z() + 0.02);
+    const Eigen::Vector3d p_low(p_above.x(), p_above.y(), p_above.z() + g.tuning().insert_carry_above_m);
     const Eigen::Matrix3d R_carry = follow_azimuth(g, now.translation(), p_low) * now.linear();
     rise_and_transport(plan, g, now, pose(R_carry, p_low), {item});
     add(plan, g, now, "turn", pose(R, plan.keypoints.back().T_world_tcp.translation()));
@@ -68,11 +69,12 @@ std::optional<SkillPlan> plan_insert_towards(const pddl::PlanStep& action, const
   add(plan, g, now, "above", pose(R, p_above));
   Eigen::Vector3d p_in = p_above;
   p_in.z() = inner_bottom + g.tuning().insert_above_bottom_m + hang;
-  add(plan, g, now, "insert", pose(R, p_in), GripperCommand::Open, 0.5, SegmentCheck::None, 1.0);
+  add(plan, g, now, "insert", pose(R, p_in), GripperCommand::Open, g.tuning().release_hold_s, SegmentCheck::None,
+      g.tuning().insert_min_duration_s);
   plan.keypoints.back().opening_m = release_opening(g);
-  Eigen::Isometry3d back = pose(R, p_in - 0.10 * u);
+  Eigen::Isometry3d back = pose(R, p_in - g.tuning().insert_retreat_m * u);
   add(plan, g, now, "retreat", back);
-  add(plan, g, now, "clear", at_height(back, std::max(back.translation().z(), glass_top + 0.10)));
+  add(plan, g, now, "clear", at_height(back, std::max(back.translation().z(), glass_top + g.tuning().insert_clear_above_rim_m)));
   return plan;
 }
 
@@ -101,14 +103,15 @@ SkillPlan plan_insert_hanging(const pddl::PlanStep& action, const Geometry& g, c
   const double inner_bottom = glass_c.z() + inner_volume(c->spec).bottom_z_m;
   Eigen::Vector3d p_above = glass_c - R * end_tcp;
   p_above.z() = glass_top + g.tuning().insert_above_rim_m + hang;
-  rise_and_transport(plan, g, now, pose(R, p_above + Eigen::Vector3d(0, 0, 0.02)), {item});
+  rise_and_transport(plan, g, now, pose(R, p_above + Eigen::Vector3d(0, 0, g.tuning().insert_carry_above_m)), {item});
   add(plan, g, now, "above", pose(R, p_above));
   Eigen::Vector3d p_in = p_above;
   p_in.z() = inner_bottom + g.tuning().insert_above_bottom_m + hang;
-  add(plan, g, now, "insert", pose(R, p_in), GripperCommand::Open, 0.5, SegmentCheck::None, 1.0);
+  add(plan, g, now, "insert", pose(R, p_in), GripperCommand::Open, g.tuning().release_hold_s, SegmentCheck::None,
+      g.tuning().insert_min_duration_s);
   plan.keypoints.back().opening_m = release_opening(g);
-  add(plan, g, now, "retreat", pose(R, Eigen::Vector3d(p_in.x(), p_in.y(), p_in.z() + 0.10)));
-  const double clear_z = std::max(p_in.z() + 0.10, glass_top + hang + 0.05);
+  add(plan, g, now, "retreat", pose(R, Eigen::Vector3d(p_in.x(), p_in.y(), p_in.z() + g.tuning().insert_retreat_m)));
+  const double clear_z = std::max(p_in.z() + g.tuning().insert_retreat_m, glass_top + hang + g.tuning().insert_hanging_clear_m);
   add(plan, g, now, "clear", pose(R, Eigen::Vector3d(p_in.x(), p_in.y(), clear_z)));
   return plan;
 }
@@ -146,7 +149,7 @@ std::optional<SkillPlan> plan_insert(const pddl::PlanStep& action, const Geometr
   if (held && g.holds(action.args[0])) {
     const Eigen::Isometry3d T_tcp_obj = g.robot.T_world_tcp().inverse() * g.T(action.args[0]);
     const Eigen::Vector3d end_tcp = T_tcp_obj * far_end_in_object(*held, T_tcp_obj, 0.0);
-    if (std::abs(end_tcp.normalized().z()) > std::cos(kPi / 6)) {
+    if (std::abs(end_tcp.normalized().z()) > std::cos(g.tuning().insert_hanging_max_angle_rad)) {
       // Hanging from the hand along the tool axis: the tool cannot be turned
       // horizontal with the end down; lowered into the glass as held.
       for (const double yaw : {0.0, kPi / 2, -kPi / 2, kPi})

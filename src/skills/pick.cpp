@@ -74,8 +74,9 @@ Eigen::Isometry3d side_grasp(const PickSubject& s, const Geometry& g) {
   const Eigen::Vector3d r = g.radial(s.c);
   const double lateral = (s.c - g.p_base).dot(s.y) >= 0 ? -1.0 : 1.0;
   for (const Eigen::Vector3d& a : {Eigen::Vector3d(lateral * s.y), Eigen::Vector3d(-lateral * s.y), r}) {
-    Eigen::Vector3d p = s.c - 0.005 * a;
-    p.z() = s.bottom + std::min(h - 0.03, std::max(0.035, 0.55 * h));
+    Eigen::Vector3d p = s.c - g.tuning().side_grasp_inset_m * a;
+    p.z() = s.bottom + std::min(h - g.tuning().side_grasp_below_top_m,
+                                std::max(g.tuning().side_grasp_min_height_m, g.tuning().side_grasp_height_ratio * h));
     const Eigen::Isometry3d candidate = pose(tool_side(a, g.tuning().side_grasp_pitch_rad), p);
     Eigen::Isometry3d back = candidate;
     back.translation() -= g.tuning().approach_backoff_m * candidate.linear().col(2);
@@ -160,7 +161,7 @@ std::vector<Candidate<Eigen::Isometry3d>> other_top_grasps(const PickSubject& s,
       for (const double roll : {0.0, g.tuning().long_grasp_roll_rad, -g.tuning().long_grasp_roll_rad}) {
         if (end == 0.0 && roll == 0.0) continue;
         Eigen::Isometry3d T = T_grasp;
-        T.translation() += end * s.long_shift + Eigen::Vector3d(0, 0, roll != 0.0 ? 0.006 : 0.0);
+        T.translation() += end * s.long_shift + Eigen::Vector3d(0, 0, roll != 0.0 ? g.tuning().long_grasp_roll_raise_m : 0.0);
         T.linear() = Eigen::AngleAxisd(roll, s.x).toRotationMatrix() * T_grasp.linear();
         out.push_back({std::string(end == 0.0 ? "this end" : "other end") + ", roll " + std::to_string(roll) + " rad", T});
       }
@@ -178,7 +179,7 @@ std::vector<Candidate<Eigen::Isometry3d>> other_top_grasps(const PickSubject& s,
       Eigen::Isometry3d T = T_grasp;
       T.linear() = Eigen::AngleAxisd(yaw, up()).toRotationMatrix() * T_grasp.linear() *
                    Eigen::AngleAxisd(lean, Eigen::Vector3d::UnitY()).toRotationMatrix();
-      if (lean != 0.0) T.translation().z() += 0.008;  // the leaning pads' lower corners
+      if (lean != 0.0) T.translation().z() += g.tuning().cylinder_lean_raise_m;  // the leaning pads' lower corners
       out.push_back({"yaw " + std::to_string(yaw) + " rad, lean " + std::to_string(lean) + " rad", T});
     }
   }

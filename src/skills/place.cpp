@@ -11,20 +11,21 @@ namespace foon::skills::detail {
 
 /// Release at `p_object` (the held object's origin), then back off and up.
 void place_at(SkillPlan& plan, const Geometry& g, const Eigen::Isometry3d& now, const Eigen::Matrix3d& R_tcp,
-              const Eigen::Vector3d& p_tcp, const std::vector<std::string>& exclude, double hold_s = 0.5) {
+              const Eigen::Vector3d& p_tcp, const std::vector<std::string>& exclude) {
   const Eigen::Isometry3d T_release = pose(R_tcp, p_tcp);
   Eigen::Isometry3d above = T_release;
   above.translation().z() += g.tuning().place_above_m;
   rise_and_transport(plan, g, now, above, exclude);
   add(plan, g, now, "lower", above);
-  add(plan, g, now, "release", T_release, GripperCommand::Open, hold_s, SegmentCheck::None, g.tuning().release_min_duration_s);
+  add(plan, g, now, "release", T_release, GripperCommand::Open, g.tuning().release_hold_s, SegmentCheck::None, g.tuning().release_min_duration_s);
   plan.keypoints.back().opening_m = release_opening(g);
   Eigen::Isometry3d back = T_release;
   back.translation() -= g.tuning().release_retreat_m * R_tcp.col(2);
   add(plan, g, now, "retreat", back);
   Eigen::Isometry3d high = back;
-  high.translation().z() = std::max(back.translation().z() + 0.05,
-                                    g.highest_near(back.translation(), back.translation(), 0.06, {}) + 0.08);
+  high.translation().z() = std::max(back.translation().z() + g.tuning().clear_rise_m,
+                                    g.highest_near(back.translation(), back.translation(), g.tuning().place_clear_corridor_m, {}) +
+                                        g.tuning().place_clear_above_m);
   add(plan, g, now, "clear", high);
 }
 
@@ -67,14 +68,14 @@ std::optional<SkillPlan> plan_place(const pddl::PlanStep& action, Skill skill, c
       const Eigen::Vector3d board_size = board->spec.shape.extents_m();
       double best = -1.0;
       Eigen::Vector3d best_p = p_obj;
-      for (double u : {0.0, -0.3, 0.3}) {
-        for (double v : {0.0, -0.25, 0.25}) {
+      for (double u : {0.0, -g.tuning().board_spot_x_ratio, g.tuning().board_spot_x_ratio}) {
+        for (double v : {0.0, -g.tuning().board_spot_y_ratio, g.tuning().board_spot_y_ratio}) {
           const Eigen::Vector3d p = frame->translation() + u * board_size.x() * bx + v * board_size.y() * by;
           double nearest = 1.0;
           for (const ObjectView& o : g.world.objects()) {
             if (o.spec.name == item || o.spec.name == where) continue;
             const Eigen::Vector3d c = g.T(o.spec.name).translation();
-            if (std::abs(c.z() - board_top) > 0.15) continue;
+            if (std::abs(c.z() - board_top) > g.tuning().board_neighbour_height_m) continue;
             nearest = std::min(nearest, (horizontal(c - p)).norm() - g.footprint_radius(o));
           }
           if (nearest > best + 1e-9) {
@@ -107,7 +108,7 @@ std::optional<SkillPlan> plan_place(const pddl::PlanStep& action, Skill skill, c
              -g.tuning().cylinder_turn_small_rad};
   } else if (held->spec.shape.kind == Shape::Kind::Box && T_world_obj.linear().col(2).cwiseAbs().z() > g.tuning().stands_upright_min_cos) {
     turns = {kPi};
-    if (std::abs(held->spec.shape.box_size_m.x() - held->spec.shape.box_size_m.y()) < 0.005)
+    if (std::abs(held->spec.shape.box_size_m.x() - held->spec.shape.box_size_m.y()) < g.tuning().square_footprint_tolerance_m)
       turns = {kPi / 2, -kPi / 2, kPi};
   }
   for (const double yaw : turns) {

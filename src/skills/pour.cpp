@@ -53,7 +53,7 @@ PourSetup pour_setup(const std::string& source, const std::string& receiver, con
   p.R_follow =
       (upright_cylinder(*p.s) ? follow_azimuth(g, p.T_world_s.translation(), p.t_c) : Eigen::Matrix3d::Identity()) *
       now.linear();
-  p.side_grasp = std::abs(p.R_follow.col(2).z()) < 0.8;  // top and rim grasps point straight down
+  p.side_grasp = std::abs(p.R_follow.col(2).z()) < g.tuning().pour_side_grasp_max_cos;  // top and rim grasps point straight down
   p.tilt = p.side_grasp ? g.tuning().pour_tilt_side_grasp_rad : g.tuning().pour_tilt_top_grasp_rad;
   p.gap = p.s_radius + p.t_radius + g.tuning().pour_gap_m;
   p.reach_in_m =
@@ -116,8 +116,8 @@ std::string pour_verdict(const PourSetup& p, const PourPlace& place, const Geome
   // above the table and what stands there.
   const double s_above = g.top_z(*p.s) - p.T_world_s.translation().z();
   const double floor_z =
-      std::max(g.table_top_z, g.highest_near(p_pre_obj, p_pre_obj, p.s_radius + 0.01, {p.source, p.receiver}));
-  p_pre_obj.z() = std::max(floor_z + 0.03 + p.s_below, p.t_top + 0.03 - s_above);
+      std::max(g.table_top_z, g.highest_near(p_pre_obj, p_pre_obj, p.s_radius + g.tuning().pour_neighbour_margin_m, {p.source, p.receiver}));
+  p_pre_obj.z() = std::max(floor_z + g.tuning().pour_above_floor_m + p.s_below, p.t_top + g.tuning().pour_above_rim_m - s_above);
   const Eigen::Vector3d axis = p.side_grasp ? Eigen::Vector3d(R_up.col(2)) : up().cross(-v).normalized();
   // The angle whose rotation moves the source's top towards the receiver (-v).
   const double sign = (Eigen::AngleAxisd(0.1, axis).toRotationMatrix() * up()).dot(-v) > 0 ? 1.0 : -1.0;
@@ -133,15 +133,17 @@ std::string pour_verdict(const PourSetup& p, const PourPlace& place, const Geome
   const double lowest_body_z = std::min(body_end.z(), p_open.z()) - p.s_radius;
   // (Exact footprints: the generous ones put a bottle in the next cell beneath
   // every side of a narrow receiver.)
-  const double beneath = g.highest_near(p_open, body_end, g.exact_footprint_radius(*p.s) + 0.01, p.not_beneath, true);
+  const double beneath = g.highest_near(p_open, body_end, g.exact_footprint_radius(*p.s) + g.tuning().pour_neighbour_margin_m, p.not_beneath, true);
   // The hand (the gripper and the wrist behind the tcp, about 5 cm thick) must
   // stay above the receiver's rim.
-  for (double back = 0.0; back <= 0.25; back += 0.025) {
+  for (double back = 0.0; back <= g.tuning().pour_hand_length_m; back += g.tuning().pour_hand_sample_step_m) {
     const Eigen::Vector3d q = tilted.translation() - back * tilted.linear().col(2);
     const double horizontal_distance = (q - p.t_c).head<2>().norm();
-    if (horizontal_distance < p.t_radius + 0.06 && q.z() - 0.05 < p.t_top + 0.01) return "hand over rim";
+    if (horizontal_distance < p.t_radius + g.tuning().pour_hand_rim_margin_m &&
+        q.z() - g.tuning().pour_hand_thickness_m < p.t_top + g.tuning().pour_hand_above_rim_m)
+      return "hand over rim";
   }
-  if (beneath > lowest_body_z - 0.015 || p.contents_top > lowest_body_z) return "over neighbour";
+  if (beneath > lowest_body_z - g.tuning().pour_body_clearance_m || p.contents_top > lowest_body_z) return "over neighbour";
   // The source keeps pour_clearance_m off the receiver while it tilts and
   // comes back (so that the source does not catch the receiver's rim on the
   // way back).

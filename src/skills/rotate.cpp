@@ -43,7 +43,7 @@ std::optional<SkillPlan> plan_rotate_with(const pddl::PlanStep& action, const Ge
   Eigen::Vector3d p = c;
   // A little above the axis, so that the tilted palm clears the body; the pads
   // still cover its widest part.
-  p.z() = std::max(c.z() + 0.012, bottom + g.tuning().pad_floor_clearance_m + g.robot.description().gripper_pad_reach_m * std::sin(pitch)) + higher_m;
+  p.z() = std::max(c.z() + g.tuning().rotate_grasp_above_axis_m, bottom + g.tuning().pad_floor_clearance_m + g.robot.description().gripper_pad_reach_m * std::sin(pitch)) + higher_m;
   // Off the middle along the body (the wrist leans over one end).
   p += shift_m * o_axis;
   const Eigen::Isometry3d T_grasp = pose(R_grasp, p);
@@ -55,7 +55,7 @@ std::optional<SkillPlan> plan_rotate_with(const pddl::PlanStep& action, const Ge
       g.tuning().grasp_min_duration_s);
   const double length = o->spec.shape.extents_m().z();
   Eigen::Isometry3d lifted = T_grasp;
-  lifted.translation().z() += 0.5 * length + 0.06;
+  lifted.translation().z() += 0.5 * length + g.tuning().rotate_lift_clearance_m;
   add(plan, g, now, "lift", lifted);
   // Upright: the object's axis up; then turned about it so that the tool points
   // away from the robot.
@@ -68,19 +68,20 @@ std::optional<SkillPlan> plan_rotate_with(const pddl::PlanStep& action, const Ge
   Eigen::Vector3d c_lifted = c;
   c_lifted.z() = lifted.translation().z();
   add(plan, g, now, "turn", pose(R_up, c_lifted - R_up * T_tcp_obj.translation()), GripperCommand::None, 0.0,
-      SegmentCheck::None, 1.5);
+      SegmentCheck::None, g.tuning().rotate_turn_min_duration_s);
   Eigen::Vector3d c_down = c;
   c_down.z() = g.table_top_z + 0.5 * length + g.tuning().place_gap_m;
   const Eigen::Vector3d p_down = c_down - R_up * T_tcp_obj.translation();
-  add(plan, g, now, "lower", pose(R_up, p_down), GripperCommand::Open, 0.5, SegmentCheck::None, 0.8);
+  add(plan, g, now, "lower", pose(R_up, p_down), GripperCommand::Open, g.tuning().release_hold_s, SegmentCheck::None,
+      g.tuning().rotate_lower_min_duration_s);
   plan.keypoints.back().opening_m = pregrasp_opening(g, *o, closing);
   const Eigen::Isometry3d back = pose(R_up, p_down - g.tuning().approach_backoff_m * R_up.col(2));
   add(plan, g, now, "retreat", back);
-  add(plan, g, now, "clear", at_height(back, back.translation().z() + 0.05));
+  add(plan, g, now, "clear", at_height(back, back.translation().z() + g.tuning().clear_rise_m));
   // The tool pointing down again: the next skill starts from an ordinary pose.
   const Eigen::Vector3d closing_h = horizontal(R_up.col(1));
   if (closing_h.norm() > 0.3)
-    add(plan, g, now, "level", pose(tool_down(closing_h.normalized()), back.translation() + Eigen::Vector3d(0, 0, 0.08)));
+    add(plan, g, now, "level", pose(tool_down(closing_h.normalized()), back.translation() + Eigen::Vector3d(0, 0, g.tuning().level_rise_m)));
   return plan;
 }
 
@@ -94,11 +95,15 @@ std::optional<SkillPlan> plan_rotate_with(const pddl::PlanStep& action, const Ge
 std::optional<SkillPlan> plan_rotate(const pddl::PlanStep& action, const Geometry& g, const Eigen::Isometry3d& now,
                                      std::string& why) {
   std::optional<SkillPlan> first;
-  for (const double pitch : {g.tuning().rotate_grasp_pitch_rad, g.tuning().rotate_grasp_pitch_rad + 0.17, g.tuning().rotate_grasp_pitch_rad - 0.17,
-                             g.tuning().rotate_grasp_pitch_rad + 0.35, g.tuning().rotate_grasp_pitch_rad + 0.52})
-    for (const double higher_m : {0.0, 0.012})  // the palm's lower edge clears the body
-    for (const double shift_m : {0.0, -0.025, 0.025})
-    for (const double yaw_offset : {0.0, 0.785, -0.785, 1.571, -1.571})
+  const SkillTuning& t = g.tuning();
+  for (const double pitch : {t.rotate_grasp_pitch_rad, t.rotate_grasp_pitch_rad + t.rotate_pitch_offset_small_rad,
+                             t.rotate_grasp_pitch_rad - t.rotate_pitch_offset_small_rad,
+                             t.rotate_grasp_pitch_rad + t.rotate_pitch_offset_medium_rad,
+                             t.rotate_grasp_pitch_rad + t.rotate_pitch_offset_large_rad})
+    for (const double higher_m : {0.0, t.rotate_grasp_higher_m})  // the palm's lower edge clears the body
+    for (const double shift_m : {0.0, -t.rotate_grasp_shift_m, t.rotate_grasp_shift_m})
+    for (const double yaw_offset : {0.0, t.rotate_yaw_offset_small_rad, -t.rotate_yaw_offset_small_rad,
+                                    t.rotate_yaw_offset_large_rad, -t.rotate_yaw_offset_large_rad})
     for (const bool flip : {false, true}) {
       std::optional<SkillPlan> plan =
           plan_rotate_with(action, g, now, pitch, higher_m, shift_m, yaw_offset, flip, why);

@@ -47,7 +47,7 @@ double transport_z(const Geometry& g, const Eigen::Vector3d& from, const Eigen::
     const ObjectView* held = g.object(*g.world.held_object());
     if (held) {
       hang = std::max(hang, T_world_tcp_now.translation().z() - g.bottom_z(*held));
-      corridor = std::max(corridor, g.footprint_radius(*held) + 0.03);
+      corridor = std::max(corridor, g.footprint_radius(*held) + g.tuning().held_corridor_margin_m);
     }
   }
   const double highest = g.highest_near(from, to, corridor, exclude);

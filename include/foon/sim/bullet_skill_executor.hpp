@@ -45,6 +45,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -131,7 +132,35 @@ class BulletSkillExecutor : public SkillExecutor, public Perceiver {
 
  private:
   struct Monitor;
+  /// One action, in steps: the expected effects (apply_ground_action on what
+  /// is perceived), the skill's plan, its action context, the motion played
+  /// and watched, the effect checks, the ledger, the perception of the result.
   SkillResult run(const pddl::PlanStep& action, const SkillContext& context);
+  void trace_start(const pddl::PlanStep& action) const;
+  /// A pour planned unchecked with something movable in the way of every
+  /// checked path: the failure asking to move it first (once per object).
+  std::optional<SkillResult> ask_to_clear_first(const sim::SkillPlan& plan);
+  /// The tracking IK takes the posture the plan was checked with.
+  void track_with_posture_of(const sim::SkillPlan& plan);
+  /// The library's context for the action, else one learned from a
+  /// demonstration (into `learned`, or the library when options_.learn);
+  /// nullptr and `failed` when there is none that fits the plan.
+  const ActionContext* action_context_for(const pddl::PlanStep& action, const SkillContext& context,
+                                          const sim::SkillPlan& plan, ActionContext& learned, SkillResult& failed,
+                                          std::string& why);
+  /// play() with the held object passing through plan.pass_through, and the
+  /// objects it knocked counted.
+  bool play_watched(const ActionContext& ac, const sim::SkillPlan& plan, const std::set<std::string>& about,
+                    Monitor& monitor, std::string& why);
+  void count_knocked(const sim::SkillPlan& plan, const std::set<std::string>& about,
+                     const std::vector<std::pair<std::string, Eigen::Vector3d>>& positions_before);
+  /// The failure when the monitor saw no pour, stir or cut the skill needs.
+  std::optional<SkillResult> effect_missed(const sim::SkillPlan& plan, const Monitor& monitor) const;
+  /// The ledger's atoms follow the action's expected effects.
+  void update_ledger(const PredicateSet& before, const PredicateSet& after_expected);
+  /// The failure when something fell to the floor or an expected atom is not perceived.
+  std::optional<SkillResult> perceived_wrong(const pddl::PlanStep& action, const PredicateSet& before,
+                                             const PredicateSet& after_expected);
   /// Plays the plan's segments; `about`: objects_about(plan), left out of the obstacles.
   bool play(const ActionContext& ac, const sim::SkillPlan& plan, const std::set<std::string>& about,
             Monitor& monitor, std::string& why);
@@ -143,6 +172,12 @@ class BulletSkillExecutor : public SkillExecutor, public Perceiver {
   /// skill without one: no suggestion).
   SkillResult clear_the_way(SkillResult failed, const sim::SkillPlan& plan,
                             const std::vector<std::string>& in_the_way);
+  /// The periodic part of a stir (after its segment), in the target frame.
+  void play_rhythm(const RhythmicSegment& learned, const sim::SkillPlan& plan, const Eigen::Isometry3d& T_world_target,
+                   const Eigen::Isometry3d& T_target_world, Monitor& monitor);
+  /// Traces the segment's end: how far off the tcp is, what tipped during it.
+  void trace_segment(const sim::SkillKeypoint& k, double error_m,
+                     const std::vector<std::pair<std::string, Eigen::Vector3d>>& axes_before) const;
   void step_world(Monitor& monitor, const sim::SkillPlan& plan, sim::SegmentCheck check);
   void hold(double seconds, Monitor& monitor, const sim::SkillPlan& plan, sim::SegmentCheck check);
   /// Commands the arm towards T_world_tcp for one step; updates lag_m_.

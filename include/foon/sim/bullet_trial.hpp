@@ -41,7 +41,6 @@ struct BulletTrialOptions {
   /// run_bullet_trial returns (recorders keep pointers to them). May be empty.
   std::function<void(const sim::Scene& trial_scene, sim::BulletWorld& world, sim::BulletRobot& robot)>
       on_world_ready;
-  skills::SkillTuning tuning;  ///< the skills' tuning (foon_exec --tuning FILE); the defaults unless overridden
 };
 
 struct BulletTrial {

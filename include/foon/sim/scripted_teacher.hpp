@@ -5,6 +5,8 @@
 // orientation by slerp) from the previous keypoint (the first from the
 // commanded tcp pose), sampled every sample_period_s, as T_target_tcp; a
 // stir's periodic part as one period of tcp positions in the target frame.
+// The path synthesis needs no simulation: skills::demonstrate_plan
+// (foon/skills/plan_demonstration.hpp); this class adds the Bullet world.
 // Outcomes are values: an action it cannot plan gives std::nullopt and why.
 #pragma once
 
@@ -28,7 +30,8 @@ class ScriptedTeacher : public Demonstrator {
   std::optional<Demonstration> demonstrate(const pddl::PlanStep& action, const SkillContext& context,
                                            std::string& why) override;
 
-  /// The demonstration of an already planned skill from `T_world_tcp_start`.
+  /// The demonstration of an already planned skill from `T_world_tcp_start`
+  /// (skills::demonstrate_plan).
   static Demonstration demonstrate(const SkillPlan& plan, const Eigen::Isometry3d& T_world_tcp_start,
                                    double sample_period_s);
 

@@ -12,6 +12,9 @@ elbow:
 skill_posture_rad: [0.0, 0.7, 0.0, -1.4, 0.0, 0.9, 0.0]
 # The home pose a trial starts from, tool down: the tcp this far in front of
 # the base and this high above the table top.
+# The joints are commanded no faster than this while a skill runs (about the
+# iiwa's joint speed limits).
+max_joint_speed_rad_s: 3.0
 home:
   reach_m: 0.52
   above_table_m: 0.30

@@ -76,7 +76,7 @@ RobotDescription parse_robot_description(const std::string& yaml_text, const std
     throw ParseError(file, static_cast<std::size_t>(e.mark.line) + 1, static_cast<std::size_t>(e.mark.column) + 1,
                      e.msg);
   }
-  if (!root.IsMap()) throw ParseError(file, 1, 0, "expected a mapping (name, gripper, elbow, skill_posture_rad, home)");
+  if (!root.IsMap()) throw ParseError(file, 1, 0, "expected a mapping (name, gripper, elbow, skill_posture_rad, home, max_joint_speed_rad_s)");
   RobotDescription out;
   for (auto it = root.begin(); it != root.end(); ++it) {
     const std::string key = it->first.as<std::string>();
@@ -90,12 +90,14 @@ RobotDescription parse_robot_description(const std::string& yaml_text, const std
       read_elbow(file, value, out);
     } else if (key == "home") {
       read_home(file, value, out);
+    } else if (key == "max_joint_speed_rad_s") {
+      out.max_joint_speed_rad_s = number(file, value, key, 0.01, 100.0);
     } else if (key == "skill_posture_rad") {
       if (!value.IsSequence()) fail(file, value, "skill_posture_rad: expected a list of joint positions");
       out.skill_posture_rad.clear();
       for (const YAML::Node& q : value) out.skill_posture_rad.push_back(number(file, q, "skill_posture_rad", -7.0, 7.0));
     } else {
-      fail(file, it->first, "unknown key '" + key + "' (name, gripper, elbow, skill_posture_rad, home)");
+      fail(file, it->first, "unknown key '" + key + "' (name, gripper, elbow, skill_posture_rad, home, max_joint_speed_rad_s)");
     }
   }
   return out;

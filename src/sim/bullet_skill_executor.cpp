@@ -24,7 +24,6 @@ constexpr double kPi = 3.14159265358979323846;
 // The thresholds of the effect checks and of the tracking are skill tuning
 // (foon/skills/tuning.hpp: pour_*, stir_needed_m, target_follow_max_m,
 // knocked_min_move_m, ik_*, track_lag_*, max_phase_stretch).
-constexpr double kMaxJointStep_rad = 0.003;  // per 1 ms step: 3 rad/s, about the iiwa's joint speed limits
 
 /// Is the atom one perception cannot see (a state of matter or mixing, an ingredient's place)?
 bool ledger_atom(const pddl::Atom& atom, const std::set<std::string>& ingredients) {
@@ -126,13 +125,15 @@ SkillResult BulletSkillExecutor::execute_in_context(const pddl::PlanStep& action
 bool BulletSkillExecutor::track(const Eigen::Isometry3d& T_world_tcp, double dt_s) {
   const Eigen::VectorXd q_before = q_command_;
   const IkResult r = ik_.solve(robot_.T_world_base().inverse() * T_world_tcp, q_command_);
-  // The command moves at most kMaxJointStep_rad per joint and step (the arm lags
+  // The command moves at most the robot's max_joint_speed_rad_s times the step
+  // per joint (the arm lags
   // near singularities and catches up); a solution in another configuration
   // (a jump of more than ik_max_joint_jump_rad) is not followed and counts as a failure.
   const double step = (q_command_ - q_before).cwiseAbs().maxCoeff();
   const bool jumped = step > options_.skills.tuning.ik_max_joint_jump_rad;
+  const double max_step_rad = robot_.description().max_joint_speed_rad_s * dt_s;
   if (jumped) q_command_ = q_before;
-  else if (step > kMaxJointStep_rad) q_command_ = q_before + (q_command_ - q_before) * (kMaxJointStep_rad / step);
+  else if (step > max_step_rad) q_command_ = q_before + (q_command_ - q_before) * (max_step_rad / step);
   if (!r.converged || jumped) ++counts_.ik_failures;
   robot_.set_joint_targets(q_command_, (q_command_ - q_previous_) / dt_s);
   q_previous_ = q_command_;

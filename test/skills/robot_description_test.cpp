@@ -18,6 +18,16 @@ TEST(RobotDescription, TheIiwaFileGivesTheGripperElbowAndPosture) {
   EXPECT_EQ(d.elbow_joint, 2);
   EXPECT_DOUBLE_EQ(d.elbow_swing_rad, 0.8);
   EXPECT_EQ(d.skill_posture_rad, (std::vector<double>{0.0, 0.7, 0.0, -1.4, 0.0, 0.9, 0.0}));
+  EXPECT_DOUBLE_EQ(d.home_reach_m, 0.52);
+  EXPECT_DOUBLE_EQ(d.home_above_table_m, 0.30);
+  EXPECT_DOUBLE_EQ(d.max_joint_speed_rad_s, 3.0);
+}
+
+TEST(RobotDescription, TheHomePoseIsReadFromTheFileAndAnUnknownHomeKeyIsAnError) {
+  const RobotDescription d = parse_robot_description("home:\n  reach_m: 0.4\n  above_table_m: 0.2\n", "robot.yaml");
+  EXPECT_DOUBLE_EQ(d.home_reach_m, 0.4);
+  EXPECT_DOUBLE_EQ(d.home_above_table_m, 0.2);
+  EXPECT_THROW(parse_robot_description("home:\n  height_m: 0.2\n", "robot.yaml"), ParseError);
 }
 
 TEST(RobotDescription, TheFileBesideTheUrdfIsFoundAndTheDefaultsWithout) {

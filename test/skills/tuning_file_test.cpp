@@ -34,8 +34,11 @@ TEST(TuningFile, AValueInBoundsOverridesItsParameterOnly) {
   const double value = p.min + 0.5 * (p.max - p.min);
   const SkillTuning tuning = parse_tuning_yaml(p.name + ": " + tuning_number_text(value) + "\n", "t.yaml");
   EXPECT_EQ(tuning.*(p.field), value);
-  for (const TuningParameter& other : skill_tuning_parameters())
-    if (other.name != p.name) EXPECT_EQ(tuning.*(other.field), other.default_value) << other.name;
+  for (const TuningParameter& other : skill_tuning_parameters()) {
+    if (other.name != p.name) {
+      EXPECT_EQ(tuning.*(other.field), other.default_value) << other.name;
+    }
+  }
 }
 
 TEST(TuningFile, TheBoundsAreInclusive) {

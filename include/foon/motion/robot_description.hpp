@@ -39,6 +39,9 @@ struct RobotDescription {
   /// (along world x, m) and this high above the table top (m), tool down.
   double home_reach_m = 0.52;
   double home_above_table_m = 0.30;
+  /// The fastest a joint is commanded to move while a skill runs (rad/s):
+  /// the executor's command moves at most this times its time step per joint.
+  double max_joint_speed_rad_s = 3.0;
 };
 
 /// Parses a robot description from YAML text; `file` names it in errors.

@@ -83,8 +83,10 @@ void BM_IkWarmStart1kHzStep(benchmark::State& state) {
   for (auto _ : state) {
     const double t = static_cast<double>(++step) * 1e-3, w = 2.0;
     Eigen::Isometry3d target = start;
-    target.translation() += Eigen::Vector3d(0.1 * (std::cos(w * t) - 1.0), 0.1 * std::sin(w * t), 0.0);
-    target.linear() = Eigen::AngleAxisd(0.2 * std::sin(w * t), Eigen::Vector3d::UnitX()) * start.linear();
+    target.translation() +=
+        Eigen::Vector3d(0.1 * (std::cos(w * t) - 1.0), 0.1 * std::sin(w * t), 0.0);
+    target.linear() =
+        Eigen::AngleAxisd(0.2 * std::sin(w * t), Eigen::Vector3d::UnitX()) * start.linear();
     const auto t0 = std::chrono::steady_clock::now();
     const foon::IkResult r = ik.solve(target, q);
     const auto t1 = std::chrono::steady_clock::now();
@@ -93,7 +95,8 @@ void BM_IkWarmStart1kHzStep(benchmark::State& state) {
     converged += r.converged;
     iterations += r.iterations;
   }
-  state.counters["converged_pct"] = 100.0 * static_cast<double>(converged) / static_cast<double>(step);
+  state.counters["converged_pct"] =
+      100.0 * static_cast<double>(converged) / static_cast<double>(step);
   state.counters["iterations"] = static_cast<double>(iterations) / static_cast<double>(step);
   set_percentiles(state, durations_us);
 }
@@ -107,7 +110,8 @@ void BM_IkFromHomeRandomTargets(benchmark::State& state) {
   foon::IkSolver ik(iiwa7(), options);
   std::mt19937 rng(20240604);
   std::vector<Eigen::Isometry3d> targets;
-  for (int k = 0; k < 1000; ++k) targets.push_back(foon::tip_pose(iiwa7(), random_configuration(rng)));
+  for (int k = 0; k < 1000; ++k)
+    targets.push_back(foon::tip_pose(iiwa7(), random_configuration(rng)));
   std::size_t next = 0;
   long solved = 0, count = 0;
   for (auto _ : state) {
@@ -116,7 +120,8 @@ void BM_IkFromHomeRandomTargets(benchmark::State& state) {
     ++count;
     next = (next + 1) % targets.size();
   }
-  state.counters["converged_pct"] = 100.0 * static_cast<double>(solved) / static_cast<double>(count);
+  state.counters["converged_pct"] =
+      100.0 * static_cast<double>(solved) / static_cast<double>(count);
 }
 BENCHMARK(BM_IkFromHomeRandomTargets)->Arg(0)->Arg(10)->Unit(benchmark::kMicrosecond);
 

@@ -93,8 +93,10 @@ void BM_TranslateRecipe(benchmark::State& state, const std::string& name) {
   }
   state.counters["operators"] = static_cast<double>(operators);
 }
-BENCHMARK_CAPTURE(BM_TranslateRecipe, bloody_mary, std::string("bloody_mary"))->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_TranslateRecipe, greek_salad, std::string("greek_salad"))->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_TranslateRecipe, bloody_mary, std::string("bloody_mary"))
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_TranslateRecipe, greek_salad, std::string("greek_salad"))
+    ->Unit(benchmark::kMicrosecond);
 
 void BM_PlanRecipe(benchmark::State& state, const std::string& name) {
   const foon::FoonGraph graph = foon::read_foon_file(recipe(name));
@@ -112,9 +114,11 @@ void BM_PlanRecipe(benchmark::State& state, const std::string& name) {
   state.counters["plan_length"] = static_cast<double>(length);
 }
 BENCHMARK_CAPTURE(BM_PlanRecipe, bloody_mary, std::string("bloody_mary"))
-    ->Unit(benchmark::kMillisecond)->Iterations(20);
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(20);
 BENCHMARK_CAPTURE(BM_PlanRecipe, greek_salad, std::string("greek_salad"))
-    ->Unit(benchmark::kMillisecond)->Iterations(20);
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(20);
 
 }  // namespace
 

@@ -45,8 +45,8 @@ struct Task {
 const fs::path kSource = fs::path(FOON_SOURCE_DIR);
 
 Task macro_task(const std::string& recipe) {
-  const foon::MacroTranslation m =
-      foon::MacroTranslator().translate(foon::read_foon_file(kSource / "data" / "recipes" / (recipe + ".txt")));
+  const foon::MacroTranslation m = foon::MacroTranslator().translate(
+      foon::read_foon_file(kSource / "data" / "recipes" / (recipe + ".txt")));
   return Task{m.domain, m.problem};
 }
 
@@ -60,7 +60,8 @@ Task micro_task() {
 
 /// Tasks by benchmark argument: 0 micro, 1 bloody_mary, 2 greek_salad.
 const Task& task(int index) {
-  static const std::vector<Task> tasks = {micro_task(), macro_task("bloody_mary"), macro_task("greek_salad")};
+  static const std::vector<Task> tasks = {micro_task(), macro_task("bloody_mary"),
+                                          macro_task("greek_salad")};
   return tasks.at(static_cast<std::size_t>(index));
 }
 const char* task_name(int index) {
@@ -130,13 +131,14 @@ void BM_GroundMicro(benchmark::State& state) {
     actions = g.actions.size();
     benchmark::DoNotOptimize(g.atoms.data());
   }
-  state.counters["objects"] = static_cast<double>(t.problem.objects.size() + t.domain.constants.size());
+  state.counters["objects"] =
+      static_cast<double>(t.problem.objects.size() + t.domain.constants.size());
   state.counters["schemas"] = static_cast<double>(t.domain.actions.size());
   state.counters["ground_actions"] = static_cast<double>(actions);
   // seconds per schema (benchmark prints it with an SI prefix: 100u = 100 us)
-  state.counters["per_schema"] =
-      benchmark::Counter(static_cast<double>(t.domain.actions.size()),
-                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["per_schema"] = benchmark::Counter(
+      static_cast<double>(t.domain.actions.size()),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 void BM_GroundMacro(benchmark::State& state) {
@@ -161,16 +163,18 @@ void BM_WriteSasMicro(benchmark::State& state) {
 }
 
 std::string hundred_action_domain() {
-  std::string text = "(define (domain big) (:requirements :strips :typing :negative-preconditions)\n"
-                     " (:types block place - object table - place)\n (:predicates";
+  std::string text =
+      "(define (domain big) (:requirements :strips :typing :negative-preconditions)\n"
+      " (:types block place - object table - place)\n (:predicates";
   for (int i = 0; i < 20; ++i) text += " (p" + std::to_string(i) + " ?x - block ?y - place)";
   text += ")\n";
   for (int i = 0; i < 100; ++i) {
     const std::string a = std::to_string(i % 20), b = std::to_string((i + 7) % 20);
     text += " (:action act" + std::to_string(i) +
             " :parameters (?x - block ?y - place ?z - table)\n"
-            "  :precondition (and (p" + a + " ?x ?y) (not (p" + b + " ?x ?z)) (p" + b +
-            " ?x ?y))\n  :effect (and (p" + b + " ?x ?z) (not (p" + a + " ?x ?y))))\n";
+            "  :precondition (and (p" +
+            a + " ?x ?y) (not (p" + b + " ?x ?z)) (p" + b + " ?x ?y))\n  :effect (and (p" + b +
+            " ?x ?z) (not (p" + a + " ?x ?y))))\n";
   }
   return text + ")";
 }
@@ -188,13 +192,15 @@ void BM_ParseHundredActionDomain(benchmark::State& state) {
 void BM_ValidateLongPlan(benchmark::State& state) {
   const fs::path dir = kSource / "test" / "data" / "pddl" / "parser";
   const foon::pddl::Domain d = foon::pddl::parse_domain_file(dir / "blocksworld_typed_domain.pddl");
-  const foon::pddl::Problem p = foon::pddl::parse_problem_file(dir / "blocksworld_typed_problem.pddl", d);
+  const foon::pddl::Problem p =
+      foon::pddl::parse_problem_file(dir / "blocksworld_typed_problem.pddl", d);
   std::vector<foon::pddl::PlanStep> steps;
   for (int i = 0; i < 40000; ++i) {
     steps.push_back({"pick-up", {"a"}});
     steps.push_back({"put-down", {"a"}});
   }
-  for (const auto& [a, b] : std::vector<std::pair<std::string, std::string>>{{"c", "d"}, {"b", "c"}, {"a", "b"}}) {
+  for (const auto& [a, b] :
+       std::vector<std::pair<std::string, std::string>>{{"c", "d"}, {"b", "c"}, {"a", "b"}}) {
     steps.push_back({"pick-up", {a}});
     steps.push_back({"stack", {a, b}});
   }
@@ -224,7 +230,13 @@ const int kRegistered = [] {
   return 0;
 }();
 
-BENCHMARK(BM_SasSpeedup)->Arg(0)->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SasSpeedup)
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_GroundMicro)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_GroundMacro)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WriteSasMicro)->Unit(benchmark::kMicrosecond);

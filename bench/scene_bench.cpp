@@ -16,9 +16,9 @@
 #include <filesystem>
 #include <string>
 
+#include "foon/scene/scene_loader.hpp"
 #include "foon/sim/bullet_perceiver.hpp"
 #include "foon/sim/bullet_world.hpp"
-#include "foon/scene/scene_loader.hpp"
 
 namespace {
 

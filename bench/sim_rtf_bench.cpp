@@ -18,12 +18,12 @@
 // awake objects. Figures: docs/benchmarks.md.
 #include <benchmark/benchmark.h>
 
-#include <btBulletDynamicsCommon.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <btBulletDynamicsCommon.h>
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -31,9 +31,9 @@
 
 #include "foon/motion/forward_kinematics.hpp"
 #include "foon/motion/inverse_kinematics.hpp"
+#include "foon/scene/scene_loader.hpp"
 #include "foon/sim/bullet_robot.hpp"
 #include "foon/sim/bullet_world.hpp"
-#include "foon/scene/scene_loader.hpp"
 
 namespace {
 
@@ -55,7 +55,8 @@ class ExtraBoxes {
       shape->calculateLocalInertia(0.1, inertia);
       const double side = i % 2 == 0 ? 1.0 : -1.0;
       const double y = side * std::min(0.5 * table.size_m.y() - 0.03, 0.40 + 0.07 * (i / 2));
-      const Eigen::Vector3d p = T_world_table * Eigen::Vector3d(0.5 * table.size_m.x() - 0.08, y, 0.0205);
+      const Eigen::Vector3d p =
+          T_world_table * Eigen::Vector3d(0.5 * table.size_m.x() - 0.08, y, 0.0205);
       btRigidBody::btRigidBodyConstructionInfo info(0.1, nullptr, shape.get(), inertia);
       info.m_startWorldTransform.setIdentity();
       info.m_startWorldTransform.setOrigin(btVector3(p.x(), p.y(), p.z()));
@@ -85,19 +86,22 @@ Eigen::Isometry3d tool_down_at(const Eigen::Vector3d& p) {
 }
 
 void BM_SimRtfSceneWorld(benchmark::State& state) {
-  const auto scene = foon::sim::load_scene_file((fs::path(FOON_SOURCE_DIR) / "data" / "scenes" / "greek_salad.yaml").string());
+  const auto scene = foon::sim::load_scene_file(
+      (fs::path(FOON_SOURCE_DIR) / "data" / "scenes" / "greek_salad.yaml").string());
   BulletWorld world(scene);
   world.dynamics().getSolverInfo().m_numIterations = static_cast<int>(state.range(0));
   const int awake = static_cast<int>(state.range(1));
   ExtraBoxes extra(world, std::max(0, awake - static_cast<int>(world.objects().size())));
   const Eigen::Isometry3d T_world_base = foon::sim::T_world_robot_base(scene.robot);
-  foon::sim::BulletRobot robot(world, fs::path(FOON_SOURCE_DIR) / "robots" / "iiwa7" / "iiwa7.urdf", T_world_base);
+  foon::sim::BulletRobot robot(world, fs::path(FOON_SOURCE_DIR) / "robots" / "iiwa7" / "iiwa7.urdf",
+                               T_world_base);
 
   // A 10 cm circle at 0.2 m/s, 0.35 m above the table, 0.5 m in front of the base.
   const Eigen::Vector3d centre = T_world_base * Eigen::Vector3d(0.5, 0.0, 0.35);
   auto target_at = [&](double t) {
     const double w = 2.0;
-    return tool_down_at(centre + Eigen::Vector3d(0.1 * std::cos(w * t), 0.1 * std::sin(w * t), 0.0));
+    return tool_down_at(centre +
+                        Eigen::Vector3d(0.1 * std::cos(w * t), 0.1 * std::sin(w * t), 0.0));
   };
   foon::IkOptions global;
   global.max_restarts = 20;
@@ -127,12 +131,14 @@ void BM_SimRtfSceneWorld(benchmark::State& state) {
     robot.set_joint_targets(q, (q - q_previous) / BulletWorld::kTimeStep_s);
     world.step();
     if (steps > 500)
-      worst_tracking_m = std::max(worst_tracking_m, (robot.T_world_tcp().translation() - target.translation()).norm());
+      worst_tracking_m = std::max(
+          worst_tracking_m, (robot.T_world_tcp().translation() - target.translation()).norm());
   }
   state.counters["rtf"] = benchmark::Counter(static_cast<double>(steps) * BulletWorld::kTimeStep_s,
                                              benchmark::Counter::kIsRate);
   state.counters["ik_us"] = 1e6 * ik_s / static_cast<double>(steps);
-  state.counters["objects"] = static_cast<double>(world.objects().size()) + std::max(0, awake - static_cast<int>(world.objects().size()));
+  state.counters["objects"] = static_cast<double>(world.objects().size()) +
+                              std::max(0, awake - static_cast<int>(world.objects().size()));
   state.counters["ik_failures"] = static_cast<double>(ik_failures);
   state.counters["tracking_mm"] = 1e3 * worst_tracking_m;
 }
@@ -155,7 +161,8 @@ class BoxWorld {
     add_box(Eigen::Vector3d(0.55, 0.0, -0.05), Eigen::Vector3d(0.7, 1.4, 0.1), 0.0);
     for (int i = 0; i < count; ++i) {
       const int row = i / 5, column = i % 5;
-      add_box(Eigen::Vector3d(0.35 + 0.1 * row, -0.5 + 0.1 * column + (column >= 3 ? 0.5 : 0.0), 0.0205),
+      add_box(Eigen::Vector3d(0.35 + 0.1 * row, -0.5 + 0.1 * column + (column >= 3 ? 0.5 : 0.0),
+                              0.0205),
               Eigen::Vector3d::Constant(0.04), 0.1);
     }
   }
@@ -192,11 +199,13 @@ class BoxWorld {
 
 void BM_SimRtfBoxWorld(benchmark::State& state) {
   BoxWorld world(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
-  foon::sim::BulletRobot robot(world.dynamics(), fs::path(FOON_SOURCE_DIR) / "robots" / "iiwa7" / "iiwa7.urdf",
+  foon::sim::BulletRobot robot(world.dynamics(),
+                               fs::path(FOON_SOURCE_DIR) / "robots" / "iiwa7" / "iiwa7.urdf",
                                Eigen::Isometry3d::Identity());
   // A 10 cm circle at 0.2 m/s, 0.3 m above the table, 0.55 m in front of the base.
   auto target_at = [](double t) {
-    return tool_down_at(Eigen::Vector3d(0.55 + 0.1 * std::cos(2.0 * t), 0.1 * std::sin(2.0 * t), 0.3));
+    return tool_down_at(
+        Eigen::Vector3d(0.55 + 0.1 * std::cos(2.0 * t), 0.1 * std::sin(2.0 * t), 0.3));
   };
   foon::IkOptions global;
   global.max_restarts = 20;
@@ -221,9 +230,11 @@ void BM_SimRtfBoxWorld(benchmark::State& state) {
     robot.set_joint_targets(q, (q - q_previous) / 0.001);
     world.step();
     if (steps > 500)
-      worst_tracking_m = std::max(worst_tracking_m, (robot.T_world_tcp().translation() - target.translation()).norm());
+      worst_tracking_m = std::max(
+          worst_tracking_m, (robot.T_world_tcp().translation() - target.translation()).norm());
   }
-  state.counters["rtf"] = benchmark::Counter(static_cast<double>(steps) * 0.001, benchmark::Counter::kIsRate);
+  state.counters["rtf"] =
+      benchmark::Counter(static_cast<double>(steps) * 0.001, benchmark::Counter::kIsRate);
   state.counters["ik_failures"] = static_cast<double>(ik_failures);
   state.counters["tracking_mm"] = 1e3 * worst_tracking_m;
 }

@@ -34,9 +34,9 @@
 #include <vector>
 
 #include "foon/error.hpp"
-#include "foon/sim/bullet_trial.hpp"
 #include "foon/motion/action_context.hpp"
 #include "foon/scene/scene_loader.hpp"
+#include "foon/sim/bullet_trial.hpp"
 
 namespace {
 
@@ -75,7 +75,8 @@ foon::BulletTrialOptions trial_options(const std::string& recipe) {
   std::sort(options.plan.recipe_files.begin(), options.plan.recipe_files.end());
   options.plan.goal_recipe = root / "data" / "recipes" / (recipe + ".txt");
   options.plan.micro_domain = root / "pddl" / "micro_domain.pddl";
-  options.executor.learn = false;  // as foon_exec without --learn: demonstrated contexts are used once
+  options.executor.learn =
+      false;  // as foon_exec without --learn: demonstrated contexts are used once
   return options;
 }
 
@@ -91,7 +92,8 @@ void BM_WholeTrial(benchmark::State& state, const TrialSpec& spec) {
       foon::ActionContextLibrary library;
       if (fs::exists(contexts)) library = foon::ActionContextLibrary::load(contexts);
       trial = foon::run_bullet_trial(scene, options, spec.seed, library);
-    } catch (const foon::Error& e) {  // unreadable recipe, domain, URDF or contexts; a scene that does not fit
+    } catch (const foon::Error&
+                 e) {  // unreadable recipe, domain, URDF or contexts; a scene that does not fit
       state.SkipWithError(e.what());
       break;
     }
@@ -101,7 +103,9 @@ void BM_WholeTrial(benchmark::State& state, const TrialSpec& spec) {
   const foon::sim::SymbolicTrial& r = trial.result;
   std::size_t completed = r.steps.size();
   if (r.failure && completed > 0) --completed;  // the last attempted step is the failing one
-  if (r.failure) std::cerr << "trial " << spec.recipe << " seed " << spec.seed << " failed: " << *r.failure << "\n";
+  if (r.failure)
+    std::cerr << "trial " << spec.recipe << " seed " << spec.seed << " failed: " << *r.failure
+              << "\n";
   state.counters["success"] = r.success ? 1.0 : 0.0;
   state.counters["macro_steps"] = static_cast<double>(r.macro_length);
   state.counters["completed_steps"] = static_cast<double>(completed);
@@ -132,8 +136,9 @@ int main(int argc, char** argv) {
   }
   if (specs.empty()) specs = {{"bloody_mary", 1}, {"greek_salad", 1}};
   for (const TrialSpec& spec : specs)
-    benchmark::RegisterBenchmark(("BM_WholeTrial/" + spec.recipe + "/seed:" + std::to_string(spec.seed)).c_str(),
-                                 BM_WholeTrial, spec)
+    benchmark::RegisterBenchmark(
+        ("BM_WholeTrial/" + spec.recipe + "/seed:" + std::to_string(spec.seed)).c_str(),
+        BM_WholeTrial, spec)
         ->Iterations(1)
         ->UseManualTime()
         ->Unit(benchmark::kSecond);

@@ -61,7 +61,8 @@ inline bool small_enough(const Domain& d, const Problem& p) {
   const double objects = std::max(static_cast<double>(d.constants.size() + p.objects.size()), 1.0);
   for (const Action& a : d.actions) {
     double bindings = 1;
-    for (std::size_t i = 0; i < a.parameters.size() && bindings <= kMaxBindings; ++i) bindings *= objects;
+    for (std::size_t i = 0; i < a.parameters.size() && bindings <= kMaxBindings; ++i)
+      bindings *= objects;
     if (bindings > kMaxBindings) return false;
   }
   return true;
@@ -152,7 +153,8 @@ inline bool check_task(const Domain& d, const Problem& p) {
     return false;
   }
   const std::string sas = write_sas(g);
-  if (sas.rfind("begin_version\n3\nend_version\n", 0) != 0) fail("SAS output without its header", sas);
+  if (sas.rfind("begin_version\n3\nend_version\n", 0) != 0)
+    fail("SAS output without its header", sas);
   walk(d, p, g, 8);
   return true;
 }
@@ -164,7 +166,8 @@ inline CheckReport check_pddl_input(std::string_view input) {
   CheckReport report;
   const std::size_t sep = input.find("\n;;;;\n");
   const std::string_view domain_text = sep == std::string_view::npos ? input : input.substr(0, sep);
-  const std::string_view problem_text = sep == std::string_view::npos ? input : input.substr(sep + 6);
+  const std::string_view problem_text =
+      sep == std::string_view::npos ? input : input.substr(sep + 6);
 
   std::optional<Domain> domain;
   try {
@@ -182,16 +185,19 @@ inline CheckReport check_pddl_input(std::string_view input) {
     }
     // The writer lists :strips first and adds requirements the model uses.
     for (const std::string& r : domain->requirements) {
-      if (std::find(again.requirements.begin(), again.requirements.end(), r) == again.requirements.end()) {
+      if (std::find(again.requirements.begin(), again.requirements.end(), r) ==
+          again.requirements.end()) {
         fail("a requirement is lost when a domain is written", r + "\n" + written);
       }
     }
-    if (write_domain(again) != written) fail("writing a domain twice is not a fixed point", written);
+    if (write_domain(again) != written)
+      fail("writing a domain twice is not a fixed point", written);
     Domain a = *domain;
     a.requirements = again.requirements;
     clear_comments(a);
     clear_comments(again);
-    if (a != again) fail("a domain changes when written and read back", written + "\n" + write_domain(again));
+    if (a != again)
+      fail("a domain changes when written and read back", written + "\n" + write_domain(again));
   }
 
   try {
@@ -200,7 +206,8 @@ inline CheckReport check_pddl_input(std::string_view input) {
     try {
       const Problem again = parse_problem(written, "written-problem.pddl");
       if (again != alone) fail("a problem changes when written and read back", written);
-      if (write_problem(again) != written) fail("writing a problem twice is not a fixed point", written);
+      if (write_problem(again) != written)
+        fail("writing a problem twice is not a fixed point", written);
     } catch (const foon::ParseError& e) {
       fail("a written problem does not parse", std::string(e.what()) + "\n" + written);
     }

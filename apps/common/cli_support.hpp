@@ -14,8 +14,8 @@
 
 #include <errno.h>
 #include <fcntl.h>
-#include <sys/stat.h>
 #include <stdlib.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -25,9 +25,9 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
-#include <sstream>
 #include <limits>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -81,8 +81,8 @@ inline bool stops_the_run(foon::PlanStatus status) {
 /// A whole number in [min, max] written in decimal digits only (no sign, no
 /// spaces). Throws foon::InputError "OPTION takes a whole number from MIN to
 /// MAX, not 'TEXT'" otherwise (also for values that do not fit 64 bits).
-inline std::uint64_t parse_whole_number(const std::string& option, const std::string& text, std::uint64_t min,
-                                        std::uint64_t max) {
+inline std::uint64_t parse_whole_number(const std::string& option, const std::string& text,
+                                        std::uint64_t min, std::uint64_t max) {
   const auto refuse = [&]() -> std::uint64_t {
     throw foon::InputError(option + " takes a whole number from " + std::to_string(min) + " to " +
                            std::to_string(max) + ", not '" + text + "'");
@@ -143,7 +143,8 @@ struct Shard {
 /// "I/N" with 1 <= I <= N <= INT_MAX. Throws foon::InputError naming the rule.
 inline Shard parse_shard(const std::string& option, const std::string& text) {
   constexpr std::uint64_t kMax = static_cast<std::uint64_t>(std::numeric_limits<int>::max());
-  const std::string rule = option + " takes I/N, whole numbers with 1 <= I <= N <= " + std::to_string(kMax) +
+  const std::string rule = option +
+                           " takes I/N, whole numbers with 1 <= I <= N <= " + std::to_string(kMax) +
                            " (e.g. 2/4), not '" + text + "'";
   const std::size_t slash = text.find('/');
   if (slash == std::string::npos) throw foon::InputError(rule);
@@ -162,7 +163,8 @@ inline Shard parse_shard(const std::string& option, const std::string& text) {
 /// no overflow for any int trials and shard).
 inline std::vector<int> shard_indices(const Shard& shard, int trials) {
   std::vector<int> out;
-  for (std::int64_t k = shard.index - 1; k < trials; k += shard.count) out.push_back(static_cast<int>(k));
+  for (std::int64_t k = shard.index - 1; k < trials; k += shard.count)
+    out.push_back(static_cast<int>(k));
   return out;
 }
 
@@ -193,7 +195,8 @@ inline std::string file_type_text(fs::file_type type) {
 /// The message of a path error that is the user's input, not the system's: a
 /// symbolic link loop or a name too long. Empty for other errors.
 inline std::string bad_path_text(const std::error_code& ec) {
-  if (ec == std::errc::too_many_symbolic_link_levels) return "a symbolic link loop (too many levels of symbolic links)";
+  if (ec == std::errc::too_many_symbolic_link_levels)
+    return "a symbolic link loop (too many levels of symbolic links)";
   if (ec == std::errc::filename_too_long) return "the file name is too long";
   return "";
 }
@@ -253,9 +256,10 @@ struct OutputFile {
 /// Whether `path` names this process's stdout itself (/dev/stdout, /dev/fd/1,
 /// or the very file stdout is redirected to).
 inline bool is_stdout(const std::string& path) {
-  struct stat out {}, named {};
-  return ::fstat(STDOUT_FILENO, &out) == 0 && ::stat(path.c_str(), &named) == 0 && out.st_dev == named.st_dev &&
-         out.st_ino == named.st_ino;
+  struct stat out {
+  }, named{};
+  return ::fstat(STDOUT_FILENO, &out) == 0 && ::stat(path.c_str(), &named) == 0 &&
+         out.st_dev == named.st_dev && out.st_ino == named.st_ino;
 }
 
 /// Checks an output file given as `option PATH` before any work starts. "-" is
@@ -298,7 +302,8 @@ inline OutputFile check_output_file(const std::string& option, const std::string
 /// in which a file can be created; a missing one must be creatable below its
 /// nearest existing ancestor. Creates nothing.
 inline void check_output_directory(const std::string& option, const std::string& path) {
-  if (path == "-") throw foon::InputError(option + " takes a folder; '-' (stdout) is only for output files");
+  if (path == "-")
+    throw foon::InputError(option + " takes a folder; '-' (stdout) is only for output files");
   if (path.empty()) throw foon::InputError(option + " needs a folder name");
   const std::string what = option + " " + path;
   const std::string quoted = "'" + path + "' (" + option + ")";
@@ -310,17 +315,19 @@ inline void check_output_directory(const std::string& option, const std::string&
   }
   if (fs::exists(status)) {
     if (!fs::is_directory(status))
-      throw foon::InputError(what + ": exists and is " + file_type_text(status.type()) + ", not a folder");
+      throw foon::InputError(what + ": exists and is " + file_type_text(status.type()) +
+                             ", not a folder");
     check_can_create_in(path, quoted);
     return;
   }
   // The nearest ancestor that exists must be a folder we can write in.
   fs::path ancestor = fs::absolute(fs::path(path), ec).parent_path();
-  while (!ancestor.empty() && !fs::exists(fs::symlink_status(ancestor, ec)) && ancestor != ancestor.root_path())
+  while (!ancestor.empty() && !fs::exists(fs::symlink_status(ancestor, ec)) &&
+         ancestor != ancestor.root_path())
     ancestor = ancestor.parent_path();
   if (!fs::is_directory(ancestor, ec))
-    throw foon::IoError(option + ": cannot create '" + path + "': " + std::strerror(ENOTDIR) + " ('" +
-                        ancestor.string() + "' is not a folder)");
+    throw foon::IoError(option + ": cannot create '" + path + "': " + std::strerror(ENOTDIR) +
+                        " ('" + ancestor.string() + "' is not a folder)");
   check_can_create_in(ancestor, "'" + path + "' (" + option + ", a folder)");
 }
 
@@ -352,15 +359,16 @@ inline std::string version_text(const std::string& tool, const foon::FastDownwar
   };
   std::string out = tool + " " + build_version() + "\n";
   const std::string commit = build_commit();
-  out += "commit " + (commit.empty() ? std::string("unknown (not built from a git checkout)") : commit) + "\n";
+  out += "commit " +
+         (commit.empty() ? std::string("unknown (not built from a git checkout)") : commit) + "\n";
   out += "fast downward driver (pddl backend): " + located(planner.resolved_driver()) + ", from " +
          driver_source(options) + "\n";
   const char* downward = std::getenv("FOON_DOWNWARD");
-  const std::string search_source = options.driver.empty() && downward != nullptr && *downward != '\0'
-                                        ? "FOON_DOWNWARD"
-                                        : "next to the driver";
-  out += "fast downward search binary (sas backend, the default): " + located(planner.resolved_search_binary()) +
-         ", from " + search_source + "\n";
+  const std::string search_source =
+      options.driver.empty() && downward != nullptr && *downward != '\0' ? "FOON_DOWNWARD"
+                                                                         : "next to the driver";
+  out += "fast downward search binary (sas backend, the default): " +
+         located(planner.resolved_search_binary()) + ", from " + search_source + "\n";
   return out;
 }
 

@@ -12,6 +12,8 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
@@ -22,10 +24,9 @@
 #include <optional>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <vector>
 
+#include "cli_support.hpp"
 #include "foon/error.hpp"
 #include "foon/graph/foon_graph.hpp"
 #include "foon/graph/foon_lint.hpp"
@@ -43,7 +44,6 @@
 #include "foon/planning/fast_downward_planner.hpp"
 #include "foon/planning/macro_translator.hpp"
 #include "foon/planning/termination_cleanup.hpp"
-#include "cli_support.hpp"
 
 namespace {
 
@@ -95,8 +95,9 @@ foon::FoonGraph read_plannable_graphs(const std::vector<std::string>& paths) {
   std::string names;
   for (const auto& p : paths) names += (names.empty() ? "" : ", ") + p;
   throw CliFailure{kExitBadInput,
-                   names + ": no functional unit to plan (the file is empty, holds only comments, or "
-                           "every unit was left out as malformed)"};
+                   names +
+                       ": no functional unit to plan (the file is empty, holds only comments, or "
+                       "every unit was left out as malformed)"};
 }
 
 json counts_json(const foon::FoonGraph& g) {
@@ -157,7 +158,9 @@ foon::MacroTranslation translate(const foon::FoonGraph& graph, const std::string
 void ensure_directory(const fs::path& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec) throw CliFailure{kExitSystem, "cannot create directory '" + dir.string() + "': " + ec.message()};
+  if (ec)
+    throw CliFailure{kExitSystem,
+                     "cannot create directory '" + dir.string() + "': " + ec.message()};
 }
 
 int run_pddl(const std::vector<std::string>& files, const std::string& out_dir,
@@ -196,7 +199,9 @@ int run_plan(const PlanArgs& args) {
   const auto translation = translate(read_plannable_graphs(args.files), args.goal);
 
   const auto backend = foon::parse_backend(args.backend);
-  if (!backend) throw CliFailure{kExitBadInput, "--backend must be 'sas' or 'pddl', got '" + args.backend + "'"};
+  if (!backend)
+    throw CliFailure{kExitBadInput,
+                     "--backend must be 'sas' or 'pddl', got '" + args.backend + "'"};
 
   foon::FastDownwardOptions options;
   options.backend = *backend;
@@ -239,8 +244,9 @@ int run_tree(const std::vector<std::string>& files, const std::string& goal_text
   const foon::FoonGraph graph = read_plannable_graphs(files);
   const auto goal = parse_goal(goal_text);
   if (!goal) throw CliFailure{kExitBadInput, "--goal is required"};
-  const std::vector<foon::ObjectNode> kitchen =
-      kitchen_file.empty() ? foon::default_kitchen(graph) : foon::read_object_list_file(kitchen_file);
+  const std::vector<foon::ObjectNode> kitchen = kitchen_file.empty()
+                                                    ? foon::default_kitchen(graph)
+                                                    : foon::read_object_list_file(kitchen_file);
   const auto tree = foon::retrieve_task_tree(graph, *goal, kitchen);
   if (!tree) {
     if (as_json) std::cout << json{{"found", false}, {"units", json::array()}}.dump(2) << "\n";
@@ -254,8 +260,8 @@ int run_tree(const std::vector<std::string>& files, const std::string& goal_text
       json inputs = json::array(), outputs = json::array();
       for (const auto& o : unit.inputs) inputs.push_back(graph.object(o.node).type);
       for (const auto& o : unit.outputs) outputs.push_back(graph.object(o.node).type);
-      units.push_back(json{{"index", u}, {"motion", unit.motion.type}, {"inputs", inputs},
-                           {"outputs", outputs}});
+      units.push_back(json{
+          {"index", u}, {"motion", unit.motion.type}, {"inputs", inputs}, {"outputs", outputs}});
     }
     std::cout << json{{"found", true}, {"length", tree->units.size()}, {"units", units}}.dump(2)
               << "\n";
@@ -276,8 +282,8 @@ int run_tree(const std::vector<std::string>& files, const std::string& goal_text
 
 // ---- foon validate DOMAIN PROBLEM PLAN -----------------------------------------
 
-int run_validate(const std::string& domain_file, const std::string& problem_file, const std::string& plan_file,
-                 bool as_json) {
+int run_validate(const std::string& domain_file, const std::string& problem_file,
+                 const std::string& plan_file, bool as_json) {
   const foon::pddl::Domain domain = foon::pddl::parse_domain_file(domain_file);
   const foon::pddl::Problem problem = foon::pddl::parse_problem_file(problem_file, domain);
   std::ifstream in(plan_file, std::ios::binary);
@@ -335,8 +341,8 @@ json atom_list(const foon::pddl::GroundTask& g, const std::vector<foon::pddl::At
   return out;
 }
 
-int run_ground(const std::string& domain_file, const std::string& problem_file, bool stats_only, bool as_json,
-               const std::string& sas_file) {
+int run_ground(const std::string& domain_file, const std::string& problem_file, bool stats_only,
+               bool as_json, const std::string& sas_file) {
   foon_cli::OutputFile sas_to;
   if (!sas_file.empty()) sas_to = foon_cli::check_output_file("--sas", sas_file);
   if (sas_to.to_stdout && as_json)
@@ -348,7 +354,8 @@ int run_ground(const std::string& domain_file, const std::string& problem_file, 
     std::cout << foon::pddl::write_sas(g);
     return kExitOk;
   }
-  if (!sas_file.empty()) foon::pddl::write_text_file_atomically(sas_to.path, foon::pddl::write_sas(g));
+  if (!sas_file.empty())
+    foon::pddl::write_text_file_atomically(sas_to.path, foon::pddl::write_sas(g));
   if (as_json) {
     json out = ground_stats_json(domain, g);
     if (!g.solvable) out["unsolvable_reason"] = g.unsolvable_reason;
@@ -374,19 +381,20 @@ int run_ground(const std::string& domain_file, const std::string& problem_file, 
   }
   std::cout << "atoms    " << g.atoms.size() << "\n"
             << "actions  " << g.actions.size() << "\n"
-            << "time     " << std::fixed << std::setprecision(3) << g.statistics.time_s * 1e3 << " ms\n"
+            << "time     " << std::fixed << std::setprecision(3) << g.statistics.time_s * 1e3
+            << " ms\n"
             << std::defaultfloat;
   for (std::size_t i = 0; i < domain.actions.size(); ++i) {
     std::cout << "  " << std::left << std::setw(24) << domain.actions[i].name << std::right << " "
               << g.statistics.actions_per_schema.at(i) << " ground actions\n";
   }
   if (g.statistics.goal_actions > 0) {
-    std::cout << "  " << std::left << std::setw(24) << "(goal)" << std::right << " " << g.statistics.goal_actions
-              << " goal actions\n";
+    std::cout << "  " << std::left << std::setw(24) << "(goal)" << std::right << " "
+              << g.statistics.goal_actions << " goal actions\n";
   }
   std::cout << "static predicates " << g.statistics.static_predicates << ", constant atoms "
-            << g.statistics.constant_atoms << " of " << g.statistics.reachable_atoms << " reachable, "
-            << g.statistics.relaxed_layers << " relaxed layers\n";
+            << g.statistics.constant_atoms << " of " << g.statistics.reachable_atoms
+            << " reachable, " << g.statistics.relaxed_layers << " relaxed layers\n";
   if (!g.solvable) std::cout << "unsolvable: " << g.unsolvable_reason << "\n";
   if (stats_only) return kExitOk;
   std::cout << "\n;; atoms (initially true marked *)\n";
@@ -402,7 +410,8 @@ int run_ground(const std::string& domain_file, const std::string& problem_file, 
   auto list = [&](const char* label, const std::vector<foon::pddl::AtomId>& ids, const char* neg) {
     if (ids.empty()) return;
     std::cout << "    " << label;
-    for (foon::pddl::AtomId id : ids) std::cout << " " << (neg ? "(not " : "") << g.atom_text(id) << (neg ? ")" : "");
+    for (foon::pddl::AtomId id : ids)
+      std::cout << " " << (neg ? "(not " : "") << g.atom_text(id) << (neg ? ")" : "");
     std::cout << "\n";
   };
   for (const auto& a : g.actions) {
@@ -479,8 +488,9 @@ int run_dot(const std::string& file, const std::string& out) {
     return kExitOk;
   }
   if (!has_program("dot"))
-    throw CliFailure{kExitSystem, "writing SVG needs Graphviz 'dot' (apt-get install graphviz); "
-                                  "write a .dot file instead"};
+    throw CliFailure{kExitSystem,
+                     "writing SVG needs Graphviz 'dot' (apt-get install graphviz); "
+                     "write a .dot file instead"};
   const fs::path dot_path = fs::path(out_path).replace_extension(".dot");
   foon::write_dot_file(graph, dot_path);
   const fs::path tmp_svg = fs::path(out_path.string() + ".tmp");
@@ -505,7 +515,8 @@ int run_dot(const std::string& file, const std::string& out) {
 }
 
 /// Writes a FOON graph to the checked output `out` ('-': stdout); a note on stderr.
-void write_graph_output(const foon::FoonGraph& graph, const foon_cli::OutputFile& out, const std::string& note) {
+void write_graph_output(const foon::FoonGraph& graph, const foon_cli::OutputFile& out,
+                        const std::string& note) {
   if (out.to_stdout) {
     std::cout << foon::write_foon_string(graph);
     return;
@@ -520,14 +531,18 @@ int main(int argc, char** argv) {
   foon::install_termination_cleanup();
   CLI::App app{"foon: read, merge, translate and plan FOON recipes (libfoon)"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", [] {
-    std::string text = foon_cli::version_text("foon", foon::FastDownwardOptions{});
-    if (!text.empty() && text.back() == '\n') text.pop_back();
-    return text;
-  }, "Print the version, the git commit and the Fast Downward it will call, and exit");
+  app.set_version_flag(
+      "--version",
+      [] {
+        std::string text = foon_cli::version_text("foon", foon::FastDownwardOptions{});
+        if (!text.empty() && text.back() == '\n') text.pop_back();
+        return text;
+      },
+      "Print the version, the git commit and the Fast Downward it will call, and exit");
   app.footer(
       "Exit codes: 0 success, 1 no plan / goal cannot be made / plan not valid, 2 bad input, "
-      "3 planner or system error, 130/143 after SIGINT/SIGTERM. '-' as an output file is stdout.\nEnvironment: FOON_FAST_DOWNWARD overrides the Fast Downward "
+      "3 planner or system error, 130/143 after SIGINT/SIGTERM. '-' as an output file is "
+      "stdout.\nEnvironment: FOON_FAST_DOWNWARD overrides the Fast Downward "
       "driver (fast-downward.py); FOON_DOWNWARD its search binary (downward, for --backend sas).");
 
   std::vector<std::string> files;
@@ -535,7 +550,8 @@ int main(int argc, char** argv) {
   std::string out;
   std::string goal;
 
-  auto* info = app.add_subcommand("info", "Count units, object, motion and goal nodes per file and in total");
+  auto* info = app.add_subcommand(
+      "info", "Count units, object, motion and goal nodes per file and in total");
   info->add_option("files", files, "FOON files")->required()->check(CLI::ExistingFile);
   info->add_flag("--json", as_json, "Print one JSON object");
 
@@ -544,57 +560,89 @@ int main(int argc, char** argv) {
   merge->add_option("-o,--output", out, "Output FOON file ('-': stdout)")->required();
 
   auto* convert = app.add_subcommand("convert", "Read a FOON file and write it back normalized");
-  convert->add_option("file", files, "FOON file")->required()->expected(1)->check(CLI::ExistingFile);
+  convert->add_option("file", files, "FOON file")
+      ->required()
+      ->expected(1)
+      ->check(CLI::ExistingFile);
   convert->add_option("-o,--output", out, "Output FOON file ('-': stdout)")->required();
 
   auto* pddl = app.add_subcommand("pddl", "Write the macro PDDL domain.pddl and problem.pddl");
-  pddl->add_option("files", files, "FOON file(s); several are merged")->required()->check(CLI::ExistingFile);
+  pddl->add_option("files", files, "FOON file(s); several are merged")
+      ->required()
+      ->check(CLI::ExistingFile);
   pddl->add_option("-o,--output", out, "Output directory")->required();
-  pddl->add_option("--goal", goal, "Goal object TYPE[:STATE,...] (default: '!' nodes, else last unit's outputs)");
+  pddl->add_option("--goal", goal,
+                   "Goal object TYPE[:STATE,...] (default: '!' nodes, else last unit's outputs)");
 
   PlanArgs plan_args;
   auto* plan = app.add_subcommand("plan", "Plan the macro level with Fast Downward");
-  plan->add_option("files", plan_args.files, "FOON file(s); several are merged")->required()->check(CLI::ExistingFile);
-  auto* search_opt = plan->add_option("--search", plan_args.search, "Fast Downward search (default astar(lmcut()))");
-  plan->add_option("--alias", plan_args.alias, "Fast Downward alias, e.g. lama-first")->excludes(search_opt);
-  plan->add_option("--timeout", plan_args.timeout, "Wall-clock limit in seconds")->capture_default_str();
+  plan->add_option("files", plan_args.files, "FOON file(s); several are merged")
+      ->required()
+      ->check(CLI::ExistingFile);
+  auto* search_opt = plan->add_option("--search", plan_args.search,
+                                      "Fast Downward search (default astar(lmcut()))");
+  plan->add_option("--alias", plan_args.alias, "Fast Downward alias, e.g. lama-first")
+      ->excludes(search_opt);
+  plan->add_option("--timeout", plan_args.timeout, "Wall-clock limit in seconds")
+      ->capture_default_str();
   plan->add_flag("--json", plan_args.as_json, "Print the result as JSON");
-  plan->add_option("--fast-downward", plan_args.fast_downward, "Path of fast-downward.py (overrides FOON_FAST_DOWNWARD)");
+  plan->add_option("--fast-downward", plan_args.fast_downward,
+                   "Path of fast-downward.py (overrides FOON_FAST_DOWNWARD)");
   plan->add_option("--goal", plan_args.goal, "Goal object TYPE[:STATE,...]");
-  plan->add_option("--keep", plan_args.keep, "Keep domain.pddl, problem.pddl, sas_plan and the log in this directory");
+  plan->add_option("--keep", plan_args.keep,
+                   "Keep domain.pddl, problem.pddl, sas_plan and the log in this directory");
   plan->add_option("--backend", plan_args.backend,
-                   "sas: foon grounds the task and runs Fast Downward's search directly; pddl: Fast Downward's "
+                   "sas: foon grounds the task and runs Fast Downward's search directly; pddl: "
+                   "Fast Downward's "
                    "driver and translator")
       ->check(CLI::IsMember({"sas", "pddl"}))
       ->capture_default_str();
   plan->add_flag("--validate,!--no-validate", plan_args.validate,
                  "Check the plan with foon's plan validator (default: on)");
 
-  auto* validate = app.add_subcommand("validate", "Check a plan (sas_plan format) against a PDDL domain and problem");
+  auto* validate = app.add_subcommand(
+      "validate", "Check a plan (sas_plan format) against a PDDL domain and problem");
   std::string validate_domain, validate_problem, validate_plan;
-  validate->add_option("domain", validate_domain, "PDDL domain file")->required()->check(CLI::ExistingFile);
-  validate->add_option("problem", validate_problem, "PDDL problem file")->required()->check(CLI::ExistingFile);
-  validate->add_option("plan", validate_plan, "Plan file: one (action arg...) per line")->required()->check(CLI::ExistingFile);
+  validate->add_option("domain", validate_domain, "PDDL domain file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  validate->add_option("problem", validate_problem, "PDDL problem file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  validate->add_option("plan", validate_plan, "Plan file: one (action arg...) per line")
+      ->required()
+      ->check(CLI::ExistingFile);
   bool validate_json = false;
   validate->add_flag("--json", validate_json, "Print the outcome as JSON");
 
-  auto* ground = app.add_subcommand("ground", "Ground a PDDL domain and problem into a propositional task");
+  auto* ground =
+      app.add_subcommand("ground", "Ground a PDDL domain and problem into a propositional task");
   std::string ground_domain, ground_problem, ground_sas;
-  ground->add_option("domain", ground_domain, "PDDL domain file")->required()->check(CLI::ExistingFile);
-  ground->add_option("problem", ground_problem, "PDDL problem file")->required()->check(CLI::ExistingFile);
+  ground->add_option("domain", ground_domain, "PDDL domain file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  ground->add_option("problem", ground_problem, "PDDL problem file")
+      ->required()
+      ->check(CLI::ExistingFile);
   bool ground_stats = false;
   bool ground_json = false;
-  ground->add_flag("--stats", ground_stats, "Print the counts (atoms, actions per schema) and the time only");
+  ground->add_flag("--stats", ground_stats,
+                   "Print the counts (atoms, actions per schema) and the time only");
   ground->add_flag("--json", ground_json, "Print the result as JSON");
-  ground->add_option("--sas", ground_sas,
-                     "Also write the task in Fast Downward's SAS format to this file ('-': only the SAS task, "
-                     "on stdout)");
+  ground->add_option(
+      "--sas", ground_sas,
+      "Also write the task in Fast Downward's SAS format to this file ('-': only the SAS task, "
+      "on stdout)");
 
   std::string kitchen;
   auto* tree = app.add_subcommand("tree", "Retrieve the task tree that makes a goal object");
-  tree->add_option("files", files, "FOON file(s); several are merged")->required()->check(CLI::ExistingFile);
+  tree->add_option("files", files, "FOON file(s); several are merged")
+      ->required()
+      ->check(CLI::ExistingFile);
   tree->add_option("--goal", goal, "Goal object TYPE[:STATE,...]")->required();
-  tree->add_option("--kitchen", kitchen, "Objects available (O/S lines); default: the graph's start nodes")->check(CLI::ExistingFile);
+  tree->add_option("--kitchen", kitchen,
+                   "Objects available (O/S lines); default: the graph's start nodes")
+      ->check(CLI::ExistingFile);
   tree->add_flag("--json", as_json, "Print the tree as JSON");
 
   auto* dot = app.add_subcommand("dot", "Export Graphviz DOT (or SVG when OUT ends in .svg)");
@@ -641,8 +689,10 @@ int main(int argc, char** argv) {
     if (*tree) return run_tree(files, goal, kitchen, as_json);
     if (*dot) return run_dot(files.front(), out);
     if (*lint) return run_lint(files);
-    if (*validate) return run_validate(validate_domain, validate_problem, validate_plan, validate_json);
-    if (*ground) return run_ground(ground_domain, ground_problem, ground_stats, ground_json, ground_sas);
+    if (*validate)
+      return run_validate(validate_domain, validate_problem, validate_plan, validate_json);
+    if (*ground)
+      return run_ground(ground_domain, ground_problem, ground_stats, ground_json, ground_sas);
   } catch (const CliFailure& f) {
     std::cerr << "foon: error: " << f.message << "\n";
     return f.exit_code;

@@ -22,8 +22,7 @@ bool is_data_root(const fs::path& dir) {
 namespace {
 
 fs::path search_data_root() {
-  if (const char* env = std::getenv("FOON_DATA_ROOT"); env && *env && is_data_root(env))
-    return env;
+  if (const char* env = std::getenv("FOON_DATA_ROOT"); env && *env && is_data_root(env)) return env;
   std::vector<fs::path> starts;
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);

@@ -12,15 +12,15 @@
 #include <string>
 #include <vector>
 
+#include "data_root.hpp"
 #include "foon/error.hpp"
 #include "foon/graph/foon_reader.hpp"
 #include "foon/pddl/writer.hpp"
-#include "data_root.hpp"
-#include "report_svg.hpp"
-#include "run_output.hpp"
 #include "report_css.hpp"
 #include "report_html.hpp"
 #include "report_js.hpp"
+#include "report_svg.hpp"
+#include "run_output.hpp"
 #include "run_video.hpp"
 #include "scene_snapshot.hpp"
 
@@ -174,7 +174,8 @@ std::string success_table(const json& results) {
         << fixed(s["knocked_per_100_trials"], 1)
         << " per 100 trials</span> (moved &gt; 2 cm by an action not about them)";
   bool knocked_column = false;
-  for (const auto& t : results["trials"]) knocked_column = knocked_column || member_or_null(t, "knocked").is_number();
+  for (const auto& t : results["trials"])
+    knocked_column = knocked_column || member_or_null(t, "knocked").is_number();
   out << "</caption>\n<thead><tr><th>seed</th><th>result</th><th>macro "
          "steps</th><th>micro steps</th>"
          "<th>planning (s)</th><th>simulated (s)</th><th>wall "
@@ -204,11 +205,13 @@ std::string success_table(const json& results) {
 
 /// The recipe file the run recorded: results.json's "recipe_file", else the
 /// first trial.json's (an absolute path; absent in runs written before it was).
-std::optional<fs::path> recorded_recipe_file(const json& results, const std::vector<TrialInput>& trials) {
+std::optional<fs::path> recorded_recipe_file(const json& results,
+                                             const std::vector<TrialInput>& trials) {
   if (results.contains("recipe_file") && results["recipe_file"].is_string())
     return fs::path(results["recipe_file"].get<std::string>());
   for (const auto& trial : trials)
-    if (trial.record && trial.record->contains("recipe_file") && (*trial.record)["recipe_file"].is_string())
+    if (trial.record && trial.record->contains("recipe_file") &&
+        (*trial.record)["recipe_file"].is_string())
       return fs::path((*trial.record)["recipe_file"].get<std::string>());
   return std::nullopt;
 }
@@ -220,7 +223,8 @@ std::string foon_graph_section(const std::string& recipe, const std::optional<fs
       << "</h2>\n<div id=\"foon-graph\" class=\"scroll\">";
   std::error_code ec;
   const bool recorded_exists = recorded && fs::is_regular_file(*recorded, ec);
-  const std::optional<fs::path> file = recorded_exists ? recorded : find_recipe_file(recipe, out_dir);
+  const std::optional<fs::path> file =
+      recorded_exists ? recorded : find_recipe_file(recipe, out_dir);
   if (!file) {
     out << "<p class=\"missing\">";
     if (recorded)
@@ -273,10 +277,13 @@ std::optional<std::vector<std::string>> step_knocked(const TrialInput& trial, co
     return names;
   }
   const std::size_t k = step["index"].get<std::size_t>();
-  const fs::path before_file = scene_file(trial.dir, k, "before"), after_file = scene_file(trial.dir, k, "after");
+  const fs::path before_file = scene_file(trial.dir, k, "before"),
+                 after_file = scene_file(trial.dir, k, "after");
   std::error_code ec;
-  if (!fs::is_regular_file(before_file, ec) || !fs::is_regular_file(after_file, ec)) return std::nullopt;
-  const SnapshotScene before = parse_snapshot_scene(read_json_file(before_file), before_file.string());
+  if (!fs::is_regular_file(before_file, ec) || !fs::is_regular_file(after_file, ec))
+    return std::nullopt;
+  const SnapshotScene before =
+      parse_snapshot_scene(read_json_file(before_file), before_file.string());
   const SnapshotScene after = parse_snapshot_scene(read_json_file(after_file), after_file.string());
   std::set<std::string> named;
   if (step.contains("micro_plan") && step["micro_plan"].is_array())
@@ -311,15 +318,19 @@ std::string skill_search_html(const json& step) {
   std::ostringstream out;
   for (const auto& action : step["micro_actions"]) {
     if (!action.is_object()) continue;
-    const json rejected =
-        action.contains("rejected") && action["rejected"].is_array() ? action["rejected"] : json::array();
+    const json rejected = action.contains("rejected") && action["rejected"].is_array()
+                              ? action["rejected"]
+                              : json::array();
     const std::string strategy = text_or(action, "strategy", "");
     if (rejected.empty() && strategy.empty()) continue;
     out << "<li><code>" << escape_xml(text_or(action, "action", "?")) << "</code>";
-    if (!strategy.empty()) out << " played under the strategy <b>" << escape_xml(strategy) << "</b>";
-    out << "; " << rejected.size() << " candidate" << (rejected.size() == 1 ? "" : "s") << " rejected<ul>";
+    if (!strategy.empty())
+      out << " played under the strategy <b>" << escape_xml(strategy) << "</b>";
+    out << "; " << rejected.size() << " candidate" << (rejected.size() == 1 ? "" : "s")
+        << " rejected<ul>";
     for (const auto& c : rejected)
-      out << "<li>[" << escape_xml(text_or(c, "strategy", "?")) << "] " << escape_xml(text_or(c, "candidate", "?")) << ": "
+      out << "<li>[" << escape_xml(text_or(c, "strategy", "?")) << "] "
+          << escape_xml(text_or(c, "candidate", "?")) << ": "
           << escape_xml(text_or(c, "reason", "")) << "</li>";
     out << "</ul></li>";
   }
@@ -346,8 +357,8 @@ std::string plan_section(const std::vector<TrialInput>& trials) {
       out << " (" << escape_xml(r["mode"].get<std::string>()) << ")";
     out << "</p>\n";
     if (member_or_null(trial.summary, "knocked").is_number())
-      out << "<p class=\"knocked\" id=\"knocked-" << trial.seed << "\">knocked objects: "
-          << trial.summary["knocked"].dump()
+      out << "<p class=\"knocked\" id=\"knocked-" << trial.seed
+          << "\">knocked objects: " << trial.summary["knocked"].dump()
           << " (objects an action moved by more than 2 cm though it was not about them)</p>\n";
     if (r.contains("failure") && r["failure"].is_string())
       out << "<p class=\"failure\">" << escape_xml(r["failure"].get<std::string>()) << "</p>\n";
@@ -376,34 +387,37 @@ std::string plan_section(const std::vector<TrialInput>& trials) {
     }
     out << "<table class=\"steps\"><thead><tr><th>#</th><th>macro action</th><th>micro "
            "plan</th><th>planning (s)</th>"
-           "<th>simulated (s)</th><th>result</th><th>perceived changes</th><th title=\"moved more than "
-           "2 cm though no micro action of the step names them\">knocked</th></tr></thead><tbody>\n";
+           "<th>simulated (s)</th><th>result</th><th>perceived changes</th><th title=\"moved more "
+           "than "
+           "2 cm though no micro action of the step names "
+           "them\">knocked</th></tr></thead><tbody>\n";
     for (const auto& step : steps) {
       const std::size_t k = step["index"].get<std::size_t>();
       const bool ok = step.contains("success") && step["success"].is_boolean()
                           ? step["success"].get<bool>()
                           : true;
       out << "<tr class=\"" << (ok ? "ok" : "failed") << "\" id=\"step-" << trial.seed << "-" << k
-          << "\"><td>" << k << "</td><td><code>" << escape_xml(step["macro_action"].get<std::string>())
-          << "</code></td><td>";
+          << "\"><td>" << k << "</td><td><code>"
+          << escape_xml(step["macro_action"].get<std::string>()) << "</code></td><td>";
       const json micro = step.contains("micro_plan") && step["micro_plan"].is_array()
                              ? step["micro_plan"]
                              : json::array();
       out << "<details" << (micro.size() <= 6 ? " open" : "") << "><summary>" << micro.size()
           << " actions</summary><ol class=\"micro\">";
       for (const auto& action : micro)
-        out << "<li><code>" << escape_xml(action.is_string() ? action.get<std::string>() : action.dump())
+        out << "<li><code>"
+            << escape_xml(action.is_string() ? action.get<std::string>() : action.dump())
             << "</code></li>";
       out << "</ol>" << skill_search_html(step) << "</details></td><td>"
-          << fixed(member_or_null(step, "planning_s"), 3)
-          << "</td><td>";
+          << fixed(member_or_null(step, "planning_s"), 3) << "</td><td>";
       if (member_or_null(step, "sim_s_start").is_number() &&
           member_or_null(step, "sim_s_end").is_number())
         out << fixed(step["sim_s_start"], 1) << "&ndash;" << fixed(step["sim_s_end"], 1);
       else
         out << "-";
       out << "</td><td>"
-          << (ok ? "done" : "failed: " + escape_xml(text_or(step, "reason", "(no reason recorded)")))
+          << (ok ? "done"
+                 : "failed: " + escape_xml(text_or(step, "reason", "(no reason recorded)")))
           << "</td><td>" << atom_changes(trial.dir, k) << "</td><td class=\"knocked\">";
       if (const auto knocked = step_knocked(trial, step)) {
         if (knocked->empty()) out << "none";
@@ -622,9 +636,12 @@ json replay_data(const ReplayInput& input, std::size_t stride) {
     }
     frames.push_back(std::move(frame));
   }
-  return json{{"seed", trial.seed},          {"width_px", camera.width_px},
-              {"height_px", camera.height_px}, {"stride", stride},
-              {"steps", steps},              {"groups", std::move(groups)},
+  return json{{"seed", trial.seed},
+              {"width_px", camera.width_px},
+              {"height_px", camera.height_px},
+              {"stride", stride},
+              {"steps", steps},
+              {"groups", std::move(groups)},
               {"frames", std::move(frames)}};
 }
 
@@ -681,12 +698,14 @@ std::string replay_section(const std::vector<TrialInput>& trials) {
 /// The page template with each marker <!--@NAME@--> replaced by values[NAME]
 /// (every marker must have a value and every value a marker: the template and
 /// this code change together).
-std::string fill_template(const std::string& page, const std::map<std::string, std::string>& values) {
+std::string fill_template(const std::string& page,
+                          const std::map<std::string, std::string>& values) {
   static const std::string open = "<!--@", close = "@-->";
   std::string out;
   std::set<std::string> used;
   std::size_t at = 0;
-  for (std::size_t start = page.find(open); start != std::string::npos; start = page.find(open, at)) {
+  for (std::size_t start = page.find(open); start != std::string::npos;
+       start = page.find(open, at)) {
     const std::size_t end = page.find(close, start + open.size());
     if (end == std::string::npos) break;
     const std::string name = page.substr(start + open.size(), end - start - open.size());
@@ -731,20 +750,20 @@ void write_html_report(const fs::path& out_dir) {
     run << ", shard " << escape_xml(results["shard"].get<std::string>());
   run << "; written by foon_exec from "
       << escape_xml(fs::absolute(out_dir, ec).lexically_normal().string()) << ".";
-  const std::string sections = success_table(results) +
-                               foon_graph_section(recipe, recorded_recipe_file(results, trials), out_dir) +
-                               plan_section(trials) + planning_time_section(trials) +
-                               joint_section(trials) + snapshot_section(trials) +
-                               replay_section(trials);
+  const std::string sections =
+      success_table(results) +
+      foon_graph_section(recipe, recorded_recipe_file(results, trials), out_dir) +
+      plan_section(trials) + planning_time_section(trials) + joint_section(trials) +
+      snapshot_section(trials) + replay_section(trials);
   const std::string page = fill_template(
-      embedded::kReportHtml,
-      {{"TITLE", escape_xml(recipe)},
-       {"STYLE", embedded::kReportCss},
-       {"HEADING", escape_xml(recipe) + " &mdash; " +
-                       escape_xml(text_or(results["summary"], "execution", text_or(results, "mode", "")))},
-       {"RUN", run.str()},
-       {"SECTIONS", sections},
-       {"SCRIPT", embedded::kReportJs}});
+      embedded::kReportHtml, {{"TITLE", escape_xml(recipe)},
+                              {"STYLE", embedded::kReportCss},
+                              {"HEADING", escape_xml(recipe) + " &mdash; " +
+                                              escape_xml(text_or(results["summary"], "execution",
+                                                                 text_or(results, "mode", "")))},
+                              {"RUN", run.str()},
+                              {"SECTIONS", sections},
+                              {"SCRIPT", embedded::kReportJs}});
   foon::pddl::write_text_file_atomically(out_dir / "report.html", page);
 }
 

@@ -80,11 +80,12 @@
 // input (2), named in the option's terms (cli_support.hpp). --timeout limits
 // every planner call (macro and micro) in seconds.
 //
-// Exit codes: 0 success (every trial succeeded), 1 some trial failed (the robot did not make the recipe), 2 bad
-// input (a scene's problems are printed with FILE:LINE:COLUMN; a symbolic link loop names its path), 3 system error
-// (I/O, a planner that is missing, crashes or answers garbage, physics that does not come to rest, a --jobs worker
-// that crashed). After SIGINT or SIGTERM the planner process groups and the --jobs workers are killed, the temporary
-// folders removed, and the exit code is 130 or 143 (foon/planning/termination_cleanup.hpp).
+// Exit codes: 0 success (every trial succeeded), 1 some trial failed (the robot did not make the
+// recipe), 2 bad input (a scene's problems are printed with FILE:LINE:COLUMN; a symbolic link loop
+// names its path), 3 system error (I/O, a planner that is missing, crashes or answers garbage,
+// physics that does not come to rest, a --jobs worker that crashed). After SIGINT or SIGTERM the
+// planner process groups and the --jobs workers are killed, the temporary folders removed, and the
+// exit code is 130 or 143 (foon/planning/termination_cleanup.hpp).
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -151,17 +152,17 @@ struct Options {
   bool avoid_obstacles = false;
   std::string contexts;
   int jobs = 1;
-  std::string shard;                ///< --shard I/N; empty = every trial
-  std::vector<int> trial_indices;   ///< --trial-indices (internal: the workers of --jobs)
+  std::string shard;               ///< --shard I/N; empty = every trial
+  std::vector<int> trial_indices;  ///< --trial-indices (internal: the workers of --jobs)
   bool trial_indices_given = false;
   std::string out;  ///< --out DIR; empty = none
   bool quiet = false;
-  std::vector<std::string> inject;  ///< --inject KIND[:RATE], repeatable
-  bool report = false;              ///< --report
-  std::string video;                ///< --video FILE.mp4
-  bool worker = false;  ///< --worker (internal: a --jobs worker process)
-  bool print_tuning = false;  ///< --print-tuning
-  std::string tuning;         ///< --tuning FILE.yaml; empty = the defaults
+  std::vector<std::string> inject;   ///< --inject KIND[:RATE], repeatable
+  bool report = false;               ///< --report
+  std::string video;                 ///< --video FILE.mp4
+  bool worker = false;               ///< --worker (internal: a --jobs worker process)
+  bool print_tuning = false;         ///< --print-tuning
+  std::string tuning;                ///< --tuning FILE.yaml; empty = the defaults
   bool trial_options_given = false;  ///< --jobs or --shard given
   bool shard_given = false;
 };
@@ -177,14 +178,17 @@ struct NumberTexts {
 
 /// Reads the numbers into `o`; bad input (foon::InputError) names the option and its range.
 void read_numbers(const NumberTexts& t, bool seed_given, Options& o) {
-  if (seed_given) o.seed = foon_cli::parse_whole_number("--seed", t.seed, 0, std::numeric_limits<std::uint64_t>::max());
+  if (seed_given)
+    o.seed = foon_cli::parse_whole_number("--seed", t.seed, 0,
+                                          std::numeric_limits<std::uint64_t>::max());
   o.trials = foon_cli::parse_count("--trials", t.trials, 1);
   o.jobs = foon_cli::parse_count("--jobs", t.jobs, 1);
   o.settle_s = foon_cli::parse_seconds("--settle-s", t.settle_s);
   o.timeout_s = foon_cli::parse_seconds("--timeout", t.timeout_s);
   const std::uint64_t last_offset = static_cast<std::uint64_t>(o.trials) - 1;
   if (o.seed && *o.seed > std::numeric_limits<std::uint64_t>::max() - last_offset)
-    throw foon::InputError("--seed " + std::to_string(*o.seed) + " with --trials " + std::to_string(o.trials) +
+    throw foon::InputError("--seed " + std::to_string(*o.seed) + " with --trials " +
+                           std::to_string(o.trials) +
                            ": trial k uses seed S + k, and the last one would be past " +
                            std::to_string(std::numeric_limits<std::uint64_t>::max()));
 }
@@ -208,7 +212,8 @@ void settle(foon::sim::BulletWorld& world, double max_s) {
 
 int run_perceive(const Options& o) {
   std::optional<foon_cli::OutputFile> json_file;
-  if (o.json && !o.json_path.empty()) json_file = foon_cli::check_output_file("--json", o.json_path);
+  if (o.json && !o.json_path.empty())
+    json_file = foon_cli::check_output_file("--json", o.json_path);
   const foon::sim::Scene scene = load_scene(o);
   foon::sim::BulletWorld world(scene);
   settle(world, o.settle_s);
@@ -246,7 +251,8 @@ void check_outputs(const Options& o, foon_exec::SymbolicModeOptions& s) {
   }
   if (!o.contexts.empty()) {
     if (o.contexts == "-")
-      throw foon::InputError("--contexts names a file that is read and, with --learn, written; '-' is not accepted");
+      throw foon::InputError(
+          "--contexts names a file that is read and, with --learn, written; '-' is not accepted");
     if (o.learn) {
       (void)foon_cli::check_output_file("--contexts", o.contexts);
     } else {
@@ -272,9 +278,11 @@ foon::skills::SkillTuning read_tuning(const Options& o) {
 }
 
 int run_symbolic(const Options& o) {
-  if (o.recipe.empty()) throw ExecFailure{kExitBadInput, "give --recipe NAME (or --perceive --scene FILE)"};
+  if (o.recipe.empty())
+    throw ExecFailure{kExitBadInput, "give --recipe NAME (or --perceive --scene FILE)"};
   if (o.json && o.json_path.empty())
-    throw ExecFailure{kExitBadInput, "trials write their JSON to a file or to stdout: --json OUT, --json -"};
+    throw ExecFailure{kExitBadInput,
+                      "trials write their JSON to a file or to stdout: --json OUT, --json -"};
   foon_exec::SymbolicModeOptions s;
   s.recipe = o.recipe;
   s.scene_path = o.scene_file;
@@ -304,7 +312,8 @@ int run_symbolic(const Options& o) {
   s.quiet = o.quiet;
   s.worker = o.worker;
   s.inject = o.inject;
-  for (const std::string& spec : o.inject) (void)foon::parse_fault_spec(spec);  // bad input before any trial
+  for (const std::string& spec : o.inject)
+    (void)foon::parse_fault_spec(spec);  // bad input before any trial
   s.tuning_path = o.tuning;
   s.tuning = read_tuning(o);  // bad input before any trial
   if (o.shard_given) {
@@ -313,9 +322,10 @@ int run_symbolic(const Options& o) {
     s.trial_indices = foon_cli::shard_indices(foon_cli::parse_shard("--shard", o.shard), o.trials);
     s.shard = o.shard;
     if (o.learn && o.shard != "1/1")
-      throw ExecFailure{kExitBadInput,
-                        "--learn carries the learned action contexts from one trial to the next, so "
-                        "its trials cannot be split into shards"};
+      throw ExecFailure{
+          kExitBadInput,
+          "--learn carries the learned action contexts from one trial to the next, so "
+          "its trials cannot be split into shards"};
   } else if (o.trial_indices_given) {
     s.trial_indices = o.trial_indices;
   }
@@ -323,7 +333,8 @@ int run_symbolic(const Options& o) {
   if (code != kExitOk && code != kExitNotMade) return code;  // no recorded run to show
   if (o.report) {
     foon_exec::write_html_report(s.out_directory);
-    if (!o.quiet) std::cerr << "report: " << (fs::path(s.out_directory) / "report.html").string() << "\n";
+    if (!o.quiet)
+      std::cerr << "report: " << (fs::path(s.out_directory) / "report.html").string() << "\n";
   }
   if (!o.video.empty()) {
     try {
@@ -354,15 +365,17 @@ int run(const Options& o) {
     throw ExecFailure{kExitBadInput, "give one mode: --perceive, --symbolic, or neither (Bullet)"};
 #if !FOON_WITH_BULLET
   if (!o.symbolic)
-    throw ExecFailure{kExitBadInput, "this foon_exec is built without Bullet (FOON_WITH_BULLET=OFF): "
-                                     "--perceive and the simulated robot are not available; use --symbolic"};
+    throw ExecFailure{kExitBadInput,
+                      "this foon_exec is built without Bullet (FOON_WITH_BULLET=OFF): "
+                      "--perceive and the simulated robot are not available; use --symbolic"};
 #endif
   if (!o.perceive) return run_symbolic(o);
   if (o.trial_options_given || o.trial_indices_given)
     throw ExecFailure{kExitBadInput, "--jobs and --shard run --recipe trials, not --perceive"};
   if (!o.out.empty() || o.quiet || o.report || !o.video.empty() || !o.inject.empty())
-    throw ExecFailure{kExitBadInput,
-                      "--out, --quiet, --report, --video and --inject are for --recipe trials, not --perceive"};
+    throw ExecFailure{
+        kExitBadInput,
+        "--out, --quiet, --report, --video and --inject are for --recipe trials, not --perceive"};
 #if FOON_WITH_BULLET
   return run_perceive(o);
 #else
@@ -376,26 +389,34 @@ int main(int argc, char** argv) {
   foon::install_termination_cleanup();
   CLI::App app{"foon_exec: libfoon's simulated robot world (Bullet)"};
   app.footer(
-      "Exit codes: 0 every trial succeeded, 1 some trial failed, 2 bad input, 3 planner or system error, "
-      "130/143 after SIGINT/SIGTERM.\nEnvironment: FOON_FAST_DOWNWARD overrides the Fast Downward driver, "
+      "Exit codes: 0 every trial succeeded, 1 some trial failed, 2 bad input, 3 planner or system "
+      "error, "
+      "130/143 after SIGINT/SIGTERM.\nEnvironment: FOON_FAST_DOWNWARD overrides the Fast Downward "
+      "driver, "
       "FOON_DOWNWARD its search binary, FOON_DATA_ROOT the data folder.");
-  app.set_version_flag("--version", [] {
-    std::string text = foon_cli::version_text("foon_exec", foon::FastDownwardOptions{});
-    if (!text.empty() && text.back() == '\n') text.pop_back();
-    return text;
-  }, "print the version, the git commit and the Fast Downward it will call, and exit");
+  app.set_version_flag(
+      "--version",
+      [] {
+        std::string text = foon_cli::version_text("foon_exec", foon::FastDownwardOptions{});
+        if (!text.empty() && text.back() == '\n') text.pop_back();
+        return text;
+      },
+      "print the version, the git commit and the Fast Downward it will call, and exit");
   Options o;
   NumberTexts numbers;
   app.add_option("--scene", o.scene_file, "scene file (YAML, data/scenes/*.yaml)");
-  CLI::Option* seed_option = app.add_option(
-      "--seed", numbers.seed, "randomize the scene with this seed (its randomization block; 0 to 2^64-1)");
+  CLI::Option* seed_option =
+      app.add_option("--seed", numbers.seed,
+                     "randomize the scene with this seed (its randomization block; 0 to 2^64-1)");
   CLI::Option* json_option =
-      app.add_option("--json", o.json_path, "JSON output: to stdout, or to the file OUT ('-': stdout)")
+      app.add_option("--json", o.json_path,
+                     "JSON output: to stdout, or to the file OUT ('-': stdout)")
           ->expected(0, 1);
   app.add_option("--settle-s", numbers.settle_s,
                  "longest simulated time to let the scene come to rest (s)")
       ->capture_default_str();
-  app.add_option("--timeout", numbers.timeout_s, "wall-clock limit of each planner call (macro and micro), s")
+  app.add_option("--timeout", numbers.timeout_s,
+                 "wall-clock limit of each planner call (macro and micro), s")
       ->capture_default_str();
   app.add_flag("--perceive", o.perceive,
                "mode: print the perceived predicates of the settled scene");
@@ -407,17 +428,20 @@ int main(int argc, char** argv) {
   app.add_flag("--partial", o.partial, "leave out a random subset of the ingredients");
   app.add_flag("--learn", o.learn,
                "keep the action contexts learned from demonstrations and save them (--contexts)");
-  app.add_flag("--verbose", o.verbose,
-               "Bullet: print each motion segment of each skill, and the candidates each skill search "
-               "rejected, on stderr");
+  app.add_flag(
+      "--verbose", o.verbose,
+      "Bullet: print each motion segment of each skill, and the candidates each skill search "
+      "rejected, on stderr");
   app.add_flag("--avoid-obstacles", o.avoid_obstacles,
-               "Bullet: DMP obstacle avoidance round the objects an action is not about, on the segments between "
+               "Bullet: DMP obstacle avoidance round the objects an action is not about, on the "
+               "segments between "
                "places (the JSON's \"knocked\" counts what actions moved anyway)");
   app.add_option("--contexts", o.contexts,
                  "action-context library (YAML); default data/action_contexts/<recipe>.yaml");
   app.add_option("--keep-pddl", o.keep_pddl, "keep the macro and micro PDDL and plans here");
   CLI::Option* jobs_option =
-      app.add_option("--jobs", numbers.jobs, "run the trials in J worker processes (same results as 1)")
+      app.add_option("--jobs", numbers.jobs,
+                     "run the trials in J worker processes (same results as 1)")
           ->capture_default_str();
   CLI::Option* shard_option = app.add_option(
       "--shard", o.shard, "run only slice I of N of the trials (k % N == I - 1), e.g. 2/4");
@@ -426,24 +450,30 @@ int main(int argc, char** argv) {
                      "run only these trials (0-based, comma-separated; used by --jobs)")
           ->delimiter(',')
           ->group("");  // internal: not in --help
-  app.add_option("--out", o.out,
-                 "write the run's report, plans, perceived atoms (and in Bullet trajectories, poses and "
-                 "scenes) under DIR");
+  app.add_option(
+      "--out", o.out,
+      "write the run's report, plans, perceived atoms (and in Bullet trajectories, poses and "
+      "scenes) under DIR");
   app.add_flag("--quiet", o.quiet, "print only the summary table and errors");
-  app.add_option("--inject", o.inject,
-                 "inject faults KIND[:RATE] (slip, knock, block, tip, perturb; rate per eligible action, "
-                 "default 0.1); may be repeated");
+  app.add_option(
+      "--inject", o.inject,
+      "inject faults KIND[:RATE] (slip, knock, block, tip, perturb; rate per eligible action, "
+      "default 0.1); may be repeated");
   app.add_flag("--report", o.report,
-               "write DIR/report.html (DIR: --out, default ./<recipe>_run): graph, plans, plots, snapshots, replay");
+               "write DIR/report.html (DIR: --out, default ./<recipe>_run): graph, plans, plots, "
+               "snapshots, replay");
   app.add_option("--video", o.video,
-                 "Bullet: render the first trial to FILE.mp4 with ffmpeg (recorded under --out, default ./<recipe>_run)");
+                 "Bullet: render the first trial to FILE.mp4 with ffmpeg (recorded under --out, "
+                 "default ./<recipe>_run)");
   app.add_flag("--worker", o.worker, "internal: a --jobs worker process")->group("");
-  app.add_flag("--print-tuning", o.print_tuning,
-               "print every skill tuning parameter (name, current value, unit, default, bounds, help) as a "
-               "--tuning file, and exit");
-  app.add_option("--tuning", o.tuning,
-                 "Bullet: override skill tuning parameters from FILE.yaml (name: value per line; see "
-                 "--print-tuning); an unknown name or a value out of bounds is bad input (2)");
+  app.add_flag(
+      "--print-tuning", o.print_tuning,
+      "print every skill tuning parameter (name, current value, unit, default, bounds, help) as a "
+      "--tuning file, and exit");
+  app.add_option(
+      "--tuning", o.tuning,
+      "Bullet: override skill tuning parameters from FILE.yaml (name: value per line; see "
+      "--print-tuning); an unknown name or a value out of bounds is bad input (2)");
   CLI::App* merge = app.add_subcommand(
       "merge-results",
       "merge --json reports of one recipe, mode and partial setting (e.g. shards) and print the "
@@ -451,7 +481,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> merge_files;
   std::string merge_json;
   merge->add_option("files", merge_files, "the --json files of the runs")->required();
-  merge->add_option("--json", merge_json, "write the merged report to OUT (default and '-': stdout)");
+  merge->add_option("--json", merge_json,
+                    "write the merged report to OUT (default and '-': stdout)");
   try {
     app.parse(argc, argv);
     o.json = json_option->count() > 0;

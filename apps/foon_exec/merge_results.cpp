@@ -64,8 +64,10 @@ void check_report(const std::string& file, const nlohmann::json& doc) {
     if (!t.is_object()) bad(file, where + "expected an object, not " + t.type_name());
     expect(file, t, where, "seed", &nlohmann::json::is_number_unsigned, "an unsigned integer");
     expect(file, t, where, "success", &nlohmann::json::is_boolean, "true or false");
-    expect(file, t, where, "macro_length", &nlohmann::json::is_number_unsigned, "an unsigned integer");
-    expect(file, t, where, "micro_length", &nlohmann::json::is_number_unsigned, "an unsigned integer");
+    expect(file, t, where, "macro_length", &nlohmann::json::is_number_unsigned,
+           "an unsigned integer");
+    expect(file, t, where, "micro_length", &nlohmann::json::is_number_unsigned,
+           "an unsigned integer");
     expect(file, t, where, "planning_s", &nlohmann::json::is_number, "a number");
     for (const char* key : {"wall_s", "sim_s"})
       expect(file, t, where, key, &nlohmann::json::is_number, "a number", false);
@@ -75,7 +77,8 @@ void check_report(const std::string& file, const nlohmann::json& doc) {
       bad(file, where + "\"sim_s\" without \"demonstrations\" and \"wall_s\"");
     if (!t.contains("failure") || !(t["failure"].is_null() || t["failure"].is_string()))
       bad(file, where + "\"failure\" is missing or not a string or null");
-    if (t.contains("failed_step") && !(t["failed_step"].is_null() || t["failed_step"].is_number_unsigned()))
+    if (t.contains("failed_step") &&
+        !(t["failed_step"].is_null() || t["failed_step"].is_number_unsigned()))
       bad(file, where + "\"failed_step\" is " + t["failed_step"].type_name() +
                     ", expected an unsigned integer or null");
     if (t.contains("left_out")) {
@@ -122,7 +125,8 @@ int run_merge_results(const std::vector<std::string>& files, const std::string& 
       const std::string file_mode = doc["mode"].get<std::string>();
       const bool file_partial = doc["partial"].get<bool>();
       const std::optional<std::uint64_t> file_seed =
-          doc.contains("seed") ? std::optional<std::uint64_t>(doc["seed"].get<std::uint64_t>()) : std::nullopt;
+          doc.contains("seed") ? std::optional<std::uint64_t>(doc["seed"].get<std::uint64_t>())
+                               : std::nullopt;
       const std::optional<std::uint64_t> file_requested =
           doc.contains("trials_requested")
               ? std::optional<std::uint64_t>(doc["trials_requested"].get<std::uint64_t>())
@@ -140,8 +144,8 @@ int run_merge_results(const std::vector<std::string>& files, const std::string& 
         if (file_mode != mode)
           bad(file, "mode is \"" + file_mode + "\", but " + first + "'s is \"" + mode + "\"");
         if (file_partial != partial)
-          bad(file, std::string("partial is ") + (file_partial ? "true" : "false") + ", but " + first +
-                        "'s is " + (partial ? "true" : "false"));
+          bad(file, std::string("partial is ") + (file_partial ? "true" : "false") + ", but " +
+                        first + "'s is " + (partial ? "true" : "false"));
         if (file_seed != seed || file_requested != trials_requested) seed_agrees = false;
       }
       for (const nlohmann::json& t : doc["trials"]) {
@@ -174,7 +178,8 @@ int run_merge_results(const std::vector<std::string>& files, const std::string& 
         std::cerr << "\n";
       }
     }
-    const nlohmann::json report = make_report(recipe, mode, partial, seed, trials_requested, "", trials);
+    const nlohmann::json report =
+        make_report(recipe, mode, partial, seed, trials_requested, "", trials);
     std::ostream& table = json_out.empty() ? std::cerr : std::cout;
     if (json_out.empty()) {
       std::cout << report.dump(2) << "\n";

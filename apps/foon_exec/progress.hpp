@@ -5,7 +5,8 @@
 // * Live (stderr is a terminal, no --verbose): one status line rewritten in
 //   place ("\r", text, "\x1b[K" = clear to the end of the line), cut to the
 //   terminal's width, e.g.
-//     trial 1/3 seed 11 | step 4/9 pour_vodka_0 | 12.3 s, sim 45.6 s | (pick-from-cell cup cell_0_1)
+//     trial 1/3 seed 11 | step 4/9 pour_vodka_0 | 12.3 s, sim 45.6 s | (pick-from-cell cup
+//     cell_0_1)
 //   erased before any other line is printed (clear()) and when the display
 //   goes away.
 // * Lines (stderr is not a terminal, or --verbose, whose traces scroll on
@@ -106,7 +107,8 @@ class ProgressDisplay {
 class TrialProgress : public foon::HierarchicalObserver {
  public:
   /// `position`: 1-based place of the trial among the `count` run.
-  TrialProgress(ProgressDisplay& display, std::size_t position, std::size_t count, std::uint64_t seed)
+  TrialProgress(ProgressDisplay& display, std::size_t position, std::size_t count,
+                std::uint64_t seed)
       : display_(display),
         prefix_("trial " + std::to_string(position) + "/" + std::to_string(count)),
         seed_(seed),
@@ -115,7 +117,8 @@ class TrialProgress : public foon::HierarchicalObserver {
     show();
   }
 
-  /// Simulated seconds since the robot started; refreshes the status line at most 10 times a second.
+  /// Simulated seconds since the robot started; refreshes the status line at most 10 times a
+  /// second.
   void set_sim_time(double sim_s) {
     sim_s_ = sim_s;
     const auto now = std::chrono::steady_clock::now();
@@ -127,8 +130,9 @@ class TrialProgress : public foon::HierarchicalObserver {
                      std::size_t first_step) override {
     macro_length_ = first_step + plan.size();
     display_.line(prefix_ + " (seed " + std::to_string(seed_) + "): " +
-                  (first_step == 0 ? "macro plan of " : "macro plan again from step " +
-                                                            std::to_string(first_step + 1) + ": ") +
+                  (first_step == 0
+                       ? "macro plan of "
+                       : "macro plan again from step " + std::to_string(first_step + 1) + ": ") +
                   std::to_string(plan.size()) + " steps in " + seconds_text(planning_s, 2) + " s");
     show();
   }
@@ -142,8 +146,10 @@ class TrialProgress : public foon::HierarchicalObserver {
     display_.line(step_text() + " started");
     show();
   }
-  void on_micro_plan(std::size_t, const std::vector<foon::pddl::PlanStep>& plan, double planning_s) override {
-    micro_action_ = "micro plan of " + std::to_string(plan.size()) + " in " + seconds_text(planning_s, 2) + " s";
+  void on_micro_plan(std::size_t, const std::vector<foon::pddl::PlanStep>& plan,
+                     double planning_s) override {
+    micro_action_ = "micro plan of " + std::to_string(plan.size()) + " in " +
+                    seconds_text(planning_s, 2) + " s";
     show();
   }
   void on_micro_action(std::size_t, const foon::pddl::PlanStep& action) override {
@@ -152,13 +158,15 @@ class TrialProgress : public foon::HierarchicalObserver {
   }
   void on_repair(const foon::RepairRecord& repair) override {
     display_.line(step_text() + ": " +
-                  (repair.level == foon::RepairRecord::Level::Micro ? "micro" : "macro") + " repair " +
-                  (repair.replanned ? "re-planned" : "found no plan") + ": " + repair.cause.text());
+                  (repair.level == foon::RepairRecord::Level::Micro ? "micro" : "macro") +
+                  " repair " + (repair.replanned ? "re-planned" : "found no plan") + ": " +
+                  repair.cause.text());
   }
   void on_step_end(std::size_t, const foon::PredicateSet&, bool success) override {
     std::string text = step_text() + (success ? " done" : " failed") + " after " +
                        seconds_text(wall_s() - step_start_wall_s_) + " s";
-    if (sim_s_) text += ", " + seconds_text(*sim_s_ - step_start_sim_s_.value_or(0.0)) + " s simulated";
+    if (sim_s_)
+      text += ", " + seconds_text(*sim_s_ - step_start_sim_s_.value_or(0.0)) + " s simulated";
     display_.line(text);
     show();
   }
@@ -169,15 +177,16 @@ class TrialProgress : public foon::HierarchicalObserver {
   }
   /// "trial 1/3 (seed 11): step 4/9 (pour_vodka_0)"
   std::string step_text() const {
-    return prefix_ + " (seed " + std::to_string(seed_) + "): step " + std::to_string(step_ + 1) + "/" +
-           std::to_string(macro_length_) + " (" + macro_action_ + ")";
+    return prefix_ + " (seed " + std::to_string(seed_) + "): step " + std::to_string(step_ + 1) +
+           "/" + std::to_string(macro_length_) + " (" + macro_action_ + ")";
   }
   void show() {
     last_shown_ = std::chrono::steady_clock::now();
     if (display_.style() != ProgressStyle::Live) return;
     std::string text = prefix_ + " seed " + std::to_string(seed_);
     if (!macro_action_.empty())
-      text += " | step " + std::to_string(step_ + 1) + "/" + std::to_string(macro_length_) + " " + macro_action_;
+      text += " | step " + std::to_string(step_ + 1) + "/" + std::to_string(macro_length_) + " " +
+              macro_action_;
     else
       text += " | macro planning";
     text += " | " + seconds_text(wall_s()) + " s";
@@ -226,10 +235,13 @@ class JobsProgress {
     if (just_finished) text += ": seed " + std::to_string(seeds_[*just_finished]) + " finished";
     std::string running;
     for (std::size_t j = 0; j < seeds_.size(); ++j)
-      if (running_[j]) running += (running.empty() ? "" : ", ") + std::string("seed ") + std::to_string(seeds_[j]);
+      if (running_[j])
+        running += (running.empty() ? "" : ", ") + std::string("seed ") + std::to_string(seeds_[j]);
     if (!running.empty()) text += (just_finished ? "; running: " : ", running: ") + running;
     text += " | " +
-            seconds_text(std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count()) + " s";
+            seconds_text(
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count()) +
+            " s";
     if (just_finished) display_.line(text);
     display_.status(text);
   }

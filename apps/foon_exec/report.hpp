@@ -60,8 +60,9 @@ inline std::string execution_type(bool partial, const std::string& mode) {
 inline std::string trial_line(const nlohmann::json& trial) {
   std::ostringstream out;
   const bool success = trial.at("success").get<bool>();
-  out << "seed " << trial.at("seed").get<std::uint64_t>() << ": " << (success ? "success" : "failure")
-      << ", macro " << trial.at("macro_length").get<std::uint64_t>() << " steps, micro "
+  out << "seed " << trial.at("seed").get<std::uint64_t>() << ": "
+      << (success ? "success" : "failure") << ", macro "
+      << trial.at("macro_length").get<std::uint64_t>() << " steps, micro "
       << trial.at("micro_length").get<std::uint64_t>() << " steps";
   if (trial.contains("left_out") && !trial["left_out"].empty()) {
     out << ", left out:";
@@ -102,7 +103,8 @@ inline nlohmann::json optional_json(const std::optional<double>& v) {
 /// The "summary" object of a report. The micro-plan length is averaged over
 /// the successful trials (a failed trial's plan is cut short), with the sample
 /// standard deviation (0 for one trial); the other means are over all trials.
-inline nlohmann::json summarize(const nlohmann::json& trials, bool partial, const std::string& mode) {
+inline nlohmann::json summarize(const nlohmann::json& trials, bool partial,
+                                const std::string& mode) {
   std::vector<double> lengths;
   for (const auto& t : trials)
     if (t.at("success").get<bool>()) lengths.push_back(t.at("micro_length").get<double>());
@@ -114,7 +116,8 @@ inline nlohmann::json summarize(const nlohmann::json& trials, bool partial, cons
     double squares = 0.0;
     for (double l : lengths) squares += (l - mean) * (l - mean);
     length_mean = mean;
-    length_std = lengths.size() > 1 ? std::sqrt(squares / static_cast<double>(lengths.size() - 1)) : 0.0;
+    length_std =
+        lengths.size() > 1 ? std::sqrt(squares / static_cast<double>(lengths.size() - 1)) : 0.0;
   }
   const std::size_t n = trials.size();
   const std::size_t successes = lengths.size();
@@ -122,9 +125,9 @@ inline nlohmann::json summarize(const nlohmann::json& trials, bool partial, cons
       {"execution", execution_type(partial, mode)},
       {"trials", n},
       {"successes", successes},
-      {"success_percent", n == 0 ? nlohmann::json(nullptr)
-                                 : nlohmann::json(100.0 * static_cast<double>(successes) /
-                                                  static_cast<double>(n))},
+      {"success_percent",
+       n == 0 ? nlohmann::json(nullptr)
+              : nlohmann::json(100.0 * static_cast<double>(successes) / static_cast<double>(n))},
       {"micro_length_mean", optional_json(length_mean)},
       {"micro_length_std", optional_json(length_std)},
       {"planning_s_mean", optional_json(mean_of(trials, "planning_s"))},
@@ -149,14 +152,15 @@ inline nlohmann::json make_report(const std::string& recipe, const std::string& 
                                   const std::string& shard, const nlohmann::json& trials) {
   std::size_t successes = 0;
   for (const auto& t : trials) successes += t.at("success").get<bool>() ? 1 : 0;
-  nlohmann::json report{{"recipe", recipe},
-                        {"mode", mode},
-                        {"partial", partial},
-                        {"trials", trials},
-                        {"success_rate", trials.empty() ? nlohmann::json(nullptr)
-                                                        : nlohmann::json(static_cast<double>(successes) /
-                                                                         static_cast<double>(trials.size()))},
-                        {"summary", summarize(trials, partial, mode)}};
+  nlohmann::json report{
+      {"recipe", recipe},
+      {"mode", mode},
+      {"partial", partial},
+      {"trials", trials},
+      {"success_rate", trials.empty() ? nlohmann::json(nullptr)
+                                      : nlohmann::json(static_cast<double>(successes) /
+                                                       static_cast<double>(trials.size()))},
+      {"summary", summarize(trials, partial, mode)}};
   if (seed) report["seed"] = *seed;
   if (trials_requested) report["trials_requested"] = *trials_requested;
   if (!shard.empty()) report["shard"] = shard;
@@ -206,7 +210,8 @@ inline void print_summary(std::ostream& out, const nlohmann::json& report) {
   const nlohmann::json& trials = report.at("trials");
   std::string length = "-";
   if (s["micro_length_mean"].is_number())
-    length = detail::fixed(s["micro_length_mean"], 1) + " \u00b1 " + detail::fixed(s["micro_length_std"], 1);
+    length = detail::fixed(s["micro_length_mean"], 1) + " \u00b1 " +
+             detail::fixed(s["micro_length_std"], 1);
   detail::print_rows(
       out,
       {{"task", "execution", "micro-plan length", "successful trials", "% success", "planning (s)",

@@ -5,11 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <functional>
 #include <limits>
 #include <memory>
-#include <cstdio>
 #include <optional>
 
 #include "foon/error.hpp"
@@ -205,8 +205,8 @@ constexpr double kFingerWidth_px = 3.0;
 constexpr double kJointRadius_px = 3.5;
 constexpr double kCaptionFont_px = 14.0;
 constexpr double kCaptionX_px = 10.0, kCaptionBaseline_px = 22.0;
-constexpr double kLabelGap_px = 6.0;     // between a label and the top of its object
-constexpr double kLabelGrid_px = 4.0;    // the last resort's search grid
+constexpr double kLabelGap_px = 6.0;   // between a label and the top of its object
+constexpr double kLabelGrid_px = 4.0;  // the last resort's search grid
 constexpr double kLeaderWidth_px = 0.8;
 
 /// A pastel colour that depends only on the name (std::hash is not stable across
@@ -253,9 +253,9 @@ DrawItem text_item(const std::string& text, const Vector2d& baseline, double fon
 
 std::vector<DrawItem> floor_group(const SnapshotScene& scene, const SnapshotCamera& camera) {
   std::vector<DrawItem> group;
-  group.push_back(path_item({{0, 0}, {camera.width_px, 0}, {camera.width_px, camera.height_px},
-                             {0, camera.height_px}},
-                            true, kBackground, std::nullopt, 0.0));
+  group.push_back(path_item(
+      {{0, 0}, {camera.width_px, 0}, {camera.width_px, camera.height_px}, {0, camera.height_px}},
+      true, kBackground, std::nullopt, 0.0));
   const Vector3d c = scene.table.position_m;
   const double half = kFloorSpacing_m * kFloorHalfLines;
   for (int i = -kFloorHalfLines; i <= kFloorHalfLines; ++i) {
@@ -267,7 +267,8 @@ std::vector<DrawItem> floor_group(const SnapshotScene& scene, const SnapshotCame
           axis == 0 ? Vector3d(c.x() + d, c.y() + half, 0) : Vector3d(c.x() + half, c.y() + d, 0);
       const Vector3d pa = camera.project(a), pb = camera.project(b);
       if (pa.z() < kNearestDepth_m || pb.z() < kNearestDepth_m) continue;
-      group.push_back(path_item({pa.head<2>(), pb.head<2>()}, false, std::nullopt, kFloorLines, 1.0));
+      group.push_back(
+          path_item({pa.head<2>(), pb.head<2>()}, false, std::nullopt, kFloorLines, 1.0));
     }
   }
   return group;
@@ -355,8 +356,8 @@ std::vector<DrawItem> robot_group(const std::vector<SnapshotLink>& links,
   for (const auto& p : fingers) {
     const Vector3d q = camera.project(p);
     if (q.z() < kNearestDepth_m) continue;
-    DrawItem finger = path_item({wrist, q.head<2>()}, false, std::nullopt, kJointColour,
-                                kFingerWidth_px);
+    DrawItem finger =
+        path_item({wrist, q.head<2>()}, false, std::nullopt, kJointColour, kFingerWidth_px);
     finger.round = true;
     group.push_back(finger);
   }
@@ -373,7 +374,7 @@ std::vector<DrawItem> robot_group(const std::vector<SnapshotLink>& links,
 
 /// Text extents with Cairo's toy sans-serif (the font the painters use).
 struct TextMetrics {
-  double width_px = 0.0;    // advance
+  double width_px = 0.0;  // advance
   double ascent_px = 0.0;
   double descent_px = 0.0;
 };
@@ -415,7 +416,8 @@ double distance_to(const LabelBox& box, const Vector2d& p) {
 
 /// The point of a box's outline nearest `p`.
 Vector2d nearest_on_box(const LabelBox& box, const Vector2d& p) {
-  return {std::clamp(p.x(), box.x, box.x + box.width), std::clamp(p.y(), box.y, box.y + box.height)};
+  return {std::clamp(p.x(), box.x, box.x + box.width),
+          std::clamp(p.y(), box.y, box.y + box.height)};
 }
 
 /// One group per label (a replay stores the labels that did not move once).
@@ -429,9 +431,9 @@ std::vector<std::vector<DrawItem>> label_groups(const std::vector<PlacedLabel>& 
       group.push_back(path_item({label.anchor_px, nearest_on_box(label.box, label.anchor_px)},
                                 false, std::nullopt, requests[i].colour, kLeaderWidth_px));
     const LabelBox& b = label.box;
-    group.push_back(path_item({{b.x, b.y}, {b.x + b.width, b.y}, {b.x + b.width, b.y + b.height},
-                               {b.x, b.y + b.height}},
-                              true, kLabelBackground, std::nullopt, 0.0));
+    group.push_back(path_item(
+        {{b.x, b.y}, {b.x + b.width, b.y}, {b.x + b.width, b.y + b.height}, {b.x, b.y + b.height}},
+        true, kLabelBackground, std::nullopt, 0.0));
     group.push_back(text_item(label.text, label.baseline_px, kLabelFont_px, false,
                               requests[i].colour, b.width - 2 * kLabelPadding_px));
   }
@@ -530,7 +532,9 @@ std::string css_colour(const DrawColour& c) {
   return buffer;
 }
 
-json colour_json(const std::optional<DrawColour>& c) { return c ? json(css_colour(*c)) : json(nullptr); }
+json colour_json(const std::optional<DrawColour>& c) {
+  return c ? json(css_colour(*c)) : json(nullptr);
+}
 
 double tenth(double v) { return std::round(v * 10.0) / 10.0; }
 
@@ -691,8 +695,8 @@ SceneDrawing draw_scene(const SnapshotScene& scene, const SnapshotCamera& camera
     drawing.groups.push_back(std::move(group));
   std::vector<DrawItem> caption_group;
   if (!caption.empty())
-    caption_group.push_back(text_item(caption, {kCaptionX_px, kCaptionBaseline_px},
-                                      kCaptionFont_px, true, kCaptionColour, 0.0));
+    caption_group.push_back(text_item(caption, {kCaptionX_px, kCaptionBaseline_px}, kCaptionFont_px,
+                                      true, kCaptionColour, 0.0));
   drawing.groups.push_back(std::move(caption_group));
   return drawing;
 }
@@ -703,7 +707,8 @@ json group_to_json(const std::vector<DrawItem>& group) {
     switch (item.kind) {
       case DrawItem::Kind::Path: {
         json points = json::array();
-        for (const auto& p : item.points) points.push_back(tenth(p.x())), points.push_back(tenth(p.y()));
+        for (const auto& p : item.points)
+          points.push_back(tenth(p.x())), points.push_back(tenth(p.y()));
         out.push_back({"p", points, item.closed ? 1 : 0, item.round ? 1 : 0, colour_json(item.fill),
                        colour_json(item.stroke), tenth(item.width_px)});
         break;
@@ -782,7 +787,8 @@ SnapshotScene posed_scene(const SnapshotScene& shapes, const PoseTrack& track, s
     const bool is_object =
         std::any_of(shapes.objects.begin(), shapes.objects.end(),
                     [&](const SnapshotBody& o) { return o.name == track.bodies[b]; });
-    if (!is_object) scene.robot_links.push_back({track.bodies[b], track.frames[frame][b].position_m});
+    if (!is_object)
+      scene.robot_links.push_back({track.bodies[b], track.frames[frame][b].position_m});
   }
   return scene;
 }

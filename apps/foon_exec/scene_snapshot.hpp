@@ -97,15 +97,15 @@ struct DrawItem {
   Kind kind = Kind::Path;
   /// Path: its vertices; Dot: its centre; Text: the left end of its baseline.
   std::vector<Eigen::Vector2d> points;
-  bool closed = false;                    ///< Path: back to the first vertex
-  bool round = false;                     ///< Path: round caps and joins
-  std::optional<DrawColour> fill;         ///< Path, Dot; Text: the text's colour
-  std::optional<DrawColour> stroke;       ///< Path
-  double width_px = 1.0;                  ///< Path: line width; Dot: radius
-  std::string text;                       ///< Text (UTF-8)
-  double font_px = 11.0;                  ///< Text: sans-serif at this size
-  bool bold = false;                      ///< Text
-  double max_width_px = 0.0;              ///< Text: the width measured for it (0: none)
+  bool closed = false;               ///< Path: back to the first vertex
+  bool round = false;                ///< Path: round caps and joins
+  std::optional<DrawColour> fill;    ///< Path, Dot; Text: the text's colour
+  std::optional<DrawColour> stroke;  ///< Path
+  double width_px = 1.0;             ///< Path: line width; Dot: radius
+  std::string text;                  ///< Text (UTF-8)
+  double font_px = 11.0;             ///< Text: sans-serif at this size
+  bool bold = false;                 ///< Text
+  double max_width_px = 0.0;         ///< Text: the width measured for it (0: none)
 };
 
 /// A scene as primitives painted in order, in groups: the background (floor),

@@ -47,12 +47,13 @@ inline nlohmann::json micro_actions_json(const foon::MacroStepRecord& record) {
   nlohmann::json out = nlohmann::json::array();
   for (const foon::MicroActionRecord& a : record.actions) {
     const std::string strategy = strategy_if_not_first(a.result);
-    out.push_back({{"action", a.action.text()},
-                   {"success", a.result.success},
-                   {"failure_kind", foon::skill_failure_name(a.result.failure)},
-                   {"reason", a.result.success ? nlohmann::json(nullptr) : nlohmann::json(a.result.reason)},
-                   {"strategy", strategy.empty() ? nlohmann::json(nullptr) : nlohmann::json(strategy)},
-                   {"rejected", rejected_json(a.result)}});
+    out.push_back(
+        {{"action", a.action.text()},
+         {"success", a.result.success},
+         {"failure_kind", foon::skill_failure_name(a.result.failure)},
+         {"reason", a.result.success ? nlohmann::json(nullptr) : nlohmann::json(a.result.reason)},
+         {"strategy", strategy.empty() ? nlohmann::json(nullptr) : nlohmann::json(strategy)},
+         {"rejected", rejected_json(a.result)}});
   }
   return out;
 }

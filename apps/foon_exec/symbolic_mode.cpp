@@ -11,12 +11,12 @@
 #include <sstream>
 
 #include "cli_support.hpp"
+#include "data_root.hpp"
 #include "foon/error.hpp"
-#include "foon/sim/bullet_trial.hpp"
+#include "foon/exec/symbolic_trial.hpp"
 #include "foon/pddl/writer.hpp"
 #include "foon/scene/scene_loader.hpp"
-#include "foon/exec/symbolic_trial.hpp"
-#include "data_root.hpp"
+#include "foon/sim/bullet_trial.hpp"
 #include "progress.hpp"
 #include "report.hpp"
 #include "skill_search.hpp"
@@ -45,10 +45,12 @@ nlohmann::json trial_entry(const foon::sim::SymbolicTrial& trial, const foon::Bu
       {"wall_s", physical ? physical->wall_s : wall_s},
       {"left_out", trial.left_out},
       {"failure", trial.failure ? nlohmann::json(*trial.failure) : nlohmann::json(nullptr)},
-      {"failure_kind", trial.success ? nlohmann::json(nullptr) : nlohmann::json(trial.failure_kind)},
+      {"failure_kind",
+       trial.success ? nlohmann::json(nullptr) : nlohmann::json(trial.failure_kind)},
       {"failed_step", nullptr},
       {"failed_macro_action", nullptr},
-      {"failure_reason", trial.failure_reason ? nlohmann::json(*trial.failure_reason) : nlohmann::json(nullptr)}};
+      {"failure_reason",
+       trial.failure_reason ? nlohmann::json(*trial.failure_reason) : nlohmann::json(nullptr)}};
   if (!trial.success && trial.failed_step) {
     entry["failed_step"] = *trial.failed_step + 1;
     entry["failed_macro_action"] = trial.failed_macro_action;
@@ -119,13 +121,20 @@ nlohmann::json run_in_workers(const SymbolicModeOptions& options, const fs::path
     const fs::path base = tmp.path() / ("trial_" + std::to_string(k));
     WorkerJob job;
     job.argv = {exe,
-                "--recipe", options.recipe,
-                "--trials", std::to_string(options.trials),
-                "--seed", std::to_string(options.seed),
-                "--timeout", foon_cli::seconds_text(options.planner_timeout_s),
-                "--trial-indices", std::to_string(k),
-                "--json", base.string() + ".json",
-                "--worker", "--quiet"};
+                "--recipe",
+                options.recipe,
+                "--trials",
+                std::to_string(options.trials),
+                "--seed",
+                std::to_string(options.seed),
+                "--timeout",
+                foon_cli::seconds_text(options.planner_timeout_s),
+                "--trial-indices",
+                std::to_string(k),
+                "--json",
+                base.string() + ".json",
+                "--worker",
+                "--quiet"};
     if (!options.physics) job.argv.push_back("--symbolic");
     if (options.partial) job.argv.push_back("--partial");
     if (options.verbose) job.argv.push_back("--verbose");
@@ -149,8 +158,8 @@ nlohmann::json run_in_workers(const SymbolicModeOptions& options, const fs::path
   for (int k : indices) seeds.push_back(options.seed + static_cast<std::uint64_t>(k));
   JobsProgress progress(display, seeds);
   const std::vector<WorkerOutcome> outcomes =
-      run_workers(jobs, environment_with("FOON_DATA_ROOT", fs::absolute(root).string()), options.jobs,
-                  [&progress](std::size_t job, bool finished) {
+      run_workers(jobs, environment_with("FOON_DATA_ROOT", fs::absolute(root).string()),
+                  options.jobs, [&progress](std::size_t job, bool finished) {
                     if (finished)
                       progress.finished(job);
                     else
@@ -160,13 +169,15 @@ nlohmann::json run_in_workers(const SymbolicModeOptions& options, const fs::path
   nlohmann::json entries = nlohmann::json::array();
   for (std::size_t j = 0; j < jobs.size(); ++j) {
     const std::uint64_t seed = options.seed + static_cast<std::uint64_t>(indices[j]);
-    const std::string trial = "trial " + std::to_string(indices[j]) + " (seed " + std::to_string(seed) + ")";
+    const std::string trial =
+        "trial " + std::to_string(indices[j]) + " (seed " + std::to_string(seed) + ")";
     const WorkerOutcome& outcome = outcomes[j];
     if (!outcome.started) break;  // a failure stopped the run; reported below
     const std::string err = read_text(jobs[j].stderr_file);
     if (!outcome.ok()) {
-      const int code = outcome.exited && outcome.exit_code == foon_cli::kExitBadInput ? foon_cli::kExitBadInput
-                                                                                     : foon_cli::kExitSystem;
+      const int code = outcome.exited && outcome.exit_code == foon_cli::kExitBadInput
+                           ? foon_cli::kExitBadInput
+                           : foon_cli::kExitSystem;
       std::string message = trial + ": worker " + outcome.describe();
       if (!err.empty()) message += ":\n" + err;
       if (!message.empty() && message.back() == '\n') message.pop_back();
@@ -180,8 +191,8 @@ nlohmann::json run_in_workers(const SymbolicModeOptions& options, const fs::path
     } catch (const nlohmann::json::exception& e) {
       throw RunFailure{3, trial + ": the worker wrote no readable report: " + e.what()};
     }
-    if (!report.contains("trials") || !report["trials"].is_array() || report["trials"].size() != 1 ||
-        report["trials"][0].value("seed", std::uint64_t{0}) != seed)
+    if (!report.contains("trials") || !report["trials"].is_array() ||
+        report["trials"].size() != 1 || report["trials"][0].value("seed", std::uint64_t{0}) != seed)
       throw RunFailure{3, trial + ": the worker's report does not hold this one trial"};
     entries.push_back(report["trials"][0]);
   }
@@ -237,7 +248,8 @@ int run_symbolic_mode(const SymbolicModeOptions& options) {
     trial_options.micro_domain = root / "pddl" / "micro_domain.pddl";
     trial_options.planner.timeout_s = options.planner_timeout_s;
     trial_options.partial = options.partial;
-    for (const std::string& spec : options.inject) trial_options.faults.push_back(foon::parse_fault_spec(spec));
+    for (const std::string& spec : options.inject)
+      trial_options.faults.push_back(foon::parse_fault_spec(spec));
     if (!options.keep_pddl_directory.empty())
       trial_options.problem_directory = options.keep_pddl_directory;
 
@@ -252,8 +264,9 @@ int run_symbolic_mode(const SymbolicModeOptions& options) {
       trial_options.problem_folder_prefix = "trial_";
     }
     const std::string mode = options.physics ? "bullet" : "symbolic";
-    ProgressDisplay display(std::cerr, options.worker ? ProgressStyle::Quiet
-                                                      : progress_style(options.quiet, options.verbose));
+    ProgressDisplay display(std::cerr, options.worker
+                                           ? ProgressStyle::Quiet
+                                           : progress_style(options.quiet, options.verbose));
     // Results on stdout, unless the JSON report is printed there.
     std::ostream& results = options.json_to_stdout ? std::cerr : std::cout;
     nlohmann::json trials = nlohmann::json::array();
@@ -273,7 +286,8 @@ int run_symbolic_mode(const SymbolicModeOptions& options) {
         const auto start = std::chrono::steady_clock::now();
         TrialProgress progress(display, position + 1, indices.size(), seed);
         std::optional<TrialRecorder> recorder;
-        if (!out_dir.empty()) recorder.emplace(trial_output_directory(out_dir, seed), recipe_name, mode, seed);
+        if (!out_dir.empty())
+          recorder.emplace(trial_output_directory(out_dir, seed), recipe_name, mode, seed);
         foon::HierarchicalObserverList observers;
         observers.add(&progress);
         observers.add(recorder ? &*recorder : nullptr);
@@ -295,23 +309,26 @@ int run_symbolic_mode(const SymbolicModeOptions& options) {
           if (options.verbose)
             bullet_options.executor.trace = bullet_options.executor.skills.trace = &std::cerr;
           double robot_start_s = 0.0;  // world time when the robot started
-          bullet_options.on_world_ready = [&](const foon::sim::Scene& trial_scene, foon::sim::BulletWorld& world,
+          bullet_options.on_world_ready = [&](const foon::sim::Scene& trial_scene,
+                                              foon::sim::BulletWorld& world,
                                               foon::sim::BulletRobot& robot) {
             robot_start_s = world.time_s();
             if (recorder) recorder->attach_bullet(trial_scene, world, robot);
           };
           bullet_options.executor.log_every_steps = 20;  // 50 Hz at the world's 1 kHz
-          bullet_options.executor.on_sample = [&](double time_s, const Eigen::Isometry3d& T_world_tcp,
-                                                  const Eigen::VectorXd& q, double gripper_opening_m) {
-            progress.set_sim_time(time_s - robot_start_s);
-            if (recorder) recorder->sample(time_s, T_world_tcp, q, gripper_opening_m);
-          };
+          bullet_options.executor.on_sample =
+              [&](double time_s, const Eigen::Isometry3d& T_world_tcp, const Eigen::VectorXd& q,
+                  double gripper_opening_m) {
+                progress.set_sim_time(time_s - robot_start_s);
+                if (recorder) recorder->sample(time_s, T_world_tcp, q, gripper_opening_m);
+              };
           physical = foon::run_bullet_trial(scene, bullet_options, seed, library);
           if (options.learn) library.save(contexts_file);
           trial = physical.result;
 #else
-          throw RunFailure{foon_cli::kExitBadInput,
-                           "built without Bullet (FOON_WITH_BULLET=OFF): no simulated robot; use --symbolic"};
+          throw RunFailure{
+              foon_cli::kExitBadInput,
+              "built without Bullet (FOON_WITH_BULLET=OFF): no simulated robot; use --symbolic"};
 #endif
         } else {
           trial = foon::sim::run_symbolic_trial(scene, this_trial, seed);
@@ -319,19 +336,21 @@ int run_symbolic_mode(const SymbolicModeOptions& options) {
         if (recorder) {
           recorder->finish(trial);
           if (!options.keep_pddl_directory.empty())
-            copy_pddl_files(recorder->directory(),
-                            fs::path(options.keep_pddl_directory) / ("seed_" + std::to_string(seed)));
+            copy_pddl_files(recorder->directory(), fs::path(options.keep_pddl_directory) /
+                                                       ("seed_" + std::to_string(seed)));
         }
         if (planner_failure) {  // after the recorder: its trial folder is whole
           display.clear();
           throw RunFailure{foon_cli::exit_code_for(planner_failure->status),
-                           "trial " + std::to_string(k) + " (seed " + std::to_string(seed) + "): the planner failed (" +
+                           "trial " + std::to_string(k) + " (seed " + std::to_string(seed) +
+                               "): the planner failed (" +
                                std::string(foon::to_string(planner_failure->status)) +
                                "): " + planner_failure->message};
         }
         const double wall_s =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        const nlohmann::json entry = trial_entry(trial, options.physics ? &physical : nullptr, wall_s);
+        const nlohmann::json entry =
+            trial_entry(trial, options.physics ? &physical : nullptr, wall_s);
         display.clear();
         if (!options.quiet) results << trial_line(entry) << "\n";
         if (options.trials == 1 && !options.quiet) {

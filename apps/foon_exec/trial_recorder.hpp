@@ -11,7 +11,8 @@
 //                               "planning_s", "sim_s_start", "sim_s_end" (null in symbolic mode),
 //                               "success", "reason": str|null,
 //                               "micro_actions": [...] (skill_search.hpp: each micro action tried,
-//                                                with its failure kind, strategy and rejected candidates)}],
+//                                                with its failure kind, strategy and rejected
+//                                                candidates)}],
 //                    "repairs": [{"level": "micro"|"macro", "step": 1-based, "cause": str,
 //                                 "replanned": bool, "detail": str}]}
 //   macro_plan.txt  the macro plan in force at the end, one "(action)" per line (empty: none found)
@@ -27,7 +28,8 @@
 //                    centre and extents), "objects": [{"name", "shape": "box"|"cylinder",
 //                    "size_m" (box: edges; cylinder: [d, d, height], axis along local z),
 //                    "position_m", "orientation_wxyz", "upright" (perceived is-upright)}],
-//                    "robot": {"joints_rad": [7], "links": [{"name", "position_m", "orientation_wxyz"}]}}
+//                    "robot": {"joints_rad": [7], "links": [{"name", "position_m",
+//                    "orientation_wxyz"}]}}
 // Times t_s are simulated seconds since the robot started (the clock of the
 // trial's "sim_s"); metres, radians, the world frame (z up).
 //
@@ -46,12 +48,12 @@
 #include <Eigen/Geometry>
 #include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <iomanip>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -61,12 +63,12 @@
 #include <vector>
 
 #include "foon/error.hpp"
+#include "foon/exec/symbolic_trial.hpp"
 #include "foon/pddl/writer.hpp"
 #include "foon/planning/hierarchical_planner.hpp"
+#include "foon/scene/scene.hpp"
 #include "foon/sim/bullet_robot.hpp"
 #include "foon/sim/bullet_world.hpp"
-#include "foon/scene/scene.hpp"
-#include "foon/exec/symbolic_trial.hpp"
 #include "foon/sim/urdf_multibody.hpp"
 #include "report.hpp"
 #include "skill_search.hpp"
@@ -78,37 +80,46 @@ namespace foon_exec {
 inline void create_output_directory(const std::filesystem::path& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec) throw foon::IoError("cannot create the output directory " + dir.string() + ": " + ec.message());
+  if (ec)
+    throw foon::IoError("cannot create the output directory " + dir.string() + ": " + ec.message());
   if (!std::filesystem::is_directory(dir, ec))
     throw foon::IoError("the output directory " + dir.string() + " is not a directory");
   if (::access(dir.c_str(), W_OK | X_OK) != 0)
-    throw foon::IoError("cannot write to the output directory " + dir.string() + ": " + std::strerror(errno));
+    throw foon::IoError("cannot write to the output directory " + dir.string() + ": " +
+                        std::strerror(errno));
 }
 
 /// DIR/trial_<seed>
-inline std::filesystem::path trial_output_directory(const std::filesystem::path& out, std::uint64_t seed) {
+inline std::filesystem::path trial_output_directory(const std::filesystem::path& out,
+                                                    std::uint64_t seed) {
   return out / ("trial_" + std::to_string(seed));
 }
 
 namespace detail {
 
-inline nlohmann::json vector_json(const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+inline nlohmann::json vector_json(const Eigen::Vector3d& v) {
+  return nlohmann::json::array({v.x(), v.y(), v.z()});
+}
 inline nlohmann::json quaternion_json(const Eigen::Quaterniond& q) {
   return nlohmann::json::array({q.w(), q.x(), q.y(), q.z()});
 }
-inline Eigen::Quaterniond rotation_of(const Eigen::Isometry3d& T) { return Eigen::Quaterniond(T.linear()).normalized(); }
+inline Eigen::Quaterniond rotation_of(const Eigen::Isometry3d& T) {
+  return Eigen::Quaterniond(T.linear()).normalized();
+}
 
 /// Appends "x,y,z,qw,qx,qy,qz" of a pose.
 inline void pose_fields(std::ostream& out, const Eigen::Isometry3d& T) {
   const Eigen::Quaterniond q = rotation_of(T);
   const Eigen::Vector3d& p = T.translation();
-  out << p.x() << ',' << p.y() << ',' << p.z() << ',' << q.w() << ',' << q.x() << ',' << q.y() << ',' << q.z();
+  out << p.x() << ',' << p.y() << ',' << p.z() << ',' << q.w() << ',' << q.x() << ',' << q.y()
+      << ',' << q.z();
 }
 
 /// A CSV streamed to <file>.tmp and renamed to <file> by commit(); removed if never committed.
 class StreamedFile {
  public:
-  explicit StreamedFile(std::filesystem::path file) : file_(std::move(file)), tmp_(file_.string() + ".tmp") {
+  explicit StreamedFile(std::filesystem::path file)
+      : file_(std::move(file)), tmp_(file_.string() + ".tmp") {
     out_.open(tmp_, std::ios::binary | std::ios::trunc);
     if (!out_) throw foon::IoError("cannot write " + tmp_.string() + ": " + std::strerror(errno));
     out_ << std::setprecision(6) << std::fixed;
@@ -129,7 +140,9 @@ class StreamedFile {
     if (!ok || out_.fail()) throw foon::IoError("cannot write " + tmp_.string() + " (disk full?)");
     std::error_code ec;
     std::filesystem::rename(tmp_, file_, ec);
-    if (ec) throw foon::IoError("cannot rename " + tmp_.string() + " to " + file_.string() + ": " + ec.message());
+    if (ec)
+      throw foon::IoError("cannot rename " + tmp_.string() + " to " + file_.string() + ": " +
+                          ec.message());
     committed_ = true;
   }
 
@@ -147,8 +160,12 @@ class StreamedFile {
 /// on_sample (every 20 ms); call finish() with the trial's result.
 class TrialRecorder : public foon::HierarchicalObserver {
  public:
-  TrialRecorder(std::filesystem::path trial_dir, std::string recipe, std::string mode, std::uint64_t seed)
-      : dir_(std::move(trial_dir)), recipe_(std::move(recipe)), mode_(std::move(mode)), seed_(seed) {
+  TrialRecorder(std::filesystem::path trial_dir, std::string recipe, std::string mode,
+                std::uint64_t seed)
+      : dir_(std::move(trial_dir)),
+        recipe_(std::move(recipe)),
+        mode_(std::move(mode)),
+        seed_(seed) {
     std::error_code ec;
     std::filesystem::remove_all(dir_, ec);
     if (ec) throw foon::IoError("cannot empty " + dir_.string() + ": " + ec.message());
@@ -158,14 +175,16 @@ class TrialRecorder : public foon::HierarchicalObserver {
   const std::filesystem::path& directory() const { return dir_; }
 
   /// The Bullet world of the trial is ready (see BulletTrialOptions::on_world_ready).
-  void attach_bullet(const foon::sim::Scene& scene, foon::sim::BulletWorld& world, foon::sim::BulletRobot& robot) {
+  void attach_bullet(const foon::sim::Scene& scene, foon::sim::BulletWorld& world,
+                     foon::sim::BulletRobot& robot) {
     scene_ = &scene;
     world_ = &world;
     robot_ = &robot;
     t0_s_ = world.time_s();
     trajectory_ = std::make_unique<detail::StreamedFile>(dir_ / "trajectory.csv");
-    trajectory_->out() << "t_s,step,x_m,y_m,z_m,qw,qx,qy,qz,a1_rad,a2_rad,a3_rad,a4_rad,a5_rad,a6_rad,a7_rad,"
-                          "gripper_m\n";
+    trajectory_->out()
+        << "t_s,step,x_m,y_m,z_m,qw,qx,qy,qz,a1_rad,a2_rad,a3_rad,a4_rad,a5_rad,a6_rad,a7_rad,"
+           "gripper_m\n";
     poses_ = std::make_unique<detail::StreamedFile>(dir_ / "poses.csv");
     poses_->out() << "t_s,body,x_m,y_m,z_m,qw,qx,qy,qz\n";
     write_poses(0.0);
@@ -173,7 +192,8 @@ class TrialRecorder : public foon::HierarchicalObserver {
 
   /// Simulated seconds since the robot started, for a world time (Bullet).
   double sim_time(double world_time_s) const {
-    return std::round((world_time_s - t0_s_) * 1e6) / 1e6;  // whole microseconds: 21.727, not 21.727000000000004
+    return std::round((world_time_s - t0_s_) * 1e6) /
+           1e6;  // whole microseconds: 21.727, not 21.727000000000004
   }
 
   /// One sample of the executor's on_sample (every 20 ms: 50 Hz); every
@@ -190,7 +210,8 @@ class TrialRecorder : public foon::HierarchicalObserver {
     if (++samples_ % 5 == 0) write_poses(t);
   }
 
-  void on_macro_plan(const std::vector<foon::pddl::PlanStep>&, double, std::size_t first_step) override {
+  void on_macro_plan(const std::vector<foon::pddl::PlanStep>&, double,
+                     std::size_t first_step) override {
     steps_.erase(steps_.lower_bound(first_step), steps_.end());
   }
   void on_step_start(std::size_t step, const foon::pddl::PlanStep& macro_step,
@@ -233,38 +254,45 @@ class TrialRecorder : public foon::HierarchicalObserver {
       const foon::MacroStepRecord& record = trial.steps[i];
       const auto times = steps_.find(record.index);
       const bool last = i + 1 == trial.steps.size();
-      const bool success =
-          times != steps_.end() && times->second.success ? *times->second.success : !(last && trial.failure);
+      const bool success = times != steps_.end() && times->second.success
+                               ? *times->second.success
+                               : !(last && trial.failure);
       nlohmann::json micro_plan = nlohmann::json::array();
-      for (const foon::pddl::PlanStep& micro : record.micro_plan) micro_plan.push_back(micro.text());
+      for (const foon::pddl::PlanStep& micro : record.micro_plan)
+        micro_plan.push_back(micro.text());
       const auto number = [](const std::optional<double>& v) {
         return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
       };
-      steps.push_back({{"index", record.index + 1},
-                       {"macro_action", record.macro_action},
-                       {"micro_plan", micro_plan},
-                       {"planning_s", record.planning_s},
-                       {"sim_s_start", times != steps_.end() ? number(times->second.sim_start_s) : nlohmann::json(nullptr)},
-                       {"sim_s_end", times != steps_.end() ? number(times->second.sim_end_s) : nlohmann::json(nullptr)},
-                       {"success", success},
-                       {"reason", !success && trial.failure_reason ? nlohmann::json(*trial.failure_reason)
-                                                                   : nlohmann::json(nullptr)},
-                       {"micro_actions", micro_actions_json(record)}});
+      steps.push_back(
+          {{"index", record.index + 1},
+           {"macro_action", record.macro_action},
+           {"micro_plan", micro_plan},
+           {"planning_s", record.planning_s},
+           {"sim_s_start",
+            times != steps_.end() ? number(times->second.sim_start_s) : nlohmann::json(nullptr)},
+           {"sim_s_end",
+            times != steps_.end() ? number(times->second.sim_end_s) : nlohmann::json(nullptr)},
+           {"success", success},
+           {"reason", !success && trial.failure_reason ? nlohmann::json(*trial.failure_reason)
+                                                       : nlohmann::json(nullptr)},
+           {"micro_actions", micro_actions_json(record)}});
     }
     nlohmann::json repairs = nlohmann::json::array();
     for (const foon::RepairRecord& repair : trial.repairs)
-      repairs.push_back({{"level", repair.level == foon::RepairRecord::Level::Micro ? "micro" : "macro"},
-                         {"step", repair.step + 1},
-                         {"cause", repair.cause.text()},
-                         {"replanned", repair.replanned},
-                         {"detail", repair.detail}});
+      repairs.push_back(
+          {{"level", repair.level == foon::RepairRecord::Level::Micro ? "micro" : "macro"},
+           {"step", repair.step + 1},
+           {"cause", repair.cause.text()},
+           {"replanned", repair.replanned},
+           {"detail", repair.detail}});
     const nlohmann::json doc{
         {"seed", seed_},
         {"recipe", recipe_},
         {"mode", mode_},
         {"success", trial.success},
         {"failure", trial.failure ? nlohmann::json(*trial.failure) : nlohmann::json(nullptr)},
-        {"failure_kind", trial.success ? nlohmann::json(nullptr) : nlohmann::json(trial.failure_kind)},
+        {"failure_kind",
+         trial.success ? nlohmann::json(nullptr) : nlohmann::json(trial.failure_kind)},
         {"failed_step", !trial.success && trial.failed_step ? nlohmann::json(*trial.failed_step + 1)
                                                             : nlohmann::json(nullptr)},
         {"left_out", trial.left_out},
@@ -283,7 +311,8 @@ class TrialRecorder : public foon::HierarchicalObserver {
   /// "step_<k>_<action>" (k 1-based), the stem of a step's files (as the planner names them).
   std::string step_stem(std::size_t step) const {
     const auto it = steps_.find(step);
-    return "step_" + std::to_string(step + 1) + "_" + (it != steps_.end() ? it->second.macro_action : "");
+    return "step_" + std::to_string(step + 1) + "_" +
+           (it != steps_.end() ? it->second.macro_action : "");
   }
 
  private:
@@ -295,7 +324,8 @@ class TrialRecorder : public foon::HierarchicalObserver {
 
   void write_atoms(std::size_t step, const char* side, const foon::PredicateSet& perceived) const {
     std::string text;
-    for (const foon::pddl::Atom& atom : perceived) text += foon::to_string(atom) + "\n";  // a set: sorted
+    for (const foon::pddl::Atom& atom : perceived)
+      text += foon::to_string(atom) + "\n";  // a set: sorted
     foon::pddl::write_text_file_atomically(dir_ / (step_stem(step) + "." + side + ".txt"), text);
   }
 
@@ -328,14 +358,16 @@ class TrialRecorder : public foon::HierarchicalObserver {
         size = Eigen::Vector3d(2.0 * shape.radius_m, 2.0 * shape.radius_m, shape.length_m);
         // The file's cylinders have their axis along local z: turn object x onto it.
         if (shape.axis == foon::sim::Shape::Axis::X)
-          T.linear() = T.linear() * Eigen::AngleAxisd(M_PI / 2.0, Eigen::Vector3d::UnitY()).toRotationMatrix();
+          T.linear() = T.linear() *
+                       Eigen::AngleAxisd(M_PI / 2.0, Eigen::Vector3d::UnitY()).toRotationMatrix();
       }
-      objects.push_back({{"name", object.spec.name},
-                         {"shape", cylinder ? "cylinder" : "box"},
-                         {"size_m", detail::vector_json(size)},
-                         {"position_m", detail::vector_json(T.translation())},
-                         {"orientation_wxyz", detail::quaternion_json(detail::rotation_of(T))},
-                         {"upright", perceived.count(foon::pddl::Atom{"is-upright", {object.spec.name}}) > 0}});
+      objects.push_back(
+          {{"name", object.spec.name},
+           {"shape", cylinder ? "cylinder" : "box"},
+           {"size_m", detail::vector_json(size)},
+           {"position_m", detail::vector_json(T.translation())},
+           {"orientation_wxyz", detail::quaternion_json(detail::rotation_of(T))},
+           {"upright", perceived.count(foon::pddl::Atom{"is-upright", {object.spec.name}}) > 0}});
     }
     const foon::sim::UrdfMultiBody& body = robot_->multibody();
     json links = json::array();
@@ -351,7 +383,8 @@ class TrialRecorder : public foon::HierarchicalObserver {
     const json scene{
         {"t_s", sim_time(world_->time_s())},
         {"table",
-         {{"position_m", detail::vector_json(T_world_table * Eigen::Vector3d(0.0, 0.0, -0.5 * table.thickness_m))},
+         {{"position_m", detail::vector_json(T_world_table *
+                                             Eigen::Vector3d(0.0, 0.0, -0.5 * table.thickness_m))},
           {"orientation_wxyz", detail::quaternion_json(detail::rotation_of(T_world_table))},
           {"size_m", json::array({table.size_m.x(), table.size_m.y(), table.thickness_m})}}},
         {"objects", objects},

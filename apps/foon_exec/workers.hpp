@@ -48,7 +48,8 @@ struct WorkerOutcome {
     if (!started) return "was not started";
     if (exited) return "exited with code " + std::to_string(exit_code);
     const char* name = ::strsignal(signal);
-    return "crashed (signal " + std::to_string(signal) + (name ? std::string(", ") + name : "") + ")";
+    return "crashed (signal " + std::to_string(signal) + (name ? std::string(", ") + name : "") +
+           ")";
   }
 };
 
@@ -58,11 +59,13 @@ class TempDirectory {
  public:
   TempDirectory() {
     std::string tmpl =
-        (std::filesystem::absolute(std::filesystem::temp_directory_path()) / "foon_exec.XXXXXX").string();
+        (std::filesystem::absolute(std::filesystem::temp_directory_path()) / "foon_exec.XXXXXX")
+            .string();
     std::vector<char> buf(tmpl.begin(), tmpl.end());
     buf.push_back('\0');
     if (!::mkdtemp(buf.data()))
-      throw foon::IoError("cannot create a temporary directory " + tmpl + ": " + std::strerror(errno));
+      throw foon::IoError("cannot create a temporary directory " + tmpl + ": " +
+                          std::strerror(errno));
     path_ = buf.data();
     registry_slot_ = foon::cleanup::add_directory(path_);
   }
@@ -81,7 +84,8 @@ class TempDirectory {
 };
 
 /// The environment of this process with `name` set to `value`.
-inline std::vector<std::string> environment_with(const std::string& name, const std::string& value) {
+inline std::vector<std::string> environment_with(const std::string& name,
+                                                 const std::string& value) {
   std::vector<std::string> env;
   const std::string prefix = name + "=";
   for (char** e = environ; e && *e; ++e)
@@ -98,8 +102,8 @@ using WorkerEvent = std::function<void(std::size_t job, bool finished)>;
 /// job that did not exit with 0 or 1 no further job is started (the running
 /// ones are waited for). Returns one outcome per job.
 inline std::vector<WorkerOutcome> run_workers(const std::vector<WorkerJob>& jobs,
-                                              const std::vector<std::string>& environment, int parallel,
-                                              const WorkerEvent& on_event = {}) {
+                                              const std::vector<std::string>& environment,
+                                              int parallel, const WorkerEvent& on_event = {}) {
   std::vector<WorkerOutcome> outcomes(jobs.size());
   std::vector<char*> envp;
   for (const std::string& e : environment) envp.push_back(const_cast<char*>(e.c_str()));

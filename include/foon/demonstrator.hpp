@@ -27,7 +27,8 @@ class Demonstrator {
   /// A demonstration of `action` from the robot's current state; poses are
   /// T_target_tcp in the target frame the executor uses for the action.
   virtual std::optional<Demonstration> demonstrate(const pddl::PlanStep& action,
-                                                   const SkillContext& context, std::string& why) = 0;
+                                                   const SkillContext& context,
+                                                   std::string& why) = 0;
 };
 
 }  // namespace foon

@@ -40,9 +40,10 @@ const char* skill_failure_name(SkillFailure failure);
 
 /// One candidate motion that the skill search rejected, and why.
 struct RejectedCandidate {
-  std::string strategy;   ///< the named strategy it was tried under ("checked", "more-clearance", ...)
-  std::string candidate;  ///< which candidate ("top grasp, yaw +90 deg")
-  std::string reason;     ///< why it was rejected, for people
+  std::string
+      strategy;  ///< the named strategy it was tried under ("checked", "more-clearance", ...)
+  std::string candidate;        ///< which candidate ("top grasp, yaw +90 deg")
+  std::string reason;           ///< why it was rejected, for people
   std::string blocking_object;  ///< the object in its way, when one was ("" otherwise)
 };
 
@@ -94,7 +95,8 @@ class SkillExecutor {
   virtual SkillResult execute(const pddl::PlanStep& action) = 0;
   /// Executes it knowing its neighbours (the HierarchicalPlanner calls this);
   /// by default the context is ignored.
-  virtual SkillResult execute_in_context(const pddl::PlanStep& action, const SkillContext& context) {
+  virtual SkillResult execute_in_context(const pddl::PlanStep& action,
+                                         const SkillContext& context) {
     (void)context;
     return execute(action);
   }

@@ -33,13 +33,15 @@ Layout layout_of(const SymbolicWorld& world) {
       layout.items_on_cell[atom.args[0]].push_back(atom.args[1]);
       layout.cell_of[atom.args[1]] = atom.args[0];
     }
-    if (atom.predicate == micro::kIn && atom.args.size() == 2 && atom.args[0] == micro::kHand && atom.args[1] != micro::kAir)
+    if (atom.predicate == micro::kIn && atom.args.size() == 2 && atom.args[0] == micro::kHand &&
+        atom.args[1] != micro::kAir)
       layout.held = atom.args[1];
   }
   return layout;
 }
 
-std::vector<std::string> free_cells(const SymbolicWorld& world, const Layout& layout, SizeClass size) {
+std::vector<std::string> free_cells(const SymbolicWorld& world, const Layout& layout,
+                                    SizeClass size) {
   std::vector<std::string> out;
   for (const MicroCell& c : world.world().cells)
     if (c.size == size && !layout.items_on_cell.count(c.name)) out.push_back(c.name);
@@ -63,8 +65,8 @@ std::vector<std::string> movable_items(const SymbolicWorld& world, const Layout&
   return out;
 }
 
-void move_atoms(const std::string& item, const std::string& from, const std::string& to, Atoms& removed,
-                Atoms& added) {
+void move_atoms(const std::string& item, const std::string& from, const std::string& to,
+                Atoms& removed, Atoms& added) {
   removed.push_back({micro::kOn, {from, item}});
   removed.push_back({micro::kUnder, {item, from}});
   added.push_back({micro::kOn, {from, micro::kAir}});
@@ -75,8 +77,9 @@ void move_atoms(const std::string& item, const std::string& from, const std::str
 
 }  // namespace
 
-std::optional<std::string> SymbolicFaults::make_fault(FaultKind kind, const pddl::PlanStep& action, bool before,
-                                                      std::mt19937_64& random, bool* recoverable) {
+std::optional<std::string> SymbolicFaults::make_fault(FaultKind kind, const pddl::PlanStep& action,
+                                                      bool before, std::mt19937_64& random,
+                                                      bool* recoverable) {
   if (!fault_eligible(kind, action, before)) return std::nullopt;
   const Layout layout = layout_of(world_);
   Atoms removed, added;
@@ -94,11 +97,16 @@ std::optional<std::string> SymbolicFaults::make_fault(FaultKind kind, const pddl
       const std::vector<std::string> cells = free_cells(world_, layout, item->size);
       if (cells.empty()) return std::nullopt;
       const std::string& cell = draw(cells, random);
-      removed = {{micro::kIn, {micro::kHand, *layout.held}}, {micro::kUnder, {*layout.held, micro::kHand}}, {micro::kOn, {cell, micro::kAir}}};
-      added = {{micro::kIn, {micro::kHand, micro::kAir}}, {micro::kOn, {cell, *layout.held}}, {micro::kUnder, {*layout.held, cell}},
+      removed = {{micro::kIn, {micro::kHand, *layout.held}},
+                 {micro::kUnder, {*layout.held, micro::kHand}},
+                 {micro::kOn, {cell, micro::kAir}}};
+      added = {{micro::kIn, {micro::kHand, micro::kAir}},
+               {micro::kOn, {cell, *layout.held}},
+               {micro::kUnder, {*layout.held, cell}},
                {micro::kIsUpright, {*layout.held}}};
-      description = std::string(kind == FaultKind::Slip ? "the grasp broke: " : "a push broke the grasp: ") +
-                    *layout.held + " fell onto " + cell;
+      description =
+          std::string(kind == FaultKind::Slip ? "the grasp broke: " : "a push broke the grasp: ") +
+          *layout.held + " fell onto " + cell;
       break;
     }
     case FaultKind::Knock: {
@@ -110,7 +118,8 @@ std::optional<std::string> SymbolicFaults::make_fault(FaultKind kind, const pddl
       if (candidates.empty()) return std::nullopt;
       const std::string& item = draw(candidates, random);
       const std::string from = layout.cell_of.at(item);
-      const std::string to = draw(free_cells(world_, layout, world_.world().find_item(item)->size), random);
+      const std::string to =
+          draw(free_cells(world_, layout, world_.world().find_item(item)->size), random);
       move_atoms(item, from, to, removed, added);
       description = "knocked " + item + " from " + from + " to " + to;
       break;
@@ -126,7 +135,8 @@ std::optional<std::string> SymbolicFaults::make_fault(FaultKind kind, const pddl
       if (cell == world_.world().cells.end()) return std::nullopt;
       std::vector<std::string> candidates;
       for (const std::string& item : movable_items(world_, layout, action))
-        if (world_.world().find_item(item)->size == cell->size && !world_.world().find_item(item)->container)
+        if (world_.world().find_item(item)->size == cell->size &&
+            !world_.world().find_item(item)->container)
           candidates.push_back(item);
       if (candidates.empty()) return std::nullopt;
       const std::string& item = draw(candidates, random);
@@ -141,7 +151,8 @@ std::optional<std::string> SymbolicFaults::make_fault(FaultKind kind, const pddl
         const MicroItem* m = world_.world().find_item(item);
         if (!m || !m->container || m->board) continue;
         if (std::find(action.args.begin(), action.args.end(), item) != action.args.end()) continue;
-        if (world_.state().count({micro::kIsUpright, {item}}) && nothing_on(world_, item)) candidates.push_back(item);
+        if (world_.state().count({micro::kIsUpright, {item}}) && nothing_on(world_, item))
+          candidates.push_back(item);
       }
       if (candidates.empty()) return std::nullopt;
       const std::string& item = draw(candidates, random);

@@ -30,7 +30,8 @@ std::vector<std::string> partial_left_out(const Scene& scene, std::uint64_t seed
   return left_out;
 }
 
-TrialSetup prepare_trial(const Scene& scene, const SymbolicTrialOptions& options, std::uint64_t seed) {
+TrialSetup prepare_trial(const Scene& scene, const SymbolicTrialOptions& options,
+                         std::uint64_t seed) {
   Scene trial_scene = options.randomize ? randomized(scene, seed) : scene;
   SymbolicScene symbolic = symbolic_scene(trial_scene);
   pddl::Domain micro_domain = pddl::parse_domain_file(options.micro_domain);
@@ -52,7 +53,8 @@ TrialSetup prepare_trial(const Scene& scene, const SymbolicTrialOptions& options
                     std::move(instances),   std::move(macro),    std::move(left_out)};
 }
 
-HierarchicalPlannerOptions trial_planner_options(const SymbolicTrialOptions& options, std::uint64_t seed,
+HierarchicalPlannerOptions trial_planner_options(const SymbolicTrialOptions& options,
+                                                 std::uint64_t seed,
                                                  FaultInjectingExecutor& injecting,
                                                  HierarchicalObserverList& observers) {
   HierarchicalPlannerOptions hierarchical_options;
@@ -98,9 +100,9 @@ SymbolicTrial run_symbolic_trial(const Scene& scene, const SymbolicTrialOptions&
   SymbolicFaults target(world);
   FaultInjectingExecutor injecting(world, target, options.faults, seed);
   HierarchicalObserverList observers;
-  const HierarchicalPlanner hierarchical(planner, planner,
-                                         MicroProblemBuilder(setup.micro_domain, setup.instances),
-                                         trial_planner_options(options, seed, injecting, observers));
+  const HierarchicalPlanner hierarchical(
+      planner, planner, MicroProblemBuilder(setup.micro_domain, setup.instances),
+      trial_planner_options(options, seed, injecting, observers));
   record_result(hierarchical.run(setup.macro, world, injecting), injecting, trial);
   return trial;
 }

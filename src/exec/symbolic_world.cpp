@@ -31,7 +31,8 @@ SkillResult SymbolicWorld::execute(const pddl::PlanStep& action) {
   const pddl::PlanValidation validation = apply_ground_action(domain_, objects_, state_, action);
   if (!validation.valid) {
     SkillResult refused(failure_of(validation), validation.message);
-    if (validation.failure == pddl::PlanFailure::PreconditionFailed) refused.missing_atom = validation.failed_condition;
+    if (validation.failure == pddl::PlanFailure::PreconditionFailed)
+      refused.missing_atom = validation.failed_condition;
     return refused;
   }
   state_ = PredicateSet(validation.final_state.begin(), validation.final_state.end());
@@ -39,10 +40,12 @@ SkillResult SymbolicWorld::execute(const pddl::PlanStep& action) {
   return {SkillFailure::None, ""};
 }
 
-void SymbolicWorld::disturb(const std::vector<pddl::Atom>& removed, const std::vector<pddl::Atom>& added) {
+void SymbolicWorld::disturb(const std::vector<pddl::Atom>& removed,
+                            const std::vector<pddl::Atom>& added) {
   PredicateSet base;
   for (const pddl::Atom& atom : state_)
-    if (atom.predicate != micro::kOnTable && atom.predicate != micro::kClutterFree) base.insert(atom);
+    if (atom.predicate != micro::kOnTable && atom.predicate != micro::kClutterFree)
+      base.insert(atom);
   for (const pddl::Atom& atom : removed) base.erase(atom);
   for (const pddl::Atom& atom : added) base.insert(atom);
   state_ = world_.completed(base);

@@ -14,8 +14,8 @@ namespace {
 
 using detail::append_component;
 
-bool same_side(const FoonGraph& graph_a, const std::vector<UnitObject>& a,
-               const FoonGraph& graph_b, const std::vector<UnitObject>& b) {
+bool same_side(const FoonGraph& graph_a, const std::vector<UnitObject>& a, const FoonGraph& graph_b,
+               const std::vector<UnitObject>& b) {
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i) {
     if (a[i].in_motion != b[i].in_motion || a[i].annotation != b[i].annotation) return false;
@@ -65,8 +65,8 @@ void FoonGraph::set_goal(NodeIndex index, bool is_goal) {
 }
 
 std::size_t FoonGraph::goal_node_count() const {
-  return static_cast<std::size_t>(std::count_if(
-      objects_.begin(), objects_.end(), [](const ObjectNode& n) { return n.is_goal; }));
+  return static_cast<std::size_t>(std::count_if(objects_.begin(), objects_.end(),
+                                                [](const ObjectNode& n) { return n.is_goal; }));
 }
 
 std::optional<NodeIndex> FoonGraph::find_object(const ObjectNode& node) const {

@@ -145,8 +145,8 @@ ParsedObject parse_object_line(const LineParser& lp) {
     } else if (result.annotation.empty()) {
       result.annotation = std::string(extra);
     } else {
-      lp.fail(fields[i].column, "expected '!' or end of line after the annotation but found " +
-                                    quote(extra));
+      lp.fail(fields[i].column,
+              "expected '!' or end of line after the annotation but found " + quote(extra));
     }
   }
   return result;
@@ -173,8 +173,8 @@ ObjectState parse_state_line(const LineParser& lp) {
   const bool more = extras[0] + 1 < fields.size();
   const char open = q.front();
   if (open != '[' && open != '{')
-    lp.fail(open_column, "expected '[' (relative object) or '{' (ingredients) but found " +
-                             quote_char(q));
+    lp.fail(open_column,
+            "expected '[' (relative object) or '{' (ingredients) but found " + quote_char(q));
   const char close = open == '[' ? ']' : '}';
   const std::size_t close_pos = q.find(close, 1);
   if (close_pos == std::string_view::npos)
@@ -315,8 +315,8 @@ class GraphBuilder {
           "expected '//' to end the unit before another 'M' line (the unit's 'M' is on line " +
               std::to_string(motion_line_) + ")"));
     if (inputs_.empty())
-      return unit_error(ParseError(source_, lp.number(), 1,
-                                   "expected at least one input 'O' line before 'M'"));
+      return unit_error(
+          ParseError(source_, lp.number(), 1, "expected at least one input 'O' line before 'M'"));
     motion_ = std::move(motion);
     motion_line_ = lp.number();
     current_ = nullptr;
@@ -449,7 +449,8 @@ FoonGraph read_foon_file(const std::filesystem::path& path) {
 }
 
 FoonGraph read_foon_file(const std::filesystem::path& path, const ReadOptions& options,
-                         std::vector<ParseError>* skipped, std::vector<UnitSourceLines>* unit_lines) {
+                         std::vector<ParseError>* skipped,
+                         std::vector<UnitSourceLines>* unit_lines) {
   return read_foon_string(read_whole_file(path), path.string(), options, skipped, unit_lines);
 }
 
@@ -472,7 +473,8 @@ std::vector<ObjectNode> read_object_list_string(std::string_view text,
         may_add_state = true;
         break;
       case 'S': {
-        if (!may_add_state) lp.fail(1, "expected an 'O' line before 'S' (states follow their object)");
+        if (!may_add_state)
+          lp.fail(1, "expected an 'O' line before 'S' (states follow their object)");
         objects.back().states.push_back(parse_state_line(lp));
         break;
       }

@@ -143,12 +143,11 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view t
   namespace fs = std::filesystem;
   static std::atomic<unsigned> counter{0};
   std::random_device rd;
-  const auto stamp = static_cast<unsigned long long>(
-      std::chrono::steady_clock::now().time_since_epoch().count());
+  const auto stamp =
+      static_cast<unsigned long long>(std::chrono::steady_clock::now().time_since_epoch().count());
   char suffix[96];
   std::snprintf(suffix, sizeof suffix, ".tmp-%08x-%llx-%u", rd(), stamp, counter++);
-  if (path.filename().empty())
-    throw IoError("cannot write " + path.string() + ": not a file name");
+  if (path.filename().empty()) throw IoError("cannot write " + path.string() + ": not a file name");
   fs::path temp = path;
   temp.replace_filename("." + path.filename().string() + suffix);
 

@@ -78,8 +78,10 @@ std::string to_dot(const FoonGraph& graph) {
   for (std::size_t u = 0; u < units.size(); ++u) {
     const std::string m = "M" + std::to_string(u);
     out += "  " + m + " [shape=box, label=" + dot_string(units[u].motion.type) + "];\n";
-    for (const auto& in : units[u].inputs) out += "  O" + std::to_string(in.node) + " -> " + m + ";\n";
-    for (const auto& o : units[u].outputs) out += "  " + m + " -> O" + std::to_string(o.node) + ";\n";
+    for (const auto& in : units[u].inputs)
+      out += "  O" + std::to_string(in.node) + " -> " + m + ";\n";
+    for (const auto& o : units[u].outputs)
+      out += "  " + m + " -> O" + std::to_string(o.node) + ";\n";
   }
   out += "}\n";
   return out;

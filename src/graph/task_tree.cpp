@@ -45,7 +45,8 @@ ObjectGoal ObjectGoal::parse(const std::string& text) {
     std::size_t p = colon + 1;
     while (true) {
       const auto comma = text.find(',', p);
-      std::string state = trim(text.substr(p, comma == std::string::npos ? std::string::npos : comma - p));
+      std::string state =
+          trim(text.substr(p, comma == std::string::npos ? std::string::npos : comma - p));
       if (!state.empty()) goal.states.push_back(std::move(state));
       if (comma == std::string::npos) break;
       p = comma + 1;

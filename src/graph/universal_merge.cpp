@@ -100,7 +100,8 @@ FoonGraph merge_universal(const std::vector<FoonGraph>& graphs) {
           object.node = representatives.at(*key_of[g].at(object.node)).scratch_index;
       std::string text = write_foon_unit(scratch, unit);
       auto [it, inserted] = kept.try_emplace(scratch.unit_key(unit));
-      if (inserted || text < it->second.text) it->second = KeptUnit{std::move(text), std::move(unit)};
+      if (inserted || text < it->second.text)
+        it->second = KeptUnit{std::move(text), std::move(unit)};
     }
   }
 
@@ -113,7 +114,8 @@ FoonGraph merge_universal(const std::vector<FoonGraph>& graphs) {
 
   FoonGraph merged;
   std::set<std::string> sources;
-  for (const FoonGraph& graph : graphs) sources.insert(graph.sources().begin(), graph.sources().end());
+  for (const FoonGraph& graph : graphs)
+    sources.insert(graph.sources().begin(), graph.sources().end());
   for (const std::string& source : sources) merged.add_source(source);
   for (KeptUnit* entry : order) {
     FunctionalUnit unit = std::move(entry->unit);

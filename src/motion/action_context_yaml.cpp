@@ -79,7 +79,8 @@ class Reader {
     const std::string& s = node.Scalar();
     if (s == ".nan" || s == ".NaN" || s == ".NAN") return std::numeric_limits<double>::quiet_NaN();
     const bool negative = !s.empty() && s[0] == '-';
-    const std::string unsigned_text = (!s.empty() && (s[0] == '-' || s[0] == '+')) ? s.substr(1) : s;
+    const std::string unsigned_text =
+        (!s.empty() && (s[0] == '-' || s[0] == '+')) ? s.substr(1) : s;
     if (unsigned_text == ".inf" || unsigned_text == ".Inf" || unsigned_text == ".INF") {
       return negative ? -std::numeric_limits<double>::infinity()
                       : std::numeric_limits<double>::infinity();
@@ -139,8 +140,8 @@ class Reader {
   Eigen::Quaterniond quaternion(const YAML::Node& node, const std::string& where) const {
     const Eigen::VectorXd v = vector(node, where);
     if (v.size() != 4) {
-      fail(node, where, "expected a quaternion [w, x, y, z], got " + std::to_string(v.size()) +
-                            " numbers");
+      fail(node, where,
+           "expected a quaternion [w, x, y, z], got " + std::to_string(v.size()) + " numbers");
     }
     return Eigen::Quaterniond(v[0], v[1], v[2], v[3]);
   }
@@ -157,8 +158,9 @@ class Reader {
       if (r == 0) {
         m.resize(rows, v.size());
       } else if (v.size() != m.cols()) {
-        fail(row, row_where, "expected a row of " + std::to_string(m.cols()) +
-                                 " numbers like the first row, got " + std::to_string(v.size()));
+        fail(row, row_where,
+             "expected a row of " + std::to_string(m.cols()) + " numbers like the first row, got " +
+                 std::to_string(v.size()));
       }
       m.row(r) = v.transpose();
     }
@@ -200,8 +202,8 @@ class Reader {
       const std::string ow = where + ".offset";
       sequence(offset, ow, "two integers [d_row, d_col]");
       if (offset.size() != 2) {
-        fail(offset, ow, "expected [d_row, d_col] or null, got " + std::to_string(offset.size()) +
-                             " entries");
+        fail(offset, ow,
+             "expected [d_row, d_col] or null, got " + std::to_string(offset.size()) + " entries");
       }
       GridCell cell;
       cell.row = to_int(offset[0], ow + "[0]");
@@ -231,16 +233,16 @@ class Reader {
                      Eigen::Index rows, Eigen::Index n, const std::string& n_of) const {
     if (m.rows() == rows && m.cols() == n) return;
     if (n == 0 && m.rows() == 0) return;
-    fail(node, where, "expected " + std::to_string(rows) + " rows of " + std::to_string(n) +
-                          " weights (" + n_of + "), got " + std::to_string(m.rows()) + " x " +
-                          std::to_string(m.cols()));
+    fail(node, where,
+         "expected " + std::to_string(rows) + " rows of " + std::to_string(n) + " weights (" +
+             n_of + "), got " + std::to_string(m.rows()) + " x " + std::to_string(m.cols()));
   }
 
   CartesianDmpParameters cartesian(const YAML::Node& node, const std::string& where) const {
-    auto m = map(node, where,
-                 {"gains", "duration_s", "centres", "widths", "position_weights",
-                  "orientation_weights", "start_position_m", "goal_position_m",
-                  "start_orientation", "goal_orientation"});
+    auto m =
+        map(node, where,
+            {"gains", "duration_s", "centres", "widths", "position_weights", "orientation_weights",
+             "start_position_m", "goal_position_m", "start_orientation", "goal_orientation"});
     CartesianDmpParameters p;
     p.gains = gains(m["gains"], where + ".gains");
     p.duration_s = real(m["duration_s"], where + ".duration_s");
@@ -527,8 +529,8 @@ ActionContextLibrary ActionContextLibrary::load(const std::filesystem::path& fil
   if (!root.IsMap()) {
     YAML::Mark mark = root.Mark();
     if (mark.is_null()) mark.line = 0, mark.column = 0, mark.pos = 0;  // empty file
-    reader.fail(mark, std::string("expected a map with format: ") + kFormat +
-                          ", version and contexts");
+    reader.fail(mark,
+                std::string("expected a map with format: ") + kFormat + ", version and contexts");
   }
 
   ActionContextLibrary library;

@@ -301,7 +301,8 @@ void CartesianDmp::step(double dt_s) {
     const double phi = std::acos(cos_phi);
     if (phi >= 0.5 * 3.14159265358979323846) continue;  // behind
     Eigen::Vector3d axis = to_obstacle.cross(z_);
-    if (axis.norm() < 1e-12) {  // heading straight at it: turn about any axis normal to the velocity
+    if (axis.norm() <
+        1e-12) {  // heading straight at it: turn about any axis normal to the velocity
       axis = z_.unitOrthogonal();
     }
     axis.normalize();
@@ -328,8 +329,8 @@ void CartesianDmp::step(double dt_s) {
   t_ += dt_s;
 }
 
-void CartesianDmp::set_obstacles(std::vector<Eigen::Vector3d> obstacles_m, double gamma, double beta,
-                                 double influence_m) {
+void CartesianDmp::set_obstacles(std::vector<Eigen::Vector3d> obstacles_m, double gamma,
+                                 double beta, double influence_m) {
   for (const Eigen::Vector3d& o : obstacles_m)
     if (!o.allFinite()) throw InputError("DMP: an obstacle position is not finite");
   if (!(gamma > 0.0) || !(beta > 0.0) || !(influence_m > 0.0) || !finite(gamma) || !finite(beta) ||

@@ -21,9 +21,14 @@ void check_size(const KinematicModel& model, Eigen::Index size) {
 Eigen::Isometry3d joint_motion(JointType type, const Eigen::Vector3d& axis, double q) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   switch (type) {
-    case JointType::Revolute: T.linear() = Eigen::AngleAxisd(q, axis).toRotationMatrix(); break;
-    case JointType::Prismatic: T.translation() = q * axis; break;
-    case JointType::Fixed: break;
+    case JointType::Revolute:
+      T.linear() = Eigen::AngleAxisd(q, axis).toRotationMatrix();
+      break;
+    case JointType::Prismatic:
+      T.translation() = q * axis;
+      break;
+    case JointType::Fixed:
+      break;
   }
   return T;
 }
@@ -37,17 +42,21 @@ void forward_kinematics(const KinematicModel& model, const Eigen::Ref<const Eige
   for (std::size_t i = 1; i < links.size(); ++i) {
     const KinematicLink& link = links[i];
     T_base_link[i] = T_base_link[i - 1] * link.T_parent_joint;
-    if (link.joint_index >= 0) T_base_link[i] = T_base_link[i] * joint_motion(link.joint_type, link.axis, q[link.joint_index]);
+    if (link.joint_index >= 0)
+      T_base_link[i] =
+          T_base_link[i] * joint_motion(link.joint_type, link.axis, q[link.joint_index]);
   }
 }
 
-Eigen::Isometry3d tip_pose(const KinematicModel& model, const Eigen::Ref<const Eigen::VectorXd>& q) {
+Eigen::Isometry3d tip_pose(const KinematicModel& model,
+                           const Eigen::Ref<const Eigen::VectorXd>& q) {
   check_size(model, q.size());
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   for (std::size_t i = 1; i < model.links().size(); ++i) {
     const KinematicLink& link = model.links()[i];
     T = T * link.T_parent_joint;
-    if (link.joint_index >= 0) T = T * joint_motion(link.joint_type, link.axis, q[link.joint_index]);
+    if (link.joint_index >= 0)
+      T = T * joint_motion(link.joint_type, link.axis, q[link.joint_index]);
   }
   return T;
 }

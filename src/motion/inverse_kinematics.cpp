@@ -31,10 +31,13 @@ IkSolver::IkSolver(KinematicModel model, IkOptions options)
       !(options_.posture_gain >= 0 && options_.posture_gain <= 1) ||
       !(options_.limit_margin >= 0 && options_.limit_margin < 0.5) ||
       !(options_.limit_gain >= 0 && options_.limit_gain <= 1)) {
-    throw InputError("IkOptions out of range (iterations >= 1, restarts >= 0, tolerances > 0, "
-                     "damping >= 0, max_step > 0, gains in [0, 1], limit_margin in [0, 0.5))");
+    throw InputError(
+        "IkOptions out of range (iterations >= 1, restarts >= 0, tolerances > 0, "
+        "damping >= 0, max_step > 0, gains in [0, 1], limit_margin in [0, 0.5))");
   }
-  if (n_ == 0) throw InputError("IkSolver: the kinematic chain of robot '" + model_.robot_name() + "' has no moving joint");
+  if (n_ == 0)
+    throw InputError("IkSolver: the kinematic chain of robot '" + model_.robot_name() +
+                     "' has no moving joint");
   if (options_.posture.size() == 0) {
     posture_ = model_.limits_midpoint();
   } else if (options_.posture.size() != n_) {
@@ -68,7 +71,8 @@ void IkSolver::random_configuration(Eigen::Ref<Eigen::VectorXd> q) {
   }
 }
 
-bool IkSolver::attempt(const Eigen::Isometry3d& target, Eigen::Ref<Eigen::VectorXd> q, int& iterations) {
+bool IkSolver::attempt(const Eigen::Isometry3d& target, Eigen::Ref<Eigen::VectorXd> q,
+                       int& iterations) {
   const auto& q_min = model_.position_min();
   const auto& q_max = model_.position_max();
   Eigen::Matrix<double, 6, 1> e, y;
@@ -136,12 +140,14 @@ bool IkSolver::attempt(const Eigen::Isometry3d& target, Eigen::Ref<Eigen::Vector
   return false;
 }
 
-IkResult IkSolver::solve(const Eigen::Isometry3d& T_base_tip_target, Eigen::Ref<Eigen::VectorXd> q) {
+IkResult IkSolver::solve(const Eigen::Isometry3d& T_base_tip_target,
+                         Eigen::Ref<Eigen::VectorXd> q) {
   if (q.size() != n_) {
-    throw InputError("IkSolver::solve: seed has " + std::to_string(q.size()) + " entries, the chain has " +
-                     std::to_string(n_) + " joints");
+    throw InputError("IkSolver::solve: seed has " + std::to_string(q.size()) +
+                     " entries, the chain has " + std::to_string(n_) + " joints");
   }
-  if (!model_.within_limits(q, 1e-9)) throw InputError("IkSolver::solve: seed outside the joint limits");
+  if (!model_.within_limits(q, 1e-9))
+    throw InputError("IkSolver::solve: seed outside the joint limits");
   model_.clamp_to_limits(q);
   IkResult result;
   best_cost_ = std::numeric_limits<double>::infinity();

@@ -7,8 +7,8 @@
 
 namespace foon {
 
-Eigen::Isometry3d tip_jacobian(const KinematicModel& model, const Eigen::Ref<const Eigen::VectorXd>& q,
-                               Jacobian& J_base) {
+Eigen::Isometry3d tip_jacobian(const KinematicModel& model,
+                               const Eigen::Ref<const Eigen::VectorXd>& q, Jacobian& J_base) {
   const auto n = static_cast<Eigen::Index>(model.dof());
   if (q.size() != n) {
     throw InputError("kinematic chain of robot '" + model.robot_name() + "' has " +

@@ -10,9 +10,12 @@ namespace foon {
 
 std::string_view to_string(JointType type) {
   switch (type) {
-    case JointType::Revolute: return "revolute";
-    case JointType::Prismatic: return "prismatic";
-    case JointType::Fixed: return "fixed";
+    case JointType::Revolute:
+      return "revolute";
+    case JointType::Prismatic:
+      return "prismatic";
+    case JointType::Fixed:
+      return "fixed";
   }
   return "?";
 }
@@ -31,7 +34,8 @@ KinematicModel::KinematicModel(const urdf::ModelInterface& model, const std::str
   const auto root = model.getRoot();
   if (!root) throw InputError("robot '" + robot_name_ + "' has no root link");
   const std::string base = base_link.empty() ? root->name : base_link;
-  if (!model.getLink(base)) throw InputError("robot '" + robot_name_ + "' has no link '" + base + "'");
+  if (!model.getLink(base))
+    throw InputError("robot '" + robot_name_ + "' has no link '" + base + "'");
   auto tip = model.getLink(tip_link);
   if (!tip) throw InputError("robot '" + robot_name_ + "' has no link '" + tip_link + "'");
 
@@ -70,7 +74,8 @@ KinematicModel::KinematicModel(const urdf::ModelInterface& model, const std::str
         link.joint_type = prismatic ? JointType::Prismatic : JointType::Revolute;
         Eigen::Vector3d axis = to_vector(joint.axis);
         if (axis.norm() < 1e-12) {
-          throw InputError("robot '" + robot_name_ + "': joint '" + joint.name + "' has a zero axis");
+          throw InputError("robot '" + robot_name_ + "': joint '" + joint.name +
+                           "' has a zero axis");
         }
         axis.normalize();
         link.axis = axis;
@@ -89,8 +94,8 @@ KinematicModel::KinematicModel(const urdf::ModelInterface& model, const std::str
                            "' has lower limit above upper limit");
         }
         if (joint.mimic) {
-          moving.mimic = JointMimic{joint.mimic->joint_name, joint.mimic->multiplier,
-                                    joint.mimic->offset};
+          moving.mimic =
+              JointMimic{joint.mimic->joint_name, joint.mimic->multiplier, joint.mimic->offset};
         }
         link.joint_index = static_cast<int>(joints_.size());
         joints_.push_back(moving);
@@ -119,7 +124,8 @@ KinematicModel::KinematicModel(const urdf::ModelInterface& model, const std::str
 }
 
 KinematicModel KinematicModel::from_file(const std::filesystem::path& urdf_file,
-                                         const std::string& base_link, const std::string& tip_link) {
+                                         const std::string& base_link,
+                                         const std::string& tip_link) {
   const auto model = load_urdf_file(urdf_file);
   try {
     return KinematicModel(*model, base_link, tip_link);
@@ -152,7 +158,8 @@ std::size_t KinematicModel::joint_index(std::string_view name) const {
                    std::string(name) + "'");
 }
 
-bool KinematicModel::within_limits(const Eigen::Ref<const Eigen::VectorXd>& q, double tolerance) const {
+bool KinematicModel::within_limits(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                   double tolerance) const {
   if (static_cast<std::size_t>(q.size()) != dof()) return false;
   return ((q.array() >= position_min_.array() - tolerance) &&
           (q.array() <= position_max_.array() + tolerance))

@@ -19,7 +19,8 @@ std::size_t column_of(const YAML::Node& n) { return static_cast<std::size_t>(n.M
   throw ParseError(file, line_of(at), column_of(at), message);
 }
 
-double number(const std::string& file, const YAML::Node& n, const std::string& key, double min, double max) {
+double number(const std::string& file, const YAML::Node& n, const std::string& key, double min,
+              double max) {
   double value = 0.0;
   try {
     value = n.as<double>();
@@ -27,8 +28,9 @@ double number(const std::string& file, const YAML::Node& n, const std::string& k
     fail(file, n, key + ": expected a number");
   }
   if (!(value >= min && value <= max))
-    fail(file, n, key + ": " + std::to_string(value) + " is out of range [" + std::to_string(min) + ", " +
-                      std::to_string(max) + "]");
+    fail(file, n,
+         key + ": " + std::to_string(value) + " is out of range [" + std::to_string(min) + ", " +
+             std::to_string(max) + "]");
   return value;
 }
 
@@ -37,10 +39,15 @@ void read_gripper(const std::string& file, const YAML::Node& gripper, RobotDescr
   for (auto it = gripper.begin(); it != gripper.end(); ++it) {
     const std::string key = it->first.as<std::string>();
     const YAML::Node value = it->second;
-    if (key == "graspable_width_m") out.gripper_graspable_width_m = number(file, value, "gripper." + key, 0.0, 1.0);
-    else if (key == "pad_reach_m") out.gripper_pad_reach_m = number(file, value, "gripper." + key, 0.0, 0.5);
-    else if (key == "hang_m") out.gripper_hang_m = number(file, value, "gripper." + key, 0.0, 0.5);
-    else fail(file, it->first, "gripper: unknown key '" + key + "' (graspable_width_m, pad_reach_m, hang_m)");
+    if (key == "graspable_width_m")
+      out.gripper_graspable_width_m = number(file, value, "gripper." + key, 0.0, 1.0);
+    else if (key == "pad_reach_m")
+      out.gripper_pad_reach_m = number(file, value, "gripper." + key, 0.0, 0.5);
+    else if (key == "hang_m")
+      out.gripper_hang_m = number(file, value, "gripper." + key, 0.0, 0.5);
+    else
+      fail(file, it->first,
+           "gripper: unknown key '" + key + "' (graspable_width_m, pad_reach_m, hang_m)");
   }
 }
 
@@ -49,9 +56,12 @@ void read_elbow(const std::string& file, const YAML::Node& elbow, RobotDescripti
   for (auto it = elbow.begin(); it != elbow.end(); ++it) {
     const std::string key = it->first.as<std::string>();
     const YAML::Node value = it->second;
-    if (key == "joint") out.elbow_joint = static_cast<int>(number(file, value, "elbow.joint", -1, 64));
-    else if (key == "swing_rad") out.elbow_swing_rad = number(file, value, "elbow.swing_rad", 0.0, 3.2);
-    else fail(file, it->first, "elbow: unknown key '" + key + "' (joint, swing_rad)");
+    if (key == "joint")
+      out.elbow_joint = static_cast<int>(number(file, value, "elbow.joint", -1, 64));
+    else if (key == "swing_rad")
+      out.elbow_swing_rad = number(file, value, "elbow.swing_rad", 0.0, 3.2);
+    else
+      fail(file, it->first, "elbow: unknown key '" + key + "' (joint, swing_rad)");
   }
 }
 
@@ -60,9 +70,12 @@ void read_home(const std::string& file, const YAML::Node& home, RobotDescription
   for (auto it = home.begin(); it != home.end(); ++it) {
     const std::string key = it->first.as<std::string>();
     const YAML::Node value = it->second;
-    if (key == "reach_m") out.home_reach_m = number(file, value, "home.reach_m", 0.0, 2.0);
-    else if (key == "above_table_m") out.home_above_table_m = number(file, value, "home.above_table_m", 0.0, 2.0);
-    else fail(file, it->first, "home: unknown key '" + key + "' (reach_m, above_table_m)");
+    if (key == "reach_m")
+      out.home_reach_m = number(file, value, "home.reach_m", 0.0, 2.0);
+    else if (key == "above_table_m")
+      out.home_above_table_m = number(file, value, "home.above_table_m", 0.0, 2.0);
+    else
+      fail(file, it->first, "home: unknown key '" + key + "' (reach_m, above_table_m)");
   }
 }
 
@@ -73,10 +86,13 @@ RobotDescription parse_robot_description(const std::string& yaml_text, const std
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::ParserException& e) {
-    throw ParseError(file, static_cast<std::size_t>(e.mark.line) + 1, static_cast<std::size_t>(e.mark.column) + 1,
-                     e.msg);
+    throw ParseError(file, static_cast<std::size_t>(e.mark.line) + 1,
+                     static_cast<std::size_t>(e.mark.column) + 1, e.msg);
   }
-  if (!root.IsMap()) throw ParseError(file, 1, 0, "expected a mapping (name, gripper, elbow, skill_posture_rad, home, max_joint_speed_rad_s)");
+  if (!root.IsMap())
+    throw ParseError(file, 1, 0,
+                     "expected a mapping (name, gripper, elbow, skill_posture_rad, home, "
+                     "max_joint_speed_rad_s)");
   RobotDescription out;
   for (auto it = root.begin(); it != root.end(); ++it) {
     const std::string key = it->first.as<std::string>();
@@ -93,11 +109,15 @@ RobotDescription parse_robot_description(const std::string& yaml_text, const std
     } else if (key == "max_joint_speed_rad_s") {
       out.max_joint_speed_rad_s = number(file, value, key, 0.01, 100.0);
     } else if (key == "skill_posture_rad") {
-      if (!value.IsSequence()) fail(file, value, "skill_posture_rad: expected a list of joint positions");
+      if (!value.IsSequence())
+        fail(file, value, "skill_posture_rad: expected a list of joint positions");
       out.skill_posture_rad.clear();
-      for (const YAML::Node& q : value) out.skill_posture_rad.push_back(number(file, q, "skill_posture_rad", -7.0, 7.0));
+      for (const YAML::Node& q : value)
+        out.skill_posture_rad.push_back(number(file, q, "skill_posture_rad", -7.0, 7.0));
     } else {
-      fail(file, it->first, "unknown key '" + key + "' (name, gripper, elbow, skill_posture_rad, home, max_joint_speed_rad_s)");
+      fail(file, it->first,
+           "unknown key '" + key +
+               "' (name, gripper, elbow, skill_posture_rad, home, max_joint_speed_rad_s)");
     }
   }
   return out;

@@ -59,7 +59,8 @@ std::shared_ptr<urdf::ModelInterface> parse_urdf_string(const std::string& xml,
 std::shared_ptr<urdf::ModelInterface> load_urdf_file(const std::filesystem::path& path) {
   // A directory opens as a stream but reads as nothing: say so instead of "empty document".
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw IoError(path.string() + ": cannot read URDF file: is a directory");
+  if (std::filesystem::is_directory(path, ec))
+    throw IoError(path.string() + ": cannot read URDF file: is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(path.string() + ": cannot open URDF file");
   std::ostringstream text;

@@ -61,14 +61,16 @@ struct World {
   /// Whether an object is of type t or of one of its subtypes.
   bool is_of_type(int object, int type) const {
     const std::size_t at = object_type_first[static_cast<std::size_t>(object)];
-    return type_first[static_cast<std::size_t>(type)] <= at && at < type_end[static_cast<std::size_t>(type)];
+    return type_first[static_cast<std::size_t>(type)] <= at &&
+           at < type_end[static_cast<std::size_t>(type)];
   }
   /// The objects of type t and of its subtypes.
   const int* type_objects(int type) const {
     return typed_objects.data() + type_objects_begin[static_cast<std::size_t>(type)];
   }
   std::size_t type_object_count(int type) const {
-    return type_objects_end[static_cast<std::size_t>(type)] - type_objects_begin[static_cast<std::size_t>(type)];
+    return type_objects_end[static_cast<std::size_t>(type)] -
+           type_objects_begin[static_cast<std::size_t>(type)];
   }
 };
 
@@ -80,7 +82,8 @@ World make_world(const Domain& domain, const Problem& problem) {
   std::vector<std::string> parent_name(1);
   for (const TypedName& t : domain.types) {
     if (t.name.empty() || t.name == "object") continue;
-    if (w.type_id.count(t.name)) throw InputError("domain :types: type '" + t.name + "' is declared twice");
+    if (w.type_id.count(t.name))
+      throw InputError("domain :types: type '" + t.name + "' is declared twice");
     w.type_id[t.name] = static_cast<int>(w.type_names.size());
     w.type_names.push_back(t.name);
     parent_name.push_back(t.type);
@@ -90,8 +93,8 @@ World make_world(const Domain& domain, const Problem& problem) {
   for (std::size_t i = 1; i < types; ++i) {
     const auto it = w.type_id.find(parent_name[i]);
     if (it == w.type_id.end()) {
-      throw InputError("domain :types: type '" + w.type_names[i] + "' has the undefined parent type '" +
-                       parent_name[i] + "'");
+      throw InputError("domain :types: type '" + w.type_names[i] +
+                       "' has the undefined parent type '" + parent_name[i] + "'");
     }
     children[static_cast<std::size_t>(it->second)].push_back(i);
   }
@@ -127,7 +130,8 @@ World make_world(const Domain& domain, const Problem& problem) {
     }
     const auto ti = w.type_id.find(o.type);
     if (ti == w.type_id.end()) {
-      throw InputError(std::string(where) + ": object '" + o.name + "' has the undefined type '" + o.type + "'");
+      throw InputError(std::string(where) + ": object '" + o.name + "' has the undefined type '" +
+                       o.type + "'");
     }
     if (w.object_id.count(o.name)) {
       throw InputError(std::string(where) + ": object '" + o.name + "' is declared twice");
@@ -142,7 +146,8 @@ World make_world(const Domain& domain, const Problem& problem) {
   w.typed_objects.resize(w.objects());
   for (std::size_t o = 0; o < w.objects(); ++o) w.typed_objects[o] = static_cast<int>(o);
   std::stable_sort(w.typed_objects.begin(), w.typed_objects.end(), [&](int a, int b) {
-    return w.object_type_first[static_cast<std::size_t>(a)] < w.object_type_first[static_cast<std::size_t>(b)];
+    return w.object_type_first[static_cast<std::size_t>(a)] <
+           w.object_type_first[static_cast<std::size_t>(b)];
   });
   std::vector<std::size_t> keys(w.objects());
   for (std::size_t i = 0; i < keys.size(); ++i) {
@@ -151,13 +156,14 @@ World make_world(const Domain& domain, const Problem& problem) {
   w.type_objects_begin.resize(types);
   w.type_objects_end.resize(types);
   for (std::size_t t = 0; t < types; ++t) {
-    w.type_objects_begin[t] =
-        static_cast<std::size_t>(std::lower_bound(keys.begin(), keys.end(), w.type_first[t]) - keys.begin());
-    w.type_objects_end[t] =
-        static_cast<std::size_t>(std::lower_bound(keys.begin(), keys.end(), w.type_end[t]) - keys.begin());
+    w.type_objects_begin[t] = static_cast<std::size_t>(
+        std::lower_bound(keys.begin(), keys.end(), w.type_first[t]) - keys.begin());
+    w.type_objects_end[t] = static_cast<std::size_t>(
+        std::lower_bound(keys.begin(), keys.end(), w.type_end[t]) - keys.begin());
   }
   for (const PredicateSchema& p : domain.predicates) {
-    if (w.pred_id.count(p.name)) throw InputError("domain :predicates: predicate '" + p.name + "' is declared twice");
+    if (w.pred_id.count(p.name))
+      throw InputError("domain :predicates: predicate '" + p.name + "' is declared twice");
     w.pred_id[p.name] = static_cast<int>(w.pred_names.size());
     w.pred_names.push_back(p.name);
     w.pred_arity.push_back(p.parameters.size());
@@ -168,7 +174,8 @@ World make_world(const Domain& domain, const Problem& problem) {
       for (const Atom& atom : *list) {
         const auto it = w.pred_id.find(atom.predicate);
         if (it == w.pred_id.end()) {
-          throw InputError("action '" + a.name + "': effect uses the undefined predicate '" + atom.predicate + "'");
+          throw InputError("action '" + a.name + "': effect uses the undefined predicate '" +
+                           atom.predicate + "'");
         }
         w.fluent[static_cast<std::size_t>(it->second)] = 1;
       }
@@ -215,7 +222,8 @@ constexpr std::size_t kMaxExpandedLiterals = 1'000'000;
 
 class ConditionCompiler {
  public:
-  ConditionCompiler(const World& w, std::vector<int>& var_types, std::string where, std::size_t max_disjuncts)
+  ConditionCompiler(const World& w, std::vector<int>& var_types, std::string where,
+                    std::size_t max_disjuncts)
       : w_(w), var_types_(var_types), where_(std::move(where)), max_disjuncts_(max_disjuncts) {}
 
   void bind(const std::string& name, Term t) { scope_.emplace_back(name, t); }
@@ -225,7 +233,8 @@ class ConditionCompiler {
   /// parser's limit; a model built in code is held to it here).
   Formula compile(const Condition& c, bool positive) {
     if (depth_ >= kMaxNesting) {
-      fail_limit("the condition is nested deeper than " + std::to_string(kMaxNesting) + " levels (pddl::kMaxNesting)");
+      fail_limit("the condition is nested deeper than " + std::to_string(kMaxNesting) +
+                 " levels (pddl::kMaxNesting)");
     }
     ++depth_;
     Formula f = compile_level(c, positive);
@@ -254,8 +263,8 @@ class ConditionCompiler {
           f.lit.pred = it->second;
           if (w_.pred_arity[static_cast<std::size_t>(it->second)] != c.atom.args.size()) {
             fail("predicate '" + c.atom.predicate + "' takes " +
-                 std::to_string(w_.pred_arity[static_cast<std::size_t>(it->second)]) + " arguments, got " +
-                 std::to_string(c.atom.args.size()));
+                 std::to_string(w_.pred_arity[static_cast<std::size_t>(it->second)]) +
+                 " arguments, got " + std::to_string(c.atom.args.size()));
           }
         }
         for (const std::string& a : c.atom.args) f.lit.args.push_back(term(a));
@@ -276,7 +285,8 @@ class ConditionCompiler {
         for (const TypedName& v : c.variables) {
           if (v.name.size() < 2 || v.name[0] != '?') fail("'" + v.name + "' is not a variable");
           const auto ti = w_.type_id.find(v.type);
-          if (ti == w_.type_id.end()) fail("variable " + v.name + " has the undefined type '" + v.type + "'");
+          if (ti == w_.type_id.end())
+            fail("variable " + v.name + " has the undefined type '" + v.type + "'");
           types.push_back(ti->second);
         }
         if (positive) {
@@ -360,7 +370,9 @@ class ConditionCompiler {
   }
 
   [[noreturn]] void fail(const std::string& what) const { throw InputError(where_ + ": " + what); }
-  [[noreturn]] void fail_limit(const std::string& what) const { throw GroundingLimitExceeded(where_ + ": " + what); }
+  [[noreturn]] void fail_limit(const std::string& what) const {
+    throw GroundingLimitExceeded(where_ + ": " + what);
+  }
 
  private:
   Term term(const std::string& name) {
@@ -372,7 +384,8 @@ class ConditionCompiler {
     }
     const auto it = w_.object_id.find(name);
     if (it == w_.object_id.end()) {
-      fail("undefined constant '" + name + "' (not an object of the problem nor a constant of the domain)");
+      fail("undefined constant '" + name +
+           "' (not an object of the problem nor a constant of the domain)");
     }
     return Term{false, it->second};
   }
@@ -387,7 +400,8 @@ class ConditionCompiler {
     }
     const std::size_t mark = scope_.size();
     std::vector<std::size_t> at(n, 0);
-    for (std::size_t i = 0; i < n; ++i) bind(c.variables[i].name, Term{false, w_.type_objects(types[i])[0]});
+    for (std::size_t i = 0; i < n; ++i)
+      bind(c.variables[i].name, Term{false, w_.type_objects(types[i])[0]});
     for (;;) {
       out.children.push_back(compile(c.children.front(), false));
       std::size_t i = n;
@@ -445,7 +459,7 @@ struct JoinStep {
 struct JoinPlan {
   std::vector<std::size_t> initial_checks;
   std::vector<JoinStep> steps;
-  std::vector<int> free_vars;                        ///< bound by enumeration, in order
+  std::vector<int> free_vars;                         ///< bound by enumeration, in order
   std::vector<std::vector<std::size_t>> free_checks;  ///< after each free variable
 };
 
@@ -478,7 +492,7 @@ struct VecHash {
 struct PredFacts {
   std::size_t arity = 0;
   std::size_t count = 0;
-  std::vector<int> args;  ///< flat, arity per fact
+  std::vector<int> args;                                             ///< flat, arity per fact
   std::unordered_map<std::vector<int>, std::uint32_t, VecHash> ids;  ///< committed and pending
   /// [position]: object -> ids of the committed facts with it there, ascending
   /// (sparse: memory in proportion to the facts, not to predicates x objects).
@@ -497,12 +511,14 @@ struct PredFacts {
 
   const int* fact(std::size_t i) const { return args.data() + i * arity; }
   bool contains(const std::vector<int>& key) const { return ids.count(key) > 0; }
-  std::size_t pending_count() const { return arity == 0 ? (ids.size() - count) : pending.size() / arity; }
+  std::size_t pending_count() const {
+    return arity == 0 ? (ids.size() - count) : pending.size() / arity;
+  }
 };
 
 struct ActionDraft {
   int schema;
-  std::vector<int> args;  ///< object ids of the parameters
+  std::vector<int> args;                          ///< object ids of the parameters
   std::vector<std::uint32_t> pre, neg, add, del;  ///< global fact ids
   bool dropped = false;
 };
@@ -561,7 +577,8 @@ class Grounder {
   GroundTask build_task();
   // The phases of build_task().
   void number_facts(TaskBuild& b) const;
-  std::uint32_t global_fact(const TaskBuild& b, const AtomTemplate& t, const std::vector<int>& values);
+  std::uint32_t global_fact(const TaskBuild& b, const AtomTemplate& t,
+                            const std::vector<int>& values);
   ActionDraft draft_of(const TaskBuild& b, const Variant& v, const int* values);
   void draft_actions(TaskBuild& b);
   void mark_initial_facts(TaskBuild& b) const;
@@ -575,7 +592,8 @@ class Grounder {
     if ((++ticks_ & 4095u) != 0 || !(options_.max_time_s > 0)) return;
     const double s = std::chrono::duration<double>(Clock::now() - start_).count();
     if (s > options_.max_time_s) {
-      throw GroundingTimeout("grounding did not finish within " + std::to_string(options_.max_time_s) +
+      throw GroundingTimeout("grounding did not finish within " +
+                             std::to_string(options_.max_time_s) +
                              " s (GrounderOptions::max_time_s)");
     }
   }
@@ -607,15 +625,15 @@ class Grounder {
     std::size_t fresh_begin = 0;  ///< into join_fresh_: variables this step bound
   };
   std::vector<JoinFrame> join_frames_;
-  std::vector<int> join_fresh_;        ///< variables bound by the steps, in order
-  std::vector<std::size_t> free_at_;   ///< enumerate_free(): position per free variable
+  std::vector<int> join_fresh_;                   ///< variables bound by the steps, in order
+  std::vector<std::size_t> free_at_;              ///< enumerate_free(): position per free variable
   std::vector<std::size_t> non_ground_variants_;  ///< variants with variables in their join
-  std::vector<std::size_t> missing_;              ///< ground-join variant: join atoms not committed yet
-  std::vector<std::size_t> ready_ground_;         ///< ground-join variants to run in this layer
-  std::size_t ground_atoms_ = 0;     ///< facts added (committed and pending)
-  std::size_t ground_literals_ = 0;  ///< atoms of the instances emitted
-  std::vector<std::size_t> dirty_;  ///< predicates with pending facts
-  std::vector<std::size_t> fresh_;  ///< predicates with facts new in this layer
+  std::vector<std::size_t> missing_;       ///< ground-join variant: join atoms not committed yet
+  std::vector<std::size_t> ready_ground_;  ///< ground-join variants to run in this layer
+  std::size_t ground_atoms_ = 0;           ///< facts added (committed and pending)
+  std::size_t ground_literals_ = 0;        ///< atoms of the instances emitted
+  std::vector<std::size_t> dirty_;         ///< predicates with pending facts
+  std::vector<std::size_t> fresh_;         ///< predicates with facts new in this layer
   std::size_t current_variant_ = 0;
   bool goal_pass_ = false;
 
@@ -638,7 +656,8 @@ void Grounder::load_init() {
   std::vector<int> args;
   for (const Atom& a : problem_.init) {
     const auto it = w_.pred_id.find(a.predicate);
-    if (it == w_.pred_id.end()) throw InputError("problem :init: undefined predicate '" + a.predicate + "'");
+    if (it == w_.pred_id.end())
+      throw InputError("problem :init: undefined predicate '" + a.predicate + "'");
     if (w_.pred_arity[static_cast<std::size_t>(it->second)] != a.args.size()) {
       throw InputError("problem :init: predicate '" + a.predicate + "' takes " +
                        std::to_string(w_.pred_arity[static_cast<std::size_t>(it->second)]) +
@@ -648,7 +667,8 @@ void Grounder::load_init() {
     for (const std::string& name : a.args) {
       const auto o = w_.object_id.find(name);
       if (o == w_.object_id.end()) {
-        throw InputError("problem :init: undefined object '" + name + "' in (" + a.predicate + " ...)");
+        throw InputError("problem :init: undefined object '" + name + "' in (" + a.predicate +
+                         " ...)");
       }
       args.push_back(o->second);
     }
@@ -662,8 +682,9 @@ bool Grounder::add_fact(int pred, const std::vector<int>& args) {
   PredFacts& f = facts_[static_cast<std::size_t>(pred)];
   if (f.ids.find(args) != f.ids.end()) return false;  // (emplace would allocate first)
   if (++ground_atoms_ > options_.max_ground_atoms) {
-    throw GroundingLimitExceeded("grounding: more than " + std::to_string(options_.max_ground_atoms) +
-                     " reachable ground atoms (GrounderOptions::max_ground_atoms)");
+    throw GroundingLimitExceeded("grounding: more than " +
+                                 std::to_string(options_.max_ground_atoms) +
+                                 " reachable ground atoms (GrounderOptions::max_ground_atoms)");
   }
   if (f.pending_count() == 0) dirty_.push_back(static_cast<std::size_t>(pred));
   const std::uint32_t id = static_cast<std::uint32_t>(f.count + f.pending_count());
@@ -674,7 +695,8 @@ bool Grounder::add_fact(int pred, const std::vector<int>& args) {
 
 // Only the predicates that changed are visited: a layer costs what it adds.
 void Grounder::commit() {
-  for (std::size_t p : fresh_) facts_[p].old_end = facts_[p].cur_end;  // last layer's new facts are old now
+  for (std::size_t p : fresh_)
+    facts_[p].old_end = facts_[p].cur_end;  // last layer's new facts are old now
   fresh_.clear();
   std::vector<int> key;
   for (std::size_t p : dirty_) {
@@ -683,7 +705,8 @@ void Grounder::commit() {
     const std::size_t n = f.pending_count();
     for (std::size_t k = 0; k < n; ++k) {
       const std::uint32_t id = static_cast<std::uint32_t>(f.count + k);
-      for (std::size_t a = 0; a < f.arity; ++a) f.index[a][f.pending[k * f.arity + a]].push_back(id);
+      for (std::size_t a = 0; a < f.arity; ++a)
+        f.index[a][f.pending[k * f.arity + a]].push_back(id);
       if (f.waiting.empty()) continue;
       key.assign(f.pending.begin() + static_cast<std::ptrdiff_t>(k * f.arity),
                  f.pending.begin() + static_cast<std::ptrdiff_t>((k + 1) * f.arity));
@@ -703,14 +726,17 @@ void Grounder::commit() {
   dirty_.clear();
 }
 
-void Grounder::add_variants(int schema, const Condition& condition, const std::vector<TypedName>& params,
-                            const std::string& where, std::vector<Variant>& out) {
+void Grounder::add_variants(int schema, const Condition& condition,
+                            const std::vector<TypedName>& params, const std::string& where,
+                            std::vector<Variant>& out) {
   std::vector<int> var_types;
   ConditionCompiler cc(w_, var_types, where, options_.max_disjuncts);
   for (const TypedName& p : params) {
-    if (p.name.size() < 2 || p.name[0] != '?') cc.fail("parameter '" + p.name + "' is not a variable");
+    if (p.name.size() < 2 || p.name[0] != '?')
+      cc.fail("parameter '" + p.name + "' is not a variable");
     const auto ti = w_.type_id.find(p.type);
-    if (ti == w_.type_id.end()) cc.fail("parameter " + p.name + " has the undefined type '" + p.type + "'");
+    if (ti == w_.type_id.end())
+      cc.fail("parameter " + p.name + " has the undefined type '" + p.type + "'");
     cc.bind(p.name, Term{true, static_cast<int>(var_types.size())});
     var_types.push_back(ti->second);
   }
@@ -746,7 +772,8 @@ void Grounder::add_variants(int schema, const Condition& condition, const std::v
 }
 
 /// Simplifies a disjunct into a variant; false when it can never hold.
-bool Grounder::make_variant(Variant& v, const Clause& clause_in, const std::vector<int>& all_var_types) {
+bool Grounder::make_variant(Variant& v, const Clause& clause_in,
+                            const std::vector<int>& all_var_types) {
   Clause clause = clause_in;
   // (= ?x c) binds ?x; the rest of the equalities between objects are decided.
   std::vector<int> prebound(all_var_types.size(), -1);
@@ -787,11 +814,13 @@ bool Grounder::make_variant(Variant& v, const Clause& clause_in, const std::vect
   for (std::size_t i = 0; i < clause.size(); ++i) {
     const Lit& l = clause[i];
     // p and (not p) next to each other after sorting
-    if (i + 1 < clause.size() && !l.equality && clause[i + 1].pred == l.pred && clause[i + 1].args == l.args &&
-        !clause[i + 1].equality && clause[i + 1].positive != l.positive) {
+    if (i + 1 < clause.size() && !l.equality && clause[i + 1].pred == l.pred &&
+        clause[i + 1].args == l.args && !clause[i + 1].equality &&
+        clause[i + 1].positive != l.positive) {
       return false;
     }
-    const bool ground = std::none_of(l.args.begin(), l.args.end(), [](const Term& t) { return t.var; });
+    const bool ground =
+        std::none_of(l.args.begin(), l.args.end(), [](const Term& t) { return t.var; });
     if (l.equality) {
       if (l.args[0] == l.args[1]) {
         if (!l.positive) return false;
@@ -819,7 +848,8 @@ bool Grounder::make_variant(Variant& v, const Clause& clause_in, const std::vect
   int next = static_cast<int>(v.params);
   for (const Lit& l : kept) {
     for (const Term& t : l.args) {
-      if (t.var && remap[static_cast<std::size_t>(t.id)] < 0) remap[static_cast<std::size_t>(t.id)] = next++;
+      if (t.var && remap[static_cast<std::size_t>(t.id)] < 0)
+        remap[static_cast<std::size_t>(t.id)] = next++;
     }
   }
   v.var_types.assign(static_cast<std::size_t>(next), 0);
@@ -888,7 +918,8 @@ constexpr int kAllBound = 1 << 20;
 /// scheduled: a constraint is checked as soon as all its variables are bound.
 class CheckSchedule {
  public:
-  explicit CheckSchedule(const Variant& v) : v_(v), bound_(v.var_types.size(), 0), scheduled_(v.constraints.size(), 0) {
+  explicit CheckSchedule(const Variant& v)
+      : v_(v), bound_(v.var_types.size(), 0), scheduled_(v.constraints.size(), 0) {
     for (std::size_t i = 0; i < bound_.size(); ++i) bound_[i] = v.prebound[i] >= 0;
   }
   bool bound(std::size_t x) const { return bound_[x] != 0; }
@@ -898,7 +929,8 @@ class CheckSchedule {
     for (std::size_t c = 0; c < v_.constraints.size(); ++c) {
       if (scheduled_[c]) continue;
       const std::vector<int> vars = vars_of(v_.constraints[c]);
-      if (std::all_of(vars.begin(), vars.end(), [&](int x) { return bound_[static_cast<std::size_t>(x)]; })) {
+      if (std::all_of(vars.begin(), vars.end(),
+                      [&](int x) { return bound_[static_cast<std::size_t>(x)]; })) {
         scheduled_[c] = 1;
         into.push_back(c);
       }
@@ -940,10 +972,12 @@ void Grounder::plan_joins(Variant& v) const {
   // One plan per join atom, each ordering all of them: quadratic, hence the limit.
   if (n > options_.max_join_atoms) {
     const std::string where =
-        v.schema >= 0 ? "action '" + domain_.actions[static_cast<std::size_t>(v.schema)].name + "'" : "problem :goal";
-    throw GroundingLimitExceeded(where + ": a disjunct of the condition has " + std::to_string(n) +
-                     " positive atoms and variables, more than " + std::to_string(options_.max_join_atoms) +
-                     " (GrounderOptions::max_join_atoms; a condition without variables has no such limit)");
+        v.schema >= 0 ? "action '" + domain_.actions[static_cast<std::size_t>(v.schema)].name + "'"
+                      : "problem :goal";
+    throw GroundingLimitExceeded(
+        where + ": a disjunct of the condition has " + std::to_string(n) +
+        " positive atoms and variables, more than " + std::to_string(options_.max_join_atoms) +
+        " (GrounderOptions::max_join_atoms; a condition without variables has no such limit)");
   }
   for (std::size_t first = 0; first < n; ++first) {
     JoinPlan plan;
@@ -991,7 +1025,8 @@ void Grounder::plan_joins(Variant& v) const {
 void Grounder::build_variants() {
   for (std::size_t i = 0; i < domain_.actions.size(); ++i) {
     const Action& a = domain_.actions[i];
-    add_variants(static_cast<int>(i), a.precondition, a.parameters, "action '" + a.name + "'", variants_);
+    add_variants(static_cast<int>(i), a.precondition, a.parameters, "action '" + a.name + "'",
+                 variants_);
   }
   // The goal: a plain conjunction of literals without variables, or goal actions.
   std::vector<Variant> goal;
@@ -1069,8 +1104,9 @@ void Grounder::open_step(const Variant& v, const JoinPlan& plan, std::size_t ste
   if (list != nullptr) {
     // the list may grow only in commit(), never during a join
     frame.from_list = true;
-    frame.next = list->data() + (std::lower_bound(list->begin(), list->end(), static_cast<std::uint32_t>(lo)) -
-                                 list->begin());
+    frame.next = list->data() +
+                 (std::lower_bound(list->begin(), list->end(), static_cast<std::uint32_t>(lo)) -
+                  list->begin());
     frame.end = list->data() + list->size();
     frame.hi = hi;
     return;
@@ -1081,7 +1117,8 @@ void Grounder::open_step(const Variant& v, const JoinPlan& plan, std::size_t ste
 
 /// Binds the step's variables to fact `id` if it matches (types, constants,
 /// values bound before); the new bindings are recorded in join_fresh_.
-bool Grounder::bind_fact(const Variant& v, const AtomTemplate& atom, const PredFacts& f, std::size_t id) {
+bool Grounder::bind_fact(const Variant& v, const AtomTemplate& atom, const PredFacts& f,
+                         std::size_t id) {
   const int* args = f.fact(id);
   for (std::size_t p = 0; p < f.arity; ++p) {
     const Term& t = atom.args[p];
@@ -1102,7 +1139,8 @@ bool Grounder::bind_fact(const Variant& v, const AtomTemplate& atom, const PredF
 }
 
 void Grounder::unbind_fresh(std::size_t from) {
-  for (std::size_t k = from; k < join_fresh_.size(); ++k) binding_[static_cast<std::size_t>(join_fresh_[k])] = -1;
+  for (std::size_t k = from; k < join_fresh_.size(); ++k)
+    binding_[static_cast<std::size_t>(join_fresh_[k])] = -1;
   join_fresh_.resize(from);
 }
 
@@ -1199,17 +1237,21 @@ void Grounder::emit(const Variant& v) {
   const std::size_t total = instances_.size() + goal_instances_.size();
   if (total >= options_.max_ground_actions) {
     const std::string what =
-        v.schema >= 0 ? "action '" + domain_.actions[static_cast<std::size_t>(v.schema)].name + "'" : "the goal";
-    throw GroundingLimitExceeded("grounding " + what + ": more than " + std::to_string(options_.max_ground_actions) +
-                     " ground actions (GrounderOptions::max_ground_actions)");
+        v.schema >= 0 ? "action '" + domain_.actions[static_cast<std::size_t>(v.schema)].name + "'"
+                      : "the goal";
+    throw GroundingLimitExceeded("grounding " + what + ": more than " +
+                                 std::to_string(options_.max_ground_actions) +
+                                 " ground actions (GrounderOptions::max_ground_actions)");
   }
   ground_literals_ += v.join.size() + v.negative.size() + v.add.size() + v.del.size();
   if (ground_literals_ > options_.max_ground_literals) {
-    throw GroundingLimitExceeded("grounding: more than " + std::to_string(options_.max_ground_literals) +
-                     " atoms in the preconditions and effects of the ground actions together "
-                     "(GrounderOptions::max_ground_literals)");
+    throw GroundingLimitExceeded(
+        "grounding: more than " + std::to_string(options_.max_ground_literals) +
+        " atoms in the preconditions and effects of the ground actions together "
+        "(GrounderOptions::max_ground_literals)");
   }
-  Instance inst{static_cast<std::uint32_t>(current_variant_), static_cast<std::uint32_t>(instance_values_.size())};
+  Instance inst{static_cast<std::uint32_t>(current_variant_),
+                static_cast<std::uint32_t>(instance_values_.size())};
   instance_values_.insert(instance_values_.end(), binding_.begin(), binding_.end());
   if (goal_pass_) {
     goal_instances_.push_back(inst);
@@ -1310,9 +1352,11 @@ void Grounder::number_facts(TaskBuild& b) const {
   b.total = n + (b.goal_actions ? 1 : 0);
 }
 
-std::uint32_t Grounder::global_fact(const TaskBuild& b, const AtomTemplate& t, const std::vector<int>& values) {
+std::uint32_t Grounder::global_fact(const TaskBuild& b, const AtomTemplate& t,
+                                    const std::vector<int>& values) {
   key_.clear();
-  for (const Term& a : t.args) key_.push_back(a.var ? values[static_cast<std::size_t>(a.id)] : a.id);
+  for (const Term& a : t.args)
+    key_.push_back(a.var ? values[static_cast<std::size_t>(a.id)] : a.id);
   const PredFacts& f = facts_[static_cast<std::size_t>(t.pred)];
   const auto it = f.ids.find(key_);
   if (it == f.ids.end()) return kNoFact;
@@ -1346,10 +1390,13 @@ ActionDraft Grounder::draft_of(const TaskBuild& b, const Variant& v, const int* 
   sort_unique(d.del);
   // delete-then-add: an atom both deleted and added ends up true
   d.del.erase(std::remove_if(d.del.begin(), d.del.end(),
-                             [&](std::uint32_t g) { return std::binary_search(d.add.begin(), d.add.end(), g); }),
+                             [&](std::uint32_t g) {
+                               return std::binary_search(d.add.begin(), d.add.end(), g);
+                             }),
               d.del.end());
-  d.dropped = std::any_of(d.neg.begin(), d.neg.end(),
-                          [&](std::uint32_t g) { return std::binary_search(d.pre.begin(), d.pre.end(), g); });
+  d.dropped = std::any_of(d.neg.begin(), d.neg.end(), [&](std::uint32_t g) {
+    return std::binary_search(d.pre.begin(), d.pre.end(), g);
+  });
   return d;
 }
 
@@ -1359,7 +1406,8 @@ void Grounder::draft_actions(TaskBuild& b) {
     b.drafts.push_back(draft_of(b, variants_[inst.variant], instance_values_.data() + inst.offset));
   }
   for (const Instance& inst : goal_instances_) {
-    ActionDraft d = draft_of(b, goal_variants_[inst.variant], instance_values_.data() + inst.offset);
+    ActionDraft d =
+        draft_of(b, goal_variants_[inst.variant], instance_values_.data() + inst.offset);
     d.add.push_back(b.goal_fact);
     b.drafts.push_back(std::move(d));
   }
@@ -1373,7 +1421,8 @@ void Grounder::mark_initial_facts(TaskBuild& b) const {
     if (!w_.fluent[static_cast<std::size_t>(p)]) continue;
     args.clear();
     for (const std::string& name : a.args) args.push_back(w_.object_id.at(name));
-    b.init[b.offset[static_cast<std::size_t>(p)] + facts_[static_cast<std::size_t>(p)].ids.at(args)] = 1;
+    b.init[b.offset[static_cast<std::size_t>(p)] +
+           facts_[static_cast<std::size_t>(p)].ids.at(args)] = 1;
   }
 }
 
@@ -1418,9 +1467,10 @@ void Grounder::drop_constant_and_unreachable(TaskBuild& b) {
     }
     for (ActionDraft& d : b.drafts) {
       if (d.dropped) continue;
-      const bool impossible =
-          std::any_of(d.pre.begin(), d.pre.end(), [&](std::uint32_t g) { return unreachable[g] != 0; }) ||
-          std::any_of(d.neg.begin(), d.neg.end(), [&](std::uint32_t g) { return constant[g] != 0; });
+      const bool impossible = std::any_of(d.pre.begin(), d.pre.end(),
+                                          [&](std::uint32_t g) { return unreachable[g] != 0; }) ||
+                              std::any_of(d.neg.begin(), d.neg.end(),
+                                          [&](std::uint32_t g) { return constant[g] != 0; });
       const bool changes =
           std::any_of(d.add.begin(), d.add.end(),
                       [&](std::uint32_t g) { return !in_sorted(d.pre, g) && !constant[g]; }) ||
@@ -1448,12 +1498,15 @@ void Grounder::number_task_atoms(TaskBuild& b, GroundTask& task) const {
       if (b.constant[g] || b.unreachable[g]) continue;
       Atom a;
       a.predicate = w_.pred_names[p];
-      for (std::size_t k = 0; k < f.arity; ++k) a.args.push_back(w_.object_names[static_cast<std::size_t>(f.fact(i)[k])]);
+      for (std::size_t k = 0; k < f.arity; ++k)
+        a.args.push_back(w_.object_names[static_cast<std::size_t>(f.fact(i)[k])]);
       kept.emplace_back(std::move(a), g);
     }
   }
-  if (b.goal_actions && !b.unreachable[b.goal_fact]) kept.emplace_back(Atom{kGoalAtomPredicate, {}}, b.goal_fact);
-  std::sort(kept.begin(), kept.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  if (b.goal_actions && !b.unreachable[b.goal_fact])
+    kept.emplace_back(Atom{kGoalAtomPredicate, {}}, b.goal_fact);
+  std::sort(kept.begin(), kept.end(),
+            [](const auto& x, const auto& y) { return x.first < y.first; });
   b.id_of.assign(b.total, kNoFact);
   for (std::size_t i = 0; i < kept.size(); ++i) {
     b.id_of[kept[i].second] = static_cast<std::uint32_t>(i);
@@ -1504,8 +1557,8 @@ void Grounder::add_task_actions(TaskBuild& b, GroundTask& task) const {
                           [&](std::size_t i, std::size_t j) {
                             const ActionDraft& x = drafts[i];
                             const ActionDraft& y = drafts[j];
-                            return x.schema == y.schema && x.args == y.args && x.pre == y.pre && x.neg == y.neg &&
-                                   x.add == y.add && x.del == y.del;
+                            return x.schema == y.schema && x.args == y.args && x.pre == y.pre &&
+                                   x.neg == y.neg && x.add == y.add && x.del == y.del;
                           }),
               order.end());
   task.statistics.actions_per_schema.assign(domain_.actions.size(), 0);
@@ -1516,7 +1569,8 @@ void Grounder::add_task_actions(TaskBuild& b, GroundTask& task) const {
     if (d.schema >= 0) {
       a.name = domain_.actions[static_cast<std::size_t>(d.schema)].name;
       ++task.statistics.actions_per_schema[static_cast<std::size_t>(d.schema)];
-      if (b.goal_atom) d.neg.insert(std::lower_bound(d.neg.begin(), d.neg.end(), *b.goal_atom), *b.goal_atom);
+      if (b.goal_atom)
+        d.neg.insert(std::lower_bound(d.neg.begin(), d.neg.end(), *b.goal_atom), *b.goal_atom);
     } else {
       a.name = kGoalActionName;
       ++task.statistics.goal_actions;
@@ -1541,8 +1595,9 @@ void Grounder::set_task_goal(const TaskBuild& b, GroundTask& task) {
     return out + ")";
   };
   if (goal_false_) {
-    unsolvable("the goal can never hold: each of its disjuncts needs an atom that no action changes and "
-               ":init does not have (or the reverse), or contradicts itself");
+    unsolvable(
+        "the goal can never hold: each of its disjuncts needs an atom that no action changes and "
+        ":init does not have (or the reverse), or contradicts itself");
   } else if (goal_is_simple_) {
     // Without variables, equalities and static atoms were decided in
     // make_variant(): what is left are fluent atoms.
@@ -1552,7 +1607,8 @@ void Grounder::set_task_goal(const TaskBuild& b, GroundTask& task) {
       if (!task.solvable) break;
       const std::uint32_t fact = global_fact(b, t, none);
       if (fact == kNoFact || b.unreachable[fact]) {
-        unsolvable("the goal atom " + fact_text(t.pred, t.args) + " is not reachable (not even ignoring deletes)");
+        unsolvable("the goal atom " + fact_text(t.pred, t.args) +
+                   " is not reachable (not even ignoring deletes)");
       } else if (b.id_of[fact] != kNoFact) {
         task.goal.push_back(b.id_of[fact]);
       }

@@ -134,8 +134,7 @@ Lexed lex(std::string_view text, std::string_view lowered, const std::string& fi
       t.line = line;
       t.column = column;
       const std::size_t start = i;
-      while (i < n && is_printable(text[i]) && text[i] != '(' && text[i] != ')' &&
-             text[i] != ';') {
+      while (i < n && is_printable(text[i]) && text[i] != '(' && text[i] != ')' && text[i] != ';') {
         ++i;
       }
       t.text = lowered.substr(start, i - start);
@@ -161,11 +160,13 @@ bool is_name(std::string_view s) {
   });
 }
 
-bool is_variable(std::string_view s) { return s.size() >= 2 && s[0] == '?' && is_name(s.substr(1)); }
+bool is_variable(std::string_view s) {
+  return s.size() >= 2 && s[0] == '?' && is_name(s.substr(1));
+}
 
 bool is_connective(std::string_view s) {
-  return s == "and" || s == "or" || s == "not" || s == "imply" || s == "exists" ||
-         s == "forall" || s == "when" || s == "either";
+  return s == "and" || s == "or" || s == "not" || s == "imply" || s == "exists" || s == "forall" ||
+         s == "when" || s == "either";
 }
 
 bool is_numeric_effect(std::string_view s) {
@@ -182,10 +183,15 @@ bool is_numeric_comparison(std::string_view s) {
 enum class RequirementSupport { Supported, Unsupported, Unknown };
 
 RequirementSupport requirement_support(const std::string& label, std::string* what) {
-  static const std::unordered_set<std::string> supported = {
-      "strips",   "typing",   "negative-preconditions", "disjunctive-preconditions",
-      "equality", "existential-preconditions", "quantified-preconditions", "adl",
-      "negation"};
+  static const std::unordered_set<std::string> supported = {"strips",
+                                                            "typing",
+                                                            "negative-preconditions",
+                                                            "disjunctive-preconditions",
+                                                            "equality",
+                                                            "existential-preconditions",
+                                                            "quantified-preconditions",
+                                                            "adl",
+                                                            "negation"};
   static const std::unordered_map<std::string, std::string> unsupported = {
       {"conditional-effects", "conditional effects"},
       {"universal-preconditions", "universal preconditions ('forall')"},
@@ -296,8 +302,8 @@ class Parser {
 
   void expect_symbol(const char* word, const std::string& hint = "") {
     if (!at_symbol(word)) {
-      fail(peek(), "expected '" + std::string(word) + "'" + hint + " but found " +
-                       describe(peek()));
+      fail(peek(),
+           "expected '" + std::string(word) + "'" + hint + " but found " + describe(peek()));
     }
     advance();
   }
@@ -318,8 +324,10 @@ class Parser {
     if (t.kind != Kind::Symbol) fail_expected(what);
     if (!is_variable(t.text)) {
       std::string hint;
-      if (is_name(t.text)) hint = " (variables start with '?')";
-      else if (!t.text.empty() && t.text[0] == '?') hint = name_hint(t);
+      if (is_name(t.text))
+        hint = " (variables start with '?')";
+      else if (!t.text.empty() && t.text[0] == '?')
+        hint = name_hint(t);
       fail(t, "expected " + std::string(what) + " but found " + describe(t) + hint);
     }
     advance();
@@ -339,8 +347,8 @@ class Parser {
 
   void expect_end(const char* what) {
     if (peek().kind != Kind::End) {
-      fail(peek(), "unexpected " + describe(peek()) + " after the end of the " + what +
-                       " definition");
+      fail(peek(),
+           "unexpected " + describe(peek()) + " after the end of the " + what + " definition");
     }
   }
 
@@ -407,11 +415,11 @@ class Parser {
   bool ground_only_ = false;       ///< no variables allowed (in :init)
   std::string where_;              ///< "action 'pick'", ":goal", ":init"
 
-  std::unordered_map<std::string, std::size_t> types_;       ///< name -> declaring token
+  std::unordered_map<std::string, std::size_t> types_;        ///< name -> declaring token
   std::unordered_map<std::string, std::string> type_parent_;  ///< name -> parent ("" object)
   std::vector<std::string> type_order_;                       ///< declared types in order
-  std::unordered_map<std::string, std::size_t> predicates_;  ///< name -> arity
-  std::unordered_set<std::string> names_;                    ///< constants (+ objects)
+  std::unordered_map<std::string, std::size_t> predicates_;   ///< name -> arity
+  std::unordered_set<std::string> names_;                     ///< constants (+ objects)
   std::unordered_set<std::string> constants_;
   std::vector<std::pair<std::size_t, std::string>> deferred_types_;
   std::unordered_map<std::string, std::size_t> action_lines_;
@@ -557,8 +565,10 @@ Atom Parser::atom_after_open() {
   }
   while (peek().kind == Kind::Symbol) atom.args.push_back(term("a term"));
   if (peek().kind == Kind::LParen) {
-    fail(peek(), "function terms are not supported (no :fluents): expected a term or ')' to "
-                 "close '(" + atom.predicate + "' but found '('");
+    fail(peek(),
+         "function terms are not supported (no :fluents): expected a term or ')' to "
+         "close '(" +
+             atom.predicate + "' but found '('");
   }
   expect_close_of("(", atom.predicate, "a term");
   if (arity && *arity != atom.args.size()) {
@@ -599,8 +609,10 @@ Condition Parser::condition(std::size_t depth) {
   if (head.kind != Kind::Symbol) {
     std::string hint;
     if (head.kind == Kind::RParen) hint = " ('()' is only allowed as a whole precondition)";
-    fail(head, "expected a predicate or a connective (and, or, not, imply, exists, =) after '(' "
-               "but found " + describe(head) + hint);
+    fail(head,
+         "expected a predicate or a connective (and, or, not, imply, exists, =) after '(' "
+         "but found " +
+             describe(head) + hint);
   }
   const std::string_view h = head.text;
   if (h == "and" || h == "or") {
@@ -654,7 +666,8 @@ Condition Parser::condition(std::size_t depth) {
     fail(head, "numeric comparisons ('" + head.str() + "') are not supported (no :fluents)");
   }
   if (is_numeric_effect(h)) {
-    fail(head, "numeric effects ('" + head.str() + "') are not supported (no :fluents or :action-costs)");
+    fail(head,
+         "numeric effects ('" + head.str() + "') are not supported (no :fluents or :action-costs)");
   }
   if (h == "=") {
     advance();
@@ -695,12 +708,14 @@ void Parser::effect(Action& action, std::size_t depth) {
   if (h == "when") fail(head, "conditional effects ('when') are not supported");
   if (h == "forall") fail(head, "universal effects ('forall' in an effect) are not supported");
   if (is_numeric_effect(h)) {
-    fail(head, "numeric effects ('" + head.str() + "') are not supported (no :action-costs or :fluents)");
+    fail(head,
+         "numeric effects ('" + head.str() + "') are not supported (no :action-costs or :fluents)");
   }
   if (h == "or" || h == "exists" || h == "imply" || h == "=" || h == "either" ||
       is_numeric_comparison(h)) {
-    fail(head, "'" + head.str() + "' is not allowed in an effect (effects are atoms and (not atom), "
-               "possibly in 'and')");
+    fail(head, "'" + head.str() +
+                   "' is not allowed in an effect (effects are atoms and (not atom), "
+                   "possibly in 'and')");
   }
   action.add.push_back(atom_after_open());
 }
@@ -783,8 +798,8 @@ void Parser::predicates_section(Domain& d) {
     std::unordered_set<std::string> seen;
     for (TypedItem& item : typed_list(true, "a parameter variable", "(", p.name)) {
       if (!seen.insert(item.name.name).second) {
-        fail(toks_[item.name_token], "duplicate parameter '" + item.name.name +
-                                         "' of predicate '" + p.name + "'");
+        fail(toks_[item.name_token],
+             "duplicate parameter '" + item.name.name + "' of predicate '" + p.name + "'");
       }
       if (item.type_token) defer_or_check_type(item.type_token, item.name.type);
       p.parameters.push_back(std::move(item.name));
@@ -863,7 +878,8 @@ Domain Parser::domain() {
   expect_open("the domain '(define (domain NAME) ...)'");
   expect_symbol("define");
   expect_open("'(domain NAME)'");
-  if (at_symbol("problem")) fail(peek(), "expected 'domain' but found 'problem' (this is a problem file)");
+  if (at_symbol("problem"))
+    fail(peek(), "expected 'domain' but found 'problem' (this is a problem file)");
   expect_symbol("domain");
   d.name = expect_name("the domain name");
   expect_close("(domain");
@@ -879,10 +895,14 @@ Domain Parser::domain() {
     if (header) {
       if (headers_done_) fail(kw, "'" + kw.str() + "' must come before the first action");
       if (!seen.insert(kw.str()).second) fail(kw, "second '" + kw.str() + "' section");
-      if (k == ":requirements") requirements(&d.requirements);
-      else if (k == ":types") types_section(d);
-      else if (k == ":constants") constants_section(d);
-      else predicates_section(d);
+      if (k == ":requirements")
+        requirements(&d.requirements);
+      else if (k == ":types")
+        types_section(d);
+      else if (k == ":constants")
+        constants_section(d);
+      else
+        predicates_section(d);
     } else if (k == ":action") {
       if (!headers_done_) finish_headers();
       action_section(d, open_token);
@@ -895,8 +915,10 @@ Domain Parser::domain() {
     } else if (k == ":constraints") {
       fail(kw, "constraints (':constraints') are not supported");
     } else {
-      fail(kw, "expected a domain section (:requirements, :types, :constants, :predicates, "
-               ":action) but found " + describe(kw));
+      fail(kw,
+           "expected a domain section (:requirements, :types, :constants, :predicates, "
+           ":action) but found " +
+               describe(kw));
     }
   }
   if (!headers_done_) finish_headers();
@@ -965,7 +987,8 @@ Problem Parser::problem(const Domain* domain) {
   expect_open("the problem '(define (problem NAME) ...)'");
   expect_symbol("define");
   expect_open("'(problem NAME)'");
-  if (at_symbol("domain")) fail(peek(), "expected 'problem' but found 'domain' (this is a domain file)");
+  if (at_symbol("domain"))
+    fail(peek(), "expected 'problem' but found 'domain' (this is a domain file)");
   expect_symbol("problem");
   p.name = expect_name("the problem name");
   expect_close("(problem");
@@ -981,8 +1004,8 @@ Problem Parser::problem(const Domain* domain) {
   const Token& domain_token = peek();
   p.domain_name = expect_name("the domain name");
   if (domain && p.domain_name != domain->name) {
-    fail(domain_token, "the problem is for domain '" + p.domain_name +
-                           "' but the domain is '" + domain->name + "'");
+    fail(domain_token, "the problem is for domain '" + p.domain_name + "' but the domain is '" +
+                           domain->name + "'");
   }
   expect_close("(:domain");
 
@@ -1010,8 +1033,10 @@ Problem Parser::problem(const Domain* domain) {
   }
   if (!at_section(":init")) {
     if (peek().kind == Kind::LParen && peek(1).kind == Kind::Symbol) {
-      fail(peek(1), "expected ':init' (sections in order: :domain, :requirements, :objects, "
-                    ":init, :goal) but found " + describe(peek(1)));
+      fail(peek(1),
+           "expected ':init' (sections in order: :domain, :requirements, :objects, "
+           ":init, :goal) but found " +
+               describe(peek(1)));
     }
     fail_expected("'(:init ...)'");
   }

@@ -79,8 +79,8 @@ Plan parse_sas_plan(std::string_view text, const std::string& source_name) {
           while (n < number.size() && static_cast<unsigned char>(number[n]) > ' ' &&
                  static_cast<unsigned char>(number[n]) < 0x7f && number[n] != '(')
             ++n;
-          throw fail(i + 1 + number_at,
-                     "plan cost '" + std::string(number.substr(0, n)) + "' is not a finite number >= 0");
+          throw fail(i + 1 + number_at, "plan cost '" + std::string(number.substr(0, n)) +
+                                            "' is not a finite number >= 0");
         }
         plan.cost = cost;
       }
@@ -118,8 +118,9 @@ Plan parse_sas_plan(std::string_view text, const std::string& source_name) {
         step.args.push_back(std::move(token));
       }
     }
-    if (!closed) throw fail(line.size(), "missing ')' to close the step opened at column " +
-                                             std::to_string(open + 1));
+    if (!closed)
+      throw fail(line.size(),
+                 "missing ')' to close the step opened at column " + std::to_string(open + 1));
     if (step.action.empty()) throw fail(open, "empty plan step \"()\"");
     while (i < line.size() && is_space(line[i])) ++i;
     if (i < line.size() && line[i] == ')') throw fail(i, "unbalanced ')' after the plan step");

@@ -80,8 +80,10 @@ Atom atom_of_key(const std::string& key) {
   for (;;) {
     const std::size_t sp = key.find(' ', start);
     std::string part = key.substr(start, sp == std::string::npos ? std::string::npos : sp - start);
-    if (first) atom.predicate = std::move(part);
-    else atom.args.push_back(std::move(part));
+    if (first)
+      atom.predicate = std::move(part);
+    else
+      atom.args.push_back(std::move(part));
     first = false;
     if (sp == std::string::npos) break;
     start = sp + 1;
@@ -149,8 +151,8 @@ struct Explanation {
   std::string condition;
   bool no_alternative = false;
   std::vector<GroundLiteral> literals;
-  bool exists = false;              ///< the failed choice is an exists
-  std::string exists_variables;     ///< "?t ?l" for the message
+  bool exists = false;           ///< the failed choice is an exists
+  std::string exists_variables;  ///< "?t ?l" for the message
 };
 
 }  // namespace
@@ -243,7 +245,8 @@ struct PlanValidator::Impl {
   /// odometer: any number of variables without recursion); on success, when
   /// `witness` is set, leaves the satisfying values pushed on `b` (and adds
   /// how many to *witness).
-  bool exists(const Condition& c, Binding& b, const State& s, std::string& key, std::size_t* witness) const {
+  bool exists(const Condition& c, Binding& b, const State& s, std::string& key,
+              std::size_t* witness) const {
     const std::size_t n = c.variables.size();
     std::vector<const std::vector<const std::string*>*> lists(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -255,8 +258,10 @@ struct PlanValidator::Impl {
     std::vector<std::size_t> at(n, 0);
     for (;;) {
       if (holds(c.children.front(), b, s, key)) {
-        if (witness) *witness += n;
-        else b.pop(n);
+        if (witness)
+          *witness += n;
+        else
+          b.pop(n);
         return true;
       }
       std::size_t i = n;
@@ -338,8 +343,8 @@ struct PlanValidator::Impl {
 
   std::string describe(const Explanation& e) const {
     if (!e.no_alternative) return e.condition + " does not hold";
-    if (e.exists) return e.condition + " does not hold: no objects for " + e.exists_variables +
-                         " make it true";
+    if (e.exists)
+      return e.condition + " does not hold: no objects for " + e.exists_variables + " make it true";
     return e.condition + " does not hold: no alternative holds";
   }
 };

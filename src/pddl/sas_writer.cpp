@@ -38,8 +38,8 @@ template <typename Where>
 void check_ids(const GroundTask& task, const std::vector<AtomId>& ids, const Where& where) {
   for (AtomId id : ids) {
     if (id >= task.atoms.size()) {
-      throw Error("write_sas: " + where() + " refers to atom " + std::to_string(id) + " but the task has " +
-                  std::to_string(task.atoms.size()) + " atoms");
+      throw Error("write_sas: " + where() + " refers to atom " + std::to_string(id) +
+                  " but the task has " + std::to_string(task.atoms.size()) + " atoms");
     }
   }
 }
@@ -54,8 +54,9 @@ enum class Conflict { Error, ZeroWins };
 
 /// (atom, value) sorted by atom: value 0 for `zero`, 1 for `one`; an atom in
 /// both is an error or gets 0.
-std::vector<std::pair<AtomId, int>> values_of(const std::vector<AtomId>& zero, const std::vector<AtomId>& one,
-                                              Conflict conflict, const GroundTask& task, const GroundAction& a) {
+std::vector<std::pair<AtomId, int>> values_of(const std::vector<AtomId>& zero,
+                                              const std::vector<AtomId>& one, Conflict conflict,
+                                              const GroundTask& task, const GroundAction& a) {
   std::vector<std::pair<AtomId, int>> all;
   all.reserve(zero.size() + one.size());
   for (AtomId id : zero) all.emplace_back(id, 0);
@@ -154,7 +155,8 @@ std::string write_sas(const GroundTask& task) {
     std::size_t j = 0;
     for (const auto& [id, val] : required) {
       while (j < after.size() && after[j].first < id) ++j;
-      if (j == after.size() || after[j].first != id || after[j].second == val) prevail.emplace_back(id, val);
+      if (j == after.size() || after[j].first != id || after[j].second == val)
+        prevail.emplace_back(id, val);
     }
     std::size_t k = 0;
     for (const auto& [id, val] : after) {

@@ -354,8 +354,8 @@ std::string write_problem(const Problem& problem) {
     for (const Atom& a : problem.init) out += "    " + write_atom(a) + "\n";
     out += "  )\n";
   }
-  out += "  (:goal " + block_condition(problem.goal, condition_has_typed_variables(problem.goal), "  ") +
-         ")\n";
+  out += "  (:goal " +
+         block_condition(problem.goal, condition_has_typed_variables(problem.goal), "  ") + ")\n";
   out += ")\n";
   return out;
 }

@@ -105,9 +105,9 @@ void interpret_exit(PlanResult& result, int code, const fs::path& work_dir) {
   if (code >= 0 && code <= 3) {
     if (take_plan()) return;
     result.status = PlanStatus::PlannerError;
-    result.message = with_lines("Fast Downward exited with " + code_text(code) +
-                                    " (plan found) but wrote no sas_plan file",
-                                last_lines(log, 10));
+    result.message = with_lines(
+        "Fast Downward exited with " + code_text(code) + " (plan found) but wrote no sas_plan file",
+        last_lines(log, 10));
     return;
   }
   if (classify_no_plan_exit_code(code, result)) return;
@@ -128,9 +128,10 @@ void interpret_exit(PlanResult& result, int code, const fs::path& work_dir) {
     result.status = PlanStatus::PlannerError;
     std::string what = "Fast Downward failed (" + code_text(code) + ")";
     if (code == 34) {
-      what += "; the search configuration does not support a feature of the task (e.g. "
-              "lmcut() and the axioms a disjunctive goal becomes: try search \"astar(blind())\" "
-              "or alias lama-first)";
+      what +=
+          "; the search configuration does not support a feature of the task (e.g. "
+          "lmcut() and the axioms a disjunctive goal becomes: try search \"astar(blind())\" "
+          "or alias lama-first)";
     } else if (code == 33) {
       what += "; check the search configuration";
     }
@@ -159,8 +160,9 @@ void interpret_exit(PlanResult& result, int code, const fs::path& work_dir) {
     }
   }
   result.status = PlanStatus::PlannerError;
-  result.message = with_lines("Fast Downward failed with unexpected exit code " + std::to_string(code),
-                              last_lines(log, 10));
+  result.message =
+      with_lines("Fast Downward failed with unexpected exit code " + std::to_string(code),
+                 last_lines(log, 10));
 }
 
 PlanResult missing(std::string message) { return planner_missing(std::move(message)); }
@@ -183,7 +185,8 @@ std::optional<FastDownwardOptions::Backend> parse_backend(std::string_view name)
   return std::nullopt;
 }
 
-FastDownwardPlanner::FastDownwardPlanner(FastDownwardOptions options) : options_(std::move(options)) {
+FastDownwardPlanner::FastDownwardPlanner(FastDownwardOptions options)
+    : options_(std::move(options)) {
   if (!(options_.timeout_s > 0) || !std::isfinite(options_.timeout_s)) {
     throw Error("FastDownwardOptions::timeout_s must be a positive number of seconds, got " +
                 format_seconds(options_.timeout_s));
@@ -205,8 +208,8 @@ fs::path FastDownwardPlanner::installed_driver() {
   if (!fs::is_directory(lib, ec)) return {};
   std::vector<fs::path> found;
   for (const fs::directory_entry& entry : fs::directory_iterator(lib, ec)) {
-    const fs::path driver = entry.path() / "site-packages" / "up_fast_downward" / "downward" /
-                            "fast-downward.py";
+    const fs::path driver =
+        entry.path() / "site-packages" / "up_fast_downward" / "downward" / "fast-downward.py";
     if (entry.path().filename().string().rfind("python3", 0) == 0 &&
         fs::is_regular_file(driver, ec))
       found.push_back(driver);
@@ -242,15 +245,17 @@ fs::path FastDownwardPlanner::resolved_search_binary() const {
 }
 
 PlanResult FastDownwardPlanner::solve(const pddl::Domain& domain, const pddl::Problem& problem) {
-  PlanResult result = options_.backend == FastDownwardOptions::Backend::Sas
-                          ? solve_with_search_binary(&domain, &problem, nullptr, nullptr, nullptr)
-                          : solve_with_driver(pddl::write_domain(domain), pddl::write_problem(problem), &domain,
-                                              &problem, nullptr);
+  PlanResult result =
+      options_.backend == FastDownwardOptions::Backend::Sas
+          ? solve_with_search_binary(&domain, &problem, nullptr, nullptr, nullptr)
+          : solve_with_driver(pddl::write_domain(domain), pddl::write_problem(problem), &domain,
+                              &problem, nullptr);
   if (options_.on_result) options_.on_result(result);
   return result;
 }
 
-PlanResult FastDownwardPlanner::solve_text(const std::string& domain_pddl, const std::string& problem_pddl) {
+PlanResult FastDownwardPlanner::solve_text(const std::string& domain_pddl,
+                                           const std::string& problem_pddl) {
   PlanResult result = solve_text_unreported(domain_pddl, problem_pddl);
   if (options_.on_result) options_.on_result(result);
   return result;
@@ -280,7 +285,8 @@ PlanResult FastDownwardPlanner::solve_text_unreported(const std::string& domain_
 
 PlanResult FastDownwardPlanner::solve_with_driver(const std::string& domain_pddl,
                                                   const std::string& problem_pddl,
-                                                  const pddl::Domain* domain, const pddl::Problem* problem,
+                                                  const pddl::Domain* domain,
+                                                  const pddl::Problem* problem,
                                                   const std::string* parse_error) {
   const auto start = Clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
@@ -291,14 +297,15 @@ PlanResult FastDownwardPlanner::solve_with_driver(const std::string& domain_pddl
 
   // ---- which program to run
   const fs::path configured = resolved_driver();
-  const char* source = !options_.driver.empty() ? "FastDownwardOptions::driver"
-                       : (std::getenv("FOON_FAST_DOWNWARD") != nullptr &&
-                          *std::getenv("FOON_FAST_DOWNWARD") != '\0')
-                           ? "FOON_FAST_DOWNWARD"
-                           : "the built-in default";
+  const char* source =
+      !options_.driver.empty() ? "FastDownwardOptions::driver"
+      : (std::getenv("FOON_FAST_DOWNWARD") != nullptr && *std::getenv("FOON_FAST_DOWNWARD") != '\0')
+          ? "FOON_FAST_DOWNWARD"
+          : "the built-in default";
   if (configured.empty()) {
-    return finish(missing("Fast Downward is not configured (no FastDownwardOptions::driver, "
-                          "no FOON_FAST_DOWNWARD, no built-in default)"));
+    return finish(
+        missing("Fast Downward is not configured (no FastDownwardOptions::driver, "
+                "no FOON_FAST_DOWNWARD, no built-in default)"));
   }
   std::error_code ec;
   const fs::path driver = fs::absolute(configured, ec);
@@ -386,7 +393,8 @@ PlanResult FastDownwardPlanner::solve_with_driver(const std::string& domain_pddl
     case detail::SubprocessResult::End::StatusLost:
       result.status = PlanStatus::PlannerError;
       result.message =
-          "the exit status of Fast Downward could not be read (is SIGCHLD ignored in this process?)";
+          "the exit status of Fast Downward could not be read (is SIGCHLD ignored in this "
+          "process?)";
       break;
     case detail::SubprocessResult::End::Exited:
       result.statistics.exit_code = run.exit_code;
@@ -402,9 +410,11 @@ PlanResult FastDownwardPlanner::solve_with_driver(const std::string& domain_pddl
       result.status = PlanStatus::PlannerError;
       result.steps.clear();
       result.cost = 0.0;
-      result.message = "Fast Downward found a plan, but it cannot be validated: foon's PDDL parser rejects "
-                       "the input (" + (parse_error != nullptr ? *parse_error : std::string("no model")) +
-                       "); set FastDownwardOptions::validate_plans = false to accept plans unvalidated";
+      result.message =
+          "Fast Downward found a plan, but it cannot be validated: foon's PDDL parser rejects "
+          "the input (" +
+          (parse_error != nullptr ? *parse_error : std::string("no model")) +
+          "); set FastDownwardOptions::validate_plans = false to accept plans unvalidated";
     }
   }
 

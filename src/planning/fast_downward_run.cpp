@@ -182,7 +182,8 @@ static std::vector<std::string> expand_bytes_literals(const std::vector<std::str
     }
     const std::string before = trim(std::string_view(line).substr(0, at));
     if (!before.empty()) out.push_back(before);
-    for (std::string& l : split_lines(unescape_python(std::string_view(line).substr(at + 2, line.size() - at - 3)))) {
+    for (std::string& l : split_lines(
+             unescape_python(std::string_view(line).substr(at + 2, line.size() - at - 3)))) {
       out.push_back(std::move(l));
     }
   }
@@ -262,20 +263,34 @@ std::string with_lines(std::string message, const std::vector<std::string>& line
 
 const char* exit_code_name(int code) {
   switch (code) {
-    case 20: return "translator out of memory";
-    case 21: return "translator out of time";
-    case 22: return "search out of memory";
-    case 23: return "search out of time";
-    case 24: return "search out of memory and time";
-    case 30: return "translator critical error";
-    case 31: return "translator input error";
-    case 32: return "search critical error";
-    case 33: return "search input error";
-    case 34: return "search does not support the task";
-    case 35: return "driver critical error";
-    case 36: return "driver input error";
-    case 37: return "driver does not support the request";
-    default: return nullptr;
+    case 20:
+      return "translator out of memory";
+    case 21:
+      return "translator out of time";
+    case 22:
+      return "search out of memory";
+    case 23:
+      return "search out of time";
+    case 24:
+      return "search out of memory and time";
+    case 30:
+      return "translator critical error";
+    case 31:
+      return "translator input error";
+    case 32:
+      return "search critical error";
+    case 33:
+      return "search input error";
+    case 34:
+      return "search does not support the task";
+    case 35:
+      return "driver critical error";
+    case 36:
+      return "driver input error";
+    case 37:
+      return "driver does not support the request";
+    default:
+      return nullptr;
   }
 }
 
@@ -325,7 +340,8 @@ std::optional<fs::path> last_plan_file(const fs::path& dir) {
   std::error_code ec;
   for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
     long number = 0;
-    if (!e.is_regular_file(ec) || !is_plan_file_name(e.path().filename().string(), number)) continue;
+    if (!e.is_regular_file(ec) || !is_plan_file_name(e.path().filename().string(), number))
+      continue;
     if (number > best_number) {
       best_number = number;
       best = e.path();
@@ -350,7 +366,9 @@ void keep_files(const fs::path& from, const fs::path& keep) {
   for (const fs::directory_entry& e : fs::directory_iterator(from)) {
     if (!e.is_regular_file()) continue;
     const std::optional<std::string> text = read_file(e.path());
-    if (!text) throw IoError("cannot read '" + e.path().string() + "' to keep it in '" + keep.string() + "'");
+    if (!text)
+      throw IoError("cannot read '" + e.path().string() + "' to keep it in '" + keep.string() +
+                    "'");
     pddl::write_text_file_atomically(keep / e.path().filename(), *text);
   }
 }
@@ -387,18 +405,20 @@ PlanFile read_last_plan(const fs::path& dir) {
   return out;
 }
 
-void validate_plan_result(PlanResult& result, const pddl::Domain& domain, const pddl::Problem& problem) {
+void validate_plan_result(PlanResult& result, const pddl::Domain& domain,
+                          const pddl::Problem& problem) {
   if (!result.solved()) return;
   const pddl::PlanValidation v = pddl::validate_plan(domain, problem, result.steps);
   if (v.valid) return;
   result.status = PlanStatus::PlannerError;
-  result.message = "Fast Downward returned a plan that is not valid (" + std::string(pddl::to_string(v.failure)) +
-                   "): " + v.message;
+  result.message = "Fast Downward returned a plan that is not valid (" +
+                   std::string(pddl::to_string(v.failure)) + "): " + v.message;
   result.steps.clear();
   result.cost = 0.0;
 }
 
-void check_plan_steps(PlanResult& result, const pddl::Domain& domain, const pddl::Problem& problem) {
+void check_plan_steps(PlanResult& result, const pddl::Domain& domain,
+                      const pddl::Problem& problem) {
   if (!result.solved()) return;
   std::unordered_map<std::string, std::size_t> arity;
   for (const pddl::Action& a : domain.actions) arity.emplace(a.name, a.parameters.size());
@@ -413,12 +433,13 @@ void check_plan_steps(PlanResult& result, const pddl::Domain& domain, const pddl
     if (it == arity.end()) {
       why = step + " names no action of the domain";
     } else if (it->second != s.args.size()) {
-      why = step + " has " + std::to_string(s.args.size()) + " arguments; action '" + s.action + "' takes " +
-            std::to_string(it->second);
+      why = step + " has " + std::to_string(s.args.size()) + " arguments; action '" + s.action +
+            "' takes " + std::to_string(it->second);
     } else {
       for (const std::string& arg : s.args) {
         if (names.count(arg) == 0) {
-          why = step + ": '" + arg + "' is neither an object of the problem nor a constant of the domain";
+          why = step + ": '" + arg +
+                "' is neither an object of the problem nor a constant of the domain";
           break;
         }
       }

@@ -75,7 +75,8 @@ void keep_files(const std::filesystem::path& from, const std::filesystem::path& 
 
 /// Replays a Solved result's plan with foon::pddl::PlanValidator; a plan that
 /// is not valid turns the result into a PlannerError with the validator's message.
-void validate_plan_result(PlanResult& result, const pddl::Domain& domain, const pddl::Problem& problem);
+void validate_plan_result(PlanResult& result, const pddl::Domain& domain,
+                          const pddl::Problem& problem);
 
 /// The check without validation: every step of a Solved result names an
 /// action of the domain, with as many arguments as it has parameters, each an

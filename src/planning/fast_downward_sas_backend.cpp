@@ -61,13 +61,15 @@ std::string search_binary_source(const FastDownwardOptions& options) {
   const char* env = std::getenv("FOON_DOWNWARD");
   if (env != nullptr && *env != '\0') return "FOON_DOWNWARD";
   const char* driver_env = std::getenv("FOON_FAST_DOWNWARD");
-  if (driver_env != nullptr && *driver_env != '\0') return "next to the driver given in FOON_FAST_DOWNWARD";
+  if (driver_env != nullptr && *driver_env != '\0')
+    return "next to the driver given in FOON_FAST_DOWNWARD";
   return "next to the built-in driver";
 }
 
 constexpr const char* kSearchBinaryHint =
     " Point FOON_DOWNWARD (or FastDownwardOptions::search_binary) at Fast Downward's search binary "
-    "`downward` (.../up_fast_downward/downward/builds/release/bin/downward), or use the pddl backend";
+    "`downward` (.../up_fast_downward/downward/builds/release/bin/downward), or use the pddl "
+    "backend";
 
 /// Steps of a sas_plan of the ground task as PDDL steps: goal actions dropped,
 /// every other step checked against the task's operators.
@@ -90,7 +92,8 @@ MappedPlan map_plan(const pddl::Plan& plan, const std::unordered_set<std::string
       continue;
     }
     if (operators.count(s.text()) == 0) {
-      out.error = file_name + ": step " + std::to_string(i + 1) + " " + s.text() + " is no operator of the task";
+      out.error = file_name + ": step " + std::to_string(i + 1) + " " + s.text() +
+                  " is no operator of the task";
       return out;
     }
     out.steps.push_back(s);
@@ -124,7 +127,8 @@ void interpret_search_exit(PlanResult& result, int code, const fs::path& work_di
     MappedPlan mapped = map_plan(*file.plan, operators, file.name);
     if (!mapped.error.empty()) {
       result.status = PlanStatus::PlannerError;
-      result.message = "Fast Downward's search wrote a plan that does not fit the task: " + mapped.error;
+      result.message =
+          "Fast Downward's search wrote a plan that does not fit the task: " + mapped.error;
       return;
     }
     result.status = PlanStatus::Solved;
@@ -139,8 +143,8 @@ void interpret_search_exit(PlanResult& result, int code, const fs::path& work_di
       const std::optional<std::string> text = read_file(e.path());
       if (!text) continue;
       try {
-        const MappedPlan m = map_plan(pddl::parse_sas_plan(*text, e.path().filename().string()), operators,
-                                      e.path().filename().string());
+        const MappedPlan m = map_plan(pddl::parse_sas_plan(*text, e.path().filename().string()),
+                                      operators, e.path().filename().string());
         if (m.error.empty()) write_file(e.path(), plan_text(m.steps));
       } catch (const Error&) {
         // left as the search wrote it
@@ -153,8 +157,10 @@ void interpret_search_exit(PlanResult& result, int code, const fs::path& work_di
   if (code >= 30 && code <= 39) {
     std::string what = "Fast Downward failed (" + code_text(code) + ")";
     if (log.find("Error reading task") != std::string::npos) {
-      what += "; the search rejected foon's output.sas, which is a bug in foon's SAS writer (please report it "
-              "with the files kept by FastDownwardOptions::keep_directory)";
+      what +=
+          "; the search rejected foon's output.sas, which is a bug in foon's SAS writer (please "
+          "report it "
+          "with the files kept by FastDownwardOptions::keep_directory)";
     } else if (code == 34) {
       what += "; the search configuration does not support a feature of the task";
     } else if (code == 33) {
@@ -163,13 +169,15 @@ void interpret_search_exit(PlanResult& result, int code, const fs::path& work_di
     result.message = with_lines(what, error_lines(log, "", ""));
     return;
   }
-  result.message = with_lines("Fast Downward's search failed with unexpected exit code " + std::to_string(code),
-                              last_lines(log, 10));
+  result.message =
+      with_lines("Fast Downward's search failed with unexpected exit code " + std::to_string(code),
+                 last_lines(log, 10));
 }
 
 }  // namespace
 
-PlanResult FastDownwardPlanner::solve_with_search_binary(const pddl::Domain* domain, const pddl::Problem* problem,
+PlanResult FastDownwardPlanner::solve_with_search_binary(const pddl::Domain* domain,
+                                                         const pddl::Problem* problem,
                                                          const std::string* parse_error,
                                                          const std::string* domain_text,
                                                          const std::string* problem_text) {
@@ -190,23 +198,24 @@ PlanResult FastDownwardPlanner::solve_with_search_binary(const pddl::Domain* dom
   const fs::path configured = resolved_search_binary();
   const std::string source = search_binary_source(options_);
   if (configured.empty()) {
-    return finish(planner_missing("Fast Downward's search binary is not configured (no "
-                                  "FastDownwardOptions::search_binary, no driver, no FOON_DOWNWARD)." +
-                                  std::string(kSearchBinaryHint)));
+    return finish(
+        planner_missing("Fast Downward's search binary is not configured (no "
+                        "FastDownwardOptions::search_binary, no driver, no FOON_DOWNWARD)." +
+                        std::string(kSearchBinaryHint)));
   }
   std::error_code ec;
   const fs::path binary = fs::absolute(configured, ec);
   if (ec || !fs::exists(binary, ec)) {
-    return finish(planner_missing("Fast Downward's search binary '" + configured.string() + "' (" + source +
-                                  ") does not exist." + kSearchBinaryHint));
+    return finish(planner_missing("Fast Downward's search binary '" + configured.string() + "' (" +
+                                  source + ") does not exist." + kSearchBinaryHint));
   }
   if (!fs::is_regular_file(binary, ec)) {
-    return finish(planner_missing("Fast Downward's search binary '" + configured.string() + "' (" + source +
-                                  ") is not a file." + kSearchBinaryHint));
+    return finish(planner_missing("Fast Downward's search binary '" + configured.string() + "' (" +
+                                  source + ") is not a file." + kSearchBinaryHint));
   }
   if (::access(binary.c_str(), X_OK) != 0) {
-    return finish(planner_missing("Fast Downward's search binary '" + configured.string() + "' (" + source +
-                                  ") is not executable." + kSearchBinaryHint));
+    return finish(planner_missing("Fast Downward's search binary '" + configured.string() + "' (" +
+                                  source + ") is not executable." + kSearchBinaryHint));
   }
 
   // ---- the search arguments
@@ -215,15 +224,20 @@ PlanResult FastDownwardPlanner::solve_with_search_binary(const pddl::Domain* dom
     std::optional<std::vector<std::string>> args = fast_downward_alias_arguments(options_.alias);
     if (!args) {
       if (is_fast_downward_portfolio(options_.alias)) {
-        return failure(PlanStatus::PlannerError,
-                       "alias '" + options_.alias +
-                           "' is a portfolio of Fast Downward's driver, which the sas backend does not run; "
-                           "use the pddl backend (FastDownwardOptions::backend = Pddl, `foon plan --backend "
-                           "pddl`), or one of the aliases " + joined(fast_downward_alias_names()));
+        return failure(
+            PlanStatus::PlannerError,
+            "alias '" + options_.alias +
+                "' is a portfolio of Fast Downward's driver, which the sas backend does not run; "
+                "use the pddl backend (FastDownwardOptions::backend = Pddl, `foon plan --backend "
+                "pddl`), or one of the aliases " +
+                joined(fast_downward_alias_names()));
       }
-      return failure(PlanStatus::PlannerError, "unknown alias: '" + options_.alias + "' (aliases: " +
-                                                   joined(fast_downward_alias_names()) + "; portfolios, pddl "
-                                                   "backend only: " + joined(fast_downward_portfolio_names()) + ")");
+      return failure(PlanStatus::PlannerError,
+                     "unknown alias: '" + options_.alias +
+                         "' (aliases: " + joined(fast_downward_alias_names()) +
+                         "; portfolios, pddl "
+                         "backend only: " +
+                         joined(fast_downward_portfolio_names()) + ")");
     }
     search_args = std::move(*args);
   } else {
@@ -233,21 +247,26 @@ PlanResult FastDownwardPlanner::solve_with_search_binary(const pddl::Domain* dom
   // ---- the task
   if (parse_error != nullptr || domain == nullptr || problem == nullptr) {
     return failure(PlanStatus::InputRejected,
-                   "foon's PDDL parser rejected the input: " + (parse_error ? *parse_error : std::string("no model")));
+                   "foon's PDDL parser rejected the input: " +
+                       (parse_error ? *parse_error : std::string("no model")));
   }
   pddl::GroundTask task;
   try {
     pddl::GrounderOptions limits = options_.grounder;
     const double left = options_.timeout_s - elapsed();
-    if (!(limits.max_time_s > 0) || limits.max_time_s > left) limits.max_time_s = std::max(left, 1e-3);
+    if (!(limits.max_time_s > 0) || limits.max_time_s > left)
+      limits.max_time_s = std::max(left, 1e-3);
     task = pddl::ground(*domain, *problem, limits);
   } catch (const pddl::GroundingTimeout& e) {
     return failure(PlanStatus::Timeout, "foon's grounder did not finish within the time limit of " +
-                                            format_seconds(options_.timeout_s) + " s (" + e.what() + ")");
+                                            format_seconds(options_.timeout_s) + " s (" + e.what() +
+                                            ")");
   } catch (const pddl::GroundingLimitExceeded& e) {
-    return failure(PlanStatus::TaskTooLarge, std::string("the task is too large for foon's grounder: ") + e.what());
+    return failure(PlanStatus::TaskTooLarge,
+                   std::string("the task is too large for foon's grounder: ") + e.what());
   } catch (const InputError& e) {
-    return failure(PlanStatus::InputRejected, std::string("foon's grounder rejected the task: ") + e.what());
+    return failure(PlanStatus::InputRejected,
+                   std::string("foon's grounder rejected the task: ") + e.what());
   }
   std::string sas = pddl::write_sas(task);
   std::unordered_set<std::string> operators;
@@ -263,8 +282,10 @@ PlanResult FastDownwardPlanner::solve_with_search_binary(const pddl::Domain* dom
     work_dir.emplace("foon-fd-");
     write_file(work_dir->path() / "output.sas", sas);
     if (options_.keep_directory) {
-      write_file(work_dir->path() / "domain.pddl", domain_text ? *domain_text : pddl::write_domain(*domain));
-      write_file(work_dir->path() / "problem.pddl", problem_text ? *problem_text : pddl::write_problem(*problem));
+      write_file(work_dir->path() / "domain.pddl",
+                 domain_text ? *domain_text : pddl::write_domain(*domain));
+      write_file(work_dir->path() / "problem.pddl",
+                 problem_text ? *problem_text : pddl::write_problem(*problem));
     }
   } catch (const IoError& e) {
     return failure(PlanStatus::PlannerError,
@@ -295,14 +316,16 @@ PlanResult FastDownwardPlanner::solve_with_search_binary(const pddl::Domain* dom
     switch (run.end) {
       case SubprocessResult::End::SpawnFailed: {
         const std::string log = std::move(result.log);
-        if (run.error_step == "exec" && (run.error == ENOENT || run.error == EACCES || run.error == ENOEXEC ||
-                                         run.error == ENOTDIR || run.error == ELOOP)) {
-          result = planner_missing("cannot execute Fast Downward's search binary '" + binary.string() + "' (" +
-                                   source + "): " + std::strerror(run.error));
+        if (run.error_step == "exec" &&
+            (run.error == ENOENT || run.error == EACCES || run.error == ENOEXEC ||
+             run.error == ENOTDIR || run.error == ELOOP)) {
+          result =
+              planner_missing("cannot execute Fast Downward's search binary '" + binary.string() +
+                              "' (" + source + "): " + std::strerror(run.error));
         } else {
           result.status = PlanStatus::PlannerError;
-          result.message = "cannot start Fast Downward's search ('" + binary.string() + "'): " + run.error_step +
-                           " failed: " + std::strerror(run.error);
+          result.message = "cannot start Fast Downward's search ('" + binary.string() +
+                           "'): " + run.error_step + " failed: " + std::strerror(run.error);
         }
         result.log = log;
         break;
@@ -319,7 +342,8 @@ PlanResult FastDownwardPlanner::solve_with_search_binary(const pddl::Domain* dom
       case SubprocessResult::End::StatusLost:
         result.status = PlanStatus::PlannerError;
         result.message =
-            "the exit status of Fast Downward could not be read (is SIGCHLD ignored in this process?)";
+            "the exit status of Fast Downward could not be read (is SIGCHLD ignored in this "
+            "process?)";
         break;
       case SubprocessResult::End::Exited:
         result.statistics.exit_code = run.exit_code;

@@ -124,19 +124,27 @@ std::string HierarchicalResult::failure_reason() const {
 }
 
 std::string HierarchicalResult::failure_kind() const {
-  if (failed_micro_action && skill_failure != SkillFailure::None) return skill_failure_name(skill_failure);
+  if (failed_micro_action && skill_failure != SkillFailure::None)
+    return skill_failure_name(skill_failure);
   return to_string(status);
 }
 
 const char* to_string(HierarchicalStatus status) {
   switch (status) {
-    case HierarchicalStatus::Success: return "success";
-    case HierarchicalStatus::MacroUnsolvable: return "macro-unsolvable";
-    case HierarchicalStatus::MicroUnsolvable: return "micro-unsolvable";
-    case HierarchicalStatus::SkillFailed: return "skill-failed";
-    case HierarchicalStatus::Diverged: return "diverged";
-    case HierarchicalStatus::RepairsExhausted: return "repairs-exhausted";
-    case HierarchicalStatus::PlannerError: return "planner-error";
+    case HierarchicalStatus::Success:
+      return "success";
+    case HierarchicalStatus::MacroUnsolvable:
+      return "macro-unsolvable";
+    case HierarchicalStatus::MicroUnsolvable:
+      return "micro-unsolvable";
+    case HierarchicalStatus::SkillFailed:
+      return "skill-failed";
+    case HierarchicalStatus::Diverged:
+      return "diverged";
+    case HierarchicalStatus::RepairsExhausted:
+      return "repairs-exhausted";
+    case HierarchicalStatus::PlannerError:
+      return "planner-error";
   }
   return "planner-error";
 }
@@ -155,7 +163,8 @@ namespace {
 
 std::string atoms_text(const std::vector<pddl::Atom>& atoms, std::size_t at_most = 6) {
   std::string out;
-  for (std::size_t i = 0; i < atoms.size() && i < at_most; ++i) out += (i ? " " : "") + to_string(atoms[i]);
+  for (std::size_t i = 0; i < atoms.size() && i < at_most; ++i)
+    out += (i ? " " : "") + to_string(atoms[i]);
   if (atoms.size() > at_most) out += " (+" + std::to_string(atoms.size() - at_most) + " more)";
   return out;
 }
@@ -170,7 +179,8 @@ std::vector<pddl::Atom> progressed_state(const pddl::Domain& domain, const pddl:
 }  // namespace
 
 std::string Divergence::text() const {
-  std::string out = micro_action ? "after " + micro_action->text() : std::string("at the end of the step");
+  std::string out =
+      micro_action ? "after " + micro_action->text() : std::string("at the end of the step");
   if (!expected_not_observed.empty()) out += ": expected " + atoms_text(expected_not_observed);
   if (!observed_not_expected.empty()) out += ", observed " + atoms_text(observed_not_expected);
   if (!reason.empty()) out += ": " + reason;
@@ -192,12 +202,14 @@ bool planner_failed(PlanStatus status) {
 
 /// What a step's attempts move out of a skill's way (see the top of the header).
 struct ClearingState {
-  std::vector<pddl::Atom> moved;     ///< (on cell object): every object moved out of the way in this step
-  std::vector<pddl::Atom> to_clear;  ///< ... of which those not moved yet, and the held item set down
-  std::vector<pddl::Atom> not_yet;   ///< the blocked skill's effects, kept false while clearing
-  std::set<std::string> cleared;     ///< objects asked to move (once each per step)
-  std::string detail;                ///< for the next repair record
-  bool just_cleared = false;         ///< the last attempt was a clearing plan that finished
+  std::vector<pddl::Atom>
+      moved;  ///< (on cell object): every object moved out of the way in this step
+  std::vector<pddl::Atom>
+      to_clear;  ///< ... of which those not moved yet, and the held item set down
+  std::vector<pddl::Atom> not_yet;  ///< the blocked skill's effects, kept false while clearing
+  std::set<std::string> cleared;    ///< objects asked to move (once each per step)
+  std::string detail;               ///< for the next repair record
+  bool just_cleared = false;        ///< the last attempt was a clearing plan that finished
 };
 
 /// The macro step being worked on, and what its attempts found.
@@ -223,9 +235,9 @@ enum class StepOutcome { Done, MacroRepaired, RunEnds };
 /// and a macro repair when a step's micro problem has no plan.
 class HierarchicalRun {
  public:
-  HierarchicalRun(Planner& macro_planner, Planner& micro_planner, const MicroProblemBuilder& builder,
-                  const HierarchicalPlannerOptions& options, const MacroTranslation& macro, Perceiver& perceiver,
-                  SkillExecutor& executor)
+  HierarchicalRun(Planner& macro_planner, Planner& micro_planner,
+                  const MicroProblemBuilder& builder, const HierarchicalPlannerOptions& options,
+                  const MacroTranslation& macro, Perceiver& perceiver, SkillExecutor& executor)
       : macro_planner_(macro_planner),
         micro_planner_(micro_planner),
         builder_(builder),
@@ -243,7 +255,8 @@ class HierarchicalRun {
     while (k < result_.macro_plan.size()) {
       const StepOutcome outcome = run_step(k);
       if (outcome == StepOutcome::RunEnds) return result_;
-      if (outcome == StepOutcome::Done) ++k;  // after a macro repair, position k again under the new plan
+      if (outcome == StepOutcome::Done)
+        ++k;  // after a macro repair, position k again under the new plan
     }
     result_.failed_step.reset();
     result_.failed_macro_action.clear();
@@ -263,12 +276,15 @@ class HierarchicalRun {
     std::filesystem::create_directories(*dir, ec);
     if (ec) throw IoError("cannot create directory '" + dir->string() + "': " + ec.message());
     pddl::write_text_file_atomically(*dir / "macro_domain.pddl", pddl::write_domain(macro_.domain));
-    pddl::write_text_file_atomically(*dir / "macro_problem.pddl", pddl::write_problem(macro_.problem));
-    pddl::write_text_file_atomically(*dir / "micro_domain.pddl", pddl::write_domain(builder_.domain()));
+    pddl::write_text_file_atomically(*dir / "macro_problem.pddl",
+                                     pddl::write_problem(macro_.problem));
+    pddl::write_text_file_atomically(*dir / "micro_domain.pddl",
+                                     pddl::write_domain(builder_.domain()));
   }
 
   void write_file(const std::string& name, const std::string& text) const {
-    if (options_.problem_directory) pddl::write_text_file_atomically(*options_.problem_directory / name, text);
+    if (options_.problem_directory)
+      pddl::write_text_file_atomically(*options_.problem_directory / name, text);
   }
 
   /// Stage 1: the first macro plan.
@@ -276,7 +292,8 @@ class HierarchicalRun {
     const PlanResult macro_plan = macro_planner_.solve(macro_.domain, macro_.problem);
     result_.macro_planning_s = macro_plan.wall_time_s;
     if (!macro_plan.solved()) {
-      result_.reason = "no macro plan: " + std::string(to_string(macro_plan.status)) + " " + macro_plan.message;
+      result_.reason =
+          "no macro plan: " + std::string(to_string(macro_plan.status)) + " " + macro_plan.message;
       result_.status = planner_failed(macro_plan.status) ? HierarchicalStatus::PlannerError
                                                          : HierarchicalStatus::MacroUnsolvable;
       return false;
@@ -298,8 +315,9 @@ class HierarchicalRun {
     result_.failed_macro_action = work.macro_step.action;
     result_.failed_micro_action.reset();
     result_.skill_failure = SkillFailure::None;
-    const auto action = std::find_if(macro_domain_.actions.begin(), macro_domain_.actions.end(),
-                                     [&](const pddl::Action& a) { return a.name == work.macro_step.action; });
+    const auto action =
+        std::find_if(macro_domain_.actions.begin(), macro_domain_.actions.end(),
+                     [&](const pddl::Action& a) { return a.name == work.macro_step.action; });
     if (action == macro_domain_.actions.end()) {
       result_.reason = "the macro plan names an unknown operator";
       result_.status = HierarchicalStatus::PlannerError;
@@ -322,7 +340,8 @@ class HierarchicalRun {
       if (outcome == AttemptOutcome::NoMicroPlan) break;
     }
     end_failed_step(work);
-    if (!work.replan_macro || macro_replans_ >= options_.max_macro_replans) return StepOutcome::RunEnds;
+    if (!work.replan_macro || macro_replans_ >= options_.max_macro_replans)
+      return StepOutcome::RunEnds;
     return repair_macro(work) ? StepOutcome::MacroRepaired : StepOutcome::RunEnds;
   }
 
@@ -331,16 +350,19 @@ class HierarchicalRun {
     observer_.on_step_end(work.k, perceiver_.perceive(), false);
   }
 
-  const pddl::Action& macro_action(const StepWork& work) const { return macro_domain_.actions[work.action]; }
+  const pddl::Action& macro_action(const StepWork& work) const {
+    return macro_domain_.actions[work.action];
+  }
 
   /// The step's micro problem from `state`; while clearing, its goal is the
   /// clearing moves with the blocked skill's effects kept false.
   pddl::Problem micro_problem(const StepWork& work, const PredicateSet& state) const {
-    pddl::Problem p = builder_.build(macro_action(work), state, "micro-" + work.macro_step.action, &work.layout,
-                                     work.clearing.moved);
+    pddl::Problem p = builder_.build(macro_action(work), state, "micro-" + work.macro_step.action,
+                                     &work.layout, work.clearing.moved);
     if (work.clearing_phase) {
       std::vector<pddl::Condition> goals;
-      for (const pddl::Atom& atom : work.clearing.to_clear) goals.push_back(pddl::Condition::make_atom(atom));
+      for (const pddl::Atom& atom : work.clearing.to_clear)
+        goals.push_back(pddl::Condition::make_atom(atom));
       for (const pddl::Atom& atom : work.clearing.not_yet)
         goals.push_back(pddl::Condition::make_not(pddl::Condition::make_atom(atom)));
       p.goal = pddl::Condition::make_and(std::move(goals));
@@ -355,7 +377,8 @@ class HierarchicalRun {
   AttemptOutcome attempt_micro(StepWork& work, std::size_t attempt) {
     ClearingState& clearing = work.clearing;
     // (An object just moved out of the way: the skill is tried again.)
-    if (attempt > 0 && attempt > options_.max_micro_repairs + clearing.cleared.size() && !clearing.just_cleared) {
+    if (attempt > 0 && attempt > options_.max_micro_repairs + clearing.cleared.size() &&
+        !clearing.just_cleared) {
       end_repairs_exhausted(work, attempt);
       return AttemptOutcome::RunEnds;
     }
@@ -369,7 +392,8 @@ class HierarchicalRun {
     const PlanResult micro_plan = micro_planner_.solve(builder_.domain(), problem);
     work.record.planning_s += micro_plan.wall_time_s;
     if (attempt > 0) {
-      RepairRecord repair{RepairRecord::Level::Micro, work.k, *work.divergence, micro_plan.solved(), clearing.detail};
+      RepairRecord repair{RepairRecord::Level::Micro, work.k, *work.divergence, micro_plan.solved(),
+                          clearing.detail};
       clearing.detail.clear();
       result_.repairs.push_back(repair);
       observer_.on_repair(repair);
@@ -410,8 +434,9 @@ class HierarchicalRun {
       result_.reason += " (after " + std::to_string(attempt - 1) + " micro repairs)";
       result_.status = HierarchicalStatus::RepairsExhausted;
     } else {
-      result_.status = divergence.skill_failure != SkillFailure::None ? HierarchicalStatus::SkillFailed
-                                                                      : HierarchicalStatus::Diverged;
+      result_.status = divergence.skill_failure != SkillFailure::None
+                           ? HierarchicalStatus::SkillFailed
+                           : HierarchicalStatus::Diverged;
     }
     end_failed_step(work);
   }
@@ -420,8 +445,10 @@ class HierarchicalRun {
   /// preconditions perception contradicted when the step began, or
   /// contradicts now without the step consuming them itself (its delete
   /// effects). A macro repair may follow.
-  void note_no_micro_plan(StepWork& work, const PlanResult& micro_plan, const PredicateSet& perceived) {
-    result_.reason = "no micro plan: " + std::string(to_string(micro_plan.status)) + " " + micro_plan.message;
+  void note_no_micro_plan(StepWork& work, const PlanResult& micro_plan,
+                          const PredicateSet& perceived) {
+    result_.reason =
+        "no micro plan: " + std::string(to_string(micro_plan.status)) + " " + micro_plan.message;
     result_.status = planner_failed(micro_plan.status) ? HierarchicalStatus::PlannerError
                                                        : HierarchicalStatus::MicroUnsolvable;
     const MicroWorld& world = builder_.instances().world();
@@ -436,7 +463,8 @@ class HierarchicalRun {
     }
     std::vector<pddl::Atom> contradicted;
     for (const pddl::Atom& atom : builder_.grounded_preconditions(macro_action(work)))
-      if (!at_start.count(atom) || (!now.count(atom) && !consumed.count(atom))) contradicted.push_back(atom);
+      if (!at_start.count(atom) || (!now.count(atom) && !consumed.count(atom)))
+        contradicted.push_back(atom);
     if (!contradicted.empty()) {
       work.macro_detail = "no longer holds: " + atoms_text(contradicted, 12);
       result_.reason += " (" + work.macro_detail + ")";
@@ -447,7 +475,8 @@ class HierarchicalRun {
   /// Executes the micro plan, monitoring after each action (options.monitor).
   /// Stops at the first divergence (work.divergence). False: the run ends
   /// (a skill failed without monitoring).
-  bool execute_micro_plan(StepWork& work, const pddl::Problem& problem, const std::vector<pddl::PlanStep>& plan) {
+  bool execute_micro_plan(StepWork& work, const pddl::Problem& problem,
+                          const std::vector<pddl::PlanStep>& plan) {
     const pddl::PlanValidator expected_model(builder_.domain(), problem);
     for (std::size_t m = 0; m < plan.size() && !work.divergence; ++m) {
       const pddl::PlanStep& micro_step = plan[m];
@@ -477,14 +506,16 @@ class HierarchicalRun {
   /// perceived; sets work.divergence when the action failed or the rest of
   /// the plan no longer applies or no longer reaches the step's goal.
   void monitor_after(StepWork& work, const pddl::PlanValidator& expected_model,
-                     const std::vector<pddl::PlanStep>& plan, std::size_t m, const SkillResult& done) {
+                     const std::vector<pddl::PlanStep>& plan, std::size_t m,
+                     const SkillResult& done) {
     const pddl::PlanStep& micro_step = plan[m];
     const PredicateSet observed_raw = perceiver_.perceive();
     const pddl::Problem now = micro_problem(work, observed_raw);
     const std::vector<pddl::PlanStep> prefix(plan.begin(), plan.begin() + m + 1);
     const ClearingState& clearing = work.clearing;
-    if (!done.success && options_.max_micro_repairs > 0 && !done.blocked_by.empty() && !done.clear_to.empty() &&
-        builder_.instances().world().find_item(done.blocked_by) && !clearing.cleared.count(done.blocked_by))
+    if (!done.success && options_.max_micro_repairs > 0 && !done.blocked_by.empty() &&
+        !done.clear_to.empty() && builder_.instances().world().find_item(done.blocked_by) &&
+        !clearing.cleared.count(done.blocked_by))
       start_clearing(work, expected_model, plan, m, observed_raw, done);
     const std::vector<pddl::PlanStep> rest(plan.begin() + m + 1, plan.end());
     const pddl::PlanValidation still = pddl::PlanValidator(builder_.domain(), now).validate(rest);
@@ -511,8 +542,8 @@ class HierarchicalRun {
   /// Stage 3, clearing the way: micro action m failed with an object in its
   /// way; the goal (on clear_to blocked_by) joins the step's micro problems.
   void start_clearing(StepWork& work, const pddl::PlanValidator& expected_model,
-                      const std::vector<pddl::PlanStep>& plan, std::size_t m, const PredicateSet& observed_raw,
-                      const SkillResult& done) {
+                      const std::vector<pddl::PlanStep>& plan, std::size_t m,
+                      const PredicateSet& observed_raw, const SkillResult& done) {
     ClearingState& clearing = work.clearing;
     const MicroWorld& world = builder_.instances().world();
     clearing.cleared.insert(done.blocked_by);
@@ -529,7 +560,8 @@ class HierarchicalRun {
       return std::find(atom.args.begin(), atom.args.end(), word) != atom.args.end();
     };
     for (const pddl::Atom& atom : state_after)
-      if (!had.count(atom) && !observed_raw.count(atom) && !names(atom, micro::kHand) && !names(atom, micro::kAir))
+      if (!had.count(atom) && !observed_raw.count(atom) && !names(atom, micro::kHand) &&
+          !names(atom, micro::kAir))
         clearing.not_yet.push_back(atom);
     // What the hand holds is set down on the table first (not put into
     // some container to free the hand).
@@ -568,7 +600,8 @@ class HierarchicalRun {
   bool repair_macro(StepWork& work) {
     const std::size_t k = work.k;
     ++macro_replans_;
-    const std::vector<pddl::PlanStep> done(result_.macro_plan.begin(), result_.macro_plan.begin() + k);
+    const std::vector<pddl::PlanStep> done(result_.macro_plan.begin(),
+                                           result_.macro_plan.begin() + k);
     std::vector<pddl::Atom> state = progressed_state(macro_.domain, macro_.problem, done);
     const bool contradicted = drop_contradicted(state);
     RepairRecord repair;
@@ -579,9 +612,10 @@ class HierarchicalRun {
     repair.detail = work.macro_detail;
     if (!contradicted) {
       // Everything the step needs holds, yet its micro problem has no plan: choose another unit.
-      macro_domain_.actions.erase(macro_domain_.actions.begin() + static_cast<std::ptrdiff_t>(work.action));
-      repair.detail +=
-          (repair.detail.empty() ? "" : "; ") + std::string("operator ") + work.macro_step.action + " left out";
+      macro_domain_.actions.erase(macro_domain_.actions.begin() +
+                                  static_cast<std::ptrdiff_t>(work.action));
+      repair.detail += (repair.detail.empty() ? "" : "; ") + std::string("operator ") +
+                       work.macro_step.action + " left out";
     }
     pddl::Problem replanned = macro_.problem;
     replanned.init = state;
@@ -591,10 +625,11 @@ class HierarchicalRun {
     result_.repairs.push_back(repair);
     observer_.on_repair(repair);
     if (!again.solved()) {
-      result_.reason += "; macro re-plan from the current state: " + std::string(to_string(again.status)) +
-                        (again.message.empty() ? "" : " " + again.message);
-      result_.status =
-          planner_failed(again.status) ? HierarchicalStatus::PlannerError : HierarchicalStatus::MacroUnsolvable;
+      result_.reason +=
+          "; macro re-plan from the current state: " + std::string(to_string(again.status)) +
+          (again.message.empty() ? "" : " " + again.message);
+      result_.status = planner_failed(again.status) ? HierarchicalStatus::PlannerError
+                                                    : HierarchicalStatus::MacroUnsolvable;
       return false;
     }
     result_.macro_plan.resize(k);
@@ -649,7 +684,9 @@ class HierarchicalRun {
 
 HierarchicalResult HierarchicalPlanner::run(const MacroTranslation& macro, Perceiver& perceiver,
                                             SkillExecutor& executor) const {
-  return HierarchicalRun(macro_planner_, micro_planner_, builder_, options_, macro, perceiver, executor).run();
+  return HierarchicalRun(macro_planner_, micro_planner_, builder_, options_, macro, perceiver,
+                         executor)
+      .run();
 }
 
 }  // namespace foon

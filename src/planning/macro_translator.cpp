@@ -24,11 +24,11 @@ namespace {
 // and the built-in type `object`.
 const std::set<std::string>& reserved_words() {
   static const std::set<std::string> words = {
-      "all",       "always",    "and",        "assign",       "at",       "decrease",
-      "define",    "domain",    "either",     "end",          "exists",   "forall",
-      "imply",     "increase",  "not",        "number",       "object",   "or",
-      "over",      "preference", "problem",   "scale-down",   "scale-up", "sometime",
-      "start",     "total-cost", "total-time", "when",        "within",
+      "all",    "always",     "and",        "assign",     "at",       "decrease",
+      "define", "domain",     "either",     "end",        "exists",   "forall",
+      "imply",  "increase",   "not",        "number",     "object",   "or",
+      "over",   "preference", "problem",    "scale-down", "scale-up", "sometime",
+      "start",  "total-cost", "total-time", "when",       "within",
   };
   return words;
 }
@@ -204,7 +204,8 @@ NameMaps make_names(const FoonGraph& graph) {
     }
   }
   NameMaps names;
-  names.objects = assign_names(object_names, [](const std::string& n) { return MacroTranslator::sanitize(n); });
+  names.objects =
+      assign_names(object_names, [](const std::string& n) { return MacroTranslator::sanitize(n); });
   names.states = assign_names(state_names, state_predicate_base);
   return names;
 }
@@ -247,14 +248,16 @@ std::set<pddl::Atom> deleted_atoms(const FoonGraph& graph, const FunctionalUnit&
     if (!match) continue;  // not among the outputs: unchanged
     const auto& after = node_atoms[match->node];
     for (const auto& atom : node_atoms[input.node])
-      if (std::find(after.begin(), after.end(), atom) == after.end() && !add.count(atom)) del.insert(atom);
+      if (std::find(after.begin(), after.end(), atom) == after.end() && !add.count(atom))
+        del.insert(atom);
   }
   return del;
 }
 
 /// The operator of functional unit `index`.
 pddl::Action unit_action(const FoonGraph& graph, std::size_t index,
-                         const std::vector<std::vector<pddl::Atom>>& node_atoms, const NameFn& object_name) {
+                         const std::vector<std::vector<pddl::Atom>>& node_atoms,
+                         const NameFn& object_name) {
   const FunctionalUnit& unit = graph.units()[index];
   pddl::Action action;
   const UnitObject* focal = nullptr;
@@ -265,11 +268,14 @@ pddl::Action unit_action(const FoonGraph& graph, std::size_t index,
     }
   if (!focal && !unit.inputs.empty()) focal = &unit.inputs.front();
   if (!focal && !unit.outputs.empty()) focal = &unit.outputs.front();
-  const std::string focal_name = focal ? object_name(graph.object(focal->node).type) : std::string("nothing");
-  action.name = MacroTranslator::sanitize(unit.motion.type) + "_" + focal_name + "_" + std::to_string(index);
+  const std::string focal_name =
+      focal ? object_name(graph.object(focal->node).type) : std::string("nothing");
+  action.name =
+      MacroTranslator::sanitize(unit.motion.type) + "_" + focal_name + "_" + std::to_string(index);
 
   std::set<pddl::Atom> pre;
-  for (const auto& input : unit.inputs) pre.insert(node_atoms[input.node].begin(), node_atoms[input.node].end());
+  for (const auto& input : unit.inputs)
+    pre.insert(node_atoms[input.node].begin(), node_atoms[input.node].end());
   std::set<pddl::Atom> add;
   for (const auto& output : unit.outputs)
     add.insert(node_atoms[output.node].begin(), node_atoms[output.node].end());
@@ -297,9 +303,12 @@ NodeIndex goal_node_of(const FoonGraph& graph, const ObjectGoal& goal) {
   // The unit that last makes each node (none for start nodes).
   std::vector<long long> made_by(graph.objects().size(), -1);
   for (std::size_t index = 0; index < units.size(); ++index)
-    for (const auto& output : units[index].outputs) made_by[output.node] = static_cast<long long>(index);
+    for (const auto& output : units[index].outputs)
+      made_by[output.node] = static_cast<long long>(index);
   std::optional<NodeIndex> best;
-  auto rank = [&](NodeIndex n) { return std::make_tuple(made_by[n] >= 0, graph.object(n).is_goal, made_by[n]); };
+  auto rank = [&](NodeIndex n) {
+    return std::make_tuple(made_by[n] >= 0, graph.object(n).is_goal, made_by[n]);
+  };
   for (NodeIndex n = 0; n < graph.objects().size(); ++n) {
     if (!goal.matches(graph.object(n))) continue;
     if (!best || rank(n) > rank(*best)) best = n;
@@ -307,7 +316,8 @@ NodeIndex goal_node_of(const FoonGraph& graph, const ObjectGoal& goal) {
   if (best) return *best;
   std::set<std::string> types;
   for (const auto& node : graph.objects()) types.insert(node.type);
-  std::string message = "goal '" + describe_goal(goal) + "' matches no object node; object types in the FOON: ";
+  std::string message =
+      "goal '" + describe_goal(goal) + "' matches no object node; object types in the FOON: ";
   std::size_t listed = 0;
   for (const auto& type : types) {
     if (listed == 40) {
@@ -323,7 +333,8 @@ NodeIndex goal_node_of(const FoonGraph& graph, const ObjectGoal& goal) {
 /// The goal nodes: the one `goal` names, else the '!' nodes, else the
 /// outputs of the last unit that has outputs (an empty goal is not a task
 /// Fast Downward's searches accept).
-std::vector<NodeIndex> goal_nodes_of(const FoonGraph& graph, const std::optional<ObjectGoal>& goal) {
+std::vector<NodeIndex> goal_nodes_of(const FoonGraph& graph,
+                                     const std::optional<ObjectGoal>& goal) {
   if (goal) return {goal_node_of(graph, *goal)};
   std::vector<NodeIndex> goal_nodes = graph.goal_nodes();
   const auto& units = graph.units();
@@ -368,7 +379,8 @@ MacroTranslation MacroTranslator::translate(const FoonGraph& graph) const {
   const NameFn state_name = [&names](const std::string& s) { return names.states.at(s); };
   std::vector<std::vector<pddl::Atom>> node_atoms;
   node_atoms.reserve(graph.objects().size());
-  for (const auto& node : graph.objects()) node_atoms.push_back(predicates_of(node, object_name, state_name));
+  for (const auto& node : graph.objects())
+    node_atoms.push_back(predicates_of(node, object_name, state_name));
 
   MacroTranslation result;
   pddl::Domain& domain = result.domain;
@@ -384,7 +396,8 @@ MacroTranslation MacroTranslator::translate(const FoonGraph& graph) const {
   problem.name = sanitize(options_.problem_name);
   problem.domain_name = domain.name;
   std::set<pddl::Atom> init;
-  for (const NodeIndex node : graph.start_nodes()) init.insert(node_atoms[node].begin(), node_atoms[node].end());
+  for (const NodeIndex node : graph.start_nodes())
+    init.insert(node_atoms[node].begin(), node_atoms[node].end());
   problem.init.assign(init.begin(), init.end());
   problem.goal = conjunction_of(goal_nodes_of(graph, options_.goal), node_atoms);
   return result;

@@ -48,7 +48,8 @@ std::vector<pddl::Atom> MicroProblemBuilder::micro_goal(const pddl::Action& macr
   return {goal.begin(), goal.end()};
 }
 
-std::vector<pddl::Atom> MicroProblemBuilder::grounded_preconditions(const pddl::Action& macro_step) const {
+std::vector<pddl::Atom> MicroProblemBuilder::grounded_preconditions(
+    const pddl::Action& macro_step) const {
   std::set<pddl::Atom> atoms;
   std::vector<const pddl::Condition*> open{&macro_step.precondition};
   while (!open.empty()) {
@@ -119,14 +120,15 @@ pddl::Problem MicroProblemBuilder::build(const pddl::Action& macro_step,
   std::map<std::string, int> items_on_now = items_per_cell(init);
   std::set<std::string> on_a_cell_now;
   for (const pddl::Atom& atom : init)
-    if (atom.predicate == micro::kOn && atom.args.size() == 2 && cells.count(atom.args[0])) on_a_cell_now.insert(atom.args[1]);
+    if (atom.predicate == micro::kOn && atom.args.size() == 2 && cells.count(atom.args[0]))
+      on_a_cell_now.insert(atom.args[1]);
   const PredicateSet& before = layout ? *layout : perceived;
   std::vector<pddl::Atom> put_back;
   std::map<std::string, int> items_on_before = items_per_cell(before);
   for (const pddl::Atom& atom : before) {
     if (atom.predicate != micro::kOn || atom.args.size() != 2 || !cells.count(atom.args[0]) ||
-        !instances_.world().find_item(atom.args[1]) || named.count(atom.args[1]) || moved_to.count(atom.args[0]) ||
-        items_on_before[atom.args[0]] != 1)
+        !instances_.world().find_item(atom.args[1]) || named.count(atom.args[1]) ||
+        moved_to.count(atom.args[0]) || items_on_before[atom.args[0]] != 1)
       continue;
     // Now: the item stands there alone, or the cell is free and the item is
     // on no cell (held, or on something): it goes back. An item that lies on
@@ -137,7 +139,8 @@ pddl::Problem MicroProblemBuilder::build(const pddl::Action& macro_step,
   }
   // An item no micro action can reach back to its cell from where it lies now
   // (knocked into a container, leaning on something: no pick applies) is left
-  // there: its put-back goal would leave the step without a plan. Judged by relaxed reachability (the grounder's).
+  // there: its put-back goal would leave the step without a plan. Judged by relaxed reachability
+  // (the grounder's).
   if (!put_back.empty()) {
     pddl::Problem relaxed = problem;
     relaxed.goal = pddl::Condition::make_true();

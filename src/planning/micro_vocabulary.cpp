@@ -15,9 +15,9 @@ struct PredicateWord {
 };
 
 constexpr PredicateWord kPredicates[] = {
-    {kOn, 2},        {kUnder, 2},   {kIn, 2},       {kOnTable, 1},
-    {kClutterFree, 1}, {kIsUpright, 1}, {kIsMixed, 1}, {kContainer, 1}, {kShaker, 1},
-    {kBoard, 1},     {kCutter, 1},  {kStirrer, 1},  {kFood, 1},
+    {kOn, 2},        {kUnder, 2},   {kIn, 2},        {kOnTable, 1}, {kClutterFree, 1},
+    {kIsUpright, 1}, {kIsMixed, 1}, {kContainer, 1}, {kShaker, 1},  {kBoard, 1},
+    {kCutter, 1},    {kStirrer, 1}, {kFood, 1},
 };
 
 std::string schema_text(const char* name, std::size_t arity) {
@@ -36,8 +36,9 @@ void check_micro_vocabulary(const pddl::Domain& domain) {
     if (!declared) throw InputError(which + "lacks the constant '" + constant + "'");
   }
   for (const PredicateWord& word : kPredicates) {
-    const auto schema = std::find_if(domain.predicates.begin(), domain.predicates.end(),
-                                     [&](const pddl::PredicateSchema& p) { return p.name == word.name; });
+    const auto schema =
+        std::find_if(domain.predicates.begin(), domain.predicates.end(),
+                     [&](const pddl::PredicateSchema& p) { return p.name == word.name; });
     if (schema == domain.predicates.end())
       throw InputError(which + "lacks the predicate " + schema_text(word.name, word.arity));
     if (schema->parameters.size() != word.arity)
@@ -45,9 +46,11 @@ void check_micro_vocabulary(const pddl::Domain& domain) {
                        std::to_string(schema->parameters.size()) + " parameters, not " +
                        std::to_string(word.arity));
   }
-  const bool ingredient = std::any_of(domain.types.begin(), domain.types.end(),
-                                      [](const pddl::TypedName& t) { return t.name == kIngredientType; });
-  if (!ingredient) throw InputError(which + "lacks the type '" + std::string(kIngredientType) + "'");
+  const bool ingredient =
+      std::any_of(domain.types.begin(), domain.types.end(),
+                  [](const pddl::TypedName& t) { return t.name == kIngredientType; });
+  if (!ingredient)
+    throw InputError(which + "lacks the type '" + std::string(kIngredientType) + "'");
 }
 
 }  // namespace foon::micro

@@ -29,7 +29,8 @@ std::vector<pddl::TypedName> MicroWorld::pddl_objects() const {
     out.push_back({cell.name, std::string(to_string(cell.size)) + micro::kCellTypeSuffix});
   for (const MicroItem& item : items)
     out.push_back({item.name, std::string(to_string(item.size)) + micro::kItemTypeSuffix});
-  for (const std::string& ingredient : ingredients()) out.push_back({ingredient, micro::kIngredientType});
+  for (const std::string& ingredient : ingredients())
+    out.push_back({ingredient, micro::kIngredientType});
   return out;
 }
 
@@ -65,7 +66,8 @@ PredicateSet MicroWorld::helper_facts(const PredicateSet& perceived) const {
   for (const MicroItem& item : items) {
     bool clutter_free = true;
     for (const pddl::Atom& atom : perceived) {
-      if (atom.predicate != micro::kOn || atom.args.size() != 2 || atom.args[0] != item.name) continue;
+      if (atom.predicate != micro::kOn || atom.args.size() != 2 || atom.args[0] != item.name)
+        continue;
       const MicroItem* on_top = find_item(atom.args[1]);
       if (on_top && !on_top->food) clutter_free = false;
     }

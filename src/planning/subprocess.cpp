@@ -181,7 +181,8 @@ int open_pidfd(pid_t pid) {
 /// Waits up to `max_wait_s` for output or for the child's exit. Returns true
 /// once the child has ended (it is left a zombie, not reaped); `lost` is set
 /// when its state cannot be queried at all.
-bool wait_a_little(pid_t pid, const Fd& pidfd, Fd& out_fd, OutputBuffer& out, double max_wait_s, bool& lost) {
+bool wait_a_little(pid_t pid, const Fd& pidfd, Fd& out_fd, OutputBuffer& out, double max_wait_s,
+                   bool& lost) {
   siginfo_t info{};
   for (;;) {
     info.si_pid = 0;
@@ -220,7 +221,8 @@ bool group_has_live_members(pid_t pgid) {
   if (ec) return false;
   for (const auto& entry : it) {
     const std::string name = entry.path().filename().string();
-    if (name.empty() || !std::all_of(name.begin(), name.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+    if (name.empty() ||
+        !std::all_of(name.begin(), name.end(), [](char c) { return c >= '0' && c <= '9'; })) {
       continue;
     }
     std::ifstream stat(entry.path() / "stat");
@@ -320,7 +322,8 @@ SubprocessResult run_subprocess(const SubprocessRequest& request) {
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   const std::string cwd = request.working_directory.string();
-  const std::string stdin_path = request.stdin_path.empty() ? "/dev/null" : request.stdin_path.string();
+  const std::string stdin_path =
+      request.stdin_path.empty() ? "/dev/null" : request.stdin_path.string();
 
   auto spawn_failed = [&](const char* step, int err) {
     result.end = SubprocessResult::End::SpawnFailed;
@@ -349,7 +352,8 @@ SubprocessResult run_subprocess(const SubprocessRequest& request) {
       child_main(argv.data(), cwd.empty() ? nullptr : cwd.c_str(), stdin_path.c_str(), out_w.get(),
                  status_w.get(), request.stack_bytes);
     }
-    ::setpgid(pid, pid);  // also done by the child; whichever runs first wins, EACCES after exec is fine
+    ::setpgid(pid,
+              pid);  // also done by the child; whichever runs first wins, EACCES after exec is fine
     registry_slot = cleanup::add_process_group(pid);
   }
 
@@ -409,7 +413,8 @@ SubprocessResult run_subprocess(const SubprocessRequest& request) {
 std::filesystem::path find_executable_in_path(const std::string& name) {
   if (name.empty()) return {};
   if (name.find('/') != std::string::npos) {
-    return ::access(name.c_str(), X_OK) == 0 ? std::filesystem::path(name) : std::filesystem::path();
+    return ::access(name.c_str(), X_OK) == 0 ? std::filesystem::path(name)
+                                             : std::filesystem::path();
   }
   const char* env = std::getenv("PATH");
   const std::string path = (env != nullptr && *env != '\0') ? env : "/usr/bin:/bin";

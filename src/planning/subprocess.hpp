@@ -45,7 +45,7 @@ struct SubprocessResult {
   std::string error_step;  ///< "pipe", "fork", "chdir", "exec", ...
   std::string output;      ///< stdout and stderr, interleaved as written
   double wall_time_s = 0.0;
-  int pid = -1;            ///< pid (and process group id) of the child
+  int pid = -1;  ///< pid (and process group id) of the child
 };
 
 /// Runs the program and always reaps it; on return no process of its process

@@ -167,7 +167,9 @@ TerminationSignalsBlocked::TerminationSignalsBlocked() {
   ::pthread_sigmask(SIG_BLOCK, &set, &previous_);
 }
 
-TerminationSignalsBlocked::~TerminationSignalsBlocked() { ::pthread_sigmask(SIG_SETMASK, &previous_, nullptr); }
+TerminationSignalsBlocked::~TerminationSignalsBlocked() {
+  ::pthread_sigmask(SIG_SETMASK, &previous_, nullptr);
+}
 
 namespace cleanup {
 
@@ -191,7 +193,8 @@ int add_directory(const std::filesystem::path& dir) {
 }
 
 void remove_directory(int slot) {
-  if (slot >= 0 && slot < kCleanupSlots) g_directories[slot].state.store(kFree, std::memory_order_release);
+  if (slot >= 0 && slot < kCleanupSlots)
+    g_directories[slot].state.store(kFree, std::memory_order_release);
 }
 
 }  // namespace cleanup

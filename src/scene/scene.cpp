@@ -226,16 +226,16 @@ void robot_problems(Problems& out, const Scene& s) {
   const Eigen::Isometry3d T_world_table_ = T_world_table(s.table);
   const Eigen::Vector2d base(r.x_m, r.y_m);
   for (const Cell& cell : s.cells) {
-    const Eigen::Vector3d centre_world = T_world_table_ * Eigen::Vector3d(
-        cell.centre_table_m.x(), cell.centre_table_m.y(), 0.0);
+    const Eigen::Vector3d centre_world =
+        T_world_table_ * Eigen::Vector3d(cell.centre_table_m.x(), cell.centre_table_m.y(), 0.0);
     const double distance = (centre_world.head<2>() - base).norm();
     if (distance > r.reach_m + 1e-9)
       out.push_back("robot: " + cell.name + " has its centre " + fmt(distance) +
                     " m from the robot base, beyond its reach of " + fmt(r.reach_m) + " m");
     if (distance < r.min_reach_m - 1e-9)
       out.push_back("robot: " + cell.name + " has its centre " + fmt(distance) +
-                    " m from the robot base, nearer than its min_reach of " +
-                    fmt(r.min_reach_m) + " m");
+                    " m from the robot base, nearer than its min_reach of " + fmt(r.min_reach_m) +
+                    " m");
   }
 }
 
@@ -451,8 +451,9 @@ Eigen::Vector3d Shape::extents_m() const {
 }
 
 bool InnerVolume::contains(const Eigen::Vector3d& p, double below_bottom_m) const {
-  const bool within = cylindrical ? p.head<2>().norm() <= 0.5 * size_m.x()
-                                  : std::abs(p.x()) <= 0.5 * size_m.x() && std::abs(p.y()) <= 0.5 * size_m.y();
+  const bool within =
+      cylindrical ? p.head<2>().norm() <= 0.5 * size_m.x()
+                  : std::abs(p.x()) <= 0.5 * size_m.x() && std::abs(p.y()) <= 0.5 * size_m.y();
   return within && p.z() >= bottom_z_m - below_bottom_m && p.z() <= top_z_m;
 }
 

@@ -285,7 +285,8 @@ class Reader {
   void read_robot(const YAML::Node& n, std::size_t key_line, RobotMount& robot) {
     part_line = key_line;
     robot.source_line = part_line;
-    const Map m = map(n, "robot", {"urdf", "base", "reach", "min_reach"}, {"urdf", "base", "reach"});
+    const Map m =
+        map(n, "robot", {"urdf", "base", "reach", "min_reach"}, {"urdf", "base", "reach"});
     if (!m.ok) return;
     robot.urdf = text(m, "urdf", "robot").value_or("");
     robot.reach_m = positive(m, "reach", "robot", "metres").value_or(0.0);
@@ -556,7 +557,8 @@ Scene load_scene_string(const std::string& yaml_text, const std::string& file_na
 Scene load_scene_file(const std::string& path) {
   // A directory opens as a stream but reads as nothing: say so instead of "empty scene".
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw IoError("cannot read scene file '" + path + "': is a directory");
+  if (std::filesystem::is_directory(path, ec))
+    throw IoError("cannot read scene file '" + path + "': is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError("cannot open scene file '" + path + "'");
   std::stringstream ss;

@@ -16,7 +16,7 @@ namespace {
 constexpr double kDropHeight_m = 0.03;
 constexpr double kPerturbImpulse_Ns = 0.4;
 constexpr double kTipLean_rad = 1.2;  // about 70 deg
-constexpr int kSettleSteps = 1000;  // 1 s at 1 kHz
+constexpr int kSettleSteps = 1000;    // 1 s at 1 kHz
 
 struct Perceived {
   std::map<std::string, std::vector<std::string>> items_on_cell;
@@ -51,16 +51,17 @@ bool named_by(const pddl::PlanStep& action, const std::string& name) {
 
 }  // namespace
 
-std::optional<std::string> BulletFaults::make_fault(FaultKind kind, const pddl::PlanStep& action, bool before,
-                                                    std::mt19937_64& random, bool* recoverable) {
+std::optional<std::string> BulletFaults::make_fault(FaultKind kind, const pddl::PlanStep& action,
+                                                    bool before, std::mt19937_64& random,
+                                                    bool* recoverable) {
   if (!fault_eligible(kind, action, before)) return std::nullopt;
   const sim::Scene& scene = world_.scene();
   const Perceived now = read(executor_.perceive(), world_);
   // Items alone on a cell, nothing on them, not named by the action.
   std::vector<std::string> movable;
   for (const auto& [cell, items] : now.items_on_cell)
-    if (items.size() == 1 && !named_by(action, items.front()) && now.clear_on_top.count(items.front()) &&
-        world_.held_object() != items.front())
+    if (items.size() == 1 && !named_by(action, items.front()) &&
+        now.clear_on_top.count(items.front()) && world_.held_object() != items.front())
       movable.push_back(items.front());
   const auto free_cells = [&](sim::SizeCategory category) {
     std::vector<std::string> out;
@@ -75,7 +76,8 @@ std::optional<std::string> BulletFaults::make_fault(FaultKind kind, const pddl::
     Eigen::Isometry3d T = world_.T_world_object(item);
     const Eigen::Vector3d target = sim::T_world_cell(scene, cell).translation();
     const double above_bottom = T.translation().z() - box.min().z();
-    T.translation() = Eigen::Vector3d(target.x(), target.y(), target.z() + above_bottom + kDropHeight_m);
+    T.translation() =
+        Eigen::Vector3d(target.x(), target.y(), target.z() + above_bottom + kDropHeight_m);
     world_.set_T_world_object(item, T);
     o->body->activate(true);
   };
@@ -94,7 +96,8 @@ std::optional<std::string> BulletFaults::make_fault(FaultKind kind, const pddl::
         const double angle = std::uniform_real_distribution<double>(0.0, 2.0 * M_PI)(random);
         btRigidBody* body = world_.object(*held)->body;
         body->activate(true);
-        body->applyCentralImpulse(btVector3(std::cos(angle), std::sin(angle), 0.0) * kPerturbImpulse_Ns);
+        body->applyCentralImpulse(btVector3(std::cos(angle), std::sin(angle), 0.0) *
+                                  kPerturbImpulse_Ns);
         description = "pushed the held " + *held;
       }
       break;
@@ -119,11 +122,13 @@ std::optional<std::string> BulletFaults::make_fault(FaultKind kind, const pddl::
       if (cell == scene.cells.end()) return std::nullopt;
       std::vector<std::string> candidates;
       for (const std::string& item : movable)
-        if (world_.object(item)->spec.category == cell->category && !world_.object(item)->spec.is_container())
+        if (world_.object(item)->spec.category == cell->category &&
+            !world_.object(item)->spec.is_container())
           candidates.push_back(item);
       if (candidates.empty()) return std::nullopt;
       const std::string item = draw(candidates, random);
-      description = "dropped " + item + " (from " + now.cell_of.at(item) + ") onto the target " + action.args[1];
+      description = "dropped " + item + " (from " + now.cell_of.at(item) + ") onto the target " +
+                    action.args[1];
       drop_onto(item, action.args[1]);
       break;
     }
@@ -131,7 +136,8 @@ std::optional<std::string> BulletFaults::make_fault(FaultKind kind, const pddl::
       std::vector<std::string> candidates;
       for (const std::string& item : movable) {
         const sim::WorldObject* o = world_.object(item);
-        if (o->spec.is_container() && o->spec.category == sim::SizeCategory::Small && now.upright.count(item))
+        if (o->spec.is_container() && o->spec.category == sim::SizeCategory::Small &&
+            now.upright.count(item))
           candidates.push_back(item);
       }
       if (candidates.empty()) return std::nullopt;

@@ -25,11 +25,16 @@ namespace foon::sim {
 
 std::string_view to_string(GraspStatus status) {
   switch (status) {
-    case GraspStatus::Grasped: return "grasped";
-    case GraspStatus::NoContact: return "no-contact";
-    case GraspStatus::OnePadOnly: return "one-pad-only";
-    case GraspStatus::NotMovable: return "not-movable";
-    case GraspStatus::AlreadyHolding: return "already-holding";
+    case GraspStatus::Grasped:
+      return "grasped";
+    case GraspStatus::NoContact:
+      return "no-contact";
+    case GraspStatus::OnePadOnly:
+      return "one-pad-only";
+    case GraspStatus::NotMovable:
+      return "not-movable";
+    case GraspStatus::AlreadyHolding:
+      return "already-holding";
   }
   return "?";
 }
@@ -56,7 +61,8 @@ void check_size(const Eigen::VectorXd& v, std::size_t n, const char* what) {
 
 BulletRobot::BulletRobot(btMultiBodyDynamicsWorld& world, const std::filesystem::path& urdf_file,
                          const Eigen::Isometry3d& T_world_base, BulletRobotOptions options)
-    : BulletRobot(world, nullptr, load_urdf_file(urdf_file), urdf_file, T_world_base, std::move(options)) {}
+    : BulletRobot(world, nullptr, load_urdf_file(urdf_file), urdf_file, T_world_base,
+                  std::move(options)) {}
 
 BulletRobot::BulletRobot(BulletWorld& world, const std::filesystem::path& urdf_file,
                          const Eigen::Isometry3d& T_world_base, BulletRobotOptions options)
@@ -64,16 +70,19 @@ BulletRobot::BulletRobot(BulletWorld& world, const std::filesystem::path& urdf_f
                   std::move(options)) {}
 
 BulletRobot::BulletRobot(btMultiBodyDynamicsWorld& world, BulletWorld* scene_world,
-                         std::shared_ptr<urdf::ModelInterface> model, const std::filesystem::path& urdf_file,
+                         std::shared_ptr<urdf::ModelInterface> model,
+                         const std::filesystem::path& urdf_file,
                          const Eigen::Isometry3d& T_world_base, BulletRobotOptions options)
     : world_(world),
       scene_world_(scene_world),
       options_(std::move(options)),
       arm_(chain(*model, urdf_file, "", options_.tcp_link)),
       description_(robot_description_for_urdf(urdf_file)) {
-  if (!(options_.time_step_s > 0) || !(options_.position_gain_1_s > 0) || !(options_.grip_force_n > 0) ||
-      !(options_.contact_distance_m >= 0)) {
-    throw InputError("BulletRobotOptions out of range (time step, gain and grip force > 0, contact distance >= 0)");
+  if (!(options_.time_step_s > 0) || !(options_.position_gain_1_s > 0) ||
+      !(options_.grip_force_n > 0) || !(options_.contact_distance_m >= 0)) {
+    throw InputError(
+        "BulletRobotOptions out of range (time step, gain and grip force > 0, contact distance >= "
+        "0)");
   }
   // Finger joints: the prismatic joints between the gripper link and the pads.
   std::vector<KinematicJoint> fingers;
@@ -81,14 +90,16 @@ BulletRobot::BulletRobot(btMultiBodyDynamicsWorld& world, BulletWorld* scene_wor
     const KinematicModel finger_chain = chain(*model, urdf_file, options_.gripper_link, pad);
     for (const KinematicJoint& joint : finger_chain.joints()) {
       if (joint.type != JointType::Prismatic) {
-        throw InputError(urdf_file.string() + ": joint '" + joint.name + "' between '" + options_.gripper_link +
-                         "' and '" + pad + "' is not prismatic; the gripper needs prismatic fingers");
+        throw InputError(urdf_file.string() + ": joint '" + joint.name + "' between '" +
+                         options_.gripper_link + "' and '" + pad +
+                         "' is not prismatic; the gripper needs prismatic fingers");
       }
       fingers.push_back(joint);
     }
   }
   if (fingers.empty()) {
-    throw InputError(urdf_file.string() + ": no finger joint between '" + options_.gripper_link + "' and the pads");
+    throw InputError(urdf_file.string() + ": no finger joint between '" + options_.gripper_link +
+                     "' and the pads");
   }
 
   // The pads stay Bullet links of their own: grasping looks at their contacts.
@@ -99,7 +110,8 @@ BulletRobot::BulletRobot(btMultiBodyDynamicsWorld& world, BulletWorld* scene_wor
   gripper_link_ = multibody_->link_index(options_.gripper_link);
   left_pad_ = multibody_->link_index(options_.left_pad_link);
   right_pad_ = multibody_->link_index(options_.right_pad_link);
-  if (gripper_link_ < 0) throw InputError(urdf_file.string() + ": the gripper link cannot be on the root link");
+  if (gripper_link_ < 0)
+    throw InputError(urdf_file.string() + ": the gripper link cannot be on the root link");
 
   btMultiBody& mb = multibody_->multibody();
   auto make_motor = [&](const std::string& joint_name) {
@@ -109,9 +121,11 @@ BulletRobot::BulletRobot(btMultiBodyDynamicsWorld& world, BulletWorld* scene_wor
     m.velocity_max = joint.limits.velocity_max;
     m.effort_max = joint.limits.effort_max;
     if (!std::isfinite(m.effort_max)) {
-      throw InputError(urdf_file.string() + ": joint '" + joint_name + "' needs an effort limit for its motor");
+      throw InputError(urdf_file.string() + ": joint '" + joint_name +
+                       "' needs an effort limit for its motor");
     }
-    auto motor = std::make_unique<btMultiBodyJointMotor>(&mb, joint.link, 0, 0.0, m.effort_max * options_.time_step_s);
+    auto motor = std::make_unique<btMultiBodyJointMotor>(&mb, joint.link, 0, 0.0,
+                                                         m.effort_max * options_.time_step_s);
     motor->setErp(1.0);
     m.motor = motor.get();
     world_.addMultiBodyConstraint(motor.get());
@@ -139,7 +153,8 @@ BulletRobot::BulletRobot(btMultiBodyDynamicsWorld& world, BulletWorld* scene_wor
     opening_max_m_ = opening_at(leader.limits.position_max);
   }
   // Hold the current configuration.
-  for (Motor& m : arm_motors_) command(m, multibody_->joint_position(m.joint), options_.position_gain_1_s, 0.0, m.effort_max);
+  for (Motor& m : arm_motors_)
+    command(m, multibody_->joint_position(m.joint), options_.position_gain_1_s, 0.0, m.effort_max);
   for (FingerMotor& f : finger_motors_)
     command(f.motor, multibody_->joint_position(f.motor.joint), options_.position_gain_1_s, 0.0,
             std::min(options_.grip_force_n, f.motor.effort_max));
@@ -150,7 +165,8 @@ BulletRobot::~BulletRobot() {
   for (auto& motor : motors_) world_.removeMultiBodyConstraint(motor.get());
 }
 
-void BulletRobot::command(Motor& m, double q_target, double position_gain_1_s, double qd_target, double effort) {
+void BulletRobot::command(Motor& m, double q_target, double position_gain_1_s, double qd_target,
+                          double effort) {
   const MultiBodyJoint& joint = multibody_->joints()[m.joint];
   q_target = std::clamp(q_target, joint.limits.position_min, joint.limits.position_max);
   qd_target = std::clamp(qd_target, -m.velocity_max, m.velocity_max);
@@ -180,7 +196,8 @@ Eigen::VectorXd BulletRobot::arm_velocities() const {
 Eigen::VectorXd BulletRobot::arm_motor_torques() const {
   Eigen::VectorXd tau(static_cast<Eigen::Index>(arm_motors_.size()));
   for (std::size_t i = 0; i < arm_motors_.size(); ++i)
-    tau[static_cast<Eigen::Index>(i)] = arm_motors_[i].motor->getAppliedImpulse(0) / options_.time_step_s;
+    tau[static_cast<Eigen::Index>(i)] =
+        arm_motors_[i].motor->getAppliedImpulse(0) / options_.time_step_s;
   return tau;
 }
 
@@ -188,9 +205,9 @@ void BulletRobot::set_arm_positions(const Eigen::VectorXd& q) {
   check_size(q, arm_motors_.size(), "set_arm_positions: q");
   for (std::size_t i = 0; i < arm_motors_.size(); ++i) {
     const MultiBodyJoint& joint = multibody_->joints()[arm_motors_[i].joint];
-    multibody_->set_joint_position(arm_motors_[i].joint,
-                                   std::clamp(q[static_cast<Eigen::Index>(i)], joint.limits.position_min,
-                                              joint.limits.position_max));
+    multibody_->set_joint_position(
+        arm_motors_[i].joint, std::clamp(q[static_cast<Eigen::Index>(i)], joint.limits.position_min,
+                                         joint.limits.position_max));
   }
   multibody_->update_link_transforms();
   set_joint_targets(q);
@@ -203,7 +220,8 @@ void BulletRobot::set_joint_targets(const Eigen::VectorXd& q_target) {
             arm_motors_[i].effort_max);
 }
 
-void BulletRobot::set_joint_targets(const Eigen::VectorXd& q_target, const Eigen::VectorXd& qd_target) {
+void BulletRobot::set_joint_targets(const Eigen::VectorXd& q_target,
+                                    const Eigen::VectorXd& qd_target) {
   check_size(q_target, arm_motors_.size(), "set_joint_targets: q_target");
   check_size(qd_target, arm_motors_.size(), "set_joint_targets: qd_target");
   for (std::size_t i = 0; i < arm_motors_.size(); ++i)
@@ -214,12 +232,17 @@ void BulletRobot::set_joint_targets(const Eigen::VectorXd& q_target, const Eigen
 void BulletRobot::set_joint_velocities(const Eigen::VectorXd& qd_target) {
   check_size(qd_target, arm_motors_.size(), "set_joint_velocities: qd_target");
   for (std::size_t i = 0; i < arm_motors_.size(); ++i)
-    command(arm_motors_[i], 0.0, 0.0, qd_target[static_cast<Eigen::Index>(i)], arm_motors_[i].effort_max);
+    command(arm_motors_[i], 0.0, 0.0, qd_target[static_cast<Eigen::Index>(i)],
+            arm_motors_[i].effort_max);
 }
 
-Eigen::Isometry3d BulletRobot::T_world_tcp() const { return multibody_->T_world_link(options_.tcp_link); }
+Eigen::Isometry3d BulletRobot::T_world_tcp() const {
+  return multibody_->T_world_link(options_.tcp_link);
+}
 
-Eigen::Isometry3d BulletRobot::T_base_tcp() const { return T_world_base().inverse() * T_world_tcp(); }
+Eigen::Isometry3d BulletRobot::T_base_tcp() const {
+  return T_world_base().inverse() * T_world_tcp();
+}
 
 void BulletRobot::command_gripper(double q_target, double force_n) {
   for (FingerMotor& f : finger_motors_)
@@ -241,8 +264,8 @@ void BulletRobot::pose_fingers(double q_leader) const {
   btMultiBody& mb = const_cast<UrdfMultiBody&>(*multibody_).multibody();
   for (const FingerMotor& f : finger_motors_) {
     const MultiBodyJoint& joint = multibody_->joints()[f.motor.joint];
-    mb.setJointPos(joint.link, std::clamp(f.multiplier * q_leader + f.offset, joint.limits.position_min,
-                                          joint.limits.position_max));
+    mb.setJointPos(joint.link, std::clamp(f.multiplier * q_leader + f.offset,
+                                          joint.limits.position_min, joint.limits.position_max));
   }
   const_cast<UrdfMultiBody&>(*multibody_).update_link_transforms();
 }
@@ -269,7 +292,8 @@ double BulletRobot::leader_for_opening(double opening_m) const {
   const MultiBodyJoint& leader = multibody_->joints()[finger_motors_.front().motor.joint];
   const double lo = leader.limits.position_min, hi = leader.limits.position_max;
   if (!(std::abs(opening_max_m_ - opening_min_m_) > 1e-9)) return hi;
-  const double f = std::clamp((opening_m - opening_min_m_) / (opening_max_m_ - opening_min_m_), 0.0, 1.0);
+  const double f =
+      std::clamp((opening_m - opening_min_m_) / (opening_max_m_ - opening_min_m_), 0.0, 1.0);
   return lo + f * (hi - lo);
 }
 
@@ -302,7 +326,8 @@ GraspResult BulletRobot::grasp() {
     result.object = held_body_;
     result.message = "the gripper already holds an object; release it first";
     if (scene_world_) {
-      if (const WorldObject* o = scene_world_->object_of(held_body_)) result.object_name = o->spec.name;
+      if (const WorldObject* o = scene_world_->object_of(held_body_))
+        result.object_name = o->spec.name;
     }
     return result;
   }
@@ -357,8 +382,8 @@ GraspResult BulletRobot::grasp() {
     const btTransform T_world_body = body->getCenterOfMassTransform();
     const btTransform T_gripper_body = T_world_gripper.inverse() * T_world_body;
     grasp_constraint_ = std::make_unique<btMultiBodyFixedConstraint>(
-        &mb, gripper_link_, body, T_gripper_body.getOrigin(), btVector3(0, 0, 0), T_gripper_body.getBasis(),
-        btMatrix3x3::getIdentity());
+        &mb, gripper_link_, body, T_gripper_body.getOrigin(), btVector3(0, 0, 0),
+        T_gripper_body.getBasis(), btMatrix3x3::getIdentity());
     world_.addMultiBodyConstraint(grasp_constraint_.get());
     body->activate(true);
     held_body_ = body;
@@ -370,17 +395,19 @@ GraspResult BulletRobot::grasp() {
       body->setIgnoreCollisionCheck(&multibody_->collider(link), true);
     // Drop the pairs (and their contact manifolds) the body already has: a stale
     // manifold would keep pushing the fingers and the arm.
-    world_.getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(body->getBroadphaseHandle(),
-                                                                           world_.getDispatcher());
+    world_.getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(
+        body->getBroadphaseHandle(), world_.getDispatcher());
     const MultiBodyJoint& leader = multibody_->joints()[finger_motors_.front().motor.joint];
-    const double q_leader = std::min(multibody_->joint_position(finger_motors_.front().motor.joint) + 0.0015,
-                                     leader.limits.position_max);
+    const double q_leader =
+        std::min(multibody_->joint_position(finger_motors_.front().motor.joint) + 0.0015,
+                 leader.limits.position_max);
     command_gripper(q_leader, options_.grip_force_n);
     result.status = GraspStatus::Grasped;
     result.object = body;
     result.object_name = name_of(object);
     result.message = "grasped " + describe(object);
-    if (scene_world_ && !result.object_name.empty()) scene_world_->set_held_object(result.object_name);
+    if (scene_world_ && !result.object_name.empty())
+      scene_world_->set_held_object(result.object_name);
     return result;
   }
   if (not_movable) {
@@ -395,7 +422,8 @@ GraspResult BulletRobot::grasp() {
     result.object = const_cast<btRigidBody*>(btRigidBody::upcast(object));
     result.object_name = name_of(object);
     result.message = std::string("only the ") + (left_side ? "left" : "right") + " pad touches " +
-                     describe(object) + "; the " + (left_side ? "right" : "left") + " pad touches nothing graspable";
+                     describe(object) + "; the " + (left_side ? "right" : "left") +
+                     " pad touches nothing graspable";
     return result;
   }
   result.status = GraspStatus::NoContact;
@@ -435,9 +463,12 @@ std::vector<std::string> BulletRobot::contacts() const {
     if (other == held_body_) continue;
     std::string what = "a body";
     if (scene_world_) {
-      if (const WorldObject* o = scene_world_->object_of(other)) what = "'" + o->spec.name + "'";
-      else if (other == &scene_world_->table_body()) what = "the table";
-      else if (other == &scene_world_->floor_body()) what = "the floor";
+      if (const WorldObject* o = scene_world_->object_of(other))
+        what = "'" + o->spec.name + "'";
+      else if (other == &scene_world_->table_body())
+        what = "the table";
+      else if (other == &scene_world_->floor_body())
+        what = "the floor";
     }
     out.push_back(multibody_->bullet_link_name(link->m_link) + " touches " + what);
   }
@@ -456,7 +487,8 @@ struct TouchCollector : btCollisionWorld::ContactResultCallback {
   btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int, int,
                            const btCollisionObjectWrapper* b, int, int) override {
     if (cp.getDistance() >= below_m) return 0;
-    const btCollisionObject* other = a->getCollisionObject() == self ? b->getCollisionObject() : a->getCollisionObject();
+    const btCollisionObject* other =
+        a->getCollisionObject() == self ? b->getCollisionObject() : a->getCollisionObject();
     if (std::find(touched.begin(), touched.end(), other) == touched.end()) touched.push_back(other);
     return 0;
   }
@@ -486,8 +518,8 @@ std::vector<std::string> BulletRobot::collisions_at(const Eigen::VectorXd& q_arm
   }
   for (std::size_t i = 0; i < arm_motors_.size(); ++i) {
     const MultiBodyJoint& joint = multibody_->joints()[arm_motors_[i].joint];
-    mb.setJointPos(joint.link, std::clamp(q_arm[static_cast<Eigen::Index>(i)], joint.limits.position_min,
-                                          joint.limits.position_max));
+    mb.setJointPos(joint.link, std::clamp(q_arm[static_cast<Eigen::Index>(i)],
+                                          joint.limits.position_min, joint.limits.position_max));
   }
   if (query.finger_opening_m) pose_fingers(leader_for_opening(*query.finger_opening_m));
   const_cast<UrdfMultiBody&>(*multibody_).update_link_transforms();
@@ -510,24 +542,29 @@ std::vector<std::string> BulletRobot::collisions_at(const Eigen::VectorXd& q_arm
   };
   std::vector<std::string> out;
   for (int link = 0; link < multibody_->bullet_link_count(); ++link) {
-    const bool finger = std::find(hand_links_.begin(), hand_links_.end(), link) != hand_links_.end();
+    const bool finger =
+        std::find(hand_links_.begin(), hand_links_.end(), link) != hand_links_.end();
     if ((finger && !query.check_fingers) || !multibody_->has_geometry(link)) continue;
     TouchCollector collector;
     collector.self = &multibody_->collider(link);
     collector.below_m = finger ? 0.0 : query.clearance_m;
     collector.m_closestDistanceThreshold = static_cast<btScalar>(collector.below_m);
     world.contactTest(&multibody_->collider(link), collector);
-    const std::vector<std::string>& may_touch = finger ? query.fingers_may_touch : query.links_may_touch;
+    const std::vector<std::string>& may_touch =
+        finger ? query.fingers_may_touch : query.links_may_touch;
     for (const btCollisionObject* o : collector.touched)
-      if (!ours(o) && o != held_body_ && !allowed(o, may_touch)) out.push_back(multibody_->bullet_link_name(link) + " touches " + name_of(o));
+      if (!ours(o) && o != held_body_ && !allowed(o, may_touch))
+        out.push_back(multibody_->bullet_link_name(link) + " touches " + name_of(o));
   }
   if (held_body_) {
     const btTransform T_world_gripper = multibody_->collider(gripper_link_).getWorldTransform();
-    held_body_->setWorldTransform(T_world_gripper * T_world_gripper_now.inverse() * T_world_held_now);
+    held_body_->setWorldTransform(T_world_gripper * T_world_gripper_now.inverse() *
+                                  T_world_held_now);
     TouchCollector collector;
     collector.self = held_body_;
     collector.below_m = query.held_clearance_m;
-    collector.m_closestDistanceThreshold = static_cast<btScalar>(std::max(0.0, query.held_clearance_m));
+    collector.m_closestDistanceThreshold =
+        static_cast<btScalar>(std::max(0.0, query.held_clearance_m));
     world.contactTest(held_body_, collector);
     held_body_->setWorldTransform(T_world_held_now);
     const std::string held = name_of(held_body_);

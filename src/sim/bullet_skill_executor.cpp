@@ -36,21 +36,24 @@ bool ledger_atom(const pddl::Atom& atom, const std::set<std::string>& ingredient
 }
 
 /// Is a world point inside a container's inner volume?
-bool inside(const sim::BulletWorld& world, const std::string& container, const Eigen::Vector3d& p_world,
-            double tolerance_m) {
+bool inside(const sim::BulletWorld& world, const std::string& container,
+            const Eigen::Vector3d& p_world, double tolerance_m) {
   const sim::WorldObject* c = world.object(container);
   if (!c || !c->spec.is_container()) return false;
-  return sim::inner_volume(c->spec).contains(world.T_world_object(container).inverse() * p_world, tolerance_m);
+  return sim::inner_volume(c->spec).contains(world.T_world_object(container).inverse() * p_world,
+                                             tolerance_m);
 }
 
 /// Is a world point inside an object's outer shape?
-bool inside_shape(const sim::BulletWorld& world, const std::string& name, const Eigen::Vector3d& p_world) {
+bool inside_shape(const sim::BulletWorld& world, const std::string& name,
+                  const Eigen::Vector3d& p_world) {
   const sim::WorldObject* o = world.object(name);
   if (!o) return false;
   const Eigen::Vector3d p = world.T_world_object(name).inverse() * p_world;
   const sim::Shape& s = o->spec.shape;
   if (s.kind == sim::Shape::Kind::Box) return (p.cwiseAbs() - 0.5 * s.box_size_m).maxCoeff() <= 0.0;
-  if (s.axis == sim::Shape::Axis::Z) return std::abs(p.z()) <= 0.5 * s.length_m && p.head<2>().norm() <= s.radius_m;
+  if (s.axis == sim::Shape::Axis::Z)
+    return std::abs(p.z()) <= 0.5 * s.length_m && p.head<2>().norm() <= s.radius_m;
   return std::abs(p.x()) <= 0.5 * s.length_m && p.tail<2>().norm() <= s.radius_m;
 }
 
@@ -59,7 +62,8 @@ bool inside_shape(const sim::BulletWorld& world, const std::string& name, const 
 struct BulletSkillExecutor::Monitor {
   double pour_s = 0.0;
   double pour_max_tilt_rad = 0.0;
-  double pour_beside_m = 1e9, pour_above_m = 0.0;  // the opening, nearest while tilted past the threshold
+  double pour_beside_m = 1e9,
+         pour_above_m = 0.0;  // the opening, nearest while tilted past the threshold
   double stir_m = 0.0;
   std::optional<Eigen::Vector3d> last_tip;
   int cuts = 0;
@@ -69,7 +73,8 @@ struct BulletSkillExecutor::Monitor {
 BulletSkillExecutor::BulletSkillExecutor(sim::BulletWorld& world, sim::BulletRobot& robot,
                                          pddl::Domain micro_domain, MicroWorld micro_world,
                                          const PredicateSet& initial, ActionContextLibrary& library,
-                                         Demonstrator& demonstrator, BulletSkillExecutorOptions options)
+                                         Demonstrator& demonstrator,
+                                         BulletSkillExecutorOptions options)
     : world_(world),
       robot_(robot),
       domain_(std::move(micro_domain)),
@@ -111,9 +116,12 @@ PredicateSet BulletSkillExecutor::perceive() {
   return micro_world_.completed(state);
 }
 
-SkillResult BulletSkillExecutor::execute(const pddl::PlanStep& action) { return execute_in_context(action, {}); }
+SkillResult BulletSkillExecutor::execute(const pddl::PlanStep& action) {
+  return execute_in_context(action, {});
+}
 
-SkillResult BulletSkillExecutor::execute_in_context(const pddl::PlanStep& action, const SkillContext& context) {
+SkillResult BulletSkillExecutor::execute_in_context(const pddl::PlanStep& action,
+                                                    const SkillContext& context) {
   planned_strategy_.clear();
   planned_rejected_.clear();
   SkillResult result = run(action, context);
@@ -132,15 +140,20 @@ bool BulletSkillExecutor::track(const Eigen::Isometry3d& T_world_tcp, double dt_
   const double step = (q_command_ - q_before).cwiseAbs().maxCoeff();
   const bool jumped = step > options_.skills.tuning.ik_max_joint_jump_rad;
   const double max_step_rad = robot_.description().max_joint_speed_rad_s * dt_s;
-  if (jumped) q_command_ = q_before;
-  else if (step > max_step_rad) q_command_ = q_before + (q_command_ - q_before) * (max_step_rad / step);
+  if (jumped)
+    q_command_ = q_before;
+  else if (step > max_step_rad)
+    q_command_ = q_before + (q_command_ - q_before) * (max_step_rad / step);
   if (!r.converged || jumped) ++counts_.ik_failures;
   robot_.set_joint_targets(q_command_, (q_command_ - q_previous_) / dt_s);
   q_previous_ = q_command_;
   T_world_command_ = T_world_tcp;
-  const Eigen::Isometry3d T_world_commanded = robot_.T_world_base() * tip_pose(robot_.arm(), q_command_);
-  const double angle = Eigen::AngleAxisd(T_world_commanded.linear().transpose() * T_world_tcp.linear()).angle();
-  lag_m_ = (T_world_commanded.translation() - T_world_tcp.translation()).norm() + options_.skills.tuning.track_lag_m_per_rad * angle;
+  const Eigen::Isometry3d T_world_commanded =
+      robot_.T_world_base() * tip_pose(robot_.arm(), q_command_);
+  const double angle =
+      Eigen::AngleAxisd(T_world_commanded.linear().transpose() * T_world_tcp.linear()).angle();
+  lag_m_ = (T_world_commanded.translation() - T_world_tcp.translation()).norm() +
+           options_.skills.tuning.track_lag_m_per_rad * angle;
   return r.converged && !jumped;
 }
 
@@ -152,12 +165,14 @@ double BulletSkillExecutor::phase_dt(double dt_s) const {
   return dt_s / (1.0 + r * r);
 }
 
-void BulletSkillExecutor::step_world(Monitor& monitor, const sim::SkillPlan& plan, sim::SegmentCheck check) {
+void BulletSkillExecutor::step_world(Monitor& monitor, const sim::SkillPlan& plan,
+                                     sim::SegmentCheck check) {
   world_.step();
   simulated_s_ += sim::BulletWorld::kTimeStep_s;
   ++steps_;
   if (options_.on_sample && steps_ % std::max(1, options_.log_every_steps) == 0)
-    options_.on_sample(world_.time_s(), robot_.T_world_tcp(), robot_.arm_positions(), robot_.gripper_opening_m());
+    options_.on_sample(world_.time_s(), robot_.T_world_tcp(), robot_.arm_positions(),
+                       robot_.gripper_opening_m());
   const double dt = sim::BulletWorld::kTimeStep_s;
   switch (check) {
     case sim::SegmentCheck::None:
@@ -169,13 +184,16 @@ void BulletSkillExecutor::step_world(Monitor& monitor, const sim::SkillPlan& pla
       const Eigen::Isometry3d T_s = world_.T_world_object(plan.source);
       const Eigen::Isometry3d T_t = world_.T_world_object(plan.receiver);
       const double tilt = std::acos(std::clamp(T_s.linear().col(2).z(), -1.0, 1.0));
-      const Eigen::Vector3d opening = T_s * Eigen::Vector3d(0, 0, 0.5 * s->spec.shape.extents_m().z());
-      const Eigen::Vector3d t_open = T_t * Eigen::Vector3d(0, 0, 0.5 * t->spec.shape.extents_m().z());
+      const Eigen::Vector3d opening =
+          T_s * Eigen::Vector3d(0, 0, 0.5 * s->spec.shape.extents_m().z());
+      const Eigen::Vector3d t_open =
+          T_t * Eigen::Vector3d(0, 0, 0.5 * t->spec.shape.extents_m().z());
       const double radius = 0.5 * t->spec.container->opening_m.x();
       const double horizontal = (opening - t_open).head<2>().norm();
       const double above = opening.z() - t_open.z();
       const skills::SkillTuning& tuning = options_.skills.tuning;
-      if (tilt > tuning.pour_min_tilt_rad && horizontal < radius + tuning.pour_over_opening_margin_m &&
+      if (tilt > tuning.pour_min_tilt_rad &&
+          horizontal < radius + tuning.pour_over_opening_margin_m &&
           above > -tuning.pour_below_opening_m && above < tuning.pour_max_height_m)
         monitor.pour_s += dt;
       monitor.pour_max_tilt_rad = std::max(monitor.pour_max_tilt_rad, tilt);
@@ -193,7 +211,9 @@ void BulletSkillExecutor::step_world(Monitor& monitor, const sim::SkillPlan& pla
       const double inset = options_.skills.tuning.stir_tip_inset_m;
       for (const double end : {half - inset, -(half - inset)}) {
         const Eigen::Vector3d tip = T_s * Eigen::Vector3d(end, 0, 0);
-        if (!inside(world_, plan.receiver, tip, options_.skills.tuning.container_inside_tolerance_m)) continue;
+        if (!inside(world_, plan.receiver, tip,
+                    options_.skills.tuning.container_inside_tolerance_m))
+          continue;
         if (monitor.last_tip) monitor.stir_m += (tip - *monitor.last_tip).norm();
         monitor.last_tip = tip;
         return;
@@ -240,7 +260,8 @@ void BulletSkillExecutor::play_rhythm(const RhythmicSegment& learned, const sim:
   const Eigen::Vector3d anchor = T_target_world * anchor_world;
   const Eigen::Vector3d begin = T_target_world * T_world_command_.translation();
   rhythm.reset(begin, anchor, 1.0, plan.rhythm->period_s);
-  const int m = static_cast<int>(std::ceil(options_.skills.tuning.max_phase_stretch * plan.rhythm->duration_s / dt));
+  const int m = static_cast<int>(
+      std::ceil(options_.skills.tuning.max_phase_stretch * plan.rhythm->duration_s / dt));
   Eigen::Isometry3d T = T_target_world * T_world_command_;
   lag_m_ = 0.0;
   double phase_s = 0.0;
@@ -254,30 +275,35 @@ void BulletSkillExecutor::play_rhythm(const RhythmicSegment& learned, const sim:
   }
 }
 
-void BulletSkillExecutor::trace_segment(const sim::SkillKeypoint& k, double error_m,
-                                        const std::vector<std::pair<std::string, Eigen::Vector3d>>& axes_before) const {
+void BulletSkillExecutor::trace_segment(
+    const sim::SkillKeypoint& k, double error_m,
+    const std::vector<std::pair<std::string, Eigen::Vector3d>>& axes_before) const {
   if (!options_.trace) return;
-  *options_.trace << "  " << action_text_ << " [" << k.label << "] goal " << k.T_world_tcp.translation().transpose()
-                  << ", tcp off by " << error_m << " m, " << counts_.ik_failures << " IK failures so far, gripper "
+  *options_.trace << "  " << action_text_ << " [" << k.label << "] goal "
+                  << k.T_world_tcp.translation().transpose() << ", tcp off by " << error_m << " m, "
+                  << counts_.ik_failures << " IK failures so far, gripper "
                   << robot_.gripper_opening_m() << " m\n";
   // An object that tipped (more than 5 deg) in this segment, other than the held one.
   for (const auto& [name, axis] : axes_before) {
     if (world_.held_object() == name) continue;
-    const double turned_rad = std::acos(std::clamp(axis.dot(world_.T_world_object(name).linear().col(2)), -1.0, 1.0));
+    const double turned_rad =
+        std::acos(std::clamp(axis.dot(world_.T_world_object(name).linear().col(2)), -1.0, 1.0));
     if (turned_rad > 5.0 * kPi / 180.0)
       *options_.trace << "    " << name << " tipped by " << turned_rad * 180.0 / kPi << " deg\n";
   }
 }
 
 bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& plan,
-                               const std::set<std::string>& about, Monitor& monitor, std::string& why) {
+                               const std::set<std::string>& about, Monitor& monitor,
+                               std::string& why) {
   const double dt = sim::BulletWorld::kTimeStep_s;
   Eigen::Isometry3d T_world_target = plan.T_world_target;
   Eigen::Isometry3d T_target_world = T_world_target.inverse();
   const Eigen::Isometry3d T_plan_world = T_target_world;  // the frame the keypoints were planned in
-  const bool follows_target = (plan.skill == sim::Skill::PickFromCell || plan.skill == sim::Skill::PickFromObject ||
-                               plan.skill == sim::Skill::PickFromBoard) &&
-                              world_.object(plan.target) != nullptr;
+  const bool follows_target =
+      (plan.skill == sim::Skill::PickFromCell || plan.skill == sim::Skill::PickFromObject ||
+       plan.skill == sim::Skill::PickFromBoard) &&
+      world_.object(plan.target) != nullptr;
   bool target_grasped = false;
   std::vector<Eigen::Vector3d> obstacles_target;  // top centres, in the target frame
   if (options_.avoid_obstacles) {
@@ -310,7 +336,8 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
     if (q_start.dot(q_goal) < 0) q_goal.coeffs() = -q_goal.coeffs();
     dmp.reset(start.translation(), q_start, goal.translation(), q_goal, k.duration_s);
     const double phase_end_s = k.duration_s + options_.settle_s;
-    const int n = static_cast<int>(std::ceil(options_.skills.tuning.max_phase_stretch * phase_end_s / dt));
+    const int n =
+        static_cast<int>(std::ceil(options_.skills.tuning.max_phase_stretch * phase_end_s / dt));
     const std::size_t ik_failures_before = counts_.ik_failures;
     std::vector<std::pair<std::string, Eigen::Vector3d>> axes_before;
     if (options_.trace)
@@ -332,10 +359,11 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
     trace_segment(k, error, axes_before);
     if (error > options_.reach_tolerance_m) {
       const bool ik_failed = counts_.ik_failures > ik_failures_before;
-      why = (ik_failed ? "IK unreachable: the tcp is " : "blocked: the tcp is ") + std::to_string(error) +
-            " m off the '" + k.label + "' pose";
+      why = (ik_failed ? "IK unreachable: the tcp is " : "blocked: the tcp is ") +
+            std::to_string(error) + " m off the '" + k.label + "' pose";
       const std::vector<std::string> touching = robot_.contacts();
-      play_failure_ = SkillResult(ik_failed ? SkillFailure::IkUnreachable : SkillFailure::Blocked, "");
+      play_failure_ =
+          SkillResult(ik_failed ? SkillFailure::IkUnreachable : SkillFailure::Blocked, "");
       if (!touching.empty()) {
         play_failure_.blocking_object = sim::contact_object(touching.front());
         play_failure_.blocking_link = skills::contact_link(touching.front());
@@ -347,8 +375,10 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
       case GripperCommand::None:
         break;
       case GripperCommand::Open:
-        if (k.opening_m > 0) robot_.open_gripper(k.opening_m);
-        else robot_.open_gripper();
+        if (k.opening_m > 0)
+          robot_.open_gripper(k.opening_m);
+        else
+          robot_.open_gripper();
         break;
       case GripperCommand::Close:
         robot_.close_gripper();
@@ -359,7 +389,8 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
     if (k.gripper_after == GripperCommand::Close) {
       const sim::GraspResult grasp = robot_.grasp();
       if (!grasp.grasped() || grasp.object_name != plan.target) {
-        why = "grasp missed: " + (grasp.grasped() ? "grasped " + grasp.object_name + " instead" : grasp.message);
+        why = "grasp missed: " +
+              (grasp.grasped() ? "grasped " + grasp.object_name + " instead" : grasp.message);
         play_failure_ = SkillResult(SkillFailure::GraspMissed, "");
         robot_.open_gripper();
         return false;
@@ -377,7 +408,8 @@ std::set<std::string> BulletSkillExecutor::objects_about(const sim::SkillPlan& p
   for (const std::string& c : {plan.target, plan.receiver})
     for (const sim::WorldObject& o : world_.objects())
       if (o.spec.name != c && inside(world_, c, world_.T_world_object(o.spec.name).translation(),
-                                          options_.skills.tuning.container_inside_tolerance_m)) about.insert(o.spec.name);
+                                     options_.skills.tuning.container_inside_tolerance_m))
+        about.insert(o.spec.name);
   return about;
 }
 
@@ -389,10 +421,11 @@ SkillResult BulletSkillExecutor::clear_the_way(SkillResult failed, const sim::Sk
   if (in_the_way.empty() || !world_.object(plan.receiver)) return failed;
   const PredicateSet now = perceive();
   std::map<std::string, std::vector<std::string>> on_cell;  // cell -> what stands on it
-  std::map<std::string, std::string> cell_of;              // item -> its cell
+  std::map<std::string, std::string> cell_of;               // item -> its cell
   for (const MicroCell& c : micro_world_.cells) on_cell[c.name];
   for (const pddl::Atom& atom : now)
-    if (atom.predicate == "on" && atom.args.size() == 2 && on_cell.count(atom.args[0]) && atom.args[1] != "air") {
+    if (atom.predicate == "on" && atom.args.size() == 2 && on_cell.count(atom.args[0]) &&
+        atom.args[1] != "air") {
       on_cell[atom.args[0]].push_back(atom.args[1]);
       cell_of[atom.args[1]] = atom.args[0];
     }
@@ -401,7 +434,8 @@ SkillResult BulletSkillExecutor::clear_the_way(SkillResult failed, const sim::Sk
   // Horizontal distance (m) of a point from the segment base-target.
   const auto off_the_way = [&](const Eigen::Vector2d& p) {
     const Eigen::Vector2d d = target - base;
-    const double t = d.squaredNorm() > 1e-12 ? std::clamp((p - base).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+    const double t =
+        d.squaredNorm() > 1e-12 ? std::clamp((p - base).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
     return (p - (base + t * d)).norm();
   };
   for (const std::string& name : in_the_way) {
@@ -412,7 +446,8 @@ SkillResult BulletSkillExecutor::clear_the_way(SkillResult failed, const sim::Sk
     double best_m = -1.0;
     for (const MicroCell& c : micro_world_.cells) {
       if (c.size != item->size || !on_cell[c.name].empty()) continue;
-      const std::optional<Eigen::Isometry3d> T = sim::target_frame(world_, c.name, robot_.T_world_base().translation());
+      const std::optional<Eigen::Isometry3d> T =
+          sim::target_frame(world_, c.name, robot_.T_world_base().translation());
       if (!T) continue;
       const double m = off_the_way(T->translation().head<2>());
       if (m > best_m) {
@@ -424,8 +459,8 @@ SkillResult BulletSkillExecutor::clear_the_way(SkillResult failed, const sim::Sk
     failed.blocked_by = name;
     failed.clear_to = best;
     if (options_.trace)
-      *options_.trace << "  " << action_text_ << ": " << name << " is in the way; suggested: move it to " << best
-                      << "\n";
+      *options_.trace << "  " << action_text_ << ": " << name
+                      << " is in the way; suggested: move it to " << best << "\n";
     return failed;
   }
   return failed;
@@ -433,11 +468,14 @@ SkillResult BulletSkillExecutor::clear_the_way(SkillResult failed, const sim::Sk
 
 void BulletSkillExecutor::trace_start(const pddl::PlanStep& action) const {
   if (!options_.trace) return;
-  *options_.trace << "  " << action_text_ << " starts at q = " << robot_.arm_positions().transpose() << " rad\n";
+  *options_.trace << "  " << action_text_ << " starts at q = " << robot_.arm_positions().transpose()
+                  << " rad\n";
   for (const std::string& argument : action.args)
     if (world_.object(argument))
-      *options_.trace << "    " << argument << " at " << world_.T_world_object(argument).translation().transpose()
-                      << " m, its z axis " << world_.T_world_object(argument).linear().col(2).transpose() << "\n";
+      *options_.trace << "    " << argument << " at "
+                      << world_.T_world_object(argument).translation().transpose()
+                      << " m, its z axis "
+                      << world_.T_world_object(argument).linear().col(2).transpose() << "\n";
 }
 
 std::optional<SkillResult> BulletSkillExecutor::ask_to_clear_first(const sim::SkillPlan& plan) {
@@ -452,7 +490,8 @@ std::optional<SkillResult> BulletSkillExecutor::ask_to_clear_first(const sim::Sk
   std::vector<std::string> not_asked;
   for (const std::string& name : plan.blocked_by)
     if (!asked_to_move_.count(name)) not_asked.push_back(name);
-  SkillResult in_the_way(SkillFailure::Blocked, "no collision-free path: " + plan.blocked_by.front() + " stands in the way");
+  SkillResult in_the_way(SkillFailure::Blocked, "no collision-free path: " +
+                                                    plan.blocked_by.front() + " stands in the way");
   in_the_way.blocking_object = plan.blocked_by.front();
   SkillResult blocked = clear_the_way(in_the_way, plan, not_asked);
   if (blocked.blocked_by.empty()) return std::nullopt;
@@ -466,15 +505,17 @@ void BulletSkillExecutor::track_with_posture_of(const sim::SkillPlan& plan) {
   const bool planned_posture = plan.posture.size() == static_cast<Eigen::Index>(robot_.arm().dof());
   o.posture = planned_posture ? plan.posture : sim::skill_posture(robot_);
   const Eigen::VectorXd& now = ik_.options().posture;
-  if (o.posture.size() != now.size() || (now.size() > 0 && (o.posture - now).cwiseAbs().maxCoeff() > 0))
+  if (o.posture.size() != now.size() ||
+      (now.size() > 0 && (o.posture - now).cwiseAbs().maxCoeff() > 0))
     ik_ = IkSolver(robot_.arm(), o);
 }
 
-const ActionContext* BulletSkillExecutor::action_context_for(const pddl::PlanStep& action, const SkillContext& context,
-                                                             const sim::SkillPlan& plan, ActionContext& learned,
-                                                             SkillResult& failed, std::string& why) {
+const ActionContext* BulletSkillExecutor::action_context_for(
+    const pddl::PlanStep& action, const SkillContext& context, const sim::SkillPlan& plan,
+    ActionContext& learned, SkillResult& failed, std::string& why) {
   const auto fits = [&](const ActionContext& c) {
-    return c.segments.size() == plan.keypoints.size() && c.rhythm.has_value() == plan.rhythm.has_value();
+    return c.segments.size() == plan.keypoints.size() &&
+           c.rhythm.has_value() == plan.rhythm.has_value();
   };
   if (const auto found = library_.lookup(context.previous, action, context.next, geometry_);
       found && fits(*found->context)) {
@@ -487,7 +528,8 @@ const ActionContext* BulletSkillExecutor::action_context_for(const pddl::PlanSte
     return nullptr;
   }
   ++counts_.demonstrations;
-  learned = learn_action_context(context.previous, action, context.next, *demo, geometry_, options_.basis_count);
+  learned = learn_action_context(context.previous, action, context.next, *demo, geometry_,
+                                 options_.basis_count);
   if (!fits(learned)) {
     failed = {SkillFailure::NoCandidate, "the demonstration does not fit the skill's segments"};
     return nullptr;
@@ -498,7 +540,8 @@ const ActionContext* BulletSkillExecutor::action_context_for(const pddl::PlanSte
 }
 
 bool BulletSkillExecutor::play_watched(const ActionContext& ac, const sim::SkillPlan& plan,
-                                       const std::set<std::string>& about, Monitor& monitor, std::string& why) {
+                                       const std::set<std::string>& about, Monitor& monitor,
+                                       std::string& why) {
   // The held knife passes through the food it cuts.
   btRigidBody* pass_a = nullptr;
   btRigidBody* pass_b = nullptr;
@@ -523,45 +566,51 @@ bool BulletSkillExecutor::play_watched(const ActionContext& ac, const sim::Skill
   return played;
 }
 
-void BulletSkillExecutor::count_knocked(const sim::SkillPlan& plan, const std::set<std::string>& about,
-                                        const std::vector<std::pair<std::string, Eigen::Vector3d>>& positions_before) {
+void BulletSkillExecutor::count_knocked(
+    const sim::SkillPlan& plan, const std::set<std::string>& about,
+    const std::vector<std::pair<std::string, Eigen::Vector3d>>& positions_before) {
   for (const auto& [name, p] : positions_before) {
     const double moved = (world_.T_world_object(name).translation() - p).norm();
-    if (moved > options_.skills.tuning.knocked_min_move_m && !about.count(name) && world_.held_object() != name)
+    if (moved > options_.skills.tuning.knocked_min_move_m && !about.count(name) &&
+        world_.held_object() != name)
       ++counts_.knocked;
-    if (options_.trace && moved > 0.01 && name != plan.target && name != plan.source && world_.held_object() != name)
+    if (options_.trace && moved > 0.01 && name != plan.target && name != plan.source &&
+        world_.held_object() != name)
       *options_.trace << "  " << action_text_ << " moved " << name << " by " << moved << " m\n";
   }
   if (options_.trace && plan.skill == sim::Skill::Rotate && world_.object(plan.target)) {
     const Eigen::Isometry3d T = world_.T_world_object(plan.target);
-    *options_.trace << "  " << action_text_ << " leaves " << plan.target << " at " << T.translation().transpose()
-                    << ", its axis " << std::acos(std::clamp(T.linear().col(2).z(), -1.0, 1.0)) * 180.0 / kPi
+    *options_.trace << "  " << action_text_ << " leaves " << plan.target << " at "
+                    << T.translation().transpose() << ", its axis "
+                    << std::acos(std::clamp(T.linear().col(2).z(), -1.0, 1.0)) * 180.0 / kPi
                     << " deg from vertical\n";
   }
 }
 
-std::optional<SkillResult> BulletSkillExecutor::effect_missed(const sim::SkillPlan& plan, const Monitor& monitor) const {
+std::optional<SkillResult> BulletSkillExecutor::effect_missed(const sim::SkillPlan& plan,
+                                                              const Monitor& monitor) const {
   const skills::SkillTuning& t = options_.skills.tuning;
   switch (plan.skill) {
     case sim::Skill::Pour:
     case sim::Skill::Sprinkle:
       if (monitor.pour_s < t.pour_needed_s)
-        return SkillResult(SkillFailure::EffectNotAchieved,
-                           "effect not achieved: the opening of " + plan.source + " was above " + plan.receiver +
-                               " and tilted for " + std::to_string(monitor.pour_s) + " s (needs " +
-                               std::to_string(t.pour_needed_s) + " s); tilted at most " +
-                               std::to_string(monitor.pour_max_tilt_rad * 180.0 / kPi) + " deg" +
-                               (monitor.pour_beside_m < 1e8
-                                    ? ", the opening at best " + std::to_string(monitor.pour_beside_m) +
-                                          " m from the receiver's axis, " + std::to_string(monitor.pour_above_m) +
-                                          " m above its opening"
-                                    : std::string()));
+        return SkillResult(
+            SkillFailure::EffectNotAchieved,
+            "effect not achieved: the opening of " + plan.source + " was above " + plan.receiver +
+                " and tilted for " + std::to_string(monitor.pour_s) + " s (needs " +
+                std::to_string(t.pour_needed_s) + " s); tilted at most " +
+                std::to_string(monitor.pour_max_tilt_rad * 180.0 / kPi) + " deg" +
+                (monitor.pour_beside_m < 1e8
+                     ? ", the opening at best " + std::to_string(monitor.pour_beside_m) +
+                           " m from the receiver's axis, " + std::to_string(monitor.pour_above_m) +
+                           " m above its opening"
+                     : std::string()));
       break;
     case sim::Skill::Stir:
       if (monitor.stir_m < t.stir_needed_m)
-        return SkillResult(SkillFailure::EffectNotAchieved, "effect not achieved: the spoon moved " +
-                                                                std::to_string(monitor.stir_m) + " m inside " +
-                                                                plan.receiver);
+        return SkillResult(SkillFailure::EffectNotAchieved,
+                           "effect not achieved: the spoon moved " +
+                               std::to_string(monitor.stir_m) + " m inside " + plan.receiver);
       break;
     case sim::Skill::Slice:
     case sim::Skill::Dice:
@@ -576,7 +625,8 @@ std::optional<SkillResult> BulletSkillExecutor::effect_missed(const sim::SkillPl
   return std::nullopt;
 }
 
-void BulletSkillExecutor::update_ledger(const PredicateSet& before, const PredicateSet& after_expected) {
+void BulletSkillExecutor::update_ledger(const PredicateSet& before,
+                                        const PredicateSet& after_expected) {
   // The states physics does not model follow the action's effects.
   for (const pddl::Atom& atom : before)
     if (ledger_atom(atom, ingredients_) && !after_expected.count(atom)) ledger_.erase(atom);
@@ -584,13 +634,13 @@ void BulletSkillExecutor::update_ledger(const PredicateSet& before, const Predic
     if (ledger_atom(atom, ingredients_)) ledger_.insert(atom);
 }
 
-std::optional<SkillResult> BulletSkillExecutor::perceived_wrong(const pddl::PlanStep& action,
-                                                                const PredicateSet& before,
-                                                                const PredicateSet& after_expected) {
+std::optional<SkillResult> BulletSkillExecutor::perceived_wrong(
+    const pddl::PlanStep& action, const PredicateSet& before, const PredicateSet& after_expected) {
   const PredicateSet after = perceive();
   for (const sim::ObjectPercept& p : perceiver_.last_percepts())
     if (p.support == sim::ObjectPercept::Support::Floor)
-      return SkillResult(SkillFailure::KnockedOff, "object knocked off the workspace: " + p.name + " fell to the floor");
+      return SkillResult(SkillFailure::KnockedOff,
+                         "object knocked off the workspace: " + p.name + " fell to the floor");
   for (const pddl::Atom& atom : after_expected) {
     if (before.count(atom) || after.count(atom)) continue;
     // Name what is perceived instead about the atom's first argument (a cell: what stands on it).
@@ -599,8 +649,9 @@ std::optional<SkillResult> BulletSkillExecutor::perceived_wrong(const pddl::Plan
       if (seen.predicate == atom.predicate && !seen.args.empty() && !atom.args.empty() &&
           seen.args.front() == atom.args.front())
         instead += (instead.empty() ? "; perceived instead: " : ", ") + to_string(seen);
-    SkillResult failed(SkillFailure::EffectNotAchieved,
-                       "effect not achieved: " + to_string(atom) + " is not perceived after " + action.text() + instead);
+    SkillResult failed(SkillFailure::EffectNotAchieved, "effect not achieved: " + to_string(atom) +
+                                                            " is not perceived after " +
+                                                            action.text() + instead);
     failed.missing_atom = to_string(atom);
     return failed;
   }
@@ -623,10 +674,13 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
   // 2. Keypoints.
   trace_start(action);
   std::string why;
-  const std::optional<sim::SkillPlan> plan =
-      skills::plan_skill(action, context, sim::BulletWorldQuery(world_), sim::BulletRobotQuery(robot_),
-                         T_world_command_, why, options_.skills, &planned_rejected_);
-  if (!plan) return {skills::skill_of(action.action) ? SkillFailure::NoCandidate : SkillFailure::UnknownAction, why};
+  const std::optional<sim::SkillPlan> plan = skills::plan_skill(
+      action, context, sim::BulletWorldQuery(world_), sim::BulletRobotQuery(robot_),
+      T_world_command_, why, options_.skills, &planned_rejected_);
+  if (!plan)
+    return {
+        skills::skill_of(action.action) ? SkillFailure::NoCandidate : SkillFailure::UnknownAction,
+        why};
   planned_strategy_ = plan->strategy;
   if (std::optional<SkillResult> blocked = ask_to_clear_first(*plan)) return *blocked;
   track_with_posture_of(*plan);
@@ -648,7 +702,8 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
       const std::string name = sim::contact_object(entry);
       if (!name.empty() && !about.count(name)) in_the_way.push_back(name);
     }
-  if (plan->unchecked) in_the_way.insert(in_the_way.end(), plan->blocked_by.begin(), plan->blocked_by.end());
+  if (plan->unchecked)
+    in_the_way.insert(in_the_way.end(), plan->blocked_by.begin(), plan->blocked_by.end());
   if (!played) {
     SkillResult failed = play_failure_;
     failed.reason = why;
@@ -668,10 +723,10 @@ std::vector<std::string> BulletSkillExecutor::spill(const std::string& container
   std::vector<std::string> spilled;
   for (auto it = ledger_.begin(); it != ledger_.end();) {
     const pddl::Atom& atom = *it;
-    const bool in_it = atom.predicate == "in" && atom.args.size() == 2 && atom.args[0] == container &&
-                       ingredients_.count(atom.args[1]);
-    const bool under_it = atom.predicate == "under" && atom.args.size() == 2 && atom.args[1] == container &&
-                          ingredients_.count(atom.args[0]);
+    const bool in_it = atom.predicate == "in" && atom.args.size() == 2 &&
+                       atom.args[0] == container && ingredients_.count(atom.args[1]);
+    const bool under_it = atom.predicate == "under" && atom.args.size() == 2 &&
+                          atom.args[1] == container && ingredients_.count(atom.args[0]);
     if (in_it) spilled.push_back(atom.args[1]);
     it = in_it || under_it ? ledger_.erase(it) : std::next(it);
   }

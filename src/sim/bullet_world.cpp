@@ -62,13 +62,15 @@ void restart_rest_in_awake_islands(btDynamicsWorld* world, btScalar /*time_step_
   // less than (2 s - kRestAloneBeforeSleep_s) ago. Not one whose rest time was
   // only restarted here: two objects touching each other would keep each
   // other awake for ever.
-  const btScalar restarted_rest_s = std::max<btScalar>(0, gDeactivationTime - BulletWorld::kRestAloneBeforeSleep_s);
+  const btScalar restarted_rest_s =
+      std::max<btScalar>(0, gDeactivationTime - BulletWorld::kRestAloneBeforeSleep_s);
   std::vector<int> awake_islands;
   for (int i = 0; i < objects.size(); ++i) {
     const btCollisionObject* o = objects[i];
     const int state = o->getActivationState();
     if (!o->isStaticOrKinematicObject() && o->getIslandTag() >= 0 &&
-        (state == DISABLE_DEACTIVATION || (state == ACTIVE_TAG && o->getDeactivationTime() < restarted_rest_s)))
+        (state == DISABLE_DEACTIVATION ||
+         (state == ACTIVE_TAG && o->getDeactivationTime() < restarted_rest_s)))
       awake_islands.push_back(o->getIslandTag());
   }
   if (awake_islands.empty()) return;
@@ -108,7 +110,7 @@ BulletWorld::BulletWorld(const Scene& scene) : scene_(scene) {
   broadphase_ = std::make_unique<btDbvtBroadphase>();
   solver_ = std::make_unique<btMultiBodyConstraintSolver>();
   world_ = std::make_unique<ContactIslandWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
-                                                 collision_config_.get());
+                                                collision_config_.get());
   world_->setGravity(btVector3(0, 0, -kGravity_m_s2));
   // Bullet's default: enough for the table-top stacks of the scenes (the recipe
   // scenes' 25-seed settle tests pass with it) and ~25 % cheaper per step than 20.

@@ -25,7 +25,9 @@ Eigen::Isometry3d BulletWorldQuery::T_world_object(const std::string& name) cons
   return world_.T_world_object(name);
 }
 
-const std::optional<std::string>& BulletWorldQuery::held_object() const { return world_.held_object(); }
+const std::optional<std::string>& BulletWorldQuery::held_object() const {
+  return world_.held_object();
+}
 
 double BulletWorldQuery::top_z(const std::string& name) const {
   return support_point_world(*world_.object(name)->body, Eigen::Vector3d::UnitZ()).z();

@@ -16,7 +16,8 @@ std::optional<SkillPlan> plan_skill(const pddl::PlanStep& action, const SkillCon
                                     const SkillPlanOptions& options) {
   const BulletWorldQuery world_query(world);
   const BulletRobotQuery robot_query(robot);
-  return skills::plan_skill(action, context, world_query, robot_query, T_world_tcp_now, why, options);
+  return skills::plan_skill(action, context, world_query, robot_query, T_world_tcp_now, why,
+                            options);
 }
 
 std::optional<Eigen::Isometry3d> target_frame(const BulletWorld& world, const std::string& name,
@@ -50,7 +51,8 @@ std::optional<GridCell> BulletContextGeometry::cell_of(const std::string& name) 
 }
 
 std::string BulletContextGeometry::class_of(const std::string& name) const {
-  if (const Cell* cell = world_.scene().find_cell(name)) return std::string("cell-") + to_string(cell->category);
+  if (const Cell* cell = world_.scene().find_cell(name))
+    return std::string("cell-") + to_string(cell->category);
   if (const WorldObject* o = world_.object(name)) return to_string(o->spec.category);
   return "ingredient";
 }

@@ -10,7 +10,10 @@
 namespace foon::sim {
 
 TcpMotion::TcpMotion(BulletRobot& robot, std::function<void()> step_world, TcpMotionOptions options)
-    : robot_(robot), step_world_(std::move(step_world)), options_(std::move(options)), ik_(robot.arm(), options_.ik) {
+    : robot_(robot),
+      step_world_(std::move(step_world)),
+      options_(std::move(options)),
+      ik_(robot.arm(), options_.ik) {
   if (!step_world_) throw InputError("TcpMotion: no step function");
   sync();
 }
@@ -29,7 +32,8 @@ void TcpMotion::wait(double seconds) {
   for (int k = 0; k < steps; ++k) step_world_();
 }
 
-TcpMotionResult TcpMotion::move_linear(const Eigen::Isometry3d& T_world_goal, double duration_s, double settle_s) {
+TcpMotionResult TcpMotion::move_linear(const Eigen::Isometry3d& T_world_goal, double duration_s,
+                                       double settle_s) {
   if (!(duration_s > 0)) throw InputError("TcpMotion::move_linear: the duration must be > 0 s");
   if (!(settle_s >= 0)) throw InputError("TcpMotion::move_linear: negative settle time");
   const double dt = robot_.options().time_step_s;
@@ -47,7 +51,8 @@ TcpMotionResult TcpMotion::move_linear(const Eigen::Isometry3d& T_world_goal, do
     ++result.steps;
     T_world_command_ = T;
     result.worst_tracking_error_m =
-        std::max(result.worst_tracking_error_m, (robot_.T_world_tcp().translation() - T.translation()).norm());
+        std::max(result.worst_tracking_error_m,
+                 (robot_.T_world_tcp().translation() - T.translation()).norm());
   }
   robot_.set_joint_targets(q_command_);
   const int settle_steps = static_cast<int>(std::lround(settle_s / dt));
@@ -55,14 +60,16 @@ TcpMotionResult TcpMotion::move_linear(const Eigen::Isometry3d& T_world_goal, do
   result.steps += settle_steps;
   const Eigen::Isometry3d measured = robot_.T_world_tcp();
   result.final_position_error_m = (measured.translation() - T_world_goal.translation()).norm();
-  result.final_orientation_error_rad = Eigen::AngleAxisd(measured.linear().transpose() * T_world_goal.linear()).angle();
+  result.final_orientation_error_rad =
+      Eigen::AngleAxisd(measured.linear().transpose() * T_world_goal.linear()).angle();
   if (result.ik_failures > 0) {
-    result.message = "IK did not converge at " + std::to_string(result.ik_failures) + " of " + std::to_string(steps) +
-                     " steps (goal out of reach or past a joint limit?)";
+    result.message = "IK did not converge at " + std::to_string(result.ik_failures) + " of " +
+                     std::to_string(steps) + " steps (goal out of reach or past a joint limit?)";
   } else if (result.final_position_error_m > options_.position_tolerance_m ||
              result.final_orientation_error_rad > options_.orientation_tolerance_rad) {
-    result.message = "the tcp ended " + std::to_string(result.final_position_error_m * 1e3) + " mm and " +
-                     std::to_string(result.final_orientation_error_rad) + " rad off the goal (blocked?)";
+    result.message = "the tcp ended " + std::to_string(result.final_position_error_m * 1e3) +
+                     " mm and " + std::to_string(result.final_orientation_error_rad) +
+                     " rad off the goal (blocked?)";
   }
   result.reached = result.message.empty();
   return result;

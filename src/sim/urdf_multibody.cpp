@@ -33,8 +33,9 @@ struct Inertia {
 // Mass, centre of mass and principal axes of a rigid group of URDF links,
 // each given with its frame in the group's frame H (T_H_link). The result's
 // T_link_inertial is T_H_inertial.
-Inertia combined_inertia(const std::vector<std::pair<const urdf::Link*, Eigen::Isometry3d>>& members,
-                         const std::string& robot) {
+Inertia combined_inertia(
+    const std::vector<std::pair<const urdf::Link*, Eigen::Isometry3d>>& members,
+    const std::string& robot) {
   Inertia out;
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();
   for (const auto& [link, T_H_link] : members) {
@@ -57,7 +58,8 @@ Inertia combined_inertia(const std::vector<std::pair<const urdf::Link*, Eigen::I
     I_own << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
     const Eigen::Matrix3d R = T_H_origin.linear();
     const Eigen::Vector3d d = T_H_origin.translation() - com;
-    I += R * I_own * R.transpose() + in.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+    I += R * I_own * R.transpose() +
+         in.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
   if (eig.eigenvalues().minCoeff() < -1e-12) {
@@ -103,13 +105,15 @@ btQuaternion to_bt_quaternion(const Eigen::Matrix3d& R) {
 }  // namespace
 
 UrdfMultiBody::UrdfMultiBody(const urdf::ModelInterface& model, btMultiBodyDynamicsWorld& world,
-                             const Eigen::Isometry3d& T_world_base, const UrdfMultiBodyOptions& options)
+                             const Eigen::Isometry3d& T_world_base,
+                             const UrdfMultiBodyOptions& options)
     : world_(world), T_world_base_(T_world_base), robot_name_(model.getName()) {
   build(model, options);
 }
 
-UrdfMultiBody::UrdfMultiBody(const std::filesystem::path& urdf_file, btMultiBodyDynamicsWorld& world,
-                             const Eigen::Isometry3d& T_world_base, const UrdfMultiBodyOptions& options)
+UrdfMultiBody::UrdfMultiBody(const std::filesystem::path& urdf_file,
+                             btMultiBodyDynamicsWorld& world, const Eigen::Isometry3d& T_world_base,
+                             const UrdfMultiBodyOptions& options)
     : world_(world), T_world_base_(T_world_base) {
   const auto model = load_urdf_file(urdf_file);
   robot_name_ = model->getName();
@@ -144,10 +148,12 @@ void UrdfMultiBody::build(const urdf::ModelInterface& model, const UrdfMultiBody
   for (std::size_t i = 1; i < order.size(); ++i) {
     const urdf::Joint& joint = *order[i]->parent_joint;
     const std::size_t parent = position.at(joint.parent_link_name);
-    folded[i] = options.fold_fixed_links && joint.type == urdf::Joint::FIXED && !keep.count(order[i]->name);
+    folded[i] =
+        options.fold_fixed_links && joint.type == urdf::Joint::FIXED && !keep.count(order[i]->name);
     if (folded[i]) {
       carrier[i] = carrier[parent];
-      T_carrier_link[i] = T_carrier_link[parent] * to_isometry(joint.parent_to_joint_origin_transform);
+      T_carrier_link[i] =
+          T_carrier_link[parent] * to_isometry(joint.parent_to_joint_origin_transform);
     } else {
       carrier[i] = i;
       bullet_of[i] = static_cast<int>(bodies.size()) - 1;
@@ -156,7 +162,8 @@ void UrdfMultiBody::build(const urdf::ModelInterface& model, const UrdfMultiBody
   }
   for (std::size_t i = 0; i < order.size(); ++i) bullet_of[i] = bullet_of[carrier[i]];
   for (const std::string& name : keep) {
-    if (!position.count(name)) throw InputError("robot '" + robot_name_ + "' has no link '" + name + "' to keep");
+    if (!position.count(name))
+      throw InputError("robot '" + robot_name_ + "' has no link '" + name + "' to keep");
   }
 
   // Inertia of every Bullet link: its own and its folded links'.
@@ -171,7 +178,8 @@ void UrdfMultiBody::build(const urdf::ModelInterface& model, const UrdfMultiBody
   for (std::size_t b = bodies.size(); b-- > 0;) {
     subtree_mass[b] += inertia[b].mass;
     if (b > 0) {
-      const std::size_t parent = carrier[position.at(order[bodies[b]]->parent_joint->parent_link_name)];
+      const std::size_t parent =
+          carrier[position.at(order[bodies[b]]->parent_joint->parent_link_name)];
       subtree_mass[static_cast<std::size_t>(bullet_of[parent] + 1)] += subtree_mass[b];
     }
   }
@@ -187,7 +195,8 @@ void UrdfMultiBody::build(const urdf::ModelInterface& model, const UrdfMultiBody
     data.bullet_index = bullet_of[i];
     data.folded = folded[i];
     data.T_inertial_link =
-        inertia[static_cast<std::size_t>(bullet_of[i] + 1)].T_link_inertial.inverse() * T_carrier_link[i];
+        inertia[static_cast<std::size_t>(bullet_of[i] + 1)].T_link_inertial.inverse() *
+        T_carrier_link[i];
     link_names_.push_back(order[i]->name);
     links_[order[i]->name] = data;
   }
@@ -203,16 +212,19 @@ void UrdfMultiBody::build(const urdf::ModelInterface& model, const UrdfMultiBody
     const Inertia& self = inertia[b];
     const Inertia& up = inertia[static_cast<std::size_t>(parent_index + 1)];
     // parent inertial frame -> joint frame; this inertial frame <- this link frame
-    const Eigen::Isometry3d T_pinertial_joint = up.T_link_inertial.inverse() * T_carrier_link[parent] *
+    const Eigen::Isometry3d T_pinertial_joint = up.T_link_inertial.inverse() *
+                                                T_carrier_link[parent] *
                                                 to_isometry(joint.parent_to_joint_origin_transform);
     const Eigen::Isometry3d T_inertial_link = self.T_link_inertial.inverse();
-    const Eigen::Matrix3d R_parent_to_this = T_inertial_link.linear() * T_pinertial_joint.linear().transpose();
+    const Eigen::Matrix3d R_parent_to_this =
+        T_inertial_link.linear() * T_pinertial_joint.linear().transpose();
     const btQuaternion rot_parent_to_this = to_bt_quaternion(R_parent_to_this);
     const btVector3 parent_com_to_pivot = to_bt(Eigen::Vector3d(T_pinertial_joint.translation()));
     const btVector3 pivot_to_com = to_bt(Eigen::Vector3d(-T_inertial_link.translation()));
     const btVector3 inertia_diag = to_bt(self.principal);
 
-    const bool moving = joint.type == urdf::Joint::REVOLUTE || joint.type == urdf::Joint::CONTINUOUS ||
+    const bool moving = joint.type == urdf::Joint::REVOLUTE ||
+                        joint.type == urdf::Joint::CONTINUOUS ||
                         joint.type == urdf::Joint::PRISMATIC;
     if (moving) {
       if (!(subtree_mass[b] > 0.0)) {
@@ -230,12 +242,12 @@ void UrdfMultiBody::build(const urdf::ModelInterface& model, const UrdfMultiBody
       entry.link = index;
       if (joint.type == urdf::Joint::PRISMATIC) {
         entry.type = JointType::Prismatic;
-        mb.setupPrismatic(index, self.mass, inertia_diag, parent_index, rot_parent_to_this, axis_in_inertial,
-                          parent_com_to_pivot, pivot_to_com, true);
+        mb.setupPrismatic(index, self.mass, inertia_diag, parent_index, rot_parent_to_this,
+                          axis_in_inertial, parent_com_to_pivot, pivot_to_com, true);
       } else {
         entry.type = JointType::Revolute;
-        mb.setupRevolute(index, self.mass, inertia_diag, parent_index, rot_parent_to_this, axis_in_inertial,
-                         parent_com_to_pivot, pivot_to_com, true);
+        mb.setupRevolute(index, self.mass, inertia_diag, parent_index, rot_parent_to_this,
+                         axis_in_inertial, parent_com_to_pivot, pivot_to_com, true);
       }
       if (joint.limits) {
         if (joint.type != urdf::Joint::CONTINUOUS) {
@@ -246,15 +258,17 @@ void UrdfMultiBody::build(const urdf::ModelInterface& model, const UrdfMultiBody
         if (joint.limits->effort > 0) entry.limits.effort_max = joint.limits->effort;
       }
       if (joint.mimic) {
-        entry.mimic = JointMimic{joint.mimic->joint_name, joint.mimic->multiplier, joint.mimic->offset};
+        entry.mimic =
+            JointMimic{joint.mimic->joint_name, joint.mimic->multiplier, joint.mimic->offset};
       }
       joints_.push_back(entry);
     } else if (joint.type == urdf::Joint::FIXED) {
-      mb.setupFixed(index, self.mass, inertia_diag, parent_index, rot_parent_to_this, parent_com_to_pivot,
-                    pivot_to_com, true);
+      mb.setupFixed(index, self.mass, inertia_diag, parent_index, rot_parent_to_this,
+                    parent_com_to_pivot, pivot_to_com, true);
     } else {
       throw InputError("robot '" + robot_name_ + "': joint '" + joint.name +
-                       "' is floating or planar; revolute, continuous, prismatic and fixed joints are supported");
+                       "' is floating or planar; revolute, continuous, prismatic and fixed joints "
+                       "are supported");
     }
   }
 
@@ -278,12 +292,14 @@ void UrdfMultiBody::build(const urdf::ModelInterface& model, const UrdfMultiBody
         switch (g.type) {
           case urdf::Geometry::BOX: {
             const auto& box = static_cast<const urdf::Box&>(g);
-            child = std::make_unique<btBoxShape>(btVector3(box.dim.x / 2, box.dim.y / 2, box.dim.z / 2));
+            child = std::make_unique<btBoxShape>(
+                btVector3(box.dim.x / 2, box.dim.y / 2, box.dim.z / 2));
             break;
           }
           case urdf::Geometry::CYLINDER: {
             const auto& cyl = static_cast<const urdf::Cylinder&>(g);
-            child = std::make_unique<btCylinderShapeZ>(btVector3(cyl.radius, cyl.radius, cyl.length / 2));
+            child = std::make_unique<btCylinderShapeZ>(
+                btVector3(cyl.radius, cyl.radius, cyl.length / 2));
             break;
           }
           case urdf::Geometry::SPHERE: {
@@ -292,19 +308,22 @@ void UrdfMultiBody::build(const urdf::ModelInterface& model, const UrdfMultiBody
             break;
           }
           default:
-            throw InputError("robot '" + robot_name_ + "': link '" + link.name +
-                             "' has mesh collision geometry; only box, cylinder and sphere are supported");
+            throw InputError(
+                "robot '" + robot_name_ + "': link '" + link.name +
+                "' has mesh collision geometry; only box, cylinder and sphere are supported");
         }
         // Sphere: the margin is its radius (Bullet keeps that); others keep their size.
         if (g.type != urdf::Geometry::SPHERE) child->setMargin(options.collision_margin_m);
-        compound->addChildShape(to_bt(T_inertial_carrier * T_carrier_link[i] * to_isometry(collision->origin)),
-                                child.get());
+        compound->addChildShape(
+            to_bt(T_inertial_carrier * T_carrier_link[i] * to_isometry(collision->origin)),
+            child.get());
         shapes_.push_back(std::move(child));
       }
     }
     std::unique_ptr<btCollisionShape> shape;
     if (compound->getNumChildShapes() == 1 &&
-        (to_eigen(compound->getChildTransform(0)).matrix() - Eigen::Matrix4d::Identity()).norm() < 1e-12) {
+        (to_eigen(compound->getChildTransform(0)).matrix() - Eigen::Matrix4d::Identity()).norm() <
+            1e-12) {
       // One primitive centred on the inertial frame: used directly (no
       // compound collision algorithm in the narrow phase).
       shape = std::move(shapes_.back());
@@ -330,7 +349,8 @@ void UrdfMultiBody::build(const urdf::ModelInterface& model, const UrdfMultiBody
 
   if (options.joint_limits) {
     for (const MultiBodyJoint& joint : joints_) {
-      if (!std::isfinite(joint.limits.position_min) || !std::isfinite(joint.limits.position_max)) continue;
+      if (!std::isfinite(joint.limits.position_min) || !std::isfinite(joint.limits.position_max))
+        continue;
       const double margin = joint.type == JointType::Revolute ? 0.02 : 0.002;  // rad, m
       constraints_.push_back(std::make_unique<NearLimitConstraint>(
           &mb, joint.link, joint.limits.position_min, joint.limits.position_max, margin));
@@ -341,13 +361,13 @@ void UrdfMultiBody::build(const urdf::ModelInterface& model, const UrdfMultiBody
       if (!joint.mimic) continue;
       const auto leader = find_joint(joint.mimic->joint);
       if (!leader) {
-        throw InputError("robot '" + robot_name_ + "': joint '" + joint.name + "' mimics '" + joint.mimic->joint +
-                         "', which is not a moving joint of the robot");
+        throw InputError("robot '" + robot_name_ + "': joint '" + joint.name + "' mimics '" +
+                         joint.mimic->joint + "', which is not a moving joint of the robot");
       }
       // Bullet ties q_A + ratio * q_B = target: A = this joint, B = its leader.
-      auto gear = std::make_unique<btMultiBodyGearConstraint>(&mb, joint.link, &mb, joints_[*leader].link,
-                                                              btVector3(0, 0, 0), btVector3(0, 0, 0),
-                                                              btMatrix3x3::getIdentity(), btMatrix3x3::getIdentity());
+      auto gear = std::make_unique<btMultiBodyGearConstraint>(
+          &mb, joint.link, &mb, joints_[*leader].link, btVector3(0, 0, 0), btVector3(0, 0, 0),
+          btMatrix3x3::getIdentity(), btMatrix3x3::getIdentity());
       gear->setGearRatio(-joint.mimic->multiplier);
       gear->setRelativePositionTarget(joint.mimic->offset);
       gear->setErp(options.mimic_erp);
@@ -362,7 +382,8 @@ void UrdfMultiBody::build(const urdf::ModelInterface& model, const UrdfMultiBody
     btMultiBodyLinkCollider* collider = bodies_[b].collider;
     int group = btBroadphaseProxy::DefaultFilter, mask = btBroadphaseProxy::AllFilter;
     if (b == 0) {  // the fixed base
-      collider->setCollisionFlags(collider->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+      collider->setCollisionFlags(collider->getCollisionFlags() |
+                                  btCollisionObject::CF_STATIC_OBJECT);
       group = btBroadphaseProxy::StaticFilter;
       mask = btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter;
     }
@@ -382,13 +403,15 @@ UrdfMultiBody::~UrdfMultiBody() {
 
 const UrdfMultiBody::LinkData& UrdfMultiBody::link(std::string_view name) const {
   const auto it = links_.find(std::string(name));
-  if (it == links_.end()) throw InputError("robot '" + robot_name_ + "' has no link '" + std::string(name) + "'");
+  if (it == links_.end())
+    throw InputError("robot '" + robot_name_ + "' has no link '" + std::string(name) + "'");
   return it->second;
 }
 
 const UrdfMultiBody::BodyData& UrdfMultiBody::body(int index) const {
   if (index < -1 || index + 1 >= static_cast<int>(bodies_.size())) {
-    throw InputError("robot '" + robot_name_ + "' has no Bullet link of index " + std::to_string(index));
+    throw InputError("robot '" + robot_name_ + "' has no Bullet link of index " +
+                     std::to_string(index));
   }
   return bodies_[static_cast<std::size_t>(index + 1)];
 }

@@ -11,8 +11,9 @@ namespace foon::skills::detail {
 
 /// A cut with the held knife turned by `yaw_rad` about the vertical from how it
 /// is held now (the hand on another side of the food).
-std::optional<SkillPlan> plan_cut_turned(const pddl::PlanStep& action, Skill skill, const Geometry& g,
-                                         const Eigen::Isometry3d& now, double yaw_rad, std::string& why) {
+std::optional<SkillPlan> plan_cut_turned(const pddl::PlanStep& action, Skill skill,
+                                         const Geometry& g, const Eigen::Isometry3d& now,
+                                         double yaw_rad, std::string& why) {
   const std::string& knife = action.args[0];
   const std::string& food = action.args[1];
   const std::string& board = action.args[2];
@@ -36,11 +37,14 @@ std::optional<SkillPlan> plan_cut_turned(const pddl::PlanStep& action, Skill ski
   // The knife lies flat in the hand, gripped near its handle end: it cuts with the
   // far end dipped g.tuning().cut_pitch_rad, so that the hand stays above the board and what
   // stands beside it.
-  const Eigen::Matrix3d R_level = Eigen::AngleAxisd(yaw_rad, up()).toRotationMatrix() * now.linear();
+  const Eigen::Matrix3d R_level =
+      Eigen::AngleAxisd(yaw_rad, up()).toRotationMatrix() * now.linear();
   const Eigen::Vector3d reach = horizontal(R_level * blade_tcp);
   Eigen::Matrix3d R = R_level;
   if (reach.norm() > 1e-6)
-    R = Eigen::AngleAxisd(g.tuning().cut_pitch_rad, up().cross(reach.normalized())).toRotationMatrix() * R_level;
+    R = Eigen::AngleAxisd(g.tuning().cut_pitch_rad, up().cross(reach.normalized()))
+            .toRotationMatrix() *
+        R_level;
   const Eigen::Vector3d f_c = g.T(food).translation();
   const double f_top = g.top_z(*f);
   const double b_top = g.top_z(*b);
@@ -58,16 +62,18 @@ std::optional<SkillPlan> plan_cut_turned(const pddl::PlanStep& action, Skill ski
     Eigen::Vector3d blade_cut = f_c + offset * stroke_dir;
     // The dipped tip just above the board.
     blade_cut.z() = b_top + g.tuning().cut_above_board_m +
-                    (g.tuning().cut_point_inset_m + g.tuning().cut_tip_beyond_point_m) * std::sin(g.tuning().cut_pitch_rad);
+                    (g.tuning().cut_point_inset_m + g.tuning().cut_tip_beyond_point_m) *
+                        std::sin(g.tuning().cut_pitch_rad);
     Eigen::Vector3d blade_up = blade_cut;
     blade_up.z() = f_top + g.tuning().cut_stroke_rise_m;
-    add(plan, g, now, "cut", pose(R, blade_cut - R * blade_tcp), GripperCommand::None, 0.0, SegmentCheck::Cut,
-        g.tuning().cut_stroke_min_duration_s);
-    add(plan, g, now, "up", pose(R, blade_up - R * blade_tcp), GripperCommand::None, 0.0, SegmentCheck::None,
-        g.tuning().cut_up_min_duration_s);
+    add(plan, g, now, "cut", pose(R, blade_cut - R * blade_tcp), GripperCommand::None, 0.0,
+        SegmentCheck::Cut, g.tuning().cut_stroke_min_duration_s);
+    add(plan, g, now, "up", pose(R, blade_up - R * blade_tcp), GripperCommand::None, 0.0,
+        SegmentCheck::None, g.tuning().cut_up_min_duration_s);
   }
   // Level the knife again while rising: it is set down flat.
-  const Eigen::Vector3d blade_clear = blade_pre + Eigen::Vector3d(0, 0, g.tuning().cut_clear_rise_m);
+  const Eigen::Vector3d blade_clear =
+      blade_pre + Eigen::Vector3d(0, 0, g.tuning().cut_clear_rise_m);
   add(plan, g, now, "clear", pose(R_level, blade_clear - R_level * blade_tcp));
   return plan;
 }
@@ -83,7 +89,8 @@ std::optional<SkillPlan> plan_cut(const pddl::PlanStep& action, Skill skill, con
   if (!first || arm_follows(g, now, *first, "the knife as held")) return first;
   for (const double yaw : {kPi / 2, -kPi / 2, kPi / 4, -kPi / 4, 3 * kPi / 4, -3 * kPi / 4}) {
     std::optional<SkillPlan> plan = plan_cut_turned(action, skill, g, now, yaw, why);
-    if (plan && arm_follows(g, now, *plan, "the knife turned " + std::to_string(yaw) + " rad")) return plan;
+    if (plan && arm_follows(g, now, *plan, "the knife turned " + std::to_string(yaw) + " rad"))
+      return plan;
   }
   return first;  // none checks out: the executor reports where the arm stops
 }

@@ -1,4 +1,5 @@
-// Shared geometry of the skills: frames, grasp orientations, what the next action does (skill_geometry.hpp).
+// Shared geometry of the skills: frames, grasp orientations, what the next action does
+// (skill_geometry.hpp).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,10 +10,9 @@
 
 namespace foon::skills::detail {
 
-
 /// R with R * a1 = b1 and R * a2 = b2 (a1 ⟂ a2, b1 ⟂ b2, unit).
-Eigen::Matrix3d map_axes(const Eigen::Vector3d& a1, const Eigen::Vector3d& a2, const Eigen::Vector3d& b1,
-                         const Eigen::Vector3d& b2) {
+Eigen::Matrix3d map_axes(const Eigen::Vector3d& a1, const Eigen::Vector3d& a2,
+                         const Eigen::Vector3d& b1, const Eigen::Vector3d& b2) {
   Eigen::Matrix3d A, B;
   A << a1, a2, a1.cross(a2);
   B << b1, b2, b1.cross(b2);
@@ -36,8 +36,8 @@ double rotation_angle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
 }
 
 bool is_tipped(const ObjectView& object, const Eigen::Isometry3d& T, double upright_min_cos) {
-  const bool axis_x = object.spec.shape.kind == Shape::Kind::Cylinder &&
-                      object.spec.shape.axis == Shape::Axis::X;
+  const bool axis_x =
+      object.spec.shape.kind == Shape::Kind::Cylinder && object.spec.shape.axis == Shape::Axis::X;
   const double z_up = T.linear().col(2).dot(up());
   return !axis_x && std::abs(z_up) < upright_min_cos;
 }
@@ -88,7 +88,6 @@ bool stands_on_end(const ObjectView& o, const Eigen::Isometry3d& T_world_obj) {
   return std::abs(T_world_obj.linear().col(long_axis).z()) > std::cos(kPi / 4);
 }
 
-
 /// The pads' gap to open to before closing on `o` along `closing` (world unit
 /// vector): the object's width along it plus 3 cm, at least 4 cm, at most the
 /// fingers' reach. A pre-grasp aperture sized to the object keeps the open
@@ -100,24 +99,27 @@ double pregrasp_opening(const Geometry& g, const ObjectView& o, const Eigen::Vec
   if (shape.kind == Shape::Kind::Cylinder) {
     const Eigen::Vector3d axis = R.col(shape.axis == Shape::Axis::Z ? 2 : 0);
     const double along = std::abs(closing.normalized().dot(axis));
-    width = 2 * shape.radius_m * std::sqrt(std::max(0.0, 1 - along * along)) + shape.length_m * along;
+    width =
+        2 * shape.radius_m * std::sqrt(std::max(0.0, 1 - along * along)) + shape.length_m * along;
   } else {
     const Eigen::Vector3d e = shape.extents_m();
     for (int i = 0; i < 3; ++i) width += std::abs(closing.normalized().dot(R.col(i))) * e[i];
   }
-  return std::clamp(width + g.tuning().pregrasp_margin_m, g.tuning().pregrasp_min_opening_m, g.robot.max_gripper_opening_m());
+  return std::clamp(width + g.tuning().pregrasp_margin_m, g.tuning().pregrasp_min_opening_m,
+                    g.robot.max_gripper_opening_m());
 }
 
 /// The pads' gap to open to when releasing what the hand holds: 3 cm wider than now.
 double release_opening(const Geometry& g) {
-  return std::min(g.robot.gripper_opening_m() + g.tuning().release_margin_m, g.robot.max_gripper_opening_m());
+  return std::min(g.robot.gripper_opening_m() + g.tuning().release_margin_m,
+                  g.robot.max_gripper_opening_m());
 }
 
 bool pours_next(const SkillContext& context, const std::string& item) {
   if (!context.next) return false;
   const auto next = skill_of(context.next->action);
-  return next && (*next == Skill::Pour || *next == Skill::Sprinkle) && !context.next->args.empty() &&
-         context.next->args[0] == item;
+  return next && (*next == Skill::Pour || *next == Skill::Sprinkle) &&
+         !context.next->args.empty() && context.next->args[0] == item;
 }
 
 /// Is the next action a cut with `item` (the knife)?
@@ -131,7 +133,8 @@ bool cuts_with_next(const SkillContext& context, const std::string& item) {
 bool inserted_next(const SkillContext& context, const std::string& item) {
   if (!context.next) return false;
   const auto next = skill_of(context.next->action);
-  return next && *next == Skill::Insert && !context.next->args.empty() && context.next->args[0] == item;
+  return next && *next == Skill::Insert && !context.next->args.empty() &&
+         context.next->args[0] == item;
 }
 
 Eigen::Vector3d tcp_for_object(const Eigen::Isometry3d& T_tcp_obj, const Eigen::Matrix3d& R,
@@ -150,22 +153,25 @@ bool upright_cylinder(const ObjectView& o) {
 /// `azimuth_turn_rad` (the arm's turn about its base axis from the object to
 /// its goal): the hand then keeps nearly its pose relative to the arm, and the
 /// wrist and A7 stay as far from their limits as at the grasp.
-Eigen::Matrix3d align_yaw(const ObjectView& held, const Eigen::Isometry3d& T_world_obj, double stands_upright_min_cos,
-                          const Eigen::Vector3d& direction, double azimuth_turn_rad) {
+Eigen::Matrix3d align_yaw(const ObjectView& held, const Eigen::Isometry3d& T_world_obj,
+                          double stands_upright_min_cos, const Eigen::Vector3d& direction,
+                          double azimuth_turn_rad) {
   if (upright_cylinder(held) || direction.norm() < 1e-9) return Eigen::Matrix3d::Identity();
   const Eigen::Vector3d a = horizontal(T_world_obj.linear().col(0));
   if (a.norm() < 1e-6) return Eigen::Matrix3d::Identity();
-  const double angle0 =
-      std::atan2(a.normalized().cross(direction.normalized()).z(), a.normalized().dot(direction.normalized()));
+  const double angle0 = std::atan2(a.normalized().cross(direction.normalized()).z(),
+                                   a.normalized().dot(direction.normalized()));
   const Shape& shape = held.spec.shape;
-  const bool square = shape.kind == Shape::Kind::Box && T_world_obj.linear().col(2).cwiseAbs().z() > stands_upright_min_cos &&
+  const bool square = shape.kind == Shape::Kind::Box &&
+                      T_world_obj.linear().col(2).cwiseAbs().z() > stands_upright_min_cos &&
                       std::abs(shape.box_size_m.x() - shape.box_size_m.y()) < 0.005;
   const double period = square ? kPi / 2 : kPi;
   const auto wrapped = [](double x) { return std::atan2(std::sin(x), std::cos(x)); };
   double best = angle0;
   for (int k = -4; k <= 4; ++k) {
     const double candidate = angle0 + k * period;
-    if (std::abs(wrapped(candidate - azimuth_turn_rad)) < std::abs(wrapped(best - azimuth_turn_rad)) - 1e-9)
+    if (std::abs(wrapped(candidate - azimuth_turn_rad)) <
+        std::abs(wrapped(best - azimuth_turn_rad)) - 1e-9)
       best = candidate;
   }
   return Eigen::AngleAxisd(wrapped(best), up()).toRotationMatrix();
@@ -175,22 +181,22 @@ Eigen::Matrix3d align_yaw(const ObjectView& held, const Eigen::Isometry3d& T_wor
 /// `from` to `to`: a held upright cylinder may turn freely about its axis, so the
 /// hand keeps its pose relative to the arm (as if only A1 turned) and the wrist
 /// and A7 stay as far from their limits as at the grasp.
-Eigen::Matrix3d follow_azimuth(const Geometry& g, const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+Eigen::Matrix3d follow_azimuth(const Geometry& g, const Eigen::Vector3d& from,
+                               const Eigen::Vector3d& to) {
   const Eigen::Vector2d a = (from - g.p_base).head<2>(), b = (to - g.p_base).head<2>();
   if (a.norm() < 1e-6 || b.norm() < 1e-6) return Eigen::Matrix3d::Identity();
   const double angle = std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
   return Eigen::AngleAxisd(angle, up()).toRotationMatrix();
 }
 
-
 /// The world point of a held object's end farther from the tcp along its long axis.
-Eigen::Vector3d far_end_in_object(const ObjectView& held, const Eigen::Isometry3d& T_tcp_obj, double inset_m) {
+Eigen::Vector3d far_end_in_object(const ObjectView& held, const Eigen::Isometry3d& T_tcp_obj,
+                                  double inset_m) {
   const Shape& s = held.spec.shape;
   const double half = 0.5 * (s.kind == Shape::Kind::Box ? s.box_size_m.x() : s.length_m);
   const Eigen::Vector3d plus(half - inset_m, 0, 0), minus(-(half - inset_m), 0, 0);
   return (T_tcp_obj * plus).norm() > (T_tcp_obj * minus).norm() ? plus : minus;
 }
-
 
 std::optional<Eigen::Isometry3d> target_frame_with(const Geometry& g, const std::string& name,
                                                    const Eigen::Vector3d& p_world_base) {
@@ -204,7 +210,8 @@ namespace foon::skills {
 using sim::Shape;
 
 std::optional<Eigen::Isometry3d> target_frame(const WorldQuery& world, const std::string& name,
-                                              const Eigen::Vector3d& p_world_base, const SkillTuning& tuning) {
+                                              const Eigen::Vector3d& p_world_base,
+                                              const SkillTuning& tuning) {
   Eigen::Vector3d origin, x;
   bool keep_sign = false;
   if (const ObjectView* o = world.object(name)) {

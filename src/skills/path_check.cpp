@@ -13,8 +13,9 @@ namespace foon::skills::detail {
 /// restarts, 0.1 mm / 1 mrad.
 IkOptions planning_ik_options(const Geometry& g) {
   IkOptions options;
-  options.posture = g.options.posture.size() == static_cast<Eigen::Index>(g.robot.arm().dof()) ? g.options.posture
-                                                                    : skill_posture(g.robot.description(), g.robot.arm());
+  options.posture = g.options.posture.size() == static_cast<Eigen::Index>(g.robot.arm().dof())
+                        ? g.options.posture
+                        : skill_posture(g.robot.description(), g.robot.arm());
   options.max_restarts = 6;
   options.max_iterations = 60;
   options.position_tolerance_m = 1e-4;
@@ -54,15 +55,17 @@ bool path_reachable(const Geometry& g, const std::vector<Eigen::Isometry3d>& pos
   for (std::size_t i = 1; i < poses.size(); ++i) {
     const double d = (poses[i].translation() - poses[i - 1].translation()).norm();
     const double a = rotation_angle(poses[i - 1].linear(), poses[i].linear());
-    const int n = std::max(
-        1, static_cast<int>(std::ceil(std::max(d / tuning.path_sample_step_m, a / tuning.path_sample_step_rad))));
+    const int n =
+        std::max(1, static_cast<int>(std::ceil(
+                        std::max(d / tuning.path_sample_step_m, a / tuning.path_sample_step_rad))));
     const auto where = [&](int k) {
-      return "towards pose " + std::to_string(i) + " of " + std::to_string(poses.size() - 1) + " (sample " +
-             std::to_string(k) + "/" + std::to_string(n) + ")";
+      return "towards pose " + std::to_string(i) + " of " + std::to_string(poses.size() - 1) +
+             " (sample " + std::to_string(k) + "/" + std::to_string(n) + ")";
     };
     for (int k = 1; k <= n; ++k) {
       const Eigen::VectorXd q_before = q;
-      if (!along.solve(T_base_world * interpolate_pose(poses[i - 1], poses[i], double(k) / n), q).converged)
+      if (!along.solve(T_base_world * interpolate_pose(poses[i - 1], poses[i], double(k) / n), q)
+               .converged)
         return reject("IK does not converge " + where(k), "");
       if ((q - q_before).cwiseAbs().maxCoeff() > tuning.path_max_joint_jump_rad)
         return reject("the arm would swing to another configuration " + where(k), "");
@@ -80,7 +83,8 @@ bool path_reachable(const Geometry& g, const std::vector<Eigen::Isometry3d>& pos
         if (!touching.empty()) {
           if (g.path_blockers)
             for (const std::string& entry : touching)
-              if (const std::string name = contact_object(entry); !name.empty()) ++(*g.path_blockers)[name];
+              if (const std::string name = contact_object(entry); !name.empty())
+                ++(*g.path_blockers)[name];
           return reject(touching.front() + " " + where(k), contact_object(touching.front()));
         }
       }
@@ -93,7 +97,8 @@ bool path_reachable(const Geometry& g, const std::vector<Eigen::Isometry3d>& pos
 /// hand about the tool axis changes by pi) of the arm's IK solution for a tcp
 /// pose (from the current configuration, a few restarts) stays from its
 /// limits; nullopt when the pose is unreachable.
-std::optional<double> wrist_roll_margin_at(const Geometry& g, const Eigen::Isometry3d& T_world_tcp) {
+std::optional<double> wrist_roll_margin_at(const Geometry& g,
+                                           const Eigen::Isometry3d& T_world_tcp) {
   IkSolver ik(g.robot.arm(), planning_ik_options(g));
   Eigen::VectorXd q = g.robot.arm_positions();
   g.robot.arm().clamp_to_limits(q);
@@ -105,7 +110,9 @@ std::optional<double> wrist_roll_margin_at(const Geometry& g, const Eigen::Isome
 }
 
 /// Can the arm reach the tcp pose (IK from the current configuration, a few restarts)?
-bool reachable(const Geometry& g, const Eigen::Isometry3d& T_world_tcp) { return path_reachable(g, {T_world_tcp}); }
+bool reachable(const Geometry& g, const Eigen::Isometry3d& T_world_tcp) {
+  return path_reachable(g, {T_world_tcp});
+}
 
 namespace {
 
@@ -118,7 +125,8 @@ bool plan_path_reachable(const Geometry& g, const Eigen::Isometry3d& now, const 
   collisions.target = {plan.target};
   collisions.held_may_touch = {plan.receiver, plan.pass_through};
   // What lies inside the receiver (food being mixed) is stirred through.
-  for (const ObjectView* o : g.contents_of(plan.receiver)) collisions.held_may_touch.push_back(o->spec.name);
+  for (const ObjectView* o : g.contents_of(plan.receiver))
+    collisions.held_may_touch.push_back(o->spec.name);
   for (std::size_t i = 0; i < plan.keypoints.size(); ++i)
     if (plan.keypoints[i].gripper_after == GripperCommand::Close) {
       collisions.target_held_from = i + 2;  // the pose after the grasp's (path[0] is now)
@@ -144,7 +152,8 @@ bool arm_follows(const Geometry& g, const Eigen::Isometry3d& now, const SkillPla
   PathVerdict verdict;
   if (plan_path_reachable(g, now, plan, &verdict)) return true;
   if (g.rejected)
-    g.rejected->push_back(RejectedCandidate{g.strategy, candidate.empty() ? "first candidate" : candidate,
+    g.rejected->push_back(RejectedCandidate{g.strategy,
+                                            candidate.empty() ? "first candidate" : candidate,
                                             verdict.reason, verdict.blocking_object});
   return false;
 }

@@ -10,21 +10,24 @@
 namespace foon::skills::detail {
 
 /// Release at `p_object` (the held object's origin), then back off and up.
-void place_at(SkillPlan& plan, const Geometry& g, const Eigen::Isometry3d& now, const Eigen::Matrix3d& R_tcp,
-              const Eigen::Vector3d& p_tcp, const std::vector<std::string>& exclude) {
+void place_at(SkillPlan& plan, const Geometry& g, const Eigen::Isometry3d& now,
+              const Eigen::Matrix3d& R_tcp, const Eigen::Vector3d& p_tcp,
+              const std::vector<std::string>& exclude) {
   const Eigen::Isometry3d T_release = pose(R_tcp, p_tcp);
   Eigen::Isometry3d above = T_release;
   above.translation().z() += g.tuning().place_above_m;
   rise_and_transport(plan, g, now, above, exclude);
   add(plan, g, now, "lower", above);
-  add(plan, g, now, "release", T_release, GripperCommand::Open, g.tuning().release_hold_s, SegmentCheck::None, g.tuning().release_min_duration_s);
+  add(plan, g, now, "release", T_release, GripperCommand::Open, g.tuning().release_hold_s,
+      SegmentCheck::None, g.tuning().release_min_duration_s);
   plan.keypoints.back().opening_m = release_opening(g);
   Eigen::Isometry3d back = T_release;
   back.translation() -= g.tuning().release_retreat_m * R_tcp.col(2);
   add(plan, g, now, "retreat", back);
   Eigen::Isometry3d high = back;
   high.translation().z() = std::max(back.translation().z() + g.tuning().clear_rise_m,
-                                    g.highest_near(back.translation(), back.translation(), g.tuning().place_clear_corridor_m, {}) +
+                                    g.highest_near(back.translation(), back.translation(),
+                                                   g.tuning().place_clear_corridor_m, {}) +
                                         g.tuning().place_clear_above_m);
   add(plan, g, now, "clear", high);
 }
@@ -48,13 +51,17 @@ std::optional<SkillPlan> plan_place(const pddl::PlanStep& action, Skill skill, c
   plan.T_world_target = *frame;
   const Eigen::Isometry3d T_world_obj = g.T(item);
   const Eigen::Isometry3d T_tcp_obj = g.robot.T_world_tcp().inverse() * T_world_obj;
-  const double half_below = T_world_obj.translation().z() - g.bottom_z(*held);  // origin above its lowest point
+  const double half_below =
+      T_world_obj.translation().z() - g.bottom_z(*held);  // origin above its lowest point
   const Eigen::Matrix3d turn = follow_azimuth(g, T_world_obj.translation(), frame->translation());
-  const Eigen::Matrix3d R = (upright_cylinder(*held) && T_world_obj.linear().col(2).z() > g.tuning().stands_upright_min_cos
-                                 ? turn
-                                 : align_yaw(*held, T_world_obj, g.tuning().stands_upright_min_cos, frame->linear().col(0),
-                                             Eigen::AngleAxisd(turn).angle() * Eigen::AngleAxisd(turn).axis().z())) *
-                            now.linear();
+  const Eigen::Matrix3d R =
+      (upright_cylinder(*held) &&
+               T_world_obj.linear().col(2).z() > g.tuning().stands_upright_min_cos
+           ? turn
+           : align_yaw(*held, T_world_obj, g.tuning().stands_upright_min_cos,
+                       frame->linear().col(0),
+                       Eigen::AngleAxisd(turn).angle() * Eigen::AngleAxisd(turn).axis().z())) *
+      now.linear();
   Eigen::Vector3d p_obj = frame->translation();
   switch (skill) {
     case Skill::Place:
@@ -70,7 +77,8 @@ std::optional<SkillPlan> plan_place(const pddl::PlanStep& action, Skill skill, c
       Eigen::Vector3d best_p = p_obj;
       for (double u : {0.0, -g.tuning().board_spot_x_ratio, g.tuning().board_spot_x_ratio}) {
         for (double v : {0.0, -g.tuning().board_spot_y_ratio, g.tuning().board_spot_y_ratio}) {
-          const Eigen::Vector3d p = frame->translation() + u * board_size.x() * bx + v * board_size.y() * by;
+          const Eigen::Vector3d p =
+              frame->translation() + u * board_size.x() * bx + v * board_size.y() * by;
           double nearest = 1.0;
           for (const ObjectView& o : g.world.objects()) {
             if (o.spec.name == item || o.spec.name == where) continue;
@@ -103,18 +111,22 @@ std::optional<SkillPlan> plan_place(const pddl::PlanStep& action, Skill skill, c
   // first turn whose path is free of collisions and reachable.
   if (arm_follows(g, now, first, "set down as held")) return first;
   std::vector<double> turns;
-  if (upright_cylinder(*held) && T_world_obj.linear().col(2).z() > g.tuning().stands_upright_min_cos) {
-    turns = {g.tuning().cylinder_turn_large_rad, -g.tuning().cylinder_turn_large_rad, g.tuning().cylinder_turn_small_rad,
-             -g.tuning().cylinder_turn_small_rad};
-  } else if (held->spec.shape.kind == Shape::Kind::Box && T_world_obj.linear().col(2).cwiseAbs().z() > g.tuning().stands_upright_min_cos) {
+  if (upright_cylinder(*held) &&
+      T_world_obj.linear().col(2).z() > g.tuning().stands_upright_min_cos) {
+    turns = {g.tuning().cylinder_turn_large_rad, -g.tuning().cylinder_turn_large_rad,
+             g.tuning().cylinder_turn_small_rad, -g.tuning().cylinder_turn_small_rad};
+  } else if (held->spec.shape.kind == Shape::Kind::Box &&
+             T_world_obj.linear().col(2).cwiseAbs().z() > g.tuning().stands_upright_min_cos) {
     turns = {kPi};
-    if (std::abs(held->spec.shape.box_size_m.x() - held->spec.shape.box_size_m.y()) < g.tuning().square_footprint_tolerance_m)
+    if (std::abs(held->spec.shape.box_size_m.x() - held->spec.shape.box_size_m.y()) <
+        g.tuning().square_footprint_tolerance_m)
       turns = {kPi / 2, -kPi / 2, kPi};
   }
   for (const double yaw : turns) {
     const Eigen::Matrix3d R_turned = Eigen::AngleAxisd(yaw, up()).toRotationMatrix() * R;
     SkillPlan candidate = plan;
-    place_at(candidate, g, now, R_turned, tcp_for_object(T_tcp_obj, R_turned, p_obj), {item, where});
+    place_at(candidate, g, now, R_turned, tcp_for_object(T_tcp_obj, R_turned, p_obj),
+             {item, where});
     if (arm_follows(g, now, candidate, "turned " + std::to_string(yaw) + " rad")) return candidate;
   }
   return first;

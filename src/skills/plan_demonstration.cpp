@@ -20,7 +20,8 @@ Demonstration demonstrate_plan(const SkillPlan& plan, const Eigen::Isometry3d& T
     segment.gripper_after = k.gripper_after;
     segment.hold_s = k.hold_s;
     const Eigen::Quaterniond q0(from.linear()), q1_raw(to.linear());
-    const Eigen::Quaterniond q1 = q0.dot(q1_raw) < 0 ? Eigen::Quaterniond(-q1_raw.coeffs()) : q1_raw;
+    const Eigen::Quaterniond q1 =
+        q0.dot(q1_raw) < 0 ? Eigen::Quaterniond(-q1_raw.coeffs()) : q1_raw;
     const int n = std::max(3, static_cast<int>(std::ceil(k.duration_s / sample_period_s)) + 1);
     for (int i = 0; i < n; ++i) {
       const double tau = static_cast<double>(i) / (n - 1);
@@ -39,7 +40,8 @@ Demonstration demonstrate_plan(const SkillPlan& plan, const Eigen::Isometry3d& T
     rhythm.samples.resize(plan.rhythm->tcp_positions_world.rows(), 3);
     for (Eigen::Index i = 0; i < rhythm.samples.rows(); ++i)
       rhythm.samples.row(i) =
-          (T_target_world * Eigen::Vector3d(plan.rhythm->tcp_positions_world.row(i).transpose())).transpose();
+          (T_target_world * Eigen::Vector3d(plan.rhythm->tcp_positions_world.row(i).transpose()))
+              .transpose();
     demo.rhythm = rhythm;
   }
   return demo;

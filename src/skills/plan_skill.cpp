@@ -11,8 +11,9 @@ namespace {
 
 using detail::Geometry;
 
-std::optional<SkillPlan> plan_family(Skill skill, const pddl::PlanStep& action, const SkillContext& context,
-                                     const Geometry& g, const Eigen::Isometry3d& now, std::string& why) {
+std::optional<SkillPlan> plan_family(Skill skill, const pddl::PlanStep& action,
+                                     const SkillContext& context, const Geometry& g,
+                                     const Eigen::Isometry3d& now, std::string& why) {
   switch (skill) {
     case Skill::PickFromCell:
     case Skill::PickFromObject:
@@ -40,7 +41,8 @@ std::optional<SkillPlan> plan_family(Skill skill, const pddl::PlanStep& action, 
 }
 
 /// The options a strategy plans with.
-SkillPlanOptions apply(const PlanStrategy& strategy, const SkillPlanOptions& options, const RobotQuery& robot) {
+SkillPlanOptions apply(const PlanStrategy& strategy, const SkillPlanOptions& options,
+                       const RobotQuery& robot) {
   SkillPlanOptions out = options;
   out.tuning.transport_clearance_m += strategy.more_clearance_m;
   if (strategy.turn_with_azimuth) out.turn_with_azimuth = true;
@@ -55,15 +57,24 @@ SkillPlanOptions apply(const PlanStrategy& strategy, const SkillPlanOptions& opt
 /// One skill planned under the strategies in turn.
 class StrategySearch {
  public:
-  StrategySearch(Skill skill, const pddl::PlanStep& action, const SkillContext& context, const WorldQuery& world,
-                 const RobotQuery& robot, const Eigen::Isometry3d& now, std::string& why)
-      : skill_(skill), action_(action), context_(context), world_(world), robot_(robot), now_(now), why_(why) {}
+  StrategySearch(Skill skill, const pddl::PlanStep& action, const SkillContext& context,
+                 const WorldQuery& world, const RobotQuery& robot, const Eigen::Isometry3d& now,
+                 std::string& why)
+      : skill_(skill),
+        action_(action),
+        context_(context),
+        world_(world),
+        robot_(robot),
+        now_(now),
+        why_(why) {}
 
   /// The skill planned with `options` under `strategy`, and whether the arm
   /// can follow it (free of collisions when the options check them).
-  std::pair<std::optional<SkillPlan>, bool> plan(const std::string& strategy, const SkillPlanOptions& options) {
-    Geometry g{world_, robot_, options, robot_.T_world_base().translation(), world_.table_top_z(), &blockers_,
-               &rejected_, strategy};
+  std::pair<std::optional<SkillPlan>, bool> plan(const std::string& strategy,
+                                                 const SkillPlanOptions& options) {
+    Geometry g{
+        world_,     robot_,     options, robot_.T_world_base().translation(), world_.table_top_z(),
+        &blockers_, &rejected_, strategy};
     const std::size_t rejected_before = rejected_.size();
     std::optional<SkillPlan> plan = plan_family(skill_, action_, context_, g, now_, why_);
     if (!plan) {
@@ -76,7 +87,8 @@ class StrategySearch {
     // the verdict on the plan only when they recorded none.
     const Verdict verdict = detail::follow_verdict(g, now_, *plan);
     if (verdict.kind != Verdict::Kind::Feasible && rejected_.size() == rejected_before)
-      rejected_.push_back(RejectedCandidate{strategy, "the skill's plan", verdict.reason, verdict.blocking_object});
+      rejected_.push_back(
+          RejectedCandidate{strategy, "the skill's plan", verdict.reason, verdict.blocking_object});
     return {std::move(plan), verdict.kind == Verdict::Kind::Feasible};
   }
 
@@ -86,8 +98,8 @@ class StrategySearch {
   std::vector<std::string> blockers_of(const SkillPlan& plan) const {
     std::vector<std::pair<int, std::string>> ranked;
     for (const auto& [name, count] : blockers_)
-      if (name != plan.target && name != plan.source && name != plan.receiver && name != plan.pass_through &&
-          !(world_.held_object() && *world_.held_object() == name))
+      if (name != plan.target && name != plan.source && name != plan.receiver &&
+          name != plan.pass_through && !(world_.held_object() && *world_.held_object() == name))
         ranked.emplace_back(-count, name);
     std::sort(ranked.begin(), ranked.end());
     std::vector<std::string> out;
@@ -109,7 +121,8 @@ class StrategySearch {
 
 }  // namespace
 
-std::vector<PlanStrategy> plan_strategies(const RobotDescription& robot, const KinematicModel& arm) {
+std::vector<PlanStrategy> plan_strategies(const RobotDescription& robot,
+                                          const KinematicModel& arm) {
   std::vector<PlanStrategy> out;
   // The skill as planned; then a path that would touch something planned
   // again with more clearance above what lies near the transport ...
@@ -135,14 +148,15 @@ std::vector<PlanStrategy> plan_strategies(const RobotDescription& robot, const K
 
 Eigen::VectorXd skill_posture(const RobotDescription& robot, const KinematicModel& arm) {
   if (robot.skill_posture_rad.size() != arm.dof()) return {};
-  return Eigen::Map<const Eigen::VectorXd>(robot.skill_posture_rad.data(),
-                                           static_cast<Eigen::Index>(robot.skill_posture_rad.size()));
+  return Eigen::Map<const Eigen::VectorXd>(
+      robot.skill_posture_rad.data(), static_cast<Eigen::Index>(robot.skill_posture_rad.size()));
 }
 
 std::optional<SkillPlan> plan_skill(const pddl::PlanStep& action, const SkillContext& context,
                                     const WorldQuery& world, const RobotQuery& robot,
                                     const Eigen::Isometry3d& T_world_tcp_now, std::string& why,
-                                    const SkillPlanOptions& options, std::vector<RejectedCandidate>* rejected) {
+                                    const SkillPlanOptions& options,
+                                    std::vector<RejectedCandidate>* rejected) {
   const auto skill = skill_of(action.action);
   if (!skill) {
     why = "unknown skill " + action.action;
@@ -155,7 +169,8 @@ std::optional<SkillPlan> plan_skill(const pddl::PlanStep& action, const SkillCon
   }
   const std::vector<PlanStrategy> strategies = plan_strategies(robot.description(), robot.arm());
   StrategySearch search(*skill, action, context, world, robot, T_world_tcp_now, why);
-  const std::string first_name = options.check_collisions ? strategies.front().name : strategies.back().name;
+  const std::string first_name =
+      options.check_collisions ? strategies.front().name : strategies.back().name;
   auto [plan, follows] = search.plan(first_name, options);
   const auto finish = [&](std::optional<SkillPlan> chosen) {
     if (rejected) *rejected = search.rejected();
@@ -166,7 +181,8 @@ std::optional<SkillPlan> plan_skill(const pddl::PlanStep& action, const SkillCon
   const std::string why_first = why;
   // The strategies between the first and the unchecked last resort, in order.
   std::vector<Candidate<PlanStrategy>> retries;
-  for (std::size_t i = 1; i + 1 < strategies.size(); ++i) retries.push_back({strategies[i].name, strategies[i]});
+  for (std::size_t i = 1; i + 1 < strategies.size(); ++i)
+    retries.push_back({strategies[i].name, strategies[i]});
   std::optional<SkillPlan> found;
   first_feasible(
       retries, "",
@@ -176,8 +192,9 @@ std::optional<SkillPlan> plan_skill(const pddl::PlanStep& action, const SkillCon
         if (strategy.elbow_posture_rad) {
           candidate->posture = apply(strategy, options, robot).posture;
           if (options.trace)
-            *options.trace << "    path check: passes with the elbow swung (A" << robot.description().elbow_joint + 1
-                           << " " << *strategy.elbow_posture_rad << " rad in the posture)\n";
+            *options.trace << "    path check: passes with the elbow swung (A"
+                           << robot.description().elbow_joint + 1 << " "
+                           << *strategy.elbow_posture_rad << " rad in the posture)\n";
         }
         found = std::move(candidate);
         return Verdict::feasible();
@@ -185,10 +202,13 @@ std::optional<SkillPlan> plan_skill(const pddl::PlanStep& action, const SkillCon
       nullptr);  // the strategies' own candidates are recorded by name
   if (found) return finish(std::move(found));
   const PlanStrategy& last_resort = strategies.back();
-  auto [candidate, candidate_follows] = search.plan(last_resort.name, apply(last_resort, options, robot));
+  auto [candidate, candidate_follows] =
+      search.plan(last_resort.name, apply(last_resort, options, robot));
   std::optional<SkillPlan> chosen = plan;
-  if (candidate && (!plan || candidate_follows)) chosen = candidate;
-  else why = why_first;
+  if (candidate && (!plan || candidate_follows))
+    chosen = candidate;
+  else
+    why = why_first;
   if (chosen) {
     chosen->blocked_by = search.blockers_of(*chosen);
     chosen->unchecked = true;

@@ -50,14 +50,17 @@ PourSetup pour_setup(const std::string& source, const std::string& receiver, con
   p.s_radius = g.footprint_radius(*p.s);
   p.t_radius = g.footprint_radius(*p.t);
   p.s_below = p.T_world_s.translation().z() - g.bottom_z(*p.s);
-  p.R_follow =
-      (upright_cylinder(*p.s) ? follow_azimuth(g, p.T_world_s.translation(), p.t_c) : Eigen::Matrix3d::Identity()) *
-      now.linear();
-  p.side_grasp = std::abs(p.R_follow.col(2).z()) < g.tuning().pour_side_grasp_max_cos;  // top and rim grasps point straight down
+  p.R_follow = (upright_cylinder(*p.s) ? follow_azimuth(g, p.T_world_s.translation(), p.t_c)
+                                       : Eigen::Matrix3d::Identity()) *
+               now.linear();
+  p.side_grasp = std::abs(p.R_follow.col(2).z()) <
+                 g.tuning().pour_side_grasp_max_cos;  // top and rim grasps point straight down
   p.tilt = p.side_grasp ? g.tuning().pour_tilt_side_grasp_rad : g.tuning().pour_tilt_top_grasp_rad;
   p.gap = p.s_radius + p.t_radius + g.tuning().pour_gap_m;
-  p.reach_in_m =
-      p.t->spec.is_container() ? std::max(0.0, 0.5 * p.t->spec.container->opening_m.minCoeff() - g.tuning().pour_reach_in_m) : 0.0;
+  p.reach_in_m = p.t->spec.is_container()
+                     ? std::max(0.0, 0.5 * p.t->spec.container->opening_m.minCoeff() -
+                                         g.tuning().pour_reach_in_m)
+                     : 0.0;
   // What lies in the receiver (food put in before) may stand above its rim:
   // the tilted source must pass above it, but not with the margin kept from
   // the neighbours (food may stand a few cm above a bowl's rim).
@@ -74,7 +77,8 @@ PourSetup pour_setup(const std::string& source, const std::string& receiver, con
 }
 
 /// The places beside the receiver, in the order they are tried.
-std::vector<Candidate<PourPlace>> pour_places(const PourSetup& p, const SkillPlan& plan, const Geometry& g) {
+std::vector<Candidate<PourPlace>> pour_places(const PourSetup& p, const SkillPlan& plan,
+                                              const Geometry& g) {
   const Eigen::Vector3d tx = plan.T_world_target.linear().col(0);
   const Eigen::Vector3d ty = plan.T_world_target.linear().col(1);
   // A held upright cylinder may also be turned about its axis (the hand with it).
@@ -84,7 +88,8 @@ std::vector<Candidate<PourPlace>> pour_places(const PourSetup& p, const SkillPla
   // Candidate places for the source beside the receiver (unit horizontal offsets from it).
   std::vector<Eigen::Vector3d> sides;
   if (p.side_grasp) {
-    const Eigen::Vector3d w = up().cross(p.R_follow.col(2)).normalized();  // the tilt moves the top along +-w
+    const Eigen::Vector3d w =
+        up().cross(p.R_follow.col(2)).normalized();  // the tilt moves the top along +-w
     sides = {w, -w};
   } else {
     const Eigen::Vector3d d1 = (ty - tx).normalized(), d2 = (-ty - tx).normalized();
@@ -107,8 +112,8 @@ struct PourPoses {
 };
 
 /// Why the place was rejected ("" when the arm can pour from it).
-std::string pour_verdict(const PourSetup& p, const PourPlace& place, const Geometry& g, PourPoses& poses,
-                         std::string& blocking) {
+std::string pour_verdict(const PourSetup& p, const PourPlace& place, const Geometry& g,
+                         PourPoses& poses, std::string& blocking) {
   const Eigen::Matrix3d R_up = Eigen::AngleAxisd(place.turn, up()).toRotationMatrix() * p.R_follow;
   const Eigen::Vector3d& v = place.side;
   Eigen::Vector3d p_pre_obj = p.t_c + p.gap * v;
@@ -116,11 +121,16 @@ std::string pour_verdict(const PourSetup& p, const PourPlace& place, const Geome
   // above the table and what stands there.
   const double s_above = g.top_z(*p.s) - p.T_world_s.translation().z();
   const double floor_z =
-      std::max(g.table_top_z, g.highest_near(p_pre_obj, p_pre_obj, p.s_radius + g.tuning().pour_neighbour_margin_m, {p.source, p.receiver}));
-  p_pre_obj.z() = std::max(floor_z + g.tuning().pour_above_floor_m + p.s_below, p.t_top + g.tuning().pour_above_rim_m - s_above);
-  const Eigen::Vector3d axis = p.side_grasp ? Eigen::Vector3d(R_up.col(2)) : up().cross(-v).normalized();
+      std::max(g.table_top_z,
+               g.highest_near(p_pre_obj, p_pre_obj, p.s_radius + g.tuning().pour_neighbour_margin_m,
+                              {p.source, p.receiver}));
+  p_pre_obj.z() = std::max(floor_z + g.tuning().pour_above_floor_m + p.s_below,
+                           p.t_top + g.tuning().pour_above_rim_m - s_above);
+  const Eigen::Vector3d axis =
+      p.side_grasp ? Eigen::Vector3d(R_up.col(2)) : up().cross(-v).normalized();
   // The angle whose rotation moves the source's top towards the receiver (-v).
-  const double sign = (Eigen::AngleAxisd(0.1, axis).toRotationMatrix() * up()).dot(-v) > 0 ? 1.0 : -1.0;
+  const double sign =
+      (Eigen::AngleAxisd(0.1, axis).toRotationMatrix() * up()).dot(-v) > 0 ? 1.0 : -1.0;
   const Eigen::Matrix3d R_tilt = Eigen::AngleAxisd(sign * p.tilt, axis).toRotationMatrix() * R_up;
   // Into a wide receiver the opening goes no farther than 5 cm inside its
   // rim on the source's side: a shorter swing, the arm farther from what
@@ -133,17 +143,21 @@ std::string pour_verdict(const PourSetup& p, const PourPlace& place, const Geome
   const double lowest_body_z = std::min(body_end.z(), p_open.z()) - p.s_radius;
   // (Exact footprints: the generous ones put a bottle in the next cell beneath
   // every side of a narrow receiver.)
-  const double beneath = g.highest_near(p_open, body_end, g.exact_footprint_radius(*p.s) + g.tuning().pour_neighbour_margin_m, p.not_beneath, true);
+  const double beneath = g.highest_near(
+      p_open, body_end, g.exact_footprint_radius(*p.s) + g.tuning().pour_neighbour_margin_m,
+      p.not_beneath, true);
   // The hand (the gripper and the wrist behind the tcp, about 5 cm thick) must
   // stay above the receiver's rim.
-  for (double back = 0.0; back <= g.tuning().pour_hand_length_m; back += g.tuning().pour_hand_sample_step_m) {
+  for (double back = 0.0; back <= g.tuning().pour_hand_length_m;
+       back += g.tuning().pour_hand_sample_step_m) {
     const Eigen::Vector3d q = tilted.translation() - back * tilted.linear().col(2);
     const double horizontal_distance = (q - p.t_c).head<2>().norm();
     if (horizontal_distance < p.t_radius + g.tuning().pour_hand_rim_margin_m &&
         q.z() - g.tuning().pour_hand_thickness_m < p.t_top + g.tuning().pour_hand_above_rim_m)
       return "hand over rim";
   }
-  if (beneath > lowest_body_z - g.tuning().pour_body_clearance_m || p.contents_top > lowest_body_z) return "over neighbour";
+  if (beneath > lowest_body_z - g.tuning().pour_body_clearance_m || p.contents_top > lowest_body_z)
+    return "over neighbour";
   // The source keeps pour_clearance_m off the receiver while it tilts and
   // comes back (so that the source does not catch the receiver's rim on the
   // way back).
@@ -184,15 +198,18 @@ std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, co
         std::string blocking;
         const std::string reason = pour_verdict(setup, place, g, chosen, blocking);
         if (reason.empty()) return Verdict::feasible();
-        ++(reason == "hand over rim" ? hand_over_rim : reason == "over neighbour" ? over_neighbour : unreachable);
+        ++(reason == "hand over rim"    ? hand_over_rim
+           : reason == "over neighbour" ? over_neighbour
+                                        : unreachable);
         return Verdict::rejected(reason, blocking);
       },
       g.rejected);
   if (!outcome.chosen) {
     if (g.options.trace)
-      *g.options.trace << "    pour: of the places tried beside " << receiver << ", " << hand_over_rim
-                       << " put the hand over its rim, " << over_neighbour << " the tilted " << source
-                       << " over a taller neighbour, " << unreachable << " the arm cannot reach\n";
+      *g.options.trace << "    pour: of the places tried beside " << receiver << ", "
+                       << hand_over_rim << " put the hand over its rim, " << over_neighbour
+                       << " the tilted " << source << " over a taller neighbour, " << unreachable
+                       << " the arm cannot reach\n";
     why = "IK unreachable: no place beside " + receiver + " from which the arm can tilt " + source;
     return std::nullopt;
   }

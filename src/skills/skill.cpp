@@ -7,14 +7,22 @@ namespace foon::skills {
 
 std::optional<Skill> skill_of(const std::string& name) {
   static const std::map<std::string, Skill> kSkills = {
-      {"pick-from-cell", Skill::PickFromCell},     {"pick-from-object", Skill::PickFromObject},
-      {"pick-from-board", Skill::PickFromBoard},   {"place-small", Skill::Place},
-      {"place-long", Skill::Place},                {"place-wide", Skill::Place},
-      {"place-on-board", Skill::PlaceOnBoard},     {"place-in-container", Skill::PlaceInContainer},
-      {"insert", Skill::Insert},                   {"pour", Skill::Pour},
-      {"sprinkle", Skill::Sprinkle},               {"stir", Skill::Stir},
-      {"slice", Skill::Slice},                     {"dice", Skill::Dice},
-      {"chop", Skill::Chop},                       {"rotate", Skill::Rotate}};
+      {"pick-from-cell", Skill::PickFromCell},
+      {"pick-from-object", Skill::PickFromObject},
+      {"pick-from-board", Skill::PickFromBoard},
+      {"place-small", Skill::Place},
+      {"place-long", Skill::Place},
+      {"place-wide", Skill::Place},
+      {"place-on-board", Skill::PlaceOnBoard},
+      {"place-in-container", Skill::PlaceInContainer},
+      {"insert", Skill::Insert},
+      {"pour", Skill::Pour},
+      {"sprinkle", Skill::Sprinkle},
+      {"stir", Skill::Stir},
+      {"slice", Skill::Slice},
+      {"dice", Skill::Dice},
+      {"chop", Skill::Chop},
+      {"rotate", Skill::Rotate}};
   const auto it = kSkills.find(name);
   if (it == kSkills.end()) return std::nullopt;
   return it->second;
@@ -53,6 +61,8 @@ std::size_t skill_arity(Skill skill) {
   return 2;
 }
 
-bool is_cut(Skill skill) { return skill == Skill::Slice || skill == Skill::Dice || skill == Skill::Chop; }
+bool is_cut(Skill skill) {
+  return skill == Skill::Slice || skill == Skill::Dice || skill == Skill::Chop;
+}
 
 }  // namespace foon::skills

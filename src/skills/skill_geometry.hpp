@@ -23,10 +23,10 @@
 
 namespace foon::skills::detail {
 
+using sim::inner_volume;
 using sim::InnerVolume;
 using sim::Shape;
 using sim::SizeCategory;
-using sim::inner_volume;
 using Keypoint = SkillKeypoint;
 
 constexpr double kPi = 3.14159265358979323846;
@@ -35,8 +35,8 @@ inline Eigen::Vector3d up() { return Eigen::Vector3d::UnitZ(); }
 
 Eigen::Vector3d horizontal(const Eigen::Vector3d& v);
 /// R with R * a1 = b1 and R * a2 = b2 (a1 ⟂ a2, b1 ⟂ b2, unit).
-Eigen::Matrix3d map_axes(const Eigen::Vector3d& a1, const Eigen::Vector3d& a2, const Eigen::Vector3d& b1,
-                         const Eigen::Vector3d& b2);
+Eigen::Matrix3d map_axes(const Eigen::Vector3d& a1, const Eigen::Vector3d& a2,
+                         const Eigen::Vector3d& b1, const Eigen::Vector3d& b2);
 Eigen::Isometry3d pose(const Eigen::Matrix3d& R, const Eigen::Vector3d& p);
 double rotation_angle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b);
 /// Lying on a side: the z axis makes a cosine below `upright_min_cos` with world z
@@ -95,14 +95,17 @@ struct Geometry {
   double exact_footprint_radius(const ObjectView& o) const {
     const Shape& shape = o.spec.shape;
     if (T(o.spec.name).linear().col(2).z() > options.tuning.footprint_upright_min_cos) {
-      if (shape.kind == Shape::Kind::Cylinder && shape.axis == Shape::Axis::Z) return shape.radius_m;
-      if (shape.kind == Shape::Kind::Box) return 0.5 * std::hypot(shape.box_size_m.x(), shape.box_size_m.y());
+      if (shape.kind == Shape::Kind::Cylinder && shape.axis == Shape::Axis::Z)
+        return shape.radius_m;
+      if (shape.kind == Shape::Kind::Box)
+        return 0.5 * std::hypot(shape.box_size_m.x(), shape.box_size_m.y());
     }
     return footprint_radius(o);
   }
   /// Highest top near the straight path a -> b (xy), other than the excluded objects.
   double highest_near(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double corridor_m,
-                      const std::vector<std::string>& exclude, bool exact_footprints = false) const {
+                      const std::vector<std::string>& exclude,
+                      bool exact_footprints = false) const {
     double highest = table_top_z;
     const Eigen::Vector2d a2 = a.head<2>(), b2 = b.head<2>();
     for (const ObjectView& o : world.objects()) {
@@ -110,7 +113,9 @@ struct Geometry {
       if (holds(o.spec.name)) continue;
       const Eigen::Vector2d c = T(o.spec.name).translation().head<2>();
       const Eigen::Vector2d ab = b2 - a2;
-      const double s = ab.squaredNorm() > 1e-12 ? std::clamp((c - a2).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+      const double s = ab.squaredNorm() > 1e-12
+                           ? std::clamp((c - a2).dot(ab) / ab.squaredNorm(), 0.0, 1.0)
+                           : 0.0;
       const double d = (a2 + s * ab - c).norm();
       if (d < corridor_m + (exact_footprints ? exact_footprint_radius(o) : footprint_radius(o)))
         highest = std::max(highest, top_z(o));
@@ -128,7 +133,6 @@ struct Geometry {
 /// target_frame() with the geometry's world, base and tuning.
 std::optional<Eigen::Isometry3d> target_frame_with(const Geometry& g, const std::string& name,
                                                    const Eigen::Vector3d& p_world_base);
-
 
 /// What a path may touch: the target once the plan has grasped it (from pose
 /// `target_held_from` on), and what the held object may touch.
@@ -175,15 +179,17 @@ struct Followed {
 };
 
 template <class Value, class Make>
-Followed first_followed(const Geometry& g, const Eigen::Isometry3d& now, const std::vector<Candidate<Value>>& candidates,
-                        Make&& make, bool stop_when_unplannable = false) {
+Followed first_followed(const Geometry& g, const Eigen::Isometry3d& now,
+                        const std::vector<Candidate<Value>>& candidates, Make&& make,
+                        bool stop_when_unplannable = false) {
   Followed out;
   const SearchOutcome outcome = first_feasible(
       candidates, g.strategy,
       [&](const Value& value) {
         std::optional<SkillPlan> plan = make(value);
         if (!plan)
-          return stop_when_unplannable ? Verdict::stop("cannot be planned") : Verdict::rejected("cannot be planned");
+          return stop_when_unplannable ? Verdict::stop("cannot be planned")
+                                       : Verdict::rejected("cannot be planned");
         Verdict verdict = follow_verdict(g, now, *plan);
         if (verdict.kind == Verdict::Kind::Feasible) out.plan = std::move(plan);
         return verdict;
@@ -194,17 +200,21 @@ Followed first_followed(const Geometry& g, const Eigen::Isometry3d& now, const s
 }
 
 /// Appends a keypoint with a duration from the previous one's pose.
-void add(SkillPlan& plan, const Geometry& g, const Eigen::Isometry3d& from_if_first, std::string label,
-         const Eigen::Isometry3d& T, GripperCommand gripper = GripperCommand::None, double hold_s = 0.0,
+void add(SkillPlan& plan, const Geometry& g, const Eigen::Isometry3d& from_if_first,
+         std::string label, const Eigen::Isometry3d& T,
+         GripperCommand gripper = GripperCommand::None, double hold_s = 0.0,
          SegmentCheck check = SegmentCheck::None, double min_duration_s = 0.0);
 /// The pose moved to height z (tcp), keeping orientation and xy.
 Eigen::Isometry3d at_height(const Eigen::Isometry3d& T, double z);
 double transport_z(const Geometry& g, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
-                   const Eigen::Isometry3d& T_world_tcp_now, const std::vector<std::string>& exclude);
-std::vector<Eigen::Vector3d> transport_route(const Geometry& g, const Eigen::Vector3d& a, const Eigen::Vector3d& b);
+                   const Eigen::Isometry3d& T_world_tcp_now,
+                   const std::vector<std::string>& exclude);
+std::vector<Eigen::Vector3d> transport_route(const Geometry& g, const Eigen::Vector3d& a,
+                                             const Eigen::Vector3d& b);
 /// Opens with "rise" to the transport height and "transport" to above the goal (transport.cpp).
 void rise_and_transport(SkillPlan& plan, const Geometry& g, const Eigen::Isometry3d& now,
-                        const Eigen::Isometry3d& goal_above, const std::vector<std::string>& exclude,
+                        const Eigen::Isometry3d& goal_above,
+                        const std::vector<std::string>& exclude,
                         GripperCommand after_rise = GripperCommand::None, double opening_m = 0.0);
 
 /// Tool pointing down with the closing axis along `closing` (horizontal unit).
@@ -229,26 +239,30 @@ Eigen::Vector3d tcp_for_object(const Eigen::Isometry3d& T_tcp_obj, const Eigen::
                                const Eigen::Vector3d& p_object);
 /// Symmetric about the vertical when standing: a z-axis cylinder.
 bool upright_cylinder(const ObjectView& o);
-Eigen::Matrix3d align_yaw(const ObjectView& held, const Eigen::Isometry3d& T_world_obj, double stands_upright_min_cos,
-                          const Eigen::Vector3d& direction, double azimuth_turn_rad = 0.0);
-Eigen::Matrix3d follow_azimuth(const Geometry& g, const Eigen::Vector3d& from, const Eigen::Vector3d& to);
+Eigen::Matrix3d align_yaw(const ObjectView& held, const Eigen::Isometry3d& T_world_obj,
+                          double stands_upright_min_cos, const Eigen::Vector3d& direction,
+                          double azimuth_turn_rad = 0.0);
+Eigen::Matrix3d follow_azimuth(const Geometry& g, const Eigen::Vector3d& from,
+                               const Eigen::Vector3d& to);
 /// The point of a held object's end farther from the tcp along its long axis (object frame).
-Eigen::Vector3d far_end_in_object(const ObjectView& held, const Eigen::Isometry3d& T_tcp_obj, double inset_m);
+Eigen::Vector3d far_end_in_object(const ObjectView& held, const Eigen::Isometry3d& T_tcp_obj,
+                                  double inset_m);
 
 // The skill families (one file each).
-std::optional<SkillPlan> plan_pick(const pddl::PlanStep& action, const SkillContext& context, const Geometry& g,
-                                   const Eigen::Isometry3d& now, std::string& why);
+std::optional<SkillPlan> plan_pick(const pddl::PlanStep& action, const SkillContext& context,
+                                   const Geometry& g, const Eigen::Isometry3d& now,
+                                   std::string& why);
 std::optional<SkillPlan> plan_place(const pddl::PlanStep& action, Skill skill, const Geometry& g,
                                     const Eigen::Isometry3d& now, std::string& why);
-std::optional<SkillPlan> plan_insert(const pddl::PlanStep& action, const Geometry& g, const Eigen::Isometry3d& now,
-                                     std::string& why);
+std::optional<SkillPlan> plan_insert(const pddl::PlanStep& action, const Geometry& g,
+                                     const Eigen::Isometry3d& now, std::string& why);
 std::optional<SkillPlan> plan_pour(const pddl::PlanStep& action, Skill skill, const Geometry& g,
                                    const Eigen::Isometry3d& now, std::string& why);
-std::optional<SkillPlan> plan_stir(const pddl::PlanStep& action, const Geometry& g, const Eigen::Isometry3d& now,
-                                   std::string& why);
+std::optional<SkillPlan> plan_stir(const pddl::PlanStep& action, const Geometry& g,
+                                   const Eigen::Isometry3d& now, std::string& why);
 std::optional<SkillPlan> plan_cut(const pddl::PlanStep& action, Skill skill, const Geometry& g,
                                   const Eigen::Isometry3d& now, std::string& why);
-std::optional<SkillPlan> plan_rotate(const pddl::PlanStep& action, const Geometry& g, const Eigen::Isometry3d& now,
-                                     std::string& why);
+std::optional<SkillPlan> plan_rotate(const pddl::PlanStep& action, const Geometry& g,
+                                     const Eigen::Isometry3d& now, std::string& why);
 
 }  // namespace foon::skills::detail

@@ -10,10 +10,11 @@
 namespace foon::skills::detail {
 
 /// Appends a keypoint with a duration from the previous one's pose.
-void add(SkillPlan& plan, const Geometry& g, const Eigen::Isometry3d& from_if_first, std::string label,
-         const Eigen::Isometry3d& T, GripperCommand gripper, double hold_s,
+void add(SkillPlan& plan, const Geometry& g, const Eigen::Isometry3d& from_if_first,
+         std::string label, const Eigen::Isometry3d& T, GripperCommand gripper, double hold_s,
          SegmentCheck check, double min_duration_s) {
-  const Eigen::Isometry3d& from = plan.keypoints.empty() ? from_if_first : plan.keypoints.back().T_world_tcp;
+  const Eigen::Isometry3d& from =
+      plan.keypoints.empty() ? from_if_first : plan.keypoints.back().T_world_tcp;
   // A turn near 180 deg has no well-defined direction (the path check and the
   // DMP could go opposite ways round): it is made in two halves.
   if (rotation_angle(from.linear(), T.linear()) > g.tuning().max_segment_turn_rad) {
@@ -40,7 +41,8 @@ Eigen::Isometry3d at_height(const Eigen::Isometry3d& T, double z) {
 
 /// Transport height for the tcp between two tcp positions: clears what lies near the path.
 double transport_z(const Geometry& g, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
-                   const Eigen::Isometry3d& T_world_tcp_now, const std::vector<std::string>& exclude) {
+                   const Eigen::Isometry3d& T_world_tcp_now,
+                   const std::vector<std::string>& exclude) {
   double hang = g.robot.description().gripper_hang_m;
   double corridor = g.tuning().transport_corridor_m;
   if (g.world.held_object()) {
@@ -51,7 +53,8 @@ double transport_z(const Geometry& g, const Eigen::Vector3d& from, const Eigen::
     }
   }
   const double highest = g.highest_near(from, to, corridor, exclude);
-  return std::min(highest + g.tuning().transport_clearance_m + hang, g.table_top_z + g.tuning().transport_cap_m);
+  return std::min(highest + g.tuning().transport_clearance_m + hang,
+                  g.table_top_z + g.tuning().transport_cap_m);
 }
 
 /// The horizontal route of a transport from tcp position `a` to `b`: the points
@@ -61,7 +64,8 @@ double transport_z(const Geometry& g, const Eigen::Vector3d& from, const Eigen::
 /// table to the other the straight line crosses that region). Then the route
 /// follows an arc about the base axis, radius interpolated between the ends' and
 /// kept at least g.tuning().min_transport_radius_m, in steps of at most g.tuning().arc_step_rad.
-std::vector<Eigen::Vector3d> transport_route(const Geometry& g, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+std::vector<Eigen::Vector3d> transport_route(const Geometry& g, const Eigen::Vector3d& a,
+                                             const Eigen::Vector3d& b) {
   const Eigen::Vector2d pa = (a - g.p_base).head<2>(), pb = (b - g.p_base).head<2>();
   const Eigen::Vector2d ab = pb - pa;
   if (ab.squaredNorm() < 1e-8) return {};
@@ -75,7 +79,8 @@ std::vector<Eigen::Vector3d> transport_route(const Geometry& g, const Eigen::Vec
   std::vector<Eigen::Vector3d> route;
   for (int k = 1; k < n; ++k) {
     const double f = double(k) / n;
-    const double r = std::max(g.tuning().min_transport_radius_m, (1 - f) * pa.norm() + f * pb.norm());
+    const double r =
+        std::max(g.tuning().min_transport_radius_m, (1 - f) * pa.norm() + f * pb.norm());
     const double phi = phi_a + f * turn;
     route.emplace_back(g.p_base.x() + r * std::cos(phi), g.p_base.y() + r * std::sin(phi), a.z());
   }
@@ -86,9 +91,11 @@ std::vector<Eigen::Vector3d> transport_route(const Geometry& g, const Eigen::Vec
 /// orientation as goal, at the transport height), around the base where the
 /// straight line would pass too near it (transport_route).
 void rise_and_transport(SkillPlan& plan, const Geometry& g, const Eigen::Isometry3d& now,
-                        const Eigen::Isometry3d& goal_above, const std::vector<std::string>& exclude,
-                        GripperCommand after_rise, double opening_m) {
-  std::vector<Eigen::Vector3d> route = transport_route(g, now.translation(), goal_above.translation());
+                        const Eigen::Isometry3d& goal_above,
+                        const std::vector<std::string>& exclude, GripperCommand after_rise,
+                        double opening_m) {
+  std::vector<Eigen::Vector3d> route =
+      transport_route(g, now.translation(), goal_above.translation());
   if (route.empty() && g.options.turn_with_azimuth) {
     // Two vias on the straight line: each part then turns the hand by less
     // than a half turn, so that the interpolation keeps the way chosen below.
@@ -112,14 +119,16 @@ void rise_and_transport(SkillPlan& plan, const Geometry& g, const Eigen::Isometr
     const Eigen::Vector3d radial = horizontal(T.translation() - g.p_base);
     const double r = radial.norm();
     if (z - g.table_top_z > g.tuning().high_transport_m && r > g.tuning().high_reach_m) {
-      const Eigen::Vector3d p = T.translation() - (r - g.tuning().high_reach_m) * radial.normalized();
+      const Eigen::Vector3d p =
+          T.translation() - (r - g.tuning().high_reach_m) * radial.normalized();
       out.translation().head<2>() = p.head<2>();
     }
     return out;
   };
   const Eigen::Isometry3d rise = pulled_in(now);
   const Eigen::Isometry3d arrive = pulled_in(goal_above);
-  add(plan, g, now, "rise", rise, after_rise, after_rise == GripperCommand::Open ? g.tuning().open_while_rising_hold_s : 0.0);
+  add(plan, g, now, "rise", rise, after_rise,
+      after_rise == GripperCommand::Open ? g.tuning().open_while_rising_hold_s : 0.0);
   plan.keypoints.back().opening_m = opening_m;
   for (std::size_t i = 0; i < route.size(); ++i) {
     // The orientation turns with the arm about the base axis: interpolated in
@@ -131,14 +140,15 @@ void rise_and_transport(SkillPlan& plan, const Geometry& g, const Eigen::Isometr
     const double turn_a = std::atan2(ra.cross(rv).z(), ra.dot(rv));
     const double turn_b = std::atan2(rv.cross(rb).z(), rv.dot(rb));
     const Eigen::Matrix3d Ra = Eigen::AngleAxisd(turn_a, up()).toRotationMatrix() * rise.linear();
-    const Eigen::Matrix3d Rb = Eigen::AngleAxisd(-turn_b, up()).toRotationMatrix() * arrive.linear();
+    const Eigen::Matrix3d Rb =
+        Eigen::AngleAxisd(-turn_b, up()).toRotationMatrix() * arrive.linear();
     Eigen::Isometry3d via = interpolate_pose(pose(Ra, route[i]), pose(Rb, route[i]), f);
     add(plan, g, now, "transport", pulled_in(via));
   }
   add(plan, g, now, "transport", arrive);
   if ((arrive.translation() - at_height(goal_above, z).translation()).norm() > 1e-6)
-    add(plan, g, now, "reach", at_height(goal_above, std::max(goal_above.translation().z(), z - g.tuning().reach_drop_m)));
+    add(plan, g, now, "reach",
+        at_height(goal_above, std::max(goal_above.translation().z(), z - g.tuning().reach_drop_m)));
 }
-
 
 }  // namespace foon::skills::detail

@@ -49,12 +49,15 @@ double checked_value(const std::string& source, const YAML::Node& value, const T
   const std::string text = value.Scalar();
   double number = 0.0;
   if (!read_number(text, number))
-    throw TuningFileError(source, line, "'" + p.name + "': '" + text + "' is not a number (" + p.unit + ")");
-  if (p.unit == "count" && number != std::floor(number))
-    throw TuningFileError(source, line, "'" + p.name + "': " + text + " is not a whole number (a count)");
-  if (number < p.min || number > p.max)
     throw TuningFileError(source, line,
-                          "'" + p.name + "': " + text + " " + p.unit + " is out of its bounds " + bounds_text(p));
+                          "'" + p.name + "': '" + text + "' is not a number (" + p.unit + ")");
+  if (p.unit == "count" && number != std::floor(number))
+    throw TuningFileError(source, line,
+                          "'" + p.name + "': " + text + " is not a whole number (a count)");
+  if (number < p.min || number > p.max)
+    throw TuningFileError(
+        source, line,
+        "'" + p.name + "': " + text + " " + p.unit + " is out of its bounds " + bounds_text(p));
   return number;
 }
 
@@ -75,7 +78,8 @@ std::string tuning_number_text(double value) {
   return buffer;
 }
 
-SkillTuning parse_tuning_yaml(const std::string& text, const std::string& source_name, const SkillTuning& base) {
+SkillTuning parse_tuning_yaml(const std::string& text, const std::string& source_name,
+                              const SkillTuning& base) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -87,15 +91,17 @@ SkillTuning parse_tuning_yaml(const std::string& text, const std::string& source
   if (!root || root.IsNull()) return tuning;  // empty: nothing changes
   if (!root.IsMap())
     throw TuningFileError(source_name, line_of(root),
-                          "a tuning file is a map of parameter names to numbers (foon_exec --print-tuning lists them)");
+                          "a tuning file is a map of parameter names to numbers (foon_exec "
+                          "--print-tuning lists them)");
   std::set<std::string> seen;
   for (const auto& entry : root) {
     const YAML::Node& key = entry.first;
     const std::string name = key.IsScalar() ? key.Scalar() : std::string();
     const TuningParameter* p = find_parameter(name);
     if (!p)
-      throw TuningFileError(source_name, line_of(key),
-                            "unknown tuning parameter '" + name + "' (foon_exec --print-tuning lists them)");
+      throw TuningFileError(
+          source_name, line_of(key),
+          "unknown tuning parameter '" + name + "' (foon_exec --print-tuning lists them)");
     if (!seen.insert(name).second)
       throw TuningFileError(source_name, line_of(key), "'" + name + "' is given twice");
     tuning.*(p->field) = checked_value(source_name, entry.second, *p);
@@ -105,7 +111,9 @@ SkillTuning parse_tuning_yaml(const std::string& text, const std::string& source
 
 SkillTuning load_tuning_file(const std::filesystem::path& file, const SkillTuning& base) {
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw TuningFileError(file.string(), 0, std::string("cannot read the tuning file: ") + std::strerror(errno));
+  if (!in)
+    throw TuningFileError(file.string(), 0,
+                          std::string("cannot read the tuning file: ") + std::strerror(errno));
   std::ostringstream text;
   text << in.rdbuf();
   return parse_tuning_yaml(text.str(), file.string(), base);
@@ -116,11 +124,13 @@ void print_tuning(std::ostream& out, const SkillTuning& current) {
   std::size_t width = 0;
   for (const TuningParameter& p : table)
     width = std::max(width, p.name.size() + 2 + tuning_number_text(current.*(p.field)).size());
-  out << "# skill tuning parameters: name: current value  # unit; default; bounds (inclusive); what it tunes\n";
+  out << "# skill tuning parameters: name: current value  # unit; default; bounds (inclusive); "
+         "what it tunes\n";
   for (const TuningParameter& p : table) {
     const std::string head = p.name + ": " + tuning_number_text(current.*(p.field));
     out << head << std::string(width - head.size() + 2, ' ') << "# " << p.unit << "; default "
-        << tuning_number_text(p.default_value) << "; bounds " << bounds_text(p) << "; " << p.help << "\n";
+        << tuning_number_text(p.default_value) << "; bounds " << bounds_text(p) << "; " << p.help
+        << "\n";
   }
 }
 

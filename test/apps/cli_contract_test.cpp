@@ -7,12 +7,12 @@
 // beyond double. Inputs are made by the tests; the planner is one of the fake
 // scripts of test/planning/fake_planners, named by FOON_DOWNWARD.
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <filesystem>
@@ -49,7 +49,8 @@ class CliContractTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("foon_cli_contract_" + std::to_string(::getpid()) + "_" + info->name());
+    dir_ = fs::temp_directory_path() /
+           ("foon_cli_contract_" + std::to_string(::getpid()) + "_" + info->name());
     fs::remove_all(dir_);
     fs::create_directories(tmp());
   }
@@ -59,20 +60,24 @@ class CliContractTest : public ::testing::Test {
   fs::path tmp() const { return dir_ / "tmp"; }
 
   RunResult foon(const std::string& args, const std::string& env = "") const {
-    return foon::test::run_program("/usr/bin/env",
-                                   "TMPDIR=" + quoted(tmp()) + " " + env + " " + quoted(FOON_CLI_PATH) + " " + args,
-                                   dir_);
+    return foon::test::run_program(
+        "/usr/bin/env",
+        "TMPDIR=" + quoted(tmp()) + " " + env + " " + quoted(FOON_CLI_PATH) + " " + args, dir_);
   }
   RunResult foon_exec(const std::string& args, const std::string& env = "") const {
     return foon::test::run_program(
-        "/usr/bin/env", "TMPDIR=" + quoted(tmp()) + " " + env + " " + quoted(FOON_EXEC_PATH) + " " + args, dir_);
+        "/usr/bin/env",
+        "TMPDIR=" + quoted(tmp()) + " " + env + " " + quoted(FOON_EXEC_PATH) + " " + args, dir_);
   }
-  std::string downward(const std::string& fake) const { return "FOON_DOWNWARD=" + quoted(fake_planner(fake)); }
+  std::string downward(const std::string& fake) const {
+    return "FOON_DOWNWARD=" + quoted(fake_planner(fake));
+  }
 
   /// What is left in the tools' TMPDIR.
   std::vector<std::string> temporaries() const {
     std::vector<std::string> left;
-    for (const auto& e : fs::directory_iterator(tmp())) left.push_back(e.path().filename().string());
+    for (const auto& e : fs::directory_iterator(tmp()))
+      left.push_back(e.path().filename().string());
     return left;
   }
 
@@ -84,16 +89,19 @@ class CliContractTest : public ::testing::Test {
 TEST_F(CliContractTest, VersionNamesTheVersionTheCommitAndTheFastDownwardItWillCall) {
   const fs::path fake = fake_planner("solved.sh");
   for (const bool exec : {false, true}) {
-    const std::string env = "FOON_FAST_DOWNWARD=" + quoted(fake) + " FOON_DOWNWARD=/nonexistent/downward";
+    const std::string env =
+        "FOON_FAST_DOWNWARD=" + quoted(fake) + " FOON_DOWNWARD=/nonexistent/downward";
     const RunResult r = exec ? foon_exec("--version", env) : foon("--version", env);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const std::vector<std::string> out = lines(r.out);
     ASSERT_GE(out.size(), 4u) << r.out;
-    EXPECT_TRUE(std::regex_match(out[0], std::regex(exec ? "foon_exec [0-9]+\\.[0-9]+\\.[0-9]+" : "foon [0-9]+\\.[0-9]+\\.[0-9]+")))
+    EXPECT_TRUE(std::regex_match(out[0], std::regex(exec ? "foon_exec [0-9]+\\.[0-9]+\\.[0-9]+"
+                                                         : "foon [0-9]+\\.[0-9]+\\.[0-9]+")))
         << out[0];
     EXPECT_EQ(out[1].rfind("commit ", 0), 0u) << r.out;
     EXPECT_NE(r.out.find(fake.string() + ", from FOON_FAST_DOWNWARD"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("/nonexistent/downward (missing), from FOON_DOWNWARD"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("/nonexistent/downward (missing), from FOON_DOWNWARD"), std::string::npos)
+        << r.out;
   }
 }
 
@@ -119,7 +127,8 @@ TEST_F(CliContractTest, FoonPrintsWroteNotesOnStderr) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;
   EXPECT_NE(r.err.find("wrote " + converted.string()), std::string::npos) << r.err;
-  const RunResult pddl = foon("pddl " + recipe_file("greek_salad") + " -o " + quoted(dir_ / "pddl"));
+  const RunResult pddl =
+      foon("pddl " + recipe_file("greek_salad") + " -o " + quoted(dir_ / "pddl"));
   ASSERT_EQ(pddl.exit_code, 0) << pddl.err;
   EXPECT_TRUE(pddl.out.empty()) << pddl.out;
 }
@@ -143,7 +152,8 @@ TEST_F(CliContractTest, DashIsStdoutForEveryOutputFile) {
   EXPECT_TRUE(fs::is_symlink(link));
 
   const RunResult perceive =
-      foon_exec("--scene " + quoted(fs::path(FOON_SOURCE_DIR) / "data/scenes/greek_salad.yaml") + " --perceive --json -");
+      foon_exec("--scene " + quoted(fs::path(FOON_SOURCE_DIR) / "data/scenes/greek_salad.yaml") +
+                " --perceive --json -");
   ASSERT_EQ(perceive.exit_code, 0) << perceive.err;
   EXPECT_TRUE(json::parse(perceive.out).is_array());
   EXPECT_FALSE(fs::exists(dir_ / "-"));
@@ -151,7 +161,8 @@ TEST_F(CliContractTest, DashIsStdoutForEveryOutputFile) {
   const RunResult convert = foon("convert " + recipe_file("greek_salad") + " -o -");
   ASSERT_EQ(convert.exit_code, 0) << convert.err;
   EXPECT_NE(convert.out.find("//"), std::string::npos) << convert.out;  // FOON units end with "//"
-  const RunResult merge_foon = foon("merge " + recipe_file("greek_salad") + " " + recipe_file("bloody_mary") + " -o -");
+  const RunResult merge_foon =
+      foon("merge " + recipe_file("greek_salad") + " " + recipe_file("bloody_mary") + " -o -");
   ASSERT_EQ(merge_foon.exit_code, 0) << merge_foon.err;
   EXPECT_NE(merge_foon.out.find("//"), std::string::npos) << merge_foon.out;
   const fs::path data = fs::path(FOON_TEST_DATA_DIR) / "planning";
@@ -165,7 +176,8 @@ TEST_F(CliContractTest, DashIsStdoutForEveryOutputFile) {
   EXPECT_FALSE(fs::exists(dir_ / "-"));
 
   const fs::path merged = dir_ / "r.json";
-  ASSERT_EQ(foon_exec("--recipe greek_salad --symbolic --quiet --json " + quoted(merged)).exit_code, 0);
+  ASSERT_EQ(foon_exec("--recipe greek_salad --symbolic --quiet --json " + quoted(merged)).exit_code,
+            0);
   const RunResult merge = foon_exec("merge-results " + quoted(merged) + " --json -");
   ASSERT_EQ(merge.exit_code, 0) << merge.err;
   EXPECT_EQ(json::parse(merge.out)["trials"].size(), 1u);
@@ -180,7 +192,8 @@ TEST_F(CliContractTest, DevicesAndFoldersAreRefusedAsOutputFiles) {
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   devices.push_back(fifo);
   const fs::path null_device = dir_ / "a_null_device";
-  if (::mknod(null_device.c_str(), S_IFCHR | 0666, makedev(1, 3)) == 0) devices.push_back(null_device);
+  if (::mknod(null_device.c_str(), S_IFCHR | 0666, makedev(1, 3)) == 0)
+    devices.push_back(null_device);
   for (std::size_t i = 0, n = devices.size(); i < n; ++i) {
     const fs::path link = dir_ / ("link_to_" + devices[i].filename().string());
     fs::create_symlink(devices[i], link);
@@ -189,16 +202,18 @@ TEST_F(CliContractTest, DevicesAndFoldersAreRefusedAsOutputFiles) {
   fs::create_directories(dir_ / "a_folder");
   std::ofstream(dir_ / "a_file") << "text\n";
   const std::string recipe = "--recipe greek_salad --symbolic ";
-  std::vector<std::string> exec_cases = {recipe + "--json " + quoted(dir_ / "a_folder"),
-                                         recipe + "--out " + quoted(dir_ / "a_file"), recipe + "--out -",
-                                         recipe + "--contexts " + quoted(dir_ / "a_folder")};
-  std::vector<std::string> foon_cases = {"merge " + recipe_file("greek_salad") + " -o " + quoted(dir_ / "a_folder"),
-                                         "pddl " + recipe_file("greek_salad") + " -o -"};
+  std::vector<std::string> exec_cases = {
+      recipe + "--json " + quoted(dir_ / "a_folder"), recipe + "--out " + quoted(dir_ / "a_file"),
+      recipe + "--out -", recipe + "--contexts " + quoted(dir_ / "a_folder")};
+  std::vector<std::string> foon_cases = {
+      "merge " + recipe_file("greek_salad") + " -o " + quoted(dir_ / "a_folder"),
+      "pddl " + recipe_file("greek_salad") + " -o -"};
   for (const fs::path& device : devices) {
     for (const std::string option : {"--json ", "--out ", "--keep-pddl "})
       exec_cases.push_back(recipe + option + quoted(device));
     exec_cases.push_back("merge-results " + quoted(dir_ / "a_file") + " --json " + quoted(device));
-    exec_cases.push_back("--scene " + quoted(fs::path(FOON_SOURCE_DIR) / "data/scenes/greek_salad.yaml") +
+    exec_cases.push_back("--scene " +
+                         quoted(fs::path(FOON_SOURCE_DIR) / "data/scenes/greek_salad.yaml") +
                          " --perceive --json " + quoted(device));
     foon_cases.push_back("convert " + recipe_file("greek_salad") + " -o " + quoted(device));
     foon_cases.push_back("plan " + recipe_file("greek_salad") + " --keep " + quoted(device));
@@ -218,7 +233,8 @@ TEST_F(CliContractTest, DevicesAndFoldersAreRefusedAsOutputFiles) {
   if (fs::exists(fs::symlink_status(null_device))) {
     EXPECT_TRUE(fs::is_character_file(null_device));
   }
-  for (const fs::path& device : devices) EXPECT_FALSE(fs::is_regular_file(fs::symlink_status(device))) << device;
+  for (const fs::path& device : devices)
+    EXPECT_FALSE(fs::is_regular_file(fs::symlink_status(device))) << device;
   EXPECT_EQ(slurp(dir_ / "a_file"), "text\n");
 }
 
@@ -237,7 +253,8 @@ TEST_F(CliContractTest, EveryOutputPathIsCheckedBeforeAnyTrialRuns) {
 
 TEST_F(CliContractTest, StepsMeansTheListOfStepsInPlanAndValidate) {
   const fs::path keep = dir_ / "keep";
-  const RunResult plan = foon("plan " + recipe_file("greek_salad") + " --json --keep " + quoted(keep));
+  const RunResult plan =
+      foon("plan " + recipe_file("greek_salad") + " --json --keep " + quoted(keep));
   ASSERT_EQ(plan.exit_code, 0) << plan.err;
   const json p = json::parse(plan.out);
   const RunResult validate = foon("validate --json " + quoted(keep / "domain.pddl") + " " +
@@ -258,18 +275,22 @@ TEST_F(CliContractTest, PlannerFailureIsExitThreeNotAFailedTrial) {
     std::string env;
     std::string status;
   };
-  for (const Case& c : {Case{"FOON_DOWNWARD=/nonexistent/downward", "planner-missing"},
-                        Case{downward("crash.sh"), "planner-error"},
-                        Case{downward("fake_downward.sh") + " FOON_FAKE_OUTPUT=garbage FOON_FAKE_PLAN='(no such'",
-                             "planner-error"}}) {
+  for (const Case& c :
+       {Case{"FOON_DOWNWARD=/nonexistent/downward", "planner-missing"},
+        Case{downward("crash.sh"), "planner-error"},
+        Case{downward("fake_downward.sh") + " FOON_FAKE_OUTPUT=garbage FOON_FAKE_PLAN='(no such'",
+             "planner-error"}}) {
     for (const std::string jobs : {"", " --trials 2 --jobs 2"}) {
       const fs::path out = dir_ / "run";
       fs::remove_all(out);
-      const RunResult r = foon_exec(
-          "--recipe greek_salad --symbolic --json " + quoted(report) + " --out " + quoted(out) + jobs, c.env);
+      const RunResult r = foon_exec("--recipe greek_salad --symbolic --json " + quoted(report) +
+                                        " --out " + quoted(out) + jobs,
+                                    c.env);
       EXPECT_FALSE(fs::exists(out / "results.json")) << c.env << jobs;
       EXPECT_EQ(r.exit_code, 3) << c.env << jobs << "\n" << r.out << r.err;
-      EXPECT_NE(r.err.find("the planner failed (" + c.status + ")"), std::string::npos) << c.env << "\n" << r.err;
+      EXPECT_NE(r.err.find("the planner failed (" + c.status + ")"), std::string::npos)
+          << c.env << "\n"
+          << r.err;
       EXPECT_FALSE(fs::exists(report)) << c.env;
       EXPECT_EQ(r.out.find("seed 1: failure"), std::string::npos) << r.out;
     }
@@ -279,17 +300,20 @@ TEST_F(CliContractTest, PlannerFailureIsExitThreeNotAFailedTrial) {
 }
 
 TEST_F(CliContractTest, FoonExecTimeoutLimitsEachPlannerCall) {
-  const RunResult r = foon_exec("--recipe greek_salad --symbolic --timeout 0.5 --json " + quoted(dir_ / "r.json"),
-                                downward("sleep_forever.sh"));
+  const RunResult r =
+      foon_exec("--recipe greek_salad --symbolic --timeout 0.5 --json " + quoted(dir_ / "r.json"),
+                downward("sleep_forever.sh"));
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;  // a time-out is "no plan", as in `foon plan`
   const json report = json::parse(slurp(dir_ / "r.json"));
   EXPECT_FALSE(report["trials"][0]["success"].get<bool>());
-  EXPECT_NE(report["trials"][0]["failure"].get<std::string>().find("timeout"), std::string::npos) << report;
+  EXPECT_NE(report["trials"][0]["failure"].get<std::string>().find("timeout"), std::string::npos)
+      << report;
   EXPECT_TRUE(temporaries().empty());
   for (const std::string bad : {"0", "-1", "inf", "nan", "1e999", "2s"}) {
     const RunResult b = foon_exec("--recipe greek_salad --symbolic --timeout " + bad);
     EXPECT_EQ(b.exit_code, 2) << bad;
-    EXPECT_NE(b.err.find("--timeout takes a positive number of seconds, not '" + bad + "'"), std::string::npos)
+    EXPECT_NE(b.err.find("--timeout takes a positive number of seconds, not '" + bad + "'"),
+              std::string::npos)
         << b.err;
   }
 }
@@ -303,14 +327,18 @@ TEST_F(CliContractTest, NumbersOutOfRangeAreBadInputInTheOptionsTerms) {
   };
   const std::string run = "--recipe greek_salad --symbolic ";
   for (const Case& c : {
-           Case{run + "--seed -1", "--seed takes a whole number from 0 to 18446744073709551615, not '-1'"},
-           Case{run + "--seed 99999999999999999999999", "--seed takes a whole number from 0 to 18446744073709551615"},
-           Case{run + "--seed 18446744073709551615 --trials 2", "the last one would be past 18446744073709551615"},
+           Case{run + "--seed -1",
+                "--seed takes a whole number from 0 to 18446744073709551615, not '-1'"},
+           Case{run + "--seed 99999999999999999999999",
+                "--seed takes a whole number from 0 to 18446744073709551615"},
+           Case{run + "--seed 18446744073709551615 --trials 2",
+                "the last one would be past 18446744073709551615"},
            Case{run + "--trials 0", "--trials takes a whole number from 1 to 2147483647, not '0'"},
            Case{run + "--trials 2147483648", "--trials takes a whole number from 1 to 2147483647"},
            Case{run + "--jobs 0", "--jobs takes a whole number from 1 to 2147483647, not '0'"},
            Case{run + "--settle-s inf", "--settle-s takes a positive number of seconds, not 'inf'"},
-           Case{run + "--shard 3/2", "--shard takes I/N, whole numbers with 1 <= I <= N <= 2147483647"},
+           Case{run + "--shard 3/2",
+                "--shard takes I/N, whole numbers with 1 <= I <= N <= 2147483647"},
            Case{run + "--shard 1/2147483648", "--shard takes I/N"},
        }) {
     const RunResult r = foon_exec(c.args);
@@ -320,7 +348,8 @@ TEST_F(CliContractTest, NumbersOutOfRangeAreBadInputInTheOptionsTerms) {
   for (const std::string t : {"inf", "nan", "0", "-3", "1e999"}) {
     const RunResult r = foon("plan " + recipe_file("greek_salad") + " --timeout " + t);
     EXPECT_EQ(r.exit_code, 2) << t << "\n" << r.err;
-    EXPECT_NE(r.err.find("--timeout takes a positive number of seconds, not '" + t + "'"), std::string::npos)
+    EXPECT_NE(r.err.find("--timeout takes a positive number of seconds, not '" + t + "'"),
+              std::string::npos)
         << r.err;
     EXPECT_EQ(r.err.find("FastDownwardOptions"), std::string::npos) << r.err;
   }
@@ -328,15 +357,18 @@ TEST_F(CliContractTest, NumbersOutOfRangeAreBadInputInTheOptionsTerms) {
 
 TEST_F(CliContractTest, LargeShardsAreArithmeticNotAllocation) {
   // Trials 0, 999999999 and 1999999998 of 2^31 - 1: three trials, no overflow.
-  const RunResult r = foon_exec("--recipe greek_salad --symbolic --quiet --trials 2147483647 --shard 1/999999999 "
-                                "--json " + quoted(dir_ / "r.json"));
+  const RunResult r = foon_exec(
+      "--recipe greek_salad --symbolic --quiet --trials 2147483647 --shard 1/999999999 "
+      "--json " +
+      quoted(dir_ / "r.json"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json report = json::parse(slurp(dir_ / "r.json"));
   ASSERT_EQ(report["trials"].size(), 3u);
   EXPECT_EQ(report["trials"][1]["seed"], 1000000000u);
   EXPECT_EQ(report["trials"][2]["seed"], 1999999999u);
   // A shard with the largest I and N is accepted (it holds no trial of these).
-  const RunResult last = foon_exec("--recipe greek_salad --symbolic --quiet --shard 2147483647/2147483647");
+  const RunResult last =
+      foon_exec("--recipe greek_salad --symbolic --quiet --shard 2147483647/2147483647");
   EXPECT_EQ(last.exit_code, 0) << last.err;
   EXPECT_EQ(last.err.find("--shard"), std::string::npos) << last.err;
 }
@@ -370,7 +402,8 @@ TEST_F(CliContractTest, SymbolicLinkLoopIsBadInputNamingThePath) {
 
 TEST_F(CliContractTest, MergeResultsWithANumberBeyondDoubleIsBadInputNamingTheFile) {
   const fs::path good = dir_ / "good.json";
-  ASSERT_EQ(foon_exec("--recipe greek_salad --symbolic --quiet --json " + quoted(good)).exit_code, 0);
+  ASSERT_EQ(foon_exec("--recipe greek_salad --symbolic --quiet --json " + quoted(good)).exit_code,
+            0);
   std::string text = slurp(good);
   const std::size_t at = text.find("\"planning_s\": ");
   ASSERT_NE(at, std::string::npos);
@@ -387,13 +420,14 @@ TEST_F(CliContractTest, MergeResultsWithANumberBeyondDoubleIsBadInputNamingTheFi
 // ---- 11. signals ---------------------------------------------------------------------------
 
 /// Starts `program args...` with `env` added, its output to files in `dir`.
-pid_t start(const std::string& program, const std::vector<std::string>& args, const std::vector<std::string>& env,
-            const fs::path& dir) {
+pid_t start(const std::string& program, const std::vector<std::string>& args,
+            const std::vector<std::string>& env, const fs::path& dir) {
   const pid_t pid = ::fork();
   if (pid != 0) return pid;
   for (const std::string& e : env) ::putenv(const_cast<char*>(e.c_str()));
   const std::string out = (dir / "stdout.txt").string(), err = (dir / "stderr.txt").string();
-  if (!std::freopen(out.c_str(), "w", stdout) || !std::freopen(err.c_str(), "w", stderr)) ::_exit(126);
+  if (!std::freopen(out.c_str(), "w", stdout) || !std::freopen(err.c_str(), "w", stderr))
+    ::_exit(126);
   std::vector<char*> argv{const_cast<char*>(program.c_str())};
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -428,24 +462,29 @@ TEST_F(CliContractTest, SignalKillsThePlannerGroupRemovesTemporariesAndExits128P
     int signal;
   };
   const std::string salad = (fs::path(FOON_SOURCE_DIR) / "data/recipes/greek_salad.txt").string();
-  for (const Case& c : {Case{FOON_EXEC_PATH, {"--recipe", "greek_salad", "--symbolic"}, SIGTERM},
-                        Case{FOON_EXEC_PATH, {"--recipe", "greek_salad", "--symbolic", "--trials", "2", "--jobs", "2"},
-                             SIGTERM},
-                        Case{FOON_EXEC_PATH, {"--recipe", "greek_salad", "--symbolic"}, SIGINT},
-                        Case{FOON_CLI_PATH, {"plan", salad}, SIGINT}}) {
+  for (const Case& c :
+       {Case{FOON_EXEC_PATH, {"--recipe", "greek_salad", "--symbolic"}, SIGTERM},
+        Case{FOON_EXEC_PATH,
+             {"--recipe", "greek_salad", "--symbolic", "--trials", "2", "--jobs", "2"},
+             SIGTERM},
+        Case{FOON_EXEC_PATH, {"--recipe", "greek_salad", "--symbolic"}, SIGINT},
+        Case{FOON_CLI_PATH, {"plan", salad}, SIGINT}}) {
     const fs::path pid_file = dir_ / "planner.pids";
     fs::remove(pid_file);
-    const pid_t tool = start(c.program, c.args,
-                             {"TMPDIR=" + tmp().string(), "FOON_DOWNWARD=" + fake_planner("sleep_forever.sh").string(),
-                              "FOON_FAKE_PID_FILE=" + pid_file.string()},
-                             dir_);
+    const pid_t tool = start(
+        c.program, c.args,
+        {"TMPDIR=" + tmp().string(), "FOON_DOWNWARD=" + fake_planner("sleep_forever.sh").string(),
+         "FOON_FAKE_PID_FILE=" + pid_file.string()},
+        dir_);
     ASSERT_GT(tool, 0);
     const std::vector<pid_t> planner = wait_for_pids(pid_file);
-    ASSERT_EQ(planner.size(), 2u) << "the fake planner did not start; " << slurp(dir_ / "stderr.txt");
+    ASSERT_EQ(planner.size(), 2u) << "the fake planner did not start; "
+                                  << slurp(dir_ / "stderr.txt");
     EXPECT_FALSE(temporaries().empty());  // the planner's folder exists while it runs
     ASSERT_EQ(::kill(tool, c.signal), 0);
     EXPECT_EQ(wait_exit_code(tool), 128 + c.signal) << c.program << " " << c.args.size();
-    for (pid_t p : planner) EXPECT_TRUE(process_gone_soon(p)) << "planner process " << p << " is still running";
+    for (pid_t p : planner)
+      EXPECT_TRUE(process_gone_soon(p)) << "planner process " << p << " is still running";
     EXPECT_TRUE(temporaries().empty()) << "left behind: " << temporaries().front();
     for (pid_t p : planner) ::kill(p, SIGKILL);  // in case the test failed: leave nothing running
   }

@@ -1,8 +1,8 @@
 // End-to-end tests of the `foon` command-line tool: exit codes, outputs and
 // the shape of its --json documents.
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <sys/wait.h>
+#include <nlohmann/json.hpp>
 
 #include <cstdlib>
 #include <filesystem>
@@ -26,8 +26,8 @@ class FoonCliTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("foon_cli_test_" + std::to_string(::getpid()) + "_" +
-                                        info->name());
+    dir_ = fs::temp_directory_path() /
+           ("foon_cli_test_" + std::to_string(::getpid()) + "_" + info->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -49,7 +49,8 @@ class FoonCliTest : public ::testing::Test {
 };
 
 TEST_F(FoonCliTest, HelpOnEverySubcommandExitsZero) {
-  for (const std::string sub : {"info", "merge", "convert", "pddl", "plan", "tree", "dot", "lint"}) {
+  for (const std::string sub :
+       {"info", "merge", "convert", "pddl", "plan", "tree", "dot", "lint"}) {
     const RunResult r = run(sub + " --help");
     EXPECT_EQ(r.exit_code, 0) << sub;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub << ": " << r.out;
@@ -64,13 +65,16 @@ TEST_F(FoonCliTest, UsageErrorsExitTwo) {
   EXPECT_EQ(run("frobnicate").exit_code, 2);
   EXPECT_EQ(run("info").exit_code, 2);
   EXPECT_EQ(run("info '" + (dir_ / "missing.txt").string() + "'").exit_code, 2);
-  EXPECT_EQ(run("plan " + source("data/recipes/greek_salad.txt") + " --search 'astar(ff())' --alias lama-first").exit_code, 2);
+  EXPECT_EQ(run("plan " + source("data/recipes/greek_salad.txt") +
+                " --search 'astar(ff())' --alias lama-first")
+                .exit_code,
+            2);
   EXPECT_EQ(run("plan " + source("data/recipes/greek_salad.txt") + " --timeout 0").exit_code, 2);
 }
 
 TEST_F(FoonCliTest, InfoJsonHasTheDocumentedKeys) {
-  const RunResult r =
-      run("info --json " + source("data/recipes/bloody_mary.txt") + " " + source("data/recipes/greek_salad.txt"));
+  const RunResult r = run("info --json " + source("data/recipes/bloody_mary.txt") + " " +
+                          source("data/recipes/greek_salad.txt"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(r.out);
   for (const char* key : {"functional_units", "object_nodes", "motion_nodes", "goal_nodes"}) {
@@ -96,8 +100,8 @@ TEST_F(FoonCliTest, InfoJsonHasTheDocumentedKeys) {
 }
 
 TEST_F(FoonCliTest, InfoTextListsEachFileAndTheTotal) {
-  const RunResult r =
-      run("info " + source("data/recipes/bloody_mary.txt") + " " + source("data/recipes/greek_salad.txt"));
+  const RunResult r = run("info " + source("data/recipes/bloody_mary.txt") + " " +
+                          source("data/recipes/greek_salad.txt"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("bloody_mary.txt"), std::string::npos);
   EXPECT_NE(r.out.find("greek_salad.txt"), std::string::npos);
@@ -113,25 +117,32 @@ TEST_F(FoonCliTest, MalformedFileExitsTwoAndNamesFileLineColumn) {
 
 TEST_F(FoonCliTest, ConvertRoundTripsAndMergeRemovesDuplicates) {
   const fs::path converted = dir_ / "salad.txt";
-  ASSERT_EQ(run("convert " + source("data/recipes/greek_salad.txt") + " -o '" + converted.string() + "'").exit_code, 0);
+  ASSERT_EQ(
+      run("convert " + source("data/recipes/greek_salad.txt") + " -o '" + converted.string() + "'")
+          .exit_code,
+      0);
   const foon::FoonGraph original =
       foon::read_foon_file(fs::path(FOON_SOURCE_DIR) / "data/recipes/greek_salad.txt");
   EXPECT_EQ(foon::read_foon_file(converted), original);
 
   const fs::path merged = dir_ / "merged.txt";
-  ASSERT_EQ(run("merge " + source("data/recipes/greek_salad.txt") + " '" + converted.string() + "' -o '" +
-                merged.string() + "'").exit_code, 0);
+  ASSERT_EQ(run("merge " + source("data/recipes/greek_salad.txt") + " '" + converted.string() +
+                "' -o '" + merged.string() + "'")
+                .exit_code,
+            0);
   EXPECT_EQ(foon::read_foon_file(merged).units().size(), original.units().size());
 }
 
 TEST_F(FoonCliTest, ConvertOfMalformedInputWritesNothing) {
   const fs::path target = dir_ / "out.txt";
-  EXPECT_EQ(run("convert " + data("apps/bad_line.txt") + " -o '" + target.string() + "'").exit_code, 2);
+  EXPECT_EQ(run("convert " + data("apps/bad_line.txt") + " -o '" + target.string() + "'").exit_code,
+            2);
   EXPECT_FALSE(fs::exists(target));
 }
 
 TEST_F(FoonCliTest, PddlWritesDomainAndProblem) {
-  const RunResult r = run("pddl " + source("data/recipes/bloody_mary.txt") + " -o '" + (dir_ / "pddl").string() + "'");
+  const RunResult r = run("pddl " + source("data/recipes/bloody_mary.txt") + " -o '" +
+                          (dir_ / "pddl").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string domain = slurp(dir_ / "pddl" / "domain.pddl");
   const std::string problem = slurp(dir_ / "pddl" / "problem.pddl");
@@ -182,33 +193,40 @@ TEST_F(FoonCliTest, PlanWithMissingPlannerExitsThreeAndSaysHowToInstall) {
 }
 
 TEST_F(FoonCliTest, PlanGoalFromTheCommandLine) {
-  const RunResult r = run("plan " + data("apps/knife_used_twice.txt") + " --goal 'tomato:sliced' --json");
+  const RunResult r =
+      run("plan " + data("apps/knife_used_twice.txt") + " --goal 'tomato:sliced' --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(json::parse(r.out)["length"], 1);
   EXPECT_EQ(run("plan " + data("apps/knife_used_twice.txt") + " --goal 'unicorn'").exit_code, 2);
 }
 
 TEST_F(FoonCliTest, TreeFindsTheUnitsOrNot) {
-  const RunResult r = run("tree " + data("apps/knife_used_twice.txt") + " --goal 'tomato:sliced' --json");
+  const RunResult r =
+      run("tree " + data("apps/knife_used_twice.txt") + " --goal 'tomato:sliced' --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_EQ(j["found"], true);
   ASSERT_EQ(j["units"].size(), 1u);
   EXPECT_EQ(j["units"][0]["motion"], "slice");
 
-  const RunResult text = run("tree " + data("apps/knife_used_twice.txt") + " --goal 'tomato:sliced'");
+  const RunResult text =
+      run("tree " + data("apps/knife_used_twice.txt") + " --goal 'tomato:sliced'");
   ASSERT_EQ(text.exit_code, 0);
   EXPECT_NE(text.out.find("M1\tslice"), std::string::npos) << text.out;
 
-  EXPECT_EQ(run("tree " + data("apps/knife_used_twice.txt") + " --goal 'tomato:pureed'").exit_code, 1);
+  EXPECT_EQ(run("tree " + data("apps/knife_used_twice.txt") + " --goal 'tomato:pureed'").exit_code,
+            1);
 }
 
 TEST_F(FoonCliTest, DotWritesGraphvizAndSvg) {
   const fs::path dot = dir_ / "salad.dot";
-  ASSERT_EQ(run("dot " + source("data/recipes/greek_salad.txt") + " -o '" + dot.string() + "'").exit_code, 0);
+  ASSERT_EQ(
+      run("dot " + source("data/recipes/greek_salad.txt") + " -o '" + dot.string() + "'").exit_code,
+      0);
   EXPECT_NE(slurp(dot).find("digraph"), std::string::npos);
   const fs::path svg = dir_ / "salad.svg";
-  const RunResult r = run("dot " + source("data/recipes/greek_salad.txt") + " -o '" + svg.string() + "'");
+  const RunResult r =
+      run("dot " + source("data/recipes/greek_salad.txt") + " -o '" + svg.string() + "'");
   if (std::system("command -v dot >/dev/null 2>&1") == 0) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(slurp(svg).find("<svg"), std::string::npos);
@@ -252,8 +270,10 @@ TEST_F(FoonCliTest, HelpOfValidateAndGround) {
 }
 
 TEST_F(FoonCliTest, PlanBackendsGiveTheSameOptimalCost) {
-  const RunResult sas = run("plan " + source("data/recipes/greek_salad.txt") + " --backend sas --validate --json");
-  const RunResult pddl = run("plan " + source("data/recipes/greek_salad.txt") + " --backend pddl --validate --json");
+  const RunResult sas =
+      run("plan " + source("data/recipes/greek_salad.txt") + " --backend sas --validate --json");
+  const RunResult pddl =
+      run("plan " + source("data/recipes/greek_salad.txt") + " --backend pddl --validate --json");
   ASSERT_EQ(sas.exit_code, 0) << sas.err << sas.out;
   ASSERT_EQ(pddl.exit_code, 0) << pddl.err << pddl.out;
   const json s = json::parse(sas.out);
@@ -263,7 +283,8 @@ TEST_F(FoonCliTest, PlanBackendsGiveTheSameOptimalCost) {
   EXPECT_EQ(s["length"], p["length"]);
   EXPECT_EQ(s["status"], "solved");
   // The default is the sas backend: same answer without the option.
-  const RunResult def = run("plan " + source("data/recipes/greek_salad.txt") + " --no-validate --json");
+  const RunResult def =
+      run("plan " + source("data/recipes/greek_salad.txt") + " --no-validate --json");
   ASSERT_EQ(def.exit_code, 0) << def.err;
   EXPECT_EQ(json::parse(def.out)["cost"], s["cost"]);
 }
@@ -271,20 +292,23 @@ TEST_F(FoonCliTest, PlanBackendsGiveTheSameOptimalCost) {
 TEST_F(FoonCliTest, PlanBackendErrors) {
   EXPECT_EQ(run("plan " + source("data/recipes/greek_salad.txt") + " --backend fast").exit_code, 2);
   // Portfolios need the driver.
-  const RunResult r = run("plan " + source("data/recipes/greek_salad.txt") + " --alias seq-opt-fdss-1");
+  const RunResult r =
+      run("plan " + source("data/recipes/greek_salad.txt") + " --alias seq-opt-fdss-1");
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_NE(r.err.find("portfolio"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("--backend pddl"), std::string::npos) << r.err;
   // A missing search binary: exit 3 with help.
-  const RunResult m = run("plan " + source("data/recipes/greek_salad.txt") + " --backend sas --fast-downward '" +
-                          (dir_ / "no" / "fast-downward.py").string() + "'");
+  const RunResult m =
+      run("plan " + source("data/recipes/greek_salad.txt") + " --backend sas --fast-downward '" +
+          (dir_ / "no" / "fast-downward.py").string() + "'");
   EXPECT_EQ(m.exit_code, 3);
   EXPECT_NE(m.err.find("FOON_DOWNWARD"), std::string::npos) << m.err;
 }
 
 TEST_F(FoonCliTest, PlanKeepWithTheSasBackendKeepsTheSasTask) {
   const fs::path keep = dir_ / "kept";
-  const RunResult r = run("plan " + source("data/recipes/bloody_mary.txt") + " --keep '" + keep.string() + "'");
+  const RunResult r =
+      run("plan " + source("data/recipes/bloody_mary.txt") + " --keep '" + keep.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(slurp(keep / "output.sas").rfind("begin_version\n3\nend_version\n", 0), 0u);
   EXPECT_NE(slurp(keep / "sas_plan").find("; cost = 9 (unit cost)"), std::string::npos);
@@ -294,18 +318,20 @@ TEST_F(FoonCliTest, PlanKeepWithTheSasBackendKeepsTheSasTask) {
 TEST_F(FoonCliTest, ValidateExitCodesAndOutput) {
   const std::string domain = data("pddl/parser/blocksworld_typed_domain.pddl");
   const std::string problem = data("pddl/parser/blocksworld_typed_problem.pddl");
-  const RunResult ok = run("validate " + domain + " " + problem + " " + data("pddl/validator/blocksworld_typed_valid.plan"));
+  const RunResult ok = run("validate " + domain + " " + problem + " " +
+                           data("pddl/validator/blocksworld_typed_valid.plan"));
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
   EXPECT_NE(ok.out.find("plan valid: 6 steps"), std::string::npos) << ok.out;
 
-  const RunResult bad =
-      run("validate " + domain + " " + problem + " " + data("pddl/validator/blocksworld_typed_swapped.plan"));
+  const RunResult bad = run("validate " + domain + " " + problem + " " +
+                            data("pddl/validator/blocksworld_typed_swapped.plan"));
   EXPECT_EQ(bad.exit_code, 1) << bad.err;
-  EXPECT_NE(bad.out.find("step 1 (stack c d): precondition (holding c) does not hold"), std::string::npos)
+  EXPECT_NE(bad.out.find("step 1 (stack c d): precondition (holding c) does not hold"),
+            std::string::npos)
       << bad.out;
 
-  const RunResult j =
-      run("validate --json " + domain + " " + problem + " " + data("pddl/validator/blocksworld_typed_swapped.plan"));
+  const RunResult j = run("validate --json " + domain + " " + problem + " " +
+                          data("pddl/validator/blocksworld_typed_swapped.plan"));
   EXPECT_EQ(j.exit_code, 1);
   const json v = json::parse(j.out);
   EXPECT_EQ(v["valid"], false);
@@ -315,14 +341,19 @@ TEST_F(FoonCliTest, ValidateExitCodesAndOutput) {
   EXPECT_EQ(v["failed_condition"], "(holding c)");
 
   // Bad input: a problem where the domain should be, a plan that is no plan, a missing file.
-  const RunResult wrong = run("validate " + problem + " " + problem + " " + data("pddl/validator/blocksworld_typed_valid.plan"));
+  const RunResult wrong = run("validate " + problem + " " + problem + " " +
+                              data("pddl/validator/blocksworld_typed_valid.plan"));
   EXPECT_EQ(wrong.exit_code, 2);
   EXPECT_NE(wrong.err.find("blocksworld_typed_problem.pddl:"), std::string::npos) << wrong.err;
   std::ofstream(dir_ / "garbage.plan") << "(pick-up a)\nnot a step\n";
-  const RunResult garbage = run("validate " + domain + " " + problem + " '" + (dir_ / "garbage.plan").string() + "'");
+  const RunResult garbage =
+      run("validate " + domain + " " + problem + " '" + (dir_ / "garbage.plan").string() + "'");
   EXPECT_EQ(garbage.exit_code, 2);
   EXPECT_NE(garbage.err.find("garbage.plan:2:1:"), std::string::npos) << garbage.err;
-  EXPECT_EQ(run("validate " + domain + " " + problem + " '" + (dir_ / "missing.plan").string() + "'").exit_code, 2);
+  EXPECT_EQ(
+      run("validate " + domain + " " + problem + " '" + (dir_ / "missing.plan").string() + "'")
+          .exit_code,
+      2);
 }
 
 TEST_F(FoonCliTest, GroundStatsTextAndJson) {
@@ -339,7 +370,8 @@ TEST_F(FoonCliTest, GroundStatsTextAndJson) {
   const RunResult j = run("ground --json --stats " + domain + " " + problem);
   ASSERT_EQ(j.exit_code, 0) << j.err;
   const json s = json::parse(j.out);
-  for (const char* key : {"atoms", "actions", "time_ms", "schemas", "static_predicates", "relaxed_layers"}) {
+  for (const char* key :
+       {"atoms", "actions", "time_ms", "schemas", "static_predicates", "relaxed_layers"}) {
     EXPECT_TRUE(s.contains(key)) << key;
   }
   EXPECT_EQ(s["schemas"], 3);
@@ -350,27 +382,32 @@ TEST_F(FoonCliTest, GroundStatsTextAndJson) {
   EXPECT_FALSE(s.contains("action_list"));
 
   const fs::path sas = dir_ / "task.sas";
-  const RunResult full = run("ground --json " + domain + " " + problem + " --sas '" + sas.string() + "'");
+  const RunResult full =
+      run("ground --json " + domain + " " + problem + " --sas '" + sas.string() + "'");
   ASSERT_EQ(full.exit_code, 0) << full.err;
   const json f = json::parse(full.out);
   ASSERT_TRUE(f["action_list"].is_array());
   EXPECT_EQ(f["action_list"].size(), s["actions"].get<std::size_t>());
   EXPECT_EQ(f["atom_list"].size(), s["atoms"].get<std::size_t>());
-  EXPECT_EQ(slurp(sas).rfind("begin_version\n3\nend_version\nbegin_metric\n0\nend_metric\n", 0), 0u);
+  EXPECT_EQ(slurp(sas).rfind("begin_version\n3\nend_version\nbegin_metric\n0\nend_metric\n", 0),
+            0u);
 
-  const RunResult listing = run("ground " + data("pddl/move_domain.pddl") + " " + data("pddl/move_problem.pddl"));
+  const RunResult listing =
+      run("ground " + data("pddl/move_domain.pddl") + " " + data("pddl/move_problem.pddl"));
   ASSERT_EQ(listing.exit_code, 0) << listing.err;
-  EXPECT_NE(listing.out.find("(move a b)\n    pre (at a)\n    add (at b)\n    del (at a)\n"), std::string::npos)
+  EXPECT_NE(listing.out.find("(move a b)\n    pre (at a)\n    add (at b)\n    del (at a)\n"),
+            std::string::npos)
       << listing.out;
   EXPECT_NE(listing.out.find("* (at a)"), std::string::npos) << listing.out;
 
-  const RunResult unsolvable =
-      run("ground " + data("pddl/move_domain.pddl") + " " + data("pddl/move_unsolvable_problem.pddl") + " --stats");
+  const RunResult unsolvable = run("ground " + data("pddl/move_domain.pddl") + " " +
+                                   data("pddl/move_unsolvable_problem.pddl") + " --stats");
   EXPECT_EQ(unsolvable.exit_code, 0);
-  EXPECT_NE(unsolvable.out.find("unsolvable: the goal can never hold"), std::string::npos) << unsolvable.out;
+  EXPECT_NE(unsolvable.out.find("unsolvable: the goal can never hold"), std::string::npos)
+      << unsolvable.out;
 
-  const RunResult bad =
-      run("ground " + data("pddl/move_domain.pddl") + " " + data("pddl/move_syntax_error_problem.pddl"));
+  const RunResult bad = run("ground " + data("pddl/move_domain.pddl") + " " +
+                            data("pddl/move_syntax_error_problem.pddl"));
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("move_syntax_error_problem.pddl:"), std::string::npos) << bad.err;
 }
@@ -386,8 +423,8 @@ constexpr const char* kGoalNeverMade =
     "O1\ttomato\t1\t!\nS1\twhole\nM1\tslice\nO1\ttomato\t1\nS2\tsliced\n//\n";
 
 TEST_F(FoonCliTest, LintOfCleanRecipesPrintsNothingAndExitsZero) {
-  const RunResult r =
-      run("lint " + source("data/recipes/greek_salad.txt") + " " + source("data/recipes/bloody_mary.txt"));
+  const RunResult r = run("lint " + source("data/recipes/greek_salad.txt") + " " +
+                          source("data/recipes/bloody_mary.txt"));
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
   EXPECT_TRUE(r.out.empty()) << r.out;
   EXPECT_NE(r.err.find("0 errors, 0 warnings in 2 files"), std::string::npos) << r.err;
@@ -417,9 +454,11 @@ TEST_F(FoonCliTest, LintErrorFindingExitsOne) {
 }
 
 TEST_F(FoonCliTest, LintOfUnparsableFileExitsTwoWithTheReadersError) {
-  const RunResult r = run("lint " + data("apps/bad_line.txt") + " " + source("data/recipes/greek_salad.txt"));
+  const RunResult r =
+      run("lint " + data("apps/bad_line.txt") + " " + source("data/recipes/greek_salad.txt"));
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.out.find("bad_line.txt:4:1: error: expected 'O', 'S', 'M' or '//'"), std::string::npos)
+  EXPECT_NE(r.out.find("bad_line.txt:4:1: error: expected 'O', 'S', 'M' or '//'"),
+            std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("[syntax-error]"), std::string::npos) << r.out;
   EXPECT_NE(r.err.find("1 error, 0 warnings in 2 files"), std::string::npos) << r.err;

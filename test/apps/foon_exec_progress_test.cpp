@@ -20,8 +20,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-using foon::test::RunResult;
 using foon::test::lines;
+using foon::test::RunResult;
 using foon::test::slurp;
 
 std::vector<std::string> starting_with(const std::string& text, const std::string& prefix) {
@@ -39,13 +39,16 @@ class FoonExecProgressTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("foon_exec_progress_" + std::to_string(::getpid()) + "_" + info->name());
+    dir_ = fs::temp_directory_path() /
+           ("foon_exec_progress_" + std::to_string(::getpid()) + "_" + info->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  RunResult run(const std::string& args) const { return foon::test::run_program(FOON_EXEC_PATH, args, dir_); }
+  RunResult run(const std::string& args) const {
+    return foon::test::run_program(FOON_EXEC_PATH, args, dir_);
+  }
 
   fs::path dir_;
 };
@@ -96,23 +99,25 @@ TEST_F(FoonExecProgressTest, QuietPrintsOnlyTheSummary) {
 // line is rewritten in place and erased before the result lines.
 TEST_F(FoonExecProgressTest, TerminalOutputIsOneLineRewrittenInPlace) {
   const fs::path typescript = dir_ / "typescript";
-  const std::string command = "'" + std::string(FOON_EXEC_PATH) + "' --recipe bloody_mary --symbolic --seed 3";
-  const RunResult r = foon::test::run_program("script", "-qec \"" + command + "\" '" + typescript.string() + "'", dir_);
+  const std::string command =
+      "'" + std::string(FOON_EXEC_PATH) + "' --recipe bloody_mary --symbolic --seed 3";
+  const RunResult r = foon::test::run_program(
+      "script", "-qec \"" + command + "\" '" + typescript.string() + "'", dir_);
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   const std::string& text = r.out;
   EXPECT_NE(text.find("\rtrial 1/1 seed 3 | step 1/9 "), std::string::npos) << text;
   EXPECT_NE(text.find("\x1b[K"), std::string::npos) << text;
   EXPECT_NE(text.find("\r\x1b[Kseed 3: success, macro 9 steps"), std::string::npos) << text;
-  EXPECT_EQ(text.find("trial 1/1 (seed 3): step 1/9"), std::string::npos) << text;  // no plain lines
+  EXPECT_EQ(text.find("trial 1/1 (seed 3): step 1/9"), std::string::npos)
+      << text;  // no plain lines
 }
 
 // --out with --jobs: each worker writes its own trial folder, the parent the
 // report; the parent's progress names the trials as they finish.
 TEST_F(FoonExecProgressTest, OutWithJobs) {
   const fs::path out = dir_ / "run";
-  const RunResult r =
-      run("--recipe bloody_mary --symbolic --trials 3 --seed 5 --jobs 2 --out '" + out.string() + "' --json '" +
-          (dir_ / "r.json").string() + "'");
+  const RunResult r = run("--recipe bloody_mary --symbolic --trials 3 --seed 5 --jobs 2 --out '" +
+                          out.string() + "' --json '" + (dir_ / "r.json").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err.find('\r'), std::string::npos) << r.err;
   EXPECT_EQ(starting_with(r.err, "trials done ").size(), 3u) << r.err;
@@ -127,21 +132,27 @@ TEST_F(FoonExecProgressTest, OutWithJobs) {
     EXPECT_EQ(record["seed"], trial["seed"]);
     EXPECT_EQ(record["macro_plan"].size(), trial["macro_length"].get<std::size_t>());
     EXPECT_TRUE(fs::is_regular_file(folder / "macro_problem.pddl"));
-    EXPECT_TRUE(fs::is_regular_file(folder / ("step_1_" + record["steps"][0]["macro_action"].get<std::string>() +
-                                               ".before.txt")));
+    EXPECT_TRUE(fs::is_regular_file(
+        folder /
+        ("step_1_" + record["steps"][0]["macro_action"].get<std::string>() + ".before.txt")));
   }
   // A shard into the same DIR keeps its own report beside results.json.
-  const RunResult shard = run("--recipe bloody_mary --symbolic --trials 3 --seed 5 --shard 2/2 --quiet --out '" +
-                              out.string() + "'");
+  const RunResult shard =
+      run("--recipe bloody_mary --symbolic --trials 3 --seed 5 --shard 2/2 --quiet --out '" +
+          out.string() + "'");
   ASSERT_EQ(shard.exit_code, 0) << shard.err;
-  const nlohmann::json shard_report = nlohmann::json::parse(slurp(out / "results_shard_2_of_2.json"));
+  const nlohmann::json shard_report =
+      nlohmann::json::parse(slurp(out / "results_shard_2_of_2.json"));
   ASSERT_EQ(shard_report["trials"].size(), 1u);
   EXPECT_EQ(shard_report["trials"][0]["seed"], 6);
   EXPECT_EQ(shard_report["shard"], "2/2");
 }
 
 TEST_F(FoonExecProgressTest, UnwritableOutIsExitCode3AndLeavesNothing) {
-  { std::ofstream file(dir_ / "plain_file"); file << "not a directory\n"; }
+  {
+    std::ofstream file(dir_ / "plain_file");
+    file << "not a directory\n";
+  }
   const fs::path out = dir_ / "plain_file" / "run";
   const RunResult r = run("--recipe bloody_mary --symbolic --out '" + out.string() + "' --json '" +
                           (dir_ / "r.json").string() + "'");
@@ -149,15 +160,18 @@ TEST_F(FoonExecProgressTest, UnwritableOutIsExitCode3AndLeavesNothing) {
   EXPECT_NE(r.err.find(out.string()), std::string::npos) << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;
   std::vector<std::string> left;
-  for (const auto& entry : fs::directory_iterator(dir_)) left.push_back(entry.path().filename().string());
+  for (const auto& entry : fs::directory_iterator(dir_))
+    left.push_back(entry.path().filename().string());
   std::sort(left.begin(), left.end());
   EXPECT_EQ(left, (std::vector<std::string>{"plain_file", "stderr.txt", "stdout.txt"}));
   EXPECT_EQ(slurp(dir_ / "plain_file"), "not a directory\n");
 }
 
 TEST_F(FoonExecProgressTest, OutAndQuietAreRefusedWithPerceive) {
-  const std::string scene = "'" + (fs::path(FOON_SOURCE_DIR) / "data/scenes/bloody_mary.yaml").string() + "'";
-  EXPECT_EQ(run("--scene " + scene + " --perceive --out '" + (dir_ / "o").string() + "'").exit_code, 2);
+  const std::string scene =
+      "'" + (fs::path(FOON_SOURCE_DIR) / "data/scenes/bloody_mary.yaml").string() + "'";
+  EXPECT_EQ(run("--scene " + scene + " --perceive --out '" + (dir_ / "o").string() + "'").exit_code,
+            2);
   EXPECT_FALSE(fs::exists(dir_ / "o"));
   EXPECT_EQ(run("--scene " + scene + " --perceive --quiet").exit_code, 2);
 }

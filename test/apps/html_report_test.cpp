@@ -255,7 +255,8 @@ TEST_F(HtmlReportTest, WritesOneSelfContainedPageWithEverySection) {
   const json& groups = replays[0]["groups"];
   for (const auto& frame : replays[0]["frames"]) {
     ASSERT_GT(frame.size(), 1u);
-    for (std::size_t k = 1; k < frame.size(); ++k) ASSERT_LT(frame[k].get<std::size_t>(), groups.size());
+    for (std::size_t k = 1; k < frame.size(); ++k)
+      ASSERT_LT(frame[k].get<std::size_t>(), groups.size());
   }
   // Objects at rest are drawn by the same group in every frame: far fewer groups than drawings.
   EXPECT_LT(groups.size(), replays[0]["frames"].size() * replays[0]["frames"][0].size() / 2);
@@ -264,13 +265,15 @@ TEST_F(HtmlReportTest, WritesOneSelfContainedPageWithEverySection) {
   for (std::size_t k = 1; k < replays[0]["frames"][0].size(); ++k)
     for (const auto& item : groups[replays[0]["frames"][0][k].get<std::size_t>()])
       if (item[0] == "t") first_texts += item[3].get<std::string>() + "|";
-  for (const std::string name : {"drinking_glass", "bottle_vodka", "cup_ice", "knife", "seed 7  t = 0.0 s"})
+  for (const std::string name :
+       {"drinking_glass", "bottle_vodka", "cup_ice", "knife", "seed 7  t = 0.0 s"})
     EXPECT_NE(first_texts.find(name), std::string::npos) << name << " in " << first_texts;
 
   // No big string literal in the code: the page's HTML, CSS and JavaScript are
   // files in the tree, embedded at build time, and appear whole in the page.
   for (const std::string part : {"report.css", "report.js"}) {
-    const std::string text = foon::test::slurp(fs::path(FOON_SOURCE_DIR) / "apps" / "foon_exec" / "report" / part);
+    const std::string text =
+        foon::test::slurp(fs::path(FOON_SOURCE_DIR) / "apps" / "foon_exec" / "report" / part);
     EXPECT_NE(page.find(text), std::string::npos) << part;
   }
   EXPECT_EQ(page.find("<!--@"), std::string::npos);  // every marker of report.html.in filled
@@ -473,33 +476,35 @@ TEST_F(HtmlReportTest, KnockedObjectsAreShownInTheSummaryPerTrialAndPerStep) {
   EXPECT_NE(page.find("<th>knocked</th>"), std::string::npos);
   EXPECT_NE(page.find("id=\"knocked-8\">knocked objects: 2 "), std::string::npos);
   const auto row = [&](int seed, int step) {
-    const std::size_t at = page.find("id=\"step-" + std::to_string(seed) + "-" + std::to_string(step) + "\"");
+    const std::size_t at =
+        page.find("id=\"step-" + std::to_string(seed) + "-" + std::to_string(step) + "\"");
     return at == std::string::npos ? std::string() : page.substr(at, page.find("</tr>", at) - at);
   };
   EXPECT_NE(row(7, 1).find("<td class=\"knocked\">knife</td>"), std::string::npos) << row(7, 1);
   EXPECT_NE(row(7, 2).find("<td class=\"knocked\">cup_ice</td>"), std::string::npos) << row(7, 2);
   EXPECT_NE(row(7, 3).find("<td class=\"knocked\">none</td>"), std::string::npos) << row(7, 3);
-  EXPECT_NE(row(8, 2).find("<td class=\"knocked\">-</td>"), std::string::npos) << row(8, 2);  // no after scene
+  EXPECT_NE(row(8, 2).find("<td class=\"knocked\">-</td>"), std::string::npos)
+      << row(8, 2);  // no after scene
 }
 
 TEST_F(HtmlReportTest, EachMicroActionShowsTheCandidatesItsSkillSearchRejected) {
   json trial = json::parse(foon::test::slurp(run_ / "trial_7" / "trial.json"));
-  trial["steps"][0]["micro_actions"] = json::array(
-      {{{"action", "(pick-from-cell bottle_vodka cell_0_1)"},
-        {"success", true},
-        {"failure_kind", "none"},
-        {"reason", nullptr},
-        {"strategy", "more-clearance"},
-        {"rejected", json::array({{{"strategy", "checked"},
-                                   {"candidate", "top grasp, yaw <90> deg"},
-                                   {"reason", "link_5 touches cup_ice"},
-                                   {"blocking_object", "cup_ice"}}})}},
-       {{"action", "(place-small bottle_vodka cell_0_1)"},
-        {"success", true},
-        {"failure_kind", "none"},
-        {"reason", nullptr},
-        {"strategy", nullptr},
-        {"rejected", json::array()}}});
+  trial["steps"][0]["micro_actions"] =
+      json::array({{{"action", "(pick-from-cell bottle_vodka cell_0_1)"},
+                    {"success", true},
+                    {"failure_kind", "none"},
+                    {"reason", nullptr},
+                    {"strategy", "more-clearance"},
+                    {"rejected", json::array({{{"strategy", "checked"},
+                                               {"candidate", "top grasp, yaw <90> deg"},
+                                               {"reason", "link_5 touches cup_ice"},
+                                               {"blocking_object", "cup_ice"}}})}},
+                   {{"action", "(place-small bottle_vodka cell_0_1)"},
+                    {"success", true},
+                    {"failure_kind", "none"},
+                    {"reason", nullptr},
+                    {"strategy", nullptr},
+                    {"rejected", json::array()}}});
   write_file(run_ / "trial_7" / "trial.json", trial.dump());
   foon_exec::write_html_report(run_);
   const std::string page = report();
@@ -508,14 +513,20 @@ TEST_F(HtmlReportTest, EachMicroActionShowsTheCandidatesItsSkillSearchRejected) 
   const std::string row = page.substr(at, page.find("</tr>", at) - at);
   EXPECT_NE(row.find("<ul class=\"skill-search\">"), std::string::npos) << row;
   EXPECT_NE(row.find("played under the strategy <b>more-clearance</b>"), std::string::npos) << row;
-  EXPECT_NE(row.find("[checked] top grasp, yaw &lt;90&gt; deg: link_5 touches cup_ice"), std::string::npos) << row;
+  EXPECT_NE(row.find("[checked] top grasp, yaw &lt;90&gt; deg: link_5 touches cup_ice"),
+            std::string::npos)
+      << row;
   const std::size_t list = row.find("<ul class=\"skill-search\">");
-  const std::string search = list == std::string::npos ? std::string() : row.substr(list, row.find("</details>", list) - list);
-  EXPECT_EQ(search.find("place-small"), std::string::npos) << "an action with nothing rejected is not listed: " << search;
+  const std::string search = list == std::string::npos
+                                 ? std::string()
+                                 : row.substr(list, row.find("</details>", list) - list);
+  EXPECT_EQ(search.find("place-small"), std::string::npos)
+      << "an action with nothing rejected is not listed: " << search;
   // A step without the key (an older run) shows no search.
   const std::size_t other = page.find("id=\"step-7-2\"");
   ASSERT_NE(other, std::string::npos);
-  EXPECT_EQ(page.substr(other, page.find("</tr>", other) - other).find("skill-search"), std::string::npos);
+  EXPECT_EQ(page.substr(other, page.find("</tr>", other) - other).find("skill-search"),
+            std::string::npos);
 }
 
 class SceneSnapshotTest : public HtmlReportTest {
@@ -601,7 +612,8 @@ TEST_F(SceneSnapshotTest, WritesAPngFileAndNamesBadFields) {
   EXPECT_THROW(foon_exec::render_snapshot_png(bad, "s.json", ""), foon::InputError);
 }
 
-void expect_inside_and_disjoint(const std::vector<foon_exec::LabelBox>& boxes, int width, int height) {
+void expect_inside_and_disjoint(const std::vector<foon_exec::LabelBox>& boxes, int width,
+                                int height) {
   for (std::size_t i = 0; i < boxes.size(); ++i) {
     const auto& b = boxes[i];
     EXPECT_GE(b.x, 0.0) << i;
@@ -618,25 +630,31 @@ void expect_inside_and_disjoint(const std::vector<foon_exec::LabelBox>& boxes, i
 TEST_F(SceneSnapshotTest, LabelsNeitherOverlapNorLeaveTheImage) {
   json crowded = scene();
   crowded["objects"] = json::array();
-  const std::vector<std::string> names = {"cutting_board", "cutting_board_2", "mixing_bowl",
-                                          "bottle_olive_oil", "cup_ice", "drinking_glass",
-                                          "bottle_vodka", "knife"};
+  const std::vector<std::string> names = {
+      "cutting_board", "cutting_board_2", "mixing_bowl",  "bottle_olive_oil",
+      "cup_ice",       "drinking_glass",  "bottle_vodka", "knife"};
   for (std::size_t i = 0; i < names.size(); ++i)
-    crowded["objects"].push_back({{"name", names[i]},
-                                  {"shape", "cylinder"},
-                                  {"size_m", {0.05, 0.05, 0.06}},
-                                  {"position_m", {0.01 * static_cast<double>(i % 3), 0.02 * static_cast<double>(i), 0.78}},
-                                  {"orientation_wxyz", {1, 0, 0, 0}},
-                                  {"upright", true}});
+    crowded["objects"].push_back(
+        {{"name", names[i]},
+         {"shape", "cylinder"},
+         {"size_m", {0.05, 0.05, 0.06}},
+         {"position_m", {0.01 * static_cast<double>(i % 3), 0.02 * static_cast<double>(i), 0.78}},
+         {"orientation_wxyz", {1, 0, 0, 0}},
+         {"upright", true}});
   // One at each far end of the table: their names would be cut at the image's edge.
-  crowded["objects"].push_back({{"name", "cutting_board_at_the_left_edge"}, {"shape", "box"},
-                                {"size_m", {0.1, 0.1, 0.02}}, {"position_m", {0.1, -0.66, 0.76}},
+  crowded["objects"].push_back({{"name", "cutting_board_at_the_left_edge"},
+                                {"shape", "box"},
+                                {"size_m", {0.1, 0.1, 0.02}},
+                                {"position_m", {0.1, -0.66, 0.76}},
                                 {"orientation_wxyz", {1, 0, 0, 0}}});
-  crowded["objects"].push_back({{"name", "cutting_board_at_the_right_edge"}, {"shape", "box"},
-                                {"size_m", {0.1, 0.1, 0.02}}, {"position_m", {-0.1, 0.66, 0.76}},
+  crowded["objects"].push_back({{"name", "cutting_board_at_the_right_edge"},
+                                {"shape", "box"},
+                                {"size_m", {0.1, 0.1, 0.02}},
+                                {"position_m", {-0.1, 0.66, 0.76}},
                                 {"orientation_wxyz", {1, 0, 0, 0}}});
   for (const auto& [w, h] : std::vector<std::pair<int, int>>{{640, 480}, {320, 240}}) {
-    const foon_exec::SnapshotScene parsed = foon_exec::parse_snapshot_scene(crowded, "crowded.json");
+    const foon_exec::SnapshotScene parsed =
+        foon_exec::parse_snapshot_scene(crowded, "crowded.json");
     const foon_exec::SnapshotCamera camera = foon_exec::snapshot_camera(parsed.table, w, h);
     const std::string caption = "step 2 before, t = 12.00 s";
     const auto labels = foon_exec::scene_labels(parsed, camera, caption);
@@ -657,7 +675,8 @@ TEST_F(SceneSnapshotTest, LabelsNeitherOverlapNorLeaveTheImage) {
     EXPECT_GT(leaders, 0u);
   }
   // The layout alone: boxes that would all sit on one spot, and at the corners.
-  const std::vector<Eigen::Vector2d> anchors = {{0, 0}, {0, 0}, {0, 0}, {200, 150}, {200, 150}, {199, 151}, {0, 300}};
+  const std::vector<Eigen::Vector2d> anchors = {{0, 0},     {0, 0},     {0, 0},  {200, 150},
+                                                {200, 150}, {199, 151}, {0, 300}};
   const std::vector<Eigen::Vector2d> sizes(anchors.size(), Eigen::Vector2d(90, 16));
   expect_inside_and_disjoint(foon_exec::layout_label_boxes(anchors, sizes, 200, 300, {}), 200, 300);
 }
@@ -686,13 +705,15 @@ TEST_F(SceneSnapshotTest, TheRobotStandsOnAPedestal) {
     const std::size_t at = static_cast<std::size_t>(y) * 640 + static_cast<std::size_t>(foot.x());
     changed += with.pixels[at] != without.pixels[at] ? 1 : 0;
   }
-  EXPECT_GT(changed, static_cast<std::size_t>((foot.y() - top.y()) / 3)) << "no pedestal under the base";
+  EXPECT_GT(changed, static_cast<std::size_t>((foot.y() - top.y()) / 3))
+      << "no pedestal under the base";
   // The replay draws the same primitives: the pedestal's colour is in its groups.
   foon_exec::write_html_report(run_);
   const json replays = replay_json(report());
   ASSERT_FALSE(replays.empty());
   const foon_exec::SceneDrawing drawing = foon_exec::draw_scene(parsed, camera, "");
-  EXPECT_NE(replays[0]["groups"].dump().find(foon_exec::group_to_json(drawing.groups[1]).dump()), std::string::npos)
+  EXPECT_NE(replays[0]["groups"].dump().find(foon_exec::group_to_json(drawing.groups[1]).dump()),
+            std::string::npos)
       << "the replay's table and pedestal differ from the snapshot's";
 }
 
@@ -768,7 +789,8 @@ TEST_F(HtmlReportTest, HeadlessChromiumRendersThePageAndRunsItsScript) {
   EXPECT_NE(dom.out.find("<span id=\"replay-time\">t = 0.0 s of 6.0 s"), std::string::npos);
   // The painter drew the first frame's primitives on the canvas.
   std::smatch painted;
-  ASSERT_TRUE(std::regex_search(dom.out, painted, std::regex("data-painted=\"([0-9]+)\""))) << "nothing painted";
+  ASSERT_TRUE(std::regex_search(dom.out, painted, std::regex("data-painted=\"([0-9]+)\"")))
+      << "nothing painted";
   const json replays = replay_json(report());
   std::size_t items = 0;
   for (std::size_t k = 1; k < replays[0]["frames"][0].size(); ++k)

@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
+#include "foon/exec/symbolic_trial.hpp"
 #include "foon/exec/symbolic_world.hpp"
 #include "foon/scene/scene_loader.hpp"
-#include "foon/exec/symbolic_trial.hpp"
 #include "support/run_program.hpp"
 
 namespace {
@@ -133,7 +133,8 @@ void expect_the_trial_succeeds(const foon_exec::SymbolicModeOptions& options) {
 // glass; the micro repair sets the celery down, moves the bottle there, takes
 // the celery again and inserts it.
 TEST(BulletMode, BloodyMarySeed11MovesTheVodkaBottleOutOfTheInsertsWay) {
-  foon_exec::SymbolicModeOptions options = bullet_bloody_mary_trial(11, "bullet_bloody_mary_seed_11");
+  foon_exec::SymbolicModeOptions options =
+      bullet_bloody_mary_trial(11, "bullet_bloody_mary_seed_11");
   const fs::path out = tmp_dir() / "out_bullet_seed_11";
   fs::remove_all(out);
   options.out_directory = out.string();
@@ -141,7 +142,8 @@ TEST(BulletMode, BloodyMarySeed11MovesTheVodkaBottleOutOfTheInsertsWay) {
   // The moving plan is one of the step's repairs: the bottle is picked and set down.
   std::string plans;
   for (const auto& entry : fs::directory_iterator(out / "trial_11"))
-    if (entry.path().filename().string().rfind("step_9_", 0) == 0 && entry.path().extension() == ".plan") {
+    if (entry.path().filename().string().rfind("step_9_", 0) == 0 &&
+        entry.path().extension() == ".plan") {
       std::ifstream plan(entry.path());
       plans += std::string(std::istreambuf_iterator<char>(plan), {});
     }
@@ -163,7 +165,8 @@ TEST(BulletMode, BloodyMarySeed7MovesTheVodkaBottleBeforeTheIcePour) {
 // neighbour; the celery could not be inserted later. The untilt ends 3 cm
 // higher, and the tilt's path check keeps the source 1 cm off the receiver.
 TEST(BulletMode, BloodyMarySeed15SprinklesWithoutTippingTheGlass) {
-  const foon_exec::SymbolicModeOptions options = bullet_bloody_mary_trial(15, "bullet_bloody_mary_seed_15");
+  const foon_exec::SymbolicModeOptions options =
+      bullet_bloody_mary_trial(15, "bullet_bloody_mary_seed_15");
   expect_the_trial_succeeds(options);
 }
 
@@ -211,7 +214,8 @@ TEST(BulletMode, WholeBloodyMaryOnTheSimulatedRobot) {
   const std::vector<std::string> trajectory = text_lines(dir / "trajectory.csv");
   ASSERT_GT(trajectory.size(), 50 * 60u);
   EXPECT_EQ(trajectory[0],
-            "t_s,step,x_m,y_m,z_m,qw,qx,qy,qz,a1_rad,a2_rad,a3_rad,a4_rad,a5_rad,a6_rad,a7_rad,gripper_m");
+            "t_s,step,x_m,y_m,z_m,qw,qx,qy,qz,a1_rad,a2_rad,a3_rad,a4_rad,a5_rad,a6_rad,a7_rad,"
+            "gripper_m");
   const auto fields = [](const std::string& line) {
     std::vector<double> values;
     std::istringstream in(line);
@@ -246,11 +250,13 @@ TEST(BulletMode, WholeBloodyMaryOnTheSimulatedRobot) {
     ASSERT_NE(b, std::string::npos) << poses[i];
     times[poses[i].substr(a + 1, b - a - 1)].push_back(std::stod(poses[i].substr(0, a)));
   }
-  for (const char* body : {"link_0", "link_7", "left_finger", "right_finger", "bottle_vodka", "drinking_glass"})
+  for (const char* body :
+       {"link_0", "link_7", "left_finger", "right_finger", "bottle_vodka", "drinking_glass"})
     EXPECT_TRUE(times.count(body)) << body;
   const std::vector<double>& link_times = times["link_0"];
   ASSERT_GT(link_times.size(), 10 * 60u);
-  for (std::size_t i = 1; i < link_times.size(); ++i) ASSERT_NEAR(link_times[i] - link_times[i - 1], 0.1, 1e-3);
+  for (std::size_t i = 1; i < link_times.size(); ++i)
+    ASSERT_NEAR(link_times[i] - link_times[i - 1], 0.1, 1e-3);
   for (const auto& [body, t] : times) EXPECT_EQ(t.size(), link_times.size()) << body;
 
   // A scene before and after each step.
@@ -268,8 +274,10 @@ TEST(BulletMode, WholeBloodyMaryOnTheSimulatedRobot) {
         EXPECT_EQ(object["orientation_wxyz"].size(), 4u);
         EXPECT_TRUE(object["upright"].is_boolean());
       }
-      const std::string key = std::string("sim_s_") + (std::string(side) == "before" ? "start" : "end");
-      EXPECT_NEAR(scene["t_s"].get<double>(), record["steps"][k - 1][key].get<double>(), 1e-9) << file;
+      const std::string key =
+          std::string("sim_s_") + (std::string(side) == "before" ? "start" : "end");
+      EXPECT_NEAR(scene["t_s"].get<double>(), record["steps"][k - 1][key].get<double>(), 1e-9)
+          << file;
     }
 }
 
@@ -281,7 +289,10 @@ TEST(SymbolicMode, OutDirectoryHoldsTheLayout) {
   const fs::path out = tmp_dir() / "out_symbolic";
   fs::remove_all(out);
   fs::create_directories(out / "trial_7");
-  { std::ofstream stale(out / "trial_7" / "step_99_stale.before.txt"); stale << "(stale)\n"; }
+  {
+    std::ofstream stale(out / "trial_7" / "step_99_stale.before.txt");
+    stale << "(stale)\n";
+  }
   foon_exec::SymbolicModeOptions options;
   options.recipe = "bloody_mary";
   options.trials = 2;
@@ -328,7 +339,8 @@ TEST(SymbolicMode, OutDirectoryHoldsTheLayout) {
       const std::vector<std::string> micro = step["micro_plan"].get<std::vector<std::string>>();
       EXPECT_FALSE(micro.empty());
       micro_length += micro.size();
-      const std::string stem = "step_" + std::to_string(k + 1) + "_" + step["macro_action"].get<std::string>();
+      const std::string stem =
+          "step_" + std::to_string(k + 1) + "_" + step["macro_action"].get<std::string>();
       EXPECT_TRUE(fs::is_regular_file(dir / (stem + ".pddl"))) << stem;
       EXPECT_EQ(text_lines(dir / (stem + ".plan")), micro) << stem;
       const std::vector<std::string> before = text_lines(dir / (stem + ".before.txt"));
@@ -348,7 +360,10 @@ TEST(SymbolicMode, OutDirectoryHoldsTheLayout) {
 // error before any trial runs; neither the folder nor the --json report appear.
 TEST(SymbolicMode, UnwritableOutDirectoryIsASystemError) {
   const fs::path file = tmp_dir() / "a_regular_file";
-  { std::ofstream f(file); f << "x"; }
+  {
+    std::ofstream f(file);
+    f << "x";
+  }
   foon_exec::SymbolicModeOptions options;
   options.recipe = "bloody_mary";
   options.data_root = FOON_SOURCE_DIR;

@@ -48,7 +48,8 @@ TEST_F(TrialRecorderTest, AFailedStepAfterAMacroRepair) {
 
   foon::sim::SymbolicTrial trial;
   trial.seed = 4;
-  trial.failure = "macro step 2 (pour_c), micro action (pick-from-cell cup cell_0_1): IK unreachable";
+  trial.failure =
+      "macro step 2 (pour_c), micro action (pick-from-cell cup cell_0_1): IK unreachable";
   trial.failure_reason = "micro action (pick-from-cell cup cell_0_1): IK unreachable";
   trial.failure_kind = "ik-unreachable";
   trial.failed_step = 1;
@@ -65,8 +66,9 @@ TEST_F(TrialRecorderTest, AFailedStepAfterAMacroRepair) {
   second.macro_action = "pour_c";
   // The pick found no motion: its search's rejected candidates are kept.
   foon::SkillResult unreachable(foon::SkillFailure::IkUnreachable, "IK unreachable");
-  unreachable.rejected = {{"checked", "top grasp, yaw 0 deg", "no IK solution for the approach", ""},
-                          {"more-clearance", "top grasp, yaw 90 deg", "link_5 touches bottle", "bottle"}};
+  unreachable.rejected = {
+      {"checked", "top grasp, yaw 0 deg", "no IK solution for the approach", ""},
+      {"more-clearance", "top grasp, yaw 90 deg", "link_5 touches bottle", "bottle"}};
   foon::SkillResult played_later;
   played_later.success = true;
   played_later.strategy = "turn-about-base";
@@ -95,11 +97,13 @@ TEST_F(TrialRecorderTest, AFailedStepAfterAMacroRepair) {
   ASSERT_EQ(doc["steps"].size(), 2u);
   EXPECT_EQ(doc["steps"][0]["success"], true);
   EXPECT_TRUE(doc["steps"][0]["reason"].is_null());
-  EXPECT_EQ(doc["steps"][0]["micro_plan"], nlohmann::json::array({"(pick-from-cell cup cell_0_1)"}));
+  EXPECT_EQ(doc["steps"][0]["micro_plan"],
+            nlohmann::json::array({"(pick-from-cell cup cell_0_1)"}));
   EXPECT_EQ(doc["steps"][1]["index"], 2);
   EXPECT_EQ(doc["steps"][1]["macro_action"], "pour_c");
   EXPECT_EQ(doc["steps"][1]["success"], false);
-  EXPECT_EQ(doc["steps"][1]["reason"], "micro action (pick-from-cell cup cell_0_1): IK unreachable");
+  EXPECT_EQ(doc["steps"][1]["reason"],
+            "micro action (pick-from-cell cup cell_0_1): IK unreachable");
   EXPECT_EQ(doc["steps"][0]["micro_actions"], nlohmann::json::array());
   const nlohmann::json& tried = doc["steps"][1]["micro_actions"];
   ASSERT_EQ(tried.size(), 2u);
@@ -134,12 +138,16 @@ TEST_F(TrialRecorderTest, AFailedStepAfterAMacroRepair) {
 
 TEST_F(TrialRecorderTest, AFolderThatCannotBeCreatedNamesIt) {
   fs::create_directories(dir_);
-  { std::ofstream file(dir_ / "file"); file << "x"; }
+  {
+    std::ofstream file(dir_ / "file");
+    file << "x";
+  }
   try {
     foon_exec::TrialRecorder recorder(dir_ / "file" / "trial_1", "bloody_mary", "symbolic", 1);
     FAIL() << "no error";
   } catch (const foon::IoError& e) {
-    EXPECT_NE(std::string(e.what()).find((dir_ / "file" / "trial_1").string()), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find((dir_ / "file" / "trial_1").string()), std::string::npos)
+        << e.what();
   }
 }
 

@@ -67,26 +67,32 @@ foon::MicroWorld bloody_mary_world() {
   world.cells.push_back({"cell_1_2", SizeClass::Small});
   world.cells.push_back({"cell_1_3", SizeClass::Long});
   world.cells.push_back({"cell_1_4", SizeClass::Long});
-  world.items = {item("drinking_glass", "drinking glass", SizeClass::Small),
-                 item("bottle_vodka", "bottle", SizeClass::Small, {"vodka"}),
-                 item("cup_ice", "cup", SizeClass::Small, {"ice"}),
-                 item("can_tomato_juice", "can", SizeClass::Small, {"tomato juice"}),
-                 item("cup_worcestershire_sauce", "cup", SizeClass::Small, {"worcestershire sauce"}),
-                 item("cup_lemon_juice", "cup", SizeClass::Small, {"lemon juice"}),
-                 item("shaker_salt", "salt shaker", SizeClass::Small, {"salt"}),
-                 item("shaker_black_pepper", "pepper shaker", SizeClass::Small, {"black pepper"}),
-                 item("spoon", "spoon", SizeClass::Long),
-                 item("celery", "celery", SizeClass::Long)};
+  world.items = {
+      item("drinking_glass", "drinking glass", SizeClass::Small),
+      item("bottle_vodka", "bottle", SizeClass::Small, {"vodka"}),
+      item("cup_ice", "cup", SizeClass::Small, {"ice"}),
+      item("can_tomato_juice", "can", SizeClass::Small, {"tomato juice"}),
+      item("cup_worcestershire_sauce", "cup", SizeClass::Small, {"worcestershire sauce"}),
+      item("cup_lemon_juice", "cup", SizeClass::Small, {"lemon juice"}),
+      item("shaker_salt", "salt shaker", SizeClass::Small, {"salt"}),
+      item("shaker_black_pepper", "pepper shaker", SizeClass::Small, {"black pepper"}),
+      item("spoon", "spoon", SizeClass::Long),
+      item("celery", "celery", SizeClass::Long)};
   return world;
 }
 
 /// Where each item stands at the start (cell_1_2 is free).
 std::map<std::string, std::string> bloody_mary_placement() {
-  return {{"drinking_glass", "cell_0_0"},      {"bottle_vodka", "cell_0_1"},
-          {"cup_ice", "cell_0_2"},             {"can_tomato_juice", "cell_0_3"},
-          {"cup_worcestershire_sauce", "cell_0_4"}, {"cup_lemon_juice", "cell_0_5"},
-          {"shaker_salt", "cell_1_0"},         {"shaker_black_pepper", "cell_1_1"},
-          {"spoon", "cell_1_3"},               {"celery", "cell_1_4"}};
+  return {{"drinking_glass", "cell_0_0"},
+          {"bottle_vodka", "cell_0_1"},
+          {"cup_ice", "cell_0_2"},
+          {"can_tomato_juice", "cell_0_3"},
+          {"cup_worcestershire_sauce", "cell_0_4"},
+          {"cup_lemon_juice", "cell_0_5"},
+          {"shaker_salt", "cell_1_0"},
+          {"shaker_black_pepper", "cell_1_1"},
+          {"spoon", "cell_1_3"},
+          {"celery", "cell_1_4"}};
 }
 
 // ---- The robot's skills ------------------------------------------------------
@@ -96,9 +102,12 @@ enum class Skill { PickFromCell, PlaceSmall, PlaceLong, Pour, Sprinkle, Stir, In
 /// The micro actions TableTopArm can do, with their number of arguments.
 std::optional<Skill> skill_named(const std::string& name, std::size_t& arity) {
   static const std::map<std::string, std::pair<Skill, std::size_t>> skills = {
-      {"pick-from-cell", {Skill::PickFromCell, 2}}, {"place-small", {Skill::PlaceSmall, 2}},
-      {"place-long", {Skill::PlaceLong, 2}},        {"pour", {Skill::Pour, 3}},
-      {"sprinkle", {Skill::Sprinkle, 3}},           {"stir", {Skill::Stir, 2}},
+      {"pick-from-cell", {Skill::PickFromCell, 2}},
+      {"place-small", {Skill::PlaceSmall, 2}},
+      {"place-long", {Skill::PlaceLong, 2}},
+      {"pour", {Skill::Pour, 3}},
+      {"sprinkle", {Skill::Sprinkle, 3}},
+      {"stir", {Skill::Stir, 2}},
       {"insert", {Skill::Insert, 2}}};
   const auto found = skills.find(name);
   if (found == skills.end()) return std::nullopt;
@@ -228,7 +237,8 @@ class TableTopArm : public foon::Perceiver,
     std::size_t arity = 0;
     const std::optional<Skill> skill = skill_named(action.action, arity);
     if (!skill) return {false, "TableTopArm has no skill " + action.action};
-    if (action.args.size() != arity) return {false, "wrong number of arguments in " + action.text()};
+    if (action.args.size() != arity)
+      return {false, "wrong number of arguments in " + action.text()};
     for (const std::string& name : action.args)
       if (!cells_.count(name) && !things_.count(name) && !is_ingredient(name))
         return {false, "unknown object " + name};
@@ -239,15 +249,19 @@ class TableTopArm : public foon::Perceiver,
     std::string refused;
     switch (*skill) {
       case Skill::PickFromCell:
-        if (!held_.empty()) refused = "the hand holds " + held_;
-        else if (!things_.count(a) || things_[a].cell != b) refused = a + " is not on " + b;
+        if (!held_.empty())
+          refused = "the hand holds " + held_;
+        else if (!things_.count(a) || things_[a].cell != b)
+          refused = a + " is not on " + b;
         break;
       case Skill::PlaceSmall:
       case Skill::PlaceLong: {
         const foon::SizeClass size =
             *skill == Skill::PlaceSmall ? foon::SizeClass::Small : foon::SizeClass::Long;
-        if (held_ != a) refused = "the hand does not hold " + a;
-        else if (!cells_.count(b) || !occupant_of(b).empty()) refused = b + " is not a free cell";
+        if (held_ != a)
+          refused = "the hand does not hold " + a;
+        else if (!cells_.count(b) || !occupant_of(b).empty())
+          refused = b + " is not a free cell";
         else if (things_[a].size != size || cells_[b].size != size)
           refused = a + " does not fit on " + b;
         break;
@@ -255,8 +269,10 @@ class TableTopArm : public foon::Perceiver,
       case Skill::Pour:
       case Skill::Sprinkle: {
         const std::string& ingredient = action.args[2];
-        if (held_ != a) refused = "the hand does not hold " + a;
-        else if (!things_[a].contents.count(ingredient)) refused = a + " has no " + ingredient;
+        if (held_ != a)
+          refused = "the hand does not hold " + a;
+        else if (!things_[a].contents.count(ingredient))
+          refused = a + " has no " + ingredient;
         else if (things_[a].shaker != (*skill == Skill::Sprinkle))
           refused = a + (things_[a].shaker ? " is a shaker" : " is not a shaker");
         else if (!things_.count(b) || !things_[b].container || things_[b].cell.empty())
@@ -264,12 +280,16 @@ class TableTopArm : public foon::Perceiver,
         break;
       }
       case Skill::Stir:
-        if (held_ != a || !things_[a].stirrer) refused = "the hand does not hold a spoon";
-        else if (!things_.count(b) || !things_[b].container) refused = b + " is not a container";
+        if (held_ != a || !things_[a].stirrer)
+          refused = "the hand does not hold a spoon";
+        else if (!things_.count(b) || !things_[b].container)
+          refused = b + " is not a container";
         break;
       case Skill::Insert:
-        if (held_ != a) refused = "the hand does not hold " + a;
-        else if (!things_.count(b) || !things_[b].container) refused = b + " is not a container";
+        if (held_ != a)
+          refused = "the hand does not hold " + a;
+        else if (!things_.count(b) || !things_[b].container)
+          refused = b + " is not a container";
         break;
     }
     if (!refused.empty()) return {false, "precondition of " + action.text() + ": " + refused};
@@ -314,7 +334,8 @@ class TableTopArm : public foon::Perceiver,
   }
   std::optional<foon::GridCell> cell_of(const std::string& name) const override {
     if (const auto cell = cells_.find(name); cell != cells_.end()) return cell->second.grid;
-    if (const auto thing = things_.find(name); thing != things_.end() && !thing->second.cell.empty())
+    if (const auto thing = things_.find(name);
+        thing != things_.end() && !thing->second.cell.empty())
       return cells_.at(thing->second.cell).grid;
     return std::nullopt;
   }
@@ -342,8 +363,8 @@ class TableTopArm : public foon::Perceiver,
     bool container = false;
     bool shaker = false;
     bool stirrer = false;
-    std::string cell;                 // the cell it stands on; empty when held or inside something
-    std::set<std::string> contents;   // ingredients and items inside it
+    std::string cell;                // the cell it stands on; empty when held or inside something
+    std::set<std::string> contents;  // ingredients and items inside it
     bool mixed = false;
   };
 
@@ -385,8 +406,8 @@ class TableTopArm : public foon::Perceiver,
     if (!frame) return {false, "cannot locate " + target_of(action)};
     for (const foon::SkillSegment& segment : motion->segments) {
       foon::CartesianDmp dmp(segment.dmp);
-      dmp.reset(tcp_m_ - *frame, tcp_q_, segment.dmp.goal_position_m,
-                segment.dmp.goal_orientation, segment.dmp.duration_s);
+      dmp.reset(tcp_m_ - *frame, tcp_q_, segment.dmp.goal_position_m, segment.dmp.goal_orientation,
+                segment.dmp.duration_s);
       const foon::CartesianTrajectory path = dmp.rollout(/*dt_s=*/0.01, /*time_factor=*/1.2);
       // A real driver streams `path` (through the target frame to the world)
       // to its Cartesian controller here, then sends segment.gripper_after.
@@ -478,7 +499,8 @@ TEST(CustomRobot, RefusesWhatItCannotDoWithAReason) {
   EXPECT_FALSE(unknown);
   EXPECT_EQ(unknown.reason, "TableTopArm has no skill dice");
 
-  const foon::SkillResult not_held = robot.execute({"pour", {"bottle_vodka", "drinking_glass", "vodka"}});
+  const foon::SkillResult not_held =
+      robot.execute({"pour", {"bottle_vodka", "drinking_glass", "vodka"}});
   EXPECT_FALSE(not_held);
   EXPECT_NE(not_held.reason.find("the hand does not hold bottle_vodka"), std::string::npos)
       << not_held.reason;

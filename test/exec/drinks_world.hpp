@@ -75,8 +75,8 @@ struct DrinksTable {
   SymbolicWorld world{micro_domain(), d.world, d.state};
 
   HierarchicalResult run(SkillExecutor& executor, HierarchicalPlannerOptions options = {}) {
-    const HierarchicalPlanner hierarchical(planner, planner, MicroProblemBuilder(micro_domain(), map),
-                                           std::move(options));
+    const HierarchicalPlanner hierarchical(
+        planner, planner, MicroProblemBuilder(micro_domain(), map), std::move(options));
     return hierarchical.run(macro, world, executor);
   }
 };

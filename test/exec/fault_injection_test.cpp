@@ -72,8 +72,8 @@ TEST_P(RecoversFrom, EveryFaultOverTenSeeds) {
   std::size_t faults = 0;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     const FaultRun run = run_with(GetParam(), 0.5, seed);
-    EXPECT_TRUE(run.result.success) << to_string(GetParam()) << " seed " << seed << ": "
-                                    << run.result.failure_text();
+    EXPECT_TRUE(run.result.success)
+        << to_string(GetParam()) << " seed " << seed << ": " << run.result.failure_text();
     for (std::size_t i = 0; i < run.faults.size(); ++i) {
       EXPECT_EQ(run.faults[i].kind, GetParam());
       EXPECT_FALSE(run.faults[i].description.empty());
@@ -102,7 +102,8 @@ TEST(RecoversFromTip, AnEmptyContainerIsRightedAndASpillIsReported) {
       // again), or it spilled what the recipe needed no more.
       if (!run.result.success) {
         const std::string& why = run.result.reason;
-        EXPECT_TRUE(why.find("no longer holds") != std::string::npos || why.find("is not reachable") != std::string::npos)
+        EXPECT_TRUE(why.find("no longer holds") != std::string::npos ||
+                    why.find("is not reachable") != std::string::npos)
             << why;
       }
     } else {
@@ -118,7 +119,8 @@ TEST(FaultInjection, TheSameSeedMakesTheSameFaults) {
   const FaultRun a = run_with(FaultKind::Knock, 0.5, 7);
   const FaultRun b = run_with(FaultKind::Knock, 0.5, 7);
   ASSERT_EQ(a.faults.size(), b.faults.size());
-  for (std::size_t i = 0; i < a.faults.size(); ++i) EXPECT_EQ(a.faults[i].description, b.faults[i].description);
+  for (std::size_t i = 0; i < a.faults.size(); ++i)
+    EXPECT_EQ(a.faults[i].description, b.faults[i].description);
 }
 
 }  // namespace

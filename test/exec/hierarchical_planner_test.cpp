@@ -5,15 +5,15 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <functional>
 
+#include "drinks_world.hpp"
 #include "foon/error.hpp"
 #include "foon/exec/symbolic_world.hpp"
 #include "foon/graph/foon_reader.hpp"
-#include "drinks_world.hpp"
 #include "micro_test_support.hpp"
 
 namespace foon {
@@ -22,7 +22,6 @@ namespace {
 using test::Drinks;
 using test::drinks;
 using test::kData;
-
 
 /// Refuses every action with the given name.
 class RefusingExecutor : public SkillExecutor {
@@ -121,9 +120,12 @@ TEST(HierarchicalPlanner, ReportsFailingMacroStepMicroActionAndReason) {
   EXPECT_EQ(result.skill_failure, SkillFailure::GraspMissed);
   EXPECT_EQ(result.failure_kind(), "grasp-missed");
   EXPECT_EQ(result.failed_macro_action, result.macro_plan[0].action);
-  EXPECT_EQ(result.failure_reason(), "micro action (pour jug_water glass water): gripper slipped (after 3 micro repairs)");
-  EXPECT_EQ(result.failure_text(), "macro step 1 (" + result.macro_plan[0].action + "), " + result.failure_reason());
-  for (const RepairRecord& repair : result.repairs) EXPECT_EQ(repair.cause.skill_failure, SkillFailure::GraspMissed);
+  EXPECT_EQ(result.failure_reason(),
+            "micro action (pour jug_water glass water): gripper slipped (after 3 micro repairs)");
+  EXPECT_EQ(result.failure_text(),
+            "macro step 1 (" + result.macro_plan[0].action + "), " + result.failure_reason());
+  for (const RepairRecord& repair : result.repairs)
+    EXPECT_EQ(repair.cause.skill_failure, SkillFailure::GraspMissed);
   // Every micro action tried is kept with its result: four refused pours, each
   // with the strategy and the candidates its search rejected.
   ASSERT_FALSE(result.steps.empty());
@@ -142,7 +144,8 @@ TEST(HierarchicalPlanner, ReportsFailingMacroStepMicroActionAndReason) {
   HierarchicalPlannerOptions open_loop;
   open_loop.max_micro_repairs = 0;
   open_loop.max_macro_replans = 0;
-  const HierarchicalPlanner no_repair(planner, planner, MicroProblemBuilder(test::micro_domain(), map), open_loop);
+  const HierarchicalPlanner no_repair(planner, planner,
+                                      MicroProblemBuilder(test::micro_domain(), map), open_loop);
   SymbolicWorld fresh(test::micro_domain(), d.world, d.state);
   RefusingExecutor refusing_fresh(fresh, "pour");
   const HierarchicalResult once = no_repair.run(macro, fresh, refusing_fresh);
@@ -154,7 +157,8 @@ TEST(HierarchicalPlanner, ReportsFailingMacroStepMicroActionAndReason) {
   // Without monitoring too.
   HierarchicalPlannerOptions unmonitored;
   unmonitored.monitor = false;
-  const HierarchicalPlanner blind(planner, planner, MicroProblemBuilder(test::micro_domain(), map), unmonitored);
+  const HierarchicalPlanner blind(planner, planner, MicroProblemBuilder(test::micro_domain(), map),
+                                  unmonitored);
   SymbolicWorld third(test::micro_domain(), d.world, d.state);
   RefusingExecutor refusing_third(third, "pour");
   const HierarchicalResult blind_result = blind.run(macro, third, refusing_third);
@@ -171,7 +175,8 @@ TEST(HierarchicalPlanner, ASuccessfulRunHasStatusSuccessAndNoFailureFields) {
   const FoonGraph syrup = read_foon_file(kData + "syrup_glass.txt");
   const MacroTranslation macro = scene_macro_problem({water, syrup}, syrup, map);
   FastDownwardPlanner planner(test::validating_options());
-  HierarchicalPlanner hierarchical(planner, planner, MicroProblemBuilder(test::micro_domain(), map));
+  HierarchicalPlanner hierarchical(planner, planner,
+                                   MicroProblemBuilder(test::micro_domain(), map));
   SymbolicWorld world(test::micro_domain(), d.world, d.state);
   const HierarchicalResult result = hierarchical.run(macro, world, world);
   ASSERT_TRUE(result.success) << result.failure_text();
@@ -196,26 +201,30 @@ TEST(HierarchicalPlanner, AMicroDomainWithoutAWordTheCodeUsesIsRefusedNamingIt) 
   const InstanceMap map(d.world);
   FastDownwardPlanner planner(test::validating_options());
   pddl::Domain domain = test::micro_domain();
-  domain.predicates.erase(std::remove_if(domain.predicates.begin(), domain.predicates.end(),
-                                         [](const pddl::PredicateSchema& p) { return p.name == "on-table"; }),
-                          domain.predicates.end());
+  domain.predicates.erase(
+      std::remove_if(domain.predicates.begin(), domain.predicates.end(),
+                     [](const pddl::PredicateSchema& p) { return p.name == "on-table"; }),
+      domain.predicates.end());
   try {
     HierarchicalPlanner hierarchical(planner, planner, MicroProblemBuilder(domain, map));
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("lacks the predicate (on-table ?a)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("lacks the predicate (on-table ?a)"), std::string::npos)
+        << e.what();
   }
   pddl::Domain no_hand = test::micro_domain();
   no_hand.constants.erase(std::remove_if(no_hand.constants.begin(), no_hand.constants.end(),
                                          [](const pddl::TypedName& c) { return c.name == "hand"; }),
                           no_hand.constants.end());
-  EXPECT_THROW(HierarchicalPlanner(planner, planner, MicroProblemBuilder(no_hand, map)), InputError);
+  EXPECT_THROW(HierarchicalPlanner(planner, planner, MicroProblemBuilder(no_hand, map)),
+               InputError);
 }
 
 /// Before the n-th action (1-based) it executes, changes the world by `disturb`.
 class DisturbingExecutor : public SkillExecutor {
  public:
-  DisturbingExecutor(SymbolicWorld& world, std::size_t n, std::function<void(SymbolicWorld&)> disturb)
+  DisturbingExecutor(SymbolicWorld& world, std::size_t n,
+                     std::function<void(SymbolicWorld&)> disturb)
       : world_(world), n_(n), disturb_(std::move(disturb)) {}
   SkillResult execute(const pddl::PlanStep& action) override {
     if (++count_ == n_) disturb_(world_);
@@ -233,8 +242,12 @@ TEST(HierarchicalPlanner, ASlipBeforeThePourIsSeenAndTheStepIsPlannedAgain) {
   test::DrinksTable table;
   // Action 2 is the pour: the jug drops from the hand onto the free cell first.
   DisturbingExecutor slipping(table.world, 2, [](SymbolicWorld& w) {
-    w.disturb({{"in", {"hand", "jug_water"}}, {"under", {"jug_water", "hand"}}, {"on", {"cell_0_3", "air"}}},
-              {{"in", {"hand", "air"}}, {"on", {"cell_0_3", "jug_water"}}, {"under", {"jug_water", "cell_0_3"}}});
+    w.disturb({{"in", {"hand", "jug_water"}},
+               {"under", {"jug_water", "hand"}},
+               {"on", {"cell_0_3", "air"}}},
+              {{"in", {"hand", "air"}},
+               {"on", {"cell_0_3", "jug_water"}},
+               {"under", {"jug_water", "cell_0_3"}}});
   });
   const HierarchicalResult result = table.run(slipping);
   ASSERT_TRUE(result.success) << result.failure_text();
@@ -266,8 +279,12 @@ TEST(HierarchicalPlanner, AKnockThatTheRestOfThePlanDoesNotNeedIsNotRepaired) {
   test::DrinksTable table;
   // Before the pour, the syrup cup (not used by the step) is pushed to the free cell.
   DisturbingExecutor knocking(table.world, 2, [](SymbolicWorld& w) {
-    w.disturb({{"on", {"cell_0_2", "cup_syrup"}}, {"under", {"cup_syrup", "cell_0_2"}}, {"on", {"cell_0_3", "air"}}},
-              {{"on", {"cell_0_2", "air"}}, {"on", {"cell_0_3", "cup_syrup"}}, {"under", {"cup_syrup", "cell_0_3"}}});
+    w.disturb({{"on", {"cell_0_2", "cup_syrup"}},
+               {"under", {"cup_syrup", "cell_0_2"}},
+               {"on", {"cell_0_3", "air"}}},
+              {{"on", {"cell_0_2", "air"}},
+               {"on", {"cell_0_3", "cup_syrup"}},
+               {"under", {"cup_syrup", "cell_0_3"}}});
   });
   const HierarchicalResult result = table.run(knocking);
   ASSERT_TRUE(result.success) << result.failure_text();
@@ -279,14 +296,19 @@ TEST(HierarchicalPlanner, ASpilledIngredientEndsTheRunWithAReportNamingIt) {
   test::DrinksTable table;
   // During the first step the syrup cup falls over and its syrup is gone.
   DisturbingExecutor tipping(table.world, 2, [](SymbolicWorld& w) {
-    w.disturb({{"is-upright", {"cup_syrup"}}, {"in", {"cup_syrup", "syrup"}}, {"under", {"syrup", "cup_syrup"}}}, {});
+    w.disturb({{"is-upright", {"cup_syrup"}},
+               {"in", {"cup_syrup", "syrup"}},
+               {"under", {"syrup", "cup_syrup"}}},
+              {});
   });
   const HierarchicalResult result = table.run(tipping);
   ASSERT_FALSE(result.success);
   ASSERT_TRUE(result.failed_step.has_value());
   EXPECT_EQ(*result.failed_step, 1u);
-  EXPECT_NE(result.reason.find("no longer holds: (in cup_syrup syrup)"), std::string::npos) << result.reason;
-  EXPECT_NE(result.reason.find("macro re-plan from the current state: unsolvable"), std::string::npos)
+  EXPECT_NE(result.reason.find("no longer holds: (in cup_syrup syrup)"), std::string::npos)
+      << result.reason;
+  EXPECT_NE(result.reason.find("macro re-plan from the current state: unsolvable"),
+            std::string::npos)
       << result.reason;
   EXPECT_EQ(result.status, HierarchicalStatus::MacroUnsolvable);
   EXPECT_EQ(result.failure_kind(), "macro-unsolvable");
@@ -301,7 +323,8 @@ TEST(HierarchicalPlanner, ASpilledIngredientEndsTheRunWithAReportNamingIt) {
 class BlockedByTheBoxExecutor : public SkillExecutor {
  public:
   /// `box_slips`: so many picks of the box fail first.
-  explicit BlockedByTheBoxExecutor(SymbolicWorld& world, int box_slips = 0) : world_(world), box_slips_(box_slips) {}
+  explicit BlockedByTheBoxExecutor(SymbolicWorld& world, int box_slips = 0)
+      : world_(world), box_slips_(box_slips) {}
   SkillResult execute(const pddl::PlanStep& action) override {
     if (action.action == "pick-from-cell" && action.args.front() == "box" && box_slips_ > 0) {
       --box_slips_;

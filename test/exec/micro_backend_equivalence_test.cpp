@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "foon/exec/symbolic_trial.hpp"
 #include "foon/pddl/parser.hpp"
 #include "foon/pddl/plan_validator.hpp"
 #include "foon/planning/fast_downward_planner.hpp"
 #include "foon/scene/scene_loader.hpp"
-#include "foon/exec/symbolic_trial.hpp"
 
 namespace foon::sim {
 namespace {
@@ -48,7 +48,8 @@ PlanResult solve(const pddl::Domain& d, const pddl::Problem& p, FastDownwardOpti
 }
 
 TEST(MicroBackendEquivalence, EveryMicroProblemOfBothRecipesAgrees) {
-  const fs::path dir = fs::temp_directory_path() / ("foon_micro_equivalence_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("foon_micro_equivalence_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   std::size_t compared = 0;
   struct Case {

@@ -81,11 +81,13 @@ TEST(MicroProblemBuilder, WhatTheStepOnlyUsesGoesBackToItsCell) {
   const pddl::Problem problem = builder.build(pour, perceived, "p");
   std::vector<pddl::Atom> goal;
   for (const pddl::Condition& c : problem.goal.children) goal.push_back(c.atom);
-  const auto has = [&](const pddl::Atom& a) { return std::find(goal.begin(), goal.end(), a) != goal.end(); };
+  const auto has = [&](const pddl::Atom& a) {
+    return std::find(goal.begin(), goal.end(), a) != goal.end();
+  };
   EXPECT_TRUE(has({"in", {"mixing_bowl", "ice"}}));
   EXPECT_TRUE(has({"in", {"hand", "air"}}));
-  EXPECT_TRUE(has({"on", {"cell_0_0", "cup_ice"}}));          // the cup only pours: back to its cell
-  EXPECT_FALSE(has({"on", {"cell_1_0", "mixing_bowl"}}));     // the goal names the bowl
+  EXPECT_TRUE(has({"on", {"cell_0_0", "cup_ice"}}));       // the cup only pours: back to its cell
+  EXPECT_FALSE(has({"on", {"cell_1_0", "mixing_bowl"}}));  // the goal names the bowl
 
   // A tomato knocked onto the cup's cell: neither can be asked to be put back
   // there (the step would have no plan).
@@ -93,7 +95,8 @@ TEST(MicroProblemBuilder, WhatTheStepOnlyUsesGoesBackToItsCell) {
   knocked.insert({"on", {"cell_0_0", "tomato"}});
   const pddl::Problem crowded = builder.build(pour, knocked, "p");
   for (const pddl::Condition& c : crowded.goal.children)
-    EXPECT_FALSE(c.atom.predicate == "on" && c.atom.args.size() == 2 && c.atom.args[0] == "cell_0_0")
+    EXPECT_FALSE(c.atom.predicate == "on" && c.atom.args.size() == 2 &&
+                 c.atom.args[0] == "cell_0_0")
         << to_string(c.atom);
 }
 
@@ -112,29 +115,40 @@ TEST(MicroProblemBuilder, ARepairPutsBackFromTheStepsFirstLayout) {
                             {"in", {"cup_ice", "ice"}}};
   const auto goal_of = [&](const PredicateSet& now) {
     std::vector<pddl::Atom> goal;
-    for (const pddl::Condition& c : builder.build(pour, now, "p", &layout).goal.children) goal.push_back(c.atom);
+    for (const pddl::Condition& c : builder.build(pour, now, "p", &layout).goal.children)
+      goal.push_back(c.atom);
     return goal;
   };
   const auto has = [](const std::vector<pddl::Atom>& goal, const pddl::Atom& a) {
     return std::find(goal.begin(), goal.end(), a) != goal.end();
   };
   // The cup is in the hand now: it still goes back to cell_0_0.
-  const PredicateSet holding{{"in", {"hand", "cup_ice"}}, {"on", {"cell_1_0", "mixing_bowl"}}, {"in", {"cup_ice", "ice"}},
-                             {"on", {"cell_0_0", "air"}}, {"on", {"cell_0_1", "air"}}};
+  const PredicateSet holding{{"in", {"hand", "cup_ice"}},
+                             {"on", {"cell_1_0", "mixing_bowl"}},
+                             {"in", {"cup_ice", "ice"}},
+                             {"on", {"cell_0_0", "air"}},
+                             {"on", {"cell_0_1", "air"}}};
   EXPECT_TRUE(has(goal_of(holding), {"on", {"cell_0_0", "cup_ice"}}));
   // Without the layout, a held cup has no cell to go back to.
   for (const pddl::Condition& c : builder.build(pour, holding, "p").goal.children)
     EXPECT_FALSE(c.atom.predicate == "on" && c.atom.args[1] == "cup_ice") << to_string(c.atom);
   // The cup was knocked onto cell_0_1: it is left there.
-  const PredicateSet knocked{{"in", {"hand", "air"}}, {"on", {"cell_0_1", "cup_ice"}},
-                             {"on", {"cell_1_0", "mixing_bowl"}}, {"in", {"cup_ice", "ice"}}};
-  for (const pddl::Atom& atom : goal_of(knocked)) EXPECT_NE(atom.predicate == "on" ? atom.args[1] : "", "cup_ice");
+  const PredicateSet knocked{{"in", {"hand", "air"}},
+                             {"on", {"cell_0_1", "cup_ice"}},
+                             {"on", {"cell_1_0", "mixing_bowl"}},
+                             {"in", {"cup_ice", "ice"}}};
+  for (const pddl::Atom& atom : goal_of(knocked))
+    EXPECT_NE(atom.predicate == "on" ? atom.args[1] : "", "cup_ice");
   // The cup lies on nothing perception names (leaning on the bowl): no pick
   // applies, so no plan could put it back; it is left where it lies and the
   // step keeps its plan (Greek salad seeds 21, 23, 26, 27, 29).
-  const PredicateSet leaning{{"in", {"hand", "air"}}, {"on", {"cell_1_0", "mixing_bowl"}}, {"in", {"cup_ice", "ice"}},
-                             {"on", {"cell_0_0", "air"}}, {"on", {"cell_0_1", "air"}}};
-  for (const pddl::Atom& atom : goal_of(leaning)) EXPECT_NE(atom.predicate == "on" ? atom.args[1] : "", "cup_ice");
+  const PredicateSet leaning{{"in", {"hand", "air"}},
+                             {"on", {"cell_1_0", "mixing_bowl"}},
+                             {"in", {"cup_ice", "ice"}},
+                             {"on", {"cell_0_0", "air"}},
+                             {"on", {"cell_0_1", "air"}}};
+  for (const pddl::Atom& atom : goal_of(leaning))
+    EXPECT_NE(atom.predicate == "on" ? atom.args[1] : "", "cup_ice");
 }
 
 // pick-from-object adds (clutter-free B) for whatever B it unstacks from, so

@@ -32,10 +32,10 @@ ObjectNode glass(std::vector<ObjectState> states, const std::string& type_id = "
 }
 
 TEST(ObjectNode, IdentityIgnoresStateAndIngredientOrder) {
-  const ObjectNode a = glass({state("4", "contains", std::nullopt, {{"ice", "vodka"}}),
-                              state("5", "mixed")});
-  const ObjectNode b = glass({state("5", "mixed"),
-                              state("4", "contains", std::nullopt, {{"vodka", "ice"}})});
+  const ObjectNode a =
+      glass({state("4", "contains", std::nullopt, {{"ice", "vodka"}}), state("5", "mixed")});
+  const ObjectNode b =
+      glass({state("5", "mixed"), state("4", "contains", std::nullopt, {{"vodka", "ice"}})});
   EXPECT_NE(a, b);  // exact equality keeps the written order
   EXPECT_EQ(a.identity_key(), b.identity_key());
   EXPECT_TRUE(same_object(a, b));
@@ -91,7 +91,8 @@ TEST(ObjectNode, KeysAreUnambiguous) {
 }
 
 TEST(ObjectNode, HasState) {
-  const ObjectNode node = glass({state("4", "contains", std::nullopt, {{"ice"}}), state("5", "mixed")});
+  const ObjectNode node =
+      glass({state("4", "contains", std::nullopt, {{"ice"}}), state("5", "mixed")});
   EXPECT_TRUE(node.has_state("mixed"));
   EXPECT_TRUE(node.has_state("contains"));
   EXPECT_FALSE(node.has_state("ice"));
@@ -180,7 +181,8 @@ TEST(FoonGraph, StartAndGoalNodes) {
 FoonGraph two_unit_graph(const std::string& second_unit) {
   return read_foon_string(
       "O1\tapple\t0\nS1\twhole\nO2\tknife\t1\nS2\tclean\nM1\tslice\t0:01\t0:05\n"
-      "O1\tapple\t0\nS3\tsliced\nO2\tknife\t1\nS4\tdirty\n//\n" + second_unit);
+      "O1\tapple\t0\nS3\tsliced\nO2\tknife\t1\nS4\tdirty\n//\n" +
+      second_unit);
 }
 
 TEST(FoonGraph, UnitKeyIgnoresOrderTimeFlagsAndAnnotations) {

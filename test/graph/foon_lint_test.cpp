@@ -203,7 +203,8 @@ TEST(FoonLint, ControlCharactersInNamesAreEscapedInFindings) {
   for (const auto& f : findings) {
     const std::string line = format_finding(f);
     for (char c : line)
-      EXPECT_GE(static_cast<unsigned char>(c), 0x20) << "raw control byte " << int(c) << ": " << line;
+      EXPECT_GE(static_cast<unsigned char>(c), 0x20)
+          << "raw control byte " << int(c) << ": " << line;
   }
   // A finding made from a reader error is escaped as well.
   LintFinding from_error = lint_finding_from(ParseError("t.txt", 1, 1, "found 'a\rb'"));

@@ -59,7 +59,7 @@ TEST(FoonReader, FormatVariants) {
   const auto& wait = g.units()[2];
   EXPECT_EQ(wait.motion.time, (std::vector<std::string>{"1:07", "1:14"}));
   EXPECT_EQ(wait.inputs[0].node, pour.outputs[0].node);  // shared node
-  EXPECT_EQ(wait.inputs[0].annotation, "");               // annotation is per appearance
+  EXPECT_EQ(wait.inputs[0].annotation, "");              // annotation is per appearance
   EXPECT_TRUE(g.object(wait.outputs[0].node).is_goal);
   EXPECT_EQ(wait.outputs[0].annotation, "");
 
@@ -76,8 +76,10 @@ TEST(FoonReader, CrlfTrailingBlanksAndBlankLinesAreTolerated) {
   const std::string lf = test::read_text(data_path("format_variants.txt"));
   std::string messy;
   for (char c : lf) {
-    if (c == '\n') messy += " \t\r\n\r\n";
-    else messy += c;
+    if (c == '\n')
+      messy += " \t\r\n\r\n";
+    else
+      messy += c;
   }
   messy = "\xEF\xBB\xBF" + messy;  // and a byte order mark
   EXPECT_EQ(read_foon_string(messy), read_foon_string(lf));
@@ -85,9 +87,11 @@ TEST(FoonReader, CrlfTrailingBlanksAndBlankLinesAreTolerated) {
 
 TEST(FoonReader, BlanksInsideFieldsAreTrimmed) {
   const FoonGraph a = read_foon_string(
-      "O1\t bowl \t 0 \t ! \nS2\t contains \t { salt , sugar } \nM3\t pour \t Assumed \nO1\tbowl\t1\nS4\tin\t[ box ]\n");
+      "O1\t bowl \t 0 \t ! \nS2\t contains \t { salt , sugar } \nM3\t pour \t Assumed "
+      "\nO1\tbowl\t1\nS4\tin\t[ box ]\n");
   const FoonGraph b = read_foon_string(
-      "O1\tbowl\t0\t!\nS2\tcontains\t{salt,sugar}\nM3\tpour\tAssumed\nO1\tbowl\t1\nS4\tin\t[box]\n//\n");
+      "O1\tbowl\t0\t!\nS2\tcontains\t{salt,sugar}\nM3\tpour\tAssumed\nO1\tbowl\t1\nS4\tin\t[box]\n/"
+      "/\n");
   EXPECT_EQ(a, b);
 }
 
@@ -117,9 +121,10 @@ TEST(FoonReader, EmptyRelativeObjectAndIngredientEdgeCases) {
   const auto& states = g.object(g.units()[0].inputs[0].node).states;
   ASSERT_EQ(states.size(), 3u);
   EXPECT_EQ(states[0].relative_object, std::optional<std::string>(""));
-  EXPECT_EQ(states[1].ingredients, std::optional<std::vector<std::string>>(std::vector<std::string>{}));
-  EXPECT_EQ(states[2].ingredients,
-            std::optional<std::vector<std::string>>(std::vector<std::string>{"salt", "garlic powder"}));
+  EXPECT_EQ(states[1].ingredients,
+            std::optional<std::vector<std::string>>(std::vector<std::string>{}));
+  EXPECT_EQ(states[2].ingredients, std::optional<std::vector<std::string>>(
+                                       std::vector<std::string>{"salt", "garlic powder"}));
 }
 
 TEST(FoonReader, SourceLines) {
@@ -190,7 +195,8 @@ TEST(FoonReaderErrors, StateBeforeAnyObject) {
 }
 
 TEST(FoonReaderErrors, ObjectWithoutType) {
-  EXPECT_EQ(error_of("O1\n"), "t.txt:1:3: expected tab and object type after the object id but found end of line");
+  EXPECT_EQ(error_of("O1\n"),
+            "t.txt:1:3: expected tab and object type after the object id but found end of line");
   EXPECT_EQ(error_of("O1\t\t0\n"), "t.txt:1:4: expected object type but found tab");
   EXPECT_EQ(error_of("O1\t  \t0\n"), "t.txt:1:4: expected object type but found blank field");
   EXPECT_EQ(error_of("O12 bowl\t0\n"),
@@ -198,11 +204,14 @@ TEST(FoonReaderErrors, ObjectWithoutType) {
 }
 
 TEST(FoonReaderErrors, BadMotionFlag) {
-  EXPECT_EQ(error_of("O1\tbowl\t2\n"), "t.txt:1:9: expected motion identifier '0' or '1' but found '2'");
-  EXPECT_EQ(error_of("O1\tbowl\tyes\n"), "t.txt:1:9: expected motion identifier '0' or '1' but found 'yes'");
+  EXPECT_EQ(error_of("O1\tbowl\t2\n"),
+            "t.txt:1:9: expected motion identifier '0' or '1' but found '2'");
+  EXPECT_EQ(error_of("O1\tbowl\tyes\n"),
+            "t.txt:1:9: expected motion identifier '0' or '1' but found 'yes'");
   EXPECT_EQ(error_of("O1\tbowl\n"),
             "t.txt:1:8: expected tab and motion identifier '0' or '1' but found end of line");
-  EXPECT_EQ(error_of("O1\tbowl\t\t1\n"), "t.txt:1:9: expected motion identifier '0' or '1' but found tab");
+  EXPECT_EQ(error_of("O1\tbowl\t\t1\n"),
+            "t.txt:1:9: expected motion identifier '0' or '1' but found tab");
   EXPECT_EQ(error_of("O1\tbowl\t0\tx\ty\n"),
             "t.txt:1:13: expected '!' or end of line after the annotation but found 'y'");
 }
@@ -212,14 +221,17 @@ TEST(FoonReaderErrors, MissingMotion) {
             "t.txt:4:1: expected an 'M' line before '//' (the unit has 2 object(s) but no motion)");
   // At the end of the file the position is the end of the text.
   EXPECT_EQ(error_of("O1\tbowl\t0\n"),
-            "t.txt:2:1: expected an 'M' line before end of file (the unit has 1 object(s) but no motion)");
+            "t.txt:2:1: expected an 'M' line before end of file (the unit has 1 object(s) but no "
+            "motion)");
   EXPECT_EQ(error_of("O1\tbowl\t0"),
-            "t.txt:1:10: expected an 'M' line before end of file (the unit has 1 object(s) but no motion)");
+            "t.txt:1:10: expected an 'M' line before end of file (the unit has 1 object(s) but no "
+            "motion)");
 }
 
 TEST(FoonReaderErrors, TwoMotionsInOneUnit) {
   EXPECT_EQ(error_of("O1\ta\t0\nM1\tm\nO1\ta\t1\nM2\tn\nO1\ta\t0\n//\n"),
-            "t.txt:4:1: expected '//' to end the unit before another 'M' line (the unit's 'M' is on line 2)");
+            "t.txt:4:1: expected '//' to end the unit before another 'M' line (the unit's 'M' is "
+            "on line 2)");
 }
 
 TEST(FoonReaderErrors, UnitWithoutInputsOrOutputs) {
@@ -229,16 +241,20 @@ TEST(FoonReaderErrors, UnitWithoutInputsOrOutputs) {
             "t.txt:5:1: expected at least one input 'O' line before 'M'");
   EXPECT_EQ(error_of("O1\ta\t0\nM1\tm\n//\n"),
             "t.txt:3:1: expected at least one output 'O' line after 'M' (line 2) but found '//'");
-  EXPECT_EQ(error_of("O1\ta\t0\nM1\tm\n"),
-            "t.txt:3:1: expected at least one output 'O' line after 'M' (line 2) but found end of file");
+  EXPECT_EQ(
+      error_of("O1\ta\t0\nM1\tm\n"),
+      "t.txt:3:1: expected at least one output 'O' line after 'M' (line 2) but found end of file");
 }
 
 TEST(FoonReaderErrors, NonDigitIds) {
-  EXPECT_EQ(error_of("Ox\ta\t0\n"), "t.txt:1:2: expected digits of the object id after 'O' but found 'x'");
-  EXPECT_EQ(error_of("O\ta\t0\n"), "t.txt:1:2: expected digits of the object id after 'O' but found tab");
+  EXPECT_EQ(error_of("Ox\ta\t0\n"),
+            "t.txt:1:2: expected digits of the object id after 'O' but found 'x'");
+  EXPECT_EQ(error_of("O\ta\t0\n"),
+            "t.txt:1:2: expected digits of the object id after 'O' but found tab");
   EXPECT_EQ(error_of("O1\ta\t0\nS1a\tx\n"),
             "t.txt:2:3: expected tab and state name after the state id but found 'a'");
-  EXPECT_EQ(error_of("O1\ta\t0\nSx\tx\n"), "t.txt:2:2: expected digits of the state id after 'S' but found 'x'");
+  EXPECT_EQ(error_of("O1\ta\t0\nSx\tx\n"),
+            "t.txt:2:2: expected digits of the state id after 'S' but found 'x'");
   EXPECT_EQ(error_of("O1\ta\t0\nM-1\tpour\n"),
             "t.txt:2:2: expected digits of the motion id after 'M' but found '-'");
   EXPECT_EQ(error_of("O1\ta\t0\nM1\n"),
@@ -249,10 +265,12 @@ TEST(FoonReaderErrors, NonDigitIds) {
 }
 
 TEST(FoonReaderErrors, UnterminatedBrackets) {
-  EXPECT_EQ(error_of("O1\ta\t0\nS1\tin\t[bowl\n"), "t.txt:2:7: expected ']' to close '[' but found end of line");
+  EXPECT_EQ(error_of("O1\ta\t0\nS1\tin\t[bowl\n"),
+            "t.txt:2:7: expected ']' to close '[' but found end of line");
   EXPECT_EQ(error_of("O1\ta\t0\nS1\tcontains\t{salt,sugar\n"),
             "t.txt:2:13: expected '}' to close '{' but found end of line");
-  EXPECT_EQ(error_of("O1\ta\t0\nS1\tin\t[bowl\tx]\n"), "t.txt:2:7: expected ']' to close '[' but found tab");
+  EXPECT_EQ(error_of("O1\ta\t0\nS1\tin\t[bowl\tx]\n"),
+            "t.txt:2:7: expected ']' to close '[' but found tab");
   EXPECT_EQ(error_of("O1\ta\t0\nS1\tcontains\t  {salt\r\n"),
             "t.txt:2:15: expected '}' to close '{' but found end of line");
 }
@@ -260,7 +278,8 @@ TEST(FoonReaderErrors, UnterminatedBrackets) {
 TEST(FoonReaderErrors, OtherStateLineErrors) {
   EXPECT_EQ(error_of("O1\ta\t0\nS1\tin\tbowl\n"),
             "t.txt:2:7: expected '[' (relative object) or '{' (ingredients) but found 'b'");
-  EXPECT_EQ(error_of("O1\ta\t0\nS1\tin\t[a]x\n"), "t.txt:2:10: expected end of line after ']' but found 'x'");
+  EXPECT_EQ(error_of("O1\ta\t0\nS1\tin\t[a]x\n"),
+            "t.txt:2:10: expected end of line after ']' but found 'x'");
   EXPECT_EQ(error_of("O1\ta\t0\nS1\tin\t[a]\t[b]\n"),
             "t.txt:2:11: expected end of line after ']' but found '[b]'");
 }
@@ -289,8 +308,10 @@ TEST(FoonReader, InvalidUnitsThrowByDefault) {
     read_foon_file(path);
     FAIL() << "expected a ParseError";
   } catch (const ParseError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              path.string() + ":14:1: expected at least one output 'O' line after 'M' (line 13) but found '//'");
+    EXPECT_EQ(
+        std::string(e.what()),
+        path.string() +
+            ":14:1: expected at least one output 'O' line after 'M' (line 13) but found '//'");
   }
 }
 
@@ -307,7 +328,8 @@ TEST(FoonReader, SkipInvalidUnitsLeavesThemOutAndReportsThem) {
   EXPECT_EQ(skipped[0].line(), 14u);
   EXPECT_EQ(skipped[1].line(), 23u);
   EXPECT_EQ(std::string(skipped[1].what()),
-            path.string() + ":23:1: expected an 'M' line before '//' (the unit has 4 object(s) but no motion)");
+            path.string() +
+                ":23:1: expected an 'M' line before '//' (the unit has 4 object(s) but no motion)");
   // Objects of skipped units are not added.
   for (const auto& node : g.objects()) EXPECT_NE(node.type, "egg");
   // Two M lines and a missing input: the rest of the unit up to `//` is dropped.
@@ -363,9 +385,31 @@ TEST(FoonReaderFuzz, MutatedDatasetLikeText) {
   const std::vector<std::string> seeds = {test::read_text(data_path("format_variants.txt")),
                                           test::read_text(data_path("cocktail.txt")),
                                           test::read_text(data_path("invalid_units.txt"))};
-  const std::vector<std::string> inserts = {"\t", "\r", "\n", "\r\n", "[", "]", "{", "}", ",", "!",
-                                            "//", "O", "S", "M", "#", " ", std::string(1, '\0'),
-                                            "\xff", "\xc3", "\xe2\x82", "0", "1", "9", "\t!", "\t8"};
+  const std::vector<std::string> inserts = {"\t",
+                                            "\r",
+                                            "\n",
+                                            "\r\n",
+                                            "[",
+                                            "]",
+                                            "{",
+                                            "}",
+                                            ",",
+                                            "!",
+                                            "//",
+                                            "O",
+                                            "S",
+                                            "M",
+                                            "#",
+                                            " ",
+                                            std::string(1, '\0'),
+                                            "\xff",
+                                            "\xc3",
+                                            "\xe2\x82",
+                                            "0",
+                                            "1",
+                                            "9",
+                                            "\t!",
+                                            "\t8"};
   std::mt19937 rng(7);
   int parsed = 0;
   for (int i = 0; i < 4000; ++i) {
@@ -374,9 +418,15 @@ TEST(FoonReaderFuzz, MutatedDatasetLikeText) {
     for (int m = 0; m < mutations && !text.empty(); ++m) {
       const std::size_t pos = rng() % text.size();
       switch (rng() % 6) {
-        case 0: text[pos] = static_cast<char>(rng() % 256); break;
-        case 1: text.insert(pos, inserts[rng() % inserts.size()]); break;
-        case 2: text.erase(pos, 1 + rng() % 20); break;
+        case 0:
+          text[pos] = static_cast<char>(rng() % 256);
+          break;
+        case 1:
+          text.insert(pos, inserts[rng() % inserts.size()]);
+          break;
+        case 2:
+          text.erase(pos, 1 + rng() % 20);
+          break;
         case 3: {  // duplicate a line
           const std::size_t start = text.rfind('\n', pos);
           const std::size_t s = start == std::string::npos ? 0 : start + 1;
@@ -384,8 +434,11 @@ TEST(FoonReaderFuzz, MutatedDatasetLikeText) {
           text.insert(s, text.substr(s, (e == std::string::npos ? text.size() : e + 1) - s));
           break;
         }
-        case 4: text.resize(pos); break;  // truncate
-        default: text.insert(pos, std::string(1 + rng() % 3000, inserts[rng() % inserts.size()][0]));
+        case 4:
+          text.resize(pos);
+          break;  // truncate
+        default:
+          text.insert(pos, std::string(1 + rng() % 3000, inserts[rng() % inserts.size()][0]));
       }
     }
     try {
@@ -428,14 +481,16 @@ TEST(ObjectList, Errors) {
     read_object_list_string("O1\tbowl\t0\nM1\tpour\n", "k.txt");
     FAIL();
   } catch (const ParseError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "k.txt:2:1: expected 'O', 'S' or '//' but found 'M' (an object list has no motion lines)");
+    EXPECT_EQ(
+        std::string(e.what()),
+        "k.txt:2:1: expected 'O', 'S' or '//' but found 'M' (an object list has no motion lines)");
   }
   try {
     read_object_list_string("O1\tbowl\t0\n//\nS1\tempty\n", "k.txt");
     FAIL();
   } catch (const ParseError& e) {
-    EXPECT_EQ(std::string(e.what()), "k.txt:3:1: expected an 'O' line before 'S' (states follow their object)");
+    EXPECT_EQ(std::string(e.what()),
+              "k.txt:3:1: expected an 'O' line before 'S' (states follow their object)");
   }
   EXPECT_THROW(read_object_list_string("O1\tbowl\t5\n"), ParseError);
   EXPECT_THROW(read_object_list_string("Z\n"), ParseError);

@@ -67,11 +67,14 @@ TEST(FoonWriter, RoundTripKeepsWrittenOrderOfStatesAndIngredients) {
       "O1\tbowl\t0\nS9\tcovered\nS2\tcontains\t{sugar,flour,egg}\nM1\tshake\n"
       "O1\tbowl\t0\nS2\tcontains\t{egg,sugar,flour}\nS9\tcovered\nS3\tshaken\n//\n"
       // The same node as the first input, states in another order: shared, first order kept.
-      "O1\tbowl\t1\nS2\tcontains\t{flour,egg,sugar}\nS9\tcovered\nM2\twait\nO1\tbowl\t0\nS4\tsettled\n//\n");
+      "O1\tbowl\t1\nS2\tcontains\t{flour,egg,sugar}"
+      "\nS9\tcovered\nM2\twait\nO1\tbowl\t0\nS4\tsettled\n//\n");
   ASSERT_EQ(g.units()[1].inputs[0].node, g.units()[0].inputs[0].node);
   const std::string text = write_foon_string(g);
-  EXPECT_NE(text.find("S9\tcovered\nS2\tcontains\t{sugar,flour,egg}\nM1"), std::string::npos) << text;
-  EXPECT_NE(text.find("S2\tcontains\t{egg,sugar,flour}\nS9\tcovered\nS3"), std::string::npos) << text;
+  EXPECT_NE(text.find("S9\tcovered\nS2\tcontains\t{sugar,flour,egg}\nM1"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("S2\tcontains\t{egg,sugar,flour}\nS9\tcovered\nS3"), std::string::npos)
+      << text;
   EXPECT_EQ(read_foon_string(text), g);
 }
 
@@ -97,7 +100,8 @@ TEST(FoonWriter, ProgrammaticGraphRoundTrips) {
 }
 
 FoonGraph simple_graph() {
-  return read_foon_string("O1\tbowl\t0\nS1\tempty\nM1\tpour\tAssumed\nO1\tbowl\t1\nS2\tcontains\t{salt}\n");
+  return read_foon_string(
+      "O1\tbowl\t0\nS1\tempty\nM1\tpour\tAssumed\nO1\tbowl\t1\nS2\tcontains\t{salt}\n");
 }
 
 /// A copy of simple_graph() with one value changed by `change`.
@@ -127,16 +131,24 @@ TEST(FoonWriter, RefusalsShowTheValueWithoutRawControlCharacters) {
 TEST(FoonWriter, RefusesValuesTheFormatCannotHold) {
   using Nodes = std::vector<ObjectNode>;
   EXPECT_NO_THROW(write_foon_string(changed([](Nodes&, FunctionalUnit&) {})));
-  EXPECT_THROW(write_foon_string(changed([](Nodes& n, FunctionalUnit&) { n[0].type = "a\tb"; })), InputError);
-  EXPECT_THROW(write_foon_string(changed([](Nodes& n, FunctionalUnit&) { n[0].type = "a\nb"; })), InputError);
-  EXPECT_THROW(write_foon_string(changed([](Nodes& n, FunctionalUnit&) { n[0].type = " bowl"; })), InputError);
-  EXPECT_THROW(write_foon_string(changed([](Nodes& n, FunctionalUnit&) { n[0].type = ""; })), InputError);
-  EXPECT_THROW(write_foon_string(changed([](Nodes& n, FunctionalUnit&) { n[0].type_id = "x1"; })), InputError);
-  EXPECT_THROW(write_foon_string(changed([](Nodes& n, FunctionalUnit&) { n[0].states[0].id = ""; })), InputError);
-  EXPECT_THROW(write_foon_string(changed([](Nodes& n, FunctionalUnit&) { n[0].states[0].name = ""; })), InputError);
-  EXPECT_THROW(write_foon_string(changed([](Nodes& n, FunctionalUnit&) {
-                 n[0].states[0].relative_object = "a]b";
-               })),
+  EXPECT_THROW(write_foon_string(changed([](Nodes& n, FunctionalUnit&) { n[0].type = "a\tb"; })),
+               InputError);
+  EXPECT_THROW(write_foon_string(changed([](Nodes& n, FunctionalUnit&) { n[0].type = "a\nb"; })),
+               InputError);
+  EXPECT_THROW(write_foon_string(changed([](Nodes& n, FunctionalUnit&) { n[0].type = " bowl"; })),
+               InputError);
+  EXPECT_THROW(write_foon_string(changed([](Nodes& n, FunctionalUnit&) { n[0].type = ""; })),
+               InputError);
+  EXPECT_THROW(write_foon_string(changed([](Nodes& n, FunctionalUnit&) { n[0].type_id = "x1"; })),
+               InputError);
+  EXPECT_THROW(
+      write_foon_string(changed([](Nodes& n, FunctionalUnit&) { n[0].states[0].id = ""; })),
+      InputError);
+  EXPECT_THROW(
+      write_foon_string(changed([](Nodes& n, FunctionalUnit&) { n[0].states[0].name = ""; })),
+      InputError);
+  EXPECT_THROW(write_foon_string(changed(
+                   [](Nodes& n, FunctionalUnit&) { n[0].states[0].relative_object = "a]b"; })),
                InputError);
   EXPECT_THROW(write_foon_string(changed([](Nodes& n, FunctionalUnit&) {
                  n[1].states[0].ingredients = std::vector<std::string>{"salt,pepper"};
@@ -150,12 +162,20 @@ TEST(FoonWriter, RefusesValuesTheFormatCannotHold) {
                  n[1].states[0].relative_object = "box";  // and ingredients
                })),
                InputError);
-  EXPECT_THROW(write_foon_string(changed([](Nodes&, FunctionalUnit& u) { u.inputs[0].annotation = "!"; })), InputError);
-  EXPECT_THROW(write_foon_string(changed([](Nodes&, FunctionalUnit& u) { u.motion.type_id = ""; })), InputError);
-  EXPECT_THROW(write_foon_string(changed([](Nodes&, FunctionalUnit& u) { u.motion.type = "po ur "; })), InputError);
-  EXPECT_THROW(write_foon_string(changed([](Nodes&, FunctionalUnit& u) { u.motion.time = {""}; })), InputError);
-  EXPECT_THROW(write_foon_string(changed([](Nodes&, FunctionalUnit& u) { u.outputs.clear(); })), InputError);
-  EXPECT_THROW(write_foon_string(changed([](Nodes&, FunctionalUnit& u) { u.inputs.clear(); })), InputError);
+  EXPECT_THROW(
+      write_foon_string(changed([](Nodes&, FunctionalUnit& u) { u.inputs[0].annotation = "!"; })),
+      InputError);
+  EXPECT_THROW(write_foon_string(changed([](Nodes&, FunctionalUnit& u) { u.motion.type_id = ""; })),
+               InputError);
+  EXPECT_THROW(
+      write_foon_string(changed([](Nodes&, FunctionalUnit& u) { u.motion.type = "po ur "; })),
+      InputError);
+  EXPECT_THROW(write_foon_string(changed([](Nodes&, FunctionalUnit& u) { u.motion.time = {""}; })),
+               InputError);
+  EXPECT_THROW(write_foon_string(changed([](Nodes&, FunctionalUnit& u) { u.outputs.clear(); })),
+               InputError);
+  EXPECT_THROW(write_foon_string(changed([](Nodes&, FunctionalUnit& u) { u.inputs.clear(); })),
+               InputError);
 }
 
 // ---- files ------------------------------------------------------------------
@@ -190,8 +210,10 @@ TEST(FoonWriterFile, FailuresThrowIoErrorAndLeaveNothing) {
   // A graph that cannot be written leaves the old file untouched.
   const fs::path path = dir / "keep.foon";
   test::write_text(path, "old");
-  EXPECT_THROW(write_foon_file(changed([](std::vector<ObjectNode>& n, FunctionalUnit&) { n[0].type = ""; }), path),
-               InputError);
+  EXPECT_THROW(
+      write_foon_file(changed([](std::vector<ObjectNode>& n, FunctionalUnit&) { n[0].type = ""; }),
+                      path),
+      InputError);
   EXPECT_EQ(test::read_text(path), "old");
   EXPECT_THROW(write_file_atomically(dir / "", "x"), IoError);
 }

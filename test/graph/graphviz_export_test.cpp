@@ -33,7 +33,7 @@ TEST(GraphvizExport, ShapesColoursAndEdges) {
   EXPECT_EQ(dot.substr(dot.size() - 2), "}\n");
   // Node order: apple whole, knife clean, apple sliced, knife dirty, bowl salt, bowl salt+apple.
   ASSERT_EQ(g.objects().size(), 6u);
-  EXPECT_NE(attributes(dot, "O0").find("fillcolor=green"), std::string::npos);   // input only
+  EXPECT_NE(attributes(dot, "O0").find("fillcolor=green"), std::string::npos);  // input only
   EXPECT_NE(attributes(dot, "O1").find("fillcolor=green"), std::string::npos);
   EXPECT_NE(attributes(dot, "O2").find("fillcolor=blue"), std::string::npos);    // both
   EXPECT_NE(attributes(dot, "O3").find("fillcolor=purple"), std::string::npos);  // output only
@@ -44,8 +44,8 @@ TEST(GraphvizExport, ShapesColoursAndEdges) {
   EXPECT_NE(attributes(dot, "M0").find("shape=box"), std::string::npos);
   EXPECT_NE(attributes(dot, "M0").find("label=\"slice\""), std::string::npos);
   EXPECT_NE(attributes(dot, "M1").find("label=\"pick-and-place\""), std::string::npos);
-  for (const char* edge : {"O0 -> M0;", "O1 -> M0;", "M0 -> O2;", "M0 -> O3;", "O2 -> M1;", "O4 -> M1;",
-                           "M1 -> O5;"})
+  for (const char* edge :
+       {"O0 -> M0;", "O1 -> M0;", "M0 -> O2;", "M0 -> O3;", "O2 -> M1;", "O4 -> M1;", "M1 -> O5;"})
     EXPECT_NE(dot.find(std::string("  ") + edge + "\n"), std::string::npos) << edge;
   EXPECT_EQ(std::count(dot.begin(), dot.end(), '>'), 7);
   // Labels: type and states.
@@ -66,12 +66,14 @@ TEST(GraphvizExport, EscapesLabels) {
   const FoonGraph g = read_foon_string(
       "O1\t\"quoted\" pan\\lid\t0\nS1\tin\t[a \"b\"]\nM1\tsay \"hi\"\nO1\tpan\t0\n");
   const std::string dot = to_dot(g);
-  EXPECT_NE(dot.find("label=\"\\\"quoted\\\" pan\\\\lid\\nin [a \\\"b\\\"]\""), std::string::npos) << dot;
+  EXPECT_NE(dot.find("label=\"\\\"quoted\\\" pan\\\\lid\\nin [a \\\"b\\\"]\""), std::string::npos)
+      << dot;
   EXPECT_NE(dot.find("label=\"say \\\"hi\\\"\""), std::string::npos) << dot;
   // No unescaped quote inside any label.
   const std::regex label("label=\"((?:[^\"\\\\]|\\\\.)*)\"");
   std::size_t labels = 0;
-  for (auto it = std::sregex_iterator(dot.begin(), dot.end(), label); it != std::sregex_iterator(); ++it)
+  for (auto it = std::sregex_iterator(dot.begin(), dot.end(), label); it != std::sregex_iterator();
+       ++it)
     ++labels;
   EXPECT_EQ(labels, 3u);
 }

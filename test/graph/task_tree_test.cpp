@@ -22,7 +22,8 @@ std::string render(const ObjectNode& node) {
     if (s.relative_object) out += "[" + *s.relative_object + "]";
     if (s.ingredients) {
       out += "{";
-      for (std::size_t i = 0; i < s.ingredients->size(); ++i) out += (i ? "," : "") + (*s.ingredients)[i];
+      for (std::size_t i = 0; i < s.ingredients->size(); ++i)
+        out += (i ? "," : "") + (*s.ingredients)[i];
       out += "}";
     }
   }
@@ -44,7 +45,8 @@ std::vector<ObjectNode> nodes(const FoonGraph& g, const std::vector<std::string>
 
 /// Runs the tree: every unit's inputs must be in the kitchen (at `level`) or made
 /// before; the goal node must be available at the end.
-void expect_executable(const FoonGraph& g, const TaskTree& tree, const std::vector<ObjectNode>& kitchen,
+void expect_executable(const FoonGraph& g, const TaskTree& tree,
+                       const std::vector<ObjectNode>& kitchen,
                        IdentityLevel level = IdentityLevel::TypeStatesIngredients) {
   std::set<std::string> available;
   for (const auto& k : kitchen) available.insert(k.identity_key(level));
@@ -55,7 +57,8 @@ void expect_executable(const FoonGraph& g, const TaskTree& tree, const std::vect
     for (const auto& in : g.units()[u].inputs)
       EXPECT_EQ(available.count(g.object(in.node).identity_key(level)), 1u)
           << "unit " << u << " needs " << render(g.object(in.node));
-    for (const auto& out : g.units()[u].outputs) available.insert(g.object(out.node).identity_key(level));
+    for (const auto& out : g.units()[u].outputs)
+      available.insert(g.object(out.node).identity_key(level));
   }
   EXPECT_EQ(available.count(g.object(tree.goal_node).identity_key(level)), 1u);
 }
@@ -69,7 +72,8 @@ class Cocktail : public ::testing::Test {
 TEST_F(Cocktail, DefaultKitchen) {
   const auto kitchen = default_kitchen(g);
   EXPECT_EQ(kitchen.size(), g.start_nodes().size());
-  const auto tree = retrieve_task_tree(g, ObjectGoal::parse("drinking glass:contains,mixed"), kitchen);
+  const auto tree =
+      retrieve_task_tree(g, ObjectGoal::parse("drinking glass:contains,mixed"), kitchen);
   ASSERT_TRUE(tree);
   EXPECT_EQ(tree->goal_node, node(g, mixed));
   // Both ways to the orange juice take three steps; the juicer's pour (unit 1) has
@@ -87,9 +91,9 @@ TEST_F(Cocktail, KitchenFile) {
 }
 
 TEST_F(Cocktail, LeastDepthBeatsLowerIndex) {
-  const auto kitchen = nodes(g, {"drinking glass|contains{ice,vodka}", "carton|contains{orange juice}",
-                                 "orange juice|in[carton]", "spoon|clean", "orange|whole", "knife|clean",
-                                 "juicer|empty"});
+  const auto kitchen = nodes(
+      g, {"drinking glass|contains{ice,vodka}", "carton|contains{orange juice}",
+          "orange juice|in[carton]", "spoon|clean", "orange|whole", "knife|clean", "juicer|empty"});
   const auto tree = retrieve_task_tree(g, ObjectGoal::parse("drinking glass:mixed"), kitchen);
   ASSERT_TRUE(tree);
   EXPECT_EQ(tree->units, (std::vector<std::size_t>{3, 0}));
@@ -108,17 +112,20 @@ TEST_F(Cocktail, GoalAlreadyInKitchen) {
 TEST_F(Cocktail, NotFound) {
   auto kitchen = read_object_list_file(data_path("kitchen.txt"));
   kitchen.pop_back();  // no spoon: nothing can stir
-  EXPECT_EQ(retrieve_task_tree(g, ObjectGoal::parse("drinking glass:mixed"), kitchen), std::nullopt);
+  EXPECT_EQ(retrieve_task_tree(g, ObjectGoal::parse("drinking glass:mixed"), kitchen),
+            std::nullopt);
   const auto full = default_kitchen(g);
   EXPECT_EQ(retrieve_task_tree(g, ObjectGoal::parse("martini glass"), full), std::nullopt);
   EXPECT_EQ(retrieve_task_tree(g, ObjectGoal::parse("drinking glass:shaken"), full), std::nullopt);
   EXPECT_EQ(retrieve_task_tree(g, ObjectGoal::parse("drinking glass:mixed"), {}), std::nullopt);
-  EXPECT_EQ(retrieve_task_tree(FoonGraph(), ObjectGoal::parse("drinking glass"), full), std::nullopt);
+  EXPECT_EQ(retrieve_task_tree(FoonGraph(), ObjectGoal::parse("drinking glass"), full),
+            std::nullopt);
 }
 
 TEST_F(Cocktail, BestMatchingGoalNode) {
   const auto kitchen = default_kitchen(g);
-  const auto contains = retrieve_task_tree(g, ObjectGoal::parse("drinking glass:contains"), kitchen);
+  const auto contains =
+      retrieve_task_tree(g, ObjectGoal::parse("drinking glass:contains"), kitchen);
   ASSERT_TRUE(contains);
   EXPECT_EQ(contains->goal_node, node(g, "drinking glass|contains{ice}"));
   EXPECT_EQ(contains->units, std::vector<std::size_t>{2});
@@ -139,7 +146,8 @@ TEST_F(Cocktail, IdentityLevels) {
   EXPECT_EQ(loose->units, (std::vector<std::size_t>{2, 5, 3, 0}));
   expect_executable(g, *loose, kitchen, IdentityLevel::TypeStates);
   // At the type level any drinking glass will do, the goal one included.
-  const auto by_type = retrieve_task_tree(g, goal, {test::make_node("drinking glass")}, IdentityLevel::Type);
+  const auto by_type =
+      retrieve_task_tree(g, goal, {test::make_node("drinking glass")}, IdentityLevel::Type);
   ASSERT_TRUE(by_type);
   EXPECT_TRUE(by_type->units.empty());
   EXPECT_EQ(by_type->goal_node, node(g, mixed));
@@ -150,13 +158,15 @@ TEST(TaskTree, CyclesTerminate) {
       "O1\tmixer\t0\nS1\toff\nM1\tturn on\nO1\tmixer\t0\nS2\ton\n//\n"
       "O1\tmixer\t0\nS2\ton\nM2\tturn off\nO1\tmixer\t0\nS1\toff\n//\n"
       "O1\tmixer\t0\nS2\ton\nO2\tcream\t1\nS3\tliquid\nM3\twhip\nO2\tcream\t1\nS4\twhipped\n//\n");
-  const auto tree = retrieve_task_tree(g, ObjectGoal::parse("cream:whipped"),
-                                       {test::make_node("mixer", {"off"}), test::make_node("cream", {"liquid"})},
-                                       IdentityLevel::TypeStates);
+  const auto tree =
+      retrieve_task_tree(g, ObjectGoal::parse("cream:whipped"),
+                         {test::make_node("mixer", {"off"}), test::make_node("cream", {"liquid"})},
+                         IdentityLevel::TypeStates);
   ASSERT_TRUE(tree);
   EXPECT_EQ(tree->units, (std::vector<std::size_t>{0, 2}));
   // Nothing is a start node of the mixer cycle: the default kitchen has only the cream.
-  EXPECT_EQ(retrieve_task_tree(g, ObjectGoal::parse("cream:whipped"), default_kitchen(g)), std::nullopt);
+  EXPECT_EQ(retrieve_task_tree(g, ObjectGoal::parse("cream:whipped"), default_kitchen(g)),
+            std::nullopt);
 }
 
 TEST(ObjectGoal, Parse) {
@@ -192,10 +202,12 @@ bool reachable(const FoonGraph& g, const ObjectGoal& goal, const std::vector<Obj
     for (std::size_t u = 0; u < g.units().size(); ++u) {
       if (done[u]) continue;
       bool ok = true;
-      for (const auto& in : g.units()[u].inputs) ok = ok && available.count(g.object(in.node).identity_key()) > 0;
+      for (const auto& in : g.units()[u].inputs)
+        ok = ok && available.count(g.object(in.node).identity_key()) > 0;
       if (!ok) continue;
       done[u] = changed = true;
-      for (const auto& out : g.units()[u].outputs) available.insert(g.object(out.node).identity_key());
+      for (const auto& out : g.units()[u].outputs)
+        available.insert(g.object(out.node).identity_key());
     }
   }
   for (const auto& n : g.objects())

@@ -59,13 +59,15 @@ inline std::optional<fs::path> dataset_dir() {
 inline std::vector<fs::path> dataset_files(const fs::path& dir) {
   std::vector<fs::path> files;
   for (const auto& entry : fs::directory_iterator(dir))
-    if (entry.is_regular_file() && entry.path().extension() == ".txt") files.push_back(entry.path());
+    if (entry.is_regular_file() && entry.path().extension() == ".txt")
+      files.push_back(entry.path());
   std::sort(files.begin(), files.end());
   return files;
 }
 
 /// Reads a dataset file the way the dataset needs it: malformed units left out.
-inline FoonGraph read_dataset_file(const fs::path& path, std::vector<ParseError>* skipped = nullptr) {
+inline FoonGraph read_dataset_file(const fs::path& path,
+                                   std::vector<ParseError>* skipped = nullptr) {
   ReadOptions options;
   options.skip_invalid_units = true;
   return read_foon_file(path, options, skipped);

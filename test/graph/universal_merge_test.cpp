@@ -61,11 +61,10 @@ TEST(UniversalMerge, RemovesDuplicateNodesAndUnits) {
 
 TEST(UniversalMerge, SourcesAreTheSortedUnion) {
   const FoonGraph merged = merge_universal(test_graphs());
-  EXPECT_EQ(merged.sources(), (std::vector<std::string>{
-                                  "https://example.org/screwdriver-take-2.mp4",
-                                  "https://example.org/screwdriver.mp4",
-                                  "https://example.org/second",
-                                  "https://example.org/variants.mp4"}));
+  EXPECT_EQ(merged.sources(),
+            (std::vector<std::string>{
+                "https://example.org/screwdriver-take-2.mp4", "https://example.org/screwdriver.mp4",
+                "https://example.org/second", "https://example.org/variants.mp4"}));
 }
 
 TEST(UniversalMerge, GoalMarksAreOred) {
@@ -78,9 +77,9 @@ TEST(UniversalMerge, GoalMarksAreOred) {
   }
   std::sort(goals.begin(), goals.end());
   // mixed glass ('!' in cocktail), vodka glass ('!' in the variant), chilled cup.
-  EXPECT_EQ(goals, (std::vector<std::string>{"drinking glass|contains",
-                                             "drinking glass|contains|mixed",
-                                             "measuring cup|contains|chilled"}));
+  EXPECT_EQ(goals,
+            (std::vector<std::string>{"drinking glass|contains", "drinking glass|contains|mixed",
+                                      "measuring cup|contains|chilled"}));
 }
 
 TEST(UniversalMerge, KeepsTheDuplicateWithTheSmallestText) {
@@ -92,11 +91,13 @@ TEST(UniversalMerge, KeepsTheDuplicateWithTheSmallestText) {
     times[u.motion.type].push_back(t);
   }
   EXPECT_EQ(times["pick-and-place"], std::vector<std::string>{"0:04 0:09 "});  // from the variant
-  EXPECT_EQ(times["slice"], std::vector<std::string>{"0:01 0:02 "});  // "O60\torange" < "O70\tknife"
+  EXPECT_EQ(times["slice"],
+            std::vector<std::string>{"0:01 0:02 "});  // "O60\torange" < "O70\tknife"
   // The vodka pour: the cocktail version (bottle first: "O30" < "O31") wins.
   std::vector<std::string> pours = times["pour"];
   std::sort(pours.begin(), pours.end());
-  EXPECT_EQ(pours, (std::vector<std::string>{"0:20 0:30 ", "1:00 1:10 ", "1:10 1:20 ", "<Assumed> "}));
+  EXPECT_EQ(pours,
+            (std::vector<std::string>{"0:20 0:30 ", "1:00 1:10 ", "1:10 1:20 ", "<Assumed> "}));
 }
 
 TEST(UniversalMerge, UnitsInCanonicalOrderAndNodesByFirstAppearance) {
@@ -142,7 +143,8 @@ TEST(UniversalMerge, IndependentOfUnitOrderAndWrittenOrderInsideFiles) {
   // The same units, written with states, ingredients and units in another order.
   const FoonGraph a = read_foon_string(
       "O1\tbowl\t0\nS1\tempty\nS2\tclean\nM1\tpour\nO1\tbowl\t0\nS3\tcontains\t{salt,sugar}\n//\n"
-      "O1\tbowl\t0\nS3\tcontains\t{salt,sugar}\nM2\tmix\nO1\tbowl\t0\nS4\tcontains\t{mixture}\n//\n");
+      "O1\tbowl\t0\nS3\tcontains\t{salt,sugar}\nM2\tmix\nO1\tbowl\t0\nS4\tcontains\t{mixture}\n//"
+      "\n");
   const FoonGraph b = read_foon_string(
       "O1\tbowl\t0\nS3\tcontains\t{sugar,salt}\nM2\tmix\nO1\tbowl\t0\nS4\tcontains\t{mixture}\n//\n"
       "O1\tbowl\t0\nS2\tclean\nS1\tempty\nM1\tpour\nO1\tbowl\t0\nS3\tcontains\t{sugar,salt}\n//\n");
@@ -170,7 +172,8 @@ TEST(FoonDataset, MergeOfAllFilesIsOrderIndependentAndLossless) {
   std::vector<FoonGraph> graphs;
   for (const auto& file : files) graphs.push_back(test::read_dataset_file(file));
   const FoonGraph merged = merge_universal(graphs);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   std::size_t total_units = 0;
   std::set<std::string> keys;

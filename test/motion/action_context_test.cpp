@@ -44,7 +44,8 @@ class FakeGeometry : public ContextGeometry {
     if (auto it = cells.find(name); it != cells.end()) return it->second;
     int row = 0, col = 0;
     char tail = 0;
-    if (std::sscanf(name.c_str(), "cell_%d_%d%c", &row, &col, &tail) == 2) return GridCell{row, col};
+    if (std::sscanf(name.c_str(), "cell_%d_%d%c", &row, &col, &tail) == 2)
+      return GridCell{row, col};
     return std::nullopt;
   }
   std::string class_of(const std::string& name) const override {
@@ -56,10 +57,16 @@ class FakeGeometry : public ContextGeometry {
 
 FakeGeometry kitchen() {
   FakeGeometry g;
-  g.classes = {{"salt_shaker", "small"}, {"black_pepper_shaker", "small"}, {"knife", "long"},
-               {"tomato", "ingredient"}, {"bowl", "wide"}};
-  g.cells = {{"salt_shaker", {1, 1}}, {"black_pepper_shaker", {2, 0}}, {"knife", {0, 0}},
-             {"tomato", {1, 4}}, {"bowl", {3, 3}}};
+  g.classes = {{"salt_shaker", "small"},
+               {"black_pepper_shaker", "small"},
+               {"knife", "long"},
+               {"tomato", "ingredient"},
+               {"bowl", "wide"}};
+  g.cells = {{"salt_shaker", {1, 1}},
+             {"black_pepper_shaker", {2, 0}},
+             {"knife", {0, 0}},
+             {"tomato", {1, 4}},
+             {"bowl", {3, 3}}};
   return g;
 }
 
@@ -104,7 +111,8 @@ void write_text(const fs::path& file, const std::string& text) {
   out << text;
 }
 
-const fs::path kShaker = fs::path(FOON_TEST_DATA_DIR) / "motion" / "action_contexts" / "shaker.yaml";
+const fs::path kShaker =
+    fs::path(FOON_TEST_DATA_DIR) / "motion" / "action_contexts" / "shaker.yaml";
 
 // ---- names ----------------------------------------------------------------
 
@@ -138,15 +146,15 @@ TEST(ActionContextSignature, ClassesAndOffsetsFromTheGeometry) {
   ASSERT_TRUE(s.next);
   EXPECT_EQ(*s.next->offset, (GridCell{2, 0}));  // bowl at (3,3)
 
-  const auto none = context_signature(std::nullopt, step("place-small", {"salt_shaker", "cell_1_3"}),
-                                      std::nullopt, g);
+  const auto none = context_signature(
+      std::nullopt, step("place-small", {"salt_shaker", "cell_1_3"}), std::nullopt, g);
   EXPECT_FALSE(none.previous);
   EXPECT_FALSE(none.next);
 
   // Unknown cells: no offset.
-  const auto unknown = context_signature(step("pick-from-cell", {"ghost", "x"}),
-                                         step("place-small", {"salt_shaker", "cell_1_3"}),
-                                         std::nullopt, g);
+  const auto unknown =
+      context_signature(step("pick-from-cell", {"ghost", "x"}),
+                        step("place-small", {"salt_shaker", "cell_1_3"}), std::nullopt, g);
   ASSERT_TRUE(unknown.previous);
   EXPECT_FALSE(unknown.previous->offset);
   EXPECT_EQ(unknown.previous->classes, (std::vector<std::string>{"unknown", "unknown"}));
@@ -206,18 +214,18 @@ TEST(ActionContextLookup, GeneralizesToAnotherShakerAndCellsInTheSameDirection) 
   FakeGeometry now = kitchen();
   now.cells["black_pepper_shaker"] = {2, 0};
   // pepper at (2,0), placed at (2,4): offset (0,-4), direction (0,-1) as (0,-2) was.
-  const auto hit = s.library.lookup(step("pick-from-cell", {"black_pepper_shaker", "cell_2_0"}),
-                                    step("place-small", {"black_pepper_shaker", "cell_2_4"}),
-                                    std::nullopt, now);
+  const auto hit =
+      s.library.lookup(step("pick-from-cell", {"black_pepper_shaker", "cell_2_0"}),
+                       step("place-small", {"black_pepper_shaker", "cell_2_4"}), std::nullopt, now);
   ASSERT_TRUE(hit);
   EXPECT_EQ(hit->match, ContextMatch::Generalized);
   EXPECT_EQ(hit->context, &s.library.contexts()[0]);
 
   // The same shaker elsewhere, same direction.
   now.cells["salt_shaker"] = {0, 2};
-  const auto moved = s.library.lookup(step("pick-from-cell", {"salt_shaker", "cell_0_2"}),
-                                      step("place-small", {"salt_shaker", "cell_0_3"}),
-                                      std::nullopt, now);
+  const auto moved =
+      s.library.lookup(step("pick-from-cell", {"salt_shaker", "cell_0_2"}),
+                       step("place-small", {"salt_shaker", "cell_0_3"}), std::nullopt, now);
   ASSERT_TRUE(moved);
   EXPECT_EQ(moved->match, ContextMatch::Generalized);
 }
@@ -266,8 +274,8 @@ TEST(ActionContextLookup, AbsentAndPresentNeighboursDoNotMatch) {
   ActionContextLibrary bare;
   bare.add(recorded(std::nullopt, s.now, std::nullopt, s.learned));
   EXPECT_FALSE(bare.lookup(s.prev, s.now, std::nullopt, now));
-  const auto hit = bare.lookup(std::nullopt, step("place-small", {"black_pepper_shaker", "cell_0_0"}),
-                               std::nullopt, now);
+  const auto hit = bare.lookup(
+      std::nullopt, step("place-small", {"black_pepper_shaker", "cell_0_0"}), std::nullopt, now);
   ASSERT_TRUE(hit);
   EXPECT_EQ(hit->match, ContextMatch::Generalized);
   const auto exact = bare.lookup(std::nullopt, s.now, std::nullopt, now);
@@ -278,8 +286,8 @@ TEST(ActionContextLookup, AbsentAndPresentNeighboursDoNotMatch) {
 TEST(ActionContextLookup, SmallestOffsetDistanceThenEarliestWins) {
   const FakeGeometry g = kitchen();
   FakeGeometry g2 = g, g3 = g, g4 = g;
-  g2.cells["salt_shaker"] = {1, 1};  // offset (0,-2) to cell_1_3
-  g3.cells["salt_shaker"] = {1, 0};  // offset (0,-3)
+  g2.cells["salt_shaker"] = {1, 1};   // offset (0,-2) to cell_1_3
+  g3.cells["salt_shaker"] = {1, 0};   // offset (0,-3)
   g4.cells["salt_shaker"] = {1, -1};  // offset (0,-4)
   const PlanStep pick = step("pick-from-cell", {"salt_shaker", "cell_1_1"});
   const PlanStep place = step("place-small", {"salt_shaker", "cell_1_3"});
@@ -291,9 +299,9 @@ TEST(ActionContextLookup, SmallestOffsetDistanceThenEarliestWins) {
   FakeGeometry q = g;
   q.cells["black_pepper_shaker"] = {0, 0};
   // Query offset (0,-3): "three" (distance 0) although stored last.
-  const auto hit = library.lookup(step("pick-from-cell", {"black_pepper_shaker", "cell_0_0"}),
-                                  step("place-small", {"black_pepper_shaker", "cell_0_3"}),
-                                  std::nullopt, q);
+  const auto hit =
+      library.lookup(step("pick-from-cell", {"black_pepper_shaker", "cell_0_0"}),
+                     step("place-small", {"black_pepper_shaker", "cell_0_3"}), std::nullopt, q);
   ASSERT_TRUE(hit);
   EXPECT_EQ(hit->match, ContextMatch::Generalized);
   EXPECT_EQ(hit->context->segments.at(0).label, "three");
@@ -302,9 +310,9 @@ TEST(ActionContextLookup, SmallestOffsetDistanceThenEarliestWins) {
   ActionContextLibrary tie;
   tie.add(recorded(pick, place, std::nullopt, g4, "four"));
   tie.add(recorded(pick, place, std::nullopt, g2, "two"));
-  const auto tied = tie.lookup(step("pick-from-cell", {"black_pepper_shaker", "cell_0_0"}),
-                               step("place-small", {"black_pepper_shaker", "cell_0_3"}),
-                               std::nullopt, q);
+  const auto tied =
+      tie.lookup(step("pick-from-cell", {"black_pepper_shaker", "cell_0_0"}),
+                 step("place-small", {"black_pepper_shaker", "cell_0_3"}), std::nullopt, q);
   ASSERT_TRUE(tied);
   EXPECT_EQ(tied->context->segments.at(0).label, "four");
 
@@ -415,7 +423,8 @@ ActionContextLibrary random_library() {
   return library;
 }
 
-void expect_same_matrix(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const std::string& what) {
+void expect_same_matrix(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                        const std::string& what) {
   ASSERT_EQ(a.rows(), b.rows()) << what;
   ASSERT_EQ(a.cols(), b.cols()) << what;
   for (Eigen::Index r = 0; r < a.rows(); ++r) {
@@ -551,9 +560,9 @@ TEST(ActionContextStorage, LoadsTheHandWrittenFile) {
 
   // It generalizes to the pepper shaker as stored.
   FakeGeometry now = kitchen();
-  const auto hit = library.lookup(step("pick-from-cell", {"black_pepper_shaker", "cell_2_0"}),
-                                  step("place-small", {"black_pepper_shaker", "cell_2_4"}),
-                                  std::nullopt, now);
+  const auto hit =
+      library.lookup(step("pick-from-cell", {"black_pepper_shaker", "cell_2_0"}),
+                     step("place-small", {"black_pepper_shaker", "cell_2_4"}), std::nullopt, now);
   ASSERT_TRUE(hit);
   EXPECT_EQ(hit->match, ContextMatch::Generalized);
 }
@@ -785,8 +794,8 @@ TEST(ActionContextLearning, TwoSegmentsAndARhythmReproduceTheDemonstration) {
     EXPECT_LT(out.orientation.back().angularDistance(d.trajectory.orientation.back()), 0.03);
     // Half way through, close to the demonstration too.
     const std::size_t half_demo = d.trajectory.size() / 2;
-    const std::size_t half_out = static_cast<std::size_t>(
-        std::lround(d.trajectory.time_s[half_demo] / 0.001));
+    const std::size_t half_out =
+        static_cast<std::size_t>(std::lround(d.trajectory.time_s[half_demo] / 0.001));
     ASSERT_LT(half_out, out.size());
     EXPECT_LT((out.position_m[half_out] - d.trajectory.position_m[half_demo]).norm(), 1e-2);
   }

@@ -47,8 +47,9 @@ TEST(DmpNoMalloc, CartesianStepAllocatesNothing) {
   dmp.reset(p.start_position_m + Eigen::Vector3d(0.01, 0.0, 0.0), p.start_orientation,
             p.goal_position_m, p.goal_orientation, 2.5);
   // With the obstacle coupling term active (obstacles on the path's way).
-  dmp.set_obstacles({0.5 * (p.start_position_m + p.goal_position_m) + Eigen::Vector3d(0.0, 0.02, 0.0),
-                     p.goal_position_m + Eigen::Vector3d(0.05, 0.0, 0.0)});
+  dmp.set_obstacles(
+      {0.5 * (p.start_position_m + p.goal_position_m) + Eigen::Vector3d(0.0, 0.02, 0.0),
+       p.goal_position_m + Eigen::Vector3d(0.05, 0.0, 0.0)});
   Eigen::Vector3d omega = Eigen::Vector3d::Zero();
   Eigen::internal::set_is_malloc_allowed(false);
   for (int k = 0; k < 2000; ++k) {

@@ -274,7 +274,8 @@ TEST(CartesianDmp, AnObstacleNearThePathIsAvoidedAndTheGoalStillReached) {
     for (const Eigen::Vector3d& p : r.position_m) d = std::min(d, (p - obstacle).norm());
     return d;
   };
-  std::printf("  closest approach: %.4f m plain, %.4f m with the coupling term\n", closest(a), closest(b));
+  std::printf("  closest approach: %.4f m plain, %.4f m with the coupling term\n", closest(a),
+              closest(b));
   EXPECT_LT(closest(a), 0.021);
   EXPECT_GT(closest(b), 0.04);
   EXPECT_LT((b.position_m.back() - Eigen::Vector3d(0.6, 0.0, 0.3)).norm(), 0.002);
@@ -377,7 +378,8 @@ TEST(CartesianDmp, ADimensionTheDemonstrationHardlyMovesInIsNotAmplified) {
   EXPECT_LT((r.position_m.back() - goal).norm(), 1e-3);
   double sideways_m = 0.0;  // beyond the start-goal interval in x
   for (const auto& p : r.position_m)
-    sideways_m = std::max({sideways_m, p.x() - std::max(start.x(), goal.x()), std::min(start.x(), goal.x()) - p.x()});
+    sideways_m = std::max(
+        {sideways_m, p.x() - std::max(start.x(), goal.x()), std::min(start.x(), goal.x()) - p.x()});
   EXPECT_LT(sideways_m, 5e-4);
 }
 

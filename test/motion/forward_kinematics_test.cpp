@@ -23,7 +23,8 @@ Eigen::VectorXd q7(double a1, double a2, double a3, double a4, double a5, double
 }
 
 void expect_pose(const Eigen::Isometry3d& T, const Eigen::Vector3d& p, const Eigen::Matrix3d& R) {
-  EXPECT_LT((T.translation() - p).norm(), 1e-12) << T.translation().transpose() << " vs " << p.transpose();
+  EXPECT_LT((T.translation() - p).norm(), 1e-12)
+      << T.translation().transpose() << " vs " << p.transpose();
   EXPECT_LT((T.linear() - R).norm(), 1e-12);
 }
 
@@ -53,7 +54,8 @@ TEST(ForwardKinematics, Iiwa7KnownConfigurations) {
                         Z = Eigen::Vector3d::UnitZ();
   const double reach = kA2ToA4 + kA4ToA6 + kA6ToFlange + kFlangeToTcp;
   // A2 +90 deg (about +y) lays the arm along +x at the shoulder height.
-  expect_pose(tip_pose(model, q7(0, kPi / 2, 0, 0, 0, 0, 0)), {reach, 0, kBaseToA2}, rot(Y, kPi / 2));
+  expect_pose(tip_pose(model, q7(0, kPi / 2, 0, 0, 0, 0, 0)), {reach, 0, kBaseToA2},
+              rot(Y, kPi / 2));
   // ... and A1 +90 deg (about +z) turns it to +y.
   expect_pose(tip_pose(model, q7(kPi / 2, kPi / 2, 0, 0, 0, 0, 0)), {0, reach, kBaseToA2},
               rot(Z, kPi / 2) * rot(Y, kPi / 2));
@@ -92,7 +94,8 @@ TEST(ForwardKinematics, EveryLinkAgreesWithTheChainEndingThere) {
     q << 2 * u(rng), 1.5 * u(rng), 0.05 + 0.1 * u(rng), 5 * u(rng);
     forward_kinematics(model, q, T);
     for (std::size_t i = 1; i < model.links().size(); ++i) {
-      const auto sub = KinematicModel::from_file(test::tilted_chain_urdf(), "", model.links()[i].name);
+      const auto sub =
+          KinematicModel::from_file(test::tilted_chain_urdf(), "", model.links()[i].name);
       const Eigen::VectorXd q_sub = q.head(static_cast<Eigen::Index>(sub.dof()));
       EXPECT_TRUE(tip_pose(sub, q_sub).isApprox(T[i], 1e-12)) << model.links()[i].name;
     }

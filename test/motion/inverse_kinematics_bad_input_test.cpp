@@ -47,7 +47,8 @@ TEST(InverseKinematicsBadInput, UnreachableTargetWithRestartsEndsWithTheClosestC
 TEST(InverseKinematicsBadInput, NonFiniteTargetIsNotReachedAndLeavesAUsableConfiguration) {
   const auto model = KinematicModel::from_file(test::iiwa7_urdf());
   IkSolver ik(model);
-  for (const double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+  for (const double bad :
+       {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
     Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
     target.translation() = Eigen::Vector3d(0.5, bad, 0.4);
     Eigen::VectorXd q = home();

@@ -71,7 +71,8 @@ Eigen::VectorXd home() {
 Eigen::VectorXd random_configuration(const KinematicModel& model, std::mt19937& rng) {
   Eigen::VectorXd q(static_cast<Eigen::Index>(model.dof()));
   for (Eigen::Index i = 0; i < q.size(); ++i)
-    q[i] = std::uniform_real_distribution<double>(model.position_min()[i], model.position_max()[i])(rng);
+    q[i] = std::uniform_real_distribution<double>(model.position_min()[i],
+                                                  model.position_max()[i])(rng);
   return q;
 }
 
@@ -96,7 +97,8 @@ TEST(InverseKinematics, ReachesAThousandRandomReachablePosesFromAFixedHome) {
     const IkResult result = ik.solve(target, q);
     ASSERT_TRUE(model.within_limits(q));
     const Eigen::Isometry3d reached_pose = tip_pose(model, q);
-    const double pe = position_error(reached_pose, target), oe = orientation_error(reached_pose, target);
+    const double pe = position_error(reached_pose, target),
+                 oe = orientation_error(reached_pose, target);
     // The reported errors are those of the returned configuration.
     EXPECT_NEAR(result.position_error_m, pe, 1e-9);
     EXPECT_NEAR(result.orientation_error_rad, oe, 1e-7);
@@ -109,7 +111,8 @@ TEST(InverseKinematics, ReachesAThousandRandomReachablePosesFromAFixedHome) {
     Eigen::VectorXd q_single = home();
     ik_single.solve(target, q_single);
     const Eigen::Isometry3d single_pose = tip_pose(model, q_single);
-    if (position_error(single_pose, target) <= 1e-3 && orientation_error(single_pose, target) <= 1.0 * kDeg)
+    if (position_error(single_pose, target) <= 1e-3 &&
+        orientation_error(single_pose, target) <= 1.0 * kDeg)
       ++reached_single;
   }
   RecordProperty("reached_of_1000", reached);
@@ -129,8 +132,10 @@ TEST(InverseKinematics, WarmStartedTrackingConvergesInAFewIterations) {
   for (int step = 1; step <= 3000; ++step) {
     const double t = step * 1e-3, w = 2.0;
     Eigen::Isometry3d target = start;
-    target.translation() += Eigen::Vector3d(0.1 * (std::cos(w * t) - 1.0), 0.1 * std::sin(w * t), 0.0);
-    target.linear() = Eigen::AngleAxisd(0.2 * std::sin(w * t), Eigen::Vector3d::UnitX()) * start.linear();
+    target.translation() +=
+        Eigen::Vector3d(0.1 * (std::cos(w * t) - 1.0), 0.1 * std::sin(w * t), 0.0);
+    target.linear() =
+        Eigen::AngleAxisd(0.2 * std::sin(w * t), Eigen::Vector3d::UnitX()) * start.linear();
     const IkResult r = ik.solve(target, q);
     ASSERT_TRUE(r.converged) << "step " << step;
     worst = std::max(worst, r.iterations);
@@ -149,7 +154,8 @@ TEST(InverseKinematics, RespectsLimitsAndReportsAnUnreachableTarget) {
   EXPECT_EQ(r.iterations, ik.options().max_iterations);
   EXPECT_GT(r.position_error_m, 0.5);
   EXPECT_TRUE(model.within_limits(q));
-  EXPECT_NEAR(r.position_error_m, (tip_pose(model, q).translation() - far.translation()).norm(), 1e-9);
+  EXPECT_NEAR(r.position_error_m, (tip_pose(model, q).translation() - far.translation()).norm(),
+              1e-9);
 }
 
 TEST(InverseKinematics, SolvesTheTiltedChainWithPrismaticAndContinuousJoints) {

@@ -43,7 +43,8 @@ void check_random_configurations(const KinematicModel& model, unsigned seed) {
     EXPECT_TRUE(T.isApprox(tip_pose(model, q), 1e-12));
     const Jacobian J_numeric = numeric_jacobian(model, q);
     EXPECT_LT((J - J_numeric).cwiseAbs().maxCoeff(), 1e-6) << "q = " << q.transpose() << "\n"
-                                                           << J << "\nvs\n" << J_numeric;
+                                                           << J << "\nvs\n"
+                                                           << J_numeric;
   }
 }
 

@@ -44,7 +44,8 @@ TEST_F(UrdfBadInputTest, EmptyFileIsAParseErrorNamingTheFile) {
   const fs::path path = write("empty.urdf", "");
   const ParseError e = parse_error_of(path);
   EXPECT_EQ(e.file(), path.string());
-  EXPECT_EQ(std::string(e.what()).rfind(path.string() + ": not a valid URDF robot description", 0), 0u)
+  EXPECT_EQ(std::string(e.what()).rfind(path.string() + ": not a valid URDF robot description", 0),
+            0u)
       << e.what();
 }
 
@@ -54,7 +55,8 @@ TEST_F(UrdfBadInputTest, BinaryGarbageIsAParseErrorNamingTheFile) {
   const fs::path path = write("garbage.urdf", bytes);
   const ParseError e = parse_error_of(path);
   EXPECT_EQ(e.file(), path.string());
-  EXPECT_EQ(std::string(e.what()).rfind(path.string() + ": not a valid URDF robot description", 0), 0u)
+  EXPECT_EQ(std::string(e.what()).rfind(path.string() + ": not a valid URDF robot description", 0),
+            0u)
       << e.what();
 }
 

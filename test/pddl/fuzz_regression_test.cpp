@@ -54,7 +54,9 @@ void check_all(const fs::path& dir, std::size_t at_least, bool must_ground) {
   }
 }
 
-TEST(PddlFuzzRegression, RegressionInputs) { check_all(fs::path(FOON_TEST_DATA_DIR) / "pddl" / "fuzz", 3, true); }
+TEST(PddlFuzzRegression, RegressionInputs) {
+  check_all(fs::path(FOON_TEST_DATA_DIR) / "pddl" / "fuzz", 3, true);
+}
 
 TEST(PddlFuzzRegression, SeedCorpus) {
   check_all(fs::path(FOON_SOURCE_DIR) / "fuzz" / "corpus" / "pddl", 50, false);

@@ -22,7 +22,9 @@ namespace {
 
 using namespace foon::pddl;
 
-Atom atom(std::string predicate, std::vector<std::string> args = {}) { return Atom{std::move(predicate), std::move(args)}; }
+Atom atom(std::string predicate, std::vector<std::string> args = {}) {
+  return Atom{std::move(predicate), std::move(args)};
+}
 
 struct Task {
   Domain domain;
@@ -114,7 +116,8 @@ TEST(GrounderScale, LongChainGroundsInLittleMemory) {
     return g.actions.size() == kSteps && g.atoms.size() == kSteps + 1 &&
            g.statistics.relaxed_layers == kSteps + 1 && g.solvable;
   });
-  EXPECT_EQ(code, 0) << "1: wrong task, 2: out of memory (or another exception), 3: setrlimit failed";
+  EXPECT_EQ(code, 0)
+      << "1: wrong task, 2: out of memory (or another exception), 3: setrlimit failed";
 }
 
 /// Type `one` with the one object `o`, predicate (done), goal (done), and
@@ -140,8 +143,8 @@ TEST(GrounderScale, NotExistsOverManyVariables) {
   a.name = "check";
   std::vector<TypedName> vars;
   for (std::size_t i = 0; i < kVariables; ++i) vars.push_back({"?v" + std::to_string(i), "one"});
-  a.precondition =
-      Condition::make_not(Condition::make_exists(std::move(vars), Condition::make_atom(atom("q", {"?v0"}))));
+  a.precondition = Condition::make_not(
+      Condition::make_exists(std::move(vars), Condition::make_atom(atom("q", {"?v0"}))));
   a.del.push_back(atom("q", {"o"}));
   Task t = one_object_task("forall", std::move(a));
   t.domain.predicates.push_back({"q", {{"?x", ""}}, ""});
@@ -156,7 +159,8 @@ TEST(GrounderScale, ManyParametersBoundByNoPrecondition) {
   constexpr std::size_t kParameters = 200'000;
   Action a;
   a.name = "wide";
-  for (std::size_t i = 0; i < kParameters; ++i) a.parameters.push_back({"?v" + std::to_string(i), "one"});
+  for (std::size_t i = 0; i < kParameters; ++i)
+    a.parameters.push_back({"?v" + std::to_string(i), "one"});
   const Task t = one_object_task("params", std::move(a));
   const GroundTask g = ground(t.domain, t.problem);
   ASSERT_EQ(g.actions.size(), 1u);
@@ -264,10 +268,13 @@ std::string type_chain_domain(std::size_t depth, bool bottom_up) {
   std::string out = "(define (domain chain)\n (:requirements :strips :typing)\n (:types\n";
   for (std::size_t i = 0; i < depth; ++i) {
     const std::size_t k = bottom_up ? depth - i : i + 1;
-    out += "  t" + std::to_string(k) + " - " + (k == 1 ? std::string("object") : "t" + std::to_string(k - 1)) + "\n";
+    out += "  t" + std::to_string(k) + " - " +
+           (k == 1 ? std::string("object") : "t" + std::to_string(k - 1)) + "\n";
   }
   out += " )\n (:predicates (marked ?x))\n";
-  out += " (:action mark :parameters (?x - t1) :precondition (not (marked ?x)) :effect (marked ?x)))\n";
+  out +=
+      " (:action mark :parameters (?x - t1) :precondition (not (marked ?x)) :effect (marked "
+      "?x)))\n";
   return out;
 }
 
@@ -305,9 +312,11 @@ TEST(GrounderScale, DeepTypeHierarchy) {
       const GroundTask g = ground(d, p);
       if (g.actions.size() != kDepth / kEvery || !g.solvable) return false;
       // The validator sees the same hierarchy: o<depth> (at the bottom) is a t1.
-      return validate_plan(d, p, valid).valid && validate_plan(d, p, unknown).failure == PlanFailure::UnknownObject;
+      return validate_plan(d, p, valid).valid &&
+             validate_plan(d, p, unknown).failure == PlanFailure::UnknownObject;
     });
-    EXPECT_EQ(code, 0) << "1: wrong result, 2: an exception, " << 128 + SIGXCPU << ": out of CPU time";
+    EXPECT_EQ(code, 0) << "1: wrong result, 2: an exception, " << 128 + SIGXCPU
+                       << ": out of CPU time";
   }
 }
 
@@ -324,7 +333,8 @@ TEST(GrounderScale, TypeCycleIsStillFound) {
     ground(d, p);
     FAIL() << "expected an InputError";
   } catch (const foon::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("type 'a' is its own ancestor"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("type 'a' is its own ancestor"), std::string::npos)
+        << e.what();
   }
 }
 

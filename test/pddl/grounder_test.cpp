@@ -111,7 +111,8 @@ std::vector<PlanStep> all_steps(const Domain& d, const Problem& p) {
       domains.push_back(it == by_type.end() ? &none : &it->second);
     }
     std::vector<std::size_t> idx(domains.size(), 0);
-    if (std::any_of(domains.begin(), domains.end(), [](const auto* v) { return v->empty(); })) continue;
+    if (std::any_of(domains.begin(), domains.end(), [](const auto* v) { return v->empty(); }))
+      continue;
     for (;;) {
       PlanStep s{a.name, {}};
       for (std::size_t i = 0; i < idx.size(); ++i) s.args.push_back((*domains[i])[idx[i]]);
@@ -166,7 +167,8 @@ void expect_same_semantics(const Task& t, std::size_t max_states) {
       return false;
     }
     return std::all_of(g.goal.begin(), g.goal.end(), [&](AtomId i) { return s[i]; }) &&
-           std::none_of(g.goal_negative.begin(), g.goal_negative.end(), [&](AtomId i) { return s[i]; });
+           std::none_of(g.goal_negative.begin(), g.goal_negative.end(),
+                        [&](AtomId i) { return s[i]; });
   };
 
   std::vector<char> init(g.atoms.size(), 0);
@@ -189,13 +191,15 @@ void expect_same_semantics(const Task& t, std::size_t max_states) {
       path.push_back(step);
       const PlanValidation r = validator.validate(path);
       path.pop_back();
-      const bool pddl_applies = !(r.failure == PlanFailure::PreconditionFailed && r.step == path.size());
+      const bool pddl_applies =
+          !(r.failure == PlanFailure::PreconditionFailed && r.step == path.size());
       std::vector<std::size_t> ground_applies;
       for (std::size_t i : by_text[step.text()]) {
         if (applicable(g.actions[i], s)) ground_applies.push_back(i);
       }
       if (!pddl_applies) {
-        EXPECT_TRUE(ground_applies.empty()) << step.text() << " applies in the ground task only, " << where;
+        EXPECT_TRUE(ground_applies.empty())
+            << step.text() << " applies in the ground task only, " << where;
         continue;
       }
       if (ground_applies.empty()) {
@@ -206,7 +210,8 @@ void expect_same_semantics(const Task& t, std::size_t max_states) {
       }
       for (std::size_t i : ground_applies) {
         const std::vector<char> next = apply(g.actions[i], s);
-        ASSERT_EQ(as_set(r.final_state), pddl_state(next)) << step.text() << " leads elsewhere, " << where;
+        ASSERT_EQ(as_set(r.final_state), pddl_state(next))
+            << step.text() << " leads elsewhere, " << where;
         if (!seen.count(next)) {
           std::vector<PlanStep> p = path;
           p.push_back(step);
@@ -263,36 +268,39 @@ const char* kLabProblem = R"(
 // ---- types, constants, statics, reachability ---------------------------------------------
 
 TEST(Grounder, ParametersTakeObjectsOfTheirTypeAndSubtypesAndConstants) {
-  const Task t = parse(R"(
+  const Task t = parse(
+      R"(
 (define (domain d) (:requirements :strips :typing)
   (:types vehicle place - object truck - vehicle)
   (:constants depot - place)
   (:predicates (at ?v - vehicle ?p - place))
   (:action go :parameters (?v - vehicle ?to - place) :precondition (and) :effect (at ?v ?to)))
 )",
-                       "(define (problem p) (:domain d) (:objects t1 - truck v1 - vehicle home - place) (:init) "
-                       "(:goal (at t1 home)))");
+      "(define (problem p) (:domain d) (:objects t1 - truck v1 - vehicle home - place) (:init) "
+      "(:goal (at t1 home)))");
   const GroundTask g = ground(t.domain, t.problem);
-  EXPECT_EQ(action_texts(g), (std::set<std::string>{"(go t1 depot)", "(go t1 home)", "(go v1 depot)",
-                                                    "(go v1 home)"}));
+  EXPECT_EQ(action_texts(g), (std::set<std::string>{"(go t1 depot)", "(go t1 home)",
+                                                    "(go v1 depot)", "(go v1 home)"}));
   EXPECT_TRUE(g.solvable);
   EXPECT_EQ(texts(g, g.goal), (std::set<std::string>{"(at t1 home)"}));
   EXPECT_TRUE(g.init.empty());
 }
 
 TEST(Grounder, StaticPredicatesAreEvaluatedAwayAndReachabilityPrunes) {
-  const Task t = parse(R"(
+  const Task t =
+      parse(R"(
 (define (domain roads) (:requirements :strips)
   (:predicates (road ?a ?b) (at ?x) (visited ?x))
   (:action drive :parameters (?a ?b) :precondition (and (at ?a) (road ?a ?b))
     :effect (and (at ?b) (visited ?b) (not (at ?a)))))
 )",
-                       "(define (problem p) (:domain roads) (:objects a b c d e) "
-                       "(:init (at a) (road a b) (road b c) (road d e) (road e d)) (:goal (visited c)))");
+            "(define (problem p) (:domain roads) (:objects a b c d e) "
+            "(:init (at a) (road a b) (road b c) (road d e) (road e d)) (:goal (visited c)))");
   const GroundTask g = ground(t.domain, t.problem);
   // d and e are not reachable from a: no atoms, no actions there.
   EXPECT_EQ(action_texts(g), (std::set<std::string>{"(drive a b)", "(drive b c)"}));
-  EXPECT_EQ(atom_texts(g), (std::set<std::string>{"(at a)", "(at b)", "(at c)", "(visited b)", "(visited c)"}));
+  EXPECT_EQ(atom_texts(g),
+            (std::set<std::string>{"(at a)", "(at b)", "(at c)", "(visited b)", "(visited c)"}));
   EXPECT_EQ(g.statistics.static_predicates, 1u);
   EXPECT_EQ(g.statistics.schemas, 1u);
   EXPECT_EQ(g.statistics.actions_per_schema, std::vector<std::size_t>{2});
@@ -306,13 +314,14 @@ TEST(Grounder, StaticPredicatesAreEvaluatedAwayAndReachabilityPrunes) {
 }
 
 TEST(Grounder, GoalThatIsNotRelaxedReachableIsUnsolvable) {
-  const Task t = parse(R"(
+  const Task t =
+      parse(R"(
 (define (domain roads) (:requirements :strips)
   (:predicates (road ?a ?b) (at ?x))
   (:action drive :parameters (?a ?b) :precondition (and (at ?a) (road ?a ?b)) :effect (and (at ?b) (not (at ?a)))))
 )",
-                       "(define (problem p) (:domain roads) (:objects a b c) (:init (at a) (road a b)) "
-                       "(:goal (at c)))");
+            "(define (problem p) (:domain roads) (:objects a b c) (:init (at a) (road a b)) "
+            "(:goal (at c)))");
   const GroundTask g = ground(t.domain, t.problem);
   EXPECT_FALSE(g.solvable);
   EXPECT_NE(g.unsolvable_reason.find("(at c)"), std::string::npos) << g.unsolvable_reason;
@@ -322,7 +331,8 @@ TEST(Grounder, GoalThatIsNotRelaxedReachableIsUnsolvable) {
 // ---- negative preconditions, equality ------------------------------------------------------
 
 TEST(Grounder, NegativePreconditions) {
-  const Task t = parse(R"(
+  const Task t = parse(
+      R"(
 (define (domain neg) (:requirements :strips :negative-preconditions)
   (:predicates (on ?x) (broken ?x) (ghost ?x) (stuck ?x) (done ?x))
   (:action toggle-on :parameters (?x) :precondition (and (not (on ?x)) (not (broken ?x)) (not (ghost ?x)))
@@ -331,8 +341,8 @@ TEST(Grounder, NegativePreconditions) {
   (:action finish :parameters (?x) :precondition (and (on ?x) (not (stuck ?x))) :effect (done ?x))
   (:action make-ghost :parameters (?x) :precondition (done ?x) :effect (and (done ?x))))
 )",
-                       "(define (problem p) (:domain neg) (:objects a b c) (:init (broken b) (stuck c) (done a)) "
-                       "(:goal (done c)))");
+      "(define (problem p) (:domain neg) (:objects a b c) (:init (broken b) (stuck c) (done a)) "
+      "(:goal (done c)))");
   const GroundTask g = ground(t.domain, t.problem);
   // (broken ?x) is static: b is never switched on. (ghost ?x) is never true:
   // the condition is dropped. (on ?x) is fluent: a negative precondition.
@@ -354,14 +364,15 @@ TEST(Grounder, NegativePreconditions) {
 }
 
 TEST(Grounder, FluentAtomThatIsNeverDeletedIsConstant) {
-  const Task t = parse(R"(
+  const Task t =
+      parse(R"(
 (define (domain c) (:requirements :strips :negative-preconditions)
   (:predicates (lamp ?x) (used ?x) (dark))
   (:action use :parameters (?x) :precondition (and (lamp ?x) (not (used ?x))) :effect (and (used ?x) (not (dark))))
   (:action install :parameters (?x) :precondition (and) :effect (lamp ?x)))
 )",
-                       "(define (problem p) (:domain c) (:objects a b) (:init (lamp a) (used a) (dark)) "
-                       "(:goal (not (dark))))");
+            "(define (problem p) (:domain c) (:objects a b) (:init (lamp a) (used a) (dark)) "
+            "(:goal (not (dark))))");
   const GroundTask g = ground(t.domain, t.problem);
   // (used a) holds and is never deleted: (use a) can never apply.
   EXPECT_EQ(named(g, "(use a)").size(), 0u);
@@ -377,7 +388,8 @@ TEST(Grounder, FluentAtomThatIsNeverDeletedIsConstant) {
 }
 
 TEST(Grounder, EqualityIsDecidedWhenGrounding) {
-  const Task t = parse(R"(
+  const Task t =
+      parse(R"(
 (define (domain eq) (:requirements :strips :equality :typing)
   (:types thing)
   (:constants home - thing)
@@ -386,7 +398,7 @@ TEST(Grounder, EqualityIsDecidedWhenGrounding) {
   (:action same :parameters (?x ?y - thing) :precondition (= ?x ?y) :effect (pair ?x ?y))
   (:action go-home :parameters (?x - thing) :precondition (= ?x home) :effect (here ?x)))
 )",
-                       "(define (problem p) (:domain eq) (:objects a b - thing) (:init) (:goal (here home)))");
+            "(define (problem p) (:domain eq) (:objects a b - thing) (:init) (:goal (here home)))");
   const GroundTask g = ground(t.domain, t.problem);
   std::set<std::string> pairs, sames, homes;
   for (const GroundAction& a : g.actions) {
@@ -402,7 +414,8 @@ TEST(Grounder, EqualityIsDecidedWhenGrounding) {
 // ---- or, exists, not exists ----------------------------------------------------------------
 
 TEST(Grounder, DisjunctiveAndExistentialPreconditionsSplitIntoGroundActions) {
-  const Task t = parse(R"(
+  const Task t =
+      parse(R"(
 (define (domain split) (:requirements :strips :typing :disjunctive-preconditions :existential-preconditions)
   (:types key door)
   (:predicates (has ?k - key) (fits ?k - key ?d - door) (open ?d - door) (magic))
@@ -411,8 +424,8 @@ TEST(Grounder, DisjunctiveAndExistentialPreconditionsSplitIntoGroundActions) {
     :effect (open ?d))
   (:action get-magic :parameters () :precondition (and) :effect (magic)))
 )",
-                       "(define (problem p) (:domain split) (:objects k1 k2 k3 - key d1 d2 - door) "
-                       "(:init (has k1) (has k2) (fits k1 d1) (fits k2 d1) (fits k3 d2)) (:goal (open d2)))");
+            "(define (problem p) (:domain split) (:objects k1 k2 k3 - key d1 d2 - door) "
+            "(:init (has k1) (has k2) (fits k1 d1) (fits k2 d1) (fits k3 d2)) (:goal (open d2)))");
   const GroundTask g = ground(t.domain, t.problem);
   // d1: magic, or the witness k1 or k2 (held keys are static here, so the
   // witnesses need nothing more); d2: magic only (k3 is not held).
@@ -447,18 +460,20 @@ TEST(Grounder, FluentWitnessesGiveOneGroundActionEach) {
 }
 
 TEST(Grounder, NegatedExistentialBecomesAConjunctionOverTheObjects) {
-  const Task t = parse(R"(
+  const Task t =
+      parse(R"(
 (define (domain ne) (:requirements :strips :typing :negative-preconditions :existential-preconditions)
   (:types block)
   (:predicates (on ?x ?y - block) (top ?x - block))
   (:action put :parameters (?x ?y - block) :precondition (and) :effect (on ?x ?y))
   (:action crown :parameters (?x - block) :precondition (not (exists (?y - block) (on ?y ?x))) :effect (top ?x)))
 )",
-                       "(define (problem p) (:domain ne) (:objects a b c - block) (:init) (:goal (top a)))");
+            "(define (problem p) (:domain ne) (:objects a b c - block) (:init) (:goal (top a)))");
   const GroundTask g = ground(t.domain, t.problem);
   const auto crown = named(g, "(crown a)");
   ASSERT_EQ(crown.size(), 1u);
-  EXPECT_EQ(texts(g, crown[0]->pre_negative), (std::set<std::string>{"(on a a)", "(on b a)", "(on c a)"}));
+  EXPECT_EQ(texts(g, crown[0]->pre_negative),
+            (std::set<std::string>{"(on a a)", "(on b a)", "(on c a)"}));
 }
 
 TEST(Grounder, DisjunctiveGoalBecomesGoalActions) {
@@ -483,7 +498,8 @@ TEST(Grounder, DisjunctiveGoalBecomesGoalActions) {
       goal_pres.insert(texts(g, a.pre));
     } else {
       // No step after the goal action.
-      EXPECT_EQ(std::count(a.pre_negative.begin(), a.pre_negative.end(), *g.goal_atom), 1) << a.text();
+      EXPECT_EQ(std::count(a.pre_negative.begin(), a.pre_negative.end(), *g.goal_atom), 1)
+          << a.text();
     }
   }
   EXPECT_EQ(goal_pres, (std::set<std::set<std::string>>{{"(done)"}, {"(lit a)"}, {"(lit b)"}}));
@@ -494,7 +510,8 @@ TEST(Grounder, DisjunctiveGoalBecomesGoalActions) {
     if (g.actions[i].text() == "(finish)") plan.push_back(i);
   }
   for (std::size_t i = 0; i < g.actions.size(); ++i) {
-    if (g.actions[i].is_goal_action() && texts(g, g.actions[i].pre).count("(done)")) plan.push_back(i);
+    if (g.actions[i].is_goal_action() && texts(g, g.actions[i].pre).count("(done)"))
+      plan.push_back(i);
   }
   EXPECT_EQ(g.plan_steps(plan), (std::vector<PlanStep>{{"finish", {}}}));
 }
@@ -526,17 +543,19 @@ TEST(Grounder, AnAtomBothDeletedAndAddedIsAdded) {
 }
 
 TEST(Grounder, ParameterlessActionsAndZeroArityPredicates) {
-  const Task t = parse(R"(
+  const Task t =
+      parse(R"(
 (define (domain macro) (:requirements :strips)
   (:constants glass vodka bottle)
   (:predicates (in ?a ?b) (ready))
   (:action pour :parameters () :precondition (in bottle vodka) :effect (and (in glass vodka) (not (in bottle vodka))))
   (:action serve :parameters () :precondition (in glass vodka) :effect (ready)))
 )",
-                       "(define (problem x) (:domain macro) (:init (in bottle vodka)) (:goal (ready)))");
+            "(define (problem x) (:domain macro) (:init (in bottle vodka)) (:goal (ready)))");
   const GroundTask g = ground(t.domain, t.problem);
   EXPECT_EQ(action_texts(g), (std::set<std::string>{"(pour)", "(serve)"}));
-  EXPECT_EQ(atom_texts(g), (std::set<std::string>{"(in bottle vodka)", "(in glass vodka)", "(ready)"}));
+  EXPECT_EQ(atom_texts(g),
+            (std::set<std::string>{"(in bottle vodka)", "(in glass vodka)", "(ready)"}));
 }
 
 // ---- determinism ---------------------------------------------------------------------------
@@ -560,7 +579,8 @@ TEST(Grounder, OutputIsSortedAndDeterministic) {
   for (const GroundAction& x : a.actions) {
     if (order.empty() || order.back() != x.name) order.push_back(x.name);
   }
-  EXPECT_EQ(order, (std::vector<std::string>{"load", "unload", "drive", "fly-to-hub", "fly-from-hub"}));
+  EXPECT_EQ(order,
+            (std::vector<std::string>{"load", "unload", "drive", "fly-to-hub", "fly-from-hub"}));
   EXPECT_THROW(a.atom_text(static_cast<AtomId>(a.atoms.size())), foon::Error);
 }
 
@@ -576,9 +596,10 @@ std::string error_of(const Domain& d, const Problem& p, const GrounderOptions& o
 }
 
 TEST(Grounder, ModelErrorsNameWhereTheyAre) {
-  const Task base = parse("(define (domain d) (:predicates (p ?x)) (:action a :parameters (?x) :precondition (p ?x) "
-                          ":effect (not (p ?x))))",
-                          "(define (problem x) (:domain d) (:objects o) (:init (p o)) (:goal (not (p o))))");
+  const Task base = parse(
+      "(define (domain d) (:predicates (p ?x)) (:action a :parameters (?x) :precondition (p ?x) "
+      ":effect (not (p ?x))))",
+      "(define (problem x) (:domain d) (:objects o) (:init (p o)) (:goal (not (p o))))");
   {
     Task t = base;
     t.domain.actions[0].precondition = Condition::make_atom({"q", {"?x"}});
@@ -597,12 +618,14 @@ TEST(Grounder, ModelErrorsNameWhereTheyAre) {
   {
     Task t = base;
     t.domain.actions[0].precondition = Condition::make_atom({"p", {"nobody"}});
-    EXPECT_NE(error_of(t.domain, t.problem).find("action 'a': undefined constant 'nobody'"), std::string::npos);
+    EXPECT_NE(error_of(t.domain, t.problem).find("action 'a': undefined constant 'nobody'"),
+              std::string::npos);
   }
   {
     Task t = base;
     t.domain.actions[0].parameters[0].type = "unicorn";
-    EXPECT_EQ(error_of(t.domain, t.problem), "action 'a': parameter ?x has the undefined type 'unicorn'");
+    EXPECT_EQ(error_of(t.domain, t.problem),
+              "action 'a': parameter ?x has the undefined type 'unicorn'");
   }
   {
     Task t = base;
@@ -627,13 +650,15 @@ TEST(Grounder, ModelErrorsNameWhereTheyAre) {
 }
 
 TEST(Grounder, LimitsAreClearErrors) {
-  const Task t = parse("(define (domain d) (:predicates (p ?x ?y)) (:action a :parameters (?x ?y) "
-                       ":precondition (and) :effect (p ?x ?y)))",
-                       "(define (problem x) (:domain d) (:objects o1 o2 o3 o4) (:init) (:goal (p o1 o2)))");
+  const Task t = parse(
+      "(define (domain d) (:predicates (p ?x ?y)) (:action a :parameters (?x ?y) "
+      ":precondition (and) :effect (p ?x ?y)))",
+      "(define (problem x) (:domain d) (:objects o1 o2 o3 o4) (:init) (:goal (p o1 o2)))");
   GrounderOptions small;
   small.max_ground_actions = 10;
-  EXPECT_EQ(error_of(t.domain, t.problem, small),
-            "grounding action 'a': more than 10 ground actions (GrounderOptions::max_ground_actions)");
+  EXPECT_EQ(
+      error_of(t.domain, t.problem, small),
+      "grounding action 'a': more than 10 ground actions (GrounderOptions::max_ground_actions)");
   small.max_ground_actions = 16;
   EXPECT_EQ(ground(t.domain, t.problem, small).actions.size(), 16u);
 
@@ -641,12 +666,14 @@ TEST(Grounder, LimitsAreClearErrors) {
   Task wide = t;
   std::vector<Condition> conj;
   for (int i = 0; i < 12; ++i) {
-    conj.push_back(Condition::make_or({Condition::make_atom({"p", {"o1", "o2"}}), Condition::make_atom({"p", {"o2", "o3"}})}));
+    conj.push_back(Condition::make_or(
+        {Condition::make_atom({"p", {"o1", "o2"}}), Condition::make_atom({"p", {"o2", "o3"}})}));
   }
   wide.domain.actions[0].precondition = Condition::make_and(conj);
   GrounderOptions few;
   few.max_disjuncts = 1000;
-  EXPECT_NE(error_of(wide.domain, wide.problem, few).find("more than 1000 disjuncts"), std::string::npos);
+  EXPECT_NE(error_of(wide.domain, wide.problem, few).find("more than 1000 disjuncts"),
+            std::string::npos);
 }
 
 TEST(Grounder, TimeLimitIsAGroundingTimeout) {
@@ -654,31 +681,34 @@ TEST(Grounder, TimeLimitIsAGroundingTimeout) {
   // long to enumerate.
   std::string objects;
   for (int i = 0; i < 30; ++i) objects += " o" + std::to_string(i);
-  const Task t = parse("(define (domain slow) (:requirements :strips :negative-preconditions)"
-                       " (:predicates (blocked ?a) (p ?a ?b ?c ?d ?e))"
-                       " (:action a :parameters (?a ?b ?c ?d ?e) :precondition (not (blocked ?e))"
-                       " :effect (p ?a ?b ?c ?d ?e)))",
-                       "(define (problem x) (:domain slow) (:objects" + objects + ") (:init" +
-                           [&] {
-                             std::string init;
-                             for (int i = 0; i < 30; ++i) init += " (blocked o" + std::to_string(i) + ")";
-                             return init;
-                           }() +
-                           ") (:goal (p o1 o2 o3 o4 o5)))");
+  const Task t = parse(
+      "(define (domain slow) (:requirements :strips :negative-preconditions)"
+      " (:predicates (blocked ?a) (p ?a ?b ?c ?d ?e))"
+      " (:action a :parameters (?a ?b ?c ?d ?e) :precondition (not (blocked ?e))"
+      " :effect (p ?a ?b ?c ?d ?e)))",
+      "(define (problem x) (:domain slow) (:objects" + objects + ") (:init" +
+          [&] {
+            std::string init;
+            for (int i = 0; i < 30; ++i) init += " (blocked o" + std::to_string(i) + ")";
+            return init;
+          }() +
+          ") (:goal (p o1 o2 o3 o4 o5)))");
   GrounderOptions quick;
   quick.max_time_s = 0.02;
   try {
     ground(t.domain, t.problem, quick);
     ADD_FAILURE() << "no timeout";
   } catch (const GroundingTimeout& e) {
-    EXPECT_NE(std::string(e.what()).find("GrounderOptions::max_time_s"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("GrounderOptions::max_time_s"), std::string::npos)
+        << e.what();
   }
 }
 
 // ---- the PDDL semantics, state by state ---------------------------------------------------
 
 TEST(GrounderSemantics, ParserSamples) {
-  for (const char* name : {"blocksworld_typed", "blocksworld_untyped", "gripper", "logistics", "kitchen"}) {
+  for (const char* name :
+       {"blocksworld_typed", "blocksworld_untyped", "gripper", "logistics", "kitchen"}) {
     SCOPED_TRACE(name);
     expect_same_semantics(sample(name), 250);
   }
@@ -694,8 +724,10 @@ TEST(GrounderSemantics, LabWithEveryCondition) {
 
 TEST(GrounderSemantics, PlanningTestTasks) {
   const fs::path dir = kData / "planning";
-  expect_same_semantics(load(dir / "micro_pick_place_domain.pddl", dir / "micro_pick_place_problem.pddl"), 40);
-  for (const char* p : {"workshop_small", "workshop_broken_tool", "workshop_paint_twice_unsolvable"}) {
+  expect_same_semantics(
+      load(dir / "micro_pick_place_domain.pddl", dir / "micro_pick_place_problem.pddl"), 40);
+  for (const char* p :
+       {"workshop_small", "workshop_broken_tool", "workshop_paint_twice_unsolvable"}) {
     SCOPED_TRACE(p);
     expect_same_semantics(load(dir / "equivalence" / "workshop_domain.pddl",
                                dir / "equivalence" / (std::string(p) + ".pddl")),
@@ -703,7 +735,8 @@ TEST(GrounderSemantics, PlanningTestTasks) {
   }
   const fs::path move = kData / "pddl";
   expect_same_semantics(load(move / "move_domain.pddl", move / "move_problem.pddl"), 100);
-  expect_same_semantics(load(move / "move_domain.pddl", move / "move_disjunctive_goal_problem.pddl"), 100);
+  expect_same_semantics(
+      load(move / "move_domain.pddl", move / "move_disjunctive_goal_problem.pddl"), 100);
 }
 
 }  // namespace

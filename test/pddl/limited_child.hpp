@@ -34,7 +34,8 @@ struct ChildLimits {
 /// of one (128 + SIGXCPU: out of CPU time); -1 when fork or waitpid failed.
 template <typename Job>
 int exit_code_in_limited_child(const ChildLimits& limits, const Job& job) {
-  const rlim_t address_space = limits.memory_budget_bytes > 0 ? mapped_bytes() + limits.memory_budget_bytes : 0;
+  const rlim_t address_space =
+      limits.memory_budget_bytes > 0 ? mapped_bytes() + limits.memory_budget_bytes : 0;
   std::fflush(nullptr);
   const pid_t child = ::fork();
   if (child < 0) return -1;

@@ -51,7 +51,7 @@ TEST(PddlModel, Equality) {
   EXPECT_NE(Condition::make_and({a}), Condition::make_and({a, b}));
   EXPECT_EQ(Condition::make_and({a, b}), Condition::make_and({a, b}));
   EXPECT_NE(Condition::make_and({a, b}), Condition::make_and({b, a}));  // order matters
-  EXPECT_NE(Condition::make_true(), Condition::make_and({}));  // different kinds
+  EXPECT_NE(Condition::make_true(), Condition::make_and({}));           // different kinds
   EXPECT_EQ(Condition::make_equals("a", "b"), Condition::make_equals("a", "b"));
   EXPECT_NE(Condition::make_equals("a", "b"), Condition::make_equals("b", "a"));
   EXPECT_NE(Condition::make_exists({{"?v", "t"}}, a), Condition::make_exists({{"?v", "u"}}, a));

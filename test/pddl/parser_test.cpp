@@ -66,7 +66,9 @@ const foon::pddl::Action* find_action(const Domain& d, const std::string& name) 
   return nullptr;
 }
 
-Atom atom(std::string p, std::vector<std::string> args = {}) { return Atom{std::move(p), std::move(args)}; }
+Atom atom(std::string p, std::vector<std::string> args = {}) {
+  return Atom{std::move(p), std::move(args)};
+}
 
 /// The message of the ParseError that `f` throws ("" and a failure if none).
 template <typename F>
@@ -89,8 +91,7 @@ TEST(ParserSamples, BlocksworldTyped) {
   EXPECT_EQ(d.types, (std::vector<TypedName>{{"block", ""}}));
   ASSERT_EQ(d.predicates.size(), 5u);
   EXPECT_EQ(d.predicates[0].name, "on");
-  EXPECT_EQ(d.predicates[0].parameters,
-            (std::vector<TypedName>{{"?x", "block"}, {"?y", "block"}}));
+  EXPECT_EQ(d.predicates[0].parameters, (std::vector<TypedName>{{"?x", "block"}, {"?y", "block"}}));
   EXPECT_EQ(d.predicates[0].comment, "?x is directly on ?y");
   EXPECT_TRUE(d.predicates[3].parameters.empty());
   ASSERT_EQ(d.actions.size(), 4u);
@@ -99,21 +100,20 @@ TEST(ParserSamples, BlocksworldTyped) {
   EXPECT_EQ(pick.name, "pick-up");
   EXPECT_EQ(pick.comment, "Take a block from the table.");
   EXPECT_EQ(pick.parameters, (std::vector<TypedName>{{"?x", "block"}}));
-  EXPECT_EQ(pick.precondition,
-            Condition::make_and({Condition::make_atom(atom("clear", {"?x"})),
-                                 Condition::make_atom(atom("ontable", {"?x"})),
-                                 Condition::make_atom(atom("handempty"))}));
+  EXPECT_EQ(pick.precondition, Condition::make_and({Condition::make_atom(atom("clear", {"?x"})),
+                                                    Condition::make_atom(atom("ontable", {"?x"})),
+                                                    Condition::make_atom(atom("handempty"))}));
   EXPECT_EQ(pick.add, (std::vector<Atom>{atom("holding", {"?x"})}));
-  EXPECT_EQ(pick.del, (std::vector<Atom>{atom("ontable", {"?x"}), atom("clear", {"?x"}),
-                                         atom("handempty")}));
+  EXPECT_EQ(pick.del,
+            (std::vector<Atom>{atom("ontable", {"?x"}), atom("clear", {"?x"}), atom("handempty")}));
   // A single-atom precondition is that atom, not a conjunction.
   EXPECT_EQ(d.actions[1].precondition, Condition::make_atom(atom("holding", {"?x"})));
 
   const Problem p = parse_problem_file(problem_path("blocksworld_typed"), d);
   EXPECT_EQ(p.name, "bw-typed-4");
   EXPECT_EQ(p.domain_name, "blocksworld-typed");
-  EXPECT_EQ(p.objects, (std::vector<TypedName>{{"a", "block"}, {"b", "block"}, {"c", "block"},
-                                               {"d", "block"}}));
+  EXPECT_EQ(p.objects, (std::vector<TypedName>{
+                           {"a", "block"}, {"b", "block"}, {"c", "block"}, {"d", "block"}}));
   EXPECT_EQ(p.init.size(), 9u);
   EXPECT_EQ(p.init.back(), atom("handempty"));
   EXPECT_EQ(p.goal, Condition::make_and({Condition::make_atom(atom("on", {"a", "b"})),
@@ -134,8 +134,7 @@ TEST(ParserSamples, BlocksworldUntypedIsCaseInsensitive) {
   ASSERT_NE(put, nullptr);
   ASSERT_EQ(put->precondition.kind, Kind::And);
   ASSERT_EQ(put->precondition.children.size(), 5u);
-  EXPECT_EQ(put->precondition.children[3],
-            Condition::make_not(Condition::make_equals("?x", "?y")));
+  EXPECT_EQ(put->precondition.children[3], Condition::make_not(Condition::make_equals("?x", "?y")));
   EXPECT_EQ(put->precondition.children[4],
             Condition::make_not(Condition::make_atom(atom("holding", {"?y"}))));
   EXPECT_EQ(d.actions[0].comment, "");  // the file's header comment belongs to no action
@@ -160,10 +159,9 @@ TEST(ParserSamples, LogisticsTypeHierarchyAndConstants) {
   EXPECT_EQ(fly->add, (std::vector<Atom>{atom("at", {"?a", "hub"})}));
   const auto* drive = find_action(d, "drive");
   ASSERT_NE(drive, nullptr);
-  EXPECT_EQ(drive->parameters, (std::vector<TypedName>{{"?t", "truck"},
-                                                       {"?from", "location"},
-                                                       {"?to", "location"},
-                                                       {"?c", "city"}}));
+  EXPECT_EQ(drive->parameters,
+            (std::vector<TypedName>{
+                {"?t", "truck"}, {"?from", "location"}, {"?to", "location"}, {"?c", "city"}}));
   const Problem p = parse_problem_file(problem_path("logistics"), d);
   EXPECT_EQ(p.objects.size(), 10u);
   EXPECT_EQ(p.goal, Condition::make_atom(atom("at", {"parcel", "house2"})));
@@ -185,10 +183,10 @@ TEST(ParserSamples, KitchenConditions) {
   // imply is read as (or (not premise) conclusion)
   const auto* season = find_action(d, "season");
   ASSERT_NE(season, nullptr);
-  EXPECT_EQ(season->precondition.children.at(2),
-            Condition::make_or(
-                {Condition::make_not(Condition::make_atom(atom("chopped", {"?f"}))),
-                 Condition::make_not(Condition::make_atom(atom("seasoned", {"?f"})))}));
+  EXPECT_EQ(
+      season->precondition.children.at(2),
+      Condition::make_or({Condition::make_not(Condition::make_atom(atom("chopped", {"?f"}))),
+                          Condition::make_not(Condition::make_atom(atom("seasoned", {"?f"})))}));
   // a constant in a precondition
   const auto* wash = find_action(d, "wash");
   ASSERT_NE(wash, nullptr);
@@ -266,7 +264,8 @@ TEST(ParserRoundTrip, FastDownwardAcceptsWrittenSamples) {
     foon::FastDownwardPlanner planner(options);
     const foon::PlanResult r = planner.solve(d, p);
     ASSERT_EQ(r.status, foon::PlanStatus::Solved)
-        << foon::to_string(r.status) << ": " << r.message << "\n" << r.log;
+        << foon::to_string(r.status) << ": " << r.message << "\n"
+        << r.log;
     EXPECT_FALSE(r.steps.empty());
   }
 }
@@ -327,8 +326,9 @@ TEST(ParserErrors, EveryBadFileFailsAtTheExpectedPlaceWithTheExpectedMessage) {
 
 TEST(ParserErrors, MessagesNameTheSourceLineAndColumn) {
   const ParseError e = parse_error_of([] {
-    parse_domain("(define (domain d)\n  (:predicates (p))\n  (:action a :precondition (p) :effect (q)))",
-                 "domain.pddl");
+    parse_domain(
+        "(define (domain d)\n  (:predicates (p))\n  (:action a :precondition (p) :effect (q)))",
+        "domain.pddl");
   });
   EXPECT_STREQ(e.what(), "domain.pddl:3:41: undefined predicate 'q' in action 'a'");
 }
@@ -339,8 +339,10 @@ TEST(ParserErrors, SyntaxErrorsSayWhatWasExpected) {
     const char* message;
   };
   const Case cases[] = {
-      {"", "1:1: expected '(' to start the domain '(define (domain NAME) ...)' but found end of file"},
-      {"   \n ; only a comment\n", "3:1: expected '(' to start the domain '(define (domain NAME) ...)' but found end of file"},
+      {"",
+       "1:1: expected '(' to start the domain '(define (domain NAME) ...)' but found end of file"},
+      {"   \n ; only a comment\n",
+       "3:1: expected '(' to start the domain '(define (domain NAME) ...)' but found end of file"},
       {"(", "1:2: expected 'define' but found end of file"},
       {")", "1:1: expected '(' to start the domain '(define (domain NAME) ...)' but found ')'"},
       {"(define (domain))", "1:16: expected the domain name but found ')'"},
@@ -368,7 +370,8 @@ TEST(ParserErrors, SyntaxErrorsSayWhatWasExpected) {
       {"(define (domain d) (:predicates (p)) (:action a :effect (not (and (p)))))",
        "1:63: only an atom can be negated in an effect, found 'and'"},
       {"(define (domain d) (:predicates (p)) (:action a :effect (or (p))))",
-       "1:58: 'or' is not allowed in an effect (effects are atoms and (not atom), possibly in 'and')"},
+       "1:58: 'or' is not allowed in an effect (effects are atoms and (not atom), possibly in "
+       "'and')"},
       {"(define (domain d) (:predicates (p ?x)) (:action a :parameters (?x) :precondition "
        "(p (f ?x)) :effect (p ?x)))",
        "1:86: function terms are not supported (no :fluents): expected a term or ')' to close '(p' "
@@ -377,11 +380,13 @@ TEST(ParserErrors, SyntaxErrorsSayWhatWasExpected) {
        "1:35: expected a requirement such as ':strips' but found 'strips'"},
       {"(define (domain d) (:predicates (and ?x)))",
        "1:34: 'and' is reserved and cannot name a predicate"},
-      {"(define (domain d) (:constraints (p)))", "1:21: constraints (':constraints') are not supported"},
+      {"(define (domain d) (:constraints (p)))",
+       "1:21: constraints (':constraints') are not supported"},
       {"(define (domain d) (:foo))",
        "1:21: expected a domain section (:requirements, :types, :constants, :predicates, :action) "
        "but found ':foo'"},
-      {"(define (problem p))", "1:10: expected 'domain' but found 'problem' (this is a problem file)"},
+      {"(define (problem p))",
+       "1:10: expected 'domain' but found 'problem' (this is a problem file)"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.text);
@@ -397,16 +402,16 @@ TEST(ParserErrors, MissingFileIsIoError) {
 
 TEST(ParserErrors, ProblemWithoutDomainStillChecksWhatItCan) {
   const ParseError e = parse_error_of([] {
-    parse_problem("(define (problem p) (:domain d) (:objects a a) (:init) (:goal (p a)))", "p.pddl");
+    parse_problem("(define (problem p) (:domain d) (:objects a a) (:init) (:goal (p a)))",
+                  "p.pddl");
   });
   EXPECT_STREQ(e.what(), "p.pddl:1:45: object 'a' is declared twice");
-  const ParseError e2 = parse_error_of([] {
-    parse_problem("(define (problem p) (:domain d) (:init) (:goal (p ?x)))", "p.pddl");
-  });
+  const ParseError e2 = parse_error_of(
+      [] { parse_problem("(define (problem p) (:domain d) (:init) (:goal (p ?x)))", "p.pddl"); });
   EXPECT_STREQ(e2.what(), "p.pddl:1:51: undefined variable '?x' in :goal");
   // Names, predicates and types are not checked without the domain.
-  const Problem p =
-      parse_problem("(define (problem p) (:domain d) (:objects a - t) (:init (q a b)) (:goal (r c)))");
+  const Problem p = parse_problem(
+      "(define (problem p) (:domain d) (:objects a - t) (:init (q a b)) (:goal (r c)))");
   EXPECT_EQ(p.init, (std::vector<Atom>{atom("q", {"a", "b"})}));
 }
 
@@ -509,11 +514,46 @@ TEST(ParserRobustness, EveryPrefixOfASampleFailsCleanly) {
 
 TEST(ParserRobustness, RandomBytesAndTokenSoupNeverCrash) {
   std::mt19937 rng(12345);
-  const std::vector<std::string> vocab = {
-      "(", ")", "(", ")", "define", "domain", "problem", ":requirements", ":strips", ":types",
-      ":constants", ":predicates", ":action", ":parameters", ":precondition", ":effect", "and",
-      "or", "not", "exists", "forall", "imply", "when", "=", "-", "?x", "?y", "a", "b", "t",
-      ":domain", ":objects", ":init", ":goal", "either", "object", ";c\n", "\n", "\0", "1"};
+  const std::vector<std::string> vocab = {"(",
+                                          ")",
+                                          "(",
+                                          ")",
+                                          "define",
+                                          "domain",
+                                          "problem",
+                                          ":requirements",
+                                          ":strips",
+                                          ":types",
+                                          ":constants",
+                                          ":predicates",
+                                          ":action",
+                                          ":parameters",
+                                          ":precondition",
+                                          ":effect",
+                                          "and",
+                                          "or",
+                                          "not",
+                                          "exists",
+                                          "forall",
+                                          "imply",
+                                          "when",
+                                          "=",
+                                          "-",
+                                          "?x",
+                                          "?y",
+                                          "a",
+                                          "b",
+                                          "t",
+                                          ":domain",
+                                          ":objects",
+                                          ":init",
+                                          ":goal",
+                                          "either",
+                                          "object",
+                                          ";c\n",
+                                          "\n",
+                                          "\0",
+                                          "1"};
   for (int round = 0; round < 3000; ++round) {
     std::string text;
     const int len = static_cast<int>(rng() % 120);
@@ -566,16 +606,18 @@ TEST(ParserRobustness, NulByteInTheMiddleOfText) {
 // ---- size (its parse time is measured in bench/pddl_backends_bench.cpp) ----------------
 
 TEST(ParserScale, HundredActionDomain) {
-  std::string text = "(define (domain big) (:requirements :strips :typing :negative-preconditions)\n"
-                     " (:types block place - object table - place)\n (:predicates";
+  std::string text =
+      "(define (domain big) (:requirements :strips :typing :negative-preconditions)\n"
+      " (:types block place - object table - place)\n (:predicates";
   for (int i = 0; i < 20; ++i) text += " (p" + std::to_string(i) + " ?x - block ?y - place)";
   text += ")\n";
   for (int i = 0; i < 100; ++i) {
     const std::string a = std::to_string(i % 20), b = std::to_string((i + 7) % 20);
     text += " (:action act" + std::to_string(i) +
             " :parameters (?x - block ?y - place ?z - table)\n"
-            "  :precondition (and (p" + a + " ?x ?y) (not (p" + b + " ?x ?z)) (p" + b +
-            " ?x ?y))\n  :effect (and (p" + b + " ?x ?z) (not (p" + a + " ?x ?y))))\n";
+            "  :precondition (and (p" +
+            a + " ?x ?y) (not (p" + b + " ?x ?z)) (p" + b + " ?x ?y))\n  :effect (and (p" + b +
+            " ?x ?z) (not (p" + a + " ?x ?y))))\n";
   }
   text += ")";
   const Domain d = parse_domain(text);

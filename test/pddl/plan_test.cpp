@@ -29,8 +29,9 @@ TEST(SasPlan, LowerCasesNamesAndSkipsCommentsAndBlankLines) {
       "\t(handEmpty)\n"
       "(  spaced   out  )  ; trailing comment\n"
       ";cost=5 (general cost)");
-  EXPECT_EQ(plan.steps, (std::vector<PlanStep>{
-                            {"pick-up", {"egg_1", "table"}}, {"handempty", {}}, {"spaced", {"out"}}}));
+  EXPECT_EQ(plan.steps,
+            (std::vector<PlanStep>{
+                {"pick-up", {"egg_1", "table"}}, {"handempty", {}}, {"spaced", {"out"}}}));
   ASSERT_TRUE(plan.cost.has_value());
   EXPECT_DOUBLE_EQ(*plan.cost, 5.0);
 }
@@ -54,14 +55,10 @@ struct BadPlan {
 
 TEST(SasPlan, GarbageIsAParseErrorWithLineAndColumn) {
   const std::vector<BadPlan> cases = {
-      {"move a b\n", 1, 1, "expected a plan step"},
-      {"(a)\n  (move a b\n", 2, 12, "missing ')'"},
-      {"(move (a) b)\n", 1, 7, "unexpected '('"},
-      {"(move a b))\n", 1, 11, "unbalanced ')'"},
-      {"(a)\n(b)\n()\n", 3, 1, "empty plan step"},
-      {"(move a b) x\n", 1, 12, "unexpected text"},
-      {")\n", 1, 1, "expected a plan step"},
-      {"(move a ; b)\n", 1, 9, "missing ')'"},
+      {"move a b\n", 1, 1, "expected a plan step"}, {"(a)\n  (move a b\n", 2, 12, "missing ')'"},
+      {"(move (a) b)\n", 1, 7, "unexpected '('"},   {"(move a b))\n", 1, 11, "unbalanced ')'"},
+      {"(a)\n(b)\n()\n", 3, 1, "empty plan step"},  {"(move a b) x\n", 1, 12, "unexpected text"},
+      {")\n", 1, 1, "expected a plan step"},        {"(move a ; b)\n", 1, 9, "missing ')'"},
   };
   for (const BadPlan& c : cases) {
     SCOPED_TRACE(c.text);
@@ -73,10 +70,10 @@ TEST(SasPlan, GarbageIsAParseErrorWithLineAndColumn) {
       EXPECT_EQ(e.line(), c.line);
       EXPECT_EQ(e.column(), c.column);
       EXPECT_NE(e.message().find(c.message_part), std::string::npos) << e.message();
-      EXPECT_EQ(std::string(e.what()).rfind("plan.txt:" + std::to_string(c.line) + ":" +
-                                                std::to_string(c.column) + ": ",
-                                            0),
-                0u)
+      EXPECT_EQ(
+          std::string(e.what()).rfind(
+              "plan.txt:" + std::to_string(c.line) + ":" + std::to_string(c.column) + ": ", 0),
+          0u)
           << e.what();
     }
   }

@@ -69,10 +69,10 @@ GroundLiteral lit(std::string p, std::vector<std::string> args, bool positive = 
 // ---- sample plans ------------------------------------------------------------------
 
 TEST(PlanValidatorSamples, ValidPlansAreAccepted) {
-  for (const auto& [name, plan] :
-       std::vector<std::pair<std::string, std::string>>{{"blocksworld_typed", "blocksworld_typed_valid.plan"},
-                                                        {"logistics", "logistics_valid.plan"},
-                                                        {"kitchen", "kitchen_valid.plan"}}) {
+  for (const auto& [name, plan] : std::vector<std::pair<std::string, std::string>>{
+           {"blocksworld_typed", "blocksworld_typed_valid.plan"},
+           {"logistics", "logistics_valid.plan"},
+           {"kitchen", "kitchen_valid.plan"}}) {
     SCOPED_TRACE(plan);
     const PlanValidation r = validate_file(sample(name), plan);
     EXPECT_TRUE(r.valid) << r.message;
@@ -80,18 +80,19 @@ TEST(PlanValidatorSamples, ValidPlansAreAccepted) {
     EXPECT_EQ(r.failure, PlanFailure::None);
     EXPECT_TRUE(r.failed_literals.empty());
   }
-  const PlanValidation r = validate_file(sample("blocksworld_typed"), "blocksworld_typed_valid.plan");
+  const PlanValidation r =
+      validate_file(sample("blocksworld_typed"), "blocksworld_typed_valid.plan");
   EXPECT_EQ(r.step, 6u);
   EXPECT_EQ(r.message, "plan valid: 6 steps, goal reached");
   // the final state: the tower and an empty hand
-  const std::vector<Atom> expected = {
-      {"clear", {"a"}},     {"handempty", {}}, {"on", {"a", "b"}},
-      {"on", {"b", "c"}},   {"on", {"c", "d"}}, {"ontable", {"d"}}};
+  const std::vector<Atom> expected = {{"clear", {"a"}},   {"handempty", {}},  {"on", {"a", "b"}},
+                                      {"on", {"b", "c"}}, {"on", {"c", "d"}}, {"ontable", {"d"}}};
   EXPECT_EQ(r.final_state, expected);
 }
 
 TEST(PlanValidatorSamples, SwappedStepsFailAtTheFirstStep) {
-  const PlanValidation r = validate_file(sample("blocksworld_typed"), "blocksworld_typed_swapped.plan");
+  const PlanValidation r =
+      validate_file(sample("blocksworld_typed"), "blocksworld_typed_swapped.plan");
   EXPECT_FALSE(r.valid);
   EXPECT_EQ(r.failure, PlanFailure::PreconditionFailed);
   EXPECT_EQ(r.step, 0u);
@@ -136,15 +137,17 @@ TEST(PlanValidatorSamples, WrongTypeIsTypeMismatch) {
 TEST(PlanValidatorSamples, SubtypesAreAcceptedForTheirAncestors) {
   // load takes ?v - vehicle and ?l - location: an airplane and an airport qualify.
   const Task t = sample("logistics");
-  const PlanValidation r = validate_plan(t.domain, t.problem,
-                                         std::vector<PlanStep>{step("load", {"parcel", "plane", "airport1"})});
-  EXPECT_EQ(r.failure, PlanFailure::PreconditionFailed) << r.message;  // types fine; parcel is elsewhere
+  const PlanValidation r = validate_plan(
+      t.domain, t.problem, std::vector<PlanStep>{step("load", {"parcel", "plane", "airport1"})});
+  EXPECT_EQ(r.failure, PlanFailure::PreconditionFailed)
+      << r.message;  // types fine; parcel is elsewhere
   EXPECT_EQ(r.failed_literals, (std::vector<GroundLiteral>{lit("at", {"parcel", "airport1"})}));
   // hub is a constant of the domain and a valid argument
-  const PlanValidation r2 = validate_plan(t.domain, t.problem,
-                                          std::vector<PlanStep>{step("fly-from-hub", {"plane", "hub"})});
+  const PlanValidation r2 = validate_plan(
+      t.domain, t.problem, std::vector<PlanStep>{step("fly-from-hub", {"plane", "hub"})});
   EXPECT_EQ(r2.failure, PlanFailure::PreconditionFailed);
-  EXPECT_EQ(r2.message, "step 1 (fly-from-hub plane hub): precondition (at plane hub) does not hold");
+  EXPECT_EQ(r2.message,
+            "step 1 (fly-from-hub plane hub): precondition (at plane hub) does not hold");
 }
 
 TEST(PlanValidatorSamples, GoalNotReached) {
@@ -229,7 +232,9 @@ class PlanValidatorRooms : public ::testing::Test {
         problem_(foon::pddl::parse_problem(kRoomsProblem, domain_)),
         validator_(domain_, problem_) {}
 
-  PlanValidation run(const std::vector<PlanStep>& steps) const { return validator_.validate(steps); }
+  PlanValidation run(const std::vector<PlanStep>& steps) const {
+    return validator_.validate(steps);
+  }
 
   Domain domain_;
   Problem problem_;
@@ -286,14 +291,13 @@ TEST_F(PlanValidatorRooms, NegatedExistentialNamesTheWitness) {
 }
 
 TEST_F(PlanValidatorRooms, NegatedConjunctionHasNoAlternative) {
-  const PlanValidation r =
-      run({step("light", {"k1"}), step("go", {"r1", "k1", "k2"}), step("light", {"k2"}),
-           step("darken", {"k2"})});
+  const PlanValidation r = run({step("light", {"k1"}), step("go", {"r1", "k1", "k2"}),
+                                step("light", {"k2"}), step("darken", {"k2"})});
   EXPECT_EQ(r.step, 3u);
   EXPECT_TRUE(r.no_alternative_holds);
   EXPECT_EQ(r.failed_condition, "(not (and (open k2) (lit k2)))");
-  EXPECT_EQ(r.failed_literals, (std::vector<GroundLiteral>{lit("open", {"k2"}, false),
-                                                           lit("lit", {"k2"}, false)}));
+  EXPECT_EQ(r.failed_literals,
+            (std::vector<GroundLiteral>{lit("open", {"k2"}, false), lit("lit", {"k2"}, false)}));
 }
 
 TEST_F(PlanValidatorRooms, ShadowedVariableInExists) {
@@ -313,8 +317,9 @@ TEST_F(PlanValidatorRooms, GroundingErrors) {
   EXPECT_EQ(r.message, "step 2 (go r1 k2): action 'go' takes 3 arguments, not 2");
   r = run({step("go", {"box", "k3", "k2"})});
   EXPECT_EQ(r.failure, PlanFailure::TypeMismatch);
-  EXPECT_EQ(r.message,
-            "step 1 (go box k3 k2): argument 1 'box' is of type 'thing', not 'robot' (parameter ?b)");
+  EXPECT_EQ(
+      r.message,
+      "step 1 (go box k3 k2): argument 1 'box' is of type 'thing', not 'robot' (parameter ?b)");
   r = run({step("light", {"r1"})});
   EXPECT_EQ(r.failure, PlanFailure::TypeMismatch);
 }
@@ -324,7 +329,8 @@ TEST_F(PlanValidatorRooms, GoalDisjunction) {
   EXPECT_EQ(r.failure, PlanFailure::GoalNotReached);
   EXPECT_EQ(r.step, 1u);
   EXPECT_TRUE(r.no_alternative_holds);
-  EXPECT_EQ(r.failed_literals, (std::vector<GroundLiteral>{lit("lit", {"k1"}), lit("lit", {"k2"})}));
+  EXPECT_EQ(r.failed_literals,
+            (std::vector<GroundLiteral>{lit("lit", {"k1"}), lit("lit", {"k2"})}));
   EXPECT_EQ(r.message,
             "goal not reached after 1 step: (or (lit k1) (lit k2)) does not hold: no alternative "
             "holds");
@@ -370,38 +376,40 @@ fs::path scratch_dir(const std::string& name) {
 TEST(PlanValidatorFastDownward, PlansOfTheSampleProblemsValidate) {
   using Backend = foon::FastDownwardOptions::Backend;
   for (const Backend backend : {Backend::Sas, Backend::Pddl})
-  for (const Sample& s : kSamples) {
-    SCOPED_TRACE(std::string(s.name) + " (" + std::string(foon::to_string(backend)) + " backend)");
-    const Task t = sample(s.name);
-    foon::FastDownwardOptions options;
-    options.backend = backend;
-    options.validate_plans = false;  // validated here
-    options.search = s.search;
-    options.timeout_s = 120;
-    options.keep_directory = scratch_dir(s.name);
-    const foon::PlanResult r = foon::FastDownwardPlanner(options).solve(t.domain, t.problem);
-    ASSERT_EQ(r.status, foon::PlanStatus::Solved)
-        << foon::to_string(r.status) << ": " << r.message << "\n" << r.log;
-    ASSERT_FALSE(r.steps.empty());
+    for (const Sample& s : kSamples) {
+      SCOPED_TRACE(std::string(s.name) + " (" + std::string(foon::to_string(backend)) +
+                   " backend)");
+      const Task t = sample(s.name);
+      foon::FastDownwardOptions options;
+      options.backend = backend;
+      options.validate_plans = false;  // validated here
+      options.search = s.search;
+      options.timeout_s = 120;
+      options.keep_directory = scratch_dir(s.name);
+      const foon::PlanResult r = foon::FastDownwardPlanner(options).solve(t.domain, t.problem);
+      ASSERT_EQ(r.status, foon::PlanStatus::Solved)
+          << foon::to_string(r.status) << ": " << r.message << "\n"
+          << r.log;
+      ASSERT_FALSE(r.steps.empty());
 
-    const PlanValidation ok = validate_plan(t.domain, t.problem, r.steps);
-    EXPECT_TRUE(ok.valid) << ok.message;
-    // Fast Downward's own sas_plan file, as text
-    const fs::path sas_plan = *options.keep_directory / "sas_plan";
-    ASSERT_TRUE(fs::exists(sas_plan));
-    const PlanValidation from_text = validate_plan_text(t.domain, t.problem, read_text(sas_plan));
-    EXPECT_TRUE(from_text.valid) << from_text.message;
+      const PlanValidation ok = validate_plan(t.domain, t.problem, r.steps);
+      EXPECT_TRUE(ok.valid) << ok.message;
+      // Fast Downward's own sas_plan file, as text
+      const fs::path sas_plan = *options.keep_directory / "sas_plan";
+      ASSERT_TRUE(fs::exists(sas_plan));
+      const PlanValidation from_text = validate_plan_text(t.domain, t.problem, read_text(sas_plan));
+      EXPECT_TRUE(from_text.valid) << from_text.message;
 
-    // Broken: without its last step the goal is not reached (the plans are optimal).
-    std::vector<PlanStep> shorter(r.steps.begin(), r.steps.end() - 1);
-    const PlanValidation no_last = validate_plan(t.domain, t.problem, shorter);
-    EXPECT_EQ(no_last.failure, PlanFailure::GoalNotReached) << no_last.message;
-    EXPECT_EQ(no_last.step, shorter.size());
-    // Broken: without its first step some step's precondition fails, or the goal.
-    std::vector<PlanStep> no_first(r.steps.begin() + 1, r.steps.end());
-    EXPECT_FALSE(validate_plan(t.domain, t.problem, no_first).valid);
-    fs::remove_all(*options.keep_directory);
-  }
+      // Broken: without its last step the goal is not reached (the plans are optimal).
+      std::vector<PlanStep> shorter(r.steps.begin(), r.steps.end() - 1);
+      const PlanValidation no_last = validate_plan(t.domain, t.problem, shorter);
+      EXPECT_EQ(no_last.failure, PlanFailure::GoalNotReached) << no_last.message;
+      EXPECT_EQ(no_last.step, shorter.size());
+      // Broken: without its first step some step's precondition fails, or the goal.
+      std::vector<PlanStep> no_first(r.steps.begin() + 1, r.steps.end());
+      EXPECT_FALSE(validate_plan(t.domain, t.problem, no_first).valid);
+      fs::remove_all(*options.keep_directory);
+    }
 }
 
 // ---- long plans (validation time is measured in bench/pddl_backends_bench.cpp) ------------
@@ -415,8 +423,8 @@ TEST(PlanValidatorScale, LongPlans) {
       steps.push_back(step("pick-up", {"a"}));
       steps.push_back(step("put-down", {"a"}));
     }
-    for (const auto& [a, b] : std::vector<std::pair<std::string, std::string>>{
-             {"c", "d"}, {"b", "c"}, {"a", "b"}}) {
+    for (const auto& [a, b] :
+         std::vector<std::pair<std::string, std::string>>{{"c", "d"}, {"b", "c"}, {"a", "b"}}) {
       steps.push_back(step("pick-up", {a}));
       steps.push_back(step("stack", {a, b}));
     }

@@ -19,7 +19,8 @@ namespace {
 using namespace foon::pddl;
 
 GroundAction action(std::string name, std::vector<std::string> args, std::vector<AtomId> pre,
-                    std::vector<AtomId> pre_negative, std::vector<AtomId> add, std::vector<AtomId> del) {
+                    std::vector<AtomId> pre_negative, std::vector<AtomId> add,
+                    std::vector<AtomId> del) {
   GroundAction a;
   a.name = std::move(name);
   a.args = std::move(args);
@@ -41,7 +42,8 @@ GroundTask small_task() {
 }
 
 std::string header(std::size_t vars) {
-  return "begin_version\n3\nend_version\nbegin_metric\n0\nend_metric\n" + std::to_string(vars) + "\n";
+  return "begin_version\n3\nend_version\nbegin_metric\n0\nend_metric\n" + std::to_string(vars) +
+         "\n";
 }
 
 const char* kSmallVariables =
@@ -56,10 +58,11 @@ const char* kSmallVariables =
 TEST(SasWriter, WritesTheTranslatorFormat) {
   GroundTask t = small_task();
   t.actions.push_back(action("move", {"r1", "r2"}, {0}, {}, {1}, {0}));
-  const std::string expected = header(4) + kSmallVariables +
-                               "1\n"
-                               "begin_operator\nmove r1 r2\n0\n2\n0 0 0 1\n0 1 -1 0\n1\nend_operator\n"
-                               "0\n";
+  const std::string expected =
+      header(4) + kSmallVariables +
+      "1\n"
+      "begin_operator\nmove r1 r2\n0\n2\n0 0 0 1\n0 1 -1 0\n1\nend_operator\n"
+      "0\n";
   EXPECT_EQ(write_sas(t), expected);
   std::ostringstream out;
   write_sas(out, t);
@@ -74,21 +77,26 @@ TEST(SasWriter, OperatorEncodings) {
     const char* body;  ///< prevail and effect lines
   };
   const Case cases[] = {
-      {"negative precondition made true: 1 -> 0", action("a", {}, {}, {2}, {2}, {}), "0\n1\n0 2 1 0\n"},
-      {"positive precondition not changed: prevail", action("b", {}, {1}, {}, {2}, {}), "1\n1 0\n1\n0 2 -1 0\n"},
-      {"adding a precondition atom changes nothing: prevail",
-       action("c", {}, {1}, {}, {1, 2}, {}), "1\n1 0\n1\n0 2 -1 0\n"},
+      {"negative precondition made true: 1 -> 0", action("a", {}, {}, {2}, {2}, {}),
+       "0\n1\n0 2 1 0\n"},
+      {"positive precondition not changed: prevail", action("b", {}, {1}, {}, {2}, {}),
+       "1\n1 0\n1\n0 2 -1 0\n"},
+      {"adding a precondition atom changes nothing: prevail", action("c", {}, {1}, {}, {1, 2}, {}),
+       "1\n1 0\n1\n0 2 -1 0\n"},
       {"deleting an atom required false changes nothing: prevail",
        action("d", {}, {}, {0}, {1}, {0}), "1\n0 1\n1\n0 1 -1 0\n"},
-      {"added and deleted: added (delete-then-add)", action("e", {}, {}, {}, {2}, {2}), "0\n1\n0 2 -1 0\n"},
-      {"deleted precondition: 0 -> 1", action("f", {"r1"}, {0, 3}, {}, {}, {0}), "1\n3 0\n1\n0 0 0 1\n"},
+      {"added and deleted: added (delete-then-add)", action("e", {}, {}, {}, {2}, {2}),
+       "0\n1\n0 2 -1 0\n"},
+      {"deleted precondition: 0 -> 1", action("f", {"r1"}, {0, 3}, {}, {}, {0}),
+       "1\n3 0\n1\n0 0 0 1\n"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.what);
     GroundTask t = small_task();
     t.actions.push_back(c.action);
     const std::string expected = header(4) + kSmallVariables + "1\nbegin_operator\n" +
-                                 sas_operator_name(c.action) + "\n" + c.body + "1\nend_operator\n0\n";
+                                 sas_operator_name(c.action) + "\n" + c.body +
+                                 "1\nend_operator\n0\n";
     EXPECT_EQ(write_sas(t), expected);
   }
 }
@@ -99,22 +107,28 @@ TEST(SasWriter, UnsolvableTaskHasAnUnreachableGoalVariable) {
   t.unsolvable_reason = "test";
   const std::string text = write_sas(t);
   EXPECT_NE(text.find(header(5)), std::string::npos) << text;
-  EXPECT_NE(text.find("begin_variable\nvar4\n-1\n2\nAtom @unreachable-goal()\nNegatedAtom @unreachable-goal()\n"
-                      "end_variable\n"),
-            std::string::npos)
+  EXPECT_NE(
+      text.find(
+          "begin_variable\nvar4\n-1\n2\nAtom @unreachable-goal()\nNegatedAtom @unreachable-goal()\n"
+          "end_variable\n"),
+      std::string::npos)
       << text;
   EXPECT_NE(text.find("begin_state\n0\n1\n1\n1\n1\nend_state\n"), std::string::npos) << text;
   EXPECT_NE(text.find("begin_goal\n3\n1 0\n3 1\n4 0\nend_goal\n"), std::string::npos) << text;
 }
 
 TEST(SasWriter, GroundedSampleHasOneVariablePerAtomAndOneOperatorPerAction) {
-  const Domain d = parse_domain_file(std::string(FOON_TEST_DATA_DIR) + "/pddl/parser/kitchen_domain.pddl");
-  const Problem p = parse_problem_file(std::string(FOON_TEST_DATA_DIR) + "/pddl/parser/kitchen_problem.pddl", d);
+  const Domain d =
+      parse_domain_file(std::string(FOON_TEST_DATA_DIR) + "/pddl/parser/kitchen_domain.pddl");
+  const Problem p =
+      parse_problem_file(std::string(FOON_TEST_DATA_DIR) + "/pddl/parser/kitchen_problem.pddl", d);
   const GroundTask g = ground(d, p);
   const std::string text = write_sas(g);
   auto count = [&](const std::string& what) {
     std::size_t n = 0;
-    for (std::size_t pos = text.find(what); pos != std::string::npos; pos = text.find(what, pos + 1)) ++n;
+    for (std::size_t pos = text.find(what); pos != std::string::npos;
+         pos = text.find(what, pos + 1))
+      ++n;
     return n;
   };
   EXPECT_EQ(count("begin_variable\n"), g.atoms.size());

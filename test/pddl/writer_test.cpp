@@ -70,9 +70,9 @@ Domain kitchen_domain() {
   Action mix;
   mix.name = "mix";
   mix.parameters = {{"?c", "bowl"}};
-  mix.precondition = Condition::make_and(
-      {Condition::make_exists({{"?f", "food"}}, atom("at", {"?f", "?c"})),
-       Condition::make_not(atom("mixed", {"?c"})), atom("handempty")});
+  mix.precondition =
+      Condition::make_and({Condition::make_exists({{"?f", "food"}}, atom("at", {"?f", "?c"})),
+                           Condition::make_not(atom("mixed", {"?c"})), atom("handempty")});
   mix.add = {{"mixed", {"?c"}}};
 
   Action wait;
@@ -88,8 +88,8 @@ Problem kitchen_problem() {
   p.name = "batter";
   p.domain_name = "kitchen";
   p.objects = {{"egg", "food"}, {"flour", "food"}, {"b1", "bowl"}, {"c1", "cup"}};
-  p.init = {{"at", {"egg", "table"}}, {"at", {"flour", "table"}}, {"handempty", {}},
-            {"clean", {"b1"}}};
+  p.init = {
+      {"at", {"egg", "table"}}, {"at", {"flour", "table"}}, {"handempty", {}}, {"clean", {"b1"}}};
   p.goal = Condition::make_and(
       {atom("at", {"egg", "b1"}), atom("at", {"flour", "b1"}), atom("mixed", {"b1"})});
   return p;
@@ -280,13 +280,16 @@ TEST(PddlWriter, ConditionsAndAtoms) {
             "(not (= ?a b))");
   EXPECT_EQ(write_condition(Condition::make_or({atom("p"), Condition::make_not(atom("q"))})),
             "(or (p) (not (q)))");
-  EXPECT_EQ(write_condition(Condition::make_and({atom("p"), Condition::make_or({atom("q"), atom("r")})})),
-            "(and (p) (or (q) (r)))");
-  EXPECT_EQ(write_condition(Condition::make_exists({{"?x", "loc"}, {"?y", "loc"}}, atom("c", {"?x", "?y"}))),
+  EXPECT_EQ(
+      write_condition(Condition::make_and({atom("p"), Condition::make_or({atom("q"), atom("r")})})),
+      "(and (p) (or (q) (r)))");
+  EXPECT_EQ(write_condition(
+                Condition::make_exists({{"?x", "loc"}, {"?y", "loc"}}, atom("c", {"?x", "?y"}))),
             "(exists (?x ?y - loc) (c ?x ?y))");
   // An untyped variable before a typed one must not take the later type.
-  EXPECT_EQ(write_condition(Condition::make_exists({{"?x", ""}, {"?y", "loc"}}, atom("c", {"?x", "?y"}))),
-            "(exists (?x - object ?y - loc) (c ?x ?y))");
+  EXPECT_EQ(
+      write_condition(Condition::make_exists({{"?x", ""}, {"?y", "loc"}}, atom("c", {"?x", "?y"}))),
+      "(exists (?x - object ?y - loc) (c ?x ?y))");
   EXPECT_EQ(write_condition(Condition::make_exists({{"?x", ""}}, atom("p", {"?x"}))),
             "(exists (?x) (p ?x))");
 }
@@ -313,7 +316,8 @@ TEST(PddlWriter, ObjectTypeIsNotRedeclared) {
 
 TEST(PddlWriter, KitchenIsSolvedByFastDownward) {
   foon::FastDownwardOptions options;
-  options.backend = foon::FastDownwardOptions::Backend::Pddl;  // the written text, read by Fast Downward
+  options.backend =
+      foon::FastDownwardOptions::Backend::Pddl;  // the written text, read by Fast Downward
   options.validate_plans = true;
   options.timeout_s = 120;
   foon::FastDownwardPlanner planner(options);
@@ -331,8 +335,9 @@ TEST(PddlWriter, KitchenIsSolvedByFastDownward) {
   EXPECT_DOUBLE_EQ(r.cost, 5.0);
   std::multiset<std::string> steps;
   for (const auto& s : r.steps) steps.insert(s.text());
-  EXPECT_EQ(steps, (std::multiset<std::string>{"(pick egg table)", "(put egg b1)", "(pick flour table)",
-                                                "(put flour b1)", "(mix b1)"}));
+  EXPECT_EQ(steps,
+            (std::multiset<std::string>{"(pick egg table)", "(put egg b1)", "(pick flour table)",
+                                        "(put flour b1)", "(mix b1)"}));
 
   // The existential: a dirty bowl that already holds flour takes the egg.
   Problem into_used = kitchen_problem();

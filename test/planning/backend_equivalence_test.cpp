@@ -58,8 +58,10 @@ Task pddl_task(const std::string& name, const fs::path& domain, const fs::path& 
   return t;
 }
 
-Task macro_task(const std::string& name, const fs::path& foon_file, PlanStatus expected = PlanStatus::Solved) {
-  const foon::MacroTranslation m = foon::MacroTranslator().translate(foon::read_foon_file(foon_file));
+Task macro_task(const std::string& name, const fs::path& foon_file,
+                PlanStatus expected = PlanStatus::Solved) {
+  const foon::MacroTranslation m =
+      foon::MacroTranslator().translate(foon::read_foon_file(foon_file));
   Task t;
   t.name = name;
   t.domain = m.domain;
@@ -80,8 +82,8 @@ PlanResult solve(const Task& t, Backend backend, const std::string& search) {
 std::string describe(const PlanResult& r) {
   std::ostringstream out;
   out << foon::to_string(r.status) << " (exit code "
-      << (r.statistics.exit_code ? std::to_string(*r.statistics.exit_code) : "none") << "): " << r.message
-      << "\n---- log ----\n"
+      << (r.statistics.exit_code ? std::to_string(*r.statistics.exit_code) : "none")
+      << "): " << r.message << "\n---- log ----\n"
       << r.log;
   return out.str();
 }
@@ -101,7 +103,8 @@ void expect_equivalent(const std::vector<Task>& tasks, const std::string& search
         EXPECT_DOUBLE_EQ(sas.cost, t.expected_cost);
       }
       for (const PlanResult* r : {&sas, &pddl}) {
-        const foon::pddl::PlanValidation v = foon::pddl::validate_plan(t.domain, t.problem, r->steps);
+        const foon::pddl::PlanValidation v =
+            foon::pddl::validate_plan(t.domain, t.problem, r->steps);
         EXPECT_TRUE(v.valid) << v.message;
         EXPECT_DOUBLE_EQ(r->cost, static_cast<double>(r->steps.size()));
       }
@@ -135,41 +138,50 @@ TEST(BackendEquivalence, MacroTasksOfTheRecipes) {
 
 TEST(BackendEquivalence, Blocksworld) {
   const PlanStatus U = PlanStatus::Unsolvable;
-  expect_equivalent({pddl_task("blocksworld tower-4", kBlocksworld, kParser / "blocksworld_typed_problem.pddl",
-                               PlanStatus::Solved, 6),
-                     pddl_task("blocksworld sussman", kBlocksworld, eq("blocksworld_sussman"), PlanStatus::Solved, 6),
-                     pddl_task("blocksworld reverse-5", kBlocksworld, eq("blocksworld_reverse5")),
-                     pddl_task("blocksworld mixed-6", kBlocksworld, eq("blocksworld_mixed6")),
-                     pddl_task("blocksworld cycle (unsolvable)", kBlocksworld, eq("blocksworld_cycle_unsolvable"), U),
-                     pddl_task("blocksworld self (unsolvable)", kBlocksworld, eq("blocksworld_self_unsolvable"), U),
-                     pddl_task("blocksworld untyped sussman", kParser / "blocksworld_untyped_domain.pddl",
-                               kParser / "blocksworld_untyped_problem.pddl", PlanStatus::Solved, 6)},
-                    "astar(lmcut())");
+  expect_equivalent(
+      {pddl_task("blocksworld tower-4", kBlocksworld, kParser / "blocksworld_typed_problem.pddl",
+                 PlanStatus::Solved, 6),
+       pddl_task("blocksworld sussman", kBlocksworld, eq("blocksworld_sussman"), PlanStatus::Solved,
+                 6),
+       pddl_task("blocksworld reverse-5", kBlocksworld, eq("blocksworld_reverse5")),
+       pddl_task("blocksworld mixed-6", kBlocksworld, eq("blocksworld_mixed6")),
+       pddl_task("blocksworld cycle (unsolvable)", kBlocksworld, eq("blocksworld_cycle_unsolvable"),
+                 U),
+       pddl_task("blocksworld self (unsolvable)", kBlocksworld, eq("blocksworld_self_unsolvable"),
+                 U),
+       pddl_task("blocksworld untyped sussman", kParser / "blocksworld_untyped_domain.pddl",
+                 kParser / "blocksworld_untyped_problem.pddl", PlanStatus::Solved, 6)},
+      "astar(lmcut())");
 }
 
 TEST(BackendEquivalence, Gripper) {
   const PlanStatus U = PlanStatus::Unsolvable;
-  expect_equivalent({pddl_task("gripper 2 balls", kGripper, eq("gripper_2"), PlanStatus::Solved, 5),
-                     pddl_task("gripper 4 balls", kGripper, kParser / "gripper_problem.pddl", PlanStatus::Solved, 11),
-                     pddl_task("gripper 3 rooms", kGripper, eq("gripper_3rooms")),
-                     pddl_task("gripper no gripper (unsolvable)", kGripper, eq("gripper_no_gripper_unsolvable"), U),
-                     pddl_task("gripper one hand (unsolvable)", kGripper, eq("gripper_one_hand_unsolvable"), U)},
-                    "astar(lmcut())");
+  expect_equivalent(
+      {pddl_task("gripper 2 balls", kGripper, eq("gripper_2"), PlanStatus::Solved, 5),
+       pddl_task("gripper 4 balls", kGripper, kParser / "gripper_problem.pddl", PlanStatus::Solved,
+                 11),
+       pddl_task("gripper 3 rooms", kGripper, eq("gripper_3rooms")),
+       pddl_task("gripper no gripper (unsolvable)", kGripper, eq("gripper_no_gripper_unsolvable"),
+                 U),
+       pddl_task("gripper one hand (unsolvable)", kGripper, eq("gripper_one_hand_unsolvable"), U)},
+      "astar(lmcut())");
 }
 
 TEST(BackendEquivalence, Logistics) {
-  expect_equivalent({pddl_task("logistics 1 package", kLogistics, kParser / "logistics_problem.pddl"),
-                     pddl_task("logistics 2 packages", kLogistics, eq("logistics_two_packages")),
-                     pddl_task("logistics no truck (unsolvable)", kLogistics, eq("logistics_no_truck_unsolvable"),
-                               PlanStatus::Unsolvable)},
-                    "astar(lmcut())");
+  expect_equivalent(
+      {pddl_task("logistics 1 package", kLogistics, kParser / "logistics_problem.pddl"),
+       pddl_task("logistics 2 packages", kLogistics, eq("logistics_two_packages")),
+       pddl_task("logistics no truck (unsolvable)", kLogistics, eq("logistics_no_truck_unsolvable"),
+                 PlanStatus::Unsolvable)},
+      "astar(lmcut())");
 }
 
 TEST(BackendEquivalence, WorkshopWithOrExistsNegationEquality) {
   const PlanStatus U = PlanStatus::Unsolvable;
   expect_equivalent({pddl_task("workshop small", kWorkshop, eq("workshop_small")),
                      pddl_task("workshop broken tool", kWorkshop, eq("workshop_broken_tool")),
-                     pddl_task("workshop no drill (unsolvable)", kWorkshop, eq("workshop_no_drill_unsolvable"), U),
+                     pddl_task("workshop no drill (unsolvable)", kWorkshop,
+                               eq("workshop_no_drill_unsolvable"), U),
                      pddl_task("workshop paint twice (unsolvable)", kWorkshop,
                                eq("workshop_paint_twice_unsolvable"), U)},
                     "astar(lmcut())");
@@ -177,17 +189,19 @@ TEST(BackendEquivalence, WorkshopWithOrExistsNegationEquality) {
 
 TEST(BackendEquivalence, MicroPickPlace) {
   const fs::path dir = kData / "planning";
-  expect_equivalent({pddl_task("micro pick-place (30 objects)", dir / "micro_pick_place_domain.pddl",
-                               dir / "micro_pick_place_problem.pddl", PlanStatus::Solved, 11)},
-                    "astar(lmcut())");
+  expect_equivalent(
+      {pddl_task("micro pick-place (30 objects)", dir / "micro_pick_place_domain.pddl",
+                 dir / "micro_pick_place_problem.pddl", PlanStatus::Solved, 11)},
+      "astar(lmcut())");
 }
 
 TEST(BackendEquivalence, DisjunctiveAndExistentialGoalsUnderBlindSearch) {
-  expect_equivalent({pddl_task("kitchen (or/exists goal)", kParser / "kitchen_domain.pddl",
-                               kParser / "kitchen_problem.pddl"),
-                     pddl_task("corridors (or goal)", kData / "pddl" / "move_domain.pddl",
-                               kData / "pddl" / "move_disjunctive_goal_problem.pddl", PlanStatus::Solved, 1)},
-                    "astar(blind())");
+  expect_equivalent(
+      {pddl_task("kitchen (or/exists goal)", kParser / "kitchen_domain.pddl",
+                 kParser / "kitchen_problem.pddl"),
+       pddl_task("corridors (or goal)", kData / "pddl" / "move_domain.pddl",
+                 kData / "pddl" / "move_disjunctive_goal_problem.pddl", PlanStatus::Solved, 1)},
+      "astar(blind())");
 }
 
 // The public FOON dataset (FOON_DATASET_DIR, as in dataset_translation_test.cpp):
@@ -206,14 +220,16 @@ TEST(BackendEquivalence, DatasetMacroTasks) {
     SCOPED_TRACE(f.filename().string());
     foon::ReadOptions read;
     read.skip_invalid_units = true;  // the dataset's two malformed units
-    const foon::MacroTranslation m = foon::MacroTranslator().translate(foon::read_foon_file(f, read));
+    const foon::MacroTranslation m =
+        foon::MacroTranslator().translate(foon::read_foon_file(f, read));
     Task t;
     t.name = f.filename().string();
     t.domain = m.domain;
     t.problem = m.problem;
     const PlanResult sas = solve(t, Backend::Sas, "astar(lmcut())");
     const PlanResult pddl = solve(t, Backend::Pddl, "astar(lmcut())");
-    ASSERT_TRUE(sas.status == PlanStatus::Solved || sas.status == PlanStatus::Unsolvable) << describe(sas);
+    ASSERT_TRUE(sas.status == PlanStatus::Solved || sas.status == PlanStatus::Unsolvable)
+        << describe(sas);
     ASSERT_EQ(sas.status, pddl.status) << "sas: " << describe(sas) << "\npddl: " << describe(pddl);
     if (sas.solved()) {
       ++solved;
@@ -222,8 +238,8 @@ TEST(BackendEquivalence, DatasetMacroTasks) {
       ++unsolvable;
     }
   }
-  std::cout << "[ backends ] dataset: " << files.size() << " macro tasks, " << solved << " solved and "
-            << unsolvable << " unsolvable by both backends, same optimal costs\n";
+  std::cout << "[ backends ] dataset: " << files.size() << " macro tasks, " << solved
+            << " solved and " << unsolvable << " unsolvable by both backends, same optimal costs\n";
 }
 
 }  // namespace

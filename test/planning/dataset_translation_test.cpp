@@ -53,8 +53,8 @@ std::string sequential_failure(const foon::MacroTranslation& t) {
     for (const auto& p : conjunction_atoms(action.precondition))
       if (!state.count(p)) missing.push_back(p);
     if (!missing.empty()) {
-      std::string why = "unit " + std::to_string(t.operator_units[i]) + " (" + action.name +
-                        ") needs";
+      std::string why =
+          "unit " + std::to_string(t.operator_units[i]) + " (" + action.name + ") needs";
       for (std::size_t k = 0; k < missing.size() && k < 3; ++k)
         why += " " + foon::pddl::write_atom(missing[k]) + " {" + cause(missing[k], i) + "}";
       if (missing.size() > 3) why += " ... (" + std::to_string(missing.size()) + " missing)";
@@ -71,8 +71,8 @@ std::string sequential_failure(const foon::MacroTranslation& t) {
 struct FileOutcome {
   std::string file;
   bool translated = false;
-  std::string error;       // translation error
-  std::string sequential;  // "" when applicable in order
+  std::string error;                 // translation error
+  std::string sequential;            // "" when applicable in order
   std::vector<std::string> skipped;  // malformed units left out by the reader
   foon::PlanResult result;
 };
@@ -146,8 +146,8 @@ TEST(DatasetTranslation, EveryFileIsAcceptedAndSequentialFilesAreSolved) {
           << "applies in file order but was not solved: " << o.result.message;
       if (status == foon::PlanStatus::Solved) ++sequential_solved;
     } else {
-      not_sequential.push_back(o.file + ": " + o.sequential + " [planner: " +
-                               std::string(foon::to_string(status)) + "]");
+      not_sequential.push_back(o.file + ": " + o.sequential +
+                               " [planner: " + std::string(foon::to_string(status)) + "]");
     }
   }
   std::cout << "[ dataset  ] " << files.size() << " files: " << accepted

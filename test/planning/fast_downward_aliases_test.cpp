@@ -4,8 +4,8 @@
 #include "foon/planning/fast_downward_aliases.hpp"
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <sys/wait.h>
+#include <nlohmann/json.hpp>
 
 #include <unistd.h>
 
@@ -48,8 +48,9 @@ std::string run(const std::string& command) {
 TEST(FastDownwardAliases, TableIsTheInstalledDriversAliasesPy) {
   const fs::path driver = foon::FastDownwardPlanner().resolved_driver();
   const fs::path python = venv_python(driver);
-  ASSERT_FALSE(python.empty()) << "Fast Downward's driver (" << driver
-                               << ") is needed by this test, in its virtual environment: run scripts/setup.sh";
+  ASSERT_FALSE(python.empty())
+      << "Fast Downward's driver (" << driver
+      << ") is needed by this test, in its virtual environment: run scripts/setup.sh";
   const std::string script =
       "import json, sys\n"
       "sys.path.insert(0, sys.argv[1])\n"
@@ -57,10 +58,11 @@ TEST(FastDownwardAliases, TableIsTheInstalledDriversAliasesPy) {
       "print(json.dumps({'aliases': {k: [x.replace(' ', '').replace('\\n', '') for x in v]\n"
       "                              for k, v in aliases.ALIASES.items()},\n"
       "                  'portfolios': sorted(aliases.PORTFOLIOS)}))\n";
-  const fs::path script_file = fs::temp_directory_path() / ("foon_aliases_" + std::to_string(::getpid()) + ".py");
+  const fs::path script_file =
+      fs::temp_directory_path() / ("foon_aliases_" + std::to_string(::getpid()) + ".py");
   std::ofstream(script_file) << script;
-  const std::string out =
-      run("'" + python.string() + "' '" + script_file.string() + "' '" + driver.parent_path().string() + "'");
+  const std::string out = run("'" + python.string() + "' '" + script_file.string() + "' '" +
+                              driver.parent_path().string() + "'");
   fs::remove(script_file);
   const nlohmann::json j = nlohmann::json::parse(out, nullptr, false);
   ASSERT_FALSE(j.is_discarded()) << "not JSON: " << out;
@@ -89,7 +91,8 @@ TEST(FastDownwardAliases, LamaFirstAndUnknownNames) {
   ASSERT_EQ(lama->size(), 2u);
   EXPECT_EQ(lama->front(), "--search");
   EXPECT_EQ(lama->back().find(' '), std::string::npos);
-  EXPECT_NE(lama->back().find("lazy_greedy([hff,hlm],preferred=[hff,hlm],cost_type=one,reopen_closed=false)"),
+  EXPECT_NE(lama->back().find(
+                "lazy_greedy([hff,hlm],preferred=[hff,hlm],cost_type=one,reopen_closed=false)"),
             std::string::npos);
   EXPECT_FALSE(foon::fast_downward_alias_arguments("no-such-alias").has_value());
   EXPECT_FALSE(foon::fast_downward_alias_arguments("").has_value());

@@ -23,7 +23,9 @@ using foon::PlanStatus;
 const fs::path kMoveDomain = fs::path(FOON_TEST_DATA_DIR) / "pddl" / "move_domain.pddl";
 const fs::path kMoveProblem = fs::path(FOON_TEST_DATA_DIR) / "pddl" / "move_problem.pddl";
 
-fs::path fake(const std::string& name) { return fs::path(FOON_TEST_LAYER_DIR) / "fake_planners" / name; }
+fs::path fake(const std::string& name) {
+  return fs::path(FOON_TEST_LAYER_DIR) / "fake_planners" / name;
+}
 
 std::string text_of(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);

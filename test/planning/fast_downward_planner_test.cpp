@@ -18,8 +18,8 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstdio>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -156,9 +156,11 @@ class FastDownwardTest : public ::testing::Test {
                               << (left.empty() ? "" : left.front());
   }
 
-  static PlanResult solve_fake(const std::string& script, FastDownwardOptions options = driver_options()) {
+  static PlanResult solve_fake(const std::string& script,
+                               FastDownwardOptions options = driver_options()) {
     options.driver = fake_planner(script);
-    return FastDownwardPlanner(options).solve_text("(define (domain d))\n", "(define (problem p))\n");
+    return FastDownwardPlanner(options).solve_text("(define (domain d))\n",
+                                                   "(define (problem p))\n");
   }
 
   ScratchDir tmp_;
@@ -219,7 +221,8 @@ TEST(FastDownwardOptionsTest, NonPositiveTimeoutIsMisuse) {
 TEST_F(FastDownwardTest, RealPlannerSolves) {
   ASSERT_TRUE(real_planner_available());
   FastDownwardPlanner planner(real_options());
-  const PlanResult r = planner.solve_text(pddl_data("move_domain.pddl"), pddl_data("move_problem.pddl"));
+  const PlanResult r =
+      planner.solve_text(pddl_data("move_domain.pddl"), pddl_data("move_problem.pddl"));
   ASSERT_EQ(r.status, PlanStatus::Solved) << describe(r);
   EXPECT_TRUE(r.solved());
   EXPECT_EQ(r.steps, (std::vector<PlanStep>{{"move", {"a", "b"}}, {"move", {"b", "c"}}}));
@@ -250,9 +253,9 @@ TEST_F(FastDownwardTest, RealPlannerSolvesWithAnAlias) {
 
 TEST_F(FastDownwardTest, RealPlannerProvesUnsolvable) {
   ASSERT_TRUE(real_planner_available());
-  const PlanResult r = FastDownwardPlanner(real_options())
-                           .solve_text(pddl_data("move_domain.pddl"),
-                                       pddl_data("move_unsolvable_problem.pddl"));
+  const PlanResult r =
+      FastDownwardPlanner(real_options())
+          .solve_text(pddl_data("move_domain.pddl"), pddl_data("move_unsolvable_problem.pddl"));
   ASSERT_EQ(r.status, PlanStatus::Unsolvable) << describe(r);
   // The translator finds no relaxed plan but leaves the proof to the search.
   EXPECT_EQ(r.statistics.exit_code, 11);
@@ -275,18 +278,18 @@ TEST_F(FastDownwardTest, RealPlannerRejectsAnUndefinedObject) {
 
 TEST_F(FastDownwardTest, RealPlannerRejectsASyntaxError) {
   ASSERT_TRUE(real_planner_available());
-  const PlanResult r = FastDownwardPlanner(real_options())
-                           .solve_text(pddl_data("move_domain.pddl"),
-                                       pddl_data("move_syntax_error_problem.pddl"));
+  const PlanResult r =
+      FastDownwardPlanner(real_options())
+          .solve_text(pddl_data("move_domain.pddl"), pddl_data("move_syntax_error_problem.pddl"));
   ASSERT_EQ(r.status, PlanStatus::InputRejected) << describe(r);
   EXPECT_NE(r.message.find("Missing ')'"), std::string::npos) << r.message;
 }
 
 TEST_F(FastDownwardTest, RealPlannerRejectsAnUndefinedTypeWithATraceback) {
   ASSERT_TRUE(real_planner_available());
-  const PlanResult r = FastDownwardPlanner(real_options())
-                           .solve_text(pddl_data("move_domain.pddl"),
-                                       pddl_data("move_undefined_type_problem.pddl"));
+  const PlanResult r =
+      FastDownwardPlanner(real_options())
+          .solve_text(pddl_data("move_domain.pddl"), pddl_data("move_undefined_type_problem.pddl"));
   ASSERT_EQ(r.status, PlanStatus::InputRejected) << describe(r);
   EXPECT_EQ(r.statistics.exit_code, 30);
   // The traceback is reduced to its exception line.
@@ -328,11 +331,13 @@ TEST_F(FastDownwardTest, RealPlannerKeepsItsFiles) {
   FastDownwardOptions options = real_options();
   options.keep_directory = scratch.path() / "kept";
   const std::string domain = pddl_data("move_domain.pddl");
-  const PlanResult r = FastDownwardPlanner(options).solve_text(domain, pddl_data("move_problem.pddl"));
+  const PlanResult r =
+      FastDownwardPlanner(options).solve_text(domain, pddl_data("move_problem.pddl"));
   ASSERT_EQ(r.status, PlanStatus::Solved) << describe(r);
   ASSERT_EQ(r.kept_directory, options.keep_directory);
   EXPECT_EQ(read_text(*options.keep_directory / "domain.pddl"), domain);
-  EXPECT_EQ(read_text(*options.keep_directory / "sas_plan"), "(move a b)\n(move b c)\n; cost = 2 (unit cost)\n");
+  EXPECT_EQ(read_text(*options.keep_directory / "sas_plan"),
+            "(move a b)\n(move b c)\n; cost = 2 (unit cost)\n");
   EXPECT_EQ(read_text(*options.keep_directory / "planner.log"), r.log);
 }
 
@@ -444,13 +449,14 @@ TEST_F(FastDownwardTest, FakePlanIsValidatedWhenAsked) {
   options.validate_plans = true;
   options.driver = fake_planner("solved.sh");
   // A real task: the fake's plan (pick egg table) is no plan of it.
-  const PlanResult r =
-      FastDownwardPlanner(options).solve_text(pddl_data("move_domain.pddl"), pddl_data("move_problem.pddl"));
+  const PlanResult r = FastDownwardPlanner(options).solve_text(pddl_data("move_domain.pddl"),
+                                                               pddl_data("move_problem.pddl"));
   ASSERT_EQ(r.status, PlanStatus::PlannerError) << describe(r);
   EXPECT_NE(r.message.find("not valid (unknown-action)"), std::string::npos) << r.message;
   EXPECT_TRUE(r.steps.empty());
   // Text foon's parser rejects: the plan cannot be validated, which is said.
-  const PlanResult u = FastDownwardPlanner(options).solve_text("(define (domain d))\n", "(define (problem p))\n");
+  const PlanResult u =
+      FastDownwardPlanner(options).solve_text("(define (domain d))\n", "(define (problem p))\n");
   ASSERT_EQ(u.status, PlanStatus::PlannerError) << describe(u);
   EXPECT_NE(u.message.find("cannot be validated"), std::string::npos) << u.message;
   EXPECT_NE(u.message.find("problem.pddl:"), std::string::npos) << u.message;
@@ -466,7 +472,8 @@ TEST_F(FastDownwardTest, PlansAreValidatedByDefault) {
   FastDownwardOptions options;
   options.backend = FastDownwardOptions::Backend::Pddl;
   options.driver = fake_planner("solved.sh");
-  const foon::pddl::Domain domain = foon::pddl::parse_domain(pddl_data("move_domain.pddl"), "domain.pddl");
+  const foon::pddl::Domain domain =
+      foon::pddl::parse_domain(pddl_data("move_domain.pddl"), "domain.pddl");
   const foon::pddl::Problem problem =
       foon::pddl::parse_problem(pddl_data("move_problem.pddl"), domain, "problem.pddl");
   const PlanResult r = FastDownwardPlanner(options).solve(domain, problem);
@@ -482,21 +489,24 @@ TEST_F(FastDownwardTest, UnvalidatedPlanMustStillNameTheDomainsActions) {
   options.driver = fake_planner("solved.sh");  // (pick egg table) (put egg bowl)
   auto model = [](const std::string& actions, const std::string& objects) {
     const foon::pddl::Domain d = foon::pddl::parse_domain(
-        "(define (domain kitchen) (:predicates (on ?x ?y) (done))\n" + actions + ")\n", "domain.pddl");
-    const foon::pddl::Problem p = foon::pddl::parse_problem(
-        "(define (problem k) (:domain kitchen) (:objects " + objects + ") (:init) (:goal (done)))\n", d,
-        "problem.pddl");
+        "(define (domain kitchen) (:predicates (on ?x ?y) (done))\n" + actions + ")\n",
+        "domain.pddl");
+    const foon::pddl::Problem p =
+        foon::pddl::parse_problem("(define (problem k) (:domain kitchen) (:objects " + objects +
+                                      ") (:init) (:goal (done)))\n",
+                                  d, "problem.pddl");
     return std::make_pair(d, p);
   };
-  const std::string pick2 = "(:action pick :parameters (?x ?y) :precondition (and) :effect (done))\n";
+  const std::string pick2 =
+      "(:action pick :parameters (?x ?y) :precondition (and) :effect (done))\n";
   const std::string put2 = "(:action put :parameters (?x ?y) :precondition (and) :effect (done))\n";
   struct Case {
     std::string actions, objects, expected;
   };
   const std::vector<Case> cases = {
       {put2, "egg table bowl", "step 1 (pick egg table) names no action of the domain"},
-      {pick2 + "(:action put :parameters (?x) :precondition (and) :effect (done))\n", "egg table bowl",
-       "step 2 (put egg bowl) has 2 arguments; action 'put' takes 1"},
+      {pick2 + "(:action put :parameters (?x) :precondition (and) :effect (done))\n",
+       "egg table bowl", "step 2 (put egg bowl) has 2 arguments; action 'put' takes 1"},
       {pick2 + put2, "egg table", "step 2 (put egg bowl): 'bowl' is neither an object"},
   };
   for (const Case& c : cases) {
@@ -624,7 +634,8 @@ TEST_F(FastDownwardTest, FakeTimeoutKillsTheWholeProcessGroup) {
   options.timeout_s = 1.0;
   const auto start = std::chrono::steady_clock::now();
   const PlanResult r = solve_fake("sleep_forever.sh", options);
-  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double took =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ASSERT_EQ(r.status, PlanStatus::Timeout) << describe(r);
   EXPECT_NE(r.message.find("time limit"), std::string::npos) << r.message;
   EXPECT_GE(r.wall_time_s, 1.0);
@@ -858,7 +869,8 @@ TEST(KeepFiles, AFullDiskLeavesTheEarlierFileNotATruncatedOne) {
   fs::create_directories(keep);
   const std::string earlier = "(define (domain earlier))\n";
   write_text(keep / "domain.pddl", earlier);
-  write_text(from / "domain.pddl", "(define (domain d)\n" + std::string(4 * kFileSizeLimit, ';') + "\n)\n");
+  write_text(from / "domain.pddl",
+             "(define (domain d)\n" + std::string(4 * kFileSizeLimit, ';') + "\n)\n");
 
   std::fflush(nullptr);
   const pid_t child = ::fork();
@@ -881,9 +893,11 @@ TEST(KeepFiles, AFullDiskLeavesTheEarlierFileNotATruncatedOne) {
   ASSERT_TRUE(WIFEXITED(status)) << "signal " << WTERMSIG(status);
   EXPECT_EQ(WEXITSTATUS(status), 0) << "1: no IoError, 2: another exception, 3: setrlimit failed";
   const std::string kept = read_text(keep / "domain.pddl");
-  EXPECT_TRUE(kept == earlier) << "domain.pddl is not the earlier copy: " << kept.size() << " bytes";
+  EXPECT_TRUE(kept == earlier) << "domain.pddl is not the earlier copy: " << kept.size()
+                               << " bytes";
   for (const auto& e : fs::directory_iterator(keep)) {
-    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << "left behind: " << e.path();
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos)
+        << "left behind: " << e.path();
   }
 }
 

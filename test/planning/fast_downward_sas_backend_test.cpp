@@ -73,7 +73,9 @@ Task equivalence_task(const std::string& domain, const std::string& problem) {
 
 const fs::path kBlocksworld = kData / "pddl" / "parser" / "blocksworld_typed_domain.pddl";
 
-fs::path fake_downward() { return fs::path(FOON_TEST_LAYER_DIR) / "fake_planners" / "fake_downward.sh"; }
+fs::path fake_downward() {
+  return fs::path(FOON_TEST_LAYER_DIR) / "fake_planners" / "fake_downward.sh";
+}
 
 using foon::test::ScopedEnv;
 
@@ -175,7 +177,8 @@ TEST_F(SasBackendTest, Solves) {
 TEST_F(SasBackendTest, SolvesText) {
   ASSERT_TRUE(search_binary_available());
   const PlanResult r =
-      FastDownwardPlanner(sas_options()).solve_text(pddl_data("move_domain.pddl"), pddl_data("move_problem.pddl"));
+      FastDownwardPlanner(sas_options())
+          .solve_text(pddl_data("move_domain.pddl"), pddl_data("move_problem.pddl"));
   ASSERT_EQ(r.status, PlanStatus::Solved) << describe(r);
   EXPECT_EQ(r.steps.size(), 2u);
 }
@@ -183,13 +186,14 @@ TEST_F(SasBackendTest, SolvesText) {
 TEST_F(SasBackendTest, TextTheParserRejectsIsInputRejectedWithFileLineColumn) {
   ASSERT_TRUE(search_binary_available());
   FastDownwardPlanner planner(sas_options());
-  const PlanResult syntax =
-      planner.solve_text(pddl_data("move_domain.pddl"), pddl_data("move_syntax_error_problem.pddl"));
+  const PlanResult syntax = planner.solve_text(pddl_data("move_domain.pddl"),
+                                               pddl_data("move_syntax_error_problem.pddl"));
   ASSERT_EQ(syntax.status, PlanStatus::InputRejected) << describe(syntax);
-  EXPECT_NE(syntax.message.find("foon's PDDL parser rejected the input: problem.pddl:"), std::string::npos)
+  EXPECT_NE(syntax.message.find("foon's PDDL parser rejected the input: problem.pddl:"),
+            std::string::npos)
       << syntax.message;
-  const PlanResult object =
-      planner.solve_text(pddl_data("move_domain.pddl"), pddl_data("move_undefined_object_problem.pddl"));
+  const PlanResult object = planner.solve_text(pddl_data("move_domain.pddl"),
+                                               pddl_data("move_undefined_object_problem.pddl"));
   ASSERT_EQ(object.status, PlanStatus::InputRejected) << describe(object);
   EXPECT_NE(object.message.find("undefined object 'zz'"), std::string::npos) << object.message;
   EXPECT_FALSE(object.statistics.exit_code.has_value());  // nothing was run
@@ -201,7 +205,8 @@ TEST_F(SasBackendTest, ModelTheGrounderRejectsIsInputRejected) {
   t.domain.actions[0].precondition = foon::pddl::Condition::make_atom({"nowhere", {"?a"}});
   const PlanResult r = FastDownwardPlanner(sas_options()).solve(t.domain, t.problem);
   ASSERT_EQ(r.status, PlanStatus::InputRejected) << describe(r);
-  EXPECT_EQ(r.message, "foon's grounder rejected the task: action 'move': undefined predicate 'nowhere'");
+  EXPECT_EQ(r.message,
+            "foon's grounder rejected the task: action 'move': undefined predicate 'nowhere'");
 }
 
 // A task over a documented limit is the user's input being too large (exit 2
@@ -213,7 +218,8 @@ TEST_F(SasBackendTest, TaskOverAGrounderLimitIsTaskTooLargeNamingTheLimit) {
   options.grounder.max_ground_atoms = 1;
   const PlanResult r = FastDownwardPlanner(options).solve(t.domain, t.problem);
   ASSERT_EQ(r.status, PlanStatus::TaskTooLarge) << describe(r);
-  EXPECT_NE(r.message.find("the task is too large for foon's grounder"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("the task is too large for foon's grounder"), std::string::npos)
+      << r.message;
   EXPECT_NE(r.message.find("GrounderOptions::max_ground_atoms"), std::string::npos) << r.message;
   EXPECT_FALSE(r.statistics.exit_code.has_value());  // nothing was run
 }
@@ -224,7 +230,8 @@ TEST_F(SasBackendTest, UnsolvableProvedByTheGrounderOrByTheSearch) {
   const Task painted = move_task("move_unsolvable_problem.pddl");
   const PlanResult g = planner.solve(painted.domain, painted.problem);
   ASSERT_EQ(g.status, PlanStatus::Unsolvable) << describe(g);
-  EXPECT_NE(g.message.find("foon's grounder proved the task unsolvable"), std::string::npos) << g.message;
+  EXPECT_NE(g.message.find("foon's grounder proved the task unsolvable"), std::string::npos)
+      << g.message;
   EXPECT_FALSE(g.statistics.exit_code.has_value());  // no search needed
   EXPECT_TRUE(g.steps.empty());
 
@@ -315,7 +322,8 @@ TEST_F(SasBackendTest, KeepsItsFilesWithAPddlPlan) {
   // The goal action is dropped from the kept plan: it is a plan of the PDDL task.
   EXPECT_EQ(read_text(keep / "sas_plan"), "(move a b)\n; cost = 1 (unit cost)\n");
   const Task t = move_task("move_disjunctive_goal_problem.pddl");
-  EXPECT_EQ(read_text(keep / "output.sas"), foon::pddl::write_sas(foon::pddl::ground(t.domain, t.problem)));
+  EXPECT_EQ(read_text(keep / "output.sas"),
+            foon::pddl::write_sas(foon::pddl::ground(t.domain, t.problem)));
 }
 
 TEST_F(SasBackendTest, TimeoutKillsTheSearch) {
@@ -353,16 +361,19 @@ TEST_F(SasBackendTest, GroundingCountsTowardsTheTimeLimit) {
     init += " (blocked o" + std::to_string(i) + ")";
   }
   const std::string domain =
-      "(define (domain slow) (:requirements :strips :negative-preconditions) (:predicates (blocked ?a) "
-      "(p ?a ?b ?c ?d ?e)) (:action a :parameters (?a ?b ?c ?d ?e) :precondition (not (blocked ?e)) "
+      "(define (domain slow) (:requirements :strips :negative-preconditions) (:predicates (blocked "
+      "?a) "
+      "(p ?a ?b ?c ?d ?e)) (:action a :parameters (?a ?b ?c ?d ?e) :precondition (not (blocked "
+      "?e)) "
       ":effect (p ?a ?b ?c ?d ?e)))";
-  const std::string problem =
-      "(define (problem x) (:domain slow) (:objects" + objects + ") (:init" + init + ") (:goal (p o1 o2 o3 o4 o5)))";
+  const std::string problem = "(define (problem x) (:domain slow) (:objects" + objects +
+                              ") (:init" + init + ") (:goal (p o1 o2 o3 o4 o5)))";
   FastDownwardOptions options = sas_options();
   options.timeout_s = 0.05;
   const PlanResult r = FastDownwardPlanner(options).solve_text(domain, problem);
   ASSERT_EQ(r.status, PlanStatus::Timeout) << describe(r);
-  EXPECT_NE(r.message.find("foon's grounder did not finish within the time limit of 0.05 s"), std::string::npos)
+  EXPECT_NE(r.message.find("foon's grounder did not finish within the time limit of 0.05 s"),
+            std::string::npos)
       << r.message;
   EXPECT_LT(r.wall_time_s, 2.0);
 }
@@ -396,11 +407,13 @@ TEST_F(SasBackendTest, SearchBinaryResolution) {
   {
     ScopedEnv unset("FOON_DOWNWARD", nullptr);
     ScopedEnv unset_driver("FOON_FAST_DOWNWARD", nullptr);
-    EXPECT_EQ(FastDownwardPlanner().resolved_search_binary(),
-              FastDownwardPlanner::search_binary_for_driver(FastDownwardPlanner::built_in_driver()));
+    EXPECT_EQ(
+        FastDownwardPlanner().resolved_search_binary(),
+        FastDownwardPlanner::search_binary_for_driver(FastDownwardPlanner::built_in_driver()));
     // Next to FOON_FAST_DOWNWARD's driver.
     ScopedEnv driver_env("FOON_FAST_DOWNWARD", "/opt/fd/fast-downward.py");
-    EXPECT_EQ(FastDownwardPlanner().resolved_search_binary(), fs::path("/opt/fd/builds/release/bin/downward"));
+    EXPECT_EQ(FastDownwardPlanner().resolved_search_binary(),
+              fs::path("/opt/fd/builds/release/bin/downward"));
   }
   ScopedEnv env("FOON_DOWNWARD", fake.c_str());
   // FOON_DOWNWARD comes before the driver found in the environment ...
@@ -426,11 +439,13 @@ TEST_F(SasBackendTest, MissingSearchBinaryIsPlannerMissingWithHelp) {
     options.search_binary = "/nonexistent/downward";
     const PlanResult r = FastDownwardPlanner(options).solve(t.domain, t.problem);
     ASSERT_EQ(r.status, PlanStatus::PlannerMissing) << describe(r);
-    EXPECT_NE(r.message.find("'/nonexistent/downward' (FastDownwardOptions::search_binary) does not exist"),
+    EXPECT_NE(r.message.find(
+                  "'/nonexistent/downward' (FastDownwardOptions::search_binary) does not exist"),
               std::string::npos)
         << r.message;
     EXPECT_NE(r.message.find("FOON_DOWNWARD"), std::string::npos) << r.message;
-    EXPECT_NE(r.message.find("pip install up-fast-downward==1.0.0"), std::string::npos) << r.message;
+    EXPECT_NE(r.message.find("pip install up-fast-downward==1.0.0"), std::string::npos)
+        << r.message;
   }
   {
     // A driver without the search binary next to it.
@@ -438,8 +453,10 @@ TEST_F(SasBackendTest, MissingSearchBinaryIsPlannerMissingWithHelp) {
     options.driver = "/nonexistent/fast-downward.py";
     const PlanResult r = FastDownwardPlanner(options).solve(t.domain, t.problem);
     ASSERT_EQ(r.status, PlanStatus::PlannerMissing) << describe(r);
-    EXPECT_NE(r.message.find("/nonexistent/builds/release/bin/downward"), std::string::npos) << r.message;
-    EXPECT_NE(r.message.find("next to the driver given in FastDownwardOptions::driver"), std::string::npos)
+    EXPECT_NE(r.message.find("/nonexistent/builds/release/bin/downward"), std::string::npos)
+        << r.message;
+    EXPECT_NE(r.message.find("next to the driver given in FastDownwardOptions::driver"),
+              std::string::npos)
         << r.message;
   }
   {
@@ -502,7 +519,8 @@ TEST_F(SasBackendTest, FakePlanWithAStepThatIsNoOperatorIsAPlannerError) {
     ScopedEnv plan_env("FOON_FAKE_PLAN", "(move a b)\n(move c a)\n; cost = 2 (unit cost)");
     const PlanResult r = solve_fake(unchecked);
     ASSERT_EQ(r.status, PlanStatus::PlannerError) << describe(r);
-    EXPECT_NE(r.message.find("sas_plan: step 2 (move c a) is no operator of the task"), std::string::npos)
+    EXPECT_NE(r.message.find("sas_plan: step 2 (move c a) is no operator of the task"),
+              std::string::npos)
         << r.message;
   }
   {
@@ -550,7 +568,8 @@ TEST_F(SasBackendTest, FakeExitCodesMapToOutcomes) {
   }
   // The search refusing foon's task would be a bug of the SAS writer: said so.
   ScopedEnv exit_env("FOON_FAKE_EXIT", "33");
-  ScopedEnv output_env("FOON_FAKE_OUTPUT", "Error reading task\nExpected magic line 'begin_version'.");
+  ScopedEnv output_env("FOON_FAKE_OUTPUT",
+                       "Error reading task\nExpected magic line 'begin_version'.");
   const PlanResult r = solve_fake();
   EXPECT_EQ(r.status, PlanStatus::PlannerError) << describe(r);
   EXPECT_NE(r.message.find("bug in foon's SAS writer"), std::string::npos) << r.message;

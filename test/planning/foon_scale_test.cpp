@@ -20,7 +20,8 @@ namespace {
 /// One unit: object `thing` with `states` states state-0 ... in, `done` out.
 std::string object_with_many_states(std::size_t states) {
   std::string out = "O1\tthing\t1\n";
-  for (std::size_t k = 0; k < states; ++k) out += "S" + std::to_string(k) + "\tstate-" + std::to_string(k) + "\n";
+  for (std::size_t k = 0; k < states; ++k)
+    out += "S" + std::to_string(k) + "\tstate-" + std::to_string(k) + "\n";
   out += "M1\tstir\tAssumed\tAssumed\nO1\tthing\t1\nS0\tdone\n//\n";
   return out;
 }
@@ -39,7 +40,8 @@ std::string chain_of_units(std::size_t units) {
 }
 
 foon::pddl::GroundTask ground_foon(const std::string& text) {
-  const foon::MacroTranslation t = foon::MacroTranslator().translate(foon::read_foon_string(text, "generated"));
+  const foon::MacroTranslation t =
+      foon::MacroTranslator().translate(foon::read_foon_string(text, "generated"));
   return foon::pddl::ground(t.domain, t.problem);
 }
 
@@ -58,8 +60,8 @@ TEST(FoonScale, ObjectWithFiftyThousandStates) {
 // on the default 8 MiB stack (`foon plan` exit 3: the planner crashed); it now
 // runs with FastDownwardOptions::stack_bytes.
 TEST(FoonScale, ObjectWithFiftyThousandStatesIsPlanned) {
-  const foon::MacroTranslation t =
-      foon::MacroTranslator().translate(foon::read_foon_string(object_with_many_states(50'000), "generated"));
+  const foon::MacroTranslation t = foon::MacroTranslator().translate(
+      foon::read_foon_string(object_with_many_states(50'000), "generated"));
   foon::FastDownwardOptions options;
   options.timeout_s = 120;
   foon::FastDownwardPlanner planner(options);
@@ -86,7 +88,8 @@ TEST(FoonScale, ChainOfUnitsFitsAGenerousMemoryBudget) {
     const foon::pddl::GroundTask g = ground_foon(text);
     return g.actions.size() == kUnits && g.solvable && !foon::pddl::write_sas(g).empty();
   });
-  EXPECT_EQ(code, 0) << "1: wrong task, 2: out of memory (or another exception), 3: setrlimit failed";
+  EXPECT_EQ(code, 0)
+      << "1: wrong task, 2: out of memory (or another exception), 3: setrlimit failed";
 }
 
 }  // namespace

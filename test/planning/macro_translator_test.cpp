@@ -90,7 +90,10 @@ TEST(MacroTranslatorSanitize, KeepsValidNamesAndReplacesTheRest) {
   EXPECT_EQ(MacroTranslator::sanitize("off (ready)"), "off_ready");
   EXPECT_EQ(MacroTranslator::sanitize("  Worcestershire   Sauce "), "worcestershire_sauce");
   EXPECT_EQ(MacroTranslator::sanitize("pour*"), "pour");
-  EXPECT_EQ(MacroTranslator::sanitize("cr\xc3\xa8" "me fra\xc3\xae" "che"), "cr_me_fra_che");
+  EXPECT_EQ(MacroTranslator::sanitize("cr\xc3\xa8"
+                                      "me fra\xc3\xae"
+                                      "che"),
+            "cr_me_fra_che");
   EXPECT_EQ(MacroTranslator::sanitize("salt&pepper"), "salt_pepper");
 }
 
@@ -103,8 +106,8 @@ TEST(MacroTranslatorSanitize, PrefixesNamesNotStartingWithALetter) {
 }
 
 TEST(MacroTranslatorSanitize, SuffixesPddlKeywords) {
-  for (const std::string word : {"and", "or", "not", "either", "object", "forall", "exists",
-                                 "when", "define", "domain", "problem", "imply"}) {
+  for (const std::string word : {"and", "or", "not", "either", "object", "forall", "exists", "when",
+                                 "define", "domain", "problem", "imply"}) {
     const std::string name = MacroTranslator::sanitize(word);
     EXPECT_NE(name, word);
     EXPECT_EQ(name.rfind(word, 0), 0u) << name;
@@ -146,10 +149,10 @@ TEST(MacroTranslatorPredicates, InOnUnderContainsEmpty) {
   tray.type = "tray";
   tray.states = {{"23", "contains", std::string("parchment paper"), std::nullopt},
                  {"81", "on", std::string("stove"), std::nullopt}};
-  EXPECT_EQ(as_set(MacroTranslator::node_predicates(tray)),
-            (AtomSet{atom("in", {"tray", "parchment_paper"}),
-                     atom("under", {"parchment_paper", "tray"}), atom("on", {"stove", "tray"}),
-                     atom("under", {"tray", "stove"})}));
+  EXPECT_EQ(
+      as_set(MacroTranslator::node_predicates(tray)),
+      (AtomSet{atom("in", {"tray", "parchment_paper"}), atom("under", {"parchment_paper", "tray"}),
+               atom("on", {"stove", "tray"}), atom("under", {"tray", "stove"})}));
 
   foon::ObjectNode bowl;
   bowl.type = "bowl";
@@ -185,7 +188,8 @@ TEST(MacroTranslatorPredicates, OnTableOnlyWithoutPlacement) {
   foon::ObjectNode table;
   table.type = "table";
   table.states = {{"16", "clean", std::nullopt, std::nullopt}};
-  EXPECT_EQ(as_set(MacroTranslator::node_predicates(table)), (AtomSet{atom("is-clean", {"table"})}));
+  EXPECT_EQ(as_set(MacroTranslator::node_predicates(table)),
+            (AtomSet{atom("is-clean", {"table"})}));
 
   foon::ObjectNode knife;  // no states at all
   knife.type = "knife";
@@ -204,13 +208,13 @@ TEST(MacroTranslatorGolden, PourVodkaIntoDrinkingGlassMatchesThePaper) {
   EXPECT_EQ(op.name, "pour_vodka_0");
   EXPECT_TRUE(op.parameters.empty());
 
-  const AtomSet pre = {atom("in", {"drinking_glass", "air"}), atom("on", {"table", "drinking_glass"}),
+  const AtomSet pre = {atom("in", {"drinking_glass", "air"}),
+                       atom("on", {"table", "drinking_glass"}),
                        atom("under", {"drinking_glass", "table"}), atom("in", {"bottle", "vodka"}),
                        atom("under", {"vodka", "bottle"})};
-  const AtomSet add = {atom("in", {"drinking_glass", "vodka"}),
-                       atom("under", {"vodka", "drinking_glass"}),
-                       atom("on", {"table", "drinking_glass"}),
-                       atom("under", {"drinking_glass", "table"})};
+  const AtomSet add = {
+      atom("in", {"drinking_glass", "vodka"}), atom("under", {"vodka", "drinking_glass"}),
+      atom("on", {"table", "drinking_glass"}), atom("under", {"drinking_glass", "table"})};
   const AtomSet del = {atom("in", {"drinking_glass", "air"}), atom("in", {"bottle", "vodka"}),
                        atom("under", {"vodka", "bottle"})};
   EXPECT_EQ(condition_atoms(op.precondition), pre) << show(condition_atoms(op.precondition));
@@ -222,8 +226,9 @@ TEST(MacroTranslatorGolden, PourVodkaIntoDrinkingGlassMatchesThePaper) {
   const std::string domain_text = foon::pddl::write_domain(t.domain);
   const std::string expected = read_text(data_file("pour_vodka_operator.pddl"));
   ASSERT_FALSE(expected.empty());
-  EXPECT_NE(domain_text.find(expected), std::string::npos)
-      << "expected operator:\n" << expected << "domain written:\n" << domain_text;
+  EXPECT_NE(domain_text.find(expected), std::string::npos) << "expected operator:\n"
+                                                           << expected << "domain written:\n"
+                                                           << domain_text;
 
   // Start nodes: the empty glass on the table and the vodka in its bottle; the
   // goal (no '!' marks) is the outputs of the last unit.
@@ -261,8 +266,8 @@ constexpr const char* kSaladUnit =
 
 TEST(MacroTranslatorDomain, ConstantsIncludeEveryName) {
   const auto t = translate(kSaladUnit);
-  for (const std::string name : {"cutting_board", "tomato", "knife", "paper_bag",
-                                 "salt_pepper_mixture", "table", "air"})
+  for (const std::string name :
+       {"cutting_board", "tomato", "knife", "paper_bag", "salt_pepper_mixture", "table", "air"})
     EXPECT_TRUE(has_constant(t.domain, name)) << name;
   for (const auto& c : t.domain.constants) EXPECT_EQ(c.type, "");
   std::vector<std::string> names;
@@ -334,7 +339,8 @@ TEST(MacroTranslatorDomain, NamesThatSanitizeAlikeStayDistinctAndDeterministic) 
   for (const auto& c : a.domain.constants)
     if (c.name.rfind("drinking_glass", 0) == 0) glasses.insert(c.name);
   // Three different FOON names, three different constants; the one already valid keeps its name.
-  EXPECT_EQ(glasses, (std::set<std::string>{"drinking_glass", "drinking_glass_2", "drinking_glass_3"}));
+  EXPECT_EQ(glasses,
+            (std::set<std::string>{"drinking_glass", "drinking_glass_2", "drinking_glass_3"}));
   // Sorted order decides the rest: "Drinking Glass" < "drinking glass".
   const auto& op = a.domain.actions.at(0);
   const AtomSet pre = condition_atoms(op.precondition);
@@ -386,10 +392,9 @@ TEST(MacroTranslatorEffects, DroppedStatesAreDeletedAndKeptStatesAreNot) {
   const auto t = translate(kSaladUnit);
   const auto& dice = action_named(t, "dice_knife_1");
   EXPECT_EQ(as_set(dice.del), (AtomSet{atom("is-whole", {"tomato"})}));
-  EXPECT_EQ(as_set(dice.add),
-            (AtomSet{atom("is-diced", {"tomato"}), atom("is-with", {"tomato"}),
-                     atom("on", {"cutting_board", "tomato"}),
-                     atom("under", {"tomato", "cutting_board"})}));
+  EXPECT_EQ(as_set(dice.add), (AtomSet{atom("is-diced", {"tomato"}), atom("is-with", {"tomato"}),
+                                       atom("on", {"cutting_board", "tomato"}),
+                                       atom("under", {"tomato", "cutting_board"})}));
 
   const auto& place = action_named(t, "pick-and-place_tomato_0");
   EXPECT_EQ(as_set(place.del),
@@ -401,7 +406,8 @@ TEST(MacroTranslatorEffects, NothingAddedIsDeleted) {
   // The shaker still holds salt after sprinkling: the salt's move out of the
   // shaker must not delete (in shaker salt), which the shaker's output adds.
   const auto t = translate(
-      "O46\tpan\t0\nS41\tempty\nO376\tsalt\t1\nS65\tin\t[shaker]\nO396\tshaker\t1\nS23\tcontains\t{salt}\n"
+      "O46\tpan\t0\nS41\tempty\nO376\tsalt\t1\nS65\tin\t[shaker]\nO396\tshaker\t1\nS23\tcontains\t{"
+      "salt}\n"
       "M83\tsprinkle\tAssumed\tAssumed\n"
       "O46\tpan\t0\nS23\tcontains\t{salt}\nO376\tsalt\t1\nS65\tin\t[pan]\n"
       "O396\tshaker\t1\nS23\tcontains\t{salt}\n//\n");
@@ -417,7 +423,8 @@ TEST(MacroTranslatorEffects, DuplicateTypesAreMatchedInOrder) {
   // Two bowls in, one bowl out: the first input bowl becomes the output bowl,
   // the second (empty) bowl is unchanged.
   const auto t = translate(
-      "O46\tbowl\t0\nS23\tcontains\t{flour}\nO46\tbowl\t0\nS41\tempty\nO416\tsugar\t1\nS65\tin\t[cup]\n"
+      "O46\tbowl\t0\nS23\tcontains\t{flour}\nO46\tbowl\t0\nS41\tempty\nO416\tsugar\t1\nS65\tin\t["
+      "cup]\n"
       "M46\tmix*\tAssumed\tAssumed\n"
       "O46\tbowl\t0\nS23\tcontains\t{flour,sugar}\nO416\tsugar\t1\nS65\tin\t[bowl]\n//\n");
   const auto& op = t.domain.actions.at(0);
@@ -433,18 +440,23 @@ TEST(MacroTranslatorProblem, InitFromStartNodesSortedAndDeduplicated) {
   EXPECT_TRUE(std::is_sorted(t.problem.init.begin(), t.problem.init.end()));
   EXPECT_EQ(std::adjacent_find(t.problem.init.begin(), t.problem.init.end()), t.problem.init.end());
   const AtomSet init = as_set(t.problem.init);
-  const AtomSet expected = {
-      atom("is-clean", {"cutting_board"}), atom("on", {"table", "cutting_board"}),
-      atom("under", {"cutting_board", "table"}), atom("is-whole", {"tomato"}),
-      atom("in", {"paper_bag", "tomato"}), atom("under", {"tomato", "paper_bag"}),
-      atom("is-clean", {"knife"}), atom("on", {"table", "knife"}), atom("under", {"knife", "table"})};
+  const AtomSet expected = {atom("is-clean", {"cutting_board"}),
+                            atom("on", {"table", "cutting_board"}),
+                            atom("under", {"cutting_board", "table"}),
+                            atom("is-whole", {"tomato"}),
+                            atom("in", {"paper_bag", "tomato"}),
+                            atom("under", {"tomato", "paper_bag"}),
+                            atom("is-clean", {"knife"}),
+                            atom("on", {"table", "knife"}),
+                            atom("under", {"knife", "table"})};
   EXPECT_EQ(init, expected) << show(init);
 }
 
 constexpr const char* kTwoUnits =
     "O1\tbowl\t0\nS41\tempty\nO2\tflour\t1\nS65\tin\t[bag]\nM54\tpour\tAssumed\tAssumed\n"
     "O1\tbowl\t0\nS23\tcontains\t{flour}\nO2\tflour\t1\nS65\tin\t[bowl]\n//\n"
-    "O1\tbowl\t0\nS23\tcontains\t{flour}\nO3\twater\t1\nS65\tin\t[cup]\nM54\tpour\tAssumed\tAssumed\n"
+    "O1\tbowl\t0\nS23\tcontains\t{flour}\nO3\twater\t1\nS65\tin\t[cup]"
+    "\nM54\tpour\tAssumed\tAssumed\n"
     "O1\tbowl\t0\nS23\tcontains\t{flour,water}\nO3\twater\t1\nS65\tin\t[bowl]\n//\n";
 
 TEST(MacroTranslatorProblem, GoalDefaultsToOutputsOfLastUnit) {

@@ -16,8 +16,9 @@ namespace foon::test {
 /// $FOON_TEST_TMP (set by ctest) or the system temporary directory.
 inline std::filesystem::path scratch_root() {
   const char* env = std::getenv("FOON_TEST_TMP");
-  std::filesystem::path root =
-      (env != nullptr && *env != '\0') ? std::filesystem::path(env) : std::filesystem::temp_directory_path();
+  std::filesystem::path root = (env != nullptr && *env != '\0')
+                                   ? std::filesystem::path(env)
+                                   : std::filesystem::temp_directory_path();
   std::filesystem::create_directories(root);
   return root;
 }

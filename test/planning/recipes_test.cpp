@@ -34,7 +34,8 @@ std::vector<Atom> precondition_atoms(const foon::pddl::Condition& c) {
 }
 
 // Applies the plan's steps to :init and checks each precondition and the goal.
-void expect_plan_valid(const foon::MacroTranslation& t, const std::vector<foon::pddl::PlanStep>& steps) {
+void expect_plan_valid(const foon::MacroTranslation& t,
+                       const std::vector<foon::pddl::PlanStep>& steps) {
   std::map<std::string, const foon::pddl::Action*> actions;
   for (const auto& a : t.domain.actions) actions[a.name] = &a;
   std::set<Atom> state(t.problem.init.begin(), t.problem.init.end());
@@ -107,10 +108,15 @@ TEST(Recipes, BloodyMaryPlansInRecipeOrder) {
   EXPECT_EQ(p.graph.units().size(), 9u);
   ASSERT_EQ(p.result.status, foon::PlanStatus::Solved) << p.result.message << "\n" << p.result.log;
   // Every step of the cocktail adds to the same glass, so the FOON forces the whole order.
-  const std::vector<std::string> expected = {
-      "pour_vodka_0",          "pour_ice_1",         "pour_tomato_juice_2",
-      "pour_worcestershire_sauce_3", "pour_lemon_juice_4", "sprinkle_salt_5",
-      "sprinkle_black_pepper_6", "stir_spoon_7",      "insert_celery_8"};
+  const std::vector<std::string> expected = {"pour_vodka_0",
+                                             "pour_ice_1",
+                                             "pour_tomato_juice_2",
+                                             "pour_worcestershire_sauce_3",
+                                             "pour_lemon_juice_4",
+                                             "sprinkle_salt_5",
+                                             "sprinkle_black_pepper_6",
+                                             "stir_spoon_7",
+                                             "insert_celery_8"};
   EXPECT_EQ(step_names(p.result), expected);
   EXPECT_EQ(p.result.cost, 9.0);
   expect_plan_valid(p.translation, p.result.steps);
@@ -137,11 +143,11 @@ TEST(Recipes, GreekSaladPlansInRecipeOrder) {
   EXPECT_LT(at("dice_knife_2"), at("pick-and-place_tomato_4"));
   EXPECT_LT(at("slice_knife_3"), at("pick-and-place_cucumber_5"));
   EXPECT_LT(at("pick-and-place_tomato_4"), at("pick-and-place_cucumber_5"));
-  const std::vector<std::string> tail = {"pick-and-place_cucumber_5", "pour_black_olive_6",
-                                         "pour_feta_cheese_7",        "sprinkle_salt_8",
-                                         "sprinkle_black_pepper_9",   "pour_olive_oil_10",
-                                         "mix_spoon_11"};
-  for (std::size_t i = 0; i < tail.size(); ++i) EXPECT_EQ(names.at(names.size() - tail.size() + i), tail[i]);
+  const std::vector<std::string> tail = {
+      "pick-and-place_cucumber_5", "pour_black_olive_6", "pour_feta_cheese_7", "sprinkle_salt_8",
+      "sprinkle_black_pepper_9",   "pour_olive_oil_10",  "mix_spoon_11"};
+  for (std::size_t i = 0; i < tail.size(); ++i)
+    EXPECT_EQ(names.at(names.size() - tail.size() + i), tail[i]);
 }
 
 TEST(Recipes, TranslationMentionsEveryRecipeObject) {
@@ -156,10 +162,9 @@ TEST(Recipes, TranslationMentionsEveryRecipeObject) {
   const auto s = foon::MacroTranslator().translate(foon::read_foon_file(recipe("greek_salad")));
   constants.clear();
   for (const auto& c : s.domain.constants) constants.insert(c.name);
-  for (const std::string name :
-       {"bottle", "olive_oil", "cutting_board", "mixing_bowl", "cucumber", "tomato", "bowl",
-        "feta_cheese", "black_olive", "knife", "salt_shaker", "pepper_shaker", "spoon",
-        "greek_salad"})
+  for (const std::string name : {"bottle", "olive_oil", "cutting_board", "mixing_bowl", "cucumber",
+                                 "tomato", "bowl", "feta_cheese", "black_olive", "knife",
+                                 "salt_shaker", "pepper_shaker", "spoon", "greek_salad"})
     EXPECT_TRUE(constants.count(name)) << name;
 }
 

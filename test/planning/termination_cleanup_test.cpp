@@ -29,7 +29,8 @@ using foon::test::process_gone_soon;
   foon::install_termination_cleanup();
   const fs::path work = base / "work";
   fs::create_directories(work / "a" / "b" / "c");
-  for (int i = 0; i < 300; ++i) std::ofstream(work / "a" / ("file_" + std::to_string(i))) << i;  // > one getdents buffer
+  for (int i = 0; i < 300; ++i)
+    std::ofstream(work / "a" / ("file_" + std::to_string(i))) << i;  // > one getdents buffer
   std::ofstream(work / "a" / "b" / "c" / "deep") << "deep\n";
   fs::create_symlink(base / "outside", work / "link_to_outside");
   foon::cleanup::add_directory(work);
@@ -49,7 +50,8 @@ using foon::test::process_gone_soon;
 }
 
 TEST(TerminationCleanup, SigtermKillsTheGroupRemovesTheFolderAndExits143) {
-  const fs::path base = fs::temp_directory_path() / ("foon_termination_cleanup_" + std::to_string(::getpid()));
+  const fs::path base =
+      fs::temp_directory_path() / ("foon_termination_cleanup_" + std::to_string(::getpid()));
   fs::remove_all(base);
   fs::create_directories(base / "outside");
   std::ofstream(base / "outside" / "keep") << "not below the registered folder\n";
@@ -59,7 +61,8 @@ TEST(TerminationCleanup, SigtermKillsTheGroupRemovesTheFolderAndExits143) {
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
-  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal "
+                                 << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
   EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
   EXPECT_TRUE(fs::exists(base / "after_sighup")) << "SIGHUP was ignored before the install";
   pid_t leader = 0;
@@ -73,7 +76,8 @@ TEST(TerminationCleanup, SigtermKillsTheGroupRemovesTheFolderAndExits143) {
 }
 
 TEST(TerminationCleanup, RemovedEntriesAreLeftAlone) {
-  const fs::path base = fs::temp_directory_path() / ("foon_termination_removed_" + std::to_string(::getpid()));
+  const fs::path base =
+      fs::temp_directory_path() / ("foon_termination_removed_" + std::to_string(::getpid()));
   fs::remove_all(base);
   fs::create_directories(base / "kept");
   const pid_t pid = ::fork();
@@ -81,7 +85,8 @@ TEST(TerminationCleanup, RemovedEntriesAreLeftAlone) {
   if (pid == 0) {
     foon::install_termination_cleanup();
     const int slot = foon::cleanup::add_directory(base / "kept");
-    foon::cleanup::remove_directory(slot);  // done with it, as a TemporaryDirectory that kept its folder
+    foon::cleanup::remove_directory(
+        slot);  // done with it, as a TemporaryDirectory that kept its folder
     ::raise(SIGINT);
     ::_exit(0);
   }

@@ -5,10 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <pthread.h>
 #include <cmath>
 #include <filesystem>
 #include <map>
-#include <pthread.h>
 #include <set>
 #include <string>
 #include <vector>
@@ -434,7 +434,10 @@ robot:
 objects: []
 )");
   // Row 0 centres lie 0.295 m ahead of the base and 0.08 m to the side: 0.306 m.
-  EXPECT_TRUE(has_problem(p, 13, "cell_0_0 has its centre 0.306 m from the robot base, nearer than its min_reach of 0.4 m")) << dump(p);
+  EXPECT_TRUE(has_problem(
+      p, 13,
+      "cell_0_0 has its centre 0.306 m from the robot base, nearer than its min_reach of 0.4 m"))
+      << dump(p);
   EXPECT_TRUE(has_problem(p, 13, "cell_0_1 has its centre")) << dump(p);
   EXPECT_FALSE(has_problem(p, 13, "cell_1_0 has its centre")) << dump(p);
 }
@@ -501,8 +504,8 @@ TEST(SceneLoaderErrors, ControlCharactersInInputAreEscapedInMessages) {
   } catch (const SceneError& e) {
     const std::string what = e.what();
     for (char c : what)
-      EXPECT_TRUE(c == '\n' || static_cast<unsigned char>(c) >= 0x20) << "raw control byte "
-                                                                      << int(c) << " in " << what;
+      EXPECT_TRUE(c == '\n' || static_cast<unsigned char>(c) >= 0x20)
+          << "raw control byte " << int(c) << " in " << what;
     for (const SceneProblem& problem : e.problems())
       EXPECT_EQ(problem.message.find_first_of("\r\n\t\x1b"), std::string::npos) << problem.message;
   }
@@ -514,7 +517,8 @@ std::string stack_scene_yaml(std::size_t height) {
   for (std::size_t i = 0; i < height; ++i) {
     objects += "  - {name: box_" + std::to_string(i) +
                ", type: box, category: small, shape: box, size: [0.05, 0.05, 0.01], mass: 0.1, ";
-    objects += i == 0 ? std::string("cell: cell_0_0}\n") : "on: box_" + std::to_string(i - 1) + "}\n";
+    objects +=
+        i == 0 ? std::string("cell: cell_0_0}\n") : "on: box_" + std::to_string(i - 1) + "}\n";
   }
   return test_scene_yaml(objects);
 }
@@ -527,10 +531,13 @@ bool run_with_stack(std::size_t stack_bytes, Body body) {
   if (pthread_attr_init(&attributes) != 0) return false;
   const bool sized = pthread_attr_setstacksize(&attributes, stack_bytes) == 0;
   pthread_t thread;
-  const bool started = sized && pthread_create(&thread, &attributes, [](void* arg) -> void* {
-                                  (*static_cast<Body*>(arg))();
-                                  return nullptr;
-                                }, &body) == 0;
+  const bool started = sized && pthread_create(
+                                    &thread, &attributes,
+                                    [](void* arg) -> void* {
+                                      (*static_cast<Body*>(arg))();
+                                      return nullptr;
+                                    },
+                                    &body) == 0;
   pthread_attr_destroy(&attributes);
   if (started) pthread_join(thread, nullptr);
   return started;
@@ -549,7 +556,8 @@ TEST(SceneLoader, ATallStackLoadsWithoutRecursionOrCubicWork) {
     try {
       const Scene s = load_scene_string(yaml, "stack.yaml");
       loaded = s.objects.size();
-      top_z = initial_T_world_object(s, "box_" + std::to_string(kHeight - 1), 0.0).translation().z();
+      top_z =
+          initial_T_world_object(s, "box_" + std::to_string(kHeight - 1), 0.0).translation().z();
     } catch (const std::exception& e) {
       error = e.what();
     }
@@ -559,10 +567,11 @@ TEST(SceneLoader, ATallStackLoadsWithoutRecursionOrCubicWork) {
   EXPECT_NEAR(top_z, 0.75 + 0.01 * (kHeight - 0.5), 1e-6);
   // A cycle at the top of a tall stack is still found, once, where it closes.
   std::string cyclic = stack_scene_yaml(kHeight);
-  cyclic += "  - {name: lid_a, type: box, category: small, shape: box, size: [0.05, 0.05, 0.01], "
-            "mass: 0.1, on: lid_b}\n"
-            "  - {name: lid_b, type: box, category: small, shape: box, size: [0.05, 0.05, 0.01], "
-            "mass: 0.1, on: lid_a}\n";
+  cyclic +=
+      "  - {name: lid_a, type: box, category: small, shape: box, size: [0.05, 0.05, 0.01], "
+      "mass: 0.1, on: lid_b}\n"
+      "  - {name: lid_b, type: box, category: small, shape: box, size: [0.05, 0.05, 0.01], "
+      "mass: 0.1, on: lid_a}\n";
   const auto p = problems_of(cyclic);
   ASSERT_EQ(p.size(), 1u) << dump(p);
   EXPECT_EQ(p[0].line, test_scene_first_object_line() + kHeight);

@@ -286,7 +286,8 @@ TEST(BulletPerceiver, AnObjectLeaningOnTwoThingsHasOneSupport) {
   EXPECT_NE(on_board, on_cell) << dump(atoms);
   // The knife really does lean: one end up on the board, the other down on the table.
   const Eigen::Isometry3d knife = world.T_world_object("knife");
-  EXPECT_GT(std::abs(knife.linear().col(0).z()), 0.08);  // tilt ~0.1 (asin(0.02 / 0.2)), less the contact sinking
+  EXPECT_GT(std::abs(knife.linear().col(0).z()),
+            0.08);  // tilt ~0.1 (asin(0.02 / 0.2)), less the contact sinking
   EXPECT_LT(std::abs(knife.translation().y() - edge_y), 0.1);
   // Stable over time.
   for (int i = 0; i < 5; ++i) {

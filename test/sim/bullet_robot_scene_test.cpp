@@ -6,15 +6,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <vector>
-#include <filesystem>
 
 #include "foon/motion/forward_kinematics.hpp"
 #include "foon/motion/inverse_kinematics.hpp"
+#include "foon/scene/scene_loader.hpp"
 #include "foon/sim/bullet_robot.hpp"
 #include "foon/sim/bullet_world.hpp"
-#include "foon/scene/scene_loader.hpp"
 #include "foon/sim/tcp_motion.hpp"
 
 namespace foon::sim {
@@ -31,8 +31,8 @@ Eigen::Isometry3d tool_down_at(const Eigen::Vector3d& p) {
 }
 
 TEST(BulletRobotInScene, GraspsTheSaltShakerAndTheWorldReportsItHeld) {
-  const Scene scene =
-      load_scene_file((fs::path(FOON_SOURCE_DIR) / "data" / "scenes" / "greek_salad.yaml").string());
+  const Scene scene = load_scene_file(
+      (fs::path(FOON_SOURCE_DIR) / "data" / "scenes" / "greek_salad.yaml").string());
   BulletWorld world(scene);
   ASSERT_TRUE(world.settle(2.0).at_rest);
   const fs::path urdf = resolve_data_path(scene, scene.robot.urdf);
@@ -46,7 +46,10 @@ TEST(BulletRobotInScene, GraspsTheSaltShakerAndTheWorldReportsItHeld) {
   IkSolver start_ik(robot.arm(), global);
   Eigen::VectorXd q(7);
   q << 0.0, 0.5, 0.0, -1.5, 0.0, 1.14, 0.0;
-  ASSERT_TRUE(start_ik.solve(robot.T_world_base().inverse() * tool_down_at(bottom + Eigen::Vector3d(0, 0, 0.25)), q)
+  ASSERT_TRUE(start_ik
+                  .solve(robot.T_world_base().inverse() *
+                             tool_down_at(bottom + Eigen::Vector3d(0, 0, 0.25)),
+                         q)
                   .converged);
   robot.set_arm_positions(q);
   robot.open_gripper();
@@ -70,14 +73,17 @@ TEST(BulletRobotInScene, GraspsTheSaltShakerAndTheWorldReportsItHeld) {
   // Held, the shaker no longer touches the fingers: they stay where they closed on
   // it, backed off 1.5 mm each (no drift, no squeeze against the grasp constraint).
   EXPECT_NEAR(robot.gripper_opening_m(), gap_held + 0.003, 5e-4);
-  EXPECT_NEAR(world.T_world_object("shaker_salt").translation().z() - T_world_shaker.translation().z(), 0.10, 5e-3);
+  EXPECT_NEAR(
+      world.T_world_object("shaker_salt").translation().z() - T_world_shaker.translation().z(),
+      0.10, 5e-3);
 
   // Carrying the shaker squeezed between the pads, the joint servos track the
   // tcp within a few millimetres.
   TcpMotionOptions loaded;
   loaded.position_tolerance_m = 0.005;
   loaded.orientation_tolerance_rad = 0.03;
-  TcpMotion loaded_mover(robot, [&] { world.step(); }, loaded);
+  TcpMotion loaded_mover(
+      robot, [&] { world.step(); }, loaded);
   const TcpMotionResult down =
       loaded_mover.move_linear(tool_down_at(bottom + Eigen::Vector3d(0, 0, 0.064)), 1.0);
   ASSERT_TRUE(down.reached) << down.message;
@@ -105,11 +111,12 @@ bool has(const std::vector<std::string>& v, const std::string& entry) {
 }
 
 TEST(BulletRobotInScene, CollisionsAtNamesWhatTheArmAndTheHeldObjectWouldTouchAndChangesNothing) {
-  const Scene scene =
-      load_scene_file((fs::path(FOON_SOURCE_DIR) / "data" / "scenes" / "greek_salad.yaml").string());
+  const Scene scene = load_scene_file(
+      (fs::path(FOON_SOURCE_DIR) / "data" / "scenes" / "greek_salad.yaml").string());
   BulletWorld world(scene);
   ASSERT_TRUE(world.settle(2.0).at_rest);
-  BulletRobot robot(world, resolve_data_path(scene, scene.robot.urdf), T_world_robot_base(scene.robot));
+  BulletRobot robot(world, resolve_data_path(scene, scene.robot.urdf),
+                    T_world_robot_base(scene.robot));
   const Eigen::Vector3d bottom =
       world.T_world_object("shaker_salt").translation() - Eigen::Vector3d(0, 0, 0.045);
   robot.set_arm_positions(ik_tool_down(robot, bottom + Eigen::Vector3d(0, 0, 0.25)));
@@ -137,7 +144,8 @@ TEST(BulletRobotInScene, CollisionsAtNamesWhatTheArmAndTheHeldObjectWouldTouchAn
   with_fingers.fingers_may_touch = {"shaker_salt"};
   const std::vector<std::string> fingers =
       robot.collisions_at(ik_tool_down(robot, bottom + Eigen::Vector3d(0, 0, 0.005)), with_fingers);
-  EXPECT_TRUE(has(fingers, "left_pad touches the table") || has(fingers, "left_finger touches the table"))
+  EXPECT_TRUE(has(fingers, "left_pad touches the table") ||
+              has(fingers, "left_finger touches the table"))
       << ::testing::PrintToString(fingers);
   // The simulation is exactly as it was.
   EXPECT_EQ(robot.arm_positions(), q_before);
@@ -151,9 +159,11 @@ TEST(BulletRobotInScene, CollisionsAtNamesWhatTheArmAndTheHeldObjectWouldTouchAn
   robot.close_gripper(30.0);
   world.step(800);
   ASSERT_TRUE(robot.grasp().grasped());
-  EXPECT_TRUE(robot.collisions_at(robot.arm_positions()).empty()) << "resting on the table is not a collision";
+  EXPECT_TRUE(robot.collisions_at(robot.arm_positions()).empty())
+      << "resting on the table is not a collision";
   const Eigen::Vector3d shaker_before = world.T_world_object("shaker_salt").translation();
-  const std::vector<std::string> sunk = robot.collisions_at(ik_tool_down(robot, bottom + Eigen::Vector3d(0, 0, 0.03)));
+  const std::vector<std::string> sunk =
+      robot.collisions_at(ik_tool_down(robot, bottom + Eigen::Vector3d(0, 0, 0.03)));
   EXPECT_TRUE(has(sunk, "held 'shaker_salt' touches the table")) << ::testing::PrintToString(sunk);
   EXPECT_EQ(world.T_world_object("shaker_salt").translation(), shaker_before);
 }

@@ -47,8 +47,10 @@ struct Cell {
 
   Cell() {
     table = &world.add_table(0.6, 0.0, 0.0, Eigen::Vector3d(0.8, 1.2, 0.1));
-    box = &world.add_box(Eigen::Vector3d(0.6, 0.0, kBox / 2 + 0.0005), Eigen::Vector3d::Constant(kBox), 0.2, 0.8);
-    robot = std::make_unique<BulletRobot>(world.dynamics(), test::iiwa7_urdf(), Eigen::Isometry3d::Identity());
+    box = &world.add_box(Eigen::Vector3d(0.6, 0.0, kBox / 2 + 0.0005),
+                         Eigen::Vector3d::Constant(kBox), 0.2, 0.8);
+    robot = std::make_unique<BulletRobot>(world.dynamics(), test::iiwa7_urdf(),
+                                          Eigen::Isometry3d::Identity());
     robot->set_arm_positions(home());
     robot->open_gripper();
     world.step(800);
@@ -74,7 +76,10 @@ TEST(BulletRobot, HoldsItsPoseAgainstGravityAndTracksJointTargets) {
   EXPECT_LT(fastest, 1.01 * limit);
   EXPECT_NEAR(robot.arm_positions()[0], target[0], 2e-3);
   // Bullet's link pose equals FK of Bullet's joint positions.
-  EXPECT_LT((robot.T_base_tcp().translation() - tip_pose(robot.arm(), robot.arm_positions()).translation()).norm(), 1e-6);
+  EXPECT_LT((robot.T_base_tcp().translation() -
+             tip_pose(robot.arm(), robot.arm_positions()).translation())
+                .norm(),
+            1e-6);
 }
 
 // Gravity torque about A2 of the arm stretched out horizontally along +x:
@@ -98,7 +103,8 @@ double gravity_torque_about_a2(const Eigen::VectorXd& q) {
     } else {
       const auto finger = KinematicModel(*model, "gripper_base", link->name);
       T_base_link = T[arm.link_index("gripper_base")] *
-                    tip_pose(finger, Eigen::VectorXd::Constant(static_cast<Eigen::Index>(finger.dof()), 0.0425));
+                    tip_pose(finger, Eigen::VectorXd::Constant(
+                                         static_cast<Eigen::Index>(finger.dof()), 0.0425));
     }
     const Eigen::Vector3d com = T_base_link * to_vector(link->inertial->origin.position);
     const Eigen::Vector3d force = link->inertial->mass * Eigen::Vector3d(0, 0, -9.81);
@@ -162,7 +168,8 @@ TEST(BulletRobot, GraspWithOnlyOnePadTouchingFails) {
   // Put the box against the left pad's inner face only (the left pad is at +y).
   const Eigen::Isometry3d T_left = robot.multibody().T_world_link("left_pad");
   btTransform T = cell.box->getWorldTransform();
-  T.setOrigin(btVector3(0.6, T_left.translation().y() - Cell::kBox / 2 + 0.0002, Cell::kBox / 2 + 0.0002));
+  T.setOrigin(
+      btVector3(0.6, T_left.translation().y() - Cell::kBox / 2 + 0.0002, Cell::kBox / 2 + 0.0002));
   cell.box->setWorldTransform(T);
   cell.box->setLinearVelocity(btVector3(0, 0, 0));
   cell.world.step(5);
@@ -181,7 +188,8 @@ TEST(BulletRobot, GraspLiftMovePlaceRelease) {
   ASSERT_NEAR(box_start.z(), Cell::kBox / 2, 1e-3);  // resting on the table
 
   // Approach from above, then descend so the pads straddle the box.
-  ASSERT_TRUE(mover.move_linear(tool_down_at(box_start + Eigen::Vector3d(0, 0, 0.15)), 2.0).reached);
+  ASSERT_TRUE(
+      mover.move_linear(tool_down_at(box_start + Eigen::Vector3d(0, 0, 0.15)), 2.0).reached);
   const TcpMotionResult descent = mover.move_linear(tool_down_at(box_start), 1.5);
   ASSERT_TRUE(descent.reached) << descent.message;
   EXPECT_LT(descent.worst_tracking_error_m, 0.002);
@@ -202,7 +210,8 @@ TEST(BulletRobot, GraspLiftMovePlaceRelease) {
 
   // Lift 10 cm: the box follows the tcp.
   const Eigen::Vector3d offset = position_of(*cell.box) - robot.T_world_tcp().translation();
-  ASSERT_TRUE(mover.move_linear(tool_down_at(box_start + Eigen::Vector3d(0, 0, 0.10)), 1.0).reached);
+  ASSERT_TRUE(
+      mover.move_linear(tool_down_at(box_start + Eigen::Vector3d(0, 0, 0.10)), 1.0).reached);
   EXPECT_NEAR(position_of(*cell.box).z() - box_start.z(), 0.10, 3e-3);
   EXPECT_LT((position_of(*cell.box) - robot.T_world_tcp().translation() - offset).norm(), 2e-3);
 
@@ -301,7 +310,8 @@ TEST(BulletRobot, RejectsWrongSizesAndMissingLinks) {
   EXPECT_THROW(robot.set_arm_positions(Eigen::VectorXd::Zero(9)), InputError);
   EXPECT_THROW(robot.close_gripper(0.0), InputError);
   // The arm alone has no tcp and no gripper.
-  EXPECT_THROW(BulletRobot(world.dynamics(), test::iiwa7_arm_urdf(), Eigen::Isometry3d::Identity()), InputError);
+  EXPECT_THROW(BulletRobot(world.dynamics(), test::iiwa7_arm_urdf(), Eigen::Isometry3d::Identity()),
+               InputError);
 }
 
 }  // namespace

@@ -14,12 +14,12 @@
 #include <memory>
 #include <string>
 
-#include "foon/sim/bullet_skill_executor.hpp"
-#include "foon/sim/bullet_trial.hpp"
 #include "foon/pddl/parser.hpp"
 #include "foon/scene/scene_loader.hpp"
-#include "foon/sim/scripted_teacher.hpp"
 #include "foon/scene/symbolic_scene.hpp"
+#include "foon/sim/bullet_skill_executor.hpp"
+#include "foon/sim/bullet_trial.hpp"
+#include "foon/sim/scripted_teacher.hpp"
 
 namespace foon {
 namespace {
@@ -27,7 +27,9 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path kRoot = FOON_SOURCE_DIR;
 
-pddl::PlanStep step(std::string action, std::vector<std::string> args) { return {std::move(action), std::move(args)}; }
+pddl::PlanStep step(std::string action, std::vector<std::string> args) {
+  return {std::move(action), std::move(args)};
+}
 
 /// A settled world with the robot at home, and an executor over `library`.
 struct Rig {
@@ -37,17 +39,20 @@ struct Rig {
   std::unique_ptr<sim::ScriptedTeacher> teacher;
   std::unique_ptr<BulletSkillExecutor> executor;
 
-  explicit Rig(ActionContextLibrary& library, BulletSkillExecutorOptions options = {}, std::uint64_t seed = 1,
-               const std::string& scene_name = "bloody_mary") {
-    scene = sim::randomized(sim::load_scene_file((kRoot / "data/scenes" / (scene_name + ".yaml")).string()), seed);
+  explicit Rig(ActionContextLibrary& library, BulletSkillExecutorOptions options = {},
+               std::uint64_t seed = 1, const std::string& scene_name = "bloody_mary") {
+    scene = sim::randomized(
+        sim::load_scene_file((kRoot / "data/scenes" / (scene_name + ".yaml")).string()), seed);
     world = std::make_unique<sim::BulletWorld>(scene);
     (void)world->settle(2.0);
-    robot = std::make_unique<sim::BulletRobot>(*world, sim::resolve_data_path(scene, scene.robot.urdf),
-                                               sim::T_world_robot_base(scene.robot));
+    robot =
+        std::make_unique<sim::BulletRobot>(*world, sim::resolve_data_path(scene, scene.robot.urdf),
+                                           sim::T_world_robot_base(scene.robot));
     robot->set_arm_positions(home_configuration(*robot, scene));
     robot->open_gripper();
     world->step(300);
-    teacher = std::make_unique<sim::ScriptedTeacher>(*world, *robot, [this] { return executor->T_world_command(); });
+    teacher = std::make_unique<sim::ScriptedTeacher>(
+        *world, *robot, [this] { return executor->T_world_command(); });
     const sim::SymbolicScene symbolic = sim::symbolic_scene(scene);
     executor = std::make_unique<BulletSkillExecutor>(
         *world, *robot, pddl::parse_domain_file(kRoot / "pddl/micro_domain.pddl"), symbolic.world,
@@ -104,7 +109,8 @@ TEST(BulletSkillExecutor, RefusesAnActionWhosePreconditionIsNotPerceived) {
   ActionContextLibrary library;
   Rig rig(library);
   // The hand is empty: pouring from the bottle is refused before anything moves.
-  const SkillResult r = rig.executor->execute(step("pour", {"bottle_vodka", "drinking_glass", "vodka"}));
+  const SkillResult r =
+      rig.executor->execute(step("pour", {"bottle_vodka", "drinking_glass", "vodka"}));
   EXPECT_FALSE(r);
   EXPECT_NE(r.reason.find("(in hand bottle_vodka)"), std::string::npos) << r.reason;
   EXPECT_EQ(r.failure, SkillFailure::PreconditionFalse);
@@ -145,11 +151,12 @@ TEST(BulletSkillExecutor, AMotionFasterThanTheJointsIsSlowedToTheirSpeed) {
   ASSERT_FALSE(cell.empty());
   const pddl::PlanStep pick = step("pick-from-cell", {"bottle_vodka", cell});
   std::string why;
-  const std::optional<sim::SkillPlan> plan = sim::plan_skill(pick, {}, *rig.world, *rig.robot,
-                                                             rig.executor->T_world_command(), why, fast.skills);
+  const std::optional<sim::SkillPlan> plan = sim::plan_skill(
+      pick, {}, *rig.world, *rig.robot, rig.executor->T_world_command(), why, fast.skills);
   ASSERT_TRUE(plan) << why;
   double planned_s = 0.0;
-  for (const sim::SkillKeypoint& k : plan->keypoints) planned_s += k.duration_s + k.hold_s + fast.settle_s;
+  for (const sim::SkillKeypoint& k : plan->keypoints)
+    planned_s += k.duration_s + k.hold_s + fast.settle_s;
   const SkillResult r = rig.executor->execute(pick);
   ASSERT_TRUE(r) << r.reason;
   // The result names the strategy the played motion was planned under.
@@ -165,14 +172,17 @@ TEST(BulletSkillExecutor, AMotionFasterThanTheJointsIsSlowedToTheirSpeed) {
 TEST(BulletSkillExecutor, NoSegmentTurnsTheHandByHalfATurn) {
   ActionContextLibrary library;
   Rig rig(library, {}, 9);
-  ASSERT_FALSE(rig.executor->perceive().count(pddl::Atom{"is-upright", {"drinking_glass"}}));  // tipped
+  ASSERT_FALSE(
+      rig.executor->perceive().count(pddl::Atom{"is-upright", {"drinking_glass"}}));  // tipped
   std::string why;
-  const std::optional<sim::SkillPlan> plan = sim::plan_skill(step("rotate", {"drinking_glass"}), {}, *rig.world,
-                                                             *rig.robot, rig.executor->T_world_command(), why);
+  const std::optional<sim::SkillPlan> plan =
+      sim::plan_skill(step("rotate", {"drinking_glass"}), {}, *rig.world, *rig.robot,
+                      rig.executor->T_world_command(), why);
   ASSERT_TRUE(plan) << why;
   Eigen::Isometry3d from = rig.executor->T_world_command();
   for (const sim::SkillKeypoint& k : plan->keypoints) {
-    const double turn = Eigen::AngleAxisd(from.linear().transpose() * k.T_world_tcp.linear()).angle();
+    const double turn =
+        Eigen::AngleAxisd(from.linear().transpose() * k.T_world_tcp.linear()).angle();
     EXPECT_LT(turn, 2.5) << k.label;
     from = k.T_world_tcp;
   }
@@ -191,7 +201,8 @@ TEST(BulletSkillExecutor, ATransportAcrossTheTableGoesRoundTheBase) {
   Rig rig(library, {}, 4, "greek_salad");
   ASSERT_TRUE(rig.executor->perceive().count(pddl::Atom{"on", {"tomato", "obstacle_box_1"}}));
   ASSERT_EQ(rig.cell_of("obstacle_box_1"), "");
-  const SkillResult picked = rig.executor->execute(step("pick-from-object", {"obstacle_box_1", "tomato"}));
+  const SkillResult picked =
+      rig.executor->execute(step("pick-from-object", {"obstacle_box_1", "tomato"}));
   ASSERT_TRUE(picked) << picked.reason;
   const pddl::PlanStep place = step("place-small", {"obstacle_box_1", "cell_0_8"});
   std::string why;
@@ -201,12 +212,15 @@ TEST(BulletSkillExecutor, ATransportAcrossTheTableGoesRoundTheBase) {
   const Eigen::Vector2d base = rig.robot->T_world_base().translation().head<2>();
   const Eigen::Vector2d from = rig.executor->T_world_command().translation().head<2>() - base;
   const Eigen::Vector2d to = plan->keypoints.back().T_world_tcp.translation().head<2>() - base;
-  ASSERT_LT(from.normalized().dot(to.normalized()), 0.0) << "the two ends are more than 90 deg apart about the base";
+  ASSERT_LT(from.normalized().dot(to.normalized()), 0.0)
+      << "the two ends are more than 90 deg apart about the base";
   // Every segment keeps the tcp at least 0.48 m from the base axis.
   Eigen::Vector2d a = from;
   for (const sim::SkillKeypoint& k : plan->keypoints) {
     const Eigen::Vector2d b = k.T_world_tcp.translation().head<2>() - base;
-    const double s = (b - a).squaredNorm() > 1e-12 ? std::clamp(-a.dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0) : 0.0;
+    const double s = (b - a).squaredNorm() > 1e-12
+                         ? std::clamp(-a.dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0)
+                         : 0.0;
     EXPECT_GT((a + s * (b - a)).norm(), 0.48) << k.label;
     a = b;
   }
@@ -224,8 +238,10 @@ TEST(BulletSkillExecutor, APickOpensTheFingersOnlyAsWideAsTheObjectNeeds) {
   // The gap between the pads when the descending tcp first comes within 1 cm
   // of the grasp pose (the fingers close only once it is there).
   double grasp_z_m = -1.0, opening_on_arrival_m = -1.0;
-  options.on_sample = [&](double, const Eigen::Isometry3d& T_world_tcp, const Eigen::VectorXd&, double opening_m) {
-    if (opening_on_arrival_m < 0 && grasp_z_m > 0 && T_world_tcp.translation().z() < grasp_z_m + 0.01)
+  options.on_sample = [&](double, const Eigen::Isometry3d& T_world_tcp, const Eigen::VectorXd&,
+                          double opening_m) {
+    if (opening_on_arrival_m < 0 && grasp_z_m > 0 &&
+        T_world_tcp.translation().z() < grasp_z_m + 0.01)
       opening_on_arrival_m = opening_m;
   };
   Rig rig(library, options);
@@ -310,7 +326,8 @@ TEST(BulletSkillExecutor, ACutKeepsTheKnifeOffATallBottleInFrontOfTheBoard) {
   ASSERT_FALSE(knife_cell.empty());
   // In this scene the obstacle box lies on the board: it goes to the tomato's
   // cell, the tomato onto the board.
-  ASSERT_TRUE(rig.executor->perceive().count(pddl::Atom{"on", {"cutting_board", "obstacle_box_1"}}));
+  ASSERT_TRUE(
+      rig.executor->perceive().count(pddl::Atom{"on", {"cutting_board", "obstacle_box_1"}}));
   Eigen::Isometry3d T_box = rig.world->T_world_object("tomato");
   T_box.translation().z() = rig.scene.table.height_m + 0.025 + 0.0005;
   rig.world->set_T_world_object("obstacle_box_1", T_box);
@@ -319,13 +336,16 @@ TEST(BulletSkillExecutor, ACutKeepsTheKnifeOffATallBottleInFrontOfTheBoard) {
   const Eigen::Isometry3d T_board = rig.world->T_world_object("cutting_board");
   const sim::WorldObject& board = *rig.world->object("cutting_board");
   Eigen::Isometry3d T_tomato = Eigen::Isometry3d::Identity();
-  T_tomato.translation() = T_board.translation() +
-                           Eigen::Vector3d(0, 0, 0.5 * board.spec.shape.box_size_m.z() + 0.031);
+  T_tomato.translation() =
+      T_board.translation() + Eigen::Vector3d(0, 0, 0.5 * board.spec.shape.box_size_m.z() + 0.031);
   rig.world->set_T_world_object("tomato", T_tomato);
-  const Eigen::Vector3d to_bottle = rig.world->T_world_object("bottle_olive_oil").translation() - T_board.translation();
+  const Eigen::Vector3d to_bottle =
+      rig.world->T_world_object("bottle_olive_oil").translation() - T_board.translation();
   ASSERT_LT(to_bottle.head<2>().norm(), 0.25);
-  ASSERT_GT((rig.robot->T_world_base().translation() - T_board.translation()).head<2>().normalized().dot(
-                to_bottle.head<2>().normalized()),
+  ASSERT_GT((rig.robot->T_world_base().translation() - T_board.translation())
+                .head<2>()
+                .normalized()
+                .dot(to_bottle.head<2>().normalized()),
             0.7);  // between the board and the robot
   (void)rig.world->settle(1.0);
   const Eigen::Vector3d bottle_before = rig.world->T_world_object("bottle_olive_oil").translation();
@@ -335,7 +355,8 @@ TEST(BulletSkillExecutor, ACutKeepsTheKnifeOffATallBottleInFrontOfTheBoard) {
   const SkillResult cut = rig.executor->execute(step("dice", {"knife", "tomato", "cutting_board"}));
   ASSERT_TRUE(cut) << cut.reason;
   EXPECT_TRUE(rig.executor->perceive().count(pddl::Atom{"is-diced", {"tomato"}}));
-  EXPECT_LT((rig.world->T_world_object("bottle_olive_oil").translation() - bottle_before).norm(), 0.01);
+  EXPECT_LT((rig.world->T_world_object("bottle_olive_oil").translation() - bottle_before).norm(),
+            0.01);
 }
 
 /// Picks the spoon from where the scene puts it and stirs the drinking glass.
@@ -393,7 +414,8 @@ TEST(BulletSkillExecutor, PicksABottleLeaningOnTheMixingBowl) {
   std::string front;
   double nearest = 1e9;
   for (const sim::Cell& cell : rig.scene.cells) {
-    const double d = (sim::T_world_cell(rig.scene, cell.name).translation() - bowl).head<2>().norm();
+    const double d =
+        (sim::T_world_cell(rig.scene, cell.name).translation() - bowl).head<2>().norm();
     if (cell.row == 0 && d < nearest) nearest = d, front = cell.name;
   }
   ASSERT_NE(front, "cell_0_7");
@@ -407,25 +429,30 @@ TEST(BulletSkillExecutor, PicksABottleLeaningOnTheMixingBowl) {
     }
   // Tipped towards the bowl about its rim's lowest point, onto the bowl's rim.
   const sim::WorldObject& bottle = *rig.world->object("bottle_olive_oil");
-  const double radius_m = bottle.spec.shape.radius_m, half_length_m = 0.5 * bottle.spec.shape.length_m;
+  const double radius_m = bottle.spec.shape.radius_m,
+               half_length_m = 0.5 * bottle.spec.shape.length_m;
   const double lean_rad = 18.0 * kPi / 180.0;
   const Eigen::Vector3d to_bowl =
-      Eigen::Vector3d(bowl.x(), bowl.y(), 0) - Eigen::Vector3d(sim::T_world_cell(rig.scene, front).translation().x(),
-                                                               sim::T_world_cell(rig.scene, front).translation().y(), 0);
+      Eigen::Vector3d(bowl.x(), bowl.y(), 0) -
+      Eigen::Vector3d(sim::T_world_cell(rig.scene, front).translation().x(),
+                      sim::T_world_cell(rig.scene, front).translation().y(), 0);
   const Eigen::Vector3d d = to_bowl.normalized();
   Eigen::Vector3d pivot = Eigen::Vector3d(bowl.x(), bowl.y(), table_z) -
                           (bowl_radius_m + bowl_height_m * std::tan(lean_rad) + 0.001) * d;
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(lean_rad, Eigen::Vector3d::UnitZ().cross(d)).toRotationMatrix();
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(lean_rad, Eigen::Vector3d::UnitZ().cross(d)).toRotationMatrix();
   Eigen::Isometry3d T_bottle = Eigen::Isometry3d::Identity();
   T_bottle.linear() = R;
   T_bottle.translation() = pivot + R * (-radius_m * d + Eigen::Vector3d(0, 0, half_length_m));
   rig.world->set_T_world_object("bottle_olive_oil", T_bottle);
   (void)rig.world->settle(1.0);
-  const double tilt_deg = std::acos(rig.world->T_world_object("bottle_olive_oil").linear()(2, 2)) * 180.0 / kPi;
+  const double tilt_deg =
+      std::acos(rig.world->T_world_object("bottle_olive_oil").linear()(2, 2)) * 180.0 / kPi;
   ASSERT_GT(tilt_deg, 12.0);  // still leaning on the bowl
   ASSERT_EQ(rig.cell_of("bottle_olive_oil"), front);
   const Eigen::Vector3d bowl_before = rig.world->T_world_object("mixing_bowl").translation();
-  const SkillResult picked = rig.executor->execute(step("pick-from-cell", {"bottle_olive_oil", front}));
+  const SkillResult picked =
+      rig.executor->execute(step("pick-from-cell", {"bottle_olive_oil", front}));
   ASSERT_TRUE(picked) << picked.reason;
   EXPECT_TRUE(rig.executor->perceive().count(pddl::Atom{"in", {"hand", "bottle_olive_oil"}}));
   EXPECT_LT((rig.world->T_world_object("mixing_bowl").translation() - bowl_before).norm(), 0.02);
@@ -449,7 +476,8 @@ TEST(BulletSkillExecutor, PicksACeleryStandingOnAnEndAndInsertsItHanging) {
   d.normalize();  // from the celery's cell towards the glass's
   // The glass 4.5 cm from its cell's centre towards cell_1_5.
   Eigen::Isometry3d T_glass = rig.world->T_world_object("drinking_glass");
-  T_glass.translation().head<2>() = (sim::T_world_cell(rig.scene, "cell_1_4").translation() - 0.045 * d).head<2>();
+  T_glass.translation().head<2>() =
+      (sim::T_world_cell(rig.scene, "cell_1_4").translation() - 0.045 * d).head<2>();
   rig.world->set_T_world_object("drinking_glass", T_glass);
   const sim::WorldObject& glass = *rig.world->object("drinking_glass");
   const Eigen::Vector3d rim = T_glass.translation() - glass.spec.shape.radius_m * d +
@@ -463,14 +491,16 @@ TEST(BulletSkillExecutor, PicksACeleryStandingOnAnEndAndInsertsItHanging) {
   const Eigen::Vector3d x = c * up + s * d, z = -s * up + c * d;
   Eigen::Vector3d bottom_end = rim - rim.dot(d) * d;  // the bottom face's centre, built up below
   bottom_end.z() = rig.scene.table.height_m + 0.001 + half_z * s;
-  const double along = (rim.z() - bottom_end.z() + half_z * s) / c;  // where the face meets the rim's height
+  const double along =
+      (rim.z() - bottom_end.z() + half_z * s) / c;  // where the face meets the rim's height
   bottom_end += (rim.dot(d) - 0.001 - half_z * c - along * s) * d;
   Eigen::Isometry3d T_celery = Eigen::Isometry3d::Identity();
   T_celery.linear() << x, z.cross(x), z;
   T_celery.translation() = bottom_end + half_x * x;
   rig.world->set_T_world_object("celery", T_celery);
   (void)rig.world->settle(1.0);
-  ASSERT_GT(rig.world->T_world_object("celery").linear().col(0).z(), std::cos(kPi / 4));  // still standing
+  ASSERT_GT(rig.world->T_world_object("celery").linear().col(0).z(),
+            std::cos(kPi / 4));  // still standing
   ASSERT_EQ(rig.cell_of("drinking_glass"), "cell_1_4");
   const std::string cell = rig.cell_of("celery");
   ASSERT_EQ(cell, "cell_1_5");
@@ -490,7 +520,9 @@ TEST(BulletSkillExecutor, PicksACeleryLyingOnItsNarrowSide) {
   const std::string cell = rig.cell_of("celery");
   ASSERT_FALSE(cell.empty());
   Eigen::Isometry3d T = rig.world->T_world_object("celery");
-  T.linear() = T.linear() * Eigen::AngleAxisd(0.5 * 3.14159265358979, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  T.linear() =
+      T.linear() *
+      Eigen::AngleAxisd(0.5 * 3.14159265358979, Eigen::Vector3d::UnitX()).toRotationMatrix();
   const Eigen::Vector3d size = rig.world->object("celery")->spec.shape.box_size_m;
   T.translation().z() = rig.scene.table.height_m + 0.5 * size.y() + 0.001;
   rig.world->set_T_world_object("celery", T);
@@ -522,7 +554,8 @@ TEST(BulletSkillExecutor, PicksWithTheWristTurningTheOtherWayRoundFromNearItsLim
   ASSERT_GT(a7_margin_rad, 0.1);
   ASSERT_LT(a7_margin_rad, 0.3);
   const Eigen::Vector3d bowl_before = rig.world->T_world_object("mixing_bowl").translation();
-  const SkillResult picked = rig.executor->execute(step("pick-from-cell", {"cucumber", "cell_1_3"}));
+  const SkillResult picked =
+      rig.executor->execute(step("pick-from-cell", {"cucumber", "cell_1_3"}));
   ASSERT_TRUE(picked) << picked.reason;
   EXPECT_TRUE(rig.executor->perceive().count(pddl::Atom{"in", {"hand", "cucumber"}}));
   EXPECT_LT((rig.world->T_world_object("mixing_bowl").translation() - bowl_before).norm(), 0.02);
@@ -568,9 +601,11 @@ TEST(BulletSkillExecutor, AnUnreachableMotionFailsWithTheReason) {
   ActionContextLibrary library;
   Rig rig(library);
   // The vodka bottle moved to the floor far out of reach: the pick cannot get there.
-  rig.world->set_T_world_object("bottle_vodka", Eigen::Isometry3d(Eigen::Translation3d(3.0, 0.0, 0.14)));
+  rig.world->set_T_world_object("bottle_vodka",
+                                Eigen::Isometry3d(Eigen::Translation3d(3.0, 0.0, 0.14)));
   rig.world->step(50);
-  const SkillResult r = rig.executor->execute(step("pick-from-object", {"bottle_vodka", "bottle_vodka"}));
+  const SkillResult r =
+      rig.executor->execute(step("pick-from-object", {"bottle_vodka", "bottle_vodka"}));
   EXPECT_FALSE(r);
   EXPECT_FALSE(r.reason.empty());
 }

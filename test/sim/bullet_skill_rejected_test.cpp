@@ -39,7 +39,8 @@ TEST(BulletSkillPlan, AnObjectTooWideForEveryCandidateLeavesTheRejectedCandidate
       sim::randomized(sim::load_scene_file((kRoot / "data/scenes/greek_salad.yaml").string()), 7);
   sim::BulletWorld world(scene);
   (void)world.settle(2.0);
-  sim::BulletRobot robot(world, sim::resolve_data_path(scene, scene.robot.urdf), sim::T_world_robot_base(scene.robot));
+  sim::BulletRobot robot(world, sim::resolve_data_path(scene, scene.robot.urdf),
+                         sim::T_world_robot_base(scene.robot));
   robot.set_arm_positions(home_configuration(robot, scene));
   robot.open_gripper();
   world.step(300);
@@ -49,8 +50,8 @@ TEST(BulletSkillPlan, AnObjectTooWideForEveryCandidateLeavesTheRejectedCandidate
   std::string why;
   std::vector<RejectedCandidate> rejected;
   const std::optional<skills::SkillPlan> plan =
-      skills::plan_skill(pddl::PlanStep{"rotate", {"shaker_black_pepper"}}, {}, world_query, robot_query,
-                         robot.T_world_tcp(), why, {}, &rejected);
+      skills::plan_skill(pddl::PlanStep{"rotate", {"shaker_black_pepper"}}, {}, world_query,
+                         robot_query, robot.T_world_tcp(), why, {}, &rejected);
   ASSERT_FALSE(plan);
   EXPECT_NE(why.find("too wide"), std::string::npos) << why;
   ASSERT_FALSE(rejected.empty());

@@ -70,7 +70,8 @@ TEST(BulletWorld, ObjectsRestWhereTheSceneSaysAndThenSleep) {
   for (const WorldObject& o : world.objects()) {
     EXPECT_EQ(o.body->getActivationState(), ISLAND_SLEEPING) << o.spec.name;
     const Eigen::Isometry3d expected = initial_T_world_object(scene, o.spec.name, 0.0);
-    EXPECT_LT((world.T_world_object(o.spec.name).translation() - expected.translation()).norm(), 0.002)
+    EXPECT_LT((world.T_world_object(o.spec.name).translation() - expected.translation()).norm(),
+              0.002)
         << o.spec.name;
   }
 }
@@ -96,7 +97,8 @@ TEST(BulletWorld, ASleepingObjectWakesWhenSomethingComesToTouchIt) {
   EXPECT_TRUE(bowl_woke);
   EXPECT_EQ(cup->body->getActivationState(), ISLAND_SLEEPING) << "nothing touched the cup";
   ASSERT_TRUE(world.settle(3.0).at_rest);
-  const Eigen::Vector3d in_bowl = world.T_world_object("bowl").inverse() * world.T_world_object("tomato").translation();
+  const Eigen::Vector3d in_bowl =
+      world.T_world_object("bowl").inverse() * world.T_world_object("tomato").translation();
   EXPECT_NEAR(in_bowl.z(), -0.05 + 0.006 + 0.03, 0.003) << "resting on the bowl's inner bottom";
   // At rest together they sleep again (neither keeps the other awake).
   world.step(2500);

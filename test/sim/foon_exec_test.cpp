@@ -19,8 +19,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-using foon::test::RunResult;
 using foon::test::lines;
+using foon::test::RunResult;
 using foon::test::slurp;
 
 class FoonExecTest : public ::testing::Test {
@@ -111,7 +111,8 @@ TEST_F(FoonExecTest, UsageErrorsAndMissingFiles) {
 
 TEST_F(FoonExecTest, PerceiveJsonToAFile) {
   const fs::path out = dir_ / "atoms.json";
-  const RunResult r = run("--scene " + scene("bloody_mary") + " --perceive --json '" + out.string() + "'");
+  const RunResult r =
+      run("--scene " + scene("bloody_mary") + " --perceive --json '" + out.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(slurp(out));
   ASSERT_TRUE(j.is_array());
@@ -122,8 +123,8 @@ TEST_F(FoonExecTest, PerceiveJsonToAFile) {
 TEST_F(FoonExecTest, SymbolicModeRunsBothRecipesAndWritesTheReport) {
   for (const std::string recipe : {"bloody_mary", "greek_salad"}) {
     const fs::path out = dir_ / (recipe + ".json");
-    const RunResult r = run("--recipe " + recipe + " --symbolic --trials 3 --seed 5 --json '" +
-                            out.string() + "'");
+    const RunResult r =
+        run("--recipe " + recipe + " --symbolic --trials 3 --seed 5 --json '" + out.string() + "'");
     ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
     const nlohmann::json j = nlohmann::json::parse(slurp(out));
     EXPECT_EQ(j["recipe"], recipe);
@@ -145,11 +146,13 @@ TEST_F(FoonExecTest, SymbolicModeRunsBothRecipesAndWritesTheReport) {
 }
 
 TEST_F(FoonExecTest, SymbolicModeUsageErrors) {
-  EXPECT_EQ(run("--symbolic").exit_code, 2);                                   // no recipe
-  EXPECT_EQ(run("--recipe greek_salad --symbolic --json").exit_code, 2);       // JSON needs a file
+  EXPECT_EQ(run("--symbolic").exit_code, 2);                              // no recipe
+  EXPECT_EQ(run("--recipe greek_salad --symbolic --json").exit_code, 2);  // JSON needs a file
   EXPECT_EQ(run("--recipe greek_salad --symbolic --trials 0").exit_code, 2);
   EXPECT_EQ(run("--recipe no_such_recipe --symbolic").exit_code, 2);
-  EXPECT_EQ(run("--recipe greek_salad --symbolic --perceive --scene " + scene("greek_salad")).exit_code, 2);
+  EXPECT_EQ(
+      run("--recipe greek_salad --symbolic --perceive --scene " + scene("greek_salad")).exit_code,
+      2);
 }
 
 /// The parameter lines of --print-tuning ("name: value  # unit; default ...").
@@ -185,17 +188,19 @@ TEST_F(FoonExecTest, ABadTuningFileIsExit2WithFileAndLineBeforeAnyTrial) {
   const fs::path unknown = dir_ / "unknown.yaml";
   std::ofstream(unknown) << "# overrides\n" << parameters.front() << "\nno_such_knob_m: 1\n";
   const fs::path json = dir_ / "report.json";
-  const RunResult r =
-      run("--recipe greek_salad --symbolic --tuning '" + unknown.string() + "' --json '" + json.string() + "'");
+  const RunResult r = run("--recipe greek_salad --symbolic --tuning '" + unknown.string() +
+                          "' --json '" + json.string() + "'");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find(unknown.string() + ":3: unknown tuning parameter 'no_such_knob_m'"), std::string::npos)
+  EXPECT_NE(r.err.find(unknown.string() + ":3: unknown tuning parameter 'no_such_knob_m'"),
+            std::string::npos)
       << r.err;
   EXPECT_FALSE(fs::exists(json));  // nothing ran
   const fs::path out_of_bounds = dir_ / "bounds.yaml";
   std::ofstream(out_of_bounds) << "\n" << name << ": 1e300\n";
   const RunResult b = run("--print-tuning --tuning '" + out_of_bounds.string() + "'");
   EXPECT_EQ(b.exit_code, 2);
-  EXPECT_NE(b.err.find(out_of_bounds.string() + ":2: '" + name + "': 1e300"), std::string::npos) << b.err;
+  EXPECT_NE(b.err.find(out_of_bounds.string() + ":2: '" + name + "': 1e300"), std::string::npos)
+      << b.err;
   EXPECT_NE(b.err.find("is out of its bounds"), std::string::npos) << b.err;
   const fs::path not_a_number = dir_ / "nan.yaml";
   std::ofstream(not_a_number) << name << ": high\n";
@@ -317,19 +322,25 @@ nlohmann::json report_of(const std::string& recipe, const std::string& mode, boo
   nlohmann::json trials = nlohmann::json::array();
   for (int seed : seeds) {
     const bool ok = std::find(failed.begin(), failed.end(), seed) == failed.end();
-    nlohmann::json t{{"seed", seed},         {"success", ok},      {"macro_length", 9},
-                     {"micro_length", 40 + seed}, {"planning_s", 0.5}, {"wall_s", 0.6},
+    nlohmann::json t{{"seed", seed},
+                     {"success", ok},
+                     {"macro_length", 9},
+                     {"micro_length", 40 + seed},
+                     {"planning_s", 0.5},
+                     {"wall_s", 0.6},
                      {"left_out", nlohmann::json::array()}};
     if (ok) {
       t["failure"] = nullptr;
     } else {
-      t["failure"] = "macro step 3 (pour_ice_1), micro action (pick-from-cell cup_ice cell_0_1): grasp missed";
+      t["failure"] =
+          "macro step 3 (pour_ice_1), micro action (pick-from-cell cup_ice cell_0_1): grasp missed";
       t["failed_step"] = 3;
       t["failed_macro_action"] = "pour_ice_1";
     }
     trials.push_back(t);
   }
-  return nlohmann::json{{"recipe", recipe}, {"mode", mode}, {"partial", partial}, {"trials", trials}};
+  return nlohmann::json{
+      {"recipe", recipe}, {"mode", mode}, {"partial", partial}, {"trials", trials}};
 }
 
 // The simulated robot's trials carry "knocked" (objects an action moved that
@@ -346,17 +357,20 @@ TEST_F(FoonExecTest, KnockedObjectsAreSummedPer100Trials) {
   }
   std::ofstream(dir_ / "ka.json") << a.dump();
   std::ofstream(dir_ / "kb.json") << b.dump();
-  const RunResult r = run("merge-results '" + (dir_ / "ka.json").string() + "' '" + (dir_ / "kb.json").string() +
-                          "' --json '" + (dir_ / "k.json").string() + "'");
+  const RunResult r =
+      run("merge-results '" + (dir_ / "ka.json").string() + "' '" + (dir_ / "kb.json").string() +
+          "' --json '" + (dir_ / "k.json").string() + "'");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("knocked objects: 100.0 per 100 trials"), std::string::npos) << r.out;
   const nlohmann::json merged = nlohmann::json::parse(slurp(dir_ / "k.json"));
   EXPECT_DOUBLE_EQ(merged["summary"]["knocked_per_100_trials"].get<double>(), 100.0);
   // Symbolic trials have no such count: null, and no line.
   std::ofstream(dir_ / "s.json") << report_of("bloody_mary", "symbolic", false, {1}).dump();
-  const RunResult s = run("merge-results '" + (dir_ / "s.json").string() + "' --json '" + (dir_ / "s_out.json").string() + "'");
+  const RunResult s = run("merge-results '" + (dir_ / "s.json").string() + "' --json '" +
+                          (dir_ / "s_out.json").string() + "'");
   EXPECT_EQ(s.out.find("knocked"), std::string::npos) << s.out;
-  EXPECT_TRUE(nlohmann::json::parse(slurp(dir_ / "s_out.json"))["summary"]["knocked_per_100_trials"].is_null());
+  EXPECT_TRUE(nlohmann::json::parse(slurp(dir_ / "s_out.json"))["summary"]["knocked_per_100_trials"]
+                  .is_null());
 }
 
 TEST_F(FoonExecTest, MergeResultsRejectsFilesThatDoNotFit) {
@@ -365,11 +379,16 @@ TEST_F(FoonExecTest, MergeResultsRejectsFilesThatDoNotFit) {
     return "'" + (dir_ / name).string() + "'";
   };
   const std::string a = write("a.json", report_of("bloody_mary", "symbolic", false, {1, 2}).dump());
-  const std::string b = write("b.json", report_of("bloody_mary", "symbolic", false, {3, 4}, {4}).dump());
-  const std::string other_recipe = write("r.json", report_of("greek_salad", "symbolic", false, {5}).dump());
-  const std::string other_mode = write("m.json", report_of("bloody_mary", "bullet", false, {5}).dump());
-  const std::string other_partial = write("p.json", report_of("bloody_mary", "symbolic", true, {5}).dump());
-  const std::string duplicate = write("d.json", report_of("bloody_mary", "symbolic", false, {2, 9}).dump());
+  const std::string b =
+      write("b.json", report_of("bloody_mary", "symbolic", false, {3, 4}, {4}).dump());
+  const std::string other_recipe =
+      write("r.json", report_of("greek_salad", "symbolic", false, {5}).dump());
+  const std::string other_mode =
+      write("m.json", report_of("bloody_mary", "bullet", false, {5}).dump());
+  const std::string other_partial =
+      write("p.json", report_of("bloody_mary", "symbolic", true, {5}).dump());
+  const std::string duplicate =
+      write("d.json", report_of("bloody_mary", "symbolic", false, {2, 9}).dump());
   const std::string broken = write("broken.json", "{\"recipe\": \"bloody_mary\", ");
   const std::string list = write("list.json", "[1, 2]");
   nlohmann::json bad_seed = report_of("bloody_mary", "symbolic", false, {5});
@@ -377,7 +396,8 @@ TEST_F(FoonExecTest, MergeResultsRejectsFilesThatDoNotFit) {
   const std::string wrong_field = write("seed.json", bad_seed.dump());
 
   // Two files that fit: a failed trial gives exit 1 and a line with its seed, step and reason.
-  const RunResult ok = run("merge-results " + a + " " + b + " --json '" + (dir_ / "ab.json").string() + "'");
+  const RunResult ok =
+      run("merge-results " + a + " " + b + " --json '" + (dir_ / "ab.json").string() + "'");
   EXPECT_EQ(ok.exit_code, 1) << ok.err;
   EXPECT_NE(ok.out.find("3/4"), std::string::npos) << ok.out;
   EXPECT_NE(ok.out.find("75.0"), std::string::npos) << ok.out;
@@ -385,7 +405,8 @@ TEST_F(FoonExecTest, MergeResultsRejectsFilesThatDoNotFit) {
   const auto out = lines(ok.out);
   const bool named = std::any_of(out.begin(), out.end(), [](const std::string& l) {
     return l.rfind("  4 ", 0) == 0 && l.find("3 (pour_ice_1)") != std::string::npos &&
-           l.find("micro action (pick-from-cell cup_ice cell_0_1): grasp missed") != std::string::npos;
+           l.find("micro action (pick-from-cell cup_ice cell_0_1): grasp missed") !=
+               std::string::npos;
   });
   EXPECT_TRUE(named) << ok.out;
   const nlohmann::json ab = nlohmann::json::parse(slurp(dir_ / "ab.json"));

@@ -12,9 +12,9 @@
 #include <string>
 
 #include "foon/perceiver.hpp"
+#include "foon/scene/scene_loader.hpp"
 #include "foon/sim/bullet_perceiver.hpp"
 #include "foon/sim/bullet_world.hpp"
-#include "foon/scene/scene_loader.hpp"
 
 namespace {
 

@@ -3,9 +3,9 @@
 // static floor (plane z = 0) and table (a box whose top is at `table_top_z_m`).
 #pragma once
 
-#include <btBulletDynamicsCommon.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <btBulletDynamicsCommon.h>
 
 #include <memory>
 #include <vector>
@@ -16,9 +16,7 @@ namespace foon::test {
 
 class RobotTestWorld {
  public:
-  RobotTestWorld()
-      : dispatcher_(&config_),
-        world_(&dispatcher_, &broadphase_, &solver_, &config_) {
+  RobotTestWorld() : dispatcher_(&config_), world_(&dispatcher_, &broadphase_, &solver_, &config_) {
     world_.setGravity(btVector3(0, 0, -9.81));
   }
   ~RobotTestWorld() {
@@ -36,9 +34,10 @@ class RobotTestWorld {
   }
 
   /// A box (centre at `centre_m`, axes along the world's) of `mass_kg` (0: static).
-  btRigidBody& add_box(const Eigen::Vector3d& centre_m, const Eigen::Vector3d& size_m, double mass_kg,
-                       double friction) {
-    auto shape = std::make_unique<btBoxShape>(btVector3(size_m.x() / 2, size_m.y() / 2, size_m.z() / 2));
+  btRigidBody& add_box(const Eigen::Vector3d& centre_m, const Eigen::Vector3d& size_m,
+                       double mass_kg, double friction) {
+    auto shape =
+        std::make_unique<btBoxShape>(btVector3(size_m.x() / 2, size_m.y() / 2, size_m.z() / 2));
     shape->setMargin(0.001);
     btVector3 inertia(0, 0, 0);
     if (mass_kg > 0) shape->calculateLocalInertia(mass_kg, inertia);

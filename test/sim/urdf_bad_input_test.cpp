@@ -52,7 +52,9 @@ TEST_F(UrdfMultiBodyBadInputTest, TextUrdfdomRejectsIsAParseErrorNamingTheFileAn
       ADD_FAILURE() << c.path << " loaded";
     } catch (const ParseError& e) {
       EXPECT_EQ(e.file(), c.path.string());
-      EXPECT_EQ(std::string(e.what()).rfind(c.path.string() + ": not a valid URDF robot description", 0), 0u)
+      EXPECT_EQ(
+          std::string(e.what()).rfind(c.path.string() + ": not a valid URDF robot description", 0),
+          0u)
           << e.what();
       EXPECT_NE(e.message().find(c.reason), std::string::npos) << e.what();
     }

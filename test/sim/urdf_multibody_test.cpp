@@ -21,7 +21,8 @@ namespace {
 Eigen::Isometry3d some_base_pose() {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.translation() = Eigen::Vector3d(0.3, -0.2, 0.75);
-  T.linear() = (Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()))
+  T.linear() = (Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()))
                    .toRotationMatrix();
   return T;
 }
@@ -50,11 +51,13 @@ void expect_fk_agrees(const std::filesystem::path& urdf, int configurations, uns
       robot.set_joint_position(j, std::uniform_real_distribution<double>(lo, hi)(rng));
     }
     robot.update_link_transforms();
-    EXPECT_LT((robot.T_world_link(robot.link_names()[0]).matrix() - T_world_base.matrix()).norm(), 1e-9);
+    EXPECT_LT((robot.T_world_link(robot.link_names()[0]).matrix() - T_world_base.matrix()).norm(),
+              1e-9);
     for (const KinematicModel& chain : chains) {
       Eigen::VectorXd q(static_cast<Eigen::Index>(chain.dof()));
       for (std::size_t j = 0; j < chain.dof(); ++j)
-        q[static_cast<Eigen::Index>(j)] = robot.joint_position(robot.joint_index(chain.joints()[j].name));
+        q[static_cast<Eigen::Index>(j)] =
+            robot.joint_position(robot.joint_index(chain.joints()[j].name));
       const Eigen::Isometry3d expected = T_world_base * tip_pose(chain, q);
       const Eigen::Isometry3d actual = robot.T_world_link(chain.tip_link());
       const double dp = (expected.translation() - actual.translation()).norm();
@@ -65,7 +68,8 @@ void expect_fk_agrees(const std::filesystem::path& urdf, int configurations, uns
       EXPECT_LT(dr, 1e-6) << chain.tip_link();
     }
   }
-  std::printf("%s: worst link frame error %.2e m, %.2e rad\n", urdf.filename().c_str(), worst_m, worst_rad);
+  std::printf("%s: worst link frame error %.2e m, %.2e rad\n", urdf.filename().c_str(), worst_m,
+              worst_rad);
 }
 
 TEST(UrdfMultiBody, ForwardKinematicsAgreesWithBulletAtRandomConfigurations) {
@@ -119,7 +123,8 @@ TEST(UrdfMultiBody, LinksJointsAndMassesComeFromTheUrdf) {
   EXPECT_DOUBLE_EQ(robot.joints()[robot.joint_index("joint_a1")].limits.effort_max, 176.0);
   // Every link keeps its mass: 23.9 kg arm + 0.9 kg gripper.
   double mass = robot.multibody().getBaseMass();
-  for (int i = 0; i < robot.multibody().getNumLinks(); ++i) mass += robot.multibody().getLinkMass(i);
+  for (int i = 0; i < robot.multibody().getNumLinks(); ++i)
+    mass += robot.multibody().getLinkMass(i);
   EXPECT_NEAR(mass, 24.8, 1e-9);
   EXPECT_NEAR(robot.multibody().getLinkMass(robot.link_index("link_7")), 0.3 + 0.7, 1e-12);
   // Joint limit constraints for the 9 limited joints, and the mimic tie.
@@ -130,12 +135,14 @@ TEST(UrdfMultiBody, LinksJointsAndMassesComeFromTheUrdf) {
   test::RobotTestWorld other;
   UrdfMultiBodyOptions keep;
   keep.keep_links = {"left_pad", "right_pad"};
-  UrdfMultiBody with_pads(test::iiwa7_urdf(), other.dynamics(), Eigen::Isometry3d::Identity(), keep);
+  UrdfMultiBody with_pads(test::iiwa7_urdf(), other.dynamics(), Eigen::Isometry3d::Identity(),
+                          keep);
   EXPECT_EQ(with_pads.bullet_link_count(), 11);
   EXPECT_FALSE(with_pads.is_folded("left_pad"));
   EXPECT_EQ(with_pads.bullet_link_name(with_pads.link_index("left_pad")), "left_pad");
   EXPECT_THROW(UrdfMultiBody(test::iiwa7_urdf(), other.dynamics(), Eigen::Isometry3d::Identity(),
-                             UrdfMultiBodyOptions{0.8, 0.001, true, true, 0.2, 0.0, 0.0, true, {"no_such_pad"}}),
+                             UrdfMultiBodyOptions{
+                                 0.8, 0.001, true, true, 0.2, 0.0, 0.0, true, {"no_such_pad"}}),
                InputError);
 }
 
@@ -146,7 +153,8 @@ TEST(UrdfMultiBody, FoldedFixedLinksLeaveTheDynamicsUnchanged) {
   UrdfMultiBodyOptions unfolded;
   unfolded.fold_fixed_links = false;
   UrdfMultiBody folded_arm(test::iiwa7_urdf(), world_a.dynamics(), Eigen::Isometry3d::Identity());
-  UrdfMultiBody unfolded_arm(test::iiwa7_urdf(), world_b.dynamics(), Eigen::Isometry3d::Identity(), unfolded);
+  UrdfMultiBody unfolded_arm(test::iiwa7_urdf(), world_b.dynamics(), Eigen::Isometry3d::Identity(),
+                             unfolded);
   ASSERT_EQ(unfolded_arm.bullet_link_count(), 14);
   for (UrdfMultiBody* arm : {&folded_arm, &unfolded_arm}) {
     arm->set_joint_position(arm->joint_index("joint_a1"), 0.4);
@@ -160,13 +168,17 @@ TEST(UrdfMultiBody, FoldedFixedLinksLeaveTheDynamicsUnchanged) {
     world_a.step();
     world_b.step();
     for (std::size_t j = 0; j < 7; ++j) {
-      EXPECT_NEAR(folded_arm.joint_position(j), unfolded_arm.joint_position(j), 1e-6) << "joint " << j << " step " << step;
+      EXPECT_NEAR(folded_arm.joint_position(j), unfolded_arm.joint_position(j), 1e-6)
+          << "joint " << j << " step " << step;
     }
     largest_motion = std::max(largest_motion, std::abs(folded_arm.joint_position(1) - 0.3));
     if (HasFailure()) break;
   }
   EXPECT_GT(largest_motion, 0.1);  // it did fall
-  EXPECT_LT((folded_arm.T_world_link("tcp").translation() - unfolded_arm.T_world_link("tcp").translation()).norm(), 1e-5);
+  EXPECT_LT((folded_arm.T_world_link("tcp").translation() -
+             unfolded_arm.T_world_link("tcp").translation())
+                .norm(),
+            1e-5);
 }
 
 TEST(UrdfMultiBody, InertiaIsDiagonalisedIntoPrincipalAxesAtTheCentreOfMass) {
@@ -185,14 +197,18 @@ TEST(UrdfMultiBody, InertiaIsDiagonalisedIntoPrincipalAxesAtTheCentreOfMass) {
     const Eigen::Isometry3d T_world_link = robot.T_world_link(name);
     const Eigen::Isometry3d T_world_inertial = T_world_link * robot.T_inertial_link(name).inverse();
     const Eigen::Isometry3d T_link_origin = to_isometry(link->inertial->origin);
-    EXPECT_LT(((T_world_link * T_link_origin).translation() - T_world_inertial.translation()).norm(), 1e-12) << name;
+    EXPECT_LT(
+        ((T_world_link * T_link_origin).translation() - T_world_inertial.translation()).norm(),
+        1e-12)
+        << name;
     // R diag(d) R^T in the world equals the URDF tensor rotated into the world.
     const urdf::Inertial& in = *link->inertial;
     Eigen::Matrix3d I_urdf;
     I_urdf << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
     const Eigen::Matrix3d R_o = (T_world_link * T_link_origin).linear();
     const Eigen::Matrix3d R_i = T_world_inertial.linear();
-    const Eigen::Matrix3d I_bullet = R_i * Eigen::Vector3d(d.x(), d.y(), d.z()).asDiagonal() * R_i.transpose();
+    const Eigen::Matrix3d I_bullet =
+        R_i * Eigen::Vector3d(d.x(), d.y(), d.z()).asDiagonal() * R_i.transpose();
     EXPECT_LT((I_bullet - R_o * I_urdf * R_o.transpose()).norm(), 1e-12) << name;
   }
 }
@@ -234,8 +250,8 @@ TEST(UrdfMultiBody, JointLimitConstraintsStopAFallingArm) {
     largest = std::max(largest, robot.joint_position(a2));
   }
   const double limit = robot.joints()[a2].limits.position_max;  // 120 deg
-  EXPECT_GT(largest, limit - 0.05);  // it fell all the way ...
-  EXPECT_LT(largest, limit + 0.02);  // ... and the limit held
+  EXPECT_GT(largest, limit - 0.05);                             // it fell all the way ...
+  EXPECT_LT(largest, limit + 0.02);                             // ... and the limit held
   EXPECT_NEAR(robot.joint_position(a2), limit, 0.02);
 }
 

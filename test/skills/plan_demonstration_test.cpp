@@ -7,7 +7,8 @@
 namespace foon::skills {
 namespace {
 
-TEST(PlanDemonstration, ASegmentGoesFromTheStartToItsKeypointInTheTargetFrameStartingAndStoppingAtRest) {
+TEST(PlanDemonstration,
+     ASegmentGoesFromTheStartToItsKeypointInTheTargetFrameStartingAndStoppingAtRest) {
   SkillPlan plan;
   plan.target = "glass";
   plan.T_world_target = Eigen::Isometry3d(Eigen::Translation3d(1.0, 0.0, 0.0));

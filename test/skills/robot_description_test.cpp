@@ -2,15 +2,16 @@
 #include <gtest/gtest.h>
 
 #include "foon/error.hpp"
-#include "foon/motion/robot_description.hpp"
 #include "foon/motion/kinematic_model.hpp"
+#include "foon/motion/robot_description.hpp"
 #include "foon/skills/skill_plan.hpp"
 
 namespace foon {
 namespace {
 
 TEST(RobotDescription, TheIiwaFileGivesTheGripperElbowAndPosture) {
-  const RobotDescription d = load_robot_description(std::string(FOON_SOURCE_DIR) + "/robots/iiwa7/robot.yaml");
+  const RobotDescription d =
+      load_robot_description(std::string(FOON_SOURCE_DIR) + "/robots/iiwa7/robot.yaml");
   EXPECT_EQ(d.name, "iiwa7");
   EXPECT_DOUBLE_EQ(d.gripper_graspable_width_m, 0.080);
   EXPECT_DOUBLE_EQ(d.gripper_pad_reach_m, 0.019);
@@ -24,14 +25,16 @@ TEST(RobotDescription, TheIiwaFileGivesTheGripperElbowAndPosture) {
 }
 
 TEST(RobotDescription, TheHomePoseIsReadFromTheFileAndAnUnknownHomeKeyIsAnError) {
-  const RobotDescription d = parse_robot_description("home:\n  reach_m: 0.4\n  above_table_m: 0.2\n", "robot.yaml");
+  const RobotDescription d =
+      parse_robot_description("home:\n  reach_m: 0.4\n  above_table_m: 0.2\n", "robot.yaml");
   EXPECT_DOUBLE_EQ(d.home_reach_m, 0.4);
   EXPECT_DOUBLE_EQ(d.home_above_table_m, 0.2);
   EXPECT_THROW(parse_robot_description("home:\n  height_m: 0.2\n", "robot.yaml"), ParseError);
 }
 
 TEST(RobotDescription, TheFileBesideTheUrdfIsFoundAndTheDefaultsWithout) {
-  const RobotDescription d = robot_description_for_urdf(std::string(FOON_SOURCE_DIR) + "/robots/iiwa7/iiwa7.urdf");
+  const RobotDescription d =
+      robot_description_for_urdf(std::string(FOON_SOURCE_DIR) + "/robots/iiwa7/iiwa7.urdf");
   EXPECT_EQ(d.name, "iiwa7");
   const RobotDescription none = robot_description_for_urdf("/nonexistent/folder/arm.urdf");
   EXPECT_EQ(none.name, "");
@@ -60,7 +63,8 @@ TEST(RobotDescription, AValueOutOfRangeIsAnErrorWithItsLine) {
 }
 
 TEST(RobotDescription, TheSkillPostureAppliesOnlyToAnArmWithAsManyJoints) {
-  const KinematicModel arm = KinematicModel::from_file(std::string(FOON_SOURCE_DIR) + "/robots/iiwa7/iiwa7.urdf");
+  const KinematicModel arm =
+      KinematicModel::from_file(std::string(FOON_SOURCE_DIR) + "/robots/iiwa7/iiwa7.urdf");
   RobotDescription d;
   EXPECT_EQ(skills::skill_posture(d, arm).size(), 7);
   d.skill_posture_rad = {0.0, 0.5};

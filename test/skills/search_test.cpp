@@ -8,7 +8,8 @@ namespace foon::skills {
 namespace {
 
 TEST(SkillSearch, FirstFeasibleRecordsEveryRejectionInOrderAndReturnsTheFirstFeasible) {
-  const std::vector<Candidate<int>> candidates = {{"yaw 0", 0}, {"yaw +90", 1}, {"yaw -90", 2}, {"yaw 180", 3}};
+  const std::vector<Candidate<int>> candidates = {
+      {"yaw 0", 0}, {"yaw +90", 1}, {"yaw -90", 2}, {"yaw 180", 3}};
   std::vector<RejectedCandidate> rejected;
   std::vector<int> evaluated;
   const SearchOutcome outcome = first_feasible(
@@ -36,8 +37,8 @@ TEST(SkillSearch, FirstFeasibleRecordsEveryRejectionInOrderAndReturnsTheFirstFea
 TEST(SkillSearch, NoFeasibleCandidateRejectsAll) {
   const std::vector<Candidate<int>> candidates = {{"a", 0}, {"b", 1}};
   std::vector<RejectedCandidate> rejected;
-  const SearchOutcome outcome =
-      first_feasible(candidates, "checked", [](int) { return Verdict::rejected("blocked"); }, &rejected);
+  const SearchOutcome outcome = first_feasible(
+      candidates, "checked", [](int) { return Verdict::rejected("blocked"); }, &rejected);
   EXPECT_FALSE(outcome.chosen.has_value());
   EXPECT_EQ(outcome.evaluated, 2u);
   EXPECT_EQ(rejected.size(), 2u);
@@ -48,7 +49,10 @@ TEST(SkillSearch, AStopEndsTheSearchWithoutARejection) {
   std::vector<RejectedCandidate> rejected;
   const SearchOutcome outcome = first_feasible(
       candidates, "checked",
-      [](int value) { return value == 0 ? Verdict::rejected("blocked") : Verdict::stop("no object cup in the world"); },
+      [](int value) {
+        return value == 0 ? Verdict::rejected("blocked")
+                          : Verdict::stop("no object cup in the world");
+      },
       &rejected);
   EXPECT_FALSE(outcome.chosen.has_value());
   EXPECT_TRUE(outcome.stopped);
@@ -58,18 +62,21 @@ TEST(SkillSearch, AStopEndsTheSearchWithoutARejection) {
 }
 
 TEST(SkillStrategies, AreDeclaredInOrderWithTheUncheckedLastResortLast) {
-  const KinematicModel arm = KinematicModel::from_file(std::string(FOON_SOURCE_DIR) + "/robots/iiwa7/iiwa7.urdf");
+  const KinematicModel arm =
+      KinematicModel::from_file(std::string(FOON_SOURCE_DIR) + "/robots/iiwa7/iiwa7.urdf");
   const RobotDescription iiwa;
   std::vector<std::string> names;
   for (const PlanStrategy& s : plan_strategies(iiwa, arm)) names.push_back(s.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"checked", "more-clearance-5cm", "more-clearance-10cm",
-                                             "turn-with-azimuth", "turn-with-azimuth-more-clearance-5cm",
-                                             "elbow-aside-plus", "elbow-aside-minus", "unchecked"}));
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"checked", "more-clearance-5cm", "more-clearance-10cm",
+                                      "turn-with-azimuth", "turn-with-azimuth-more-clearance-5cm",
+                                      "elbow-aside-plus", "elbow-aside-minus", "unchecked"}));
   EXPECT_FALSE(plan_strategies(iiwa, arm).back().check_collisions);
   // A robot without an elbow joint has no elbow strategy.
   RobotDescription no_elbow;
   no_elbow.elbow_joint = -1;
-  for (const PlanStrategy& s : plan_strategies(no_elbow, arm)) EXPECT_FALSE(s.elbow_posture_rad.has_value()) << s.name;
+  for (const PlanStrategy& s : plan_strategies(no_elbow, arm))
+    EXPECT_FALSE(s.elbow_posture_rad.has_value()) << s.name;
 }
 
 }  // namespace

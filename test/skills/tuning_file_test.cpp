@@ -24,15 +24,18 @@ const TuningParameter& first_parameter() { return skill_tuning_parameters().fron
 
 TEST(TuningFile, AnEmptyFileKeepsTheDefaults) {
   const SkillTuning tuning = parse_tuning_yaml("", "empty.yaml");
-  for (const TuningParameter& p : skill_tuning_parameters()) EXPECT_EQ(tuning.*(p.field), p.default_value) << p.name;
+  for (const TuningParameter& p : skill_tuning_parameters())
+    EXPECT_EQ(tuning.*(p.field), p.default_value) << p.name;
   const SkillTuning commented = parse_tuning_yaml("# nothing changed\n", "comment.yaml");
-  for (const TuningParameter& p : skill_tuning_parameters()) EXPECT_EQ(commented.*(p.field), p.default_value);
+  for (const TuningParameter& p : skill_tuning_parameters())
+    EXPECT_EQ(commented.*(p.field), p.default_value);
 }
 
 TEST(TuningFile, AValueInBoundsOverridesItsParameterOnly) {
   const TuningParameter& p = first_parameter();
   const double value = p.min + 0.5 * (p.max - p.min);
-  const SkillTuning tuning = parse_tuning_yaml(p.name + ": " + tuning_number_text(value) + "\n", "t.yaml");
+  const SkillTuning tuning =
+      parse_tuning_yaml(p.name + ": " + tuning_number_text(value) + "\n", "t.yaml");
   EXPECT_EQ(tuning.*(p.field), value);
   for (const TuningParameter& other : skill_tuning_parameters()) {
     if (other.name != p.name) {
@@ -43,25 +46,30 @@ TEST(TuningFile, AValueInBoundsOverridesItsParameterOnly) {
 
 TEST(TuningFile, TheBoundsAreInclusive) {
   const TuningParameter& p = first_parameter();
-  EXPECT_EQ(parse_tuning_yaml(p.name + ": " + tuning_number_text(p.min), "t.yaml").*(p.field), p.min);
-  EXPECT_EQ(parse_tuning_yaml(p.name + ": " + tuning_number_text(p.max), "t.yaml").*(p.field), p.max);
+  EXPECT_EQ(parse_tuning_yaml(p.name + ": " + tuning_number_text(p.min), "t.yaml").*(p.field),
+            p.min);
+  EXPECT_EQ(parse_tuning_yaml(p.name + ": " + tuning_number_text(p.max), "t.yaml").*(p.field),
+            p.max);
 }
 
 TEST(TuningFile, AnUnknownKeyIsNamedWithItsLine) {
-  const TuningFileError e = error_of("# tuning\n" + first_parameter().name + ": " +
-                                     tuning_number_text(first_parameter().default_value) + "\nno_such_knob_m: 1\n");
+  const TuningFileError e =
+      error_of("# tuning\n" + first_parameter().name + ": " +
+               tuning_number_text(first_parameter().default_value) + "\nno_such_knob_m: 1\n");
   EXPECT_EQ(e.file(), "my.yaml");
   EXPECT_EQ(e.line(), 3u);
-  EXPECT_NE(e.message().find("unknown tuning parameter 'no_such_knob_m'"), std::string::npos) << e.what();
+  EXPECT_NE(e.message().find("unknown tuning parameter 'no_such_knob_m'"), std::string::npos)
+      << e.what();
   EXPECT_EQ(std::string(e.what()).rfind("my.yaml:3: ", 0), 0u) << e.what();
 }
 
 TEST(TuningFile, AValueOutOfBoundsIsNamedWithItsLineAndBounds) {
   const TuningParameter& p = first_parameter();
-  const TuningFileError e = error_of("\n\n" + p.name + ": " + tuning_number_text(p.max + 1.0) + "\n");
+  const TuningFileError e =
+      error_of("\n\n" + p.name + ": " + tuning_number_text(p.max + 1.0) + "\n");
   EXPECT_EQ(e.line(), 3u);
-  EXPECT_NE(e.message().find("out of its bounds [" + tuning_number_text(p.min) + ", " + tuning_number_text(p.max) +
-                             "]"),
+  EXPECT_NE(e.message().find("out of its bounds [" + tuning_number_text(p.min) + ", " +
+                             tuning_number_text(p.max) + "]"),
             std::string::npos)
       << e.what();
   const TuningFileError below = error_of(p.name + ": " + tuning_number_text(p.min - 1.0));
@@ -113,7 +121,8 @@ TEST(TuningFile, ThePrintedTableListsEveryParameterAndReadsBackAsATuningFile) {
     EXPECT_NE(text.find("\n" + q.name + ": "), std::string::npos) << q.name;
     EXPECT_NE(text.find(q.help), std::string::npos) << q.name;
   }
-  EXPECT_NE(text.find("# " + p.unit + "; default " + tuning_number_text(p.default_value)), std::string::npos);
+  EXPECT_NE(text.find("# " + p.unit + "; default " + tuning_number_text(p.default_value)),
+            std::string::npos);
   const SkillTuning again = parse_tuning_yaml(text, "printed.yaml");
   for (const TuningParameter& q : skill_tuning_parameters())
     EXPECT_EQ(again.*(q.field), changed.*(q.field)) << q.name;

@@ -16,7 +16,8 @@ TEST(SkillTuning, EveryFieldHasOneRowWhoseDefaultIsTheFieldsAndLiesInItsBounds) 
   std::vector<double SkillTuning::*> fields;
   for (const TuningParameter& p : skill_tuning_parameters()) {
     EXPECT_TRUE(names.insert(p.name).second) << p.name;
-    EXPECT_EQ(std::count(fields.begin(), fields.end(), p.field), 0) << p.name;  // member pointers have no order
+    EXPECT_EQ(std::count(fields.begin(), fields.end(), p.field), 0)
+        << p.name;  // member pointers have no order
     fields.push_back(p.field);
     EXPECT_EQ(p.default_value, defaults.*(p.field)) << p.name;
     EXPECT_LE(p.min, p.default_value) << p.name;

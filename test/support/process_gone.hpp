@@ -19,7 +19,8 @@ inline bool process_gone(pid_t pid) {
   std::string line;
   if (!std::getline(stat, line)) return true;
   const std::size_t close = line.rfind(')');
-  return close != std::string::npos && close + 2 < line.size() && (line[close + 2] == 'Z' || line[close + 2] == 'X');
+  return close != std::string::npos && close + 2 < line.size() &&
+         (line[close + 2] == 'Z' || line[close + 2] == 'X');
 }
 
 /// process_gone(pid) within a bound. A SIGKILL is delivered asynchronously:

@@ -65,8 +65,9 @@ class FaultTarget {
   /// Makes a fault of `kind` at `action` (`before`: before it runs, else
   /// after); returns what it did, or nothing when it cannot happen here.
   /// May set *recoverable = false.
-  virtual std::optional<std::string> make_fault(FaultKind kind, const pddl::PlanStep& action, bool before,
-                                                std::mt19937_64& random, bool* recoverable) = 0;
+  virtual std::optional<std::string> make_fault(FaultKind kind, const pddl::PlanStep& action,
+                                                bool before, std::mt19937_64& random,
+                                                bool* recoverable) = 0;
 };
 
 /// True when `kind` may happen at `action` (`before` or after it), by the
@@ -83,8 +84,10 @@ class FaultInjectingExecutor : public SkillExecutor, public HierarchicalObserver
                          std::uint64_t seed);
 
   SkillResult execute(const pddl::PlanStep& action) override;
-  SkillResult execute_in_context(const pddl::PlanStep& action, const SkillContext& context) override;
-  void on_step_start(std::size_t step, const pddl::PlanStep& macro_step, const PredicateSet& perceived) override;
+  SkillResult execute_in_context(const pddl::PlanStep& action,
+                                 const SkillContext& context) override;
+  void on_step_start(std::size_t step, const pddl::PlanStep& macro_step,
+                     const PredicateSet& perceived) override;
   void on_step_end(std::size_t step, const PredicateSet& perceived, bool success) override;
 
   const std::vector<InjectedFault>& faults() const { return faults_; }

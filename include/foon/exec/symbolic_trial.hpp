@@ -69,7 +69,7 @@ struct SymbolicTrial {
   std::vector<MacroStepRecord> steps;
   /// The macro plan in force at the end (after macro repairs); empty when none was found.
   std::vector<pddl::PlanStep> macro_plan;
-  double macro_planning_s = 0.0;  ///< every macro planner call, wall clock
+  double macro_planning_s = 0.0;      ///< every macro planner call, wall clock
   std::vector<RepairRecord> repairs;  ///< in order
   std::vector<InjectedFault> faults;  ///< the faults injected, in order
   std::vector<bool> fault_recovered;  ///< per fault: the run got past it
@@ -91,11 +91,13 @@ struct TrialSetup {
   MacroTranslation macro;
   std::vector<std::string> left_out;
 };
-TrialSetup prepare_trial(const Scene& scene, const SymbolicTrialOptions& options, std::uint64_t seed);
+TrialSetup prepare_trial(const Scene& scene, const SymbolicTrialOptions& options,
+                         std::uint64_t seed);
 /// The HierarchicalPlanner's options of a trial: its PDDL directory, and as
 /// observer `observers`, to which the trial's observer and `injecting` (the
 /// trial's fault injection) are added; both must outlive the run.
-HierarchicalPlannerOptions trial_planner_options(const SymbolicTrialOptions& options, std::uint64_t seed,
+HierarchicalPlannerOptions trial_planner_options(const SymbolicTrialOptions& options,
+                                                 std::uint64_t seed,
                                                  FaultInjectingExecutor& injecting,
                                                  HierarchicalObserverList& observers);
 /// Copies the outcome of a hierarchical run, and the faults `injecting` made,

@@ -45,10 +45,10 @@ struct ReadOptions {
 /// Where one functional unit of the graph is written (1-based line numbers), for
 /// tools that point at the text, such as the linter.
 struct UnitSourceLines {
-  std::size_t first = 0;              ///< the unit's first line (its first 'O' line)
-  std::size_t motion = 0;             ///< its 'M' line
-  std::vector<std::size_t> inputs;    ///< 'O' line of each entry of FunctionalUnit::inputs
-  std::vector<std::size_t> outputs;   ///< 'O' line of each entry of FunctionalUnit::outputs
+  std::size_t first = 0;             ///< the unit's first line (its first 'O' line)
+  std::size_t motion = 0;            ///< its 'M' line
+  std::vector<std::size_t> inputs;   ///< 'O' line of each entry of FunctionalUnit::inputs
+  std::vector<std::size_t> outputs;  ///< 'O' line of each entry of FunctionalUnit::outputs
 };
 
 /// As above; each unit left out is appended to `skipped` (if given) as the

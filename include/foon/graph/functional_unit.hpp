@@ -17,8 +17,8 @@ using NodeIndex = std::size_t;
 /// appearance, not to the shared node.
 struct UnitObject {
   NodeIndex node = 0;
-  bool in_motion = false;   ///< the 0|1 motion-identifier column
-  std::string annotation;   ///< a fourth column other than '!' (the dataset writes numbers), else ""
+  bool in_motion = false;  ///< the 0|1 motion-identifier column
+  std::string annotation;  ///< a fourth column other than '!' (the dataset writes numbers), else ""
 
   bool operator==(const UnitObject& other) const {
     return node == other.node && in_motion == other.in_motion && annotation == other.annotation;

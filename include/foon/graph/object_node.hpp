@@ -14,16 +14,16 @@ namespace foon {
 /// How precisely two object nodes (or functional units) are compared.
 /// These are the three levels FOON defines.
 enum class IdentityLevel {
-  Type,                    ///< object type only
-  TypeStates,              ///< type and state names (with relative objects)
-  TypeStatesIngredients,   ///< type, states and ingredient sets (the default)
+  Type,                   ///< object type only
+  TypeStates,             ///< type and state names (with relative objects)
+  TypeStatesIngredients,  ///< type, states and ingredient sets (the default)
 };
 
 /// One state of an object node, e.g. `in [bottle]` or `contains {ice,vodka}`.
 struct ObjectState {
-  std::string id;                              ///< digits after 'S' as written
-  std::string name;                            ///< "in", "chopped", ...
-  std::optional<std::string> relative_object;  ///< "[...]" if written
+  std::string id;                                       ///< digits after 'S' as written
+  std::string name;                                     ///< "in", "chopped", ...
+  std::optional<std::string> relative_object;           ///< "[...]" if written
   std::optional<std::vector<std::string>> ingredients;  ///< "{...}" if written, in written order
 
   bool operator==(const ObjectState& other) const;

@@ -14,8 +14,8 @@
 //   position scale     s = (g - y0) / (g_demo - y0_demo) per dimension (1 as
 //                      demonstrated; s = 1 where the demonstration's |g - y0|
 //                      < 1 mm: such a dimension's forcing, mostly the
-//                      demonstration's wobble, is replayed as learned). The weights are thus in forcing units of the
-//                      demonstration; with (g - y0) = s (g_demo - y0_demo) the
+//                      demonstration's wobble, is replayed as learned). The weights are thus in
+//                      forcing units of the demonstration; with (g - y0) = s (g_demo - y0_demo) the
 //                      rollout is the demonstration scaled by s around y0.
 // Defaults alpha_z = 25, beta_z = alpha_z / 4 (critically damped),
 // alpha_x = 4.6 (x(tau) = 0.01: the forcing has died out by the end).
@@ -158,23 +158,25 @@ class CartesianDmp {
   Eigen::Vector3d y0_, g_, y_, yd_, z_;
   Eigen::Quaterniond q0_, qg_, q_;
   Eigen::Vector3d eta_;
-  Eigen::Vector3d demo_amplitude_ = Eigen::Vector3d::Ones();  // g_demo - y0_demo (1 where degenerate)
-  Eigen::Vector3d scale_ = Eigen::Vector3d::Ones();           // s per position dimension
+  Eigen::Vector3d demo_amplitude_ =
+      Eigen::Vector3d::Ones();                       // g_demo - y0_demo (1 where degenerate)
+  Eigen::Vector3d scale_ = Eigen::Vector3d::Ones();  // s per position dimension
   bool degenerate_[3] = {false, false, false};
   double x_ = 1.0, t_ = 0.0, tau_ = 1.0;
   std::vector<Eigen::Vector3d> obstacles_m_;
-  double obstacle_gamma_ = 1000.0, obstacle_beta_ = 20.0 / 3.14159265358979323846, obstacle_influence_m_ = 0.15;
+  double obstacle_gamma_ = 1000.0, obstacle_beta_ = 20.0 / 3.14159265358979323846,
+         obstacle_influence_m_ = 0.15;
 };
 
 /// Samples of a periodic motion in n dimensions (rows = samples, one period,
 /// evenly spaced over period_s; the last sample need not repeat the first).
 struct RhythmicDmpParameters {
-  DmpGains gains;             ///< alpha_z, beta_z used; alpha_x unused
+  DmpGains gains;  ///< alpha_z, beta_z used; alpha_x unused
   double period_s = 1.0;
-  double width = 2.5;         ///< h of the von Mises basis (learn() sets 2.5 * N)
-  Eigen::VectorXd centres;    ///< N phases in [0, 2pi)
-  Eigen::MatrixXd weights;    ///< dims x N
-  Eigen::VectorXd anchor;     ///< the demonstration's centre of oscillation (dims)
+  double width = 2.5;       ///< h of the von Mises basis (learn() sets 2.5 * N)
+  Eigen::VectorXd centres;  ///< N phases in [0, 2pi)
+  Eigen::MatrixXd weights;  ///< dims x N
+  Eigen::VectorXd anchor;   ///< the demonstration's centre of oscillation (dims)
 };
 
 class RhythmicDmp {

@@ -43,19 +43,19 @@ struct IkOptions {
   double damping = 1e-6;                    ///< constant part of λ² (m², rad²)
   double error_damping = 1.0;               ///< λ² grows by this times ½|e|²
   double max_step = 0.4;                    ///< largest |Δq_i| per iteration (rad or m)
-  double posture_gain = 0.02;               ///< null-space pull towards `posture` per iteration (0..1)
-  double limit_margin = 0.05;               ///< fraction of a joint's range near each limit that repels
-  double limit_gain = 0.5;                  ///< null-space push out of that margin per iteration (0..1)
+  double posture_gain = 0.02;  ///< null-space pull towards `posture` per iteration (0..1)
+  double limit_margin = 0.05;  ///< fraction of a joint's range near each limit that repels
+  double limit_gain = 0.5;     ///< null-space push out of that margin per iteration (0..1)
   /// Preferred configuration of the null-space term; empty: the middle of the limits.
   Eigen::VectorXd posture;
-  std::uint32_t random_seed = 1;            ///< seed of the restart configurations
+  std::uint32_t random_seed = 1;  ///< seed of the restart configurations
 };
 
 struct IkResult {
   bool converged = false;
-  int iterations = 0;               ///< over all attempts
-  int restarts = 0;                 ///< attempts after the first
-  double position_error_m = 0.0;    ///< of the returned q
+  int iterations = 0;                  ///< over all attempts
+  int restarts = 0;                    ///< attempts after the first
+  double position_error_m = 0.0;       ///< of the returned q
   double orientation_error_rad = 0.0;  ///< rotation angle between reached and target orientation
 };
 

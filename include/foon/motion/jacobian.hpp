@@ -19,7 +19,7 @@ using Jacobian = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 
 /// Fills `J_base` (resized to 6 x dof() when needed, which allocates; otherwise
 /// allocation-free) and returns T_base_tip, computed on the way.
-Eigen::Isometry3d tip_jacobian(const KinematicModel& model, const Eigen::Ref<const Eigen::VectorXd>& q,
-                               Jacobian& J_base);
+Eigen::Isometry3d tip_jacobian(const KinematicModel& model,
+                               const Eigen::Ref<const Eigen::VectorXd>& q, Jacobian& J_base);
 
 }  // namespace foon

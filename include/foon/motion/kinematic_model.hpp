@@ -28,9 +28,9 @@
 #include <string_view>
 #include <vector>
 
+#include <urdf_model/model.h>
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <urdf_model/model.h>
 
 namespace foon {
 
@@ -57,7 +57,7 @@ struct JointMimic {
 /// A moving joint of the chain: one entry of the configuration vector q.
 struct KinematicJoint {
   std::string name;
-  JointType type = JointType::Revolute;  ///< Revolute or Prismatic
+  JointType type = JointType::Revolute;             ///< Revolute or Prismatic
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit, in the joint (child link) frame
   JointLimits limits;
   std::size_t link = 0;  ///< index in KinematicModel::links() of the link it moves
@@ -67,11 +67,13 @@ struct KinematicJoint {
 /// A link frame of the chain, in order from the base (index 0) to the tip.
 struct KinematicLink {
   std::string name;
-  std::string joint_name;                ///< joint from the previous link; empty for the base
+  std::string joint_name;                   ///< joint from the previous link; empty for the base
   JointType joint_type = JointType::Fixed;  ///< Fixed for the base link
-  Eigen::Isometry3d T_parent_joint = Eigen::Isometry3d::Identity();  ///< in the previous link's frame
-  Eigen::Vector3d axis = Eigen::Vector3d::Zero();  ///< joint axis in this link's frame (zero if fixed)
-  int joint_index = -1;                  ///< index into q; -1 for a fixed joint and the base
+  Eigen::Isometry3d T_parent_joint =
+      Eigen::Isometry3d::Identity();  ///< in the previous link's frame
+  Eigen::Vector3d axis =
+      Eigen::Vector3d::Zero();  ///< joint axis in this link's frame (zero if fixed)
+  int joint_index = -1;         ///< index into q; -1 for a fixed joint and the base
 };
 
 class KinematicModel {

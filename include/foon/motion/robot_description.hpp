@@ -45,7 +45,8 @@ struct RobotDescription {
 };
 
 /// Parses a robot description from YAML text; `file` names it in errors.
-RobotDescription parse_robot_description(const std::string& yaml_text, const std::string& file = "");
+RobotDescription parse_robot_description(const std::string& yaml_text,
+                                         const std::string& file = "");
 
 /// Reads a robot description file (robot.yaml).
 RobotDescription load_robot_description(const std::filesystem::path& file);

@@ -10,8 +10,8 @@
 #include <memory>
 #include <string>
 
-#include <Eigen/Geometry>
 #include <urdf_model/model.h>
+#include <Eigen/Geometry>
 
 namespace foon {
 

@@ -53,12 +53,13 @@ struct GroundingStatistics {
   std::size_t schemas = 0;            ///< action schemas of the domain
   std::size_t static_predicates = 0;  ///< predicates no action changes (evaluated away)
   std::size_t reachable_atoms = 0;    ///< relaxed-reachable ground atoms of fluent predicates
-  std::size_t constant_atoms = 0;     ///< of those, never changed by a reachable action (evaluated away)
-  std::size_t relaxed_layers = 0;     ///< iterations of the relaxed exploration
-  std::size_t goal_actions = 0;       ///< actions compiled from an or/exists goal
+  std::size_t constant_atoms =
+      0;  ///< of those, never changed by a reachable action (evaluated away)
+  std::size_t relaxed_layers = 0;  ///< iterations of the relaxed exploration
+  std::size_t goal_actions = 0;    ///< actions compiled from an or/exists goal
   /// Ground actions per schema (index as in domain.actions), after pruning.
   std::vector<std::size_t> actions_per_schema;
-  double time_s = 0.0;                ///< wall-clock time of ground()
+  double time_s = 0.0;  ///< wall-clock time of ground()
 };
 
 struct GroundTask {

@@ -77,6 +77,7 @@ class GroundingTimeout : public Error {
   using Error::Error;
 };
 
-GroundTask ground(const Domain& domain, const Problem& problem, const GrounderOptions& options = {});
+GroundTask ground(const Domain& domain, const Problem& problem,
+                  const GrounderOptions& options = {});
 
 }  // namespace foon::pddl

@@ -48,9 +48,7 @@ struct GroundLiteral {
 
   /// "(clear b)" or "(not (holding a))"
   std::string text() const;
-  bool operator==(const GroundLiteral& o) const {
-    return positive == o.positive && atom == o.atom;
-  }
+  bool operator==(const GroundLiteral& o) const { return positive == o.positive && atom == o.atom; }
   bool operator!=(const GroundLiteral& o) const { return !(*this == o); }
 };
 

@@ -140,7 +140,8 @@ class FastDownwardPlanner : public Planner {
                                const pddl::Domain* domain, const pddl::Problem* problem,
                                const std::string* parse_error);
   PlanResult solve_with_search_binary(const pddl::Domain* domain, const pddl::Problem* problem,
-                                      const std::string* parse_error, const std::string* domain_text,
+                                      const std::string* parse_error,
+                                      const std::string* domain_text,
                                       const std::string* problem_text);
 
   FastDownwardOptions options_;

@@ -20,7 +20,8 @@
 
 namespace foon {
 
-pddl::PlanValidation apply_ground_action(const pddl::Domain& domain, const std::vector<pddl::TypedName>& objects,
+pddl::PlanValidation apply_ground_action(const pddl::Domain& domain,
+                                         const std::vector<pddl::TypedName>& objects,
                                          const PredicateSet& state, const pddl::PlanStep& action);
 
 }  // namespace foon

@@ -88,16 +88,19 @@ struct MacroStepRecord {
   std::size_t index = 0;               ///< 0-based position in the macro plan
   std::string macro_action;            ///< "pour_vodka_0"
   std::vector<pddl::Atom> micro_goal;  ///< grounded effects checked after execution
-  std::vector<pddl::PlanStep> micro_plan;  ///< the micro plan last in force (after repairs, the last one)
-  std::vector<pddl::PlanStep> executed;    ///< the micro actions that succeeded, in order, over all attempts
-  std::vector<MicroActionRecord> actions;  ///< every micro action tried (succeeded or not), in order, over all attempts
+  std::vector<pddl::PlanStep>
+      micro_plan;  ///< the micro plan last in force (after repairs, the last one)
+  std::vector<pddl::PlanStep>
+      executed;  ///< the micro actions that succeeded, in order, over all attempts
+  std::vector<MicroActionRecord>
+      actions;  ///< every micro action tried (succeeded or not), in order, over all attempts
   double planning_s = 0.0;
 };
 
 /// What monitoring saw differ from what the micro plan expected.
 struct Divergence {
-  std::size_t step = 0;                          ///< 0-based macro step
-  std::optional<pddl::PlanStep> micro_action;    ///< after which it was seen (none: end of step)
+  std::size_t step = 0;                           ///< 0-based macro step
+  std::optional<pddl::PlanStep> micro_action;     ///< after which it was seen (none: end of step)
   std::vector<pddl::Atom> expected_not_observed;  ///< the plan expected them, perception lacks them
   std::vector<pddl::Atom> observed_not_expected;  ///< perceived, the plan expected them not to hold
   std::string reason;  ///< the skill's failure reason, or why the rest of the plan fails
@@ -138,7 +141,9 @@ class HierarchicalObserver {
                              double planning_s) {
     (void)step, (void)plan, (void)planning_s;
   }
-  virtual void on_micro_action(std::size_t step, const pddl::PlanStep& action) { (void)step, (void)action; }
+  virtual void on_micro_action(std::size_t step, const pddl::PlanStep& action) {
+    (void)step, (void)action;
+  }
   virtual void on_micro_action_done(std::size_t step, const pddl::PlanStep& action,
                                     const SkillResult& result) {
     (void)step, (void)action, (void)result;
@@ -156,19 +161,23 @@ class HierarchicalObserverList : public HierarchicalObserver {
   void add(HierarchicalObserver* observer) {
     if (observer) observers_.push_back(observer);
   }
-  void on_macro_plan(const std::vector<pddl::PlanStep>& plan, double planning_s, std::size_t first_step) override {
+  void on_macro_plan(const std::vector<pddl::PlanStep>& plan, double planning_s,
+                     std::size_t first_step) override {
     for (auto* o : observers_) o->on_macro_plan(plan, planning_s, first_step);
   }
-  void on_step_start(std::size_t step, const pddl::PlanStep& macro_step, const PredicateSet& perceived) override {
+  void on_step_start(std::size_t step, const pddl::PlanStep& macro_step,
+                     const PredicateSet& perceived) override {
     for (auto* o : observers_) o->on_step_start(step, macro_step, perceived);
   }
-  void on_micro_plan(std::size_t step, const std::vector<pddl::PlanStep>& plan, double planning_s) override {
+  void on_micro_plan(std::size_t step, const std::vector<pddl::PlanStep>& plan,
+                     double planning_s) override {
     for (auto* o : observers_) o->on_micro_plan(step, plan, planning_s);
   }
   void on_micro_action(std::size_t step, const pddl::PlanStep& action) override {
     for (auto* o : observers_) o->on_micro_action(step, action);
   }
-  void on_micro_action_done(std::size_t step, const pddl::PlanStep& action, const SkillResult& result) override {
+  void on_micro_action_done(std::size_t step, const pddl::PlanStep& action,
+                            const SkillResult& result) override {
     for (auto* o : observers_) o->on_micro_action_done(step, action, result);
   }
   void on_repair(const RepairRecord& repair) override {
@@ -185,13 +194,15 @@ class HierarchicalObserverList : public HierarchicalObserver {
 /// How a run ended. The printable name (to_string) is the run reports'
 /// `failure_kind` when no skill failed.
 enum class HierarchicalStatus {
-  Success,           ///< every macro step's effects hold
-  MacroUnsolvable,   ///< no macro plan (at the start, or on a macro re-plan)
-  MicroUnsolvable,   ///< a step's micro problem has no plan and no macro re-plan is left
-  SkillFailed,       ///< a micro action failed and no repair was allowed (no monitoring, or no micro repairs)
-  Diverged,          ///< the world differs from what the micro plan needs and no repair was allowed
+  Success,          ///< every macro step's effects hold
+  MacroUnsolvable,  ///< no macro plan (at the start, or on a macro re-plan)
+  MicroUnsolvable,  ///< a step's micro problem has no plan and no macro re-plan is left
+  SkillFailed,      ///< a micro action failed and no repair was allowed (no monitoring, or no micro
+                    ///< repairs)
+  Diverged,         ///< the world differs from what the micro plan needs and no repair was allowed
   RepairsExhausted,  ///< a step still diverged after options.max_micro_repairs micro repairs
-  PlannerError,      ///< a planner failed (time-out, crash, rejected input) or a plan names an unknown operator
+  PlannerError,  ///< a planner failed (time-out, crash, rejected input) or a plan names an unknown
+                 ///< operator
 };
 /// "success", "macro-unsolvable", "micro-unsolvable", "skill-failed",
 /// "diverged", "repairs-exhausted", "planner-error".

@@ -22,14 +22,15 @@ inline constexpr const char* kHand = "hand";  ///< (in hand X): the gripper hold
 inline constexpr const char* kAir = "air";    ///< (on X air), (in X air): nothing on / in X
 
 // Predicates, with their arity.
-inline constexpr const char* kOn = "on";                   ///< (on A B): B rests on A
-inline constexpr const char* kUnder = "under";             ///< (under B A): the inverse of on and in
-inline constexpr const char* kIn = "in";                   ///< (in C X): X is inside C (or held: C = hand)
-inline constexpr const char* kOnTable = "on-table";        ///< (on-table X): X rests on some cell
-inline constexpr const char* kClutterFree = "clutter-free";  ///< (clutter-free B): only food rests on B
-inline constexpr const char* kIsUpright = "is-upright";    ///< (is-upright X)
-inline constexpr const char* kIsMixed = "is-mixed";        ///< (is-mixed C): C's contents are mixed
-inline constexpr const char* kContainer = "container";     ///< static roles, one argument each
+inline constexpr const char* kOn = "on";        ///< (on A B): B rests on A
+inline constexpr const char* kUnder = "under";  ///< (under B A): the inverse of on and in
+inline constexpr const char* kIn = "in";        ///< (in C X): X is inside C (or held: C = hand)
+inline constexpr const char* kOnTable = "on-table";  ///< (on-table X): X rests on some cell
+inline constexpr const char* kClutterFree =
+    "clutter-free";                                      ///< (clutter-free B): only food rests on B
+inline constexpr const char* kIsUpright = "is-upright";  ///< (is-upright X)
+inline constexpr const char* kIsMixed = "is-mixed";      ///< (is-mixed C): C's contents are mixed
+inline constexpr const char* kContainer = "container";   ///< static roles, one argument each
 inline constexpr const char* kShaker = "shaker";
 inline constexpr const char* kBoard = "board";
 inline constexpr const char* kCutter = "cutter";

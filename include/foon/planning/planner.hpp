@@ -51,8 +51,8 @@ struct PlanResult {
   double cost = 0.0;                  ///< plan cost when Solved
   double wall_time_s = 0.0;           ///< wall-clock time of the whole call, seconds
   PlannerStatistics statistics;
-  std::string message;                ///< human-readable explanation when not Solved
-  std::string log;                    ///< the planner's stdout and stderr
+  std::string message;  ///< human-readable explanation when not Solved
+  std::string log;      ///< the planner's stdout and stderr
   std::optional<std::filesystem::path> kept_directory;  ///< set when files were kept
 
   bool solved() const { return status == PlanStatus::Solved; }
@@ -62,7 +62,8 @@ class Planner {
  public:
   virtual ~Planner() = default;
   /// Plans for PDDL texts.
-  virtual PlanResult solve_text(const std::string& domain_pddl, const std::string& problem_pddl) = 0;
+  virtual PlanResult solve_text(const std::string& domain_pddl,
+                                const std::string& problem_pddl) = 0;
   /// Plans for a model (written with foon::pddl::write_domain / write_problem).
   virtual PlanResult solve(const pddl::Domain& domain, const pddl::Problem& problem);
   /// Short name for logs ("fast-downward").

@@ -22,9 +22,9 @@
 // not recoverable.
 #pragma once
 
-#include "foon/sim/bullet_skill_executor.hpp"
 #include "foon/exec/fault_injection.hpp"
 #include "foon/sim/bullet_robot.hpp"
+#include "foon/sim/bullet_skill_executor.hpp"
 #include "foon/sim/bullet_world.hpp"
 
 namespace foon {

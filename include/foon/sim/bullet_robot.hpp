@@ -47,9 +47,9 @@
 
 #include "foon/motion/kinematic_model.hpp"
 #include "foon/motion/robot_description.hpp"
-#include "foon/skills/world_query.hpp"
 #include "foon/sim/grasp_result.hpp"
 #include "foon/sim/urdf_multibody.hpp"
+#include "foon/skills/world_query.hpp"
 
 class btMultiBodyDynamicsWorld;
 class btMultiBodyFixedConstraint;
@@ -65,10 +65,10 @@ struct BulletRobotOptions {
   std::string gripper_link = "gripper_base";  ///< what a grasped object is attached to
   std::string left_pad_link = "left_pad";
   std::string right_pad_link = "right_pad";
-  double time_step_s = 0.001;          ///< the world's fixed step
-  double position_gain_1_s = 100.0;    ///< velocity per position error (1/s)
-  double grip_force_n = 40.0;          ///< default closing force per finger (N)
-  double contact_distance_m = 0.001;   ///< a pad touches a body at or below this distance
+  double time_step_s = 0.001;         ///< the world's fixed step
+  double position_gain_1_s = 100.0;   ///< velocity per position error (1/s)
+  double grip_force_n = 40.0;         ///< default closing force per finger (N)
+  double contact_distance_m = 0.001;  ///< a pad touches a body at or below this distance
   UrdfMultiBodyOptions multibody;
 };
 
@@ -162,7 +162,8 @@ class BulletRobot {
   /// (the object they close on) and the held object (the container it goes
   /// into). The simulation is left exactly as it was (positions, velocities,
   /// colliders).
-  std::vector<std::string> collisions_at(const Eigen::VectorXd& q_arm, const ArmCollisionQuery& query = {}) const;
+  std::vector<std::string> collisions_at(const Eigen::VectorXd& q_arm,
+                                         const ArmCollisionQuery& query = {}) const;
 
   btRigidBody* held_body() const { return held_body_; }
   bool holding() const { return held_body_ != nullptr; }
@@ -176,7 +177,8 @@ class BulletRobot {
     btMultiBodyJointMotor* motor = nullptr;
     double velocity_max = 0, effort_max = 0;
   };
-  void command(Motor& motor, double q_target, double position_gain_1_s, double qd_target, double effort);
+  void command(Motor& motor, double q_target, double position_gain_1_s, double qd_target,
+               double effort);
   void command_gripper(double q_target, double force_n);
   /// The pads' gap (m) with the leading finger joint at q (the others by their
   /// mimic rules), everything else as it is; the state is restored exactly.
@@ -202,7 +204,7 @@ class BulletRobot {
   double opening_min_m_ = 0.0, opening_max_m_ = 0.0;  // at the leading finger joint's limits
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors_;
   int gripper_link_ = 0, left_pad_ = 0, right_pad_ = 0;  // Bullet link indices
-  std::vector<int> hand_links_;  // the fingers' and pads' Bullet links
+  std::vector<int> hand_links_;                          // the fingers' and pads' Bullet links
   btRigidBody* held_body_ = nullptr;
   std::unique_ptr<btMultiBodyFixedConstraint> grasp_constraint_;
 };

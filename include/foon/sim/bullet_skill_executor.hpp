@@ -27,8 +27,9 @@
 //    containers, is-sliced, is-mixed, ...) are kept in a ledger;
 // 6. perceive again: every atom the action adds must hold, and no object may
 //    have left the table.
-// A failure is a SkillResult with the reason: "IK unreachable", "blocked" (the tcp held off its path with IK converging; names what the robot touches), "grasp missed",
-// "object knocked off the workspace", "effect not achieved" (with details).
+// A failure is a SkillResult with the reason: "IK unreachable", "blocked" (the tcp held off its
+// path with IK converging; names what the robot touches), "grasp missed", "object knocked off the
+// workspace", "effect not achieved" (with details).
 //
 // perceive(): BulletPerceiver's atoms + the ledger + the MicroWorld's static
 // and helper facts (what the micro problem builder needs).
@@ -41,8 +42,8 @@
 #include <cstddef>
 #include <functional>
 #include <memory>
-#include <ostream>
 #include <optional>
+#include <ostream>
 #include <set>
 #include <string>
 #include <utility>
@@ -70,8 +71,8 @@ struct BulletSkillExecutorOptions {
   /// are used once and forgotten).
   bool learn = true;
   std::size_t basis_count = 30;
-  double settle_s = 0.15;          ///< after each segment's DMP duration
-  double reach_tolerance_m = 0.01; ///< commanded vs measured tcp at a segment's end
+  double settle_s = 0.15;           ///< after each segment's DMP duration
+  double reach_tolerance_m = 0.01;  ///< commanded vs measured tcp at a segment's end
   /// The skills' options; skills.tuning: every number that tunes them
   /// (BulletTrialOptions::tuning is copied here by run_bullet_trial).
   sim::SkillPlanOptions skills;
@@ -111,12 +112,14 @@ class BulletSkillExecutor : public SkillExecutor, public Perceiver {
   /// foon::sim::symbolic_scene(scene).initial_state (the atoms of other
   /// kinds are ignored).
   BulletSkillExecutor(sim::BulletWorld& world, sim::BulletRobot& robot, pddl::Domain micro_domain,
-                      MicroWorld micro_world, const PredicateSet& initial, ActionContextLibrary& library,
-                      Demonstrator& demonstrator, BulletSkillExecutorOptions options = {});
+                      MicroWorld micro_world, const PredicateSet& initial,
+                      ActionContextLibrary& library, Demonstrator& demonstrator,
+                      BulletSkillExecutorOptions options = {});
   ~BulletSkillExecutor() override;
 
   SkillResult execute(const pddl::PlanStep& action) override;
-  SkillResult execute_in_context(const pddl::PlanStep& action, const SkillContext& context) override;
+  SkillResult execute_in_context(const pddl::PlanStep& action,
+                                 const SkillContext& context) override;
   PredicateSet perceive() override;
 
   /// The commanded tcp pose (the start of the next motion).
@@ -146,20 +149,22 @@ class BulletSkillExecutor : public SkillExecutor, public Perceiver {
   /// demonstration (into `learned`, or the library when options_.learn);
   /// nullptr and `failed` when there is none that fits the plan.
   const ActionContext* action_context_for(const pddl::PlanStep& action, const SkillContext& context,
-                                          const sim::SkillPlan& plan, ActionContext& learned, SkillResult& failed,
-                                          std::string& why);
+                                          const sim::SkillPlan& plan, ActionContext& learned,
+                                          SkillResult& failed, std::string& why);
   /// play() with the held object passing through plan.pass_through, and the
   /// objects it knocked counted.
-  bool play_watched(const ActionContext& ac, const sim::SkillPlan& plan, const std::set<std::string>& about,
-                    Monitor& monitor, std::string& why);
+  bool play_watched(const ActionContext& ac, const sim::SkillPlan& plan,
+                    const std::set<std::string>& about, Monitor& monitor, std::string& why);
   void count_knocked(const sim::SkillPlan& plan, const std::set<std::string>& about,
                      const std::vector<std::pair<std::string, Eigen::Vector3d>>& positions_before);
   /// The failure when the monitor saw no pour, stir or cut the skill needs.
-  std::optional<SkillResult> effect_missed(const sim::SkillPlan& plan, const Monitor& monitor) const;
+  std::optional<SkillResult> effect_missed(const sim::SkillPlan& plan,
+                                           const Monitor& monitor) const;
   /// The ledger's atoms follow the action's expected effects.
   void update_ledger(const PredicateSet& before, const PredicateSet& after_expected);
   /// The failure when something fell to the floor or an expected atom is not perceived.
-  std::optional<SkillResult> perceived_wrong(const pddl::PlanStep& action, const PredicateSet& before,
+  std::optional<SkillResult> perceived_wrong(const pddl::PlanStep& action,
+                                             const PredicateSet& before,
                                              const PredicateSet& after_expected);
   /// Plays the plan's segments; `about`: objects_about(plan), left out of the obstacles.
   bool play(const ActionContext& ac, const sim::SkillPlan& plan, const std::set<std::string>& about,
@@ -173,8 +178,9 @@ class BulletSkillExecutor : public SkillExecutor, public Perceiver {
   SkillResult clear_the_way(SkillResult failed, const sim::SkillPlan& plan,
                             const std::vector<std::string>& in_the_way);
   /// The periodic part of a stir (after its segment), in the target frame.
-  void play_rhythm(const RhythmicSegment& learned, const sim::SkillPlan& plan, const Eigen::Isometry3d& T_world_target,
-                   const Eigen::Isometry3d& T_target_world, Monitor& monitor);
+  void play_rhythm(const RhythmicSegment& learned, const sim::SkillPlan& plan,
+                   const Eigen::Isometry3d& T_world_target, const Eigen::Isometry3d& T_target_world,
+                   Monitor& monitor);
   /// Traces the segment's end: how far off the tcp is, what tipped during it.
   void trace_segment(const sim::SkillKeypoint& k, double error_m,
                      const std::vector<std::pair<std::string, Eigen::Vector3d>>& axes_before) const;

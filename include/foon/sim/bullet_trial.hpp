@@ -21,16 +21,17 @@
 #include <string>
 #include <vector>
 
-#include "foon/sim/bullet_skill_executor.hpp"
+#include "foon/exec/symbolic_trial.hpp"
 #include "foon/motion/action_context.hpp"
 #include "foon/scene/scene.hpp"
-#include "foon/exec/symbolic_trial.hpp"
+#include "foon/sim/bullet_skill_executor.hpp"
 #include "foon/skills/tuning.hpp"
 
 namespace foon {
 
 struct BulletTrialOptions {
-  sim::SymbolicTrialOptions plan;  ///< recipes, goal, micro domain, randomize, partial, planner, PDDL dir, observer
+  sim::SymbolicTrialOptions
+      plan;  ///< recipes, goal, micro domain, randomize, partial, planner, PDDL dir, observer
   /// executor.on_sample is the per-step recording hook (every log_every_steps 1 ms steps).
   BulletSkillExecutorOptions executor;
   /// Every number that tunes the skills (foon/skills/tuning.hpp); copied into
@@ -39,7 +40,8 @@ struct BulletTrialOptions {
   /// Called once the world has settled and the arm stands at home, before
   /// planning, with the randomized scene; the world and robot live until
   /// run_bullet_trial returns (recorders keep pointers to them). May be empty.
-  std::function<void(const sim::Scene& trial_scene, sim::BulletWorld& world, sim::BulletRobot& robot)>
+  std::function<void(const sim::Scene& trial_scene, sim::BulletWorld& world,
+                     sim::BulletRobot& robot)>
       on_world_ready;
 };
 
@@ -49,12 +51,12 @@ struct BulletTrial {
   std::size_t exact_matches = 0;
   std::size_t generalized_matches = 0;
   std::size_t knocked = 0;  ///< BulletExecutionCounts::knocked
-  double sim_s = 0.0;   ///< simulated seconds
-  double wall_s = 0.0;  ///< the whole trial, wall clock
+  double sim_s = 0.0;       ///< simulated seconds
+  double wall_s = 0.0;      ///< the whole trial, wall clock
 };
 
-BulletTrial run_bullet_trial(const sim::Scene& scene, const BulletTrialOptions& options, std::uint64_t seed,
-                             ActionContextLibrary& library);
+BulletTrial run_bullet_trial(const sim::Scene& scene, const BulletTrialOptions& options,
+                             std::uint64_t seed, ActionContextLibrary& library);
 
 /// The arm configuration the trials start from: tool pointing down 0.35 m
 /// above the table's centre line in front of the robot (solved by IK).

@@ -24,15 +24,16 @@ class ScriptedTeacher : public Demonstrator {
  public:
   /// `T_world_tcp_command` gives where the robot's commanded tcp is now.
   ScriptedTeacher(const BulletWorld& world, const BulletRobot& robot,
-                  std::function<Eigen::Isometry3d()> T_world_tcp_command, SkillPlanOptions options = {},
-                  double sample_period_s = 0.01);
+                  std::function<Eigen::Isometry3d()> T_world_tcp_command,
+                  SkillPlanOptions options = {}, double sample_period_s = 0.01);
 
-  std::optional<Demonstration> demonstrate(const pddl::PlanStep& action, const SkillContext& context,
-                                           std::string& why) override;
+  std::optional<Demonstration> demonstrate(const pddl::PlanStep& action,
+                                           const SkillContext& context, std::string& why) override;
 
   /// The demonstration of an already planned skill from `T_world_tcp_start`
   /// (skills::demonstrate_plan).
-  static Demonstration demonstrate(const SkillPlan& plan, const Eigen::Isometry3d& T_world_tcp_start,
+  static Demonstration demonstrate(const SkillPlan& plan,
+                                   const Eigen::Isometry3d& T_world_tcp_start,
                                    double sample_period_s);
 
  private:

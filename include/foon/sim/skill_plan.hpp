@@ -26,14 +26,14 @@ namespace foon::sim {
 class BulletWorld;
 class BulletRobot;
 
-using skills::Skill;
-using skills::skill_of;
 using skills::action_target;
 using skills::SegmentCheck;
+using skills::Skill;
+using skills::skill_of;
 using skills::SkillKeypoint;
-using skills::SkillRhythm;
 using skills::SkillPlan;
 using skills::SkillPlanOptions;
+using skills::SkillRhythm;
 
 /// skills::plan_skill in the Bullet world with the Bullet robot.
 std::optional<SkillPlan> plan_skill(const pddl::PlanStep& action, const SkillContext& context,
@@ -55,7 +55,9 @@ Eigen::VectorXd skill_posture(const BulletRobot& robot);
 class BulletContextGeometry : public ContextGeometry {
  public:
   explicit BulletContextGeometry(const BulletWorld& world) : world_(world) {}
-  std::string target_of(const pddl::PlanStep& action) const override { return action_target(action); }
+  std::string target_of(const pddl::PlanStep& action) const override {
+    return action_target(action);
+  }
   std::optional<GridCell> cell_of(const std::string& name) const override;
   std::string class_of(const std::string& name) const override;
 

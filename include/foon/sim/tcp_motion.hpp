@@ -56,7 +56,8 @@ class TcpMotion {
   /// measured configuration.
   TcpMotion(BulletRobot& robot, std::function<void()> step_world, TcpMotionOptions options = {});
 
-  TcpMotionResult move_linear(const Eigen::Isometry3d& T_world_goal, double duration_s, double settle_s = 0.2);
+  TcpMotionResult move_linear(const Eigen::Isometry3d& T_world_goal, double duration_s,
+                              double settle_s = 0.2);
   /// Steps the world for `seconds` holding the current command.
   void wait(double seconds);
   /// Takes the robot's measured configuration as the command (after a teleport).

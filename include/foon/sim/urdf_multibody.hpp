@@ -55,8 +55,8 @@
 #include <unordered_map>
 #include <vector>
 
-#include <Eigen/Geometry>
 #include <urdf_model/model.h>
+#include <Eigen/Geometry>
 
 #include "foon/motion/kinematic_model.hpp"
 
@@ -69,16 +69,16 @@ class btMultiBodyLinkCollider;
 namespace foon::sim {
 
 struct UrdfMultiBodyOptions {
-  double friction = 0.8;             ///< Coulomb coefficient of every collider
+  double friction = 0.8;              ///< Coulomb coefficient of every collider
   double collision_margin_m = 0.001;  ///< Bullet margin of each primitive (inside its size)
-  bool joint_limits = true;          ///< add btMultiBodyJointLimitConstraint per limited joint
-  bool mimic_constraints = true;     ///< tie <mimic> joints to their leaders (gear constraint)
-  double mimic_erp = 0.2;            ///< position error correction of a mimic tie per step (0..1)
+  bool joint_limits = true;           ///< add btMultiBodyJointLimitConstraint per limited joint
+  bool mimic_constraints = true;      ///< tie <mimic> joints to their leaders (gear constraint)
+  double mimic_erp = 0.2;             ///< position error correction of a mimic tie per step (0..1)
   /// Coefficients of Bullet's velocity damping (Bullet's default is 0.04;
   /// 0 leaves damping to the joint motors).
   double linear_damping = 0.0;
   double angular_damping = 0.0;
-  bool fold_fixed_links = true;      ///< merge links on fixed joints into their parents
+  bool fold_fixed_links = true;         ///< merge links on fixed joints into their parents
   std::vector<std::string> keep_links;  ///< links never folded (e.g. pads whose contacts matter)
 };
 

@@ -46,8 +46,8 @@ struct Candidate {
 /// Where the search ended.
 struct SearchOutcome {
   std::optional<std::size_t> chosen;  ///< index of the first feasible candidate; nullopt: none
-  bool stopped = false;               ///< an evaluation stopped the search (at index `evaluated - 1`)
-  std::size_t evaluated = 0;          ///< how many candidates were evaluated
+  bool stopped = false;       ///< an evaluation stopped the search (at index `evaluated - 1`)
+  std::size_t evaluated = 0;  ///< how many candidates were evaluated
   std::string stop_reason;
 };
 
@@ -55,8 +55,9 @@ struct SearchOutcome {
 /// until one is feasible or one stops the search; appends one
 /// RejectedCandidate per rejected candidate to `rejected` (when not null).
 template <class Value, class Evaluate>
-SearchOutcome first_feasible(const std::vector<Candidate<Value>>& candidates, const std::string& strategy,
-                             Evaluate&& evaluate, std::vector<RejectedCandidate>* rejected) {
+SearchOutcome first_feasible(const std::vector<Candidate<Value>>& candidates,
+                             const std::string& strategy, Evaluate&& evaluate,
+                             std::vector<RejectedCandidate>* rejected) {
   SearchOutcome outcome;
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     Verdict verdict = evaluate(candidates[i].value);
@@ -71,8 +72,8 @@ SearchOutcome first_feasible(const std::vector<Candidate<Value>>& candidates, co
       return outcome;
     }
     if (rejected)
-      rejected->push_back(
-          RejectedCandidate{strategy, candidates[i].name, std::move(verdict.reason), std::move(verdict.blocking_object)});
+      rejected->push_back(RejectedCandidate{strategy, candidates[i].name, std::move(verdict.reason),
+                                            std::move(verdict.blocking_object)});
   }
   return outcome;
 }

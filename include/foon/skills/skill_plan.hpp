@@ -1,9 +1,9 @@
 // foon::skills::plan_skill(): where the tool centre point must go, in the
-// world the queries describe (foon/skills/world_query.hpp), to carry out one micro action of pddl/micro_domain.pddl: the
-// keypoints (goal poses of the motion segments), what the gripper does after
-// each, and the periodic part of a stir. The scripted teacher
-// (foon/sim/scripted_teacher.hpp) demonstrates the motion through these
-// keypoints; the Bullet skill executor plays DMPs towards them.
+// world the queries describe (foon/skills/world_query.hpp), to carry out one micro action of
+// pddl/micro_domain.pddl: the keypoints (goal poses of the motion segments), what the gripper does
+// after each, and the periodic part of a stir. The scripted teacher (foon/sim/scripted_teacher.hpp)
+// demonstrates the motion through these keypoints; the Bullet skill executor plays DMPs towards
+// them.
 //
 // Search: each skill generates candidates in a fixed order and keeps the
 // first whose path the arm can follow free of collisions (first_feasible,
@@ -143,7 +143,7 @@ struct PlanStrategy {
   /// The elbow joint's entry (RobotDescription::elbow_joint) in the skill
   /// posture the paths are checked and tracked with; unset: the skill posture.
   std::optional<double> elbow_posture_rad;
-  bool check_collisions = true;   ///< false: the unchecked last resort
+  bool check_collisions = true;  ///< false: the unchecked last resort
 };
 
 /// checked, more-clearance-5cm, more-clearance-10cm, turn-with-azimuth,

@@ -37,8 +37,11 @@ TEST(TuningFile, AValueInBoundsOverridesItsParameterOnly) {
   const SkillTuning tuning =
       parse_tuning_yaml(p.name + ": " + tuning_number_text(value) + "\n", "t.yaml");
   EXPECT_EQ(tuning.*(p.field), value);
-  for (const TuningParameter& other : skill_tuning_parameters())
-    if (other.name != p.name) EXPECT_EQ(tuning.*(other.field), other.default_value) << other.name;
+  for (const TuningParameter& other : skill_tuning_parameters()) {
+    if (other.name != p.name) {
+      EXPECT_EQ(tuning.*(other.field), other.default_value) << other.name;
+    }
+  }
 }
 
 TEST(TuningFile, TheBoundsAreInclusive) {

@@ -167,6 +167,79 @@ void interpret_exit(PlanResult& result, int code, const fs::path& work_dir) {
 
 PlanResult missing(std::string message) { return planner_missing(std::move(message)); }
 
+/// The driver to run and the interpreter before it (a .py driver runs with
+/// its virtual environment's Python, else python3 on PATH) in `argv`; or
+/// the result that says why it cannot run.
+std::optional<PlanResult> driver_command(const fs::path& configured, const char* source,
+                                         fs::path& driver, std::vector<std::string>& argv) {
+  std::error_code ec;
+  driver = fs::absolute(configured, ec);
+  if (ec || !fs::exists(driver, ec)) {
+    return missing("Fast Downward driver '" + configured.string() + "' (from " + source +
+                   ") does not exist");
+  }
+  if (!fs::is_regular_file(driver, ec)) {
+    return missing("Fast Downward driver '" + configured.string() + "' (from " + source +
+                   ") is not a file");
+  }
+  if (driver.extension() == ".py") {
+    if (::access(driver.c_str(), R_OK) != 0) {
+      return missing("Fast Downward driver '" + configured.string() + "' (from " + source +
+                     ") is not readable");
+    }
+    fs::path python = venv_python_for(driver);
+    if (python.empty()) python = detail::find_executable_in_path("python3");
+    if (python.empty()) {
+      return missing("no Python to run the Fast Downward driver '" + configured.string() +
+                     "': it is in no virtual environment and python3 is not on PATH");
+    }
+    argv.push_back(python.string());
+  } else if (::access(driver.c_str(), X_OK) != 0) {
+    return missing("Fast Downward driver '" + configured.string() + "' (from " + source +
+                   ") is not executable");
+  }
+  return std::nullopt;
+}
+
+/// Reads how the driver's run ended into `result`.
+void read_driver_run(PlanResult& result, const detail::SubprocessResult& run,
+                     const std::string& program, const char* source, double timeout_s,
+                     const fs::path& work) {
+  switch (run.end) {
+    case detail::SubprocessResult::End::SpawnFailed:
+      if (run.error_step == "exec" &&
+          (run.error == ENOENT || run.error == EACCES || run.error == ENOEXEC ||
+           run.error == ENOTDIR || run.error == ELOOP)) {
+        result = missing("cannot execute '" + program + "' (from " + source +
+                         "): " + std::strerror(run.error));
+      } else {
+        result.status = PlanStatus::PlannerError;
+        result.message = "cannot start Fast Downward ('" + program + "'): " + run.error_step +
+                         " failed: " + std::strerror(run.error);
+      }
+      break;
+    case detail::SubprocessResult::End::TimedOut:
+      result.status = PlanStatus::Timeout;
+      result.message = "Fast Downward did not finish within the time limit of " +
+                       format_seconds(timeout_s) + " s and was killed";
+      break;
+    case detail::SubprocessResult::End::Signaled:
+      result.status = PlanStatus::PlannerError;
+      result.message = "Fast Downward crashed with " + signal_text(run.signal);
+      break;
+    case detail::SubprocessResult::End::StatusLost:
+      result.status = PlanStatus::PlannerError;
+      result.message =
+          "the exit status of Fast Downward could not be read (is SIGCHLD ignored in this "
+          "process?)";
+      break;
+    case detail::SubprocessResult::End::Exited:
+      result.statistics.exit_code = run.exit_code;
+      interpret_exit(result, run.exit_code, work);
+      break;
+  }
+}
+
 }  // namespace
 
 std::string_view to_string(FastDownwardOptions::Backend backend) {
@@ -307,33 +380,10 @@ PlanResult FastDownwardPlanner::solve_with_driver(const std::string& domain_pddl
         missing("Fast Downward is not configured (no FastDownwardOptions::driver, "
                 "no FOON_FAST_DOWNWARD, no built-in default)"));
   }
-  std::error_code ec;
-  const fs::path driver = fs::absolute(configured, ec);
-  if (ec || !fs::exists(driver, ec)) {
-    return finish(missing("Fast Downward driver '" + configured.string() + "' (from " + source +
-                          ") does not exist"));
-  }
-  if (!fs::is_regular_file(driver, ec)) {
-    return finish(missing("Fast Downward driver '" + configured.string() + "' (from " + source +
-                          ") is not a file"));
-  }
   std::vector<std::string> argv;
-  if (driver.extension() == ".py") {
-    if (::access(driver.c_str(), R_OK) != 0) {
-      return finish(missing("Fast Downward driver '" + configured.string() + "' (from " + source +
-                            ") is not readable"));
-    }
-    fs::path python = venv_python_for(driver);
-    if (python.empty()) python = detail::find_executable_in_path("python3");
-    if (python.empty()) {
-      return finish(missing("no Python to run the Fast Downward driver '" + configured.string() +
-                            "': it is in no virtual environment and python3 is not on PATH"));
-    }
-    argv.push_back(python.string());
-  } else if (::access(driver.c_str(), X_OK) != 0) {
-    return finish(missing("Fast Downward driver '" + configured.string() + "' (from " + source +
-                          ") is not executable"));
-  }
+  fs::path driver;
+  if (std::optional<PlanResult> problem_with_it = driver_command(configured, source, driver, argv))
+    return finish(std::move(*problem_with_it));
   argv.push_back(driver.string());
   if (!options_.alias.empty()) {
     argv.insert(argv.end(), {"--alias", options_.alias});
@@ -368,39 +418,7 @@ PlanResult FastDownwardPlanner::solve_with_driver(const std::string& domain_pddl
   if (options_.keep_directory) write_file(work.path() / "planner.log", result.log);
   parse_statistics(result.log, result.statistics);
 
-  switch (run.end) {
-    case detail::SubprocessResult::End::SpawnFailed:
-      if (run.error_step == "exec" &&
-          (run.error == ENOENT || run.error == EACCES || run.error == ENOEXEC ||
-           run.error == ENOTDIR || run.error == ELOOP)) {
-        result = missing("cannot execute '" + argv.front() + "' (from " + source +
-                         "): " + std::strerror(run.error));
-      } else {
-        result.status = PlanStatus::PlannerError;
-        result.message = "cannot start Fast Downward ('" + argv.front() + "'): " + run.error_step +
-                         " failed: " + std::strerror(run.error);
-      }
-      break;
-    case detail::SubprocessResult::End::TimedOut:
-      result.status = PlanStatus::Timeout;
-      result.message = "Fast Downward did not finish within the time limit of " +
-                       format_seconds(options_.timeout_s) + " s and was killed";
-      break;
-    case detail::SubprocessResult::End::Signaled:
-      result.status = PlanStatus::PlannerError;
-      result.message = "Fast Downward crashed with " + signal_text(run.signal);
-      break;
-    case detail::SubprocessResult::End::StatusLost:
-      result.status = PlanStatus::PlannerError;
-      result.message =
-          "the exit status of Fast Downward could not be read (is SIGCHLD ignored in this "
-          "process?)";
-      break;
-    case detail::SubprocessResult::End::Exited:
-      result.statistics.exit_code = run.exit_code;
-      interpret_exit(result, run.exit_code, work.path());
-      break;
-  }
+  read_driver_run(result, run, argv.front(), source, options_.timeout_s, work.path());
   if (!options_.validate_plans && domain != nullptr && problem != nullptr) {
     check_plan_steps(result, *domain, *problem);
   } else if (options_.validate_plans && result.solved()) {

@@ -174,6 +174,112 @@ void interpret_search_exit(PlanResult& result, int code, const fs::path& work_di
                  last_lines(log, 10));
 }
 
+/// The search binary to run, or the result that says why there is none.
+std::optional<PlanResult> search_binary_missing(const fs::path& configured,
+                                                const std::string& source, fs::path& binary) {
+  if (configured.empty()) {
+    return planner_missing(
+        "Fast Downward's search binary is not configured (no "
+        "FastDownwardOptions::search_binary, no driver, no FOON_DOWNWARD)." +
+        std::string(kSearchBinaryHint));
+  }
+  std::error_code ec;
+  binary = fs::absolute(configured, ec);
+  if (ec || !fs::exists(binary, ec)) {
+    return planner_missing("Fast Downward's search binary '" + configured.string() + "' (" +
+                           source + ") does not exist." + kSearchBinaryHint);
+  }
+  if (!fs::is_regular_file(binary, ec)) {
+    return planner_missing("Fast Downward's search binary '" + configured.string() + "' (" +
+                           source + ") is not a file." + kSearchBinaryHint);
+  }
+  if (::access(binary.c_str(), X_OK) != 0) {
+    return planner_missing("Fast Downward's search binary '" + configured.string() + "' (" +
+                           source + ") is not executable." + kSearchBinaryHint);
+  }
+  return std::nullopt;
+}
+
+/// The search's arguments from the alias or the search string; nullopt and
+/// `why` for an alias the sas backend cannot run.
+std::optional<std::vector<std::string>> search_arguments(const FastDownwardOptions& options,
+                                                         std::string& why) {
+  if (options.alias.empty()) return std::vector<std::string>{"--search", options.search};
+  std::optional<std::vector<std::string>> args = fast_downward_alias_arguments(options.alias);
+  if (args) return args;
+  if (is_fast_downward_portfolio(options.alias)) {
+    why = "alias '" + options.alias +
+          "' is a portfolio of Fast Downward's driver, which the sas backend does not run; "
+          "use the pddl backend (FastDownwardOptions::backend = Pddl, `foon plan --backend "
+          "pddl`), or one of the aliases " +
+          joined(fast_downward_alias_names());
+  } else {
+    why = "unknown alias: '" + options.alias +
+          "' (aliases: " + joined(fast_downward_alias_names()) +
+          "; portfolios, pddl "
+          "backend only: " +
+          joined(fast_downward_portfolio_names()) + ")";
+  }
+  return std::nullopt;
+}
+
+/// Runs the search binary on work/output.sas within `time_left_s` and reads
+/// its outcome into `result`.
+void run_search_binary(PlanResult& result, const fs::path& binary, const std::string& source,
+                       const std::vector<std::string>& search_args, const fs::path& work,
+                       const FastDownwardOptions& options, double time_left_s,
+                       const std::unordered_set<std::string>& operators) {
+  SubprocessRequest request;
+  request.argv.push_back(binary.string());
+  request.argv.insert(request.argv.end(), search_args.begin(), search_args.end());
+  request.argv.insert(request.argv.end(), {"--internal-plan-file", "sas_plan"});
+  request.working_directory = work;
+  request.stdin_path = work / "output.sas";
+  request.timeout_s = std::max(time_left_s, 0.001);
+  request.stack_bytes = options.stack_bytes;
+  const SubprocessResult run = run_subprocess(request);
+  result.log = run.output;
+  parse_statistics(result.log, result.statistics);
+
+  switch (run.end) {
+    case SubprocessResult::End::SpawnFailed: {
+      const std::string log = std::move(result.log);
+      if (run.error_step == "exec" &&
+          (run.error == ENOENT || run.error == EACCES || run.error == ENOEXEC ||
+           run.error == ENOTDIR || run.error == ELOOP)) {
+        result =
+            planner_missing("cannot execute Fast Downward's search binary '" + binary.string() +
+                            "' (" + source + "): " + std::strerror(run.error));
+      } else {
+        result.status = PlanStatus::PlannerError;
+        result.message = "cannot start Fast Downward's search ('" + binary.string() +
+                         "'): " + run.error_step + " failed: " + std::strerror(run.error);
+      }
+      result.log = log;
+      break;
+    }
+    case SubprocessResult::End::TimedOut:
+      result.status = PlanStatus::Timeout;
+      result.message = "Fast Downward did not finish within the time limit of " +
+                       format_seconds(options.timeout_s) + " s and was killed";
+      break;
+    case SubprocessResult::End::Signaled:
+      result.status = PlanStatus::PlannerError;
+      result.message = "Fast Downward's search crashed with " + signal_text(run.signal);
+      break;
+    case SubprocessResult::End::StatusLost:
+      result.status = PlanStatus::PlannerError;
+      result.message =
+          "the exit status of Fast Downward could not be read (is SIGCHLD ignored in this "
+          "process?)";
+      break;
+    case SubprocessResult::End::Exited:
+      result.statistics.exit_code = run.exit_code;
+      interpret_search_exit(result, run.exit_code, work, operators);
+      break;
+  }
+}
+
 }  // namespace
 
 PlanResult FastDownwardPlanner::solve_with_search_binary(const pddl::Domain* domain,
@@ -195,54 +301,17 @@ PlanResult FastDownwardPlanner::solve_with_search_binary(const pddl::Domain* dom
   };
 
   // ---- the search binary
-  const fs::path configured = resolved_search_binary();
   const std::string source = search_binary_source(options_);
-  if (configured.empty()) {
-    return finish(
-        planner_missing("Fast Downward's search binary is not configured (no "
-                        "FastDownwardOptions::search_binary, no driver, no FOON_DOWNWARD)." +
-                        std::string(kSearchBinaryHint)));
-  }
-  std::error_code ec;
-  const fs::path binary = fs::absolute(configured, ec);
-  if (ec || !fs::exists(binary, ec)) {
-    return finish(planner_missing("Fast Downward's search binary '" + configured.string() + "' (" +
-                                  source + ") does not exist." + kSearchBinaryHint));
-  }
-  if (!fs::is_regular_file(binary, ec)) {
-    return finish(planner_missing("Fast Downward's search binary '" + configured.string() + "' (" +
-                                  source + ") is not a file." + kSearchBinaryHint));
-  }
-  if (::access(binary.c_str(), X_OK) != 0) {
-    return finish(planner_missing("Fast Downward's search binary '" + configured.string() + "' (" +
-                                  source + ") is not executable." + kSearchBinaryHint));
-  }
+  fs::path binary;
+  if (std::optional<PlanResult> missing =
+          search_binary_missing(resolved_search_binary(), source, binary))
+    return finish(std::move(*missing));
 
   // ---- the search arguments
-  std::vector<std::string> search_args;
-  if (!options_.alias.empty()) {
-    std::optional<std::vector<std::string>> args = fast_downward_alias_arguments(options_.alias);
-    if (!args) {
-      if (is_fast_downward_portfolio(options_.alias)) {
-        return failure(
-            PlanStatus::PlannerError,
-            "alias '" + options_.alias +
-                "' is a portfolio of Fast Downward's driver, which the sas backend does not run; "
-                "use the pddl backend (FastDownwardOptions::backend = Pddl, `foon plan --backend "
-                "pddl`), or one of the aliases " +
-                joined(fast_downward_alias_names()));
-      }
-      return failure(PlanStatus::PlannerError,
-                     "unknown alias: '" + options_.alias +
-                         "' (aliases: " + joined(fast_downward_alias_names()) +
-                         "; portfolios, pddl "
-                         "backend only: " +
-                         joined(fast_downward_portfolio_names()) + ")");
-    }
-    search_args = std::move(*args);
-  } else {
-    search_args = {"--search", options_.search};
-  }
+  std::string args_problem;
+  std::optional<std::vector<std::string>> args = search_arguments(options_, args_problem);
+  if (!args) return failure(PlanStatus::PlannerError, args_problem);
+  const std::vector<std::string>& search_args = *args;
 
   // ---- the task
   if (parse_error != nullptr || domain == nullptr || problem == nullptr) {
@@ -301,55 +370,8 @@ PlanResult FastDownwardPlanner::solve_with_search_binary(const pddl::Domain* dom
     result.message = "foon's grounder proved the task unsolvable: " + task.unsolvable_reason;
     result.log = result.message + "\n";
   } else {
-    SubprocessRequest request;
-    request.argv.push_back(binary.string());
-    request.argv.insert(request.argv.end(), search_args.begin(), search_args.end());
-    request.argv.insert(request.argv.end(), {"--internal-plan-file", "sas_plan"});
-    request.working_directory = work.path();
-    request.stdin_path = work.path() / "output.sas";
-    request.timeout_s = std::max(options_.timeout_s - elapsed(), 0.001);
-    request.stack_bytes = options_.stack_bytes;
-    const SubprocessResult run = run_subprocess(request);
-    result.log = run.output;
-    parse_statistics(result.log, result.statistics);
-
-    switch (run.end) {
-      case SubprocessResult::End::SpawnFailed: {
-        const std::string log = std::move(result.log);
-        if (run.error_step == "exec" &&
-            (run.error == ENOENT || run.error == EACCES || run.error == ENOEXEC ||
-             run.error == ENOTDIR || run.error == ELOOP)) {
-          result =
-              planner_missing("cannot execute Fast Downward's search binary '" + binary.string() +
-                              "' (" + source + "): " + std::strerror(run.error));
-        } else {
-          result.status = PlanStatus::PlannerError;
-          result.message = "cannot start Fast Downward's search ('" + binary.string() +
-                           "'): " + run.error_step + " failed: " + std::strerror(run.error);
-        }
-        result.log = log;
-        break;
-      }
-      case SubprocessResult::End::TimedOut:
-        result.status = PlanStatus::Timeout;
-        result.message = "Fast Downward did not finish within the time limit of " +
-                         format_seconds(options_.timeout_s) + " s and was killed";
-        break;
-      case SubprocessResult::End::Signaled:
-        result.status = PlanStatus::PlannerError;
-        result.message = "Fast Downward's search crashed with " + signal_text(run.signal);
-        break;
-      case SubprocessResult::End::StatusLost:
-        result.status = PlanStatus::PlannerError;
-        result.message =
-            "the exit status of Fast Downward could not be read (is SIGCHLD ignored in this "
-            "process?)";
-        break;
-      case SubprocessResult::End::Exited:
-        result.statistics.exit_code = run.exit_code;
-        interpret_search_exit(result, run.exit_code, work.path(), operators);
-        break;
-    }
+    run_search_binary(result, binary, source, search_args, work.path(), options_,
+                      options_.timeout_s - elapsed(), operators);
     if (options_.validate_plans) validate_plan_result(result, *domain, *problem);
   }
 

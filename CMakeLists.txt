@@ -135,7 +135,8 @@ target_include_directories(foon_app_common PUBLIC ${PROJECT_SOURCE_DIR}/apps/com
                            PRIVATE ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(foon_app_common PUBLIC foon::foon PRIVATE foon_warnings)
 
-add_executable(foon_cli apps/foon/main.cpp)
+file(GLOB FOON_CLI_APP_SOURCES CONFIGURE_DEPENDS apps/foon/*.cpp)
+add_executable(foon_cli ${FOON_CLI_APP_SOURCES})
 set_target_properties(foon_cli PROPERTIES OUTPUT_NAME foon)
 target_link_libraries(foon_cli PRIVATE foon::foon foon_app_common CLI11::CLI11 nlohmann_json::nlohmann_json
                       foon_warnings)

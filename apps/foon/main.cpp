@@ -44,6 +44,7 @@
 #include "foon/planning/fast_downward_planner.hpp"
 #include "foon/planning/macro_translator.hpp"
 #include "foon/planning/termination_cleanup.hpp"
+#include "plan_reading.hpp"
 
 namespace {
 
@@ -66,12 +67,12 @@ struct CliFailure {
 /// with a warning on stderr; with --strict it is an error (exit 2).
 bool g_strict = false;
 
-foon::FoonGraph read_graph(const std::string& path) {
-  if (g_strict) return foon::read_foon_file(path);
+foon::FoonGraph read_graph(const std::string& path,
+                           std::vector<foon::UnitSourceLines>* lines = nullptr) {
   foon::ReadOptions options;
-  options.skip_invalid_units = true;
+  options.skip_invalid_units = !g_strict;
   std::vector<foon::ParseError> skipped;
-  foon::FoonGraph graph = foon::read_foon_file(path, options, &skipped);
+  foon::FoonGraph graph = foon::read_foon_file(path, options, &skipped, lines);
   for (const auto& e : skipped)
     std::cerr << "foon: warning: " << e.what() << "; unit left out (use --strict to fail)\n";
   return graph;
@@ -89,8 +90,15 @@ foon::FoonGraph read_graphs(const std::vector<std::string>& paths) {
 /// The graph to plan from `paths`: bad input (exit 2) naming the files when no
 /// functional unit is left to plan (an empty file, only comments, or every unit
 /// malformed and left out).
-foon::FoonGraph read_plannable_graphs(const std::vector<std::string>& paths) {
-  foon::FoonGraph graph = read_graphs(paths);
+foon::FoonGraph read_plannable_graphs(const std::vector<std::string>& paths,
+                                      foon_cli::UnitLocations* where = nullptr) {
+  foon::FoonGraph graph;
+  if (paths.size() == 1 && where) {
+    where->file = paths.front();
+    graph = read_graph(paths.front(), &where->lines);
+  } else {
+    graph = read_graphs(paths);
+  }
   if (!graph.units().empty()) return graph;
   std::string names;
   for (const auto& p : paths) names += (names.empty() ? "" : ", ") + p;
@@ -149,10 +157,29 @@ std::optional<foon::ObjectGoal> parse_goal(const std::string& text) {
   }
 }
 
-foon::MacroTranslation translate(const foon::FoonGraph& graph, const std::string& goal_text) {
+/// A FOON to plan: the graph as read, where its units are written, its
+/// kitchen reading and the macro translation of that reading.
+struct PlannedFoon {
+  foon::FoonGraph graph;
+  foon_cli::UnitLocations where;
+  foon::KitchenReading reading;
+  foon::MacroTranslation translation;
+};
+
+PlannedFoon translate(const std::vector<std::string>& files, const std::string& goal_text,
+                      const foon_cli::ReadingArgs& reading_args) {
+  PlannedFoon planned;
+  planned.graph = read_plannable_graphs(files, &planned.where);
+  // Several files merge into a universal FOON whose unit order is no cook's
+  // order: it is translated literally.
+  foon_cli::ReadingArgs args = reading_args;
+  args.literal = args.literal || files.size() > 1;
+  planned.reading = foon_cli::read_for_planning(planned.graph, args, planned.where);
   foon::MacroTranslatorOptions options;
   options.goal = parse_goal(goal_text);
-  return foon::MacroTranslator(options).translate(graph);
+  options.start_nodes = planned.reading.start_nodes;
+  planned.translation = foon::MacroTranslator(options).translate(planned.reading.graph);
+  return planned;
 }
 
 void ensure_directory(const fs::path& dir) {
@@ -164,9 +191,9 @@ void ensure_directory(const fs::path& dir) {
 }
 
 int run_pddl(const std::vector<std::string>& files, const std::string& out_dir,
-             const std::string& goal_text) {
+             const std::string& goal_text, const foon_cli::ReadingArgs& reading_args) {
   foon_cli::check_output_directory("-o", out_dir);
-  const auto translation = translate(read_plannable_graphs(files), goal_text);
+  const auto translation = translate(files, goal_text, reading_args).translation;
   const std::string domain = foon::pddl::write_domain(translation.domain);
   const std::string problem = foon::pddl::write_problem(translation.problem);
   ensure_directory(out_dir);
@@ -189,6 +216,7 @@ struct PlanArgs {
   std::string keep;
   std::string backend = "sas";
   bool validate = foon::kValidatePlansByDefault;
+  foon_cli::ReadingArgs reading;
 };
 
 int run_plan(const PlanArgs& args) {
@@ -196,7 +224,8 @@ int run_plan(const PlanArgs& args) {
     throw CliFailure{kExitBadInput, "--search and --alias are mutually exclusive"};
   const double timeout_s = foon_cli::parse_seconds("--timeout", args.timeout);
   if (!args.keep.empty()) foon_cli::check_output_directory("--keep", args.keep);
-  const auto translation = translate(read_plannable_graphs(args.files), args.goal);
+  const PlannedFoon planned = translate(args.files, args.goal, args.reading);
+  const foon::MacroTranslation& translation = planned.translation;
 
   const auto backend = foon::parse_backend(args.backend);
   if (!backend)
@@ -224,6 +253,18 @@ int run_plan(const PlanArgs& args) {
              {"planner_s", result.wall_time_s},
              {"status", std::string(foon::to_string(result.status))}};
     if (!result.solved()) out["message"] = result.message;
+    json rules = json::array();
+    for (const auto& e : planned.reading.applied)
+      rules.push_back(json{{"rule", foon::to_string(e.rule)},
+                           {"unit", e.unit + 1},
+                           {"where", planned.where.where(e.unit, e.input)},
+                           {"object", e.object},
+                           {"instance", e.instance},
+                           {"detail", e.detail}});
+    out["kitchen_rules"] = rules;
+    if (result.status == foon::PlanStatus::Unsolvable)
+      out["explanation"] = foon_cli::plan_explanation_json(planned.graph, planned.reading,
+                                                           translation, planned.where);
     std::cout << out.dump(2) << "\n";
   } else if (result.solved()) {
     std::cout << "plan found: " << result.steps.size() << " steps, cost " << result.cost << ", "
@@ -233,6 +274,8 @@ int run_plan(const PlanArgs& args) {
   } else {
     std::cerr << "foon: no plan (" << foon::to_string(result.status) << "): " << result.message
               << "\n";
+    if (result.status == foon::PlanStatus::Unsolvable)
+      foon_cli::print_plan_explanation(planned.graph, planned.reading, translation, planned.where);
   }
   if (result.kept_directory && !args.as_json)
     std::cerr << "foon: planner files kept in " << result.kept_directory->string() << "\n";
@@ -573,6 +616,8 @@ int main(int argc, char** argv) {
   pddl->add_option("-o,--output", out, "Output directory")->required();
   pddl->add_option("--goal", goal,
                    "Goal object TYPE[:STATE,...] (default: '!' nodes, else last unit's outputs)");
+  foon_cli::ReadingArgs pddl_reading;
+  foon_cli::add_reading_options(*pddl, pddl_reading);
 
   PlanArgs plan_args;
   auto* plan = app.add_subcommand("plan", "Plan the macro level with Fast Downward");
@@ -597,6 +642,7 @@ int main(int argc, char** argv) {
                    "driver and translator")
       ->check(CLI::IsMember({"sas", "pddl"}))
       ->capture_default_str();
+  foon_cli::add_reading_options(*plan, plan_args.reading);
   plan->add_flag("--validate,!--no-validate", plan_args.validate,
                  "Check the plan with foon's plan validator (default: on)");
 
@@ -684,7 +730,7 @@ int main(int argc, char** argv) {
       write_graph_output(read_graph(files.front()), target, "");
       return kExitOk;
     }
-    if (*pddl) return run_pddl(files, out, goal);
+    if (*pddl) return run_pddl(files, out, goal, pddl_reading);
     if (*plan) return run_plan(plan_args);
     if (*tree) return run_tree(files, goal, kitchen, as_json);
     if (*dot) return run_dot(files.front(), out);

@@ -396,8 +396,14 @@ MacroTranslation MacroTranslator::translate(const FoonGraph& graph) const {
   problem.name = sanitize(options_.problem_name);
   problem.domain_name = domain.name;
   std::set<pddl::Atom> init;
-  for (const NodeIndex node : graph.start_nodes())
+  const std::vector<NodeIndex> start_nodes =
+      options_.start_nodes ? *options_.start_nodes : graph.start_nodes();
+  for (const NodeIndex node : start_nodes) {
+    if (node >= node_atoms.size())
+      throw Error("MacroTranslator: start node " + std::to_string(node) +
+                  " is not a node of the graph");
     init.insert(node_atoms[node].begin(), node_atoms[node].end());
+  }
   problem.init.assign(init.begin(), init.end());
   problem.goal = conjunction_of(goal_nodes_of(graph, options_.goal), node_atoms);
   return result;

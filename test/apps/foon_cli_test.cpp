@@ -175,14 +175,50 @@ TEST_F(FoonCliTest, PlanTextForTheCocktailWithAlias) {
 }
 
 TEST_F(FoonCliTest, PlanOfAnUnsolvableFoonExitsOne) {
-  // The knife is used clean twice but becomes dirty after the first slice.
-  const RunResult r = run("plan " + data("apps/knife_used_twice.txt") + " --json");
+  // The knife is used clean twice but becomes dirty after the first slice:
+  // translated literally, there is no plan, and the explanation names the
+  // second slice, the knife and what the first left.
+  const RunResult r = run("plan " + data("apps/knife_used_twice.txt") + " --json --literal");
   EXPECT_EQ(r.exit_code, 1) << r.err << r.out;
   const json j = json::parse(r.out);
   EXPECT_EQ(j["found"], false);
   EXPECT_EQ(j["length"], 0);
   EXPECT_EQ(j["status"], "unsolvable");
   EXPECT_TRUE(j["steps"].empty());
+  EXPECT_TRUE(j["kitchen_rules"].empty());
+  const json& blocked = j["explanation"]["blocked_unit"];
+  EXPECT_EQ(blocked["unit"], 2) << j.dump(2);
+  ASSERT_EQ(blocked["inputs"].size(), 1u) << j.dump(2);
+  EXPECT_EQ(blocked["inputs"][0]["object"], "knife");
+  EXPECT_EQ(blocked["inputs"][0]["missing"], json::array({"(is-clean knife)"}));
+  EXPECT_NE(blocked["inputs"][0]["where"].get<std::string>().find("knife_used_twice.txt:"),
+            std::string::npos);
+  const RunResult text = run("plan " + data("apps/knife_used_twice.txt") + " --literal");
+  EXPECT_EQ(text.exit_code, 1);
+  EXPECT_NE(text.err.find("is the first whose inputs are not there"), std::string::npos)
+      << text.err;
+}
+
+TEST_F(FoonCliTest, PlanReadsAToolUsedAgainAsACookWould) {
+  // The same file read as a cook: the dirty knife is used again.
+  const RunResult r = run("plan " + data("apps/knife_used_twice.txt") + " --json");
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["found"], true);
+  ASSERT_EQ(j["kitchen_rules"].size(), 1u) << j.dump(2);
+  EXPECT_EQ(j["kitchen_rules"][0]["rule"], "ignore-cleanliness");
+  EXPECT_EQ(j["kitchen_rules"][0]["object"], "knife");
+  const RunResult explained = run("plan " + data("apps/knife_used_twice.txt") + " --explain");
+  EXPECT_EQ(explained.exit_code, 0);
+  EXPECT_NE(explained.err.find(": ignore-cleanliness: unit 2"), std::string::npos) << explained.err;
+  // Without that rule, the second slice takes another knife; without both, no plan.
+  const RunResult second =
+      run("plan " + data("apps/knife_used_twice.txt") + " --no-ignore-cleanliness --json");
+  EXPECT_EQ(second.exit_code, 0) << second.err;
+  EXPECT_EQ(json::parse(second.out)["kitchen_rules"][0]["rule"], "second-instance");
+  const RunResult off = run("plan " + data("apps/knife_used_twice.txt") +
+                            " --no-ignore-cleanliness --no-second-instance");
+  EXPECT_EQ(off.exit_code, 1) << off.err;
 }
 
 TEST_F(FoonCliTest, PlanWithMissingPlannerExitsThreeAndSaysHowToInstall) {

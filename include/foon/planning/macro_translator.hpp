@@ -14,7 +14,8 @@
 //   to the output of the same type) that its output no longer has. An input with
 //   no output of its type is unchanged.
 // * Every name (object types, relative objects, ingredients, table, air) is a constant.
-// * Problem: :init from the start nodes (output of no unit); :goal from the goal
+// * Problem: :init from the start nodes (output of no unit; or the nodes given
+//   in the options); :goal from the goal
 //   given in the options, else the '!' nodes, else the outputs of the last unit.
 //
 // Details fixed by the implementation (src/planning/macro_translator.cpp):
@@ -61,6 +62,9 @@ struct MacroTranslatorOptions {
   /// Goal from the command line: the predicates of the node(s) it matches. Takes
   /// precedence over '!' marks and over the outputs-of-last-unit default.
   std::optional<ObjectGoal> goal;
+  /// The nodes whose predicates form :init; none: the start nodes (output of
+  /// no unit). The kitchen reading (kitchen_reading.hpp) gives its own.
+  std::optional<std::vector<NodeIndex>> start_nodes;
 };
 
 class MacroTranslator {

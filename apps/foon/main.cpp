@@ -107,16 +107,46 @@ json counts_json(const foon::FoonGraph& g) {
               {"goal_nodes", g.goal_node_count()}};
 }
 
+/// `foon info` and `merge`: as read_graph, and (not --strict) a line the strict
+/// reader rejects is read normalized or leaves its unit out, with a warning.
+foon::FoonGraph read_graph_normalizing(const std::string& path) {
+  if (g_strict) return foon::read_foon_file(path);
+  foon::ReadReport report;
+  foon::FoonGraph graph = foon::read_foon_file(path, foon::lenient_read_options(), report);
+  std::vector<std::pair<const foon::ParseError*, const char*>> warnings;
+  for (const auto& e : report.normalized) warnings.emplace_back(&e, " (use --strict to fail)");
+  for (const auto& e : report.units_left_out)
+    warnings.emplace_back(&e, "; unit left out (use --strict to fail)");
+  std::stable_sort(warnings.begin(), warnings.end(),
+                   [](const auto& a, const auto& b) { return a.first->line() < b.first->line(); });
+  for (const auto& [e, note] : warnings)
+    std::cerr << "foon: warning: " << e->what() << note << "\n";
+  return graph;
+}
+
+/// The universal FOON of `graphs` (read from `files`); a unit the FOON format
+/// cannot write is left out with a warning naming its file (--strict: an error).
+foon::FoonGraph merge_leaving_out_unwritable_units(const std::vector<foon::FoonGraph>& graphs,
+                                                   const std::vector<std::string>& files) {
+  if (g_strict) return foon::merge_universal(graphs);
+  std::vector<foon::MergeUnitLeftOut> left_out;
+  foon::FoonGraph merged = foon::merge_universal(graphs, &left_out);
+  for (const auto& u : left_out)
+    std::cerr << "foon: warning: " << files.at(u.graph) << ": functional unit " << u.unit + 1
+              << ": " << u.reason << "; unit left out of the merge (use --strict to fail)\n";
+  return merged;
+}
+
 int run_info(const std::vector<std::string>& files, bool as_json) {
   std::vector<foon::FoonGraph> graphs;
   json per_file = json::array();
   for (const auto& f : files) {
-    graphs.push_back(read_graph(f));
+    graphs.push_back(read_graph_normalizing(f));
     json entry = counts_json(graphs.back());
     entry["file"] = f;
     per_file.push_back(entry);
   }
-  const foon::FoonGraph total = foon::merge_universal(graphs);
+  const foon::FoonGraph total = merge_leaving_out_unwritable_units(graphs, files);
   json out = counts_json(total);
   out["files"] = per_file;
   if (as_json) {
@@ -672,8 +702,8 @@ int main(int argc, char** argv) {
     if (*merge) {
       const foon_cli::OutputFile target = foon_cli::check_output_file("-o", out);
       std::vector<foon::FoonGraph> graphs;
-      for (const auto& f : files) graphs.push_back(read_graph(f));
-      const foon::FoonGraph merged = foon::merge_universal(graphs);
+      for (const auto& f : files) graphs.push_back(read_graph_normalizing(f));
+      const foon::FoonGraph merged = merge_leaving_out_unwritable_units(graphs, files);
       write_graph_output(merged, target,
                          ": " + std::to_string(merged.units().size()) + " functional units, " +
                              std::to_string(merged.objects().size()) + " object nodes");

@@ -17,6 +17,11 @@
 //    and `{,}` are an empty set; `[]` is an empty relative object.
 //  * A unit needs at least one input and at least one output object and exactly
 //    one M line; with ReadOptions::skip_invalid_units such a unit is left out.
+//  * ReadOptions::normalize_lines: LineParser::irregular() is where the strict
+//    reader throws and the lenient one reads on; every other ParseError of an
+//    O/S/M line is caught by the line loop and leaves the unit out. Lines of a
+//    unit being left out are not parsed (one warning per unit). A line's first
+//    character is checked outside that catch, so text that is no FOON still throws.
 #include "foon/graph/foon_reader.hpp"
 
 #include <fstream>
@@ -64,12 +69,29 @@ struct Field {
 
 class LineParser {
  public:
-  LineParser(const std::string& source, std::size_t line_number, std::string_view line)
-      : source_(source), number_(line_number), line_(line) {}
+  /// `normalized` null: strict, irregular() throws. `column_offset`: bytes
+  /// removed before `line` (leading blanks), added to every column reported.
+  LineParser(const std::string& source, std::size_t line_number, std::string_view line,
+             std::vector<ParseError>* normalized = nullptr, std::size_t column_offset = 0)
+      : source_(source),
+        number_(line_number),
+        line_(line),
+        normalized_(normalized),
+        column_offset_(column_offset) {}
 
   [[noreturn]] void fail(std::size_t column, const std::string& message) const {
-    throw ParseError(source_, number_, column, message);
+    throw ParseError(source_, number_, column + column_offset_, message);
   }
+
+  /// An irregularity whose meaning is clear: strict, fail(column, message);
+  /// lenient, a warning "MESSAGE; read as READING" and the caller reads on.
+  void irregular(std::size_t column, const std::string& message, const std::string& reading) const {
+    if (normalized_ == nullptr) fail(column, message);
+    normalized_->emplace_back(source_, number_, column + column_offset_,
+                              message + "; read as " + reading);
+  }
+
+  bool normalizing() const { return normalized_ != nullptr; }
 
   /// Digits after the line letter (position 1), followed by a tab and `next`.
   /// Returns the id; `fields` gets the tab-separated columns after it.
@@ -79,9 +101,13 @@ class LineParser {
     if (p == 1)
       fail(2, std::string("expected digits of the ") + what + " id after '" + line_[0] +
                   "' but found " + quote_char(line_.substr(1)));
-    if (p == line_.size() || line_[p] != '\t')
-      fail(p + 1, std::string("expected tab and ") + next + " after the " + what +
-                      " id but found " + quote_char(line_.substr(p)));
+    std::size_t tab = p;
+    while (normalizing() && tab < line_.size() && line_[tab] == ' ') ++tab;
+    const std::string message = std::string("expected tab and ") + next + " after the " + what +
+                                " id but found " + quote_char(line_.substr(p));
+    if (tab == line_.size() || line_[tab] != '\t') fail(p + 1, message);
+    if (tab != p) irregular(p + 1, message, "the id without the spaces");
+    p = tab;
     split_fields(p + 1, fields);
     return std::string(line_.substr(1, p - 1));
   }
@@ -105,6 +131,8 @@ class LineParser {
   const std::string& source_;
   std::size_t number_;
   std::string_view line_;
+  std::vector<ParseError>* normalized_;
+  std::size_t column_offset_;
 };
 
 /// What a required field holds when it is empty, for "found ...".
@@ -112,6 +140,32 @@ std::string describe_empty(const std::vector<Field>& fields, std::size_t index) 
   const Field& f = fields[index];
   if (!f.text.empty()) return "blank field";
   return index + 1 < fields.size() ? "tab" : "end of line";
+}
+
+/// What an irregular motion identifier means: digits worth 0 or 1 (`00`, `01`),
+/// either followed by a goal mark (`1!`, `0 !`), or a goal mark alone (`!`: '0').
+struct MotionIdentifierReading {
+  bool in_motion = false;
+  bool goal = false;
+  std::string reading;  ///< "'1' and the goal mark '!'"
+};
+
+std::optional<MotionIdentifierReading> normalize_motion_identifier(std::string_view flag) {
+  MotionIdentifierReading result;
+  while (!flag.empty() && flag.back() == '!') {
+    result.goal = true;
+    flag = trim(flag.substr(0, flag.size() - 1));
+  }
+  if (!flag.empty()) {
+    for (char c : flag)
+      if (!is_digit(c)) return std::nullopt;
+    const std::size_t first = flag.find_first_not_of('0');
+    if (first != std::string_view::npos && flag.substr(first) != "1") return std::nullopt;
+    result.in_motion = first != std::string_view::npos;
+  }
+  result.reading = result.in_motion ? "'1'" : "'0'";
+  if (result.goal) result.reading += " and the goal mark '!'";
+  return result;
 }
 
 struct ParsedObject {
@@ -130,14 +184,38 @@ ParsedObject parse_object_line(const LineParser& lp) {
   if (type.empty())
     lp.fail(fields[0].column, "expected object type but found " + describe_empty(fields, 0));
   result.node.type = std::string(type);
-  if (fields.size() < 2)
-    lp.fail(lp.end_column(), "expected tab and motion identifier '0' or '1' but found end of line");
-  const std::string_view flag = trim(fields[1].text);
-  if (flag != "0" && flag != "1")
-    lp.fail(fields[1].column, "expected motion identifier '0' or '1' but found " +
-                                  (flag.empty() ? describe_empty(fields, 1) : quote(flag)));
-  result.in_motion = flag == "1";
-  for (std::size_t i = 2; i < fields.size(); ++i) {
+  if (fields.size() < 2) {
+    lp.irregular(lp.end_column(),
+                 "expected tab and motion identifier '0' or '1' but found end of line", "'0'");
+    return result;
+  }
+  std::size_t f = 1;  // the column of the motion identifier
+  if (lp.normalizing() && trim(fields[1].text).empty()) {
+    std::size_t next = 2;
+    while (next < fields.size() && trim(fields[next].text).empty()) ++next;
+    const std::string message =
+        "expected motion identifier '0' or '1' but found " + describe_empty(fields, 1);
+    if (next == fields.size()) {
+      lp.irregular(fields[1].column, message, "'0'");
+      return result;
+    }
+    lp.irregular(fields[1].column, message,
+                 "the next column (" + quote(trim(fields[next].text)) + ")");
+    f = next;
+  }
+  const std::string_view flag = trim(fields[f].text);
+  const std::string flag_message = "expected motion identifier '0' or '1' but found " +
+                                   (flag.empty() ? describe_empty(fields, f) : quote(flag));
+  if (flag == "0" || flag == "1") {
+    result.in_motion = flag == "1";
+  } else if (const auto normal = normalize_motion_identifier(flag); normal && lp.normalizing()) {
+    lp.irregular(fields[f].column, flag_message, normal->reading);
+    result.in_motion = normal->in_motion;
+    result.node.is_goal = result.node.is_goal || normal->goal;
+  } else {
+    lp.fail(fields[f].column, flag_message);
+  }
+  for (std::size_t i = f + 1; i < fields.size(); ++i) {
     const std::string_view extra = trim(fields[i].text);
     if (extra.empty()) continue;
     if (extra == "!") {
@@ -145,8 +223,9 @@ ParsedObject parse_object_line(const LineParser& lp) {
     } else if (result.annotation.empty()) {
       result.annotation = std::string(extra);
     } else {
-      lp.fail(fields[i].column,
-              "expected '!' or end of line after the annotation but found " + quote(extra));
+      lp.irregular(fields[i].column,
+                   "expected '!' or end of line after the annotation but found " + quote(extra),
+                   "the annotation " + quote(result.annotation) + " alone (the column is ignored)");
     }
   }
   return result;
@@ -177,13 +256,24 @@ ObjectState parse_state_line(const LineParser& lp) {
             "expected '[' (relative object) or '{' (ingredients) but found " + quote_char(q));
   const char close = open == '[' ? ']' : '}';
   const std::size_t close_pos = q.find(close, 1);
-  if (close_pos == std::string_view::npos)
-    lp.fail(open_column, std::string("expected '") + close + "' to close '" + open +
-                             "' but found " + (more ? "tab" : "end of line"));
-  if (close_pos + 1 != q.size())
-    lp.fail(open_column + close_pos + 1, std::string("expected end of line after '") + close +
-                                             "' but found " + quote(q.substr(close_pos + 1)));
-  const std::string_view inner = q.substr(1, close_pos - 1);
+  std::string_view inner;
+  if (close_pos == std::string_view::npos) {
+    inner = q.substr(1);
+    const char other_close = open == '[' ? '}' : ']';
+    if (!inner.empty() && inner.back() == other_close) inner.remove_suffix(1);
+    lp.irregular(open_column,
+                 std::string("expected '") + close + "' to close '" + open + "' but found " +
+                     (more ? "tab" : "end of line"),
+                 "'" + printable(std::string(1, open) + std::string(inner) + close, 40) + "'");
+  } else {
+    if (close_pos + 1 != q.size())
+      lp.irregular(
+          open_column + close_pos + 1,
+          std::string("expected end of line after '") + close + "' but found " +
+              quote(q.substr(close_pos + 1)),
+          "'" + printable(q.substr(0, close_pos + 1), 40) + "' (the text after it is ignored)");
+    inner = q.substr(1, close_pos - 1);
+  }
   if (open == '[') {
     state.relative_object = std::string(trim(inner));
   } else {
@@ -198,9 +288,11 @@ ObjectState parse_state_line(const LineParser& lp) {
     }
     state.ingredients = std::move(ingredients);
   }
-  if (extras.size() > 1)
-    lp.fail(fields[extras[1]].column, std::string("expected end of line after '") + close +
-                                          "' but found " + quote(trim(fields[extras[1]].text)));
+  for (std::size_t k = 1; k < extras.size(); ++k)
+    lp.irregular(fields[extras[k]].column,
+                 std::string("expected end of line after '") + close + "' but found " +
+                     quote(trim(fields[extras[k]].text)),
+                 "the state without this column");
   return state;
 }
 
@@ -276,9 +368,38 @@ std::optional<std::string> source_of_comment(std::string_view line) {
 
 void check_end_marker(const LineParser& lp, std::string_view line) {
   if (line.size() < 2 || line[1] != '/')
-    lp.fail(2, "expected '//' but found " + quote_char(line.substr(1)));
+    return lp.irregular(2, "expected '//' but found " + quote_char(line.substr(1)), "'//'");
   if (line.size() > 2)
-    lp.fail(3, "expected end of line after '//' but found " + quote(line.substr(2)));
+    lp.irregular(3, "expected end of line after '//' but found " + quote(line.substr(2)),
+                 "'//' (the text after it is ignored)");
+}
+
+/// Lenient: blanks and UTF-8 byte order marks before the line letter of a
+/// FOON line are removed (with a warning). Returns the number of bytes removed.
+std::size_t strip_line_start(std::string_view& line, const std::string& source, std::size_t number,
+                             std::vector<ParseError>& normalized) {
+  std::string_view rest = line;
+  bool mark = false;
+  while (!rest.empty()) {
+    if (is_blank(rest.front())) {
+      rest.remove_prefix(1);
+    } else if (rest.substr(0, 3) == "\xEF\xBB\xBF") {
+      rest.remove_prefix(3);
+      mark = true;
+    } else {
+      break;
+    }
+  }
+  if (rest.size() == line.size() || rest.empty()) return 0;
+  const char c = rest.front();
+  if (c != 'O' && c != 'S' && c != 'M' && c != '/' && c != '#') return 0;
+  normalized.emplace_back(source, number, 1,
+                          "expected 'O', 'S', 'M' or '//' but found " +
+                              (mark ? std::string("a UTF-8 byte order mark") : quote_char(line)) +
+                              "; read as the line without what comes before " + quote_char(rest));
+  const std::size_t removed = line.size() - rest.size();
+  line = rest;
+  return removed;
 }
 
 class GraphBuilder {
@@ -306,6 +427,13 @@ class GraphBuilder {
     if (discarding_) return;
     current_->back().node.states.push_back(std::move(state));
   }
+
+  /// An O/S/M line the lenient reader cannot read: its unit is malformed.
+  void line_error(ParseError error) {
+    if (!discarding_) unit_error(std::move(error));
+  }
+
+  bool discarding() const { return discarding_; }
 
   void motion(const LineParser& lp, MotionNode motion) {
     if (discarding_) return;
@@ -390,6 +518,52 @@ class GraphBuilder {
   bool discarding_ = false;
 };
 
+/// The line loop of read_foon_string; `normalized` non-null: ReadOptions::normalize_lines.
+FoonGraph read_lines(std::string_view text, const std::string& source_name,
+                     const ReadOptions& options, std::vector<ParseError>* skipped,
+                     std::vector<UnitSourceLines>* unit_lines,
+                     std::vector<ParseError>* normalized) {
+  GraphBuilder builder(source_name, options, skipped, unit_lines);
+  Lines lines(text);
+  std::string_view line;
+  while (lines.next(line)) {
+    if (line.empty()) continue;
+    const std::size_t offset =
+        normalized ? strip_line_start(line, source_name, lines.number(), *normalized) : 0;
+    const LineParser lp(source_name, lines.number(), line, normalized, offset);
+    const char kind = line[0];
+    if (kind != '#' && kind != '/' && kind != 'O' && kind != 'S' && kind != 'M')
+      lp.fail(1, "expected 'O', 'S', 'M' or '//' but found " + quote_char(line));
+    if (kind == 'S') builder.check_state_allowed(lp);
+    if (normalized != nullptr && builder.discarding() && kind != '/' && kind != '#') continue;
+    try {
+      switch (kind) {
+        case '#':
+          if (auto source = source_of_comment(line)) builder.graph().add_source(*source);
+          break;
+        case '/':
+          check_end_marker(lp, line);
+          builder.end_unit(lines.number(), 1 + offset, "'//'");
+          break;
+        case 'O':
+          builder.object(parse_object_line(lp));
+          break;
+        case 'S':
+          builder.state(parse_state_line(lp));
+          break;
+        default:  // 'M'
+          builder.motion(lp, parse_motion_line(lp));
+      }
+    } catch (const ParseError& e) {
+      if (normalized == nullptr) throw;
+      builder.line_error(e);
+    }
+  }
+  const auto [end_line, end_column] = lines.end_position();
+  builder.end_unit(end_line, end_column, "end of file");
+  return std::move(builder.graph());
+}
+
 std::string read_whole_file(const std::filesystem::path& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
@@ -408,40 +582,32 @@ FoonGraph read_foon_string(std::string_view text, const std::string& source_name
   return read_foon_string(text, source_name, ReadOptions{});
 }
 
+ReadOptions lenient_read_options() {
+  ReadOptions options;
+  options.skip_invalid_units = true;
+  options.normalize_lines = true;
+  return options;
+}
+
 FoonGraph read_foon_string(std::string_view text, const std::string& source_name,
                            const ReadOptions& options, std::vector<ParseError>* skipped,
                            std::vector<UnitSourceLines>* unit_lines) {
-  GraphBuilder builder(source_name, options, skipped, unit_lines);
-  Lines lines(text);
-  std::string_view line;
-  while (lines.next(line)) {
-    if (line.empty()) continue;
-    const LineParser lp(source_name, lines.number(), line);
-    switch (line[0]) {
-      case '#':
-        if (auto source = source_of_comment(line)) builder.graph().add_source(*source);
-        break;
-      case '/':
-        check_end_marker(lp, line);
-        builder.end_unit(lines.number(), 1, "'//'");
-        break;
-      case 'O':
-        builder.object(parse_object_line(lp));
-        break;
-      case 'S':
-        builder.check_state_allowed(lp);
-        builder.state(parse_state_line(lp));
-        break;
-      case 'M':
-        builder.motion(lp, parse_motion_line(lp));
-        break;
-      default:
-        lp.fail(1, "expected 'O', 'S', 'M' or '//' but found " + quote_char(line));
-    }
+  if (options.normalize_lines) {
+    ReadReport report;
+    FoonGraph graph = read_foon_string(text, source_name, options, report);
+    if (skipped != nullptr)
+      skipped->insert(skipped->end(), report.units_left_out.begin(), report.units_left_out.end());
+    if (unit_lines != nullptr)
+      unit_lines->insert(unit_lines->end(), report.unit_lines.begin(), report.unit_lines.end());
+    return graph;
   }
-  const auto [end_line, end_column] = lines.end_position();
-  builder.end_unit(end_line, end_column, "end of file");
-  return std::move(builder.graph());
+  return read_lines(text, source_name, options, skipped, unit_lines, nullptr);
+}
+
+FoonGraph read_foon_string(std::string_view text, const std::string& source_name,
+                           const ReadOptions& options, ReadReport& report) {
+  return read_lines(text, source_name, options, &report.units_left_out, &report.unit_lines,
+                    options.normalize_lines ? &report.normalized : nullptr);
 }
 
 FoonGraph read_foon_file(const std::filesystem::path& path) {
@@ -452,6 +618,11 @@ FoonGraph read_foon_file(const std::filesystem::path& path, const ReadOptions& o
                          std::vector<ParseError>* skipped,
                          std::vector<UnitSourceLines>* unit_lines) {
   return read_foon_string(read_whole_file(path), path.string(), options, skipped, unit_lines);
+}
+
+FoonGraph read_foon_file(const std::filesystem::path& path, const ReadOptions& options,
+                         ReadReport& report) {
+  return read_foon_string(read_whole_file(path), path.string(), options, report);
 }
 
 std::vector<ObjectNode> read_object_list_string(std::string_view text,

@@ -13,7 +13,10 @@
 // Each step depends only on the multiset of input nodes, units and sources, so
 // any permutation of `graphs` gives the same graph and byte-identical output.
 // Nodes that belong to no unit are not carried over (they cannot be written).
-// Throws foon::InputError if a graph holds values the FOON format cannot write.
+// Throws foon::InputError if a graph holds values the FOON format cannot write,
+// or, when the caller collects them, leaves out each unit that cannot be written
+// (the writer's check is per unit, so whether a unit is written does not depend
+// on the other units or on the order of the graphs).
 #include "foon/graph/universal_merge.hpp"
 
 #include <algorithm>
@@ -21,6 +24,7 @@
 #include <string_view>
 #include <unordered_map>
 
+#include "foon/error.hpp"
 #include "foon/graph/foon_writer.hpp"
 
 #include "graph/key_builder.hpp"
@@ -67,6 +71,11 @@ struct KeptUnit {
 }  // namespace
 
 FoonGraph merge_universal(const std::vector<FoonGraph>& graphs) {
+  return merge_universal(graphs, nullptr);
+}
+
+FoonGraph merge_universal(const std::vector<FoonGraph>& graphs,
+                          std::vector<MergeUnitLeftOut>* left_out) {
   // 1. Representatives of the object nodes.
   std::unordered_map<std::string, Representative> representatives;
   std::vector<std::vector<const std::string*>> key_of(graphs.size());
@@ -93,12 +102,20 @@ FoonGraph merge_universal(const std::vector<FoonGraph>& graphs) {
   // 2. Units onto the representatives; of equal unit keys keep the smallest text.
   std::unordered_map<std::string, KeptUnit> kept;
   for (std::size_t g = 0; g < graphs.size(); ++g) {
-    for (const FunctionalUnit& original : graphs[g].units()) {
-      FunctionalUnit unit = original;
+    const auto& units = graphs[g].units();
+    for (std::size_t u = 0; u < units.size(); ++u) {
+      FunctionalUnit unit = units[u];
       for (auto* side : {&unit.inputs, &unit.outputs})
         for (UnitObject& object : *side)
           object.node = representatives.at(*key_of[g].at(object.node)).scratch_index;
-      std::string text = write_foon_unit(scratch, unit);
+      std::string text;
+      try {
+        text = write_foon_unit(scratch, unit);
+      } catch (const InputError& e) {
+        if (left_out == nullptr) throw;
+        left_out->push_back(MergeUnitLeftOut{g, u, e.what()});
+        continue;
+      }
       auto [it, inserted] = kept.try_emplace(scratch.unit_key(unit));
       if (inserted || text < it->second.text)
         it->second = KeptUnit{std::move(text), std::move(unit)};

@@ -12,6 +12,12 @@
 // least one input and at least one output object (see ReadOptions).
 // Errors: foon::ParseError "FILE:LINE:COLUMN: expected ... but found ...";
 // foon::IoError when the file cannot be read.
+// Lenient reading (lenient_read_options(), `foon info`, `merge`, `lint`): every
+// irregularity the strict reader rejects inside a FOON line is read normalized
+// (`00` as `0`) or leaves its one unit out, each with a warning naming
+// FILE:LINE:COLUMN and what was expected (ReadReport). Only a line that is no
+// FOON line (another first letter, binary data) and an 'S' line without an 'O'
+// line before it in its unit throw in both modes.
 #pragma once
 
 #include <cstddef>
@@ -40,7 +46,21 @@ struct ReadOptions {
   /// (the public dataset has one unit without 'M' and one without outputs).
   /// Errors in the syntax of a line still throw.
   bool skip_invalid_units = false;
+  /// true: a line the strict reader rejects is read normalized when what it
+  /// means is clear (a motion identifier `00` or `01`, `1!`, a missing motion
+  /// identifier read as `0`, an empty column before it, blanks before the line
+  /// letter or after an id, a UTF-8 byte order mark inside the file, a second
+  /// annotation or extra `S` column ignored, an unclosed `{`/`[` closed at the
+  /// end of its column, text after `}`/`]` or `//` ignored, `/` read as `//`),
+  /// each with a warning in ReadReport::normalized. Any other error in an
+  /// O/S/M line is a unit malformed as a whole (see skip_invalid_units).
+  /// Not covered: a line starting with another character, an 'S' line without
+  /// its 'O' line; they throw.
+  bool normalize_lines = false;
 };
+
+/// The reading of `foon info`, `merge` and `lint`: both options on.
+ReadOptions lenient_read_options();
 
 /// Where one functional unit of the graph is written (1-based line numbers), for
 /// tools that point at the text, such as the linter.
@@ -60,6 +80,20 @@ FoonGraph read_foon_string(std::string_view text, const std::string& source_name
 FoonGraph read_foon_file(const std::filesystem::path& path, const ReadOptions& options,
                          std::vector<ParseError>* skipped = nullptr,
                          std::vector<UnitSourceLines>* lines = nullptr);
+
+/// What a lenient reading reports. Each ParseError is what the strict reader
+/// throws there; a normalized line's message ends in what was read instead
+/// ("...; read as '0'").
+struct ReadReport {
+  std::vector<ParseError> units_left_out;   ///< one per unit left out
+  std::vector<ParseError> normalized;       ///< one per irregularity read normalized
+  std::vector<UnitSourceLines> unit_lines;  ///< one per unit of the graph
+};
+
+FoonGraph read_foon_string(std::string_view text, const std::string& source_name,
+                           const ReadOptions& options, ReadReport& report);
+FoonGraph read_foon_file(const std::filesystem::path& path, const ReadOptions& options,
+                         ReadReport& report);
 
 /// Reads a list of objects (O and S lines; `//` separators optional) such as a
 /// kitchen file for task-tree retrieval.

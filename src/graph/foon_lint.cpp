@@ -13,6 +13,12 @@
 //    line where the id names that type.
 //  * A goal counts as produced when some unit outputs an object equal to it.
 //  * `no-goal-marker` points at the last unit (whose outputs become the goal).
+//  * `input-not-latest-state` looks only at inputs that match an earlier output
+//    (the others are `input-made-later`, `input-not-produced` or start nodes).
+//    Every unit consumes its inputs and makes its outputs available; an input
+//    is fine when the latest unit that made its type, an available node or a
+//    start node of the type has all its states (subset, as for carrying over).
+//  * `irregular-line` findings keep the reader's column.
 #include "foon/graph/foon_lint.hpp"
 
 #include <algorithm>
@@ -100,7 +106,12 @@ class Linter {
       }
   }
 
-  void run(const std::vector<ParseError>& skipped) {
+  void run(const std::vector<ParseError>& skipped, const std::vector<ParseError>& normalized) {
+    for (const auto& e : normalized) {
+      add(LintSeverity::Warning, e.line(), "irregular-line",
+          e.message() + " (the strict reader rejects the line)");
+      findings_.back().column = e.column();
+    }
     for (const auto& e : skipped)
       add(LintSeverity::Warning, e.line(), "malformed-unit",
           e.message() + "; the unit is left out, the planner does not see it");
@@ -162,15 +173,17 @@ class Linter {
     const auto& units = graph_.units();
     std::set<std::string> made_earlier;
     std::map<std::string, std::set<NodeIndex>> made_earlier_of_type;
-    // Object type -> the latest unit that output it, and those outputs.
-    std::map<std::string, std::pair<std::size_t, std::vector<NodeIndex>>> last_made;
+    // Object type -> the latest unit that output it, and the positions of those outputs.
+    std::map<std::string, std::pair<std::size_t, std::vector<std::size_t>>> last_made;
     for (std::size_t u = 0; u < units.size(); ++u) {
       const FunctionalUnit& unit = units[u];
       for (std::size_t i = 0; i < unit.inputs.size(); ++i) {
         const NodeIndex n = unit.inputs[i].node;
         const ObjectNode& node = graph_.object(n);
-        if (made_earlier.count(keys_[n])) continue;
-        if (carries_over(n, made_earlier_of_type[node.type])) continue;
+        if (made_earlier.count(keys_[n]) || carries_over(n, made_earlier_of_type[node.type])) {
+          check_latest_state(u, i, last_made);
+          continue;
+        }
         if (is_output_node_.count(n)) {
           const auto& makers = made_by_.at(keys_[n]);
           const auto later = std::upper_bound(makers.begin(), makers.end(), u);
@@ -190,17 +203,75 @@ class Linter {
                               " left '" + node.type + "' ";
         const auto& outputs = last->second.second;
         for (std::size_t k = 0; k < outputs.size(); ++k)
-          message += (k ? " or " : "") + describe_states(graph_.object(outputs[k]));
+          message += (k ? " or " : "") +
+                     describe_states(graph_.object(unit_output(last->second.first, outputs[k])));
         add(LintSeverity::Warning, input_line(u, i), "input-not-produced", std::move(message));
       }
-      std::map<std::string, std::vector<NodeIndex>> made_here;
-      for (const auto& output : unit.outputs) {
-        made_earlier.insert(keys_[output.node]);
-        made_earlier_of_type[graph_.object(output.node).type].insert(output.node);
-        made_here[graph_.object(output.node).type].push_back(output.node);
+      for (const auto& input : unit.inputs) {
+        if (!made_earlier.count(keys_[input.node]))
+          start_nodes_[graph_.object(input.node).type].insert(input.node);
+        take_from_available(input.node);
+      }
+      std::map<std::string, std::vector<std::size_t>> made_here;
+      for (std::size_t k = 0; k < unit.outputs.size(); ++k) {
+        const NodeIndex out = unit.outputs[k].node;
+        made_earlier.insert(keys_[out]);
+        made_earlier_of_type[graph_.object(out).type].insert(out);
+        made_here[graph_.object(out).type].push_back(k);
+        available_[graph_.object(out).type].push_back(out);
       }
       for (auto& entry : made_here) last_made[entry.first] = {u, std::move(entry.second)};
     }
+  }
+
+  NodeIndex unit_output(std::size_t unit, std::size_t k) const {
+    return graph_.units()[unit].outputs[k].node;
+  }
+
+  /// A unit consumes its inputs: one available node equal to `n` is no longer.
+  void take_from_available(NodeIndex n) {
+    auto& nodes = available_[graph_.object(n).type];
+    const auto it =
+        std::find_if(nodes.begin(), nodes.end(), [&](NodeIndex a) { return keys_[a] == keys_[n]; });
+    if (it != nodes.end()) nodes.erase(it);
+  }
+
+  /// True when node `e` has every state of node `n`.
+  bool has_states_of(NodeIndex e, NodeIndex n) const {
+    const auto& wanted = state_keys_[n];
+    const auto& have = state_keys_[e];
+    return std::includes(have.begin(), have.end(), wanted.begin(), wanted.end());
+  }
+
+  // input-not-latest-state: input `i` of unit `u` matches some earlier output.
+  // It is fine when the latest unit that made its type left it so, or when
+  // another object of the type is in these states: one made earlier and not
+  // consumed since, or a start node (a second instance starts that way too).
+  void check_latest_state(
+      std::size_t u, std::size_t i,
+      const std::map<std::string, std::pair<std::size_t, std::vector<std::size_t>>>& last_made) {
+    const NodeIndex n = graph_.units()[u].inputs[i].node;
+    const ObjectNode& node = graph_.object(n);
+    const auto last = last_made.find(node.type);
+    if (last == last_made.end()) return;
+    const std::size_t maker = last->second.first;
+    const auto& outputs = last->second.second;
+    for (const std::size_t k : outputs)
+      if (has_states_of(unit_output(maker, k), n)) return;
+    for (const NodeIndex a : available_[node.type])
+      if (has_states_of(a, n)) return;
+    for (const NodeIndex s : start_nodes_[node.type])
+      if (has_states_of(s, n)) return;
+    std::string message = "input " + describe(node) + " is not the latest state of '" + node.type +
+                          "': " + unit_name(maker) + " left it ";
+    for (std::size_t k = 0; k < outputs.size(); ++k) {
+      message += (k ? " or " : "") + describe_states(graph_.object(unit_output(maker, outputs[k])));
+      if (const std::size_t line = output_line(maker, outputs[k]))
+        message += " on line " + std::to_string(line);
+    }
+    message += ", and no earlier '" + node.type +
+               "' in these states is left unused: the states do not carry over";
+    add(LintSeverity::Warning, input_line(u, i), "input-not-latest-state", std::move(message));
   }
 
   /// True when one of `earlier` (outputs of the same type) has every state of
@@ -287,6 +358,10 @@ class Linter {
   std::vector<std::vector<std::string>> state_keys_;                   // by node index
   std::unordered_map<std::string, std::vector<std::size_t>> made_by_;  // key -> units, ascending
   std::set<NodeIndex> is_output_node_;
+  // check_inputs(), by object type: nodes output and not consumed since, in
+  // order of making; inputs that no earlier unit made (start nodes).
+  std::map<std::string, std::vector<NodeIndex>> available_;
+  std::map<std::string, std::set<NodeIndex>> start_nodes_;
   std::vector<LintFinding> findings_;
 };
 
@@ -316,29 +391,24 @@ std::string format_finding(const LintFinding& finding) {
 
 std::vector<LintFinding> lint_foon(const FoonGraph& graph,
                                    const std::vector<UnitSourceLines>& lines,
-                                   const std::string& file,
-                                   const std::vector<ParseError>& skipped) {
+                                   const std::string& file, const std::vector<ParseError>& skipped,
+                                   const std::vector<ParseError>& normalized) {
   Linter linter(graph, lines, file);
-  linter.run(skipped);
+  linter.run(skipped, normalized);
   return linter.take();
 }
 
 std::vector<LintFinding> lint_foon_string(std::string_view text, const std::string& source_name) {
-  ReadOptions options;
-  options.skip_invalid_units = true;
-  std::vector<ParseError> skipped;
-  std::vector<UnitSourceLines> lines;
-  const FoonGraph graph = read_foon_string(text, source_name, options, &skipped, &lines);
-  return lint_foon(graph, lines, source_name, skipped);
+  ReadReport report;
+  const FoonGraph graph = read_foon_string(text, source_name, lenient_read_options(), report);
+  return lint_foon(graph, report.unit_lines, source_name, report.units_left_out, report.normalized);
 }
 
 std::vector<LintFinding> lint_foon_file(const std::filesystem::path& path) {
-  ReadOptions options;
-  options.skip_invalid_units = true;
-  std::vector<ParseError> skipped;
-  std::vector<UnitSourceLines> lines;
-  const FoonGraph graph = read_foon_file(path, options, &skipped, &lines);
-  return lint_foon(graph, lines, path.string(), skipped);
+  ReadReport report;
+  const FoonGraph graph = read_foon_file(path, lenient_read_options(), report);
+  return lint_foon(graph, report.unit_lines, path.string(), report.units_left_out,
+                   report.normalized);
 }
 
 LintFinding lint_finding_from(const ParseError& error) {

@@ -11,6 +11,12 @@
 //   input-not-produced    (warning) an input that matches no earlier output although
 //                         earlier units made that object type in other states: its
 //                         states do not carry over from the unit that made it
+//   input-not-latest-state (warning) an input that matches an earlier output, but
+//                         the latest unit that made its type left it in other
+//                         states, and no other object of the type in these states
+//                         is left (made and not consumed since, or a start node)
+//   irregular-line        (warning) a line the strict reader rejects, read
+//                         normalized (ReadReport::normalized; FILE:LINE:COLUMN)
 //   unit-changes-nothing  (warning) a unit whose outputs are exactly its inputs
 //   duplicate-object-id   (warning) one object id ('O' digits) naming two object types
 //   goal-not-produced     (warning) an object marked '!' that no unit makes
@@ -57,14 +63,16 @@ std::string format_finding(const LintFinding& finding);
 
 /// Checks a graph read from `file`. `lines` gives where each unit is written
 /// (as read_foon_string fills it; entries missing or short give line 0) and
-/// `skipped` the units the lenient reader left out. Findings are sorted by line.
+/// `skipped` the units the lenient reader left out, `normalized` the lines it read
+/// normalized (ReadReport). Findings are sorted by line.
 std::vector<LintFinding> lint_foon(const FoonGraph& graph,
                                    const std::vector<UnitSourceLines>& lines,
                                    const std::string& file,
-                                   const std::vector<ParseError>& skipped = {});
+                                   const std::vector<ParseError>& skipped = {},
+                                   const std::vector<ParseError>& normalized = {});
 
-/// Reads FOON text leniently (ReadOptions::skip_invalid_units) and lints it.
-/// Throws foon::ParseError when a line cannot be parsed.
+/// Reads FOON text leniently (lenient_read_options()) and lints it. Throws
+/// foon::ParseError when a line is no FOON line (see foon_reader.hpp).
 std::vector<LintFinding> lint_foon_string(std::string_view text, const std::string& source_name);
 
 /// As above for a file; also throws foon::IoError when it cannot be read.

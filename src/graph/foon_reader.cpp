@@ -107,9 +107,9 @@ class LineParser {
                                 " id but found " + quote_char(line_.substr(p));
     if (tab == line_.size() || line_[tab] != '\t') fail(p + 1, message);
     if (tab != p) irregular(p + 1, message, "the id without the spaces");
-    p = tab;
-    split_fields(p + 1, fields);
-    return std::string(line_.substr(1, p - 1));
+    const std::string id(line_.substr(1, p - 1));
+    split_fields(tab + 1, fields);
+    return id;
   }
 
   std::size_t end_column() const { return line_.size() + 1; }
@@ -379,13 +379,11 @@ void check_end_marker(const LineParser& lp, std::string_view line) {
 std::size_t strip_line_start(std::string_view& line, const std::string& source, std::size_t number,
                              std::vector<ParseError>& normalized) {
   std::string_view rest = line;
-  bool mark = false;
   while (!rest.empty()) {
     if (is_blank(rest.front())) {
       rest.remove_prefix(1);
     } else if (rest.substr(0, 3) == "\xEF\xBB\xBF") {
       rest.remove_prefix(3);
-      mark = true;
     } else {
       break;
     }
@@ -394,8 +392,7 @@ std::size_t strip_line_start(std::string_view& line, const std::string& source, 
   const char c = rest.front();
   if (c != 'O' && c != 'S' && c != 'M' && c != '/' && c != '#') return 0;
   normalized.emplace_back(source, number, 1,
-                          "expected 'O', 'S', 'M' or '//' but found " +
-                              (mark ? std::string("a UTF-8 byte order mark") : quote_char(line)) +
+                          "expected 'O', 'S', 'M' or '//' but found " + quote_char(line) +
                               "; read as the line without what comes before " + quote_char(rest));
   const std::size_t removed = line.size() - rest.size();
   line = rest;

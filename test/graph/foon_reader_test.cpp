@@ -2,6 +2,8 @@
 // against arbitrary bytes, object lists, and the public dataset.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -359,6 +361,35 @@ void expect_graph_or_parse_error(const std::string& text, const ReadOptions& opt
   ASSERT_EQ(write_foon_string(read_foon_string(written)), written);
 }
 
+/// The line-normalizing reading of `text`: what the strict reader reads it reads
+/// the same, without warnings; each warning names a line of the text.
+void expect_lenient_reading_consistent(const std::string& text) {
+  std::optional<FoonGraph> strict;
+  try {
+    strict = read_foon_string(text, "fuzz");
+  } catch (const ParseError&) {
+  }
+  ReadReport report;
+  std::optional<FoonGraph> lenient;
+  try {
+    lenient = read_foon_string(text, "fuzz", lenient_read_options(), report);
+  } catch (const ParseError& e) {
+    ASSERT_FALSE(strict) << "the lenient reading rejects what the strict one reads: " << e.what();
+    return;
+  }
+  const std::size_t lines =
+      static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1;
+  for (const auto* list : {&report.normalized, &report.units_left_out})
+    for (const ParseError& e : *list) ASSERT_LE(e.line(), lines + 1) << e.what();
+  ASSERT_EQ(report.unit_lines.size(), lenient->units().size());
+  if (strict) {
+    ASSERT_EQ(*lenient, *strict) << text;
+    ASSERT_TRUE(report.normalized.empty()) << report.normalized.front().what();
+    ASSERT_TRUE(report.units_left_out.empty()) << report.units_left_out.front().what();
+  }
+  expect_graph_or_parse_error(text, lenient_read_options());
+}
+
 void expect_object_list_or_parse_error(const std::string& text) {
   try {
     read_object_list_string(text, "fuzz");
@@ -377,6 +408,7 @@ TEST(FoonReaderFuzz, RandomBytes) {
       c = biased ? alphabet[rng() % alphabet.size()] : static_cast<char>(rng() % 256);
     expect_graph_or_parse_error(text);
     expect_graph_or_parse_error(text, ReadOptions{true});
+    expect_lenient_reading_consistent(text);
     expect_object_list_or_parse_error(text);
   }
 }
@@ -448,6 +480,7 @@ TEST(FoonReaderFuzz, MutatedDatasetLikeText) {
     }
     expect_graph_or_parse_error(text);
     expect_graph_or_parse_error(text, ReadOptions{true});
+    expect_lenient_reading_consistent(text);
     expect_object_list_or_parse_error(text);
   }
   EXPECT_GT(parsed, 100);  // the mutations do not only produce garbage

@@ -38,13 +38,14 @@ FoonGraph read_foon_string(std::string_view text, const std::string& source_name
 /// Reads a FOON file; error messages name the file.
 FoonGraph read_foon_file(const std::filesystem::path& path);
 
-/// How the reader treats functional units that are malformed as a whole.
+/// How the reader treats functional units that are malformed as a whole, and
+/// lines the strict reader rejects.
 struct ReadOptions {
   /// false (the default of the overloads above): throw foon::ParseError.
   /// true: leave such a unit out and go on after its `//`. This covers a unit
   /// without an 'M' line, with two 'M' lines, or without input or output objects
   /// (the public dataset has one unit without 'M' and one without outputs).
-  /// Errors in the syntax of a line still throw.
+  /// Errors in the syntax of a line still throw (unless normalize_lines).
   bool skip_invalid_units = false;
   /// true: a line the strict reader rejects is read normalized when what it
   /// means is clear (a motion identifier `00` or `01`, `1!`, a missing motion
@@ -72,7 +73,8 @@ struct UnitSourceLines {
 };
 
 /// As above; each unit left out is appended to `skipped` (if given) as the
-/// ParseError the strict reader would have thrown. `lines` (if given) is
+/// ParseError the strict reader would have thrown (lines read normalized are
+/// not reported here: use the ReadReport overload). `lines` (if given) is
 /// appended one entry per unit of the returned graph, in the same order.
 FoonGraph read_foon_string(std::string_view text, const std::string& source_name,
                            const ReadOptions& options, std::vector<ParseError>* skipped = nullptr,

@@ -3,6 +3,8 @@
 // findings (lines the lenient reader read normalized).
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -128,6 +130,29 @@ TEST(FoonLintLatestState, HandWrittenFixture) {
   EXPECT_EQ(with_code(findings, "irregular-line").size(), 1u) << all(findings);
   EXPECT_EQ(with_code(findings, "malformed-unit").size(), 1u) << all(findings);
   for (const auto& f : findings) EXPECT_EQ(f.severity, LintSeverity::Warning) << format_finding(f);
+}
+
+// The public dataset (FOON_DATASET_DIR): the check finds objects used again in a
+// state a later unit changed (a cutting board that holds garlic after it was
+// scraped clean, an oven turned on after it was turned off), and stays rarer
+// than the states that do not carry over at all.
+TEST(FoonLintLatestStateDataset, FindsReusedStatesAndStaysRare) {
+  const auto dir = test::dataset_dir();
+  if (!dir) GTEST_SKIP() << "FOON_DATASET_DIR not set";
+  ASSERT_TRUE(std::filesystem::is_directory(*dir)) << "FOON_DATASET_DIR=" << dir->string();
+  std::size_t latest = 0;
+  std::size_t not_produced = 0;
+  std::size_t irregular = 0;
+  for (const auto& file : test::dataset_files(*dir)) {
+    const auto findings = lint_foon_file(file);
+    latest += with_code(findings, "input-not-latest-state").size();
+    not_produced += with_code(findings, "input-not-produced").size();
+    irregular += with_code(findings, "irregular-line").size();
+  }
+  std::cout << "[ dataset  ] input-not-latest-state: " << latest << "\n";
+  EXPECT_GT(latest, 0u);
+  EXPECT_LT(latest * 5, not_produced);
+  EXPECT_EQ(irregular, 0u);  // every dataset file is regular FOON
 }
 
 }  // namespace

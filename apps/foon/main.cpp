@@ -681,8 +681,9 @@ int main(int argc, char** argv) {
 
   auto* lint = app.add_subcommand(
       "lint",
-      "Check FOON files: states that do not carry over between units, duplicate ids, units that "
-      "change nothing, goals; prints FILE:LINE: warning|error: MESSAGE [code]. Exit 0 with "
+      "Check FOON files: states that do not carry over between units, inputs in a state a later "
+      "unit changed, irregular lines, duplicate ids, units that change nothing, goals; prints "
+      "FILE:LINE: warning|error: MESSAGE [code]. Exit 0 with "
       "warnings only, 1 with errors, 2 when a file cannot be read or parsed");
   lint->add_option("files", files, "FOON files")->required()->check(CLI::ExistingFile);
 

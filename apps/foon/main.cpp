@@ -67,15 +67,13 @@ struct CliFailure {
 /// with a warning on stderr; with --strict it is an error (exit 2).
 bool g_strict = false;
 
+foon::FoonGraph read_graph_normalizing(const std::string& path,
+                                       std::vector<foon::UnitSourceLines>* lines = nullptr);
+
+/// Every command reads as `info` and `merge` do (read_graph_normalizing).
 foon::FoonGraph read_graph(const std::string& path,
                            std::vector<foon::UnitSourceLines>* lines = nullptr) {
-  foon::ReadOptions options;
-  options.skip_invalid_units = !g_strict;
-  std::vector<foon::ParseError> skipped;
-  foon::FoonGraph graph = foon::read_foon_file(path, options, &skipped, lines);
-  for (const auto& e : skipped)
-    std::cerr << "foon: warning: " << e.what() << "; unit left out (use --strict to fail)\n";
-  return graph;
+  return read_graph_normalizing(path, lines);
 }
 
 /// One file read as is, several merged into a universal FOON.
@@ -117,10 +115,16 @@ json counts_json(const foon::FoonGraph& g) {
 
 /// `foon info` and `merge`: as read_graph, and (not --strict) a line the strict
 /// reader rejects is read normalized or leaves its unit out, with a warning.
-foon::FoonGraph read_graph_normalizing(const std::string& path) {
-  if (g_strict) return foon::read_foon_file(path);
+foon::FoonGraph read_graph_normalizing(const std::string& path,
+                                       std::vector<foon::UnitSourceLines>* lines) {
   foon::ReadReport report;
+  if (g_strict) {
+    foon::FoonGraph graph = foon::read_foon_file(path, foon::ReadOptions{}, report);
+    if (lines) *lines = std::move(report.unit_lines);
+    return graph;
+  }
   foon::FoonGraph graph = foon::read_foon_file(path, foon::lenient_read_options(), report);
+  if (lines) *lines = report.unit_lines;
   std::vector<std::pair<const foon::ParseError*, const char*>> warnings;
   for (const auto& e : report.normalized) warnings.emplace_back(&e, " (use --strict to fail)");
   for (const auto& e : report.units_left_out)

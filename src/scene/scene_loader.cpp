@@ -12,6 +12,7 @@
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -62,6 +63,9 @@ class Reader {
   std::set<std::size_t> broken_lines;
   /// The line of the part being read (an object, the table, ...).
   std::size_t part_line = 0;
+  /// robot.package when given (resolved after reading), and its node for positions.
+  std::string robot_package;
+  YAML::Node robot_package_node;
 
   static std::size_t line_of(const YAML::Node& n) {
     return static_cast<std::size_t>(n.Mark().line) + 1;
@@ -285,10 +289,21 @@ class Reader {
   void read_robot(const YAML::Node& n, std::size_t key_line, RobotMount& robot) {
     part_line = key_line;
     robot.source_line = part_line;
-    const Map m =
-        map(n, "robot", {"urdf", "base", "reach", "min_reach"}, {"urdf", "base", "reach"});
+    const Map m = map(n, "robot", {"urdf", "package", "base", "reach", "min_reach"},
+                      {"base", "reach"});
     if (!m.ok) return;
-    robot.urdf = text(m, "urdf", "robot").value_or("");
+    if (m.has("urdf") == m.has("package"))
+      problem(m.has("urdf") ? m.keys.at("package") : n,
+              m.has("urdf") ? "robot: give `urdf` or `package`, not both"
+                            : "robot: missing key 'urdf' (a URDF path) or 'package' (a robot "
+                              "folder's name, e.g. iiwa7)");
+    if (m.has("urdf")) robot.urdf = text(m, "urdf", "robot").value_or("");
+    if (m.has("package") && !m.has("urdf")) {
+      if (auto package = text(m, "package", "robot")) {
+        robot_package = *package;
+        robot_package_node = m.at("package");
+      }
+    }
     robot.reach_m = positive(m, "reach", "robot", "metres").value_or(0.0);
     if (m.has("min_reach"))
       robot.min_reach_m = positive(m, "min_reach", "robot", "metres").value_or(0.0);
@@ -522,9 +537,116 @@ std::optional<YAML::Mark> second_document(const std::string& yaml_text) {
   return starts.marks[1];
 }
 
+/// The scene file's folder and its ancestors (the working directory's for a
+/// scene read from text without a file), then the loader's data folders.
+std::vector<std::filesystem::path> search_folders(const std::string& file_name,
+                                                  const SceneLoadOptions& options,
+                                                  bool with_data_folders) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> out;
+  std::error_code ec;
+  fs::path dir = fs::absolute(fs::path(file_name.empty() ? "x" : file_name), ec).parent_path();
+  for (; !dir.empty(); dir = dir.parent_path()) {
+    out.push_back(dir);
+    if (dir == dir.parent_path()) break;
+  }
+  if (with_data_folders)
+    for (const std::string& d : options.data_folders) out.emplace_back(d);
+  return out;
+}
+
+bool is_package_name(const std::string& name) {
+  if (name.empty() || name == "." || name == "..") return false;
+  for (char c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
+      return false;
+  return true;
+}
+
+/// robot.package as robot.urdf: robots/<name>/<name>.urdf relative when it is
+/// found from the scene's folder upwards (where resolve_data_path looks), else
+/// the absolute path found in a data folder; a path (with '/') is a robot
+/// folder holding <folder name>.urdf. A problem at the package when not found.
+void resolve_robot_package(Reader& reader, Scene& scene, const SceneLoadOptions& options) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const std::string& package = reader.robot_package;
+  reader.part_line = scene.robot.source_line;
+  if (package.find('/') != std::string::npos) {
+    fs::path folder(package);
+    if (folder.is_relative())
+      folder = fs::absolute(fs::path(scene.source_file.empty() ? "x" : scene.source_file), ec)
+                   .parent_path() /
+               folder;
+    folder = folder.lexically_normal();
+    if (folder.filename().empty()) folder = folder.parent_path();
+    const fs::path urdf = folder / (folder.filename().string() + ".urdf");
+    if (fs::is_regular_file(urdf, ec)) {
+      scene.robot.urdf = urdf.string();
+      return;
+    }
+    reader.problem(reader.robot_package_node,
+                   "robot.package: no robot description " + urdf.string() +
+                       " (a robot folder holds <folder name>.urdf)");
+    return;
+  }
+  if (!is_package_name(package)) {
+    reader.problem(reader.robot_package_node,
+                   "robot.package: expected a robot folder's name (letters, digits, '_', '-', "
+                   "'.') or a path to one, got '" +
+                       package + "'");
+    return;
+  }
+  const fs::path relative = fs::path("robots") / package / (package + ".urdf");
+  const std::vector<fs::path> ancestors = search_folders(scene.source_file, options, false);
+  for (const fs::path& dir : ancestors)
+    if (fs::is_regular_file(dir / relative, ec)) {
+      scene.robot.urdf = relative.string();
+      return;
+    }
+  std::string looked;
+  for (const std::string& d : options.data_folders) {
+    const fs::path candidate = fs::path(d) / relative;
+    if (fs::is_regular_file(candidate, ec)) {
+      scene.robot.urdf = fs::absolute(candidate, ec).lexically_normal().string();
+      return;
+    }
+    looked += (looked.empty() ? "" : ", ") + d;
+  }
+  reader.problem(reader.robot_package_node,
+                 "robot.package: no robot '" + package + "': " + relative.string() +
+                     " is neither in the scene's folder or its ancestors nor in the data "
+                     "folders (" +
+                     (looked.empty() ? std::string("none given") : looked) + ")");
+}
+
+/// A relative robot.urdf that is not found from the scene's folder upwards
+/// but under a data folder becomes that absolute path (else it is left for
+/// resolve_data_path to report when the robot is built).
+void resolve_robot_urdf(Scene& scene, const SceneLoadOptions& options) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path urdf(scene.robot.urdf);
+  if (urdf.empty() || urdf.is_absolute() || options.data_folders.empty()) return;
+  for (const fs::path& dir : search_folders(scene.source_file, options, false))
+    if (fs::is_regular_file(dir / urdf, ec)) return;
+  for (const std::string& d : options.data_folders) {
+    const fs::path candidate = fs::path(d) / urdf;
+    if (fs::is_regular_file(candidate, ec)) {
+      scene.robot.urdf = fs::absolute(candidate, ec).lexically_normal().string();
+      return;
+    }
+  }
+}
+
 }  // namespace
 
 Scene load_scene_string(const std::string& yaml_text, const std::string& file_name) {
+  return load_scene_string(yaml_text, file_name, SceneLoadOptions{});
+}
+
+Scene load_scene_string(const std::string& yaml_text, const std::string& file_name,
+                        const SceneLoadOptions& options) {
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
@@ -547,6 +669,10 @@ Scene load_scene_string(const std::string& yaml_text, const std::string& file_na
          "a second YAML document starts here; a scene file holds one document (this one and "
          "any after it would be ignored)"});
   scene.source_file = file_name;
+  if (!reader.robot_package.empty())
+    resolve_robot_package(reader, scene, options);
+  else
+    resolve_robot_urdf(scene, options);
   std::vector<SceneProblem> problems = reader.problems;
   for (SceneProblem& p : scene_problems(scene))
     if (reader.broken_lines.count(p.line) == 0) problems.push_back(std::move(p));
@@ -554,7 +680,9 @@ Scene load_scene_string(const std::string& yaml_text, const std::string& file_na
   return scene;
 }
 
-Scene load_scene_file(const std::string& path) {
+Scene load_scene_file(const std::string& path) { return load_scene_file(path, SceneLoadOptions{}); }
+
+Scene load_scene_file(const std::string& path, const SceneLoadOptions& options) {
   // A directory opens as a stream but reads as nothing: say so instead of "empty scene".
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
@@ -564,7 +692,7 @@ Scene load_scene_file(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   if (in.bad()) throw IoError("cannot read scene file '" + path + "'");
-  return load_scene_string(ss.str(), path);
+  return load_scene_string(ss.str(), path, options);
 }
 
 }  // namespace foon::sim

@@ -19,6 +19,10 @@
 //         - {depth: 0.15, cells: [small, long, small]}
 //   robot:
 //     urdf: robots/iiwa7/iiwa7.urdf     # relative to the data root (resolve_data_path)
+//     # or, instead of urdf: `package: iiwa7`, the robot folder robots/iiwa7/ holding
+//     # iiwa7.urdf, looked for from the scene's folder upwards, then in the data
+//     # folders of SceneLoadOptions (a source tree, an install's share/foon); or
+//     # `package: path/to/folder` (relative to the scene's folder) holding <folder>.urdf
 //     base: {x: -0.59, y: 0.0, z: 0.75, yaw: 0.0}    # world frame
 //     reach: 0.75                       # every cell centre within it (horizontally)
 //     min_reach: 0.42                   # optional: every cell centre at least this far
@@ -59,18 +63,34 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "foon/scene/scene.hpp"
 #include "foon/scene/scene_error.hpp"
 
 namespace foon::sim {
 
+/// Where the loader finds robots beyond the scene's folder and its ancestors.
+struct SceneLoadOptions {
+  /// Data roots (folders holding robots/), searched in order: `package: NAME`
+  /// is robots/NAME/NAME.urdf under one of them; a relative `urdf:` not found
+  /// from the scene's folder upwards is looked up under them too (and becomes
+  /// the absolute path found). A `package:` found nowhere is a SceneError at
+  /// its line and column; a missing `urdf:` is left for resolve_data_path (an
+  /// IoError when the robot is built), as before.
+  std::vector<std::string> data_folders;
+};
+
 /// Reads and validates a scene file. Throws foon::IoError when the file cannot
-/// be read and SceneError when its contents are wrong.
+/// be read and SceneError when its contents are wrong. With `package:`,
+/// Scene::robot.urdf is the URDF found (see SceneLoadOptions).
 Scene load_scene_file(const std::string& path);
+Scene load_scene_file(const std::string& path, const SceneLoadOptions& options);
 
 /// The same for YAML text; `file_name` names it in messages and becomes
 /// Scene::source_file (relative data paths are then looked up from its directory).
 Scene load_scene_string(const std::string& yaml_text, const std::string& file_name = "<scene>");
+Scene load_scene_string(const std::string& yaml_text, const std::string& file_name,
+                        const SceneLoadOptions& options);
 
 }  // namespace foon::sim

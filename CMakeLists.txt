@@ -87,6 +87,9 @@ foon_add_layer(motion BELOW planning TOP_HEADERS demonstrator.hpp
 # The scene model (objects, shapes, cells) is what the skills reason about, so
 # it sits below them; the skills' world queries answer in its terms.
 foon_add_layer(scene BELOW motion LIBRARIES Eigen3::Eigen yaml-cpp)
+# Where scene files' `robot: {package: NAME}` is looked for by default (this one file).
+set_source_files_properties(src/scene/scene_loader.cpp PROPERTIES COMPILE_DEFINITIONS
+  "FOON_INSTALL_DATA_ROOT=\"${CMAKE_INSTALL_FULL_DATADIR}/foon\";FOON_SOURCE_DATA_ROOT=\"${PROJECT_SOURCE_DIR}\"")
 foon_add_layer(skills BELOW scene)
 foon_add_layer(exec BELOW skills)
 set(FOON_BULLET_FREE_LAYERS ${FOON_LAYERS})
@@ -135,7 +138,9 @@ target_include_directories(foon_app_common PUBLIC ${PROJECT_SOURCE_DIR}/apps/com
                            PRIVATE ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(foon_app_common PUBLIC foon::foon PRIVATE foon_warnings)
 
-add_executable(foon_cli apps/foon/main.cpp)
+# foon scene finds the data root (data/objects.yaml, robots/) as foon_exec does.
+add_executable(foon_cli apps/foon/main.cpp apps/foon/scene_command.cpp apps/foon_exec/data_root.cpp)
+target_include_directories(foon_cli PRIVATE ${PROJECT_SOURCE_DIR}/apps/foon_exec)
 set_target_properties(foon_cli PROPERTIES OUTPUT_NAME foon)
 target_link_libraries(foon_cli PRIVATE foon::foon foon_app_common CLI11::CLI11 nlohmann_json::nlohmann_json
                       foon_warnings)

@@ -44,6 +44,7 @@
 #include "foon/planning/fast_downward_planner.hpp"
 #include "foon/planning/macro_translator.hpp"
 #include "foon/planning/termination_cleanup.hpp"
+#include "scene_command.hpp"
 
 namespace {
 
@@ -656,6 +657,8 @@ int main(int argc, char** argv) {
       "warnings only, 1 with errors, 2 when a file cannot be read or parsed");
   lint->add_option("files", files, "FOON files")->required()->check(CLI::ExistingFile);
 
+  const foon_cli::SceneCommand scene(app);
+
   for (CLI::App* sub : {info, merge, convert, pddl, plan, tree, dot})
     sub->add_flag("--strict", g_strict,
                   "Fail on a malformed functional unit instead of leaving it out with a warning");
@@ -689,6 +692,7 @@ int main(int argc, char** argv) {
     if (*tree) return run_tree(files, goal, kitchen, as_json);
     if (*dot) return run_dot(files.front(), out);
     if (*lint) return run_lint(files);
+    if (scene.parsed()) return scene.run();
     if (*validate)
       return run_validate(validate_domain, validate_problem, validate_plan, validate_json);
     if (*ground)

@@ -14,6 +14,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -28,7 +29,25 @@
 #include "foon/error.hpp"
 #include "foon/printable.hpp"
 
+// Where `robot: {package: NAME}` is looked for by default, baked in at
+// configure time (CMakeLists.txt defines them for this file only).
+#ifndef FOON_INSTALL_DATA_ROOT
+#define FOON_INSTALL_DATA_ROOT ""
+#endif
+#ifndef FOON_SOURCE_DATA_ROOT
+#define FOON_SOURCE_DATA_ROOT ""
+#endif
+
 namespace foon::sim {
+
+std::vector<std::string> default_data_folders() {
+  std::vector<std::string> out;
+  if (const char* env = std::getenv("FOON_DATA_ROOT"); env && *env) out.emplace_back(env);
+  for (const char* baked : {FOON_INSTALL_DATA_ROOT, FOON_SOURCE_DATA_ROOT})
+    if (*baked) out.emplace_back(baked);
+  return out;
+}
+
 namespace {
 
 /// What a node is, for messages: a scalar quoted (through foon::printable) and

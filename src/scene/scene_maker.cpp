@@ -318,7 +318,8 @@ MadeScene make_scene(const FoonGraph& recipe, const ObjectCatalogue& catalogue,
   RobotMount& robot = scene.robot;
   out.robot_package = options.robot_package;
   robot.urdf = "robots/" + options.robot_package + "/" + options.robot_package + ".urdf";
-  robot.x_m = -table.size_m.x() / 2.0 - grid.base_to_edge_m;
+  // To 0.1 mm, so that the file reads "-0.56" (row 0 keeps its clearance from min_reach).
+  robot.x_m = std::round((-table.size_m.x() / 2.0 - grid.base_to_edge_m) * 1e4) / 1e4;
   robot.z_m = kTableHeight_m;
   robot.reach_m = options.reach_m;
   robot.min_reach_m = options.min_reach_m;

@@ -70,6 +70,11 @@
 
 namespace foon::sim {
 
+/// The data roots a scene's robot is looked for in by default: FOON_DATA_ROOT
+/// (when set), the install tree's <prefix>/share/foon and the source tree the
+/// library was built from (both as configured).
+std::vector<std::string> default_data_folders();
+
 /// Where the loader finds robots beyond the scene's folder and its ancestors.
 struct SceneLoadOptions {
   /// Data roots (folders holding robots/), searched in order: `package: NAME`
@@ -78,7 +83,7 @@ struct SceneLoadOptions {
   /// the absolute path found). A `package:` found nowhere is a SceneError at
   /// its line and column; a missing `urdf:` is left for resolve_data_path (an
   /// IoError when the robot is built), as before.
-  std::vector<std::string> data_folders;
+  std::vector<std::string> data_folders = default_data_folders();
 };
 
 /// Reads and validates a scene file. Throws foon::IoError when the file cannot

@@ -114,6 +114,8 @@
 #include "foon/skills/tuning_file.hpp"
 #include "html_report.hpp"
 #include "merge_results.hpp"
+#include "data_root.hpp"
+#include "recipe_scene.hpp"
 #include "run_video.hpp"
 #include "symbolic_mode.hpp"
 
@@ -195,6 +197,12 @@ void read_numbers(const NumberTexts& t, bool seed_given, Options& o) {
 
 #if FOON_WITH_BULLET
 foon::sim::Scene load_scene(const Options& o) {
+  if (o.scene_file.empty() && !o.recipe.empty()) {  // a recipe file's scene (recipe_scene.hpp)
+    foon_cli::check_input_path("--recipe", o.recipe);
+    foon::sim::Scene scene =
+        foon_exec::recipe_scene(o.recipe, foon_exec::find_data_root(), o.seed.value_or(1)).scene;
+    return o.seed ? foon::sim::randomized(scene, *o.seed) : scene;
+  }
   if (o.scene_file.empty()) throw ExecFailure{kExitBadInput, "--scene FILE is required"};
   foon_cli::check_input_path("--scene", o.scene_file);
   foon::sim::Scene scene = foon::sim::load_scene_file(o.scene_file);

@@ -70,65 +70,102 @@ double cell_width(const std::map<SizeCategory, Eigen::Vector2d>& sizes, SizeCate
   return s.y();
 }
 
-double cell_depth(const std::map<SizeCategory, Eigen::Vector2d>& sizes, SizeCategory c,
-                  bool shallow) {
-  const Eigen::Vector2d& s = sizes.at(c);
-  return c == SizeCategory::Long && shallow ? s.y() : s.x();
+/// A shallow row holds small cells and long cells along it; a deep one also
+/// wide cells, and long cells across it.
+double row_depth(bool shallow, const std::map<SizeCategory, Eigen::Vector2d>& sizes) {
+  double depth = 0.0;
+  for (const auto& [c, s] : sizes) {
+    if (shallow && c == SizeCategory::Wide) continue;
+    depth = std::max(depth, c == SizeCategory::Long && shallow ? s.y() : s.x());
+  }
+  return depth;
 }
 
-Grid make_grid(std::map<SizeCategory, int> needed,
+/// Fills one row of the given kind `start_m` from the base axis (its near
+/// edge) with the needed cells, in priority order, as many as keep every cell
+/// centre within `outer_m`; an empty row when none fits.
+GridSpec::Row fill_row(bool shallow, double start_m, std::map<SizeCategory, int>& needed,
+                       const std::map<SizeCategory, Eigen::Vector2d>& sizes, double outer_m,
+                       double& width_m) {
+  const std::vector<SizeCategory> order =
+      shallow ? std::vector<SizeCategory>{SizeCategory::Small, SizeCategory::Long}
+              : std::vector<SizeCategory>{SizeCategory::Wide, SizeCategory::Long,
+                                          SizeCategory::Small};
+  GridSpec::Row row;
+  row.depth_m = row_depth(shallow, sizes);
+  width_m = 0.0;
+  const double centre_m = start_m + row.depth_m / 2.0;
+  if (centre_m > outer_m) return row;
+  const double half_span = std::sqrt(outer_m * outer_m - centre_m * centre_m);
+  double narrowest = 1e9;
+  for (SizeCategory c : order) {
+    if (!sizes.count(c)) continue;
+    const double w = cell_width(sizes, c, row.depth_m);
+    while (needed[c] > 0) {
+      const double t = width_m + (row.cells.empty() ? 0.0 : kGap_m) + w;
+      const double n = std::min(narrowest, w);
+      // Any cell may end up at an end of the row: the narrowest is the worst case.
+      if (t / 2.0 - n / 2.0 > half_span + 1e-9) break;
+      width_m = t;
+      narrowest = n;
+      row.cells.push_back(c);
+      --needed[c];
+    }
+  }
+  return row;
+}
+
+int count_left(const std::map<SizeCategory, int>& needed) {
+  int n = 0;
+  for (const auto& [c, k] : needed) n += k;
+  return n;
+}
+
+/// Fewer cells without a row (on a tie the first layout tried stays: a
+/// shallow row before a deep one, as in data/scenes/*.yaml).
+bool better_grid(const Grid& a, const Grid& b) { return count_left(a.left) < count_left(b.left); }
+
+/// The rows from `start_m` on: each row shallow or deep, whichever makes the
+/// better grid (better_grid; shallow first on a tie).
+Grid best_rows(double start_m, const std::map<SizeCategory, int>& needed,
+               const std::map<SizeCategory, Eigen::Vector2d>& sizes, double outer_m) {
+  Grid best;
+  best.left = needed;
+  if (count_left(needed) == 0) return best;
+  bool found = false;
+  for (bool shallow : {true, false}) {
+    std::map<SizeCategory, int> rest = needed;
+    double width = 0.0;
+    GridSpec::Row row = fill_row(shallow, start_m, rest, sizes, outer_m, width);
+    if (row.cells.empty()) continue;
+    Grid g = best_rows(start_m + row.depth_m + kGap_m, rest, sizes, outer_m);
+    g.rows.insert(g.rows.begin(), row);
+    g.width_m = std::max(g.width_m, width);
+    const bool better = !found || better_grid(g, best);
+    if (better) best = g;
+    found = true;
+  }
+  return best;
+}
+
+Grid make_grid(const std::map<SizeCategory, int>& needed,
                const std::map<SizeCategory, Eigen::Vector2d>& sizes, double inner_m,
                double outer_m) {
-  Grid g;
-  double start_m = 0.0;  // the next row's near edge, from the robot base axis
-  bool first = true;
-  const auto remaining = [&](SizeCategory c) { return needed[c] > 0; };
-  while (remaining(SizeCategory::Small) || remaining(SizeCategory::Long) ||
-         remaining(SizeCategory::Wide)) {
-    const bool shallow = first ? (remaining(SizeCategory::Small) || remaining(SizeCategory::Long))
-                               : !(remaining(SizeCategory::Wide) || remaining(SizeCategory::Long));
-    const std::vector<SizeCategory> order =
-        shallow ? std::vector<SizeCategory>{SizeCategory::Small, SizeCategory::Long}
-                : std::vector<SizeCategory>{SizeCategory::Wide, SizeCategory::Long,
-                                            SizeCategory::Small};
-    double depth = 0.0;
-    for (SizeCategory c : order)
-      if (sizes.count(c) && (remaining(c) || !shallow))
-        depth = std::max(depth, cell_depth(sizes, c, shallow));
-    if (first) {
-      g.base_to_edge_m = inner_m - kMargin_m - depth / 2.0;
-      start_m = inner_m - depth / 2.0;
-    }
-    const double centre_m = start_m + depth / 2.0;
-    if (centre_m > outer_m) break;
-    const double half_span = std::sqrt(outer_m * outer_m - centre_m * centre_m);
-    GridSpec::Row row;
-    row.depth_m = depth;
-    double total = 0.0;
-    double narrowest = 1e9;
-    for (SizeCategory c : order) {
-      if (!sizes.count(c)) continue;
-      const double w = cell_width(sizes, c, depth);
-      while (needed[c] > 0) {
-        const double t = total + (row.cells.empty() ? 0.0 : kGap_m) + w;
-        const double n = std::min(narrowest, w);
-        // Any cell may end up at an end of the row: the narrowest is the worst case.
-        if (t / 2.0 - n / 2.0 > half_span + 1e-9) break;
-        total = t;
-        narrowest = n;
-        row.cells.push_back(c);
-        --needed[c];
-      }
-    }
-    if (row.cells.empty()) break;
-    g.width_m = std::max(g.width_m, total);
-    g.rows.push_back(row);
-    start_m += depth + kGap_m;
-    first = false;
+  // Row 0's centre at inner_m; its depth fixes where the robot stands.
+  Grid best;
+  bool found = false;
+  for (bool shallow : {true, false}) {
+    const double depth = row_depth(shallow, sizes);
+    Grid g = best_rows(inner_m - depth / 2.0, needed, sizes, outer_m);
+    if (g.rows.empty() || row_depth(shallow, sizes) != g.rows.front().depth_m) continue;
+    g.base_to_edge_m = inner_m - kMargin_m - depth / 2.0;
+    const bool better = !found || better_grid(g, best);
+    if (better) best = g;
+    found = true;
   }
-  for (const auto& [c, n] : needed)
-    if (n > 0) g.left[c] = n;
-  return g;
+  for (auto it = best.left.begin(); it != best.left.end();)
+    it = it->second > 0 ? std::next(it) : best.left.erase(it);
+  return best;
 }
 
 std::string unique_name(const std::string& base, std::set<std::string>& taken) {

@@ -397,3 +397,28 @@ objects:
   - {type: chicken broth, role: ingredient, held_in: carton}
   - {type: "* broth", role: ingredient, held_in: carton}
   - {type: "* stock", role: ingredient, held_in: carton}
+  - {type: "* salt", role: ingredient, held_in: shaker}
+  - {type: "* cheese", role: ingredient, held_in: bowl}
+  - {type: "* syrup", role: ingredient, held_in: bottle}
+  - {type: "* zest", role: ingredient, held_in: bowl}
+  - {type: "* cream", role: ingredient, held_in: cup}
+  - {type: "* milk", role: ingredient, held_in: carton}
+  - {type: "* butter", role: ingredient, held_in: jar}
+  - {type: "* pea", role: ingredient, held_in: bowl}
+  - {type: "* nut", role: ingredient, held_in: bowl}
+  - {type: "* chip", role: ingredient, held_in: bowl}
+  - {type: "* starch", role: ingredient, held_in: bowl}
+  - {type: "* soda", role: ingredient, held_in: bottle}
+  - {type: "* beer", role: ingredient, held_in: bottle}
+  - {type: cayenne pepper, role: ingredient, held_in: shaker}
+  - {type: yeast, role: ingredient, held_in: bowl}
+  - {type: cooking spray, role: container, category: small, shape: cylinder, radius: 0.03,
+     length: 0.18, mass: 0.35, container: {wall: 0.002, bottom: 0.003, opening: 0.010}}
+  - {type: ginger, role: food, category: small, shape: box, size: [0.08, 0.04, 0.03], mass: 0.05,
+     friction: 0.6}
+  - {type: radish, role: food, category: small, shape: cylinder, radius: 0.02, length: 0.03,
+     mass: 0.02, friction: 0.6}
+  - {type: jalapeno, role: food, category: small, shape: cylinder, axis: x, radius: 0.015,
+     length: 0.08, mass: 0.02, friction: 0.6}
+  - {type: "* pepper", role: food, category: small, shape: cylinder, axis: x, radius: 0.015,
+     length: 0.09, mass: 0.03, friction: 0.6}

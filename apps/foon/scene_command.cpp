@@ -49,8 +49,7 @@ int SceneCommand::run() const {
   read_options.skip_invalid_units = true;
   std::vector<foon::ParseError> skipped;
   const foon::FoonGraph recipe = foon::read_foon_file(recipe_, read_options, &skipped);
-  for (const auto& e : skipped)
-    std::cerr << "foon: warning: " << e.what() << "; unit left out\n";
+  for (const auto& e : skipped) std::cerr << "foon: warning: " << e.what() << "; unit left out\n";
 
   foon::sim::SceneMakerOptions options;
   options.seed = seed;
@@ -73,7 +72,9 @@ int SceneCommand::run() const {
       const auto& c = t.classification;
       std::cout << t.type << "\t" << to_string(c.match) << "\t" << (c.entry ? c.entry->type : "-")
                 << "\t" << to_string(c.role) << "\t"
-                << (!c.model ? "none" : c.model_from_role_default ? "role default" : "own")
+                << (!c.model                    ? "none"
+                    : c.model_from_role_default ? "role default"
+                                                : "own")
                 << "\t" << to_string(t.use) << "\n";
     }
     return kExitOk;
@@ -91,8 +92,8 @@ int SceneCommand::run() const {
   foon::sim::SceneLoadOptions load_options;
   if (!root.empty()) load_options.data_folders.push_back(root.string());
   try {
-    (void)foon::sim::load_scene_string(
-        text, target.to_stdout ? "<stdout>" : target.path.string(), load_options);
+    (void)foon::sim::load_scene_string(text, target.to_stdout ? "<stdout>" : target.path.string(),
+                                       load_options);
   } catch (const foon::Error& e) {
     throw std::runtime_error(std::string("the made scene does not read back: ") + e.what());
   }

@@ -112,9 +112,9 @@
 #include "foon/scene/scene.hpp"
 #include "foon/scene/scene_loader.hpp"
 #include "foon/skills/tuning_file.hpp"
+#include "data_root.hpp"
 #include "html_report.hpp"
 #include "merge_results.hpp"
-#include "data_root.hpp"
 #include "recipe_scene.hpp"
 #include "run_video.hpp"
 #include "symbolic_mode.hpp"
@@ -197,8 +197,7 @@ void read_numbers(const NumberTexts& t, bool seed_given, Options& o) {
 
 #if FOON_WITH_BULLET
 foon::sim::Scene load_scene(const Options& o) {
-  if (o.scene_file.empty() && !o.recipe.empty()) {  // a recipe file's scene (recipe_scene.hpp)
-    foon_cli::check_input_path("--recipe", o.recipe);
+  if (o.scene_file.empty() && fs::is_regular_file(o.recipe)) {  // recipe_scene.hpp
     foon::sim::Scene scene =
         foon_exec::recipe_scene(o.recipe, foon_exec::find_data_root(), o.seed.value_or(1)).scene;
     return o.seed ? foon::sim::randomized(scene, *o.seed) : scene;

@@ -14,8 +14,7 @@ namespace fs = std::filesystem;
 std::optional<fs::path> scene_beside_recipe(const fs::path& recipe_file) {
   std::error_code ec;
   for (const fs::path& candidate :
-       {fs::path(recipe_file).replace_extension(".yaml"),
-        fs::path(recipe_file.string() + ".yaml")})
+       {fs::path(recipe_file).replace_extension(".yaml"), fs::path(recipe_file.string() + ".yaml")})
     if (candidate != recipe_file && fs::is_regular_file(candidate, ec)) return candidate;
   return std::nullopt;
 }
@@ -47,8 +46,8 @@ RecipeScene recipe_scene(const fs::path& recipe_file, const fs::path& data_root,
   out.yaml = foon::sim::write_scene_string(made.scene, write_options);
   // Read back as a file would be (the robot's package resolved): the same
   // Scene that `foon scene` then `--scene` gives.
-  out.scene = foon::sim::load_scene_string(out.yaml, "<scene made for " + recipe_file.string() + ">",
-                                           load_options);
+  out.scene = foon::sim::load_scene_string(
+      out.yaml, "<scene made for " + recipe_file.string() + ">", load_options);
   return out;
 }
 

@@ -16,9 +16,10 @@
 namespace foon::sim {
 namespace {
 
-constexpr ObjectRole kRoles[] = {ObjectRole::Container, ObjectRole::Shaker,    ObjectRole::Board,
-                                 ObjectRole::Cutter,    ObjectRole::Stirrer,   ObjectRole::Utensil,
-                                 ObjectRole::Food,      ObjectRole::Ingredient, ObjectRole::Appliance};
+constexpr ObjectRole kRoles[] = {
+    ObjectRole::Container, ObjectRole::Shaker,     ObjectRole::Board,
+    ObjectRole::Cutter,    ObjectRole::Stirrer,    ObjectRole::Utensil,
+    ObjectRole::Food,      ObjectRole::Ingredient, ObjectRole::Appliance};
 
 std::string shown(const YAML::Node& n) {
   if (n.IsScalar()) return "'" + printable(n.Scalar(), 40) + "'";
@@ -65,7 +66,8 @@ class Reader {
   }
 
   /// The entries of a mapping, each key checked against `allowed`.
-  bool check_keys(const YAML::Node& n, const std::string& what, const std::set<std::string>& allowed) {
+  bool check_keys(const YAML::Node& n, const std::string& what,
+                  const std::set<std::string>& allowed) {
     if (!n.IsMap()) {
       problem(n, what + ": expected a mapping, got " + shown(n));
       return false;
@@ -76,8 +78,8 @@ class Reader {
       if (allowed.count(key) == 0) {
         std::string list;
         for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        problem(it->first, what + ": unknown key " + shown(it->first) + " (expected one of: " +
-                               list + ")");
+        problem(it->first,
+                what + ": unknown key " + shown(it->first) + " (expected one of: " + list + ")");
       } else if (!seen.insert(key).second) {
         problem(it->first, what + ": key '" + key + "' given twice");
       }
@@ -101,8 +103,8 @@ class Reader {
   std::optional<std::vector<double>> numbers(const YAML::Node& n, const std::string& what,
                                              std::size_t count) {
     if (!n.IsSequence() || n.size() != count) {
-      problem(n, what + ": expected a list of " + std::to_string(count) + " numbers, got " +
-                     shown(n));
+      problem(n,
+              what + ": expected a list of " + std::to_string(count) + " numbers, got " + shown(n));
       return std::nullopt;
     }
     std::vector<double> out;
@@ -134,8 +136,8 @@ class Reader {
       if (c)
         m.category = *c;
       else
-        problem(n["category"], what + ".category: expected small, long or wide, got " +
-                                   shown(n["category"]));
+        problem(n["category"],
+                what + ".category: expected small, long or wide, got " + shown(n["category"]));
     }
     if (n["shape"]) {
       const auto shape = word(n["shape"], what + ".shape");
@@ -197,9 +199,8 @@ class Reader {
   }
 };
 
-const std::set<std::string> kModelKeys = {"category", "shape",    "size",     "radius",
-                                          "length",   "axis",     "mass",     "friction",
-                                          "container"};
+const std::set<std::string> kModelKeys = {"category", "shape", "size",     "radius",   "length",
+                                          "axis",     "mass",  "friction", "container"};
 
 /// The problems of a model as scene_problems() sees them: the model alone on
 /// one cell of its category, far within a robot's reach.
@@ -207,8 +208,7 @@ std::vector<std::string> model_problems(const PhysicalModel& m,
                                         const std::map<SizeCategory, Eigen::Vector2d>& cells) {
   const auto cell = cells.find(m.category);
   if (cell == cells.end())
-    return {std::string("no cell size for category '") + to_string(m.category) +
-            "' in cell_sizes"};
+    return {std::string("no cell size for category '") + to_string(m.category) + "' in cell_sizes"};
   Scene s;
   s.name = "catalogue";
   s.table.size_m = Eigen::Vector2d(cell->second.x() + 1.0, cell->second.x() + 1.0);
@@ -334,9 +334,9 @@ ObjectCatalogue load_object_catalogue_string(const std::string& yaml_text,
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
-    throw CatalogueError(file_name, {{static_cast<std::size_t>(e.mark.line) + 1,
-                                      static_cast<std::size_t>(e.mark.column) + 1,
-                                      "YAML syntax: " + e.msg}});
+    throw CatalogueError(file_name,
+                         {{static_cast<std::size_t>(e.mark.line) + 1,
+                           static_cast<std::size_t>(e.mark.column) + 1, "YAML syntax: " + e.msg}});
   }
   ObjectCatalogue cat;
   cat.source_file_ = file_name;
@@ -369,8 +369,9 @@ ObjectCatalogue load_object_catalogue_string(const std::string& yaml_text,
               it->first.IsScalar() ? object_role_from_string(it->first.Scalar()) : std::nullopt;
           const std::string what = "defaults." + (it->first.IsScalar() ? it->first.Scalar() : "?");
           if (!role || !has_physical_model(*role)) {
-            r.problem(it->first, what + ": expected a role with a model (container, shaker, "
-                                        "board, cutter, stirrer, utensil, food)");
+            r.problem(it->first, what +
+                                     ": expected a role with a model (container, shaker, "
+                                     "board, cutter, stirrer, utensil, food)");
             continue;
           }
           if (!r.check_keys(it->second, what, kModelKeys)) continue;
@@ -404,8 +405,7 @@ ObjectCatalogue load_object_catalogue_string(const std::string& yaml_text,
         if (n["type"]) {
           if (auto t = r.word(n["type"], what + ".type")) {
             e.type = *t;
-            if (!types.insert(e.type).second)
-              r.problem(n["type"], what + ": type given twice");
+            if (!types.insert(e.type).second) r.problem(n["type"], what + ": type given twice");
           } else {
             ok = false;
           }
@@ -414,8 +414,9 @@ ObjectCatalogue load_object_catalogue_string(const std::string& yaml_text,
           const auto role =
               n["role"].IsScalar() ? object_role_from_string(n["role"].Scalar()) : std::nullopt;
           if (!role) {
-            r.problem(n["role"], what + ".role: expected container, shaker, board, cutter, "
-                                        "stirrer, utensil, food, ingredient or appliance, got " +
+            r.problem(n["role"], what +
+                                     ".role: expected container, shaker, board, cutter, "
+                                     "stirrer, utensil, food, ingredient or appliance, got " +
                                      shown(n["role"]));
             ok = false;
           } else {

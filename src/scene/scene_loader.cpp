@@ -308,8 +308,8 @@ class Reader {
   void read_robot(const YAML::Node& n, std::size_t key_line, RobotMount& robot) {
     part_line = key_line;
     robot.source_line = part_line;
-    const Map m = map(n, "robot", {"urdf", "package", "base", "reach", "min_reach"},
-                      {"base", "reach"});
+    const Map m =
+        map(n, "robot", {"urdf", "package", "base", "reach", "min_reach"}, {"base", "reach"});
     if (!m.ok) return;
     if (m.has("urdf") == m.has("package"))
       problem(m.has("urdf") ? m.keys.at("package") : n,
@@ -604,9 +604,9 @@ void resolve_robot_package(Reader& reader, Scene& scene, const SceneLoadOptions&
       scene.robot.urdf = urdf.string();
       return;
     }
-    reader.problem(reader.robot_package_node,
-                   "robot.package: no robot description " + urdf.string() +
-                       " (a robot folder holds <folder name>.urdf)");
+    reader.problem(reader.robot_package_node, "robot.package: no robot description " +
+                                                  urdf.string() +
+                                                  " (a robot folder holds <folder name>.urdf)");
     return;
   }
   if (!is_package_name(package)) {

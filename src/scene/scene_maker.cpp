@@ -57,8 +57,8 @@ struct Planned {
 
 struct Grid {
   std::vector<GridSpec::Row> rows;
-  double base_to_edge_m = 0.0;  ///< robot base axis to the table's -x edge
-  double width_m = 0.0;         ///< of the widest row
+  double base_to_edge_m = 0.0;       ///< robot base axis to the table's -x edge
+  double width_m = 0.0;              ///< of the widest row
   std::map<SizeCategory, int> left;  ///< cells that found no row
 };
 
@@ -88,9 +88,9 @@ GridSpec::Row fill_row(bool shallow, double start_m, std::map<SizeCategory, int>
                        const std::map<SizeCategory, Eigen::Vector2d>& sizes, double outer_m,
                        double& width_m) {
   const std::vector<SizeCategory> order =
-      shallow ? std::vector<SizeCategory>{SizeCategory::Small, SizeCategory::Long}
-              : std::vector<SizeCategory>{SizeCategory::Wide, SizeCategory::Long,
-                                          SizeCategory::Small};
+      shallow
+          ? std::vector<SizeCategory>{SizeCategory::Small, SizeCategory::Long}
+          : std::vector<SizeCategory>{SizeCategory::Wide, SizeCategory::Long, SizeCategory::Small};
   GridSpec::Row row;
   row.depth_m = row_depth(shallow, sizes);
   width_m = 0.0;
@@ -202,8 +202,9 @@ MadeScene make_scene(const FoonGraph& recipe, const ObjectCatalogue& catalogue,
   const std::vector<NodeIndex> starts = options.start_nodes.value_or(recipe.start_nodes());
   for (NodeIndex i : starts)
     if (i >= recipe.objects().size())
-      throw InputError("make_scene: start node " + std::to_string(i) + " is not a node (the recipe has " +
-                       std::to_string(recipe.objects().size()) + ")");
+      throw InputError("make_scene: start node " + std::to_string(i) +
+                       " is not a node (the recipe has " + std::to_string(recipe.objects().size()) +
+                       ")");
   MadeScene out;
   std::map<std::string, std::size_t> type_index;
   const auto note = [&](const std::string& type, MadeType::Use use) -> MadeType& {
@@ -223,7 +224,7 @@ MadeScene make_scene(const FoonGraph& recipe, const ObjectCatalogue& catalogue,
 
   // Containers holding ingredients by the start nodes' `contains {...}`.
   std::vector<Planned> planned;
-  std::map<std::string, std::size_t> item_of_type;  // non-container items by type
+  std::map<std::string, std::size_t> item_of_type;     // non-container items by type
   std::set<std::pair<std::string, std::string>> held;  // (container type, ingredient)
   const auto add_container = [&](const std::string& type, std::vector<std::string> contents) {
     for (Planned& p : planned)
@@ -264,8 +265,8 @@ MadeScene make_scene(const FoonGraph& recipe, const ObjectCatalogue& catalogue,
         note(holder, MadeType::Use::Item);
         bool already = false;
         for (const Planned& p : planned)
-          already = already || std::find(p.contents.begin(), p.contents.end(), node.type) !=
-                                   p.contents.end();
+          already = already ||
+                    std::find(p.contents.begin(), p.contents.end(), node.type) != p.contents.end();
         if (!already) add_container(holder, {node.type});
       } else {
         note(node.type, MadeType::Use::LeftOutNoModel);

@@ -96,8 +96,8 @@ void write_randomization(std::ostream& out, const Randomization& r) {
   out << "  shuffle: " << (r.shuffle ? "true" : "false") << "\n";
   out << "  yaw: [" << num(r.yaw_min_rad) << ", " << num(r.yaw_max_rad) << "]\n";
   if (!r.tip_objects.empty() || r.tip_probability != 0.0)
-    out << "  tip: {objects: " << list(r.tip_objects)
-        << ", probability: " << num(r.tip_probability) << "}\n";
+    out << "  tip: {objects: " << list(r.tip_objects) << ", probability: " << num(r.tip_probability)
+        << "}\n";
   if (!r.obstacles.empty()) out << "  obstacles: " << list(r.obstacles) << "\n";
   if (!r.stack_targets.empty() || r.stack_probability != 0.0)
     out << "  stack: {targets: " << list(r.stack_targets)

@@ -131,21 +131,22 @@ TEST(ObjectCatalogue, CoversTheStartObjectsOfTheRecipes) {
 TEST(ObjectCatalogue, CoversTheContainersAndUtensilsTheDatasetNamesMostOften) {
   // The twenty types the FOON dataset most often puts things in or on.
   for (const char* type :
-       {"bowl", "stove", "cutting board", "pan", "pot", "plate", "baking tray", "measuring cup",
-        "oven", "spoon", "grill", "salad bowl", "container", "bottle", "packet", "blender jar",
-        "jar", "strainer", "drinking glass", "shaker"})
+       {"bowl",           "stove",         "cutting board", "pan",         "pot",   "plate",
+        "baking tray",    "measuring cup", "oven",          "spoon",       "grill", "salad bowl",
+        "container",      "bottle",        "packet",        "blender jar", "jar",   "strainer",
+        "drinking glass", "shaker"})
     EXPECT_NE(catalogue().classify(type).match, CatalogueMatch::None) << type;
 }
 
 TEST(ObjectCatalogue, ProblemsAreReportedTogetherWithTheirLines) {
   const auto problems = problems_of(
       kHeader +
-      "  - {type: tub, role: bucket}\n"                                              // line 5
+      "  - {type: tub, role: bucket}\n"  // line 5
       "  - {type: plank, role: board, category: small, shape: box, size: [0.3, 0.1, 0.01], "
-      "mass: 0.2}\n"                                                                  // line 6
-      "  - {type: salt, role: ingredient, shape: box}\n"                             // line 7
-      "  - {type: cup, role: container, colour: red}\n"                              // line 8
-      "  - {type: cup, role: container}\n");                                         // line 9
+      "mass: 0.2}\n"                                      // line 6
+      "  - {type: salt, role: ingredient, shape: box}\n"  // line 7
+      "  - {type: cup, role: container, colour: red}\n"   // line 8
+      "  - {type: cup, role: container}\n");              // line 9
   EXPECT_TRUE(has_problem(problems, 5, "role: expected container")) << problems.size();
   EXPECT_TRUE(has_problem(problems, 6, "does not fit"));
   EXPECT_TRUE(has_problem(problems, 7, "has no physical model"));

@@ -97,7 +97,8 @@ TEST(SceneMaker, TheSeedVariesTheCellsAndTheSameSeedGivesTheSameScene) {
   bool differs = false;
   for (std::uint64_t seed = 2; seed < 6 && !differs; ++seed) {
     b.seed = seed;
-    differs = cells(make_scene(g, catalogue(), a).scene) != cells(make_scene(g, catalogue(), b).scene);
+    differs =
+        cells(make_scene(g, catalogue(), a).scene) != cells(make_scene(g, catalogue(), b).scene);
   }
   EXPECT_TRUE(differs);
 }

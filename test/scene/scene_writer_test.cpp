@@ -109,10 +109,10 @@ TEST(SceneWriter, MadeScenesReadBackEqual) {
     for (std::uint64_t seed : {1u, 7u}) {
       SceneMakerOptions options;
       options.seed = seed;
-      const MadeScene made = make_scene(
-          foon::read_foon_file(fs::path(FOON_SOURCE_DIR) / "data/recipes" /
-                               (std::string(name) + ".txt")),
-          catalogue(), options);
+      const MadeScene made =
+          make_scene(foon::read_foon_file(fs::path(FOON_SOURCE_DIR) / "data/recipes" /
+                                          (std::string(name) + ".txt")),
+                     catalogue(), options);
       expect_equal(made.scene, load_scene_string(write_scene_string(made.scene), "made.yaml"));
     }
   }
@@ -130,7 +130,8 @@ class SceneFiles : public foon::test::ScratchDirectoryTest {
   SceneFiles() : ScratchDirectoryTest("foon_scene_files") {}
 
   std::string greek_salad_with_robot(const std::string& robot_line) const {
-    std::string text = foon::test::slurp(fs::path(FOON_SOURCE_DIR) / "data/scenes/greek_salad.yaml");
+    std::string text =
+        foon::test::slurp(fs::path(FOON_SOURCE_DIR) / "data/scenes/greek_salad.yaml");
     const std::string line = "urdf: robots/iiwa7/iiwa7.urdf";
     return text.replace(text.find(line), line.size(), robot_line);
   }
@@ -165,7 +166,8 @@ TEST_F(SceneFiles, AMissingRobotPackageIsBadInputAtItsLine) {
     FAIL() << "loaded";
   } catch (const SceneError& e) {
     const std::size_t line = static_cast<std::size_t>(
-        std::count(text.begin(), text.begin() + static_cast<long>(text.find("package:")), '\n') + 1);
+        std::count(text.begin(), text.begin() + static_cast<long>(text.find("package:")), '\n') +
+        1);
     EXPECT_EQ(e.line(), line) << e.what();
     EXPECT_EQ(e.problems().size(), 1u) << e.what();
     EXPECT_NE(std::string(e.what()).find("no robot 'no_such_robot'"), std::string::npos)
@@ -180,7 +182,8 @@ TEST_F(SceneFiles, UrdfAndPackageTogetherAreRefused) {
 }
 
 TEST_F(SceneFiles, AUrdfPathNotBesideTheSceneIsFoundInTheDataFolders) {
-  const fs::path scene = write("scene.yaml", greek_salad_with_robot("urdf: robots/iiwa7/iiwa7.urdf"));
+  const fs::path scene =
+      write("scene.yaml", greek_salad_with_robot("urdf: robots/iiwa7/iiwa7.urdf"));
   SceneLoadOptions none;
   none.data_folders.clear();
   EXPECT_EQ(load_scene_file(scene.string(), none).robot.urdf, "robots/iiwa7/iiwa7.urdf");
@@ -202,8 +205,8 @@ TEST_F(SceneFiles, FoonSceneWritesASceneTheLoaderReads) {
   const fs::path out = dir_ / "gs.yaml";
   const auto r = foon::test::run_program(
       FOON_CLI_PATH,
-      "scene '" + (fs::path(FOON_SOURCE_DIR) / "data/recipes/greek_salad.txt").string() +
-          "' -o '" + out.string() + "' --seed 3",
+      "scene '" + (fs::path(FOON_SOURCE_DIR) / "data/recipes/greek_salad.txt").string() + "' -o '" +
+          out.string() + "' --seed 3",
       dir_);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Scene s = load_scene_file(out.string());
@@ -229,11 +232,12 @@ TEST_F(SceneFiles, FoonSceneRefusesABadRecipeNamingItsLineAndWritesNothing) {
 }
 
 TEST_F(SceneFiles, FoonSceneCoverageListsEachTypeAndItsMatch) {
-  const fs::path recipe = write("r.txt", "O1\tdragon fruit\t0\nS1\twhole\nO2\tknife\t1\n"
-                                         "M1\tslice\tAssumed\tAssumed\nO1\tdragon fruit\t0\n"
-                                         "S2\tsliced\n//\n");
-  const auto r = foon::test::run_program(FOON_CLI_PATH,
-                                         "scene '" + recipe.string() + "' --coverage", dir_);
+  const fs::path recipe = write("r.txt",
+                                "O1\tdragon fruit\t0\nS1\twhole\nO2\tknife\t1\n"
+                                "M1\tslice\tAssumed\tAssumed\nO1\tdragon fruit\t0\n"
+                                "S2\tsliced\n//\n");
+  const auto r =
+      foon::test::run_program(FOON_CLI_PATH, "scene '" + recipe.string() + "' --coverage", dir_);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("dragon fruit\tnone\t-\tfood\trole default\titem"), std::string::npos)
       << r.out;

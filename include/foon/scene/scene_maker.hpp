@@ -23,13 +23,15 @@
 // Names: sanitize(type) for the first item of a type, then sanitize(type) +
 // "_" + sanitize(first content) for containers, with "_2", "_3" ... on clashes.
 //
-// The grid: rows from the robot's edge outwards (row 0 small and long cells
-// lying along it, deeper rows first the wide cells, long cells across them,
-// then small), each row as wide as its cells' centres stay within the
-// robot's reach, the table sized to the rows. The robot (iiwa 7 on a pedestal
-// flush with the table top, as in data/scenes/*.yaml) stands behind the
-// table's -x edge so that row 0's centre is `min_reach + 0.01` m away; every
-// cell centre lies within [min_reach + 0.01, reach - 0.02] of its base axis.
+// The grid: rows from the robot's edge outwards, each shallow (small cells,
+// long cells lying along it) or deep (wide cells, long cells across it,
+// small cells), whichever choice leaves the fewest objects without a cell
+// (a shallow row first on a tie); each row holds as many cells as keep their
+// centres within the robot's reach; the table is sized to the rows. The robot
+// (the iiwa 7 on a pedestal flush with the table top, as in
+// data/scenes/*.yaml) stands behind the table's -x edge so that row 0's
+// centre is `min_reach + 0.01` m away; every cell centre lies within
+// [min_reach + 0.01, reach - 0.02] of its base axis.
 // The seed permutes the cells within each row and which object takes which
 // cell of its category (the same for every platform: libfoon's own generator).
 // Objects that no cell within reach is left for are listed in `left_out`.

@@ -370,16 +370,28 @@ MadeScene make_scene(const FoonGraph& recipe, const ObjectCatalogue& catalogue,
   for (std::size_t i = 0; i < planned.size(); ++i)
     if (!stacked[i]) by_category[scene.objects[i].category].push_back(i);
   std::set<std::string> left_names;
+  // With more objects than cells, those the recipe's units use most keep a
+  // cell (the order of the plan on a tie).
+  std::map<std::string, int> uses;
+  for (const FunctionalUnit& unit : recipe.units())
+    for (const UnitObject& input : unit.inputs) ++uses[lower(recipe.object(input.node).type)];
+  const auto use_count = [&](std::size_t i) {
+    int n = uses[lower(planned[i].type)];
+    for (const std::string& c : planned[i].contents) n += uses[lower(c)];
+    return n;
+  };
   for (auto& [category, indices] : by_category) {
-    rng.shuffle(indices);
     const std::vector<std::string>& cells = free_cells[category];
-    for (std::size_t k = 0; k < indices.size(); ++k) {
-      if (k < cells.size()) {
-        scene.objects[indices[k]].cell = cells[k];
-      } else {
+    if (indices.size() > cells.size()) {
+      std::stable_sort(indices.begin(), indices.end(), [&](std::size_t a, std::size_t b) {
+        return use_count(a) > use_count(b);
+      });
+      for (std::size_t k = cells.size(); k < indices.size(); ++k)
         left_names.insert(scene.objects[indices[k]].name);
-      }
+      indices.resize(cells.size());
     }
+    rng.shuffle(indices);
+    for (std::size_t k = 0; k < indices.size(); ++k) scene.objects[indices[k]].cell = cells[k];
   }
   // Left out: the items without a cell and whatever stands on them.
   for (bool changed = true; changed;) {

@@ -153,6 +153,13 @@ TEST(SceneMaker, MoreObjectsThanCellsWithinReachAreLeftOutAndTheSceneStaysValid)
   EXPECT_EQ(made.scene.objects.size() + made.left_out.size(), 40u);
   EXPECT_GE(made.scene.table.grid.rows.size(), 2u);
   EXPECT_NO_THROW(validate_scene(made.scene));
+  // The one cup a unit uses keeps its cell, whatever the seed.
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    SceneMakerOptions options;
+    options.seed = seed;
+    const MadeScene again = make_scene(foon::read_foon_string(text), catalogue(), options);
+    EXPECT_NE(again.scene.find_object("cup_0"), nullptr) << seed;
+  }
 }
 
 }  // namespace

@@ -34,7 +34,9 @@
 // [min_reach + 0.01, reach - 0.02] of its base axis.
 // The seed permutes the cells within each row and which object takes which
 // cell of its category (the same for every platform: libfoon's own generator).
-// Objects that no cell within reach is left for are listed in `left_out`.
+// When more objects need cells of a category than there are within reach,
+// those the recipe's units use least (as inputs, counting their contents)
+// are left out and listed in `left_out`.
 //
 // Errors: foon::InputError for a start node index out of range.
 #pragma once

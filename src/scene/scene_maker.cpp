@@ -383,9 +383,8 @@ MadeScene make_scene(const FoonGraph& recipe, const ObjectCatalogue& catalogue,
   for (auto& [category, indices] : by_category) {
     const std::vector<std::string>& cells = free_cells[category];
     if (indices.size() > cells.size()) {
-      std::stable_sort(indices.begin(), indices.end(), [&](std::size_t a, std::size_t b) {
-        return use_count(a) > use_count(b);
-      });
+      std::stable_sort(indices.begin(), indices.end(),
+                       [&](std::size_t a, std::size_t b) { return use_count(a) > use_count(b); });
       for (std::size_t k = cells.size(); k < indices.size(); ++k)
         left_names.insert(scene.objects[indices[k]].name);
       indices.resize(cells.size());

@@ -45,16 +45,17 @@ int SceneCommand::run() const {
   const foon::sim::ObjectCatalogue catalogue =
       foon::sim::load_object_catalogue_file(catalogue_file);
 
-  foon::ReadOptions read_options;
-  read_options.skip_invalid_units = true;
-  std::vector<foon::ParseError> skipped;
-  const foon::FoonGraph recipe = foon::read_foon_file(recipe_, read_options, &skipped);
-  for (const auto& e : skipped) std::cerr << "foon: warning: " << e.what() << "; unit left out\n";
+  foon::ReadReport report;
+  const foon::FoonGraph recipe =
+      foon::read_foon_file(recipe_, foon::lenient_read_options(), report);
+  for (const auto& e : report.normalized) std::cerr << "foon: warning: " << e.what() << "\n";
+  for (const auto& e : report.units_left_out)
+    std::cerr << "foon: warning: " << e.what() << "; unit left out\n";
 
   foon::sim::SceneMakerOptions options;
   options.seed = seed;
   options.scene_name = foon::MacroTranslator::sanitize(fs::path(recipe_).stem().string());
-  const foon::sim::MadeScene made = foon::sim::make_scene(recipe, catalogue, options);
+  const foon::sim::MadeScene made = foon::sim::make_recipe_scene(recipe, catalogue, options);
 
   std::map<std::string, int> by_match;
   std::vector<std::string> missing;

@@ -33,13 +33,13 @@ RecipeScene recipe_scene(const fs::path& recipe_file, const fs::path& data_root,
   }
   const foon::sim::ObjectCatalogue catalogue =
       foon::sim::load_object_catalogue_file((data_root / "data" / "objects.yaml").string());
-  foon::ReadOptions read_options;
-  read_options.skip_invalid_units = true;
-  const foon::FoonGraph recipe = foon::read_foon_file(recipe_file, read_options);
+  foon::ReadReport report;
+  const foon::FoonGraph recipe =
+      foon::read_foon_file(recipe_file, foon::lenient_read_options(), report);
   foon::sim::SceneMakerOptions options;
   options.seed = seed;
   options.scene_name = foon::MacroTranslator::sanitize(recipe_file.stem().string());
-  const foon::sim::MadeScene made = foon::sim::make_scene(recipe, catalogue, options);
+  const foon::sim::MadeScene made = foon::sim::make_recipe_scene(recipe, catalogue, options);
   foon::sim::SceneWriteOptions write_options;
   write_options.robot_package = made.robot_package;
   out.source = RecipeScene::Source::Made;

@@ -3,6 +3,8 @@
 // on the cells.
 #include "foon/scene/scene_maker.hpp"
 
+#include "foon/planning/kitchen_reading.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -420,6 +422,14 @@ MadeScene make_scene(const FoonGraph& recipe, const ObjectCatalogue& catalogue,
   }
   validate_scene(scene);
   return out;
+}
+
+MadeScene make_recipe_scene(const FoonGraph& recipe, const ObjectCatalogue& catalogue,
+                            const SceneMakerOptions& options) {
+  const KitchenReading reading = read_as_cook(recipe);
+  SceneMakerOptions read_options = options;
+  read_options.start_nodes = reading.start_nodes;
+  return make_scene(reading.graph, catalogue, read_options);
 }
 
 }  // namespace foon::sim

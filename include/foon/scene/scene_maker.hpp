@@ -90,4 +90,11 @@ struct MadeScene {
 MadeScene make_scene(const FoonGraph& recipe, const ObjectCatalogue& catalogue,
                      const SceneMakerOptions& options = {});
 
+/// The scene for `recipe` as it is planned: read as a cook (read_as_cook,
+/// foon/planning/kitchen_reading.hpp, default rules), so that a second bowl
+/// of the reading ("bowl#2") is a second item and each object stands in the
+/// state in which the reading first uses it. options.start_nodes is ignored.
+MadeScene make_recipe_scene(const FoonGraph& recipe, const ObjectCatalogue& catalogue,
+                            const SceneMakerOptions& options = {});
+
 }  // namespace foon::sim

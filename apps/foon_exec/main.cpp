@@ -9,7 +9,10 @@
 //   foon_exec --recipe NAME --symbolic [--scene FILE] [--trials N] [--seed S]
 //             [--partial] [--json OUT] [--keep-pddl DIR]
 //     Plans the recipe on two levels (macro plan over the universal FOON of
-//     data/recipes, one micro problem per macro step) and executes it in a
+//     data/recipes for a bundled NAME; a FOON FILE alone, or with
+//     --universal merged with data/recipes; one micro problem per macro step;
+//     every unit's motion in data/vocabulary/motions.yaml, else exit 2
+//     naming the unit FILE:LINE) and executes it in a
 //     symbolic world built from the scene, N times with randomized scenes
 //     (trial k uses seed S + k); see symbolic_mode.hpp for the JSON written.
 //
@@ -141,6 +144,7 @@ struct Options {
   /// --timeout: wall-clock limit of each planner call (s).
   double timeout_s = foon::FastDownwardOptions{}.timeout_s;
   std::string recipe;
+  bool universal = false;  ///< --universal: a recipe file merged with data/recipes
   int trials = 1;
   bool partial = false;
   std::string keep_pddl;
@@ -285,6 +289,7 @@ int run_symbolic(const Options& o) {
                       "trials write their JSON to a file or to stdout: --json OUT, --json -"};
   foon_exec::SymbolicModeOptions s;
   s.recipe = o.recipe;
+  s.universal = o.universal;
   s.scene_path = o.scene_file;
   s.trials = o.trials;
   s.seed = o.seed.value_or(1);
@@ -422,7 +427,11 @@ int main(int argc, char** argv) {
                "mode: print the perceived predicates of the settled scene");
   app.add_flag("--symbolic", o.symbolic,
                "mode: plan and execute --recipe in a symbolic world (no physics)");
-  app.add_option("--recipe", o.recipe, "greek_salad, bloody_mary, or a FOON file");
+  app.add_option("--recipe", o.recipe,
+                 "greek_salad, bloody_mary, or a FOON file (planned alone; see --universal)");
+  app.add_flag("--universal", o.universal,
+               "plan a --recipe FILE over the universal FOON of it and data/recipes/*.txt (as a "
+               "bundled name always is)");
   app.add_option("--trials", numbers.trials, "number of randomized trials (seeds S, S+1, ...)")
       ->capture_default_str();
   app.add_flag("--partial", o.partial, "leave out a random subset of the ingredients");

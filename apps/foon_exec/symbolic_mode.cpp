@@ -14,7 +14,11 @@
 #include "data_root.hpp"
 #include "foon/error.hpp"
 #include "foon/exec/symbolic_trial.hpp"
+#include "foon/graph/foon_reader.hpp"
+#include "foon/pddl/parser.hpp"
 #include "foon/pddl/writer.hpp"
+#include "foon/planning/hierarchical_planner.hpp"
+#include "foon/planning/motion_vocabulary.hpp"
 #include "foon/scene/scene_loader.hpp"
 #include "foon/sim/bullet_trial.hpp"
 #include "progress.hpp"
@@ -148,6 +152,7 @@ nlohmann::json run_in_workers(const SymbolicModeOptions& options, const fs::path
     add("--keep-pddl", options.keep_pddl_directory);
     add("--contexts", options.contexts_path);
     add("--tuning", options.tuning_path);
+    if (options.universal) job.argv.push_back("--universal");
     for (const std::string& spec : options.inject) add("--inject", spec);
     if (!options.out_directory.empty()) add("--out", fs::absolute(options.out_directory).string());
     job.stdout_file = base.string() + ".out";
@@ -201,6 +206,47 @@ nlohmann::json run_in_workers(const SymbolicModeOptions& options, const fs::path
   return entries;
 }
 
+/// Every unit's motion is in the motion vocabulary (whose skills the micro
+/// domain has): otherwise bad input naming each unit FILE:LINE and the motions supported.
+void check_motions(const fs::path& vocabulary_file, const fs::path& micro_domain,
+                   const std::vector<fs::path>& recipe_files) {
+  const foon::MotionVocabulary vocabulary = foon::MotionVocabulary::load(vocabulary_file);
+  vocabulary.check_skills(foon::pddl::parse_domain_file(micro_domain));
+  std::string unsupported;
+  for (const fs::path& file : recipe_files) {
+    std::vector<foon::UnitSourceLines> lines;
+    const foon::FoonGraph graph = foon::read_foon_file(file, foon::ReadOptions{}, nullptr, &lines);
+    for (std::size_t u = 0; u < graph.units().size(); ++u) {
+      const std::string& motion = graph.units()[u].motion.type;
+      if (vocabulary.find(motion)) continue;
+      unsupported +=
+          (unsupported.empty() ? "" : "\n") +
+          foon::ParseError::format(file.string(), lines[u].motion, 0,
+                                   "motion '" + motion + "' is not in the motion vocabulary");
+    }
+  }
+  if (unsupported.empty()) return;
+  std::string supported;
+  for (const std::string& name : vocabulary.supported_names())
+    supported += (supported.empty() ? "" : ", ") + name;
+  throw RunFailure{foon_cli::kExitBadInput, unsupported + "\nsupported motions (" +
+                                                vocabulary_file.string() + "): " + supported};
+}
+
+/// One line on stderr when the recipe marks no goal: what is planned for instead.
+void tell_default_goal(const fs::path& recipe_file) {
+  const foon::FoonGraph recipe = foon::read_foon_file(recipe_file);
+  if (!recipe.goal_nodes().empty()) return;
+  std::string goal;
+  for (foon::NodeIndex node : foon::recipe_goal_nodes(recipe))
+    goal += (goal.empty() ? "" : ", ") + recipe.object(node).type;
+  if (goal.empty()) return;  // no goal at all: scene_macro_problem says so
+  std::cerr << "foon_exec: " << recipe_file.string()
+            << ": no goal node ('!'); the goal is the outputs of its last unit with outputs, as "
+               "in foon plan: "
+            << goal << "\n";
+}
+
 }  // namespace
 
 int run_symbolic_mode(const SymbolicModeOptions& options) {
@@ -238,14 +284,20 @@ int run_symbolic_mode(const SymbolicModeOptions& options) {
                                     : fs::path(options.scene_path);
 
     foon::sim::SymbolicTrialOptions trial_options;
-    for (const auto& entry : fs::directory_iterator(root / "data" / "recipes"))
-      if (entry.path().extension() == ".txt") trial_options.recipe_files.push_back(entry.path());
-    std::sort(trial_options.recipe_files.begin(), trial_options.recipe_files.end());
+    // A bundled name, or --universal: merged with data/recipes; a file of one's own: alone.
+    if (!is_path || options.universal) {
+      for (const auto& entry : fs::directory_iterator(root / "data" / "recipes"))
+        if (entry.path().extension() == ".txt") trial_options.recipe_files.push_back(entry.path());
+      std::sort(trial_options.recipe_files.begin(), trial_options.recipe_files.end());
+    }
     if (std::find(trial_options.recipe_files.begin(), trial_options.recipe_files.end(),
                   recipe_file) == trial_options.recipe_files.end())
       trial_options.recipe_files.push_back(recipe_file);
     trial_options.goal_recipe = recipe_file;
     trial_options.micro_domain = root / "pddl" / "micro_domain.pddl";
+    check_motions(root / "data" / "vocabulary" / "motions.yaml", trial_options.micro_domain,
+                  trial_options.recipe_files);
+    if (!options.worker && !options.quiet) tell_default_goal(recipe_file);
     trial_options.planner.timeout_s = options.planner_timeout_s;
     trial_options.partial = options.partial;
     for (const std::string& spec : options.inject)

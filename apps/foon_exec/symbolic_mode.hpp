@@ -36,6 +36,17 @@
 // shards sharing DIR can be put together with merge-results); a DIR that
 // cannot be created or written is a system error (3) before any trial runs.
 //
+// Recipes: a bundled name (data/recipes/<name>.txt) is planned over the
+// universal FOON of data/recipes/*.txt; a recipe given as a path is planned
+// alone, or with `universal` (--universal) merged with data/recipes. Its goal
+// is its '!' nodes, else (said in one line on stderr, unless quiet) the
+// outputs of its last unit that has outputs, as `foon plan` takes it. Before
+// any trial, every unit of the recipes planned with must have its motion in
+// the motion vocabulary data/vocabulary/motions.yaml
+// (foon/planning/motion_vocabulary.hpp), whose skills the micro domain must
+// have: otherwise bad input (2), one "FILE:LINE: motion 'M' is not in the
+// motion vocabulary" line per such unit, then the motions supported.
+//
 // Returns 0 when every trial succeeded, 1 when some failed, 2 on bad input,
 // 3 on a system error (I/O, a planner failure, a worker that crashed); the
 // error is printed to stderr.
@@ -53,6 +64,9 @@ namespace foon_exec {
 struct SymbolicModeOptions {
   /// greek_salad, bloody_mary (data/recipes/<name>.txt), or a path to a FOON file.
   std::string recipe;
+  /// A recipe given as a path is planned alone (its own units only); with
+  /// `universal` it is merged with data/recipes/*.txt, as a bundled name always is.
+  bool universal = false;
   /// Scene file; empty = data/scenes/<recipe name>.yaml.
   std::string scene_path;
   int trials = 1;

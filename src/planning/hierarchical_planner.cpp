@@ -63,14 +63,23 @@ bool scene_holds(const pddl::Atom& atom, const InstanceMap& instances) {
 
 }  // namespace
 
+std::vector<NodeIndex> recipe_goal_nodes(const FoonGraph& recipe) {
+  std::vector<NodeIndex> nodes = recipe.goal_nodes();
+  const std::vector<FunctionalUnit>& units = recipe.units();
+  for (auto unit = units.rbegin(); nodes.empty() && unit != units.rend(); ++unit)
+    for (const UnitObject& output : unit->outputs) nodes.push_back(output.node);
+  return nodes;
+}
+
 MacroTranslation scene_macro_problem(const std::vector<FoonGraph>& recipes,
                                      const FoonGraph& goal_recipe, const InstanceMap& instances,
                                      const std::set<std::string>& missing) {
   std::vector<pddl::Condition> goal;
-  for (NodeIndex index : goal_recipe.goal_nodes())
+  for (NodeIndex index : recipe_goal_nodes(goal_recipe))
     for (const pddl::Atom& atom : MacroTranslator::node_predicates(goal_recipe.object(index)))
       goal.push_back(pddl::Condition::make_atom(atom));
-  if (goal.empty()) throw InputError("the goal recipe has no goal node ('!')");
+  if (goal.empty())
+    throw InputError("the goal recipe has no goal node: none marked '!' and no unit with outputs");
   FoonGraph universal = merge_universal(recipes);
   for (NodeIndex index : universal.goal_nodes()) universal.set_goal(index, false);
   MacroTranslation macro = MacroTranslator().translate(universal);

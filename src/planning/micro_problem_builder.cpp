@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <set>
 #include <utility>
 
@@ -41,10 +42,70 @@ std::vector<pddl::Atom> MicroProblemBuilder::ground(const pddl::Atom& atom) cons
   return {};
 }
 
-std::vector<pddl::Atom> MicroProblemBuilder::micro_goal(const pddl::Action& macro_step) const {
-  std::set<pddl::Atom> goal;
+namespace {
+
+/// The names of a condition's atoms (all of them, whatever the connective).
+void collect_names(const pddl::Condition& condition, std::set<std::string>& names) {
+  if (condition.kind == pddl::Condition::Kind::Atom)
+    names.insert(condition.atom.args.begin(), condition.atom.args.end());
+  for (const pddl::Condition& child : condition.children) collect_names(child, names);
+}
+
+bool names_any(const pddl::Atom& atom, const std::set<std::string>& names) {
+  return std::any_of(atom.args.begin(), atom.args.end(),
+                     [&](const std::string& arg) { return names.count(arg) > 0; });
+}
+
+}  // namespace
+
+std::set<std::string> MicroProblemBuilder::products(const pddl::Action& macro_step) const {
+  std::set<std::string> used;
+  collect_names(macro_step.precondition, used);
+  std::set<std::string> out;
   for (const pddl::Atom& atom : macro_step.add)
+    for (const std::string& name : atom.args)
+      if (!used.count(name) && name != "table" && name != micro::kAir && name != micro::kHand &&
+          !instances_.is_ingredient(name) && instances_.candidates(name).empty())
+        out.insert(name);
+  return out;
+}
+
+std::optional<std::string> MicroProblemBuilder::product_container(
+    const pddl::Action& macro_step, const std::string& product) const {
+  for (const pddl::Atom& atom : macro_step.add)
+    if (atom.predicate == "in" && atom.args.size() == 2 && atom.args[1] == product &&
+        !instances_.candidates(atom.args[0]).empty())
+      return atom.args[0];
+  std::set<std::string> containers;  // the containers the step's effects name
+  for (const pddl::Atom& atom : macro_step.add)
+    for (const std::string& name : atom.args)
+      for (const std::string& item : instances_.candidates(name))
+        if (instances_.world().find_item(item)->container) containers.insert(name);
+  if (containers.size() == 1) return *containers.begin();
+  return std::nullopt;
+}
+
+std::vector<pddl::Atom> MicroProblemBuilder::micro_goal(const pddl::Action& macro_step) const {
+  const std::set<std::string> made = products(macro_step);
+  std::set<pddl::Atom> goal;
+  for (const pddl::Atom& atom : macro_step.add) {
+    // What the step says of its products other than the container they are
+    // in ((on table P), (is-mixed P)) names no instance: the product is the
+    // contents of its container, which the container's atoms stand for.
+    if (names_any(atom, made) && !(atom.predicate == "in" && atom.args.size() == 2 &&
+                                   made.count(atom.args[1]) && !made.count(atom.args[0])))
+      continue;
     for (pddl::Atom& grounded : ground(atom)) goal.insert(std::move(grounded));
+  }
+  for (const std::string& product : made) {
+    const std::optional<std::string> container = product_container(macro_step, product);
+    if (!container)
+      throw InputError("macro object '" + product + "', made by " + macro_step.name +
+                       ", is in no container: give it `in [container]`, or let one "
+                       "container output of the unit contain it");
+    for (pddl::Atom& grounded : ground({"in", {*container, product}}))
+      goal.insert(std::move(grounded));
+  }
   return {goal.begin(), goal.end()};
 }
 

@@ -48,7 +48,8 @@
 //
 // scene_macro_problem(): merge every recipe into one universal FOON
 // (foon::merge_universal), translate it, take the goal of the recipe named by
-// `goal_recipe` (its '!' nodes' predicates), keep in :init only atoms the
+// `goal_recipe` (its '!' nodes' predicates; without any, the outputs of its
+// last unit that has outputs, as `foon plan`), keep in :init only atoms the
 // scene holds (every name an item type, an ingredient some item of that type
 // contains, table or air) and drop the atoms of `missing` ingredients from
 // every operator, the init and the goal, removing operators left with no add
@@ -70,9 +71,15 @@
 
 namespace foon {
 
+/// The goal nodes of a recipe, as `foon plan` (MacroTranslator) takes them:
+/// its '!' nodes, else the outputs of the last unit that has outputs (empty
+/// when no unit has any).
+std::vector<NodeIndex> recipe_goal_nodes(const FoonGraph& recipe);
+
 /// The macro problem of `goal_recipe` over the universal FOON of `recipes`
-/// (see above). `missing`: sanitized ingredient / item names left out.
-/// Throws foon::InputError when the goal recipe has no '!' node.
+/// (see above); its goal: the predicates of recipe_goal_nodes(goal_recipe).
+/// `missing`: sanitized ingredient / item names left out.
+/// Throws foon::InputError when the goal recipe has no goal node.
 MacroTranslation scene_macro_problem(const std::vector<FoonGraph>& recipes,
                                      const FoonGraph& goal_recipe, const InstanceMap& instances,
                                      const std::set<std::string>& missing = {});

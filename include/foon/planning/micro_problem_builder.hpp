@@ -23,9 +23,20 @@
 //                                             (is-diced, is-sliced, is-upright ...)
 //   under atoms (implied by on / in), other states of matter (is-whole,
 //   is-cubed: not changed by micro skills) and atoms about air are left out.
+// Products: a name the step's add effects use and its preconditions do not,
+// that is no scene instance and no ingredient (a salad, a batter, a cocktail:
+// any name; the FOON object a unit makes, its type among the unit's outputs
+// and not its inputs) is the contents of the container it is in: the C of an
+// add effect (in C P) (`in [C]` of the product, or `contains {P}` of C),
+// else the one container the add effects name. micro_goal() grounds it as
+// (in C P) (so (is-mixed C')) and leaves out the step's other atoms about it
+// ((on table P) of a product that states no container, its states such as
+// is-mixed); a product in no container is a foon::InputError naming it.
 // Throws foon::InputError when a name cannot be resolved (InstanceMap).
 #pragma once
 
+#include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -40,8 +51,16 @@ class MicroProblemBuilder {
   /// Copies the domain and the map.
   MicroProblemBuilder(pddl::Domain micro_domain, InstanceMap instances);
 
-  /// The grounded goal atoms of a macro step (without (in hand air)), sorted, unique.
+  /// The grounded goal atoms of a macro step (without (in hand air)), sorted,
+  /// unique. Throws foon::InputError for a product in no container.
   std::vector<pddl::Atom> micro_goal(const pddl::Action& macro_step) const;
+  /// The products the macro step makes (see above): sorted.
+  std::set<std::string> products(const pddl::Action& macro_step) const;
+  /// The macro object (a container) a product of the step is in: C of an add
+  /// effect (in C P), else the one container the add effects name; nullopt
+  /// when there is none or there are several.
+  std::optional<std::string> product_container(const pddl::Action& macro_step,
+                                               const std::string& product) const;
   /// The macro step's positive precondition atoms (those of its conjunction)
   /// grounded by the same rules, sorted, unique: what perception should show
   /// before the step (used by repair to tell which no longer hold).

@@ -1,0 +1,120 @@
+// foon_exec on recipes of one's own (examples/recipes/*.txt with their scenes
+// <stem>.yaml beside them): each runs whole in the symbolic world, planned
+// alone; a recipe without '!' is planned for its last unit's outputs (said on
+// stderr); a motion not in data/vocabulary/motions.yaml is bad input naming
+// the unit's line.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "support/run_program.hpp"
+#include "support/scratch_directory_test.hpp"
+
+#ifdef FOON_EXEC_PATH
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+fs::path example(const std::string& file) {
+  return fs::path(FOON_SOURCE_DIR) / "examples" / "recipes" / file;
+}
+
+std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+
+class ExampleRecipesTest : public foon::test::ScratchDirectoryTest {
+ protected:
+  ExampleRecipesTest() : ScratchDirectoryTest("foon_example_recipes") {}
+  foon::test::RunResult foon_exec(const std::string& args) const {
+    return foon::test::run_program(FOON_EXEC_PATH, args, dir_);
+  }
+  /// Ten symbolic trials of examples/recipes/<stem>.txt in <stem>.yaml.
+  json run_example(const std::string& stem, const std::string& more = "") const {
+    const fs::path report = dir_ / (stem + ".json");
+    const foon::test::RunResult r =
+        foon_exec("--recipe " + quoted(example(stem + ".txt")) + " --scene " +
+                  quoted(example(stem + ".yaml")) +
+                  " --symbolic --trials 10 --seed 1 --quiet --json " + quoted(report) + more);
+    EXPECT_EQ(r.exit_code, 0) << stem << ":\n" << r.err << r.out;
+    return json::parse(foon::test::slurp(report));
+  }
+};
+
+TEST_F(ExampleRecipesTest, EveryExampleRunsWholeInTheSymbolicWorld) {
+  std::size_t examples = 0;
+  for (const auto& entry : fs::directory_iterator(example(""))) {
+    if (entry.path().extension() != ".txt") continue;
+    const std::string stem = entry.path().stem().string();
+    ASSERT_TRUE(fs::exists(example(stem + ".yaml"))) << stem << " has no scene beside it";
+    const json report = run_example(stem);
+    ASSERT_EQ(report["trials"].size(), 10u) << stem;
+    for (const json& trial : report["trials"])
+      EXPECT_TRUE(trial["success"].get<bool>()) << stem << ": " << trial.dump();
+    ++examples;
+  }
+  EXPECT_GE(examples, 3u);
+}
+
+// The five-unit salad: its product (a new object made by the last unit, in
+// the bowl) is the bowl's contents; planned alone, the macro plan is its own
+// five units.
+TEST_F(ExampleRecipesTest, TheFiveUnitSaladMakesItsProductInTheBowl) {
+  const json report = run_example("cucumber_tomato_salad");
+  for (const json& trial : report["trials"]) {
+    EXPECT_TRUE(trial["success"].get<bool>()) << trial.dump();
+    EXPECT_EQ(trial["macro_length"], 5) << trial.dump();
+  }
+}
+
+TEST_F(ExampleRecipesTest, WithoutAGoalMarkTheLastUnitsOutputsAreTheGoalSaidInOneLine) {
+  const foon::test::RunResult r =
+      foon_exec("--recipe " + quoted(example("cucumber_tomato_salad.txt")) + " --scene " +
+                quoted(example("cucumber_tomato_salad.yaml")) + " --symbolic --trials 1");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  std::size_t said = 0;
+  for (const std::string& line : foon::test::lines(r.err))
+    if (line.find("no goal node ('!')") != std::string::npos) {
+      ++said;
+      EXPECT_NE(line.find("bowl, cucumber tomato salad"), std::string::npos) << line;
+    }
+  EXPECT_EQ(said, 1u) << r.err;
+  // A recipe with '!' is not told about.
+  const foon::test::RunResult marked =
+      foon_exec("--recipe " + quoted(example("lemonade.txt")) + " --scene " +
+                quoted(example("lemonade.yaml")) + " --symbolic --trials 1");
+  EXPECT_EQ(marked.exit_code, 0) << marked.err;
+  EXPECT_EQ(marked.err.find("no goal node"), std::string::npos) << marked.err;
+}
+
+TEST_F(ExampleRecipesTest, UniversalMergesTheRecipeWithTheBundledOnes) {
+  const json report = run_example("pour_water", " --universal --jobs 2");
+  for (const json& trial : report["trials"])
+    EXPECT_TRUE(trial["success"].get<bool>()) << trial.dump();
+}
+
+TEST_F(ExampleRecipesTest, AMotionNotInTheVocabularyIsBadInputNamingItsLine) {
+  const fs::path recipe =
+      write("baked.txt",
+            "O1\tbowl\t0\nS1\tempty\nO2\twater\t1\nS2\tin\t[cup]\nM1\tpour\n"
+            "O1\tbowl\t0\nS3\tcontains\t{water}\nO2\twater\t1\nS4\tin\t[bowl]\n//\n"
+            "O1\tbowl\t0\nS3\tcontains\t{water}\nM2\tbake\tAssumed\tAssumed\n"
+            "O1\tbowl\t0\nS5\tbaked\n//\n");
+  const fs::path report = dir_ / "report.json";
+  const foon::test::RunResult r =
+      foon_exec("--recipe " + quoted(recipe) + " --scene " + quoted(example("pour_water.yaml")) +
+                " --symbolic --json " + quoted(report));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(recipe.string() + ":13: motion 'bake' is not in the motion vocabulary"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("supported motions ("), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("pick-and-place, pick-and-drop"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("trial 1"), std::string::npos) << "no trial runs: " << r.err;
+  EXPECT_FALSE(fs::exists(report));
+}
+
+}  // namespace
+#endif

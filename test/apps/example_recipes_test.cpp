@@ -116,5 +116,21 @@ TEST_F(ExampleRecipesTest, AMotionNotInTheVocabularyIsBadInputNamingItsLine) {
   EXPECT_FALSE(fs::exists(report));
 }
 
+// On the simulated robot (Bullet): one trial each of the one-unit pour and
+// of the drink, whose glass the randomization may tip.
+TEST_F(ExampleRecipesTest, ThePourAndTheDrinkRunWholeOnTheSimulatedRobot) {
+  for (const std::string stem : {"pour_water", "lemonade"}) {
+    const fs::path report = dir_ / (stem + "_bullet.json");
+    const foon::test::RunResult r = foon_exec(
+        "--recipe " + quoted(example(stem + ".txt")) + " --scene " +
+        quoted(example(stem + ".yaml")) + " --trials 1 --seed 1 --quiet --json " + quoted(report));
+    EXPECT_EQ(r.exit_code, 0) << stem << ":\n" << r.err << r.out;
+    const json j = json::parse(foon::test::slurp(report));
+    EXPECT_EQ(j["mode"], "bullet") << j.dump(2);
+    ASSERT_EQ(j["trials"].size(), 1u);
+    EXPECT_TRUE(j["trials"][0]["success"].get<bool>()) << j["trials"][0].dump(2);
+  }
+}
+
 }  // namespace
 #endif

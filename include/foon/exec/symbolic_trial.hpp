@@ -2,7 +2,8 @@
 // built from a scene file, as `foon_exec --symbolic` does it: randomize the
 // scene (Scene::randomization, foon::sim::randomized), turn it into a
 // SymbolicWorld (symbolic_scene()), plan the macro problem over the universal
-// FOON of all recipe files with the goal of one of them (scene_macro_problem),
+// FOON of the recipe files (one file: that recipe alone) with the goal of one
+// of them (scene_macro_problem: its '!' nodes, else its last unit's outputs),
 // and execute it with the HierarchicalPlanner.
 //
 // Partial recipes: a random subset of the scene's ingredients (the contents of
@@ -31,9 +32,10 @@
 namespace foon::sim {
 
 struct SymbolicTrialOptions {
-  /// Every recipe merged into the universal FOON (data/recipes/*.txt).
+  /// Every recipe merged into the universal FOON (foon_exec: data/recipes/*.txt
+  /// for a bundled recipe or --universal, else the goal recipe alone).
   std::vector<std::filesystem::path> recipe_files;
-  /// The recipe whose goal ('!' nodes) is planned for.
+  /// The recipe whose goal ('!' nodes, else its last unit's outputs) is planned for.
   std::filesystem::path goal_recipe;
   /// pddl/micro_domain.pddl
   std::filesystem::path micro_domain;

@@ -81,7 +81,7 @@ configure_file(cmake/build_config.hpp.in ${PROJECT_BINARY_DIR}/generated/foon_bu
 set(FOON_LAYERS)
 foon_add_layer(graph TOP_HEADERS error.hpp printable.hpp)
 foon_add_layer(pddl BELOW graph)
-foon_add_layer(planning BELOW pddl TOP_HEADERS perceiver.hpp skill_executor.hpp LIBRARIES Threads::Threads)
+foon_add_layer(planning BELOW pddl TOP_HEADERS perceiver.hpp skill_executor.hpp LIBRARIES Threads::Threads yaml-cpp)
 foon_add_layer(motion BELOW planning TOP_HEADERS demonstrator.hpp
                LIBRARIES Eigen3::Eigen urdfdom::urdfdom_model yaml-cpp)
 # The scene model (objects, shapes, cells) is what the skills reason about, so

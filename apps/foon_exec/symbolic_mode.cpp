@@ -1,6 +1,8 @@
 // foon_exec --symbolic: see symbolic_mode.hpp.
 #include "symbolic_mode.hpp"
 
+#include "recipe_scene.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
@@ -305,7 +307,24 @@ int run_symbolic_mode(const SymbolicModeOptions& options) {
     if (!options.keep_pddl_directory.empty())
       trial_options.problem_directory = options.keep_pddl_directory;
 
-    const foon::sim::Scene scene = foon::sim::load_scene_file(scene_file.string());
+    // A recipe file of one's own without --scene: the scene beside it, else one
+    // made for it from the object catalogue (recipe_scene.hpp), the same in
+    // every worker (made from the base --seed).
+    foon::sim::Scene scene;
+    if (is_path && options.scene_path.empty()) {
+      const RecipeScene chosen = recipe_scene(recipe_file, root, options.seed);
+      if (!options.worker && !options.quiet)
+        std::cerr << "foon_exec: scene: "
+                  << (chosen.source == RecipeScene::Source::Beside
+                          ? chosen.file.string() + " (beside the recipe)"
+                          : "made for " + recipe_file.string() +
+                                " from data/objects.yaml (`foon scene " + recipe_file.string() +
+                                " --seed " + std::to_string(options.seed) + "` writes it)")
+                  << "\n";
+      scene = chosen.scene;
+    } else {
+      scene = foon::sim::load_scene_file(scene_file.string());
+    }
     const fs::path contexts_file = options.contexts_path.empty()
                                        ? root / "data" / "action_contexts" / (recipe_name + ".yaml")
                                        : fs::path(options.contexts_path);

@@ -36,9 +36,12 @@ TrialSetup prepare_trial(const Scene& scene, const SymbolicTrialOptions& options
   SymbolicScene symbolic = symbolic_scene(trial_scene);
   pddl::Domain micro_domain = pddl::parse_domain_file(options.micro_domain);
   std::vector<FoonGraph> recipes;
+  // Read as `foon plan` reads: irregular lines normalized, malformed units
+  // left out (foon_exec reports them before any trial).
+  foon::ReadReport report;
   for (const std::filesystem::path& file : options.recipe_files)
-    recipes.push_back(read_foon_file(file));
-  const FoonGraph goal_recipe = read_foon_file(options.goal_recipe);
+    recipes.push_back(read_foon_file(file, lenient_read_options(), report));
+  const FoonGraph goal_recipe = read_foon_file(options.goal_recipe, lenient_read_options(), report);
   std::vector<std::string> left_out;
   if (options.partial) left_out = partial_left_out(trial_scene, seed);
   InstanceMap instances(symbolic.world);

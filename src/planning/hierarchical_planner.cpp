@@ -9,6 +9,7 @@
 #include "foon/graph/universal_merge.hpp"
 #include "foon/pddl/plan_validator.hpp"
 #include "foon/pddl/writer.hpp"
+#include "foon/planning/kitchen_reading.hpp"
 #include "foon/planning/micro_vocabulary.hpp"
 
 namespace foon {
@@ -74,15 +75,24 @@ std::vector<NodeIndex> recipe_goal_nodes(const FoonGraph& recipe) {
 MacroTranslation scene_macro_problem(const std::vector<FoonGraph>& recipes,
                                      const FoonGraph& goal_recipe, const InstanceMap& instances,
                                      const std::set<std::string>& missing) {
+  // A recipe planned alone is planned as `foon plan` plans it: read as a
+  // cook (kitchen_reading.hpp) when its units do not follow in file order.
+  KitchenReading reading;
+  const bool alone = recipes.size() == 1 && recipes.front() == goal_recipe;
+  if (alone) reading = read_as_cook(goal_recipe);
+  const bool as_cook = alone && !reading.literal;
+  const FoonGraph& goal_graph = as_cook ? reading.graph : goal_recipe;
   std::vector<pddl::Condition> goal;
-  for (NodeIndex index : recipe_goal_nodes(goal_recipe))
-    for (const pddl::Atom& atom : MacroTranslator::node_predicates(goal_recipe.object(index)))
+  for (NodeIndex index : recipe_goal_nodes(goal_graph))
+    for (const pddl::Atom& atom : MacroTranslator::node_predicates(goal_graph.object(index)))
       goal.push_back(pddl::Condition::make_atom(atom));
   if (goal.empty())
     throw InputError("the goal recipe has no goal node: none marked '!' and no unit with outputs");
-  FoonGraph universal = merge_universal(recipes);
+  MacroTranslatorOptions translator_options;
+  if (as_cook) translator_options.start_nodes = reading.start_nodes;
+  FoonGraph universal = as_cook ? reading.graph : merge_universal(recipes);
   for (NodeIndex index : universal.goal_nodes()) universal.set_goal(index, false);
-  MacroTranslation macro = MacroTranslator().translate(universal);
+  MacroTranslation macro = MacroTranslator(translator_options).translate(universal);
   macro.problem.goal = drop_mentions(pddl::Condition::make_and(std::move(goal)), missing);
   std::vector<pddl::Atom> init;
   for (const pddl::Atom& atom : macro.problem.init)

@@ -1,4 +1,4 @@
-// MotionVocabulary: the motions file read line by line, and name matching.
+// MotionVocabulary: the motions file read with yaml-cpp, and name matching.
 #include "foon/planning/motion_vocabulary.hpp"
 
 #include <algorithm>
@@ -7,6 +7,8 @@
 #include <map>
 #include <sstream>
 #include <utility>
+
+#include <yaml-cpp/yaml.h>
 
 #include "foon/error.hpp"
 
@@ -17,141 +19,35 @@ constexpr const char* kGoalKinds = "placement, transfer, insertion, mixing, cutt
 
 bool is_separator(char c) { return c == ' ' || c == '_' || c == '-' || c == '\t'; }
 
-/// The line without its comment ('#' outside quotes) and trailing blanks.
-std::string without_comment(const std::string& line) {
-  std::string out;
-  char quote = 0;
-  for (char c : line) {
-    if (quote) {
-      if (c == quote) quote = 0;
-    } else if (c == '"' || c == '\'') {
-      quote = c;
-    } else if (c == '#') {
-      break;
-    }
-    out += c;
-  }
-  while (!out.empty() && std::isspace(static_cast<unsigned char>(out.back()))) out.pop_back();
-  return out;
+/// A node's place in the file (1-based; yaml-cpp counts from 0).
+std::size_t line_of(const YAML::Node& node) {
+  return static_cast<std::size_t>(node.Mark().line + 1);
+}
+std::size_t column_of(const YAML::Node& node) {
+  return static_cast<std::size_t>(node.Mark().column + 1);
 }
 
-std::string trimmed(const std::string& text) {
-  std::size_t begin = 0, end = text.size();
-  while (begin < end && std::isspace(static_cast<unsigned char>(text[begin]))) ++begin;
-  while (end > begin && std::isspace(static_cast<unsigned char>(text[end - 1]))) --end;
-  return text.substr(begin, end - begin);
+[[noreturn]] void fail(const std::string& source, const YAML::Node& at, const std::string& why) {
+  throw ParseError(source, line_of(at), column_of(at), why);
 }
 
-/// Reads one line of the file, with its number, for the messages.
-class LineReader {
- public:
-  LineReader(std::string source, std::size_t line) : source_(std::move(source)), line_(line) {}
-  [[noreturn]] void fail(const std::string& why) const { throw ParseError(source_, line_, 0, why); }
-
-  /// A scalar, unquoted when quoted; an empty one is an error naming `what`.
-  std::string scalar(const std::string& text, const std::string& what) const {
-    std::string value = trimmed(text);
-    if (value.size() >= 2 && (value.front() == '"' || value.front() == '\'')) {
-      if (value.back() != value.front()) fail(what + ": unterminated quote in " + value);
-      value = value.substr(1, value.size() - 2);
-    } else if (!value.empty() && (value.front() == '"' || value.front() == '\'')) {
-      fail(what + ": unterminated quote in " + value);
-    }
-    if (value.empty()) fail(what + ": empty name");
-    return value;
-  }
-
-  /// A flow list "[a, b, "c d"]" with at least one element.
-  std::vector<std::string> list(const std::string& text, const std::string& key) const {
-    const std::string value = trimmed(text);
-    if (value.size() < 2 || value.front() != '[' || value.back() != ']')
-      fail(key + ": expected a list [a, b, ...], found '" + value + "'");
-    std::vector<std::string> items;
-    std::string item;
-    char quote = 0;
-    for (std::size_t i = 1; i + 1 < value.size(); ++i) {
-      const char c = value[i];
-      if (quote && c == quote)
-        quote = 0;
-      else if (!quote && (c == '"' || c == '\''))
-        quote = c;
-      if (!quote && c == ',') {
-        items.push_back(scalar(item, key));
-        item.clear();
-      } else {
-        item += c;
-      }
-    }
-    if (quote) fail(key + ": unterminated quote");
-    if (!trimmed(item).empty() || !items.empty()) items.push_back(scalar(item, key));
-    if (items.empty()) fail(key + ": the list is empty");
-    return items;
-  }
-
- private:
-  std::string source_;
-  std::size_t line_;
-};
-
-/// "key: value" split at the first ':' outside quotes; the key trimmed.
-bool split_key(const std::string& text, std::string& key, std::string& value) {
-  char quote = 0;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (quote && c == quote)
-      quote = 0;
-    else if (!quote && (c == '"' || c == '\''))
-      quote = c;
-    else if (!quote && c == ':') {
-      key = trimmed(text.substr(0, i));
-      value = text.substr(i + 1);
-      return true;
-    }
-  }
-  return false;
+/// A non-empty scalar.
+std::string scalar(const std::string& source, const YAML::Node& node, const std::string& key) {
+  if (!node.IsScalar()) fail(source, node, key + ": expected a name");
+  const std::string value = node.Scalar();
+  if (value.empty()) fail(source, node, key + ": empty name");
+  return value;
 }
 
-/// '[' minus ']' outside quotes.
-int open_brackets(const std::string& text) {
-  int depth = 0;
-  char quote = 0;
-  for (char c : text) {
-    if (quote && c == quote)
-      quote = 0;
-    else if (!quote && (c == '"' || c == '\''))
-      quote = c;
-    else if (!quote && c == '[')
-      ++depth;
-    else if (!quote && c == ']')
-      --depth;
-  }
-  return depth;
-}
-
-/// A line of the file as the parser reads it: comments gone, a flow list
-/// continued over several lines joined into its first line.
-struct LogicalLine {
-  std::size_t number = 0;  ///< of its first physical line
-  std::string text;
-};
-
-std::vector<LogicalLine> logical_lines(const std::string& text) {
-  std::vector<LogicalLine> out;
-  std::istringstream lines(text);
-  std::string raw;
-  std::size_t number = 0;
-  int depth = 0;
-  while (std::getline(lines, raw)) {
-    ++number;
-    if (!raw.empty() && raw.back() == '\r') raw.pop_back();
-    const std::string line = without_comment(raw);
-    if (trimmed(line).empty()) continue;
-    if (depth > 0) {
-      out.back().text += " " + trimmed(line);
-    } else {
-      out.push_back({number, line});
-    }
-    depth += open_brackets(line);
+/// A non-empty list of non-empty scalars.
+std::vector<std::string> scalar_list(const std::string& source, const YAML::Node& node,
+                                     const std::string& key) {
+  if (!node.IsSequence()) fail(source, node, key + ": expected a list [a, b, ...]");
+  if (node.size() == 0) fail(source, node, key + ": the list is empty");
+  std::vector<std::string> out;
+  for (const YAML::Node& item : node) {
+    if (item.IsNull()) fail(source, node, key + ": empty name");
+    out.push_back(scalar(source, item, key));
   }
   return out;
 }
@@ -211,76 +107,58 @@ MotionVocabulary MotionVocabulary::load(const std::filesystem::path& path) {
 }
 
 MotionVocabulary MotionVocabulary::parse(const std::string& text, const std::string& source_name) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ParseError(source_name, static_cast<std::size_t>(e.mark.line + 1),
+                     static_cast<std::size_t>(e.mark.column + 1), e.msg);
+  }
+  if (!root || root.IsNull())
+    throw ParseError(source_name, 0, 0, "empty: expected 'motions:' and entries");
+  if (!root.IsMap()) fail(source_name, root, "expected 'motions:' and entries");
+  for (const auto& key_value : root)
+    if (key_value.first.Scalar() != "motions")
+      fail(source_name, key_value.first,
+           "unknown key '" + key_value.first.Scalar() + "' (expected motions)");
+  const YAML::Node motions = root["motions"];
+  if (!motions || motions.IsNull()) throw ParseError(source_name, 0, 0, "no motion entries");
+  if (!motions.IsSequence())
+    fail(source_name, motions, "motions: expected a list of entries '- names: [...]'");
   MotionVocabulary vocabulary;
   vocabulary.source_ = source_name;
-  bool header = false;
-  std::optional<Entry> entry;
   std::map<std::string, std::size_t> first_line;  // normalized name -> its line
-  std::map<std::string, bool> keys_seen;
-  const auto finish_entry = [&](std::size_t at) {
-    if (!entry) return;
-    const LineReader reader(source_name, entry->line);
+  for (const YAML::Node& node : motions) {
+    if (!node.IsMap()) fail(source_name, node, "an entry is a mapping of names, skills and goal");
+    Entry entry;
+    entry.line = line_of(node);
+    for (const auto& key_value : node) {
+      const std::string key = key_value.first.Scalar();
+      if (key != "names" && key != "skills" && key != "goal")
+        fail(source_name, key_value.first,
+             "unknown key '" + key + "' (expected names, skills, goal)");
+    }
     for (const char* key : {"names", "skills", "goal"})
-      if (!keys_seen[key])
-        reader.fail(std::string("the entry lacks '") + key + "'" +
-                    (at ? " (it ends before line " + std::to_string(at) + ")" : ""));
-    vocabulary.entries_.push_back(std::move(*entry));
-    entry.reset();
-  };
-  for (const LogicalLine& logical : logical_lines(text)) {
-    const std::size_t number = logical.number;
-    const std::string& line = logical.text;
-    const LineReader reader(source_name, number);
-    if (line.find('\t') != std::string::npos)
-      reader.fail("tabs are not allowed; indent with spaces");
-    const std::size_t indent = line.find_first_not_of(' ');
-    std::string body = line.substr(indent);
-    if (!header) {
-      if (indent != 0 || body != "motions:")
-        reader.fail("expected 'motions:' first, found '" + trimmed(line) + "'");
-      header = true;
-      continue;
+      if (!node[key]) fail(source_name, node, std::string("the entry lacks '") + key + "'");
+    entry.names = scalar_list(source_name, node["names"], "names");
+    for (const std::string& name : entry.names) {
+      const std::string normalized = normalized_motion_name(name);
+      if (normalized.empty() || normalized == "*")
+        fail(source_name, node["names"], "names: '" + name + "' names no motion");
+      const auto [it, inserted] = first_line.emplace(normalized, line_of(node["names"]));
+      if (!inserted)
+        fail(source_name, node["names"],
+             "names: '" + name + "' is already given on line " + std::to_string(it->second));
     }
-    if (indent == 2 && body.rfind("- ", 0) == 0) {
-      finish_entry(number);
-      entry = Entry{};
-      entry->line = number;
-      keys_seen.clear();
-      body = body.substr(2);
-    } else if (indent == 4 && entry) {
-      // another key of the entry
-    } else {
-      reader.fail("expected an entry '  - names: [...]' or one of its keys indented by 4 spaces");
-    }
-    std::string key, value;
-    if (!split_key(body, key, value)) reader.fail("expected 'key: value', found '" + body + "'");
-    if (key != "names" && key != "skills" && key != "goal")
-      reader.fail("unknown key '" + key + "' (expected names, skills, goal)");
-    if (keys_seen[key]) reader.fail("'" + key + "' is given twice in this entry");
-    keys_seen[key] = true;
-    if (key == "names") {
-      entry->names = reader.list(value, key);
-      for (const std::string& name : entry->names) {
-        const std::string normalized = normalized_motion_name(name);
-        if (normalized.empty() || normalized == "*")
-          reader.fail("names: '" + name + "' names no motion");
-        const auto [it, inserted] = first_line.emplace(normalized, number);
-        if (!inserted)
-          reader.fail("names: '" + name + "' is already given on line " +
-                      std::to_string(it->second));
-      }
-    } else if (key == "skills") {
-      entry->skills = reader.list(value, key);
-    } else {
-      const std::string kind = reader.scalar(value, key);
-      const std::optional<MicroGoalKind> goal = micro_goal_kind_from_string(kind);
-      if (!goal)
-        reader.fail("goal: unknown kind '" + kind + "' (expected one of " + kGoalKinds + ")");
-      entry->goal = *goal;
-    }
+    entry.skills = scalar_list(source_name, node["skills"], "skills");
+    const std::string kind = scalar(source_name, node["goal"], "goal");
+    const std::optional<MicroGoalKind> goal = micro_goal_kind_from_string(kind);
+    if (!goal)
+      fail(source_name, node["goal"],
+           "goal: unknown kind '" + kind + "' (expected one of " + kGoalKinds + ")");
+    entry.goal = *goal;
+    vocabulary.entries_.push_back(std::move(entry));
   }
-  if (!header) throw ParseError(source_name, 0, 0, "empty: expected 'motions:' and entries");
-  finish_entry(0);
   if (vocabulary.entries_.empty()) throw ParseError(source_name, 0, 0, "no motion entries");
   return vocabulary;
 }

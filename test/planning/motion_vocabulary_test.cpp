@@ -86,31 +86,29 @@ TEST(MotionVocabulary, GoalKindsHavePrintableNames) {
 
 TEST(MotionVocabulary, BadFilesNameTheLine) {
   EXPECT_EQ(parse_error(""), "m.yaml: empty: expected 'motions:' and entries");
-  EXPECT_EQ(parse_error("moves:\n"), "m.yaml:1: expected 'motions:' first, found 'moves:'");
+  EXPECT_EQ(parse_error("moves:\n"), "m.yaml:1:1: unknown key 'moves' (expected motions)");
   EXPECT_EQ(parse_error("motions:\n"), "m.yaml: no motion entries");
   EXPECT_EQ(parse_error("motions:\n  - names: [pour]\n    skills: [pour]\n    goal: baking\n"),
-            "m.yaml:4: goal: unknown kind 'baking' (expected one of placement, transfer, "
+            "m.yaml:4:11: goal: unknown kind 'baking' (expected one of placement, transfer, "
             "insertion, mixing, cutting)");
   EXPECT_EQ(parse_error("motions:\n  - names: [pour]\n    skill: [pour]\n"),
-            "m.yaml:3: unknown key 'skill' (expected names, skills, goal)");
+            "m.yaml:3:5: unknown key 'skill' (expected names, skills, goal)");
   EXPECT_EQ(parse_error("motions:\n  - names: [pour]\n    goal: transfer\n"
                         "  - names: [stir]\n    skills: [stir]\n    goal: mixing\n"),
-            "m.yaml:2: the entry lacks 'skills' (it ends before line 4)");
-  EXPECT_EQ(parse_error("motions:\n  - names: [pour]\n    goal: transfer\n"),
-            "m.yaml:2: the entry lacks 'skills'");
-  EXPECT_EQ(parse_error("motions:\n  - names: []\n"), "m.yaml:2: names: the list is empty");
-  EXPECT_EQ(parse_error("motions:\n  - names: pour\n"),
-            "m.yaml:2: names: expected a list [a, b, ...], found 'pour'");
-  EXPECT_EQ(parse_error("motions:\n  - names: [pour, , stir]\n"), "m.yaml:2: names: empty name");
+            "m.yaml:2:5: the entry lacks 'skills'");
+  EXPECT_EQ(parse_error("motions:\n  - names: []\n    skills: [pour]\n    goal: transfer\n"),
+            "m.yaml:2:12: names: the list is empty");
+  EXPECT_EQ(parse_error("motions:\n  - names: pour\n    skills: [pour]\n    goal: transfer\n"),
+            "m.yaml:2:12: names: expected a list [a, b, ...]");
   EXPECT_EQ(parse_error("motions:\n  - names: [pour]\n    skills: [pour]\n    goal: transfer\n"
                         "  - names: [Pour]\n    skills: [pour]\n    goal: transfer\n"),
-            "m.yaml:5: names: 'Pour' is already given on line 2");
-  EXPECT_EQ(parse_error("motions:\n  - names: [pour]\n    names: [stir]\n"),
-            "m.yaml:3: 'names' is given twice in this entry");
+            "m.yaml:5:12: names: 'Pour' is already given on line 2");
   EXPECT_EQ(parse_error("motions:\n  names: [pour]\n"),
-            "m.yaml:2: expected an entry '  - names: [...]' or one of its keys indented by 4 "
-            "spaces");
-  EXPECT_EQ(parse_error("motions:\n  - names: [\"pour]\n"), "m.yaml:2: names: unterminated quote");
+            "m.yaml:2:3: motions: expected a list of entries '- names: [...]'");
+  // YAML syntax errors come from yaml-cpp, with their place.
+  EXPECT_EQ(parse_error("motions:\n  - names: [\"pour]\n").rfind("m.yaml:2:", 0), 0u);
+  EXPECT_EQ(parse_error("motions:\n  - names: [pour]\n    names: [stir]\n").rfind("m.yaml:3:", 0),
+            0u);
 }
 
 TEST(MotionVocabulary, MissingFileIsAnIoError) {

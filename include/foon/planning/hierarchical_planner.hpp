@@ -53,7 +53,11 @@
 // scene holds (every name an item type, an ingredient some item of that type
 // contains, table or air) and drop the atoms of `missing` ingredients from
 // every operator, the init and the goal, removing operators left with no add
-// effect (partial recipes). Fast Downward then chooses the units.
+// effect (partial recipes). Fast Downward then chooses the units. A recipe
+// planned alone (`recipes` is the goal recipe only) is read as a cook
+// (read_as_cook, kitchen_reading.hpp), as `foon plan` reads one file: the
+// literal translation when its units follow in file order, else instances
+// such as "bowl#2" (macro object bowl_2) that the scene must have.
 #pragma once
 
 #include <filesystem>

@@ -4,8 +4,7 @@
 // of that motion is made of and to the kind of micro goal its effects ground
 // to (MicroProblemBuilder's rules).
 //
-// File format (a subset of YAML: block entries of flow lists and scalars,
-// `#` comments, two-space indentation as below; nothing else):
+// File format (YAML, read with yaml-cpp):
 //
 //   motions:
 //     - names: [pick-and-place, pick-and-drop, "put inside"]
@@ -23,8 +22,8 @@
 // the normalized form) is an error.
 //
 // Errors: foon::IoError when the file cannot be read; foon::ParseError
-// "FILE:LINE: why" for anything else wrong in it (unknown key, missing key,
-// empty list, unknown goal kind, a name given twice). check_skills() throws
+// "FILE:LINE:COLUMN: why" for anything else wrong in it (YAML syntax, unknown
+// key, missing key, empty list, unknown goal kind, a name given twice). check_skills() throws
 // foon::InputError naming the entry's line and the skill a domain lacks.
 #pragma once
 

@@ -140,7 +140,8 @@ target_link_libraries(foon_app_common PUBLIC foon::foon PRIVATE foon_warnings)
 
 # foon scene and foon coverage find the data root (data/objects.yaml, robots/) as foon_exec does.
 file(GLOB FOON_CLI_APP_SOURCES CONFIGURE_DEPENDS apps/foon/*.cpp)
-add_executable(foon_cli ${FOON_CLI_APP_SOURCES} apps/foon_exec/data_root.cpp)
+add_executable(foon_cli ${FOON_CLI_APP_SOURCES} apps/foon_exec/data_root.cpp
+               apps/foon_exec/recipe_scene.cpp)
 target_include_directories(foon_cli PRIVATE ${PROJECT_SOURCE_DIR}/apps/foon_exec)
 set_target_properties(foon_cli PROPERTIES OUTPUT_NAME foon)
 target_link_libraries(foon_cli PRIVATE foon::foon foon_app_common CLI11::CLI11 nlohmann_json::nlohmann_json

@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "cli_support.hpp"
+#include "coverage_command.hpp"
 #include "foon/error.hpp"
 #include "foon/graph/foon_graph.hpp"
 #include "foon/graph/foon_lint.hpp"
@@ -739,6 +740,7 @@ int main(int argc, char** argv) {
   lint->add_option("files", files, "FOON files")->required()->check(CLI::ExistingFile);
 
   const foon_cli::SceneCommand scene(app);
+  const foon_cli::CoverageCommand coverage(app);
 
   for (CLI::App* sub : {info, merge, convert, pddl, plan, tree, dot})
     sub->add_flag("--strict", g_strict,
@@ -774,6 +776,7 @@ int main(int argc, char** argv) {
     if (*dot) return run_dot(files.front(), out);
     if (*lint) return run_lint(files);
     if (scene.parsed()) return scene.run();
+    if (coverage.parsed()) return coverage.run();
     if (*validate)
       return run_validate(validate_domain, validate_problem, validate_plan, validate_json);
     if (*ground)

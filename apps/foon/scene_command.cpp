@@ -48,6 +48,8 @@ int SceneCommand::run() const {
   foon::ReadReport report;
   const foon::FoonGraph recipe =
       foon::read_foon_file(recipe_, foon::lenient_read_options(), report);
+  // Nothing left to make a scene for: the first unit left out says why, at its line.
+  if (recipe.units().empty() && !report.units_left_out.empty()) throw report.units_left_out.front();
   for (const auto& e : report.normalized) std::cerr << "foon: warning: " << e.what() << "\n";
   for (const auto& e : report.units_left_out)
     std::cerr << "foon: warning: " << e.what() << "; unit left out\n";

@@ -36,6 +36,8 @@ RecipeScene recipe_scene(const fs::path& recipe_file, const fs::path& data_root,
   foon::ReadReport report;
   const foon::FoonGraph recipe =
       foon::read_foon_file(recipe_file, foon::lenient_read_options(), report);
+  // Nothing left to make a scene for: the first unit left out says why, at its line.
+  if (recipe.units().empty() && !report.units_left_out.empty()) throw report.units_left_out.front();
   foon::sim::SceneMakerOptions options;
   options.seed = seed;
   options.scene_name = foon::MacroTranslator::sanitize(recipe_file.stem().string());

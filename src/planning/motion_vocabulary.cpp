@@ -132,11 +132,15 @@ MotionVocabulary MotionVocabulary::parse(const std::string& text, const std::str
     if (!node.IsMap()) fail(source_name, node, "an entry is a mapping of names, skills and goal");
     Entry entry;
     entry.line = line_of(node);
+    std::map<std::string, bool> seen;  // yaml-cpp keeps a key given twice: refused here
     for (const auto& key_value : node) {
       const std::string key = key_value.first.Scalar();
       if (key != "names" && key != "skills" && key != "goal")
         fail(source_name, key_value.first,
              "unknown key '" + key + "' (expected names, skills, goal)");
+      if (seen[key])
+        fail(source_name, key_value.first, "'" + key + "' is given twice in this entry");
+      seen[key] = true;
     }
     for (const char* key : {"names", "skills", "goal"})
       if (!node[key]) fail(source_name, node, std::string("the entry lacks '") + key + "'");

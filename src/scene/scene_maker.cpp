@@ -57,6 +57,32 @@ struct Planned {
   std::optional<std::string> support;  ///< the type it stands on
 };
 
+/// The containers (types, with instance suffix) some node of the recipe puts
+/// a food item with a body of its own into (`in [C]`, or C `contains {x}`).
+std::set<std::string> food_receivers(const FoonGraph& recipe, const ObjectCatalogue& catalogue) {
+  const auto is_food_item = [&](const std::string& type) {
+    const Classification c = catalogue.classify(type);
+    return c.role == ObjectRole::Food && c.model.has_value();
+  };
+  std::set<std::string> out;
+  for (const ObjectNode& node : recipe.objects()) {
+    const std::optional<std::string> in = relative_of(node, "in");
+    if (in && is_food_item(node.type)) out.insert(*in);
+    for (const std::string& x : contains_of(node))
+      if (is_food_item(x)) out.insert(node.type);
+  }
+  return out;
+}
+
+/// The catalogue's first wide container model (an entry's own), if any.
+std::optional<PhysicalModel> wide_container_model(const ObjectCatalogue& catalogue) {
+  for (const CatalogueEntry& e : catalogue.entries())
+    if (e.role == ObjectRole::Container && e.model && e.model->container &&
+        e.model->category == SizeCategory::Wide)
+      return e.model;
+  return std::nullopt;
+}
+
 struct Grid {
   std::vector<GridSpec::Row> rows;
   double base_to_edge_m = 0.0;       ///< robot base axis to the table's -x edge
@@ -290,6 +316,15 @@ MadeScene make_scene(const FoonGraph& recipe, const ObjectCatalogue& catalogue,
     item_of_type[node.type] = planned.size();
     planned.push_back(p);
   }
+
+  // The micro domain puts food items into wide containers only
+  // (place-in-container): a container that receives one is made wide.
+  const std::set<std::string> receivers = food_receivers(recipe, catalogue);
+  const std::optional<PhysicalModel> wide = wide_container_model(catalogue);
+  for (Planned& p : planned)
+    if (wide && receivers.count(p.type) && p.cls.model && p.cls.model->container &&
+        p.cls.model->category != SizeCategory::Wide)
+      p.cls.model = wide;
 
   // Names, objects.
   std::set<std::string> taken;

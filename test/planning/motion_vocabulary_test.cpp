@@ -106,9 +106,10 @@ TEST(MotionVocabulary, BadFilesNameTheLine) {
   EXPECT_EQ(parse_error("motions:\n  names: [pour]\n"),
             "m.yaml:2:3: motions: expected a list of entries '- names: [...]'");
   // YAML syntax errors come from yaml-cpp, with their place.
-  EXPECT_EQ(parse_error("motions:\n  - names: [\"pour]\n").rfind("m.yaml:2:", 0), 0u);
-  EXPECT_EQ(parse_error("motions:\n  - names: [pour]\n    names: [stir]\n").rfind("m.yaml:3:", 0),
-            0u);
+  // (an unterminated quote runs to the end of the text)
+  EXPECT_EQ(parse_error("motions:\n  - names: [\"pour]\n").rfind("m.yaml:3:", 0), 0u);
+  EXPECT_EQ(parse_error("motions:\n  - names: [pour]\n    names: [stir]\n"),
+            "m.yaml:3:5: 'names' is given twice in this entry");
 }
 
 TEST(MotionVocabulary, MissingFileIsAnIoError) {

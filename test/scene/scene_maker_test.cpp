@@ -163,3 +163,35 @@ TEST(SceneMaker, MoreObjectsThanCellsWithinReachAreLeftOutAndTheSceneStaysValid)
 }
 
 }  // namespace
+
+namespace {
+
+// A tomato dropped into a bowl: the catalogue's bowl is small, but the micro
+// domain puts food items into wide containers only, so the bowl is made wide.
+TEST(SceneMaker, AContainerAFoodItemIsPutIntoIsWide) {
+  const foon::FoonGraph graph = foon::read_foon_string(
+      "O1\tbowl\t0\nS1\tempty\nO2\ttomato\t1\nS2\twhole\nM1\tpick-and-drop\tAssumed\tAssumed\n"
+      "O1\tbowl\t0\nS3\tcontains\t{tomato}\nO2\ttomato\t0\nS2\twhole\nS4\tin\t[bowl]\n//\n");
+  ASSERT_NE(catalogue().classify("bowl").model->category, SizeCategory::Wide);
+  const MadeScene made = make_scene(graph, catalogue());
+  bool found = false;
+  for (const SceneObject& o : made.scene.objects)
+    if (o.type == "bowl") {
+      found = true;
+      EXPECT_EQ(o.category, SizeCategory::Wide);
+      ASSERT_TRUE(o.container);
+    }
+  EXPECT_TRUE(found);
+  // An ingredient poured into a bowl leaves the bowl as the catalogue has it.
+  const foon::FoonGraph poured = foon::read_foon_string(
+      "O1\tbowl\t0\nS1\tempty\nO2\tcup\t1\nS3\tcontains\t{water}\nO3\twater\t0\nS4\tin\t[cup]\n"
+      "M1\tpour\tAssumed\tAssumed\n"
+      "O1\tbowl\t0\nS3\tcontains\t{water}\nO3\twater\t0\nS4\tin\t[bowl]\nO2\tcup\t1\nS1\tempty\n//"
+      "\n");
+  for (const SceneObject& o : make_scene(poured, catalogue()).scene.objects)
+    if (o.type == "bowl") {
+      EXPECT_EQ(o.category, catalogue().classify("bowl").model->category);
+    }
+}
+
+}  // namespace

@@ -17,6 +17,10 @@
 //   second bowl): the catalogue looks up "bowl", the item keeps foon_name
 //   "bowl#2" so that it stands for the macro object bowl_2.
 // * Appliances (stove, oven, faucet; also table, hand) are left out.
+// * A container that some node of the recipe puts a food item with a body of
+//   its own into (`in [bowl]`, or the bowl `contains {tomato}`) takes the
+//   catalogue's first wide container model when its own is not wide: the
+//   micro domain places food items into wide containers only.
 // * An object `on [X]` with X an item of the scene stands on X (stacked, as
 //   the scene format allows one object on another) unless X already carries
 //   one; every other item stands on a cell of its size category.

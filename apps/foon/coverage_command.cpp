@@ -38,6 +38,7 @@ struct CoverageData {
 };
 
 struct CoverageRun {
+  foon::KitchenRuleOptions rules;
   std::uint64_t seed = 1;
   int seeds = 10;
   bool exec = true;
@@ -138,7 +139,7 @@ json file_report(const std::string& path, const CoverageData& data, const Covera
     return out;
   }
   out["vocabulary"] = vocabulary_part(graph, where, data.vocabulary);
-  const foon::KitchenReading reading = foon::read_as_cook(graph);
+  const foon::KitchenReading reading = foon::read_as_cook(graph, run.rules);
   foon::sim::SceneMakerOptions scene_options;
   scene_options.seed = run.seed;
   out["catalogue"] =
@@ -243,6 +244,7 @@ CoverageCommand::CoverageCommand(CLI::App& app) {
       ->capture_default_str();
   command_->add_option("--data-root", data_root_,
                        "Folder holding data/ and pddl/ (default: found as foon_exec finds it)");
+  add_reading_options(*command_, reading_);
 }
 
 int CoverageCommand::run() const {
@@ -251,6 +253,7 @@ int CoverageCommand::run() const {
   run.seeds = static_cast<int>(parse_whole_number("--seeds", seeds_, 1, 100000));
   run.timeout_s = parse_seconds("--timeout", timeout_);
   run.exec = !no_exec_;
+  run.rules = reading_.rules();
   const fs::path root = foon_exec::find_data_root(data_root_);
   const CoverageData data{
       root, foon::MotionVocabulary::load(root / "data" / "vocabulary" / "motions.yaml"),

@@ -10,7 +10,8 @@
 //               the objects left without a cell;
 //   macro       macro-solvable with Fast Downward or not, the kitchen-reading
 //               rules applied, and without a plan the first unit (FILE:LINE)
-//               whose inputs are not there;
+//               whose inputs are not there (the reading flags of `foon plan`,
+//               --literal and --no-*, apply to this column);
 //   symbolic    when every motion is in the vocabulary and the macro level
 //               plans: `foon_exec --recipe FILE --symbolic` in the scene made
 //               for it, over N seeds from S (default 10 from 1): the trials
@@ -21,6 +22,8 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+
+#include "plan_reading.hpp"
 
 #include <string>
 #include <vector>
@@ -44,6 +47,7 @@ class CoverageCommand {
   bool no_exec_ = false;
   std::string timeout_ = "30";
   std::string data_root_;
+  ReadingArgs reading_;
 };
 
 }  // namespace foon_cli

@@ -31,12 +31,12 @@ class ExampleRecipesTest : public foon::test::ScratchDirectoryTest {
   foon::test::RunResult foon_exec(const std::string& args) const {
     return foon::test::run_program(FOON_EXEC_PATH, args, dir_);
   }
-  /// Ten symbolic trials of examples/recipes/<stem>.txt in <stem>.yaml.
+  /// Ten symbolic trials of examples/recipes/<stem>.txt without --scene: in
+  /// the scene beside it, else in one made for it.
   json run_example(const std::string& stem, const std::string& more = "") const {
     const fs::path report = dir_ / (stem + ".json");
     const foon::test::RunResult r =
-        foon_exec("--recipe " + quoted(example(stem + ".txt")) + " --scene " +
-                  quoted(example(stem + ".yaml")) +
+        foon_exec("--recipe " + quoted(example(stem + ".txt")) +
                   " --symbolic --trials 10 --seed 1 --quiet --json " + quoted(report) + more);
     EXPECT_EQ(r.exit_code, 0) << stem << ":\n" << r.err << r.out;
     return json::parse(foon::test::slurp(report));
@@ -48,7 +48,6 @@ TEST_F(ExampleRecipesTest, EveryExampleRunsWholeInTheSymbolicWorld) {
   for (const auto& entry : fs::directory_iterator(example(""))) {
     if (entry.path().extension() != ".txt") continue;
     const std::string stem = entry.path().stem().string();
-    ASSERT_TRUE(fs::exists(example(stem + ".yaml"))) << stem << " has no scene beside it";
     const json report = run_example(stem);
     ASSERT_EQ(report["trials"].size(), 10u) << stem;
     for (const json& trial : report["trials"])
@@ -116,14 +115,54 @@ TEST_F(ExampleRecipesTest, AMotionNotInTheVocabularyIsBadInputNamingItsLine) {
   EXPECT_FALSE(fs::exists(report));
 }
 
-// On the simulated robot (Bullet): one trial each of the one-unit pour and
-// of the drink, whose glass the randomization may tip.
-TEST_F(ExampleRecipesTest, ThePourAndTheDrinkRunWholeOnTheSimulatedRobot) {
-  for (const std::string stem : {"pour_water", "lemonade"}) {
+// Every example also runs in the scene `foon scene` makes for it (a recipe
+// file of one's own needs no scene written by hand).
+TEST_F(ExampleRecipesTest, EveryExampleRunsWholeInASceneMadeForIt) {
+  std::size_t examples = 0;
+  for (const auto& entry : fs::directory_iterator(example(""))) {
+    if (entry.path().extension() != ".txt") continue;
+    const std::string stem = entry.path().stem().string();
+    const fs::path scene = dir_ / (stem + "_made.yaml");
+    const foon::test::RunResult made = foon::test::run_program(
+        FOON_CLI_PATH, "scene " + quoted(entry.path()) + " -o " + quoted(scene), dir_);
+    ASSERT_EQ(made.exit_code, 0) << stem << ": " << made.err;
+    const fs::path report = dir_ / (stem + "_made.json");
+    const foon::test::RunResult r =
+        foon_exec("--recipe " + quoted(entry.path()) + " --scene " + quoted(scene) +
+                  " --symbolic --trials 10 --seed 1 --quiet --json " + quoted(report));
+    ASSERT_EQ(r.exit_code, 0) << stem << ":\n" << r.err << r.out;
+    const json j = json::parse(foon::test::slurp(report));
+    for (const json& trial : j["trials"])
+      EXPECT_TRUE(trial["success"].get<bool>()) << stem << ": " << trial.dump();
+    ++examples;
+  }
+  EXPECT_GE(examples, 5u);
+}
+
+// Without --scene: the scene beside the recipe when there is one, else one
+// made for it; foon_exec says which.
+TEST_F(ExampleRecipesTest, WithoutSceneTheSceneBesideTheRecipeOrAMadeOneIsTaken) {
+  const foon::test::RunResult beside =
+      foon_exec("--recipe " + quoted(example("pour_water.txt")) + " --symbolic --trials 1");
+  EXPECT_EQ(beside.exit_code, 0) << beside.err;
+  EXPECT_NE(beside.err.find("pour_water.yaml (beside the recipe)"), std::string::npos)
+      << beside.err;
+  const foon::test::RunResult made =
+      foon_exec("--recipe " + quoted(example("iced_tea.txt")) + " --symbolic --trials 1");
+  EXPECT_EQ(made.exit_code, 0) << made.err;
+  EXPECT_NE(made.err.find("made for "), std::string::npos) << made.err;
+  EXPECT_NE(made.err.find("from data/objects.yaml"), std::string::npos) << made.err;
+}
+
+// On the simulated robot (Bullet): one trial each of the one-unit pour, of
+// the drink, whose glass the randomization may tip, and of the sliced tomato
+// in the scene made for it.
+TEST_F(ExampleRecipesTest, ThreeExamplesRunWholeOnTheSimulatedRobot) {
+  for (const std::string stem : {"pour_water", "lemonade", "tomato_slices"}) {
     const fs::path report = dir_ / (stem + "_bullet.json");
-    const foon::test::RunResult r = foon_exec(
-        "--recipe " + quoted(example(stem + ".txt")) + " --scene " +
-        quoted(example(stem + ".yaml")) + " --trials 1 --seed 1 --quiet --json " + quoted(report));
+    const foon::test::RunResult r =
+        foon_exec("--recipe " + quoted(example(stem + ".txt")) +
+                  " --trials 1 --seed 1 --quiet --json " + quoted(report));
     EXPECT_EQ(r.exit_code, 0) << stem << ":\n" << r.err << r.out;
     const json j = json::parse(foon::test::slurp(report));
     EXPECT_EQ(j["mode"], "bullet") << j.dump(2);

@@ -50,7 +50,7 @@ class FoonCliTest : public ::testing::Test {
 
 TEST_F(FoonCliTest, HelpOnEverySubcommandExitsZero) {
   for (const std::string sub :
-       {"info", "merge", "convert", "pddl", "plan", "tree", "dot", "lint"}) {
+       {"info", "merge", "convert", "pddl", "plan", "tree", "dot", "lint", "scene", "coverage"}) {
     const RunResult r = run(sub + " --help");
     EXPECT_EQ(r.exit_code, 0) << sub;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub << ": " << r.out;

@@ -2,31 +2,23 @@
 // vocabulary, the catalogue, the macro level and the symbolic trials in a
 // scene made for the file, and the totals.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "support/run_program.hpp"
+#include "support/scratch_directory_test.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-class FoonCoverageTest : public ::testing::Test {
+class FoonCoverageTest : public foon::test::ScratchDirectoryTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("foon_coverage_test_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  FoonCoverageTest() : ScratchDirectoryTest("foon_coverage_test") {}
 
   json coverage(const std::string& args) const {
     const foon::test::RunResult r =
@@ -34,16 +26,14 @@ class FoonCoverageTest : public ::testing::Test {
     EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
     return json::parse(r.out);
   }
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir_ / name) << text;
-    return "'" + (dir_ / name).string() + "'";
+  /// A file in the scratch directory, shell-quoted.
+  std::string quoted_file(const std::string& name, const std::string& text) const {
+    return "'" + write(name, text).string() + "'";
   }
   static std::string example(const std::string& stem) {
     return "'" + (fs::path(FOON_SOURCE_DIR) / "examples" / "recipes" / (stem + ".txt")).string() +
            "'";
   }
-
-  fs::path dir_;
 };
 
 TEST_F(FoonCoverageTest, ARecipeTheRobotKnowsRunsInASceneMadeForIt) {

@@ -406,7 +406,7 @@ class Reader {
     const Map m =
         map(n, what,
             {"name", "type", "foon_name", "category", "shape", "size", "radius", "length", "axis",
-             "mass", "friction", "container", "contents", "cell", "on", "yaw", "posture"},
+             "mass", "friction", "container", "contents", "cell", "on", "yaw", "posture", "role"},
             {"name", "type", "category", "shape", "mass"});
     if (!m.ok) return o;
     o.name = text(m, "name", what).value_or("");
@@ -433,6 +433,14 @@ class Reader {
         o.posture = Posture::Tipped;
       else
         problem(m.at("posture"), what + ".posture: expected upright or tipped, got '" + *p + "'");
+    }
+    if (auto r = text(m, "role", what)) {
+      o.role = object_role_from_string(*r);
+      if (!o.role || !has_physical_model(*o.role))
+        problem(m.at("role"), what +
+                                  ".role: expected container, shaker, board, cutter, stirrer, "
+                                  "utensil or food, got '" +
+                                  *r + "'");
     }
     return o;
   }

@@ -344,6 +344,7 @@ MadeScene make_scene(const FoonGraph& recipe, const ObjectCatalogue& catalogue,
     o.friction = m.friction;
     o.container = m.container;
     o.contents = p.contents;
+    o.role = p.cls.role;
     scene.objects.push_back(o);
   }
   // Stacking: on the first item of the support's type that stands on a cell

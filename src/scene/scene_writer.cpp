@@ -89,6 +89,7 @@ void write_object(std::ostream& out, const SceneObject& o) {
     out << "    on: " << str(o.on_object) << "\n";
   if (o.yaw_rad != 0.0) out << "    yaw: " << num(o.yaw_rad) << "\n";
   if (o.posture == Posture::Tipped) out << "    posture: tipped\n";
+  if (o.role) out << "    role: " << to_string(*o.role) << "\n";
 }
 
 void write_randomization(std::ostream& out, const Randomization& r) {

@@ -7,7 +7,17 @@
 #include "foon/planning/macro_translator.hpp"
 
 namespace foon::sim {
+
 namespace {
+
+/// The micro roles of a scene object that states its role.
+void assign_role(MicroItem& item, ObjectRole role) {
+  item.board = role == ObjectRole::Board;
+  item.cutter = role == ObjectRole::Cutter;
+  item.stirrer = role == ObjectRole::Stirrer;
+  item.shaker = role == ObjectRole::Shaker;
+  if (item.shaker) item.container = true;
+}
 
 SizeClass size_class(SizeCategory category) {
   switch (category) {
@@ -37,10 +47,15 @@ SymbolicScene symbolic_scene(const Scene& scene) {
     item.size = size_class(object.category);
     item.container = object.is_container();
     item.contents = object.contents;
-    assign_roles_from_type(item);
+    if (object.role)
+      assign_role(item, *object.role);
+    else
+      assign_roles_from_type(item);
     const bool obstacle =
         std::find(obstacles.begin(), obstacles.end(), object.name) != obstacles.end();
-    item.food = !item.container && !item.board && !item.cutter && !item.stirrer && !obstacle;
+    item.food = object.role
+                    ? *object.role == ObjectRole::Food && !obstacle
+                    : !item.container && !item.board && !item.cutter && !item.stirrer && !obstacle;
     out.world.items.push_back(item);
 
     const std::string& support = object.cell.empty() ? object.on_object : object.cell;

@@ -15,6 +15,7 @@
 
 #include "foon/error.hpp"
 #include "foon/scene/scene.hpp"
+#include "foon/scene/symbolic_scene.hpp"
 #include "sim_test_scenes.hpp"
 
 namespace {
@@ -664,6 +665,45 @@ TEST(SceneRandomization, DoesWhatTheBlockSays) {
     EXPECT_LT(stacked, n * 3 / 5) << file;
     EXPECT_GT(between, n / 5) << file;
     EXPECT_GT(moved, n) << file;
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// A scene object may say what it is for: its micro roles then come from its
+// role, not from its type name (a whisk stirs, a cleaver cuts, a plate holds
+// food as a board does).
+TEST(SceneLoader, AnObjectsRoleGivesItsMicroRoles) {
+  const foon::sim::Scene s = foon::sim::test_scene(R"(
+  - {name: whisk, type: whisk, category: small, shape: box, size: [0.1, 0.03, 0.02], mass: 0.05, cell: cell_0_0, role: stirrer}
+  - {name: cleaver, type: cleaver, category: small, shape: box, size: [0.1, 0.03, 0.02], mass: 0.1, cell: cell_0_1, role: cutter}
+  - {name: whisk_plain, type: whisk, category: small, shape: box, size: [0.1, 0.03, 0.02], mass: 0.05, cell: cell_0_2}
+)");
+  EXPECT_EQ(s.find_object("whisk")->role, foon::sim::ObjectRole::Stirrer);
+  EXPECT_FALSE(s.find_object("whisk_plain")->role);
+  const foon::sim::SymbolicScene symbolic = foon::sim::symbolic_scene(s);
+  const foon::MicroItem* whisk = symbolic.world.find_item("whisk");
+  ASSERT_TRUE(whisk);
+  EXPECT_TRUE(whisk->stirrer);
+  EXPECT_FALSE(whisk->food);
+  EXPECT_TRUE(symbolic.world.find_item("cleaver")->cutter);
+  // Without a role, a type the name rules do not know is food, as before.
+  EXPECT_FALSE(symbolic.world.find_item("whisk_plain")->stirrer);
+  EXPECT_TRUE(symbolic.world.find_item("whisk_plain")->food);
+}
+
+TEST(SceneLoader, AnUnknownRoleIsBadInputNamingItsLine) {
+  try {
+    (void)foon::sim::test_scene(R"(
+  - {name: whisk, type: whisk, category: small, shape: box, size: [0.1, 0.03, 0.02], mass: 0.05, cell: cell_0_0, role: beater}
+)");
+    FAIL() << "role: beater is no role";
+  } catch (const foon::ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("role: expected container, shaker"), std::string::npos)
+        << e.what();
+    EXPECT_GT(e.line(), 0u);
   }
 }
 

@@ -34,6 +34,7 @@
 
 #include <Eigen/Core>
 
+#include "foon/scene/object_role.hpp"
 #include "foon/scene/scene.hpp"
 #include "foon/scene/scene_error.hpp"
 
@@ -44,23 +45,6 @@ class CatalogueError : public SceneError {
  public:
   using SceneError::SceneError;
 };
-
-/// What an object is for, as a scene maker sees it.
-enum class ObjectRole {
-  Container,
-  Shaker,
-  Board,
-  Cutter,
-  Stirrer,
-  Utensil,
-  Food,
-  Ingredient,  ///< inside a container: no model
-  Appliance,   ///< not on the table (stove, oven, faucet): no model
-};
-const char* to_string(ObjectRole role);
-std::optional<ObjectRole> object_role_from_string(const std::string& text);
-/// Roles whose objects stand on the table (every role but Ingredient and Appliance).
-bool has_physical_model(ObjectRole role);
 
 /// An object's body in the scene format's terms.
 struct PhysicalModel {

@@ -45,6 +45,7 @@
 #include <Eigen/Geometry>
 
 #include "foon/planning/size_class.hpp"
+#include "foon/scene/object_role.hpp"
 #include "foon/scene/scene_error.hpp"
 
 namespace foon::sim {
@@ -105,6 +106,9 @@ struct SceneObject {
   std::string on_object;
   double yaw_rad = 0.0;  ///< about the vertical, from the cell frame (or table frame when stacked)
   Posture posture = Posture::Upright;
+  /// What the object is for (a made scene writes the catalogue's role); none:
+  /// its micro roles follow from its type name (assign_roles_from_type).
+  std::optional<ObjectRole> role;
   std::size_t source_line =
       0;  ///< 1-based line in the scene file; 0 when built in code (same below)
 

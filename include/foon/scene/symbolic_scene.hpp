@@ -2,10 +2,12 @@
 // state of a symbolic world (foon/exec/symbolic_world.hpp), without physics.
 //
 // * Items: every scene object, with its instance name, FOON type, foon_name
-//   and size category; `container` for container objects; roles from the type
-//   (assign_roles_from_type: cutting board, knife, spoon, shakers); `food`
-//   for every other object that is not a container, not a tool, not a board
-//   and not one of the randomization's obstacles (tomato, cucumber, celery).
+//   and size category; `container` for container objects; roles from the
+//   object's `role` when the scene states one (board, cutter, stirrer,
+//   shaker; `food` for role food only), else from the type
+//   (assign_roles_from_type: cutting board, knife, spoon, shakers) and `food`
+//   for every other object that is not a container, not a tool, not a board;
+//   never for one of the randomization's obstacles.
 //   Contents are the scene's FOON ingredient names.
 // * Cells: the scene's cells with their categories.
 // * Atoms, in the perception's vocabulary (foon/sim/bullet_perceiver.hpp):

@@ -112,10 +112,10 @@
 #include "foon/sim/bullet_perceiver.hpp"
 #include "foon/sim/bullet_world.hpp"
 #endif
+#include "data_root.hpp"
 #include "foon/scene/scene.hpp"
 #include "foon/scene/scene_loader.hpp"
 #include "foon/skills/tuning_file.hpp"
-#include "data_root.hpp"
 #include "html_report.hpp"
 #include "merge_results.hpp"
 #include "recipe_scene.hpp"

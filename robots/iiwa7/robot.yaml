@@ -18,3 +18,11 @@ max_joint_speed_rad_s: 3.0
 home:
   reach_m: 0.52
   above_table_m: 0.30
+# Where on a table the arm works with the tool down near the top, as horizontal
+# distances from the base axis to a cell centre: its elbow (A4) stops at 120
+# degrees, so the wrist cannot come nearer to the shoulder than about 0.40 m.
+# A scene that names the robot by package alone (`robot: iiwa7`) is laid out
+# with these.
+workspace:
+  reach_m: 0.75
+  min_reach_m: 0.42

@@ -65,6 +65,22 @@ void read_elbow(const std::string& file, const YAML::Node& elbow, RobotDescripti
   }
 }
 
+void read_workspace(const std::string& file, const YAML::Node& workspace, RobotDescription& out) {
+  if (!workspace.IsMap()) fail(file, workspace, "workspace: expected a mapping");
+  for (auto it = workspace.begin(); it != workspace.end(); ++it) {
+    const std::string key = it->first.as<std::string>();
+    const YAML::Node& value = it->second;
+    if (key == "reach_m")
+      out.workspace_reach_m = number(file, value, "workspace.reach_m", 0.01, 5.0);
+    else if (key == "min_reach_m")
+      out.workspace_min_reach_m = number(file, value, "workspace.min_reach_m", 0.0, 5.0);
+    else
+      fail(file, it->first, "workspace: unknown key '" + key + "' (reach_m, min_reach_m)");
+  }
+  if (out.workspace_min_reach_m >= out.workspace_reach_m)
+    fail(file, workspace, "workspace: min_reach_m must be less than reach_m");
+}
+
 void read_home(const std::string& file, const YAML::Node& home, RobotDescription& out) {
   if (!home.IsMap()) fail(file, home, "home: expected a mapping");
   for (auto it = home.begin(); it != home.end(); ++it) {
@@ -90,9 +106,10 @@ RobotDescription parse_robot_description(const std::string& yaml_text, const std
                      static_cast<std::size_t>(e.mark.column) + 1, e.msg);
   }
   if (!root.IsMap())
-    throw ParseError(file, 1, 0,
-                     "expected a mapping (name, gripper, elbow, skill_posture_rad, home, "
-                     "max_joint_speed_rad_s)");
+    throw ParseError(
+        file, 1, 0,
+        "expected a mapping (name, gripper, elbow, skill_posture_rad, home, workspace, "
+        "max_joint_speed_rad_s)");
   RobotDescription out;
   for (auto it = root.begin(); it != root.end(); ++it) {
     const std::string key = it->first.as<std::string>();
@@ -106,6 +123,8 @@ RobotDescription parse_robot_description(const std::string& yaml_text, const std
       read_elbow(file, value, out);
     } else if (key == "home") {
       read_home(file, value, out);
+    } else if (key == "workspace") {
+      read_workspace(file, value, out);
     } else if (key == "max_joint_speed_rad_s") {
       out.max_joint_speed_rad_s = number(file, value, key, 0.01, 100.0);
     } else if (key == "skill_posture_rad") {
@@ -117,7 +136,8 @@ RobotDescription parse_robot_description(const std::string& yaml_text, const std
     } else {
       fail(file, it->first,
            "unknown key '" + key +
-               "' (name, gripper, elbow, skill_posture_rad, home, max_joint_speed_rad_s)");
+               "' (name, gripper, elbow, skill_posture_rad, home, workspace, "
+               "max_joint_speed_rad_s)");
     }
   }
   return out;

@@ -731,4 +731,26 @@ std::string resolve_data_path(const Scene& scene, const std::string& relative) {
                 "') not found; looked for:" + looked);
 }
 
+RobotMount default_robot_mount(const Table& table, const std::vector<Cell>& cells, double reach_m,
+                               double min_reach_m) {
+  double row0_x_table_m = -0.5 * table.size_m.x();  // no cells: at the near edge
+  std::size_t row0_cells = 0;
+  double sum_x = 0.0;
+  for (const Cell& cell : cells)
+    if (cell.row == 0) {
+      sum_x += cell.centre_table_m.x();
+      ++row0_cells;
+    }
+  if (row0_cells) row0_x_table_m = sum_x / static_cast<double>(row0_cells);
+  const double base_x_table_m = row0_x_table_m - (min_reach_m + kDefaultMountClearanceM);
+  RobotMount mount;
+  mount.x_m = table.x_m + std::cos(table.yaw_rad) * base_x_table_m;
+  mount.y_m = table.y_m + std::sin(table.yaw_rad) * base_x_table_m;
+  mount.z_m = table.height_m;
+  mount.yaw_rad = table.yaw_rad;
+  mount.reach_m = reach_m;
+  mount.min_reach_m = min_reach_m;
+  return mount;
+}
+
 }  // namespace foon::sim

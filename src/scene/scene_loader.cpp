@@ -9,6 +9,8 @@
 // reported twice.
 #include "foon/scene/scene_loader.hpp"
 
+#include "foon/motion/robot_description.hpp"
+
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
@@ -84,6 +86,8 @@ class Reader {
   std::size_t part_line = 0;
   /// robot.package when given (resolved after reading), and its node for positions.
   std::string robot_package;
+  /// `robot: NAME` alone: mounted by default_robot_mount once the grid is known.
+  bool robot_mounted_by_default = false;
   YAML::Node robot_package_node;
 
   static std::size_t line_of(const YAML::Node& n) {
@@ -308,6 +312,12 @@ class Reader {
   void read_robot(const YAML::Node& n, std::size_t key_line, RobotMount& robot) {
     part_line = key_line;
     robot.source_line = part_line;
+    if (n.IsScalar()) {  // `robot: iiwa7`: the package, mounted by default
+      robot_package = n.Scalar();
+      robot_package_node = n;
+      robot_mounted_by_default = true;
+      return;
+    }
     const Map m =
         map(n, "robot", {"urdf", "package", "base", "reach", "min_reach"}, {"base", "reach"});
     if (!m.ok) return;
@@ -700,6 +710,15 @@ Scene load_scene_string(const std::string& yaml_text, const std::string& file_na
     resolve_robot_package(reader, scene, options);
   else
     resolve_robot_urdf(scene, options);
+  if (reader.robot_mounted_by_default && !scene.robot.urdf.empty()) {
+    const RobotDescription robot =
+        robot_description_for_urdf(resolve_data_path(scene, scene.robot.urdf));
+    const std::string urdf = scene.robot.urdf;
+    scene.robot = default_robot_mount(scene.table, scene.cells, robot.workspace_reach_m,
+                                      robot.workspace_min_reach_m);
+    scene.robot.urdf = urdf;
+    scene.robot.source_line = reader.part_line;
+  }
   std::vector<SceneProblem> problems = reader.problems;
   for (SceneProblem& p : scene_problems(scene))
     if (reader.broken_lines.count(p.line) == 0) problems.push_back(std::move(p));

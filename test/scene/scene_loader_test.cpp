@@ -6,8 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <pthread.h>
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
 #include <string>
@@ -705,6 +707,44 @@ TEST(SceneLoader, AnUnknownRoleIsBadInputNamingItsLine) {
         << e.what();
     EXPECT_GT(e.line(), 0u);
   }
+}
+
+}  // namespace
+
+namespace {
+
+// `robot: iiwa7` alone, in a scene written outside the repository: the
+// bundled robot, found in the data folders, stands where the robot
+// description's workspace puts row 0 (just beyond its inner reach), and every
+// cell is within its reach.
+TEST(SceneLoader, ARobotNamedByPackageAloneIsMountedByDefault) {
+  std::string text = foon::sim::test_scene_yaml(R"(
+  - {name: cup, type: cup, category: small, shape: cylinder, radius: 0.04, length: 0.09, mass: 0.2, container: {wall: 0.003, bottom: 0.005}, cell: cell_0_2}
+)");
+  const std::string mount =
+      "robot:\n  urdf: robots/iiwa7/iiwa7.urdf\n  base: {x: -0.42, y: 0.0, z: 0.75}\n"
+      "  reach: 0.8\n";
+  ASSERT_NE(text.find(mount), std::string::npos);
+  text.replace(text.find(mount), mount.size(), "robot: iiwa7\n");
+  const fs::path dir =
+      fs::temp_directory_path() / ("foon_scene_package_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path file = dir / "kitchen.yaml";
+  std::ofstream(file) << text;
+  const foon::sim::Scene s = foon::sim::load_scene_file(file.string());
+  fs::remove_all(dir);
+  EXPECT_TRUE(fs::equivalent(foon::sim::resolve_data_path(s, s.robot.urdf),
+                             fs::path(FOON_SOURCE_DIR) / "robots/iiwa7/iiwa7.urdf"));
+  EXPECT_DOUBLE_EQ(s.robot.reach_m, 0.75);
+  EXPECT_DOUBLE_EQ(s.robot.min_reach_m, 0.42);
+  EXPECT_DOUBLE_EQ(s.robot.z_m, 0.75);
+  EXPECT_DOUBLE_EQ(s.robot.y_m, 0.0);
+  const foon::sim::Cell* cell = nullptr;
+  for (const foon::sim::Cell& c : s.cells)
+    if (c.name == "cell_0_2") cell = &c;
+  ASSERT_TRUE(cell);
+  // cell_0_2 is row 0's middle cell: straight ahead of the base.
+  EXPECT_NEAR(s.table.x_m + cell->centre_table_m.x() - s.robot.x_m, 0.42 + 0.01, 1e-9);
 }
 
 }  // namespace

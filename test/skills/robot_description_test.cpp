@@ -22,6 +22,19 @@ TEST(RobotDescription, TheIiwaFileGivesTheGripperElbowAndPosture) {
   EXPECT_DOUBLE_EQ(d.home_reach_m, 0.52);
   EXPECT_DOUBLE_EQ(d.home_above_table_m, 0.30);
   EXPECT_DOUBLE_EQ(d.max_joint_speed_rad_s, 3.0);
+  EXPECT_DOUBLE_EQ(d.workspace_reach_m, 0.75);
+  EXPECT_DOUBLE_EQ(d.workspace_min_reach_m, 0.42);
+}
+
+TEST(RobotDescription, TheWorkspaceIsReadAndAnInnerReachBeyondTheOuterIsAnError) {
+  const RobotDescription d =
+      parse_robot_description("workspace:\n  reach_m: 0.9\n  min_reach_m: 0.3\n", "robot.yaml");
+  EXPECT_DOUBLE_EQ(d.workspace_reach_m, 0.9);
+  EXPECT_DOUBLE_EQ(d.workspace_min_reach_m, 0.3);
+  EXPECT_THROW(
+      parse_robot_description("workspace:\n  reach_m: 0.3\n  min_reach_m: 0.4\n", "robot.yaml"),
+      ParseError);
+  EXPECT_THROW(parse_robot_description("workspace:\n  depth_m: 0.3\n", "robot.yaml"), ParseError);
 }
 
 TEST(RobotDescription, TheHomePoseIsReadFromTheFileAndAnUnknownHomeKeyIsAnError) {

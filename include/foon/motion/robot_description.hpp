@@ -42,6 +42,12 @@ struct RobotDescription {
   /// The fastest a joint is commanded to move while a skill runs (rad/s):
   /// the executor's command moves at most this times its time step per joint.
   double max_joint_speed_rad_s = 3.0;
+  /// Where on a table the arm works with the tool pointing down near the top,
+  /// as horizontal distances from the base axis to a cell centre (m): at most
+  /// workspace_reach_m, at least workspace_min_reach_m. A scene that names
+  /// the robot by package alone (`robot: iiwa7`) is laid out with them.
+  double workspace_reach_m = 0.75;
+  double workspace_min_reach_m = 0.42;
 };
 
 /// Parses a robot description from YAML text; `file` names it in errors.

@@ -272,6 +272,16 @@ Scene randomized(const Scene& scene, std::uint64_t seed);
 /// exists (data/scenes/x.yaml -> the repository or share/foon root). An
 /// absolute path is returned as is if it exists. Throws foon::IoError naming
 /// the places looked in when the file is nowhere.
+/// Where a robot named by package alone (`robot: iiwa7`) stands: on a
+/// pedestal flush with the table top (z = table height), facing the table's
+/// +x, centred on the table's y, behind its -x edge so that the centre line of
+/// row 0's cells lies kDefaultMountClearanceM beyond min_reach_m from the base
+/// axis; reach_m and min_reach_m as given (metres, from the robot description).
+RobotMount default_robot_mount(const Table& table, const std::vector<Cell>& cells, double reach_m,
+                               double min_reach_m);
+/// How far beyond the robot's inner reach row 0's centre line lies (m).
+inline constexpr double kDefaultMountClearanceM = 0.01;
+
 std::string resolve_data_path(const Scene& scene, const std::string& relative);
 
 }  // namespace foon::sim

@@ -22,7 +22,9 @@
 //     # or, instead of urdf: `package: iiwa7`, the robot folder robots/iiwa7/ holding
 //     # iiwa7.urdf, looked for from the scene's folder upwards, then in the data
 //     # folders of SceneLoadOptions (a source tree, an install's share/foon); or
-//     # `package: path/to/folder` (relative to the scene's folder) holding <folder>.urdf
+//     # `package: path/to/folder` (relative to the scene's folder) holding <folder>.urdf;
+//     # or `robot: iiwa7` alone: that package, mounted by default_robot_mount
+//     # (scene.hpp) with the reach of its robot description (robots/iiwa7/robot.yaml)
 //     base: {x: -0.59, y: 0.0, z: 0.75, yaw: 0.0}    # world frame
 //     reach: 0.75                       # every cell centre within it (horizontally)
 //     min_reach: 0.42                   # optional: every cell centre at least this far

@@ -106,6 +106,8 @@ find_package(yaml-cpp QUIET)
 if(TARGET Eigen3::Eigen AND TARGET yaml-cpp)
   foon_add_fuzz_library(foon_fuzz_scene "${_foon_root}/src/scene/scene_loader.cpp"
                         "${_foon_root}/src/scene/scene.cpp" "${_foon_root}/src/scene/scene_error.cpp"
+                        "${_foon_root}/src/scene/object_role.cpp"
+                        "${_foon_root}/src/motion/robot_description.cpp"
                         "${_foon_root}/src/planning/size_class.cpp"
                         "${_foon_root}/src/graph/printable.cpp")
   target_link_libraries(foon_fuzz_scene PRIVATE Eigen3::Eigen yaml-cpp)

@@ -69,7 +69,7 @@ void read_workspace(const std::string& file, const YAML::Node& workspace, RobotD
   if (!workspace.IsMap()) fail(file, workspace, "workspace: expected a mapping");
   for (auto it = workspace.begin(); it != workspace.end(); ++it) {
     const std::string key = it->first.as<std::string>();
-    const YAML::Node& value = it->second;
+    const YAML::Node value = it->second;  // a copy: the iterator yields a temporary
     if (key == "reach_m")
       out.workspace_reach_m = number(file, value, "workspace.reach_m", 0.01, 5.0);
     else if (key == "min_reach_m")

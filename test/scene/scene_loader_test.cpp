@@ -733,8 +733,12 @@ TEST(SceneLoader, ARobotNamedByPackageAloneIsMountedByDefault) {
   std::ofstream(file) << text;
   const foon::sim::Scene s = foon::sim::load_scene_file(file.string());
   fs::remove_all(dir);
-  EXPECT_TRUE(fs::equivalent(foon::sim::resolve_data_path(s, s.robot.urdf),
-                             fs::path(FOON_SOURCE_DIR) / "robots/iiwa7/iiwa7.urdf"));
+  // The bundled robot of a data folder (the source tree, or an install's
+  // share/foon under colcon).
+  const fs::path urdf = foon::sim::resolve_data_path(s, s.robot.urdf);
+  EXPECT_TRUE(fs::is_regular_file(urdf)) << urdf;
+  EXPECT_EQ(urdf.filename(), "iiwa7.urdf");
+  EXPECT_EQ(urdf.parent_path().filename(), "iiwa7");
   EXPECT_DOUBLE_EQ(s.robot.reach_m, 0.75);
   EXPECT_DOUBLE_EQ(s.robot.min_reach_m, 0.42);
   EXPECT_DOUBLE_EQ(s.robot.z_m, 0.75);

@@ -48,6 +48,7 @@ find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.2 REQUIRED)
+include(${PROJECT_SOURCE_DIR}/cmake/FoonOmpl.cmake)
 
 # ---- Fast Downward (installed by scripts/setup.sh into third_party/) ------
 file(GLOB _foon_fd_candidates
@@ -83,7 +84,7 @@ foon_add_layer(graph TOP_HEADERS error.hpp printable.hpp)
 foon_add_layer(pddl BELOW graph)
 foon_add_layer(planning BELOW pddl TOP_HEADERS perceiver.hpp skill_executor.hpp LIBRARIES Threads::Threads yaml-cpp)
 foon_add_layer(motion BELOW planning TOP_HEADERS demonstrator.hpp
-               LIBRARIES Eigen3::Eigen urdfdom::urdfdom_model yaml-cpp)
+               LIBRARIES Eigen3::Eigen urdfdom::urdfdom_model yaml-cpp foon::ompl)
 # The scene model (objects, shapes, cells) is what the skills reason about, so
 # it sits below them; the skills' world queries answer in its terms.
 foon_add_layer(scene BELOW motion LIBRARIES Eigen3::Eigen yaml-cpp)
@@ -106,7 +107,7 @@ target_include_directories(foon
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(foon PUBLIC Eigen3::Eigen urdfdom::urdfdom_model
-                      PRIVATE Threads::Threads yaml-cpp)
+                      PRIVATE Threads::Threads yaml-cpp foon::ompl)
 target_compile_features(foon PUBLIC cxx_std_17)
 
 # ---- foon::bullet: the sim layer (the Bullet world, robot, skills and executor)
@@ -219,6 +220,7 @@ configure_package_config_file(cmake/foonConfig.cmake.in ${PROJECT_BINARY_DIR}/fo
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/foonConfigVersion.cmake
                                  COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/foonConfig.cmake ${PROJECT_BINARY_DIR}/foonConfigVersion.cmake
+              cmake/FoonOmpl.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/foon)
 install(FILES package.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/foon)
 if(FOON_INSTALL_FAST_DOWNWARD AND EXISTS "${PROJECT_SOURCE_DIR}/third_party/fast-downward/venv")

@@ -15,6 +15,7 @@
   <build_depend>yaml-cpp</build_depend>
   <build_depend>cli11</build_depend>
   <build_depend>nlohmann-json-dev</build_depend>
+  <build_depend>ompl</build_depend>
   <exec_depend>python3</exec_depend>
 
   <test_depend>gtest</test_depend>

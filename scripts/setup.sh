@@ -20,7 +20,7 @@ jobs="${FOON_JOBS:-$(nproc)}"
 packages=(
   build-essential cmake ninja-build pkg-config git ccache
   libeigen3-dev libbullet-dev liburdfdom-dev libyaml-cpp-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev libcairo2-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev libcairo2-dev libompl-dev
   python3 python3-venv python3-pip graphviz
   colcon python3-colcon-cmake python3-colcon-ros python3-colcon-test-result
   python3-colcon-package-selection python3-colcon-parallel-executor

@@ -1,0 +1,65 @@
+// JointTrajectory: trapezoidal timing within velocity and acceleration limits.
+#include "foon/motion/joint_trajectory.hpp"
+
+#include <gtest/gtest.h>
+
+#include "foon/error.hpp"
+
+namespace foon {
+namespace {
+
+Eigen::VectorXd v2(double a, double b) { return (Eigen::VectorXd(2) << a, b).finished(); }
+
+TEST(JointTrajectory, ALongMoveRampsCruisesAndStopsAtTheSpeedOfItsSlowestJoint) {
+  // Joint 0 moves 2 rad at 1 rad/s, 2 rad/s^2: 0.5 s ramps, 1.5 s cruise -> 2.5 s.
+  const JointTrajectory t({v2(0, 0), v2(2, 0.5)}, v2(1, 1), v2(2, 2));
+  EXPECT_NEAR(t.duration_s(), 2.5, 1e-9);
+  EXPECT_TRUE(t.at(0).q_rad.isApprox(v2(0, 0)));
+  EXPECT_NEAR(t.at(1.25).q_rad[0], 1.0, 1e-9);
+  EXPECT_NEAR(t.at(1.25).qd_rad_s[0], 1.0, 1e-9);
+  EXPECT_NEAR(t.at(1.25).qd_rad_s[1], 0.25, 1e-9);  // the joints move together
+  EXPECT_TRUE(t.at(10).q_rad.isApprox(v2(2, 0.5)));
+  EXPECT_NEAR(t.at(10).qd_rad_s.norm(), 0.0, 1e-12);
+}
+
+TEST(JointTrajectory, NoSampleExceedsTheLimits) {
+  const Eigen::VectorXd vmax = v2(1.5, 0.7), amax = v2(3.0, 1.0);
+  const JointTrajectory t({v2(0, 0), v2(0.3, -0.1), v2(-1.0, 1.2), v2(-1.0, 1.25)}, vmax, amax);
+  const double dt = 1e-3;
+  JointSample before = t.at(0);
+  for (double s = dt; s <= t.duration_s() + dt; s += dt) {
+    const JointSample now = t.at(s);
+    for (int j = 0; j < 2; ++j) {
+      EXPECT_LE(std::abs(now.qd_rad_s[j]), vmax[j] + 1e-9);
+      EXPECT_LE(std::abs(now.qd_rad_s[j] - before.qd_rad_s[j]) / dt, amax[j] * 1.01 + 1e-6);
+    }
+    before = now;
+  }
+  EXPECT_TRUE(t.at(t.duration_s()).q_rad.isApprox(v2(-1.0, 1.25)));
+}
+
+TEST(JointTrajectory, AShortMoveIsTriangularAndAMinimumDurationSlowsIt) {
+  // 0.5 rad at 2 rad/s^2 never reaches 10 rad/s: 2 * sqrt(0.5 / 2) = 1 s.
+  const JointTrajectory fast({v2(0, 0), v2(0.5, 0)}, v2(10, 10), v2(2, 2));
+  EXPECT_NEAR(fast.duration_s(), 1.0, 1e-9);
+  EXPECT_NEAR(fast.at(0.5).qd_rad_s[0], 1.0, 1e-9);
+  const JointTrajectory slow({v2(0, 0), v2(0.5, 0)}, v2(10, 10), v2(2, 2), 4.0);
+  EXPECT_NEAR(slow.duration_s(), 4.0, 1e-9);
+  EXPECT_NEAR(slow.at(2.0).q_rad[0], 0.25, 1e-9);
+}
+
+TEST(JointTrajectory, OneWaypointIsAtRestThere) {
+  const JointTrajectory t({v2(0.1, 0.2)}, v2(1, 1), v2(1, 1));
+  EXPECT_EQ(t.duration_s(), 0.0);
+  EXPECT_TRUE(t.at(0.3).q_rad.isApprox(v2(0.1, 0.2)));
+}
+
+TEST(JointTrajectory, BadInputIsMisuse) {
+  EXPECT_THROW(JointTrajectory({}, v2(1, 1), v2(1, 1)), InputError);
+  EXPECT_THROW(JointTrajectory({v2(0, 0)}, v2(1, 0), v2(1, 1)), InputError);
+  EXPECT_THROW(JointTrajectory({v2(0, 0), Eigen::VectorXd::Zero(3)}, v2(1, 1), v2(1, 1)),
+               InputError);
+}
+
+}  // namespace
+}  // namespace foon

@@ -15,6 +15,10 @@ skill_posture_rad: [0.0, 0.7, 0.0, -1.4, 0.0, 0.9, 0.0]
 # The joints are commanded no faster than this while a skill runs (about the
 # iiwa's joint speed limits).
 max_joint_speed_rad_s: 3.0
+# Planned joint-space paths are timed with at most this joint acceleration
+# (rad/s^2; the URDF gives only speed limits), times the skill tuning's
+# joint_path_speed_fraction.
+max_joint_acceleration_rad_s2: 5.0
 home:
   reach_m: 0.52
   above_table_m: 0.30

@@ -109,7 +109,7 @@ RobotDescription parse_robot_description(const std::string& yaml_text, const std
     throw ParseError(
         file, 1, 0,
         "expected a mapping (name, gripper, elbow, skill_posture_rad, home, workspace, "
-        "max_joint_speed_rad_s)");
+        "max_joint_speed_rad_s, max_joint_acceleration_rad_s2)");
   RobotDescription out;
   for (auto it = root.begin(); it != root.end(); ++it) {
     const std::string key = it->first.as<std::string>();
@@ -127,6 +127,8 @@ RobotDescription parse_robot_description(const std::string& yaml_text, const std
       read_workspace(file, value, out);
     } else if (key == "max_joint_speed_rad_s") {
       out.max_joint_speed_rad_s = number(file, value, key, 0.01, 100.0);
+    } else if (key == "max_joint_acceleration_rad_s2") {
+      out.max_joint_acceleration_rad_s2 = number(file, value, key, 0.01, 1000.0);
     } else if (key == "skill_posture_rad") {
       if (!value.IsSequence())
         fail(file, value, "skill_posture_rad: expected a list of joint positions");
@@ -137,7 +139,7 @@ RobotDescription parse_robot_description(const std::string& yaml_text, const std
       fail(file, it->first,
            "unknown key '" + key +
                "' (name, gripper, elbow, skill_posture_rad, home, workspace, "
-               "max_joint_speed_rad_s)");
+               "max_joint_speed_rad_s, max_joint_acceleration_rad_s2)");
     }
   }
   return out;

@@ -12,6 +12,7 @@
 
 #include "foon/error.hpp"
 #include "foon/motion/forward_kinematics.hpp"
+#include "foon/motion/joint_trajectory.hpp"
 #include "foon/pddl/plan_validator.hpp"
 #include "foon/planning/ground_action.hpp"
 #include "foon/sim/bullet_world_query.hpp"
@@ -155,6 +156,37 @@ bool BulletSkillExecutor::track(const Eigen::Isometry3d& T_world_tcp, double dt_
   lag_m_ = (T_world_commanded.translation() - T_world_tcp.translation()).norm() +
            options_.skills.tuning.track_lag_m_per_rad * angle;
   return r.converged && !jumped;
+}
+
+void BulletSkillExecutor::play_joint_path(const sim::SkillKeypoint& k, const sim::SkillPlan& plan,
+                                          Monitor& monitor) {
+  const double dt = sim::BulletWorld::kTimeStep_s;
+  const double fraction = options_.skills.tuning.joint_path_speed_fraction;
+  const KinematicModel& arm = robot_.arm();
+  // The path starts where the plan expected the arm; from the commanded
+  // configuration the arm first joins it (a few hundredths of a radian).
+  std::vector<Eigen::VectorXd> path = k.joint_path_rad;
+  if ((path.front() - q_command_).cwiseAbs().maxCoeff() > 1e-9)
+    path.insert(path.begin(), q_command_);
+  const JointTrajectory trajectory(
+      std::move(path),
+      fraction * arm.velocity_max().cwiseMin(robot_.description().max_joint_speed_rad_s),
+      Eigen::VectorXd::Constant(static_cast<Eigen::Index>(arm.dof()),
+                                fraction * robot_.description().max_joint_acceleration_rad_s2));
+  const int n = static_cast<int>(std::ceil((trajectory.duration_s() + options_.settle_s) / dt));
+  if (options_.trace)
+    *options_.trace << "  " << action_text_ << " [" << k.label << "] joint-space path, "
+                    << k.joint_path_rad.size() << " waypoints, " << trajectory.duration_s()
+                    << " s\n";
+  for (int s = 1; s <= n; ++s) {
+    const JointSample sample = trajectory.at(s * dt);
+    q_command_ = sample.q_rad;
+    robot_.set_joint_targets(q_command_, sample.qd_rad_s);
+    q_previous_ = q_command_;
+    step_world(monitor, plan, k.check);
+  }
+  T_world_command_ = robot_.T_world_base() * tip_pose(arm, q_command_);
+  lag_m_ = 0.0;
 }
 
 double BulletSkillExecutor::phase_dt(double dt_s) const {
@@ -316,6 +348,7 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
   }
   for (std::size_t i = 0; i < plan.keypoints.size(); ++i) {
     const sim::SkillKeypoint& k = plan.keypoints[i];
+    if (k.passed_by) continue;  // a later keypoint's joint-space path goes past it
     if (follows_target && !target_grasped) {
       const Eigen::Vector3d shift =
           world_.T_world_object(plan.target).translation() - plan.T_world_target.translation();
@@ -325,37 +358,45 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
       }
     }
     const Eigen::Isometry3d T_world_goal = T_world_target * T_plan_world * k.T_world_tcp;
-    CartesianDmp dmp(ac.segments[i].dmp);
-    if (!obstacles_target.empty() &&
-        (k.label == "rise" || k.label == "transport" || k.label == "reach" || k.label == "clear"))
-      dmp.set_obstacles(obstacles_target, 1000.0, 20.0 / kPi, options_.obstacle_influence_m);
-    const Eigen::Isometry3d start = T_target_world * T_world_command_;
-    const Eigen::Isometry3d goal = T_plan_world * k.T_world_tcp;
-    Eigen::Quaterniond q_goal(goal.linear());
-    const Eigen::Quaterniond q_start(start.linear());
-    if (q_start.dot(q_goal) < 0) q_goal.coeffs() = -q_goal.coeffs();
-    dmp.reset(start.translation(), q_start, goal.translation(), q_goal, k.duration_s);
-    const double phase_end_s = k.duration_s + options_.settle_s;
-    const int n =
-        static_cast<int>(std::ceil(options_.skills.tuning.max_phase_stretch * phase_end_s / dt));
     const std::size_t ik_failures_before = counts_.ik_failures;
     std::vector<std::pair<std::string, Eigen::Vector3d>> axes_before;
     if (options_.trace)
       for (const sim::WorldObject& o : world_.objects())
         axes_before.emplace_back(o.spec.name, world_.T_world_object(o.spec.name).linear().col(2));
-    Eigen::Isometry3d T_target_tcp = Eigen::Isometry3d::Identity();
-    lag_m_ = 0.0;
-    double phase_s = 0.0;
-    for (int s = 0; s < n && phase_s < phase_end_s; ++s) {
-      const double dt_phase = phase_dt(dt);
-      phase_s += dt_phase;
-      dmp.step(dt_phase);
-      T_target_tcp.linear() = dmp.orientation().normalized().toRotationMatrix();
-      T_target_tcp.translation() = dmp.position_m();
-      track(T_world_target * T_target_tcp, dt);
-      step_world(monitor, plan, k.check);
+    if (!k.joint_path_rad.empty()) {
+      play_joint_path(k, plan, monitor);
+    } else {
+      CartesianDmp dmp(ac.segments[i].dmp);
+      if (!obstacles_target.empty() &&
+          (k.label == "rise" || k.label == "transport" || k.label == "reach" || k.label == "clear"))
+        dmp.set_obstacles(obstacles_target, 1000.0, 20.0 / kPi, options_.obstacle_influence_m);
+      const Eigen::Isometry3d start = T_target_world * T_world_command_;
+      const Eigen::Isometry3d goal = T_plan_world * k.T_world_tcp;
+      Eigen::Quaterniond q_goal(goal.linear());
+      const Eigen::Quaterniond q_start(start.linear());
+      if (q_start.dot(q_goal) < 0) q_goal.coeffs() = -q_goal.coeffs();
+      dmp.reset(start.translation(), q_start, goal.translation(), q_goal, k.duration_s);
+      const double phase_end_s = k.duration_s + options_.settle_s;
+      const int n =
+          static_cast<int>(std::ceil(options_.skills.tuning.max_phase_stretch * phase_end_s / dt));
+      Eigen::Isometry3d T_target_tcp = Eigen::Isometry3d::Identity();
+      lag_m_ = 0.0;
+      double phase_s = 0.0;
+      for (int s = 0; s < n && phase_s < phase_end_s; ++s) {
+        const double dt_phase = phase_dt(dt);
+        phase_s += dt_phase;
+        dmp.step(dt_phase);
+        T_target_tcp.linear() = dmp.orientation().normalized().toRotationMatrix();
+        T_target_tcp.translation() = dmp.position_m();
+        track(T_world_target * T_target_tcp, dt);
+        step_world(monitor, plan, k.check);
+      }
     }
-    const double error = (robot_.T_world_tcp().translation() - T_world_goal.translation()).norm();
+    // A planned joint path ends where it was planned to (the segment after it
+    // follows a target that has moved).
+    const Eigen::Vector3d p_goal =
+        k.joint_path_rad.empty() ? T_world_goal.translation() : k.T_world_tcp.translation();
+    const double error = (robot_.T_world_tcp().translation() - p_goal).norm();
     trace_segment(k, error, axes_before);
     if (error > options_.reach_tolerance_m) {
       const bool ik_failed = counts_.ik_failures > ik_failures_before;

@@ -51,6 +51,7 @@ SkillPlanOptions apply(const PlanStrategy& strategy, const SkillPlanOptions& opt
     out.posture[robot.description().elbow_joint] = *strategy.elbow_posture_rad;
   }
   if (!strategy.check_collisions) out.check_collisions = false;
+  if (strategy.joint_space) out.joint_space_transports = true;
   return out;
 }
 
@@ -86,6 +87,8 @@ class StrategySearch {
     // The skill's own checks have recorded why its candidates failed; record
     // the verdict on the plan only when they recorded none.
     const Verdict verdict = detail::follow_verdict(g, now_, *plan);
+    if (verdict.kind == Verdict::Kind::Feasible && options.joint_space_transports)
+      detail::attach_joint_paths(g, now_, *plan);
     if (verdict.kind != Verdict::Kind::Feasible && rejected_.size() == rejected_before)
       rejected_.push_back(
           RejectedCandidate{strategy, "the skill's plan", verdict.reason, verdict.blocking_object});
@@ -140,10 +143,20 @@ std::vector<PlanStrategy> plan_strategies(const RobotDescription& robot,
     out.push_back({"elbow-aside-plus", 0.0, false, robot.elbow_swing_rad, true});
     out.push_back({"elbow-aside-minus", 0.0, false, -robot.elbow_swing_rad, true});
   }
+  // ... or with the free-space segments planned in joint space where they
+  // cannot go straight (round what stands in the way, or through another
+  // configuration of the arm) ...
+  out.push_back({"joint-space", 0.0, false, std::nullopt, true, true});
   // ... else without the collision checks: a path the arm can follow, though
   // it may brush something, beats one it cannot. Reported by name.
   out.push_back({"unchecked", 0.0, false, std::nullopt, false});
   return out;
+}
+
+bool is_free_space_segment(const std::string& label) {
+  return label == "rise" || label == "transport" || label == "reach" || label == "above" ||
+         label == "clear" || label == "retreat" || label == "up" || label == "level" ||
+         label == "turn";
 }
 
 Eigen::VectorXd skill_posture(const RobotDescription& robot, const KinematicModel& arm) {

@@ -167,6 +167,10 @@ bool arm_follows(const Geometry& g, const Eigen::Isometry3d& now, const SkillPla
                  const std::string& candidate = "");
 /// arm_follows as a search verdict (first_feasible), recording nothing itself.
 Verdict follow_verdict(const Geometry& g, const Eigen::Isometry3d& now, const SkillPlan& plan);
+/// With g.options.joint_space_transports: the joint-space paths of the plan's
+/// free-space segments that cannot go straight, on their keypoints
+/// (joint_path_rad); the plan must pass follow_verdict.
+void attach_joint_paths(const Geometry& g, const Eigen::Isometry3d& now, SkillPlan& plan);
 
 /// The first candidate plan the arm can follow (first_feasible over
 /// `make(value) -> std::optional<SkillPlan>`); the rejected ones are recorded

@@ -42,6 +42,9 @@ struct RobotDescription {
   /// The fastest a joint is commanded to move while a skill runs (rad/s):
   /// the executor's command moves at most this times its time step per joint.
   double max_joint_speed_rad_s = 3.0;
+  /// The largest joint acceleration (rad/s^2) a planned joint-space path is
+  /// timed with (the URDF gives speed limits, not accelerations).
+  double max_joint_acceleration_rad_s2 = 5.0;
   /// Where on a table the arm works with the tool pointing down near the top,
   /// as horizontal distances from the base axis to a cell centre (m): at most
   /// workspace_reach_m, at least workspace_min_reach_m. A scene that names

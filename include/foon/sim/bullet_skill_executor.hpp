@@ -186,6 +186,10 @@ class BulletSkillExecutor : public SkillExecutor, public Perceiver {
                      const std::vector<std::pair<std::string, Eigen::Vector3d>>& axes_before) const;
   void step_world(Monitor& monitor, const sim::SkillPlan& plan, sim::SegmentCheck check);
   void hold(double seconds, Monitor& monitor, const sim::SkillPlan& plan, sim::SegmentCheck check);
+  /// Plays a keypoint's planned joint-space path (SkillKeypoint::joint_path_rad)
+  /// from the commanded configuration, timed within the joint limits times
+  /// SkillTuning::joint_path_speed_fraction, then settles.
+  void play_joint_path(const sim::SkillKeypoint& k, const sim::SkillPlan& plan, Monitor& monitor);
   /// Commands the arm towards T_world_tcp for one step; updates lag_m_.
   bool track(const Eigen::Isometry3d& T_world_tcp, double dt_s);
   /// The phase step for the next 1 ms: dt slowed while the command lags (phase stopping).

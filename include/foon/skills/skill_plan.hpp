@@ -72,6 +72,15 @@ struct SkillKeypoint {
   double opening_m = 0.0;
   double hold_s = 0.0;
   SegmentCheck check = SegmentCheck::None;  ///< during the motion and the hold
+  /// Empty: the segment is played as a DMP towards T_world_tcp. Else the
+  /// joint-space path (rad, arm order; from the segment's start to an IK
+  /// solution of T_world_tcp) the plan found free of collisions where the
+  /// straight tcp path was not: the executor plays it timed within the joint
+  /// limits (foon/motion/joint_trajectory.hpp) instead of the DMP.
+  std::vector<Eigen::VectorXd> joint_path_rad;
+  /// The joint-space path of a later keypoint of the same run of free-space
+  /// segments goes past this pose instead: the executor plays nothing here.
+  bool passed_by = false;
   EIGEN_MAKE_ALIGNED_OPERATOR_NEW
 };
 
@@ -125,6 +134,11 @@ struct SkillPlanOptions {
   /// stands near a limit may reach the other grasp of the two the symmetric
   /// fingers allow only the long way round in the world.
   bool turn_with_azimuth = false;
+  /// A free-space segment (is_free_space_segment) the arm cannot follow
+  /// straight, free of collisions, is followed as far as it goes and then
+  /// planned in joint space (foon/motion/joint_space_planner.hpp) to an IK
+  /// solution of its pose; the keypoint carries the path (joint_path_rad).
+  bool joint_space_transports = false;
   /// The null-space posture of the IK that checks the paths (empty:
   /// skill_posture). With the elbow swung to either side the forearm passes
   /// beside a tall object between the base and the target instead of over it.
@@ -144,12 +158,19 @@ struct PlanStrategy {
   /// posture the paths are checked and tracked with; unset: the skill posture.
   std::optional<double> elbow_posture_rad;
   bool check_collisions = true;  ///< false: the unchecked last resort
+  bool joint_space = false;      ///< SkillPlanOptions::joint_space_transports
 };
 
 /// checked, more-clearance-5cm, more-clearance-10cm, turn-with-azimuth,
 /// turn-with-azimuth-more-clearance-5cm, elbow-aside-plus, elbow-aside-minus
-/// (when the robot has an elbow joint in its posture), unchecked.
+/// (when the robot has an elbow joint in its posture), joint-space, unchecked.
 std::vector<PlanStrategy> plan_strategies(const RobotDescription& robot, const KinematicModel& arm);
+
+/// Does a segment of this label carry the hand between the skill-shaped parts
+/// (rise, transport, reach, above, clear, retreat, up; level and turn, which
+/// turn the held object in the air), so that it may go any
+/// way that is free (joint-space planning), not only straight?
+bool is_free_space_segment(const std::string& label);
 
 /// The configuration the IK's null-space term prefers while skills run (and
 /// while they are planned): the robot description's skill posture when it

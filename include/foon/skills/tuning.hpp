@@ -52,8 +52,16 @@ struct SkillTuning {
   double arm_clearance_m = 0.002;      ///< planned arm links keep this far from everything (m)
   double path_sample_step_m = 0.01;    ///< path checks sample the tcp path every this far ... (m)
   double path_sample_step_rad = 0.05;  ///< ... and every this much turn (rad)
-  double path_max_joint_jump_rad = 0.08;  ///< a path sample whose IK solution jumps by more in a
-                                          ///< joint counts as unreachable (rad)
+  double joint_plan_time_limit_s =
+      0.25;  ///< joint-space planning: the search of one segment stops after this (s)
+  double joint_plan_check_step_rad =
+      0.02;  ///< joint-space planning: states checked along a motion lie this close (rad)
+  double joint_plan_goal_solutions =
+      4;  ///< joint-space planning: IK solutions of a segment's pose tried as goals (1)
+  double joint_path_speed_fraction = 0.4;  ///< executor: planned joint paths run at this fraction
+                                           ///< of the joint speed and acceleration limits (1)
+  double path_max_joint_jump_rad = 0.08;   ///< a path sample whose IK solution jumps by more in a
+                                           ///< joint counts as unreachable (rad)
   double side_grasp_pitch_rad =
       0.52;  ///< side grasps point this far down: the wrist clears the table (rad)
   double long_grasp_roll_rad =

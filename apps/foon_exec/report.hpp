@@ -17,7 +17,8 @@
 //                "micro_length_mean", "micro_length_std", "planning_s_mean",
 //                "sim_s_mean", "wall_s_mean", "demonstrations_mean",
 //                "knocked_per_100_trials" (simulated robot; null otherwise),
-//                "faults_injected", "faults_recoverable", "faults_recovered", "repairs"}}
+//                "faults_injected", "faults_recoverable", "faults_recovered", "repairs",
+//                "unchecked_motions", "joint_space_segments" (sums over the trials)}}
 //   TRIAL: {"seed", "success", "macro_length", "micro_length", "planning_s",
 //           "wall_s", "failure": str|null, "failure_kind": str|null (the failed
 //           skill's SkillFailure name, "no-candidate"...; when no skill failed
@@ -32,7 +33,10 @@
 //           and, on the simulated robot, "demonstrations",
 //           "exact_matches", "generalized_matches", "sim_s", "knocked"
 //           (objects moved > 2 cm by an action not about them:
-//           BulletExecutionCounts::knocked).
+//           BulletExecutionCounts::knocked), "unchecked_motions" (actions
+//           played without a collision check: no candidate passed them) and
+//           "joint_space_segments" (segments played along a path planned in
+//           joint space).
 // Wall-clock fields (planning_s, wall_s and the means over them) differ from
 // run to run; everything else is a function of the recipe, scene and seed.
 #pragma once
@@ -142,7 +146,9 @@ inline nlohmann::json summarize(const nlohmann::json& trials, bool partial,
       {"faults_injected", sum_of(trials, "injected")},
       {"faults_recoverable", sum_of(trials, "recoverable")},
       {"faults_recovered", sum_of(trials, "recovered")},
-      {"repairs", sum_of(trials, "repairs")}};
+      {"repairs", sum_of(trials, "repairs")},
+      {"unchecked_motions", sum_of(trials, "unchecked_motions")},
+      {"joint_space_segments", sum_of(trials, "joint_space_segments")}};
 }
 
 /// A whole report (see the top of this file). `trials` must be in seed order.
@@ -231,6 +237,9 @@ inline void print_summary(std::ostream& out, const nlohmann::json& report) {
   if (s.contains("knocked_per_100_trials") && s["knocked_per_100_trials"].is_number())
     out << "knocked objects: " << detail::fixed(s["knocked_per_100_trials"], 1)
         << " per 100 trials (moved > 2 cm by an action not about them)\n";
+  if (s.contains("unchecked_motions") && s["unchecked_motions"].get<std::uint64_t>() > 0)
+    out << "motions played without a collision check (strategy 'unchecked'): "
+        << s["unchecked_motions"].get<std::uint64_t>() << "\n";
   std::vector<std::vector<std::string>> failed{{"seed", "macro step", "reason"}};
   for (const auto& t : trials) {
     if (t.at("success").get<bool>()) continue;

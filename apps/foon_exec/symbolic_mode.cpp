@@ -87,6 +87,8 @@ nlohmann::json trial_entry(const foon::sim::SymbolicTrial& trial, const foon::Bu
     entry["exact_matches"] = physical->exact_matches;
     entry["generalized_matches"] = physical->generalized_matches;
     entry["knocked"] = physical->knocked;
+    entry["unchecked_motions"] = physical->unchecked_plays;
+    entry["joint_space_segments"] = physical->joint_space_segments;
     entry["sim_s"] = physical->sim_s;
   }
   return entry;

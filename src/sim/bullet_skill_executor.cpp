@@ -158,8 +158,8 @@ bool BulletSkillExecutor::track(const Eigen::Isometry3d& T_world_tcp, double dt_
   return r.converged && !jumped;
 }
 
-void BulletSkillExecutor::play_joint_path(const sim::SkillKeypoint& k, const sim::SkillPlan& plan,
-                                          Monitor& monitor) {
+void BulletSkillExecutor::play_joint_path(const sim::SkillKeypoint& k, double min_duration_s,
+                                          const sim::SkillPlan& plan, Monitor& monitor) {
   const double dt = sim::BulletWorld::kTimeStep_s;
   const double fraction = options_.skills.tuning.joint_path_speed_fraction;
   const KinematicModel& arm = robot_.arm();
@@ -172,7 +172,8 @@ void BulletSkillExecutor::play_joint_path(const sim::SkillKeypoint& k, const sim
       std::move(path),
       fraction * arm.velocity_max().cwiseMin(robot_.description().max_joint_speed_rad_s),
       Eigen::VectorXd::Constant(static_cast<Eigen::Index>(arm.dof()),
-                                fraction * robot_.description().max_joint_acceleration_rad_s2));
+                                fraction * robot_.description().max_joint_acceleration_rad_s2),
+      min_duration_s);
   const int n = static_cast<int>(std::ceil((trajectory.duration_s() + options_.settle_s) / dt));
   if (options_.trace)
     *options_.trace << "  " << action_text_ << " [" << k.label << "] joint-space path, "
@@ -364,7 +365,11 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
       for (const sim::WorldObject& o : world_.objects())
         axes_before.emplace_back(o.spec.name, world_.T_world_object(o.spec.name).linear().col(2));
     if (!k.joint_path_rad.empty()) {
-      play_joint_path(k, plan, monitor);
+      // No faster than the segments it stands for would have been played.
+      double planned_s = k.duration_s;
+      for (std::size_t p = i; p-- > 0 && plan.keypoints[p].passed_by;)
+        planned_s += plan.keypoints[p].duration_s;
+      play_joint_path(k, planned_s, plan, monitor);
     } else {
       CartesianDmp dmp(ac.segments[i].dmp);
       if (!obstacles_target.empty() &&
@@ -735,6 +740,9 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
   // 4. and 5. Play it, checking the geometric effects.
   Monitor monitor;
   const std::set<std::string> about = objects_about(*plan);
+  if (plan->unchecked) ++counts_.unchecked_plays;
+  for (const sim::SkillKeypoint& k : plan->keypoints)
+    if (!k.joint_path_rad.empty()) ++counts_.joint_space_segments;
   const bool played = play_watched(*ac, *plan, about, monitor, why);
   // What the arm is pressed against when the motion failed, for a suggestion to clear the way.
   std::vector<std::string> in_the_way;

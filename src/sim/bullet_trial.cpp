@@ -74,6 +74,8 @@ BulletTrial run_bullet_trial(const sim::Scene& scene, const BulletTrialOptions& 
   trial.exact_matches = executor.counts().exact_matches;
   trial.generalized_matches = executor.counts().generalized_matches;
   trial.knocked = executor.counts().knocked;
+  trial.unchecked_plays = executor.counts().unchecked_plays;
+  trial.joint_space_segments = executor.counts().joint_space_segments;
   trial.sim_s = executor.simulated_s();
   trial.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return trial;

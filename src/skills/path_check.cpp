@@ -7,6 +7,7 @@
 #include <ostream>
 #include <random>
 
+#include "foon/motion/forward_kinematics.hpp"
 #include "foon/motion/joint_space_planner.hpp"
 #include "skills/skill_geometry.hpp"
 
@@ -195,7 +196,11 @@ class PlannedPath {
     // ... then planned round, in joint space, to one of a few IK solutions of
     // the run's last pose (the poses between are passed by, not visited).
     const PathVerdict straight_verdict = verdict;
-    const ArmCollisionQuery query = query_towards(g_, collisions_, j);
+    // In free space nothing is touched: the held object and the fingers may
+    // not touch what the skill is about (the receiver, the target) either.
+    ArmCollisionQuery query = query_towards(g_, collisions_, j);
+    query.held_may_touch.clear();
+    query.fingers_may_touch.clear();
     const auto valid = [&](const Eigen::VectorXd& s) {
       return g_.robot.arm().within_limits(s) && g_.robot.collisions_at(s, query).empty();
     };
@@ -209,8 +214,21 @@ class PlannedPath {
       options.time_limit_s = tuning.joint_plan_time_limit_s;
       options.check_step_rad = tuning.joint_plan_check_step_rad;
       options.seed = static_cast<std::uint32_t>(j + 1);
-      const JointPathResult result = plan_joint_path(
-          g_.robot.arm().position_min(), g_.robot.arm().position_max(), q, goal, valid, options);
+      // A held object keeps its tilt between the start's and the goal's: a
+      // container is not tipped on the way, nor an item turned in the grasp.
+      const Eigen::Matrix3d R_start = tcp_rotation(q), R_goal = tcp_rotation(goal);
+      const double allowed = tilt_between(R_start, R_goal) + tuning.joint_plan_max_tilt_rad;
+      const auto upright_enough = [&](const Eigen::VectorXd& s) {
+        if (!g_.world.held_object()) return true;
+        const Eigen::Matrix3d R = tcp_rotation(s);
+        return tilt_between(R_start, R) <= allowed && tilt_between(R_goal, R) <= allowed;
+      };
+      const auto valid_on_the_way = [&](const Eigen::VectorXd& s) {
+        return upright_enough(s) && valid(s);
+      };
+      const JointPathResult result =
+          plan_joint_path(g_.robot.arm().position_min(), g_.robot.arm().position_max(), q, goal,
+                          valid_on_the_way, options);
       if (g_.options.trace)
         *g_.options.trace << "    joint-space planning poses " << i << ".." << j << ": "
                           << to_string(result.status) << " (" << result.waypoints_rad.size()
@@ -228,7 +246,7 @@ class PlannedPath {
           paths_[k].clear();
           skipped_[k] = true;
         }
-        paths_[j] = shortcut_path(std::move(path), valid);
+        paths_[j] = shortcut_path(std::move(path), valid_on_the_way);
         return true;
       }
       failure = "after the joint-space path: " + later.reason;
@@ -274,6 +292,18 @@ class PlannedPath {
       return (a - q).squaredNorm() < (b - q).squaredNorm();
     });
     return out;
+  }
+
+  /// The tcp's orientation in the world at q.
+  Eigen::Matrix3d tcp_rotation(const Eigen::VectorXd& q) const {
+    return g_.robot.T_world_base().linear() * tip_pose(g_.robot.arm(), q).linear();
+  }
+
+  /// How far (rad) turning the hand from `a` to `b` tilts the world's
+  /// vertical as the hand carries it (turns about the vertical do not count).
+  static double tilt_between(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
+    const Eigen::Vector3d carried = b * a.transpose() * up();
+    return std::acos(std::clamp(carried.dot(up()), -1.0, 1.0));
   }
 
   Eigen::VectorXd posture_or(const Eigen::VectorXd& q) const {

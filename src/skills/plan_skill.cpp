@@ -155,8 +155,7 @@ std::vector<PlanStrategy> plan_strategies(const RobotDescription& robot,
 
 bool is_free_space_segment(const std::string& label) {
   return label == "rise" || label == "transport" || label == "reach" || label == "above" ||
-         label == "clear" || label == "retreat" || label == "up" || label == "level" ||
-         label == "turn";
+         label == "clear" || label == "retreat" || label == "up";
 }
 
 Eigen::VectorXd skill_posture(const RobotDescription& robot, const KinematicModel& arm) {

@@ -68,6 +68,10 @@ void add_transport_rows(std::vector<TuningParameter>& table, const SkillTuning& 
        {"joint_plan_goal_solutions", "1", defaults.joint_plan_goal_solutions, 1.0, 16.0,
         "joint-space planning: IK solutions of a segment's pose tried as goals",
         &SkillTuning::joint_plan_goal_solutions},
+       {"joint_plan_max_tilt_rad", "rad", defaults.joint_plan_max_tilt_rad, 0.0, 3.2,
+        "joint-space planning: a held object tilts at most this beyond its start's and goal's "
+        "tilts",
+        &SkillTuning::joint_plan_max_tilt_rad},
        {"joint_path_speed_fraction", "1", defaults.joint_path_speed_fraction, 0.05, 1.0,
         "executor: planned joint paths run at this fraction of the joint speed and acceleration "
         "limits",

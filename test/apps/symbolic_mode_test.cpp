@@ -127,19 +127,20 @@ void expect_the_trial_succeeds(const foon_exec::SymbolicModeOptions& options) {
 }
 
 // Bloody Mary seed 11: the glass stands with the vodka bottle (28 cm) between
-// it and the base. Every candidate path of the insert puts the forearm (links
-// 5 and 6) on the bottle, and the arm is blocked by it. The executor names
-// the bottle as in the way with a free cell off the line from the base to the
-// glass; the micro repair sets the celery down, moves the bottle there, takes
-// the celery again and inserts it.
-TEST(BulletMode, BloodyMarySeed11MovesTheVodkaBottleOutOfTheInsertsWay) {
+// it and the base. Every straight candidate path of the insert puts the
+// forearm (links 5 and 6) on the bottle. The arm gets past it either along a
+// path planned round it in joint space (the joint-space strategy), or, where
+// none is found, by the repair that moves the bottle (the executor names it
+// as in the way with a free cell off the line from the base to the glass;
+// the micro repair sets the celery down, moves the bottle, takes the celery
+// again and inserts it). Either way nothing is played unchecked.
+TEST(BulletMode, BloodyMarySeed11GetsPastTheVodkaBottleInTheInsertsWay) {
   foon_exec::SymbolicModeOptions options =
       bullet_bloody_mary_trial(11, "bullet_bloody_mary_seed_11");
   const fs::path out = tmp_dir() / "out_bullet_seed_11";
   fs::remove_all(out);
   options.out_directory = out.string();
   expect_the_trial_succeeds(options);
-  // The moving plan is one of the step's repairs: the bottle is picked and set down.
   std::string plans;
   for (const auto& entry : fs::directory_iterator(out / "trial_11"))
     if (entry.path().filename().string().rfind("step_9_", 0) == 0 &&
@@ -147,7 +148,11 @@ TEST(BulletMode, BloodyMarySeed11MovesTheVodkaBottleOutOfTheInsertsWay) {
       std::ifstream plan(entry.path());
       plans += std::string(std::istreambuf_iterator<char>(plan), {});
     }
-  EXPECT_NE(plans.find("(pick-from-cell bottle_vodka"), std::string::npos) << plans;
+  std::ifstream in(options.json_path);
+  const nlohmann::json trial = nlohmann::json::parse(in)["trials"][0];
+  const bool moved = plans.find("(pick-from-cell bottle_vodka") != std::string::npos;
+  EXPECT_TRUE(moved || trial["joint_space_segments"].get<std::size_t>() > 0) << plans;
+  EXPECT_EQ(trial["unchecked_motions"].get<std::size_t>(), 0u);
 }
 
 // Bloody Mary seed 7: no checked path of the ice pour clears the vodka

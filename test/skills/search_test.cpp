@@ -67,11 +67,15 @@ TEST(SkillStrategies, AreDeclaredInOrderWithTheUncheckedLastResortLast) {
   const RobotDescription iiwa;
   std::vector<std::string> names;
   for (const PlanStrategy& s : plan_strategies(iiwa, arm)) names.push_back(s.name);
-  EXPECT_EQ(names,
-            (std::vector<std::string>{"checked", "more-clearance-5cm", "more-clearance-10cm",
-                                      "turn-with-azimuth", "turn-with-azimuth-more-clearance-5cm",
-                                      "elbow-aside-plus", "elbow-aside-minus", "unchecked"}));
+  EXPECT_EQ(names, (std::vector<std::string>{
+                       "checked", "more-clearance-5cm", "more-clearance-10cm", "turn-with-azimuth",
+                       "turn-with-azimuth-more-clearance-5cm", "elbow-aside-plus",
+                       "elbow-aside-minus", "joint-space", "unchecked"}));
   EXPECT_FALSE(plan_strategies(iiwa, arm).back().check_collisions);
+  // Joint-space planning is the last checked strategy.
+  const std::vector<PlanStrategy> strategies = plan_strategies(iiwa, arm);
+  EXPECT_TRUE(strategies[strategies.size() - 2].joint_space);
+  EXPECT_TRUE(strategies[strategies.size() - 2].check_collisions);
   // A robot without an elbow joint has no elbow strategy.
   RobotDescription no_elbow;
   no_elbow.elbow_joint = -1;

@@ -103,6 +103,11 @@ struct BulletExecutionCounts {
   /// target, source, receiver, what it cuts through, the held object, nor what
   /// lay inside the target or receiver) that it moved by more than 2 cm.
   std::size_t knocked = 0;
+  /// Actions played under the "unchecked" strategy: no candidate passed the
+  /// collision checks, and the motion was played without them.
+  std::size_t unchecked_plays = 0;
+  /// Segments played along a path planned in joint space (SkillKeypoint::joint_path_rad).
+  std::size_t joint_space_segments = 0;
 };
 
 class BulletSkillExecutor : public SkillExecutor, public Perceiver {
@@ -188,8 +193,10 @@ class BulletSkillExecutor : public SkillExecutor, public Perceiver {
   void hold(double seconds, Monitor& monitor, const sim::SkillPlan& plan, sim::SegmentCheck check);
   /// Plays a keypoint's planned joint-space path (SkillKeypoint::joint_path_rad)
   /// from the commanded configuration, timed within the joint limits times
-  /// SkillTuning::joint_path_speed_fraction, then settles.
-  void play_joint_path(const sim::SkillKeypoint& k, const sim::SkillPlan& plan, Monitor& monitor);
+  /// SkillTuning::joint_path_speed_fraction and taking at least
+  /// `min_duration_s`, then settles.
+  void play_joint_path(const sim::SkillKeypoint& k, double min_duration_s,
+                       const sim::SkillPlan& plan, Monitor& monitor);
   /// Commands the arm towards T_world_tcp for one step; updates lag_m_.
   bool track(const Eigen::Isometry3d& T_world_tcp, double dt_s);
   /// The phase step for the next 1 ms: dt slowed while the command lags (phase stopping).

@@ -50,9 +50,11 @@ struct BulletTrial {
   std::size_t demonstrations = 0;
   std::size_t exact_matches = 0;
   std::size_t generalized_matches = 0;
-  std::size_t knocked = 0;  ///< BulletExecutionCounts::knocked
-  double sim_s = 0.0;       ///< simulated seconds
-  double wall_s = 0.0;      ///< the whole trial, wall clock
+  std::size_t knocked = 0;               ///< BulletExecutionCounts::knocked
+  std::size_t unchecked_plays = 0;       ///< BulletExecutionCounts::unchecked_plays
+  std::size_t joint_space_segments = 0;  ///< BulletExecutionCounts::joint_space_segments
+  double sim_s = 0.0;                    ///< simulated seconds
+  double wall_s = 0.0;                   ///< the whole trial, wall clock
 };
 
 BulletTrial run_bullet_trial(const sim::Scene& scene, const BulletTrialOptions& options,

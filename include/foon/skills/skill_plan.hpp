@@ -167,8 +167,8 @@ struct PlanStrategy {
 std::vector<PlanStrategy> plan_strategies(const RobotDescription& robot, const KinematicModel& arm);
 
 /// Does a segment of this label carry the hand between the skill-shaped parts
-/// (rise, transport, reach, above, clear, retreat, up; level and turn, which
-/// turn the held object in the air), so that it may go any
+/// (rise, transport, reach, above, clear, retreat, up; not the turns of a held
+/// item, whose way round matters to the grasp), so that it may go any
 /// way that is free (joint-space planning), not only straight?
 bool is_free_space_segment(const std::string& label);
 

@@ -58,6 +58,8 @@ struct SkillTuning {
       0.02;  ///< joint-space planning: states checked along a motion lie this close (rad)
   double joint_plan_goal_solutions =
       4;  ///< joint-space planning: IK solutions of a segment's pose tried as goals (1)
+  double joint_plan_max_tilt_rad = 0.35;   ///< joint-space planning: a held object tilts at most
+                                           ///< this beyond its start's and goal's tilts (rad)
   double joint_path_speed_fraction = 0.4;  ///< executor: planned joint paths run at this fraction
                                            ///< of the joint speed and acceleration limits (1)
   double path_max_joint_jump_rad = 0.08;   ///< a path sample whose IK solution jumps by more in a

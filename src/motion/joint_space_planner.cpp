@@ -58,27 +58,6 @@ bool within(const Eigen::VectorXd& q, const Eigen::VectorXd& lo, const Eigen::Ve
   return (q.array() >= lo.array()).all() && (q.array() <= hi.array()).all();
 }
 
-/// Greedy shortcutting: from each waypoint, straight to the furthest later one
-/// the motion check allows; repeated `passes` times (stops when nothing changes).
-std::vector<Eigen::VectorXd> shortcut(std::vector<Eigen::VectorXd> path,
-                                      const JointStateValid& valid, double step_rad, int passes,
-                                      std::size_t& checks) {
-  for (int pass = 0; pass < passes && path.size() > 2; ++pass) {
-    std::vector<Eigen::VectorXd> out{path.front()};
-    std::size_t i = 0;
-    while (i + 1 < path.size()) {
-      std::size_t j = path.size() - 1;
-      while (j > i + 1 && !joint_motion_valid(path[i], path[j], valid, step_rad, &checks)) --j;
-      out.push_back(path[j]);
-      i = j;
-    }
-    const bool unchanged = out.size() == path.size();
-    path = std::move(out);
-    if (unchanged) break;
-  }
-  return path;
-}
-
 }  // namespace
 
 std::string to_string(JointPathStatus status) {
@@ -104,6 +83,25 @@ bool joint_motion_valid(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
     if (!valid(a + (b - a) * (double(k) / n))) return false;
   }
   return true;
+}
+
+std::vector<Eigen::VectorXd> shortcut_joint_path(std::vector<Eigen::VectorXd> path,
+                                                 const JointStateValid& valid, double step_rad,
+                                                 int passes, std::size_t* checks) {
+  for (int pass = 0; pass < passes && path.size() > 2; ++pass) {
+    std::vector<Eigen::VectorXd> out{path.front()};
+    std::size_t i = 0;
+    while (i + 1 < path.size()) {
+      std::size_t j = path.size() - 1;
+      while (j > i + 1 && !joint_motion_valid(path[i], path[j], valid, step_rad, checks)) --j;
+      out.push_back(path[j]);
+      i = j;
+    }
+    const bool unchanged = out.size() == path.size();
+    path = std::move(out);
+    if (unchanged) break;
+  }
+  return path;
 }
 
 JointPathResult plan_joint_path(const Eigen::VectorXd& lower_rad, const Eigen::VectorXd& upper_rad,
@@ -182,8 +180,8 @@ JointPathResult plan_joint_path(const Eigen::VectorXd& lower_rad, const Eigen::V
   path.front() = start_rad;
   path.back() = goal_rad;
   const Clock::time_point shortcut_start = Clock::now();
-  result.waypoints_rad =
-      shortcut(std::move(path), valid, options.check_step_rad, options.shortcut_passes, checks);
+  result.waypoints_rad = shortcut_joint_path(std::move(path), valid, options.check_step_rad,
+                                             options.shortcut_passes, &checks);
   result.shortcut_s = seconds_since(shortcut_start);
   result.status = JointPathStatus::Solved;
   result.state_checks = checks;

@@ -246,7 +246,8 @@ class PlannedPath {
           paths_[k].clear();
           skipped_[k] = true;
         }
-        paths_[j] = shortcut_path(std::move(path), valid_on_the_way);
+        paths_[j] = shortcut_joint_path(std::move(path), valid_on_the_way,
+                                        tuning.joint_plan_check_step_rad);
         return true;
       }
       failure = "after the joint-space path: " + later.reason;
@@ -309,23 +310,6 @@ class PlannedPath {
   Eigen::VectorXd posture_or(const Eigen::VectorXd& q) const {
     const Eigen::VectorXd posture = planning_ik_options(g_).posture;
     return posture.size() == q.size() ? posture : q;
-  }
-
-  /// The path with each waypoint joined straight (in joint space) to the
-  /// furthest later one the checks allow.
-  std::vector<Eigen::VectorXd> shortcut_path(std::vector<Eigen::VectorXd> path,
-                                             const JointStateValid& valid) const {
-    std::vector<Eigen::VectorXd> out{path.front()};
-    std::size_t i = 0;
-    while (i + 1 < path.size()) {
-      std::size_t j = path.size() - 1;
-      while (j > i + 1 &&
-             !joint_motion_valid(path[i], path[j], valid, g_.tuning().joint_plan_check_step_rad))
-        --j;
-      out.push_back(path[j]);
-      i = j;
-    }
-    return out;
   }
 
   const Geometry& g_;

@@ -84,6 +84,20 @@ TEST(JointSpacePlanner, SevenJointsRoundABlockedRegion) {
     EXPECT_TRUE(joint_motion_valid(r.waypoints_rad[i], r.waypoints_rad[i + 1], valid, 0.01));
 }
 
+TEST(JointSpacePlanner, ShortcuttingJoinsWaypointsTheChecksAllowAndKeepsTheEnds) {
+  // A detour round the wall's top end, with needless corners on either side.
+  const std::vector<Eigen::VectorXd> detour{v2(-0.5, 0),  v2(-0.5, 0.5), v2(-0.3, 0.9),
+                                            v2(0.3, 0.9), v2(0.5, 0.5),  v2(0.5, 0)};
+  const std::vector<Eigen::VectorXd> short_path =
+      shortcut_joint_path(detour, outside_wall, 0.005, 3);
+  ASSERT_GE(short_path.size(), 3u);  // the wall is still in the way of a straight line
+  EXPECT_LT(short_path.size(), detour.size());
+  EXPECT_TRUE(short_path.front().isApprox(detour.front()));
+  EXPECT_TRUE(short_path.back().isApprox(detour.back()));
+  for (std::size_t i = 0; i + 1 < short_path.size(); ++i)
+    EXPECT_TRUE(joint_motion_valid(short_path[i], short_path[i + 1], outside_wall, 0.005));
+}
+
 TEST(JointSpacePlanner, MismatchedSizesAreMisuse) {
   const auto free = [](const Eigen::VectorXd&) { return true; };
   EXPECT_THROW(plan_joint_path(v2(-1, -1), v2(1, 1), Eigen::VectorXd::Zero(3), v2(0, 0), free),

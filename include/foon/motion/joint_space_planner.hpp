@@ -75,4 +75,12 @@ bool joint_motion_valid(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
                         const JointStateValid& valid, double check_step_rad,
                         std::size_t* checks = nullptr);
 
+/// Greedy shortcutting: each waypoint joined straight to the furthest later
+/// one the motion check (joint_motion_valid) allows; repeated `passes` times,
+/// or until nothing changes. The first and last waypoints stay.
+std::vector<Eigen::VectorXd> shortcut_joint_path(std::vector<Eigen::VectorXd> path,
+                                                 const JointStateValid& valid,
+                                                 double check_step_rad, int passes = 1,
+                                                 std::size_t* checks = nullptr);
+
 }  // namespace foon

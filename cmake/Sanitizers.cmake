@@ -35,6 +35,12 @@ if(_foon_sanitize)
   message(STATUS "Sanitizers: ${_foon_sanitize}")
   add_compile_options(-fsanitize=${_foon_sanitize} -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${_foon_sanitize})
+  # Eigen's inline allocation functions are shared at run time between our
+  # objects and libompl (built without sanitizers): under AddressSanitizer
+  # Eigen would switch ours to its hand-made aligned allocation while
+  # libompl's stay on malloc, and each would free the other's memory wrongly.
+  # glibc's malloc on 64-bit already aligns to 16 bytes, as Eigen needs here.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
   # GCC's -Wmaybe-uninitialized gives false positives on instrumented code
   # (GCC 12 in std::regex and std::function; its manual warns that sanitizers
   # may cause such warnings), which -Werror would turn into errors. The plain

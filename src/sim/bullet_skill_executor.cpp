@@ -16,6 +16,7 @@
 #include "foon/pddl/plan_validator.hpp"
 #include "foon/planning/ground_action.hpp"
 #include "foon/sim/bullet_world_query.hpp"
+#include "foon/skills/workable_cell.hpp"
 #include "sim/shape_extent.hpp"
 
 namespace foon {
@@ -465,16 +466,9 @@ SkillResult BulletSkillExecutor::clear_the_way(SkillResult failed, const sim::Sk
   // object then goes off the line from the base to where the recipe's actions
   // gather. Moved out of a pick's or a place's way, it could land in that line.
   if (in_the_way.empty() || !world_.object(plan.receiver)) return failed;
-  const PredicateSet now = perceive();
-  std::map<std::string, std::vector<std::string>> on_cell;  // cell -> what stands on it
-  std::map<std::string, std::string> cell_of;               // item -> its cell
-  for (const MicroCell& c : micro_world_.cells) on_cell[c.name];
-  for (const pddl::Atom& atom : now)
-    if (atom.predicate == "on" && atom.args.size() == 2 && on_cell.count(atom.args[0]) &&
-        atom.args[1] != "air") {
-      on_cell[atom.args[0]].push_back(atom.args[1]);
-      cell_of[atom.args[1]] = atom.args[0];
-    }
+  Occupancy occupied = occupancy();
+  auto& on_cell = occupied.on_cell;
+  const auto& cell_of = occupied.cell_of;
   const Eigen::Vector2d base = robot_.T_world_base().translation().head<2>();
   const Eigen::Vector2d target = world_.T_world_object(plan.receiver).translation().head<2>();
   // Horizontal distance (m) of a point from the segment base-target.
@@ -509,6 +503,56 @@ SkillResult BulletSkillExecutor::clear_the_way(SkillResult failed, const sim::Sk
                       << " is in the way; suggested: move it to " << best << "\n";
     return failed;
   }
+  return failed;
+}
+
+BulletSkillExecutor::Occupancy BulletSkillExecutor::occupancy() {
+  Occupancy out;
+  for (const MicroCell& c : micro_world_.cells) out.on_cell[c.name];
+  for (const pddl::Atom& atom : perceive())
+    if (atom.predicate == "on" && atom.args.size() == 2 && out.on_cell.count(atom.args[0]) &&
+        atom.args[1] != "air") {
+      out.on_cell[atom.args[0]].push_back(atom.args[1]);
+      out.cell_of[atom.args[1]] = atom.args[0];
+    }
+  return out;
+}
+
+std::optional<SkillResult> BulletSkillExecutor::ask_to_work_elsewhere(const pddl::PlanStep& action,
+                                                                      const SkillContext& context,
+                                                                      const sim::SkillPlan& plan) {
+  if (plan.arm_can_follow) return std::nullopt;
+  const std::string object = skills::relocatable_object(action);
+  const MicroItem* item = micro_world_.find_item(object);
+  if (!item || asked_to_move_.count(object)) return std::nullopt;
+  const Occupancy occupied = occupancy();
+  const bool held = world_.held_object() == object;
+  // A receiver moves only when it stands alone on a cell (not stacked, nothing on it).
+  if (!held) {
+    const auto cell = occupied.cell_of.find(object);
+    if (cell == occupied.cell_of.end() || occupied.on_cell.at(cell->second).size() != 1)
+      return std::nullopt;
+  }
+  std::vector<std::string> free_cells;
+  for (const MicroCell& c : micro_world_.cells)
+    if (c.size == item->size && occupied.on_cell.at(c.name).empty() &&
+        !(held && action.args.size() > 1 && action.args[1] == c.name))
+      free_cells.push_back(c.name);
+  const std::optional<skills::WorkableCell> elsewhere = skills::find_workable_cell(
+      action, context, sim::BulletWorldQuery(world_), sim::BulletRobotQuery(robot_),
+      T_world_command_, free_cells, options_.skills);
+  if (!elsewhere) return std::nullopt;
+  asked_to_move_.insert(object);
+  SkillResult failed(SkillFailure::IkUnreachable,
+                     "no path of " + action.text() +
+                         " is within the arm's reach here, even ignoring collisions; with " +
+                         object + " on " + elsewhere->cell + " it is");
+  failed.blocked_by = object;
+  failed.clear_to = elsewhere->cell;
+  if (options_.trace)
+    *options_.trace << "  " << action_text_ << ": out of reach; suggested: move " << object
+                    << " to " << elsewhere->cell << " (" << elsewhere->cells_tried
+                    << " cells tried)\n";
   return failed;
 }
 
@@ -729,6 +773,8 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
         why};
   planned_strategy_ = plan->strategy;
   if (std::optional<SkillResult> blocked = ask_to_clear_first(*plan)) return *blocked;
+  if (std::optional<SkillResult> elsewhere = ask_to_work_elsewhere(action, context, *plan))
+    return *elsewhere;
   track_with_posture_of(*plan);
 
   // 3. The action context, or a demonstration.

@@ -189,6 +189,7 @@ std::optional<SkillPlan> plan_skill(const pddl::PlanStep& action, const SkillCon
     if (chosen) chosen->rejected = search.rejected();
     return chosen;
   };
+  if (plan && !options.check_collisions) plan->arm_can_follow = follows;
   if ((plan && follows) || !options.check_collisions) return finish(std::move(plan));
   const std::string why_first = why;
   // The strategies between the first and the unchecked last resort, in order.
@@ -222,6 +223,9 @@ std::optional<SkillPlan> plan_skill(const pddl::PlanStep& action, const SkillCon
   else
     why = why_first;
   if (chosen) {
+    // Without collisions the first candidate the arm can follow is chosen;
+    // when none is, no path of the skill is within reach here.
+    chosen->arm_can_follow = candidate_follows;
     chosen->blocked_by = search.blockers_of(*chosen);
     chosen->unchecked = true;
     chosen->strategy = last_resort.name;

@@ -396,6 +396,26 @@ TEST(BulletSkillExecutor, StirsANarrowGlassNearTheBaseWithTheSpoonDiagonal) {
   EXPECT_TRUE(rig.executor->perceive().count(pddl::Atom{"is-mixed", {"drinking_glass"}}));
 }
 
+// A stir with the long spoon high above a tall bottle, into a glass near the
+// far end of the table, has no path within the arm's reach, even ignoring
+// collisions: it is not played (the arm stopping short of a pose would leave
+// the spoon in the air where nothing else reaches) but fails as out of reach,
+// naming a free cell where the glass is within the stir's reach.
+TEST(BulletSkillExecutor, AStirOutOfReachAsksToMoveTheGlassInsteadOfPlaying) {
+  ActionContextLibrary library;
+  Rig rig(library, {}, 7014);
+  const std::string spoon_cell = rig.cell_of("spoon");
+  ASSERT_FALSE(spoon_cell.empty());
+  ASSERT_TRUE(rig.executor->execute(step("pick-from-cell", {"spoon", spoon_cell})));
+  const Eigen::Vector3d tcp_before = rig.robot->T_world_tcp().translation();
+  const SkillResult stirred = rig.executor->execute(step("stir", {"spoon", "drinking_glass"}));
+  ASSERT_FALSE(stirred);
+  EXPECT_EQ(stirred.failure, SkillFailure::IkUnreachable) << stirred.reason;
+  EXPECT_EQ(stirred.blocked_by, "drinking_glass");
+  EXPECT_EQ(rig.scene.find_cell(stirred.clear_to) != nullptr, true) << stirred.clear_to;
+  EXPECT_LT((rig.robot->T_world_tcp().translation() - tcp_before).norm(), 0.01);
+}
+
 // Greek salad seed 22: the olive oil bottle, knocked against an obstacle box,
 // leant 10 deg on it. The top grasp centred the pads on the vertical through
 // the bottle's centre, 1.8 cm beside its body at the grasp height, and a pad

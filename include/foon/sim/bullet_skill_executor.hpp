@@ -148,6 +148,21 @@ class BulletSkillExecutor : public SkillExecutor, public Perceiver {
   /// A pour planned unchecked with something movable in the way of every
   /// checked path: the failure asking to move it first (once per object).
   std::optional<SkillResult> ask_to_clear_first(const sim::SkillPlan& plan);
+  /// A plan no path of which the arm can follow (SkillPlan::arm_can_follow
+  /// false): instead of playing it, the failure (IkUnreachable) asking to
+  /// move the receiver, or to set the held item down on another cell, to a
+  /// free cell where the skill is within reach (skills::find_workable_cell;
+  /// once per object and trial); nullopt when there is no such cell.
+  std::optional<SkillResult> ask_to_work_elsewhere(const pddl::PlanStep& action,
+                                                   const SkillContext& context,
+                                                   const sim::SkillPlan& plan);
+  /// What stands on each table cell now (cell -> items, every cell listed)
+  /// and the cell of each item on one.
+  struct Occupancy {
+    std::map<std::string, std::vector<std::string>> on_cell;
+    std::map<std::string, std::string> cell_of;
+  };
+  Occupancy occupancy();
   /// The tracking IK takes the posture the plan was checked with.
   void track_with_posture_of(const sim::SkillPlan& plan);
   /// The library's context for the action, else one learned from a
@@ -227,7 +242,7 @@ class BulletSkillExecutor : public SkillExecutor, public Perceiver {
   /// The strategy and the rejected candidates of the plan of the action running.
   std::string planned_strategy_;
   std::vector<RejectedCandidate> planned_rejected_;
-  std::set<std::string> asked_to_move_;  // objects a pour asked to move before it ran
+  std::set<std::string> asked_to_move_;  // objects a skill asked to move before it ran
 };
 
 }  // namespace foon

@@ -110,6 +110,11 @@ struct SkillPlan {
   /// No candidate passed the collision checks: this plan was made without
   /// them (or is the first candidate, which they rejected) ...
   bool unchecked = false;
+  /// False: not even ignoring collisions can the arm follow this plan's
+  /// path (IK fails along it for every candidate); played, it stops short of
+  /// a pose. find_workable_cell (foon/skills/workable_cell.hpp) tells where
+  /// on the table the skill would be within reach.
+  bool arm_can_follow = true;
   /// ... and these objects, other than the skill's own, stood in the checked
   /// candidates' way, the most often first.
   std::vector<std::string> blocked_by;

@@ -77,6 +77,10 @@ struct SkillResult {
   /// HierarchicalPlanner's micro repair then plans the move as part of the step.
   std::string blocked_by;
   std::string clear_to;
+  /// blocked_by is the held item, to be set down on clear_to and grasped
+  /// again (a regrasp): the step need not leave it there, as it must leave an
+  /// object moved out of the way or to where a skill is within reach.
+  bool regrasp = false;
   explicit operator bool() const { return success; }
 };
 

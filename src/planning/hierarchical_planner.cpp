@@ -433,12 +433,12 @@ class HierarchicalRun {
     if (work.divergence) return AttemptOutcome::Diverged;
     if (work.clearing_phase) {
       // Moved: the step's own plan next (made even at the repair bound).
+      Divergence d;
+      d.step = work.k;
+      d.reason = "moved out of the way: " + atoms_text(clearing.to_clear, 12);
       clearing.to_clear.clear();
       clearing.not_yet.clear();
       clearing.just_cleared = true;
-      Divergence d;
-      d.step = work.k;
-      d.reason = "moved out of the way: " + atoms_text(clearing.moved, 12);
       work.divergence = d;
       return AttemptOutcome::Diverged;
     }
@@ -566,8 +566,10 @@ class HierarchicalRun {
     ClearingState& clearing = work.clearing;
     const MicroWorld& world = builder_.instances().world();
     clearing.cleared.insert(done.blocked_by);
-    clearing.moved.push_back({micro::kOn, {done.clear_to, done.blocked_by}});
-    clearing.to_clear.push_back(clearing.moved.back());
+    const pddl::Atom moved{micro::kOn, {done.clear_to, done.blocked_by}};
+    // (a regrasp: set down and taken again; the step need not leave it there)
+    if (!done.regrasp) clearing.moved.push_back(moved);
+    clearing.to_clear.push_back(moved);
     // The clearing plan must not do the blocked skill to free the hand:
     // what it would add (apart from the hand's atoms) stays false.
     const std::vector<pddl::PlanStep> before_it(plan.begin(), plan.begin() + m);
@@ -588,7 +590,10 @@ class HierarchicalRun {
       if (atom.predicate == micro::kIn && atom.args.size() == 2 && atom.args[0] == micro::kHand &&
           atom.args[1] != micro::kAir && world.find_item(atom.args[1]))
         clearing.to_clear.push_back({micro::kOnTable, {atom.args[1]}});
-    clearing.detail = "moving " + done.blocked_by + " out of the way to " + done.clear_to;
+    clearing.detail =
+        done.regrasp
+            ? "setting " + done.blocked_by + " down on " + done.clear_to + " to grasp it again"
+            : "moving " + done.blocked_by + " out of the way to " + done.clear_to;
   }
 
   /// The micro plan ran: do the step's effects hold by perception?

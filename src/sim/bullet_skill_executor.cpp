@@ -518,42 +518,65 @@ BulletSkillExecutor::Occupancy BulletSkillExecutor::occupancy() {
   return out;
 }
 
+std::vector<std::string> BulletSkillExecutor::free_cells_for(const MicroItem& item,
+                                                             const Occupancy& occupied,
+                                                             const std::string& except) const {
+  std::vector<std::string> out;
+  for (const MicroCell& c : micro_world_.cells)
+    if (c.size == item.size && occupied.on_cell.at(c.name).empty() && c.name != except)
+      out.push_back(c.name);
+  return out;
+}
+
 std::optional<SkillResult> BulletSkillExecutor::ask_to_work_elsewhere(const pddl::PlanStep& action,
                                                                       const SkillContext& context,
                                                                       const sim::SkillPlan& plan) {
   if (plan.arm_can_follow) return std::nullopt;
+  const Occupancy occupied = occupancy();
+  const sim::BulletWorldQuery world_query(world_);
+  const sim::BulletRobotQuery robot_query(robot_);
+  const auto ask = [&](const skills::WorkableCell& elsewhere, const std::string& what,
+                       bool regrasp) {
+    asked_to_move_.insert(elsewhere.object);
+    SkillResult failed(SkillFailure::IkUnreachable,
+                       "no path of " + action.text() +
+                           " is within the arm's reach here, even ignoring collisions; " + what);
+    failed.blocked_by = elsewhere.object;
+    failed.clear_to = elsewhere.cell;
+    failed.regrasp = regrasp;
+    if (options_.trace)
+      *options_.trace << "  " << action_text_ << ": out of reach; suggested: move "
+                      << elsewhere.object << " to " << elsewhere.cell << " ("
+                      << elsewhere.cells_tried << " cells tried)\n";
+    return failed;
+  };
+  // The receiver moved (or, for a place, the held item put on another cell) ...
   const std::string object = skills::relocatable_object(action);
   const MicroItem* item = micro_world_.find_item(object);
-  if (!item || asked_to_move_.count(object)) return std::nullopt;
-  const Occupancy occupied = occupancy();
   const bool held = world_.held_object() == object;
-  // A receiver moves only when it stands alone on a cell (not stacked, nothing on it).
-  if (!held) {
-    const auto cell = occupied.cell_of.find(object);
-    if (cell == occupied.cell_of.end() || occupied.on_cell.at(cell->second).size() != 1)
-      return std::nullopt;
+  const auto cell = occupied.cell_of.find(object);
+  // (a receiver only when it stands alone on a cell: not stacked, nothing on it)
+  if (item && !asked_to_move_.count(object) &&
+      (held || (cell != occupied.cell_of.end() && occupied.on_cell.at(cell->second).size() == 1))) {
+    const std::string except = held && action.args.size() > 1 ? action.args[1] : "";
+    if (const std::optional<skills::WorkableCell> elsewhere =
+            skills::find_workable_cell(action, context, world_query, robot_query, T_world_command_,
+                                       free_cells_for(*item, occupied, except), options_.skills))
+      return ask(*elsewhere, "with " + object + " on " + elsewhere->cell + " it is", false);
   }
-  std::vector<std::string> free_cells;
-  for (const MicroCell& c : micro_world_.cells)
-    if (c.size == item->size && occupied.on_cell.at(c.name).empty() &&
-        !(held && action.args.size() > 1 && action.args[1] == c.name))
-      free_cells.push_back(c.name);
-  const std::optional<skills::WorkableCell> elsewhere = skills::find_workable_cell(
-      action, context, sim::BulletWorldQuery(world_), sim::BulletRobotQuery(robot_),
-      T_world_command_, free_cells, options_.skills);
-  if (!elsewhere) return std::nullopt;
-  asked_to_move_.insert(object);
-  SkillResult failed(SkillFailure::IkUnreachable,
-                     "no path of " + action.text() +
-                         " is within the arm's reach here, even ignoring collisions; with " +
-                         object + " on " + elsewhere->cell + " it is");
-  failed.blocked_by = object;
-  failed.clear_to = elsewhere->cell;
-  if (options_.trace)
-    *options_.trace << "  " << action_text_ << ": out of reach; suggested: move " << object
-                    << " to " << elsewhere->cell << " (" << elsewhere->cells_tried
-                    << " cells tried)\n";
-  return failed;
+  // ... else the held item set down where the arm reaches and grasped again,
+  // the grasp then planned for the skill from where it stands.
+  const std::optional<std::string>& in_hand = world_.held_object();
+  const MicroItem* held_item = in_hand ? micro_world_.find_item(*in_hand) : nullptr;
+  if (!held_item || asked_to_move_.count(*in_hand)) return std::nullopt;
+  const pddl::PlanStep set_down{std::string("place-") + to_string(held_item->size), {*in_hand, ""}};
+  if (const std::optional<skills::WorkableCell> down =
+          skills::find_workable_cell(set_down, {}, world_query, robot_query, T_world_command_,
+                                     free_cells_for(*held_item, occupied, ""), options_.skills))
+    return ask(*down,
+               "the held " + *in_hand + " is set down on " + down->cell + " to be grasped again",
+               true);
+  return std::nullopt;
 }
 
 void BulletSkillExecutor::trace_start(const pddl::PlanStep& action) const {

@@ -52,8 +52,8 @@ std::string relocatable_object(const pddl::PlanStep& action) {
 }
 
 std::optional<WorkableCell> find_workable_cell(const pddl::PlanStep& action,
-                                               const SkillContext& context,
-                                               const WorldQuery& world, const RobotQuery& robot,
+                                               const SkillContext& context, const WorldQuery& world,
+                                               const RobotQuery& robot,
                                                const Eigen::Isometry3d& T_world_tcp_now,
                                                const std::vector<std::string>& free_cells,
                                                const SkillPlanOptions& options) {
@@ -85,8 +85,8 @@ std::optional<WorkableCell> find_workable_cell(const pddl::PlanStep& action,
       elsewhere.args[1] = cell;
       plan = plan_skill(elsewhere, context, world, robot, T_world_tcp_now, why, reach_only);
     } else {
-      Eigen::Vector3d shift = sim::T_world_cell(scene, cell).translation() -
-                              world.T_world_object(object).translation();
+      Eigen::Vector3d shift =
+          sim::T_world_cell(scene, cell).translation() - world.T_world_object(object).translation();
       shift.z() = 0.0;
       const ShiftedWorld shifted(world, object, shift);
       plan = plan_skill(action, context, shifted, robot, T_world_tcp_now, why, reach_only);

@@ -397,6 +397,52 @@ TEST(HierarchicalPlanner, AfterMovingAnObjectOutOfTheWayTheSkillIsTriedAgainEven
   EXPECT_TRUE(open_loop_table.world.state().count({"on", {"cell_0_4", "box"}}));
 }
 
+/// Refuses the first pour of the jug, asking to set it down on cell_0_3 and
+/// grasp it again (as a robot's executor does when no path of the skill is
+/// within reach with the jug held as it is).
+class RegraspTheJugExecutor : public SkillExecutor {
+ public:
+  explicit RegraspTheJugExecutor(SymbolicWorld& world) : world_(world) {}
+  SkillResult execute(const pddl::PlanStep& action) override {
+    if (action.action == "pour" && action.args.front() == "jug_water" && !asked_) {
+      asked_ = true;
+      SkillResult unreachable{SkillFailure::IkUnreachable, "out of reach as held"};
+      unreachable.blocked_by = "jug_water";
+      unreachable.clear_to = "cell_0_3";
+      unreachable.regrasp = true;
+      return unreachable;
+    }
+    return world_.execute(action);
+  }
+
+ private:
+  SymbolicWorld& world_;
+  bool asked_ = false;
+};
+
+TEST(HierarchicalPlanner, ARegraspSetsTheHeldItemDownTakesItAgainAndNeedNotLeaveItThere) {
+  test::DrinksTable table;
+  RegraspTheJugExecutor executor(table.world);
+  const HierarchicalResult result = table.run(executor);
+  ASSERT_TRUE(result.success) << result.failure_text();
+  std::vector<std::string> done;
+  for (const pddl::PlanStep& step : table.world.history()) done.push_back(step.text());
+  const auto at = [&](const std::string& text) {
+    return std::find(done.begin(), done.end(), text) - done.begin();
+  };
+  const std::ptrdiff_t set_down = at("(place-small jug_water cell_0_3)");
+  ASSERT_LT(set_down, static_cast<std::ptrdiff_t>(done.size()));
+  EXPECT_LT(set_down, at("(pick-from-cell jug_water cell_0_3)"));
+  EXPECT_LT(at("(pick-from-cell jug_water cell_0_3)"), at("(pour jug_water glass water)"));
+  EXPECT_TRUE(table.world.state().count({"in", {"glass", "water"}}));
+  // Not moved out of anything's way: the jug goes back where it stood.
+  EXPECT_TRUE(table.world.state().count({"on", {"cell_0_1", "jug_water"}}));
+  bool recorded = false;
+  for (const RepairRecord& repair : result.repairs)
+    recorded = recorded || repair.detail == "setting jug_water down on cell_0_3 to grasp it again";
+  EXPECT_TRUE(recorded);
+}
+
 TEST(HierarchicalPlanner, MissingIngredientMakesGoalUnreachable) {
   Drinks d = drinks();
   d.world.items.pop_back();  // no syrup in the scene

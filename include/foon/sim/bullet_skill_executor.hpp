@@ -152,7 +152,9 @@ class BulletSkillExecutor : public SkillExecutor, public Perceiver {
   /// false): instead of playing it, the failure (IkUnreachable) asking to
   /// move the receiver, or to set the held item down on another cell, to a
   /// free cell where the skill is within reach (skills::find_workable_cell;
-  /// once per object and trial); nullopt when there is no such cell.
+  /// once per object and trial); else asking to set the held item down on a
+  /// free cell the arm reaches, to grasp it again (a regrasp, once per item
+  /// and trial); nullopt when neither applies.
   std::optional<SkillResult> ask_to_work_elsewhere(const pddl::PlanStep& action,
                                                    const SkillContext& context,
                                                    const sim::SkillPlan& plan);
@@ -163,6 +165,9 @@ class BulletSkillExecutor : public SkillExecutor, public Perceiver {
     std::map<std::string, std::string> cell_of;
   };
   Occupancy occupancy();
+  /// The free cells of the item's size, but `except`.
+  std::vector<std::string> free_cells_for(const MicroItem& item, const Occupancy& occupied,
+                                          const std::string& except) const;
   /// The tracking IK takes the posture the plan was checked with.
   void track_with_posture_of(const sim::SkillPlan& plan);
   /// The library's context for the action, else one learned from a

@@ -48,8 +48,8 @@ struct WorkableCell {
 /// nullopt when none does, or the action has no relocatable object, or that
 /// object is not in the world. Unknown cell names are skipped.
 std::optional<WorkableCell> find_workable_cell(const pddl::PlanStep& action,
-                                               const SkillContext& context,
-                                               const WorldQuery& world, const RobotQuery& robot,
+                                               const SkillContext& context, const WorldQuery& world,
+                                               const RobotQuery& robot,
                                                const Eigen::Isometry3d& T_world_tcp_now,
                                                const std::vector<std::string>& free_cells,
                                                const SkillPlanOptions& options = {});

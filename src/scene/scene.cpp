@@ -214,6 +214,14 @@ void table_problems(Problems& out, const Scene& s) {
   }
 }
 
+/// Horizontal distance of a cell's centre from the robot's base axis (m).
+double base_distance_m(const Scene& s, const Cell& cell) {
+  const Eigen::Vector3d centre_world =
+      T_world_table(s.table) *
+      Eigen::Vector3d(cell.centre_table_m.x(), cell.centre_table_m.y(), 0.0);
+  return (centre_world.head<2>() - Eigen::Vector2d(s.robot.x_m, s.robot.y_m)).norm();
+}
+
 void robot_problems(Problems& out, const Scene& s) {
   const RobotMount& r = s.robot;
   out.line = r.source_line;
@@ -223,12 +231,16 @@ void robot_problems(Problems& out, const Scene& s) {
   if (r.min_reach_m >= r.reach_m)
     out.push_back("robot: min_reach " + fmt(r.min_reach_m) + " m must be less than reach " +
                   fmt(r.reach_m) + " m");
-  const Eigen::Isometry3d T_world_table_ = T_world_table(s.table);
-  const Eigen::Vector2d base(r.x_m, r.y_m);
+  // Every cell; when the randomization moves the base, only the cells objects
+  // stand on (a free cell may then lie out of reach: the symbolic world
+  // leaves it out, so nothing is put there).
+  const bool only_occupied = moves_the_base(s.randomization);
+  std::set<std::string> occupied;
+  for (const SceneObject& o : s.objects)
+    if (!o.cell.empty()) occupied.insert(o.cell);
   for (const Cell& cell : s.cells) {
-    const Eigen::Vector3d centre_world =
-        T_world_table_ * Eigen::Vector3d(cell.centre_table_m.x(), cell.centre_table_m.y(), 0.0);
-    const double distance = (centre_world.head<2>() - base).norm();
+    if (only_occupied && occupied.count(cell.name) == 0) continue;
+    const double distance = base_distance_m(s, cell);
     if (distance > r.reach_m + 1e-9)
       out.push_back("robot: " + cell.name + " has its centre " + fmt(distance) +
                     " m from the robot base, beyond its reach of " + fmt(r.reach_m) + " m");
@@ -341,6 +353,20 @@ void object_problems(Problems& out, const Scene& s) {
   }
 }
 
+/// An extra obstacle as the randomization describes it (name and cell unset).
+SceneObject extra_obstacle_model(const Randomization& r) {
+  SceneObject box;
+  box.name = "extra_obstacle";
+  box.type = "box";
+  box.category = r.extra_obstacles.category;
+  box.shape.kind = Shape::Kind::Box;
+  box.shape.box_size_m = r.extra_obstacles.size_m;
+  box.mass_kg = r.extra_obstacles.mass_kg;
+  box.friction = r.extra_obstacles.friction;
+  box.source_line = r.extra_obstacles.source_line;
+  return box;
+}
+
 void randomization_problems(Problems& out, const Scene& s) {
   const Randomization& r = s.randomization;
   out.line = r.source_line;
@@ -368,6 +394,37 @@ void randomization_problems(Problems& out, const Scene& s) {
   check_probability(out, "tip probability", r.tip_probability);
   check_probability(out, "stack probability", r.stack_probability);
   check_probability(out, "between probability", r.between_probability);
+  check_probability(out, "mirror probability", r.mirror_probability);
+  for (int i = 0; i < 2; ++i)
+    if (!(r.base_offset_max_m[i] >= 0.0 && r.base_offset_max_m[i] <= kMaxBaseOffsetM))
+      out.push_back(std::string("randomization: base_offset ") + (i == 0 ? "x" : "y") +
+                    " must be in [0, " + fmt(kMaxBaseOffsetM) + "] m, got " +
+                    fmt(r.base_offset_max_m[i]));
+  if (!(r.base_yaw_min_rad <= r.base_yaw_max_rad && r.base_yaw_min_rad >= -kPi &&
+        r.base_yaw_max_rad <= kPi))
+    out.push_back("randomization: base_yaw range [" + fmt(r.base_yaw_min_rad) + ", " +
+                  fmt(r.base_yaw_max_rad) + "] must lie within [-pi, pi] with min <= max");
+  const Randomization::ExtraObstacles& e = r.extra_obstacles;
+  if (e.count_max == 0 && e.count_min == 0) return;
+  out.line = e.source_line != 0 ? e.source_line : r.source_line;
+  if (!(e.count_min >= 0 && e.count_min <= e.count_max && e.count_max <= kMaxExtraObstacles))
+    out.push_back("randomization: extra_obstacles count [" + std::to_string(e.count_min) + ", " +
+                  std::to_string(e.count_max) + "] must be whole numbers with 0 <= min <= max <= " +
+                  std::to_string(kMaxExtraObstacles));
+  SceneObject box = extra_obstacle_model(r);
+  Problems shape;
+  shape_problems(shape, box);
+  for (const SceneProblem& p : shape.list)
+    out.push_back("randomization: extra_obstacles: " + p.message.substr(where(box).size()));
+  if (!shape.list.empty()) return;
+  const bool fits_somewhere = std::any_of(s.cells.begin(), s.cells.end(), [&](const Cell& c) {
+    return c.category == box.category && fits_cell(box, c);
+  });
+  if (!fits_somewhere) {
+    const Eigen::Vector3d& size = e.size_m;
+    out.push_back("randomization: extra_obstacles: a " + fmt(size.x()) + " x " + fmt(size.y()) +
+                  " m box fits no " + to_string(box.category) + " cell of the grid");
+  }
 }
 
 // ---- randomization helpers ---------------------------------------------------
@@ -416,7 +473,7 @@ bool place_between(Scene& s, SceneObject& obstacle, const SceneObject& target) {
   for (const Cell& cell : s.cells) {
     if (cell.category != obstacle.category) continue;
     if (occupied.count(cell.name) != 0 && cell.name != obstacle.cell) continue;
-    if (cell.name == target.cell) continue;
+    if (cell.name == target.cell || !within_reach(s, cell)) continue;
     const Eigen::Vector2d c =
         (T_wt * Eigen::Vector3d(cell.centre_table_m.x(), cell.centre_table_m.y(), 0.0)).head<2>();
     const double along = (c - base).dot(dir) / len2;  // 0 at the base, 1 at the target
@@ -439,6 +496,121 @@ bool place_between(Scene& s, SceneObject& obstacle, const SceneObject& target) {
   obstacle = moved;
   return true;
 }
+
+/// An angle in (-pi, pi].
+double wrapped(double angle_rad) {
+  double a = std::remainder(angle_rad, 2 * kPi);
+  if (a <= -kPi) a += 2 * kPi;
+  return a;
+}
+
+/// The table mirrored about its centre line (the table's x axis): each row's
+/// cells reversed, each object on the mirrored cell (cell_<r>_<n-1-c>) with
+/// its heading mirrored, stacked objects' yaws mirrored, the robot base too.
+void mirror_table(Scene& s) {
+  std::map<std::string, std::string> mirrored;
+  for (const Cell& c : s.cells) {
+    const auto n =
+        static_cast<int>(s.table.grid.rows[static_cast<std::size_t>(c.row)].cells.size());
+    mirrored[c.name] = "cell_" + std::to_string(c.row) + "_" + std::to_string(n - 1 - c.col);
+  }
+  std::map<std::string, bool> rotated;
+  for (const Cell& c : s.cells) rotated[c.name] = c.rotated;
+  for (GridSpec::Row& row : s.table.grid.rows) std::reverse(row.cells.begin(), row.cells.end());
+  s.cells = compute_cells(s.table);
+  for (SceneObject& o : s.objects) {
+    if (o.cell.empty()) {
+      o.yaw_rad = -o.yaw_rad;  // from the table frame
+      continue;
+    }
+    // A rotated cell's frame is the table's turned by pi/2: the heading
+    // pi/2 + yaw mirrors to -(pi/2 + yaw), which is pi - yaw from the
+    // mirrored cell (rotated as well: same row, same category).
+    o.yaw_rad = rotated[o.cell] ? wrapped(kPi - o.yaw_rad) : -o.yaw_rad;
+    o.cell = mirrored[o.cell];
+  }
+  const Eigen::Isometry3d T_wt = T_world_table(s.table);
+  Eigen::Vector3d base_table = T_wt.inverse() * Eigen::Vector3d(s.robot.x_m, s.robot.y_m, 0.0);
+  base_table.y() = -base_table.y();
+  const Eigen::Vector3d base_world = T_wt * base_table;
+  s.robot.x_m = base_world.x();
+  s.robot.y_m = base_world.y();
+  s.robot.yaw_rad = 2 * s.table.yaw_rad - s.robot.yaw_rad;
+}
+
+/// Whether every object on a cell can stand on a cell within the robot's
+/// reach: where it is, or (shuffle) on one of the reachable cells of its
+/// category, which must then be enough for them all.
+bool objects_within_reach(const Scene& s, bool shuffle) {
+  std::map<SizeCategory, int> needed;
+  std::map<SizeCategory, int> reachable;
+  for (const Cell& c : s.cells)
+    if (within_reach(s, c)) ++reachable[c.category];
+  for (const SceneObject& o : s.objects) {
+    if (o.cell.empty()) continue;
+    if (shuffle)
+      ++needed[o.category];
+    else if (!within_reach(s, *s.find_cell(o.cell)))
+      return false;
+  }
+  return std::all_of(needed.begin(), needed.end(),
+                     [&](const auto& n) { return reachable[n.first] >= n.second; });
+}
+
+/// The base moved and turned as the randomization says (see Randomization).
+void move_base(Scene& s, const Randomization& r, SceneRng& rng) {
+  if (r.base_yaw_min_rad != 0.0 || r.base_yaw_max_rad != 0.0)
+    s.robot.yaw_rad += rng.uniform(r.base_yaw_min_rad, r.base_yaw_max_rad);
+  const Eigen::Vector2d max = r.base_offset_max_m;
+  if (max.isZero()) return;
+  const Eigen::Vector2d written(s.robot.x_m, s.robot.y_m);
+  const auto put = [&](const Eigen::Vector2d& offset) {
+    s.robot.x_m = written.x() + offset.x();
+    s.robot.y_m = written.y() + offset.y();
+    return objects_within_reach(s, r.shuffle);
+  };
+  Eigen::Vector2d offset = Eigen::Vector2d::Zero();
+  for (int k = 0; k < kBaseOffsetDraws; ++k) {
+    offset = Eigen::Vector2d(rng.uniform(-max.x(), max.x()), rng.uniform(-max.y(), max.y()));
+    if (put(offset)) return;
+  }
+  // Halved until it fits: below a micrometre it is no offset at all.
+  while (offset.norm() > 1e-6) {
+    offset /= 2.0;
+    if (put(offset)) return;
+  }
+  put(Eigen::Vector2d::Zero());  // the written base: valid, as the scene was
+}
+
+/// The extra obstacles, each on a free cell of its category within reach.
+void add_extra_obstacles(Scene& s, const Randomization& r, SceneRng& rng) {
+  const Randomization::ExtraObstacles& e = r.extra_obstacles;
+  if (e.count_max <= 0) return;
+  const auto span = static_cast<std::uint64_t>(e.count_max - e.count_min + 1);
+  const int count = e.count_min + static_cast<int>(rng.index(span));
+  const SceneObject model = extra_obstacle_model(r);
+  int number = 1;
+  for (int placed = 0; placed < count; ++placed) {
+    const std::set<std::string> occupied = occupied_cells(s);
+    std::vector<const Cell*> free;
+    for (const Cell& c : s.cells)
+      if (c.category == model.category && occupied.count(c.name) == 0 && within_reach(s, c) &&
+          fits_cell(model, c))
+        free.push_back(&c);
+    if (free.empty()) return;
+    SceneObject box = model;
+    while (s.find_object("extra_obstacle_" + std::to_string(number)) != nullptr) ++number;
+    box.name = "extra_obstacle_" + std::to_string(number);
+    const Cell& cell = *free[static_cast<std::size_t>(rng.index(free.size()))];
+    box.cell = cell.name;
+    try_yaws(box, cell, {rng.uniform(r.yaw_min_rad, r.yaw_max_rad), 0.0});
+    s.objects.push_back(box);
+    s.randomization.obstacles.push_back(box.name);
+  }
+}
+
+/// Mixed into the seed for the layout variations' own generator stream.
+constexpr std::uint64_t kLayoutStream = 0x6c61796f75742d76ULL;  // "layout-v"
 
 }  // namespace
 
@@ -629,14 +801,18 @@ void validate_scene(const Scene& scene) {
 Scene randomized(const Scene& scene, std::uint64_t seed) {
   validate_scene(scene);
   SceneRng rng(seed);
+  SceneRng layout_rng(seed ^ kLayoutStream);
   Scene out = scene;
   const Randomization& r = scene.randomization;
+
+  if (layout_rng.uniform(0.0, 1.0) < r.mirror_probability) mirror_table(out);
+  move_base(out, r, layout_rng);
 
   if (r.shuffle) {
     for (SizeCategory category : {SizeCategory::Small, SizeCategory::Long, SizeCategory::Wide}) {
       std::vector<std::string> cells;
       for (const Cell& c : out.cells)
-        if (c.category == category) cells.push_back(c.name);
+        if (c.category == category && within_reach(out, c)) cells.push_back(c.name);
       std::vector<SceneObject*> objects;
       for (SceneObject& o : out.objects)
         if (!o.cell.empty() && o.category == category) objects.push_back(&o);
@@ -701,11 +877,42 @@ Scene randomized(const Scene& scene, std::uint64_t seed) {
     }
   }
 
+  add_extra_obstacles(out, r, layout_rng);
+
   const auto problems = scene_problems(out);
   if (!problems.empty())
     throw InputError("randomized('" + scene.name + "', " + std::to_string(seed) +
                      ") made an invalid scene (a libfoon bug): " + problems.front().message);
   return out;
+}
+
+bool moves_the_base(const Randomization& randomization) {
+  return !randomization.base_offset_max_m.isZero();
+}
+
+bool within_reach(const Scene& scene, const Cell& cell) {
+  const double distance = base_distance_m(scene, cell);
+  return distance <= scene.robot.reach_m + 1e-9 && distance >= scene.robot.min_reach_m - 1e-9;
+}
+
+void add_layout_variations(Randomization& r) {
+  if (r.base_offset_max_m.isZero())
+    r.base_offset_max_m = Eigen::Vector2d(kLayoutBaseOffsetM, kLayoutBaseOffsetM);
+  if (r.base_yaw_min_rad == 0.0 && r.base_yaw_max_rad == 0.0) {
+    r.base_yaw_min_rad = -kLayoutBaseYawRad;
+    r.base_yaw_max_rad = kLayoutBaseYawRad;
+  }
+  if (r.mirror_probability == 0.0) r.mirror_probability = kLayoutMirrorProbability;
+  if (r.extra_obstacles.count_max == 0) {
+    Randomization::ExtraObstacles& e = r.extra_obstacles;
+    e.count_min = kLayoutExtraObstaclesMin;
+    e.count_max = kLayoutExtraObstaclesMax;
+    e.category = SizeCategory::Small;
+    e.size_m = Eigen::Vector3d(kLayoutExtraObstacleSizeXM, kLayoutExtraObstacleSizeYM,
+                               kLayoutExtraObstacleSizeZM);
+    e.mass_kg = kLayoutExtraObstacleMassKg;
+    e.friction = kLayoutExtraObstacleFriction;
+  }
 }
 
 std::string resolve_data_path(const Scene& scene, const std::string& relative) {

@@ -478,8 +478,10 @@ class Reader {
   void read_randomization(const YAML::Node& n, std::size_t key_line, Randomization& r) {
     part_line = key_line;
     r.source_line = part_line;
-    const Map m =
-        map(n, "randomization", {"shuffle", "yaw", "tip", "obstacles", "stack", "between"}, {});
+    const Map m = map(n, "randomization",
+                      {"shuffle", "yaw", "tip", "obstacles", "stack", "between", "mirror",
+                       "base_offset", "base_yaw", "extra_obstacles"},
+                      {});
     if (!m.ok) return;
     r.shuffle = boolean(m, "shuffle", "randomization").value_or(false);
     if (m.has("yaw"))
@@ -499,6 +501,83 @@ class Reader {
     if (m.has("obstacles")) r.obstacles = words(m.at("obstacles"), "randomization.obstacles");
     read_probability_block(m, "stack", "targets", &r.stack_targets, r.stack_probability);
     read_probability_block(m, "between", "", nullptr, r.between_probability);
+    read_probability_block(m, "mirror", "", nullptr, r.mirror_probability);
+    read_base_variation(m, r);
+    if (m.has("extra_obstacles")) read_extra_obstacles(m.at("extra_obstacles"), r);
+  }
+
+  /// base_offset: [x, y] (m, each in [0, kMaxBaseOffsetM]); base_yaw: [min, max]
+  /// (rad, within [-pi, pi]).
+  void read_base_variation(const Map& m, Randomization& r) {
+    if (m.has("base_offset"))
+      if (auto v = numbers(m.at("base_offset"), "randomization.base_offset", 2,
+                           "metres: largest x, y offset", false)) {
+        if (!((*v)[0] >= 0.0 && (*v)[1] >= 0.0 && (*v)[0] <= kMaxBaseOffsetM &&
+              (*v)[1] <= kMaxBaseOffsetM)) {
+          std::ostringstream bound;
+          bound << kMaxBaseOffsetM;
+          problem(m.at("base_offset"), "randomization.base_offset: each must be in [0, " +
+                                           bound.str() +
+                                           "] metres (the base moves by up to +-x, +-y)");
+        } else
+          r.base_offset_max_m = Eigen::Vector2d((*v)[0], (*v)[1]);
+      }
+    if (m.has("base_yaw"))
+      if (auto v =
+              numbers(m.at("base_yaw"), "randomization.base_yaw", 2, "radians: min, max", false)) {
+        constexpr double kHalfTurn = 3.14159265358979323846;
+        if ((*v)[0] > (*v)[1])
+          problem(m.at("base_yaw"), "randomization.base_yaw: min is greater than max");
+        else if (!((*v)[0] >= -kHalfTurn && (*v)[1] <= kHalfTurn))
+          problem(m.at("base_yaw"),
+                  "randomization.base_yaw: min and max must lie within [-pi, pi] (radians)");
+        else {
+          r.base_yaw_min_rad = (*v)[0];
+          r.base_yaw_max_rad = (*v)[1];
+        }
+      }
+  }
+
+  /// extra_obstacles: {count: [min, max], size: [x, y, z], mass, friction?, category?}.
+  void read_extra_obstacles(const YAML::Node& n, Randomization& r) {
+    const std::string what = "randomization.extra_obstacles";
+    Randomization::ExtraObstacles& e = r.extra_obstacles;
+    e.source_line = line_of(n);
+    // Its own part: a structural problem here hides only its own second-pass ones.
+    const std::size_t saved = part_line;
+    part_line = e.source_line;
+    read_extra_obstacle_keys(n, what, e);
+    part_line = saved;
+  }
+
+  void read_extra_obstacle_keys(const YAML::Node& n, const std::string& what,
+                                Randomization::ExtraObstacles& e) {
+    const Map m =
+        map(n, what, {"count", "size", "mass", "friction", "category"}, {"count", "size", "mass"});
+    if (!m.ok) return;
+    if (m.has("count"))
+      if (auto v =
+              numbers(m.at("count"), field(what, "count"), 2, "whole numbers: min, max", false)) {
+        const double lo = (*v)[0];
+        const double hi = (*v)[1];
+        if (lo != std::floor(lo) || hi != std::floor(hi) || lo < 0 || lo > hi ||
+            hi > kMaxExtraObstacles)
+          problem(m.at("count"), field(what, "count") +
+                                     ": expected whole numbers min, max with 0 <= min <= max "
+                                     "<= " +
+                                     std::to_string(kMaxExtraObstacles));
+        else {
+          e.count_min = static_cast<int>(lo);
+          e.count_max = static_cast<int>(hi);
+        }
+      }
+    if (m.has("size"))
+      if (auto v = numbers(m.at("size"), field(what, "size"), 3, "metres: box x, y, z", true))
+        e.size_m = Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]);
+    e.mass_kg = positive(m, "mass", what, "kg").value_or(0.0);
+    e.friction = positive(m, "friction", what, "Coulomb coefficient", true).value_or(0.5);
+    if (m.has("category"))
+      if (auto c = category(m.at("category"), field(what, "category"))) e.category = *c;
   }
 
   Scene read_scene(const YAML::Node& root) {

@@ -105,12 +105,27 @@ void write_randomization(std::ostream& out, const Randomization& r) {
         << ", probability: " << num(r.stack_probability) << "}\n";
   if (r.between_probability != 0.0)
     out << "  between: {probability: " << num(r.between_probability) << "}\n";
+  if (r.mirror_probability != 0.0)
+    out << "  mirror: {probability: " << num(r.mirror_probability) << "}\n";
+  if (!r.base_offset_max_m.isZero())
+    out << "  base_offset: [" << num(r.base_offset_max_m.x()) << ", "
+        << num(r.base_offset_max_m.y()) << "]\n";
+  if (r.base_yaw_min_rad != 0.0 || r.base_yaw_max_rad != 0.0)
+    out << "  base_yaw: [" << num(r.base_yaw_min_rad) << ", " << num(r.base_yaw_max_rad) << "]\n";
+  const Randomization::ExtraObstacles& e = r.extra_obstacles;
+  if (e.count_max != 0)
+    out << "  extra_obstacles: {count: [" << e.count_min << ", " << e.count_max
+        << "], category: " << to_string(e.category) << ", size: [" << num(e.size_m.x()) << ", "
+        << num(e.size_m.y()) << ", " << num(e.size_m.z()) << "], mass: " << num(e.mass_kg)
+        << ", friction: " << num(e.friction) << "}\n";
 }
 
 bool has_randomization(const Randomization& r) {
   return r.shuffle || r.yaw_min_rad != 0.0 || r.yaw_max_rad != 0.0 || !r.tip_objects.empty() ||
          r.tip_probability != 0.0 || !r.obstacles.empty() || !r.stack_targets.empty() ||
-         r.stack_probability != 0.0 || r.between_probability != 0.0;
+         r.stack_probability != 0.0 || r.between_probability != 0.0 ||
+         r.mirror_probability != 0.0 || !r.base_offset_max_m.isZero() ||
+         r.base_yaw_min_rad != 0.0 || r.base_yaw_max_rad != 0.0 || r.extra_obstacles.count_max != 0;
 }
 
 }  // namespace

@@ -36,9 +36,16 @@ SizeClass size_class(SizeCategory category) {
 SymbolicScene symbolic_scene(const Scene& scene) {
   SymbolicScene out;
   const std::vector<std::string>& obstacles = scene.randomization.obstacles;
-  for (const Cell& cell : scene.cells)
-    out.world.cells.push_back({cell.name, size_class(cell.category)});
   std::set<std::string> supporting;
+  for (const SceneObject& object : scene.objects)
+    supporting.insert(object.cell.empty() ? object.on_object : object.cell);
+  // A free cell out of the robot's reach (a moved base) is no place to put
+  // anything: it is left out.
+  const auto usable = [&](const Cell& cell) {
+    return supporting.count(cell.name) != 0 || within_reach(scene, cell);
+  };
+  for (const Cell& cell : scene.cells)
+    if (usable(cell)) out.world.cells.push_back({cell.name, size_class(cell.category)});
   for (const SceneObject& object : scene.objects) {
     MicroItem item;
     item.name = object.name;
@@ -59,7 +66,6 @@ SymbolicScene symbolic_scene(const Scene& scene) {
     out.world.items.push_back(item);
 
     const std::string& support = object.cell.empty() ? object.on_object : object.cell;
-    supporting.insert(support);
     out.initial_state.insert({"on", {support, object.name}});
     out.initial_state.insert({"under", {object.name, support}});
     if (object.posture == Posture::Upright) out.initial_state.insert({"is-upright", {object.name}});
@@ -73,7 +79,8 @@ SymbolicScene symbolic_scene(const Scene& scene) {
     }
   }
   for (const Cell& cell : scene.cells)
-    if (!supporting.count(cell.name)) out.initial_state.insert({"on", {cell.name, "air"}});
+    if (!supporting.count(cell.name) && usable(cell))
+      out.initial_state.insert({"on", {cell.name, "air"}});
   for (const SceneObject& object : scene.objects)
     if (!supporting.count(object.name)) out.initial_state.insert({"on", {object.name, "air"}});
   out.initial_state.insert({"in", {"hand", "air"}});

@@ -178,10 +178,15 @@ struct RobotMount {
   /// Horizontal distance from the base axis to the farthest cell centre the
   /// arm reaches with the tool pointing down near the table top (objects are
   /// grasped over their cell's centre); every cell centre must lie within it.
+  /// When the randomization moves the base (moves_the_base()), only the
+  /// centres of cells objects stand on: a free cell out of reach is left out
+  /// of the symbolic world (foon/scene/symbolic_scene.hpp), so no plan puts
+  /// anything there.
   double reach_m = 0.0;
   /// Horizontal distance from the base axis to the nearest cell centre the arm
   /// reaches that way (an arm's elbow limit keeps its wrist off the shoulder:
   /// about 0.40 m for the iiwa 7 R800 with our gripper); 0 = no inner limit.
+  /// Checked as reach_m is.
   double min_reach_m = 0.0;
   std::size_t source_line = 0;
 };
@@ -211,8 +216,70 @@ struct Randomization {
   std::vector<std::string> stack_targets;  ///< objects an obstacle may be stacked on
   double stack_probability = 0.0;
   double between_probability = 0.0;
+
+  // Layout variations: each off unless set (add_layout_variations() sets them
+  // all, foon_exec --layout-variations). They draw from a generator stream of
+  // their own, so a scene without them randomizes exactly as it did before.
+  /// With this probability the table is mirrored left-right about its centre
+  /// line (the table's x axis, the robot's forward axis when it faces the
+  /// table's middle): each row's cells reversed, each object moved to the
+  /// mirrored cell with its yaw mirrored, the robot base mirrored too.
+  double mirror_probability = 0.0;
+  /// The robot base moved by x, y each uniform in [-max, max] (world frame,
+  /// m; >= 0) and turned by a uniform yaw in [min, max] (rad, within
+  /// [-pi, pi]). A drawn offset with which some object could not stand on a
+  /// cell within reach (see randomized()) is drawn again, up to
+  /// kBaseOffsetDraws times; then the last draw is halved until it fits (at
+  /// worst no offset; the yaw is kept, it does not change the reach).
+  Eigen::Vector2d base_offset_max_m = Eigen::Vector2d::Zero();
+  double base_yaw_min_rad = 0.0;
+  double base_yaw_max_rad = 0.0;
+  /// Boxes added to free cells within reach: a uniform count in [min, max]
+  /// (fewer when fewer free cells of their category are within reach), named
+  /// extra_obstacle_<k> (k from 1, the first names not taken), type "box",
+  /// listed among `obstacles` in the result (clutter the robot may move,
+  /// never food, in no recipe).
+  struct ExtraObstacles {
+    int count_min = 0;
+    int count_max = 0;
+    SizeCategory category = SizeCategory::Small;
+    Eigen::Vector3d size_m = Eigen::Vector3d::Zero();  ///< box extents x, y, z
+    double mass_kg = 0.0;
+    double friction = 0.5;  ///< as SceneObject::friction
+    std::size_t source_line = 0;
+  };
+  ExtraObstacles extra_obstacles;
   std::size_t source_line = 0;
 };
+
+/// Draws of a base offset before it is shrunk (randomized(); count, >= 1).
+inline constexpr int kBaseOffsetDraws = 8;
+/// Most extra obstacles a scene may ask for (count; bounds what files ask).
+inline constexpr int kMaxExtraObstacles = 10;
+/// Largest base offset a scene may ask for along x or y (m).
+inline constexpr double kMaxBaseOffsetM = 1.0;
+
+// The defaults of add_layout_variations() (foon_exec --layout-variations).
+/// Base offset range along world x and y: +-this (m).
+inline constexpr double kLayoutBaseOffsetM = 0.10;
+/// Base yaw range: +-this (rad; 10 degrees).
+inline constexpr double kLayoutBaseYawRad = 0.17453292519943295;
+/// Probability of mirroring the table.
+inline constexpr double kLayoutMirrorProbability = 0.5;
+/// Extra obstacles: count range [min, max], small boxes as obstacle_box_1 of
+/// the bundled scenes (m, kg, Coulomb coefficient).
+inline constexpr int kLayoutExtraObstaclesMin = 1;
+inline constexpr int kLayoutExtraObstaclesMax = 2;
+inline constexpr double kLayoutExtraObstacleSizeXM = 0.07;
+inline constexpr double kLayoutExtraObstacleSizeYM = 0.07;
+inline constexpr double kLayoutExtraObstacleSizeZM = 0.05;
+inline constexpr double kLayoutExtraObstacleMassKg = 0.12;
+inline constexpr double kLayoutExtraObstacleFriction = 0.6;
+
+/// Turns on every layout variation the randomization does not set yet, with
+/// the defaults above (base +-0.10 m and +-10 degrees, mirror p = 0.5, one or
+/// two small boxes); variations it sets keep their values.
+void add_layout_variations(Randomization& randomization);
 
 struct Scene {
   std::string name;
@@ -261,10 +328,22 @@ std::vector<SceneProblem> scene_problems(const Scene& scene);
 /// when there are any.
 void validate_scene(const Scene& scene);
 
+/// Whether the cell's centre lies within the robot's reach and outside its
+/// min_reach (horizontally, from the base axis).
+bool within_reach(const Scene& scene, const Cell& cell);
+
+/// Whether the randomization moves the robot base (a base_offset). A scene
+/// whose randomization does may have free cells out of reach (scene_problems
+/// then checks the reach of the cells objects stand on only); any other
+/// scene must reach every cell.
+bool moves_the_base(const Randomization& randomization);
+
 /// A copy of the scene randomized as its `randomization` block says,
 /// deterministically for a seed (the same on every platform: the generator and
 /// the draws are libfoon's own, not the standard library's). The result is
-/// valid (validate_scene passes).
+/// valid (validate_scene passes). Order: mirror, base (offset and yaw), then
+/// shuffle, yaw, tip, stack, between, extra obstacles; objects are only ever
+/// moved to cells within reach of the (moved) base.
 Scene randomized(const Scene& scene, std::uint64_t seed);
 
 /// A path from the scene file (robot.urdf) as an existing file: `relative`

@@ -28,6 +28,7 @@
 //     base: {x: -0.59, y: 0.0, z: 0.75, yaw: 0.0}    # world frame
 //     reach: 0.75                       # every cell centre within it (horizontally)
 //     min_reach: 0.42                   # optional: every cell centre at least this far
+//                                       # (with a base_offset: every occupied cell's)
 //   objects:
 //     - name: bottle_vodka              # PDDL name: [a-z][a-z0-9_-]*, not
 //     air/hand/table/floor/cell_*
@@ -50,6 +51,11 @@
 //     obstacles: [obstacle_box_1, obstacle_box_2]
 //     stack: {targets: [drinking_glass, cup_ice], probability: 0.3}
 //     between: {probability: 0.3}
+//     mirror: {probability: 0.5}        # layout variations (docs/scenes.md), each optional
+//     base_offset: [0.10, 0.10]         # base moved by up to +-x, +-y (m, each in [0, 1])
+//     base_yaw: [-0.1745, 0.1745]       # base turned by [min, max] (rad, within [-pi, pi])
+//     extra_obstacles: {count: [1, 2], size: [0.07, 0.07, 0.05], mass: 0.12}
+//                                       # optional there: friction (0.5), category (small)
 //
 // Loading checks everything: YAML syntax, a second YAML document (a scene is
 // one document), unknown and duplicate keys, missing
@@ -57,9 +63,9 @@
 // object, unknown cells and objects, duplicate names, two objects on one cell or
 // one object, an object's category differing from its cell's, stacking cycles,
 // objects whose footprint (with yaw and posture) does not fit their cell, rows
-// too long or too many for the table, cell centres beyond the robot's reach or inside its
-// min_reach, and the
-// randomization's references and probabilities. All problems are reported at
+// too long or too many for the table, cell centres beyond the robot's reach or inside
+// its min_reach (with a base_offset only those of cells objects stand on), and the
+// randomization's references, probabilities and ranges. All problems are reported at
 // once in one SceneError, their quoted input through foon::printable(). Work is
 // linear in the number of objects however they are stacked, with no recursion.
 #pragma once

@@ -9,7 +9,9 @@
 //   for every other object that is not a container, not a tool, not a board;
 //   never for one of the randomization's obstacles.
 //   Contents are the scene's FOON ingredient names.
-// * Cells: the scene's cells with their categories.
+// * Cells: the scene's cells with their categories, but for free cells out of
+//   the robot's reach (within_reach(), e.g. after a base offset): no plan can
+//   put anything there.
 // * Atoms, in the perception's vocabulary (foon/sim/bullet_perceiver.hpp):
 //   (on cell_k X) (under X cell_k) for an object on a cell, (on B X) (under X B)
 //   for one stacked on B, (on X air) for every object and cell nothing rests

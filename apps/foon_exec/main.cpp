@@ -51,6 +51,13 @@
 //     merge-results). Refused with --learn (the library carries state from
 //     trial to trial).
 //
+//   foon_exec --recipe NAME [--symbolic] ... --layout-variations
+//   foon_exec --scene FILE --perceive --seed S --layout-variations
+//     Turns on the scene's layout variations (foon::sim::add_layout_variations):
+//     the robot base moved and turned, the table mirrored, extra obstacle
+//     boxes; randomization keys the scene sets itself keep their values.
+//     Passed on to --jobs workers, so the results are those of --jobs 1.
+//
 //   foon_exec --print-tuning [--tuning FILE.yaml]
 //   foon_exec --recipe NAME ... --tuning FILE.yaml
 //     --print-tuning prints every skill tuning parameter (foon/skills/tuning.hpp)
@@ -156,6 +163,7 @@ struct Options {
   bool learn = false;
   bool verbose = false;
   bool avoid_obstacles = false;
+  bool layout_variations = false;  ///< --layout-variations
   std::string contexts;
   int jobs = 1;
   std::string shard;               ///< --shard I/N; empty = every trial
@@ -204,11 +212,13 @@ foon::sim::Scene load_scene(const Options& o) {
   if (o.scene_file.empty() && fs::is_regular_file(o.recipe)) {  // recipe_scene.hpp
     foon::sim::Scene scene =
         foon_exec::recipe_scene(o.recipe, foon_exec::find_data_root(), o.seed.value_or(1)).scene;
+    if (o.layout_variations) foon::sim::add_layout_variations(scene.randomization);
     return o.seed ? foon::sim::randomized(scene, *o.seed) : scene;
   }
   if (o.scene_file.empty()) throw ExecFailure{kExitBadInput, "--scene FILE is required"};
   foon_cli::check_input_path("--scene", o.scene_file);
   foon::sim::Scene scene = foon::sim::load_scene_file(o.scene_file);
+  if (o.layout_variations) foon::sim::add_layout_variations(scene.randomization);
   if (o.seed) scene = foon::sim::randomized(scene, *o.seed);
   return scene;
 }
@@ -307,6 +317,7 @@ int run_symbolic(const Options& o) {
   s.learn = o.learn;
   s.verbose = o.verbose;
   s.avoid_obstacles = o.avoid_obstacles;
+  s.layout_variations = o.layout_variations;
   s.contexts_path = o.contexts;
   s.jobs = o.jobs;
   s.out_directory = o.out;
@@ -452,6 +463,10 @@ int main(int argc, char** argv) {
                "Bullet: DMP obstacle avoidance round the objects an action is not about, on the "
                "segments between "
                "places (the JSON's \"knocked\" counts what actions moved anyway)");
+  app.add_flag("--layout-variations", o.layout_variations,
+               "randomize the layout further (with --seed; each trial its own): the robot base "
+               "moved up to +-0.10 m and turned up to +-10 deg, the table mirrored with p = 0.5, "
+               "1-2 extra obstacle boxes on free cells (scene keys it sets itself win)");
   app.add_option("--contexts", o.contexts,
                  "action-context library (YAML); default data/action_contexts/<recipe>.yaml");
   app.add_option("--keep-pddl", o.keep_pddl, "keep the macro and micro PDDL and plans here");

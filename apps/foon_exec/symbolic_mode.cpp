@@ -147,6 +147,7 @@ nlohmann::json run_in_workers(const SymbolicModeOptions& options, const fs::path
     if (options.partial) job.argv.push_back("--partial");
     if (options.verbose) job.argv.push_back("--verbose");
     if (options.avoid_obstacles) job.argv.push_back("--avoid-obstacles");
+    if (options.layout_variations) job.argv.push_back("--layout-variations");
     const auto add = [&job](const char* flag, const std::string& value) {
       if (value.empty()) return;
       job.argv.push_back(flag);
@@ -327,6 +328,7 @@ int run_symbolic_mode(const SymbolicModeOptions& options) {
     } else {
       scene = foon::sim::load_scene_file(scene_file.string());
     }
+    if (options.layout_variations) foon::sim::add_layout_variations(scene.randomization);
     const fs::path contexts_file = options.contexts_path.empty()
                                        ? root / "data" / "action_contexts" / (recipe_name + ".yaml")
                                        : fs::path(options.contexts_path);

@@ -98,6 +98,9 @@ struct SymbolicModeOptions {
   bool verbose = false;
   /// Bullet: BulletSkillExecutorOptions::avoid_obstacles (--avoid-obstacles).
   bool avoid_obstacles = false;
+  /// --layout-variations: foon::sim::add_layout_variations on the scene's
+  /// randomization before the trials (each trial's randomized scene varies).
+  bool layout_variations = false;
   /// The trials to run, as indices k in 0..trials-1 (seed + k); nullopt = all.
   std::optional<std::vector<int>> trial_indices;
   /// Written to the report as "shard" (e.g. "2/4"); empty = not a shard.

@@ -4,7 +4,8 @@
 # with a baseline foon_exec in the same run.
 #
 #   scripts/eval.sh [--bin FOON_EXEC] [--baseline FOON_EXEC] [--seed S] [--trials N]
-#                   [--jobs J] [--rows LIST] [--out DIR] [-- FOON_EXEC_ARGS...]
+#                   [--jobs J] [--rows LIST] [--out DIR] [--layout-variations]
+#                   [-- FOON_EXEC_ARGS...]
 #
 #   --bin       the foon_exec under test (default: build/bin/foon_exec)
 #   --baseline  another foon_exec run on the same rows and seeds; each row is
@@ -16,7 +17,11 @@
 #   --rows      comma-separated rows (default: all four):
 #               bloody_mary,bloody_mary-partial,greek_salad,greek_salad-partial
 #   --out       where the reports go (default: eval_<seed>_<trials>)
-#   after --     more foon_exec arguments for every run (e.g. --tuning FILE)
+#   --layout-variations
+#               run every row with foon_exec --layout-variations (the robot
+#               base moved and turned, the table mirrored, extra obstacles:
+#               docs/scenes.md); off by default, the scenes as written
+#   after --    more foon_exec arguments for every run (e.g. --tuning FILE)
 #
 # Writes DIR/<label>-<row>.json (foon_exec --json; label "test" or
 # "baseline"), DIR/table.md (success, knocked objects, simulated and wall
@@ -34,9 +39,10 @@ trials=200
 jobs=2
 rows="bloody_mary,bloody_mary-partial,greek_salad,greek_salad-partial"
 out=""
+layout=()
 extra=()
 
-usage() { sed -n '2,27p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,31p' "$0" | sed 's/^# \{0,1\}//'; }
 bad() { echo "eval.sh: $1" >&2; usage >&2; exit 2; }
 
 while (($#)); do
@@ -48,6 +54,7 @@ while (($#)); do
     --jobs) jobs=${2:?}; shift 2 ;;
     --rows) rows=${2:?}; shift 2 ;;
     --out) out=${2:?}; shift 2 ;;
+    --layout-variations) layout=(--layout-variations); shift ;;
     -h|--help) usage; exit 0 ;;
     --) shift; extra=("$@"); break ;;
     *) bad "unknown argument '$1'" ;;
@@ -80,7 +87,7 @@ run_row() {  # label binary row
   echo "eval.sh: $label $row: $trials trials from seed $seed ($exe)" >&2
   local rc=0
   "$exe" --recipe "$recipe" "${partial[@]}" --trials "$trials" --seed "$seed" --jobs "$jobs" \
-    --quiet --json "$json" "${extra[@]}" > "$out/$label-$row.out" 2> "$out/$label-$row.err" || rc=$?
+    --quiet --json "$json" "${layout[@]}" "${extra[@]}" > "$out/$label-$row.out" 2> "$out/$label-$row.err" || rc=$?
   if ((rc != 0 && rc != 1)); then
     echo "eval.sh: $label $row: foon_exec exited $rc (see $out/$label-$row.err)" >&2
     exit 3
@@ -94,7 +101,7 @@ for r in "${row_list[@]}"; do
   [[ -n "$baseline" ]] && run_row baseline "$baseline" "$r"
 done
 
-python3 - "$out" "$seed" "$trials" "$rows" "${labels[@]}" <<'PY'
+EVAL_ARGS="${layout[*]} ${extra[*]}" python3 - "$out" "$seed" "$trials" "$rows" "${labels[@]}" <<'PY'
 import json, os, sys
 out, seed, trials, rows = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), sys.argv[4].split(",")
 labels = sys.argv[5:]
@@ -109,6 +116,8 @@ def trials_of(d):
 
 with open(os.path.join(out, "table.md"), "w") as f:
     f.write(f"Seeds {seed}-{seed + trials - 1}, {trials} trials per row.\n\n")
+    if os.environ["EVAL_ARGS"].strip():
+        f.write(f"foon_exec arguments for every run: `{os.environ['EVAL_ARGS'].strip()}`\n\n")
     f.write("| row | binary | success | % | knocked / 100 trials | simulated s / trial | wall s (run) |\n")
     f.write("|---|---|---|---|---|---|---|\n")
     for r in rows:

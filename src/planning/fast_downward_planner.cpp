@@ -268,6 +268,7 @@ FastDownwardPlanner::FastDownwardPlanner(FastDownwardOptions options)
     throw Error("FastDownwardOptions::stack_bytes must be 0 (inherit) or at least 1 MiB, got " +
                 std::to_string(options_.stack_bytes));
   }
+  pddl::validate(options_.pair_check);
 }
 
 fs::path FastDownwardPlanner::installed_driver() {
@@ -318,11 +319,24 @@ fs::path FastDownwardPlanner::resolved_search_binary() const {
 }
 
 PlanResult FastDownwardPlanner::solve(const pddl::Domain& domain, const pddl::Problem& problem) {
+  return solve_model(domain, problem, options_.timeout_s);
+}
+
+PlanResult FastDownwardPlanner::solve_within(const pddl::Domain& domain,
+                                             const pddl::Problem& problem, double time_limit_s) {
+  if (!(time_limit_s > 0) || !std::isfinite(time_limit_s))
+    throw Error("a planner call's time limit must be a positive number of seconds, got " +
+                format_seconds(time_limit_s));
+  return solve_model(domain, problem, std::min(time_limit_s, options_.timeout_s));
+}
+
+PlanResult FastDownwardPlanner::solve_model(const pddl::Domain& domain,
+                                            const pddl::Problem& problem, double timeout_s) {
   PlanResult result =
       options_.backend == FastDownwardOptions::Backend::Sas
-          ? solve_with_search_binary(&domain, &problem, nullptr, nullptr, nullptr)
+          ? solve_with_search_binary(&domain, &problem, nullptr, nullptr, nullptr, timeout_s)
           : solve_with_driver(pddl::write_domain(domain), pddl::write_problem(problem), &domain,
-                              &problem, nullptr);
+                              &problem, nullptr, timeout_s);
   if (options_.on_result) options_.on_result(result);
   return result;
 }
@@ -338,7 +352,8 @@ PlanResult FastDownwardPlanner::solve_text_unreported(const std::string& domain_
                                                       const std::string& problem_pddl) {
   const bool sas = options_.backend == FastDownwardOptions::Backend::Sas;
   if (!sas && !options_.validate_plans) {
-    return solve_with_driver(domain_pddl, problem_pddl, nullptr, nullptr, nullptr);
+    return solve_with_driver(domain_pddl, problem_pddl, nullptr, nullptr, nullptr,
+                             options_.timeout_s);
   }
   std::optional<pddl::Domain> domain;
   std::optional<pddl::Problem> problem;
@@ -352,15 +367,14 @@ PlanResult FastDownwardPlanner::solve_text_unreported(const std::string& domain_
   const std::string* error = parse_error.empty() ? nullptr : &parse_error;
   const pddl::Domain* d = error ? nullptr : &*domain;
   const pddl::Problem* p = error ? nullptr : &*problem;
-  if (sas) return solve_with_search_binary(d, p, error, &domain_pddl, &problem_pddl);
-  return solve_with_driver(domain_pddl, problem_pddl, d, p, error);
+  if (sas)
+    return solve_with_search_binary(d, p, error, &domain_pddl, &problem_pddl, options_.timeout_s);
+  return solve_with_driver(domain_pddl, problem_pddl, d, p, error, options_.timeout_s);
 }
 
-PlanResult FastDownwardPlanner::solve_with_driver(const std::string& domain_pddl,
-                                                  const std::string& problem_pddl,
-                                                  const pddl::Domain* domain,
-                                                  const pddl::Problem* problem,
-                                                  const std::string* parse_error) {
+PlanResult FastDownwardPlanner::solve_with_driver(
+    const std::string& domain_pddl, const std::string& problem_pddl, const pddl::Domain* domain,
+    const pddl::Problem* problem, const std::string* parse_error, double timeout_s) {
   const auto start = Clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
   auto finish = [&](PlanResult r) {
@@ -409,7 +423,7 @@ PlanResult FastDownwardPlanner::solve_with_driver(const std::string& domain_pddl
   detail::SubprocessRequest request;
   request.argv = argv;
   request.working_directory = work.path();
-  request.timeout_s = std::max(options_.timeout_s - elapsed(), 0.001);
+  request.timeout_s = std::max(timeout_s - elapsed(), 0.001);
   request.stack_bytes = options_.stack_bytes;
   const detail::SubprocessResult run = detail::run_subprocess(request);
 
@@ -418,7 +432,7 @@ PlanResult FastDownwardPlanner::solve_with_driver(const std::string& domain_pddl
   if (options_.keep_directory) write_file(work.path() / "planner.log", result.log);
   parse_statistics(result.log, result.statistics);
 
-  read_driver_run(result, run, argv.front(), source, options_.timeout_s, work.path());
+  read_driver_run(result, run, argv.front(), source, timeout_s, work.path());
   if (!options_.validate_plans && domain != nullptr && problem != nullptr) {
     check_plan_steps(result, *domain, *problem);
   } else if (options_.validate_plans && result.solved()) {

@@ -34,6 +34,7 @@
 
 #include "foon/error.hpp"
 #include "foon/pddl/grounder.hpp"
+#include "foon/pddl/pair_reachability.hpp"
 #include "foon/pddl/sas_writer.hpp"
 #include "foon/pddl/writer.hpp"
 #include "foon/planning/fast_downward_aliases.hpp"
@@ -227,7 +228,7 @@ std::optional<std::vector<std::string>> search_arguments(const FastDownwardOptio
 /// its outcome into `result`.
 void run_search_binary(PlanResult& result, const fs::path& binary, const std::string& source,
                        const std::vector<std::string>& search_args, const fs::path& work,
-                       const FastDownwardOptions& options, double time_left_s,
+                       const FastDownwardOptions& options, double timeout_s, double time_left_s,
                        const std::unordered_set<std::string>& operators) {
   SubprocessRequest request;
   request.argv.push_back(binary.string());
@@ -261,7 +262,7 @@ void run_search_binary(PlanResult& result, const fs::path& binary, const std::st
     case SubprocessResult::End::TimedOut:
       result.status = PlanStatus::Timeout;
       result.message = "Fast Downward did not finish within the time limit of " +
-                       format_seconds(options.timeout_s) + " s and was killed";
+                       format_seconds(timeout_s) + " s and was killed";
       break;
     case SubprocessResult::End::Signaled:
       result.status = PlanStatus::PlannerError;
@@ -282,11 +283,9 @@ void run_search_binary(PlanResult& result, const fs::path& binary, const std::st
 
 }  // namespace
 
-PlanResult FastDownwardPlanner::solve_with_search_binary(const pddl::Domain* domain,
-                                                         const pddl::Problem* problem,
-                                                         const std::string* parse_error,
-                                                         const std::string* domain_text,
-                                                         const std::string* problem_text) {
+PlanResult FastDownwardPlanner::solve_with_search_binary(
+    const pddl::Domain* domain, const pddl::Problem* problem, const std::string* parse_error,
+    const std::string* domain_text, const std::string* problem_text, double timeout_s) {
   const auto start = Clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
   auto finish = [&](PlanResult r) {
@@ -322,14 +321,13 @@ PlanResult FastDownwardPlanner::solve_with_search_binary(const pddl::Domain* dom
   pddl::GroundTask task;
   try {
     pddl::GrounderOptions limits = options_.grounder;
-    const double left = options_.timeout_s - elapsed();
+    const double left = timeout_s - elapsed();
     if (!(limits.max_time_s > 0) || limits.max_time_s > left)
       limits.max_time_s = std::max(left, 1e-3);
     task = pddl::ground(*domain, *problem, limits);
   } catch (const pddl::GroundingTimeout& e) {
     return failure(PlanStatus::Timeout, "foon's grounder did not finish within the time limit of " +
-                                            format_seconds(options_.timeout_s) + " s (" + e.what() +
-                                            ")");
+                                            format_seconds(timeout_s) + " s (" + e.what() + ")");
   } catch (const pddl::GroundingLimitExceeded& e) {
     return failure(PlanStatus::TaskTooLarge,
                    std::string("the task is too large for foon's grounder: ") + e.what());
@@ -365,13 +363,24 @@ PlanResult FastDownwardPlanner::solve_with_search_binary(const pddl::Domain* dom
   const TemporaryDirectory& work = *work_dir;
   result.statistics.translate_time_s = elapsed();
 
+  std::optional<pddl::PairReachability> pairs;
+  if (task.solvable && options_.pair_check.max_atoms > 0) {
+    pddl::PairReachabilityOptions limits = options_.pair_check;
+    const double left = std::max(timeout_s - elapsed(), 1e-3);
+    if (!(limits.max_time_s > 0) || limits.max_time_s > left) limits.max_time_s = left;
+    pairs = pddl::check_pair_reachability(task, limits);
+  }
   if (!task.solvable) {
     result.status = PlanStatus::Unsolvable;
     result.message = "foon's grounder proved the task unsolvable: " + task.unsolvable_reason;
     result.log = result.message + "\n";
+  } else if (pairs && pairs->verdict == pddl::PairReachability::Verdict::Unsolvable) {
+    result.status = PlanStatus::Unsolvable;
+    result.message = "foon's pair-reachability check proved the task unsolvable: " + pairs->reason;
+    result.log = result.message + "\n";
   } else {
-    run_search_binary(result, binary, source, search_args, work.path(), options_,
-                      options_.timeout_s - elapsed(), operators);
+    run_search_binary(result, binary, source, search_args, work.path(), options_, timeout_s,
+                      timeout_s - elapsed(), operators);
     if (options_.validate_plans) validate_plan_result(result, *domain, *problem);
   }
 

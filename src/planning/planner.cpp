@@ -29,4 +29,10 @@ PlanResult Planner::solve(const pddl::Domain& domain, const pddl::Problem& probl
   return solve_text(pddl::write_domain(domain), pddl::write_problem(problem));
 }
 
+PlanResult Planner::solve_within(const pddl::Domain& domain, const pddl::Problem& problem,
+                                 double time_limit_s) {
+  (void)time_limit_s;
+  return solve(domain, problem);
+}
+
 }  // namespace foon

@@ -193,7 +193,8 @@ class RecordingPlanner : public foon::Planner {
   std::string problem_text;
 };
 
-TEST(PlannerTest, SolveWritesTheModelWithThePddlWriter) {
+/// A domain with one predicate and a problem whose goal is it.
+std::pair<foon::pddl::Domain, foon::pddl::Problem> one_atom_model() {
   foon::pddl::Domain d;
   d.name = "d";
   d.predicates.push_back({"p", {}, ""});
@@ -201,8 +202,21 @@ TEST(PlannerTest, SolveWritesTheModelWithThePddlWriter) {
   p.name = "p";
   p.domain_name = "d";
   p.goal = foon::pddl::Condition::make_atom({"p", {}});
+  return {d, p};
+}
+
+TEST(PlannerTest, SolveWritesTheModelWithThePddlWriter) {
+  const auto [d, p] = one_atom_model();
   RecordingPlanner planner;
   EXPECT_EQ(planner.solve(d, p).status, PlanStatus::Unsolvable);
+  EXPECT_EQ(planner.domain_text, foon::pddl::write_domain(d));
+  EXPECT_EQ(planner.problem_text, foon::pddl::write_problem(p));
+}
+
+TEST(PlannerTest, SolveWithinDefaultsToSolve) {
+  const auto [d, p] = one_atom_model();
+  RecordingPlanner planner;
+  EXPECT_EQ(planner.solve_within(d, p, 0.5).status, PlanStatus::Unsolvable);
   EXPECT_EQ(planner.domain_text, foon::pddl::write_domain(d));
   EXPECT_EQ(planner.problem_text, foon::pddl::write_problem(p));
 }
@@ -214,6 +228,15 @@ TEST(FastDownwardOptionsTest, NonPositiveTimeoutIsMisuse) {
   options.timeout_s = -1;
   EXPECT_THROW(FastDownwardPlanner{options}, foon::Error);
   EXPECT_EQ(FastDownwardPlanner().name(), "fast-downward");
+}
+
+TEST(FastDownwardOptionsTest, PairCheckLimitsOutOfRangeAreMisuse) {
+  FastDownwardOptions options;
+  options.pair_check.max_atoms = 65'537;
+  EXPECT_THROW(FastDownwardPlanner{options}, foon::Error);
+  options.pair_check.max_atoms = 0;  // off
+  options.pair_check.max_time_s = -1.0;
+  EXPECT_THROW(FastDownwardPlanner{options}, foon::Error);
 }
 
 // ---- the real Fast Downward ----------------------------------------------------

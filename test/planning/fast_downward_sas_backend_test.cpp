@@ -11,12 +11,14 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "foon/error.hpp"
@@ -224,7 +226,7 @@ TEST_F(SasBackendTest, TaskOverAGrounderLimitIsTaskTooLargeNamingTheLimit) {
   EXPECT_FALSE(r.statistics.exit_code.has_value());  // nothing was run
 }
 
-TEST_F(SasBackendTest, UnsolvableProvedByTheGrounderOrByTheSearch) {
+TEST_F(SasBackendTest, UnsolvableProvedByTheGrounderThePairCheckOrTheSearch) {
   ASSERT_TRUE(search_binary_available());
   FastDownwardPlanner planner(sas_options());
   const Task painted = move_task("move_unsolvable_problem.pddl");
@@ -235,8 +237,19 @@ TEST_F(SasBackendTest, UnsolvableProvedByTheGrounderOrByTheSearch) {
   EXPECT_FALSE(g.statistics.exit_code.has_value());  // no search needed
   EXPECT_TRUE(g.steps.empty());
 
+  // (on a b) and (on b a): relaxed-reachable, but never together.
   const Task cycle = equivalence_task(kBlocksworld, "blocksworld_cycle_unsolvable");
-  const PlanResult s = planner.solve(cycle.domain, cycle.problem);
+  const PlanResult p = planner.solve(cycle.domain, cycle.problem);
+  ASSERT_EQ(p.status, PlanStatus::Unsolvable) << describe(p);
+  EXPECT_NE(p.message.find("foon's pair-reachability check proved the task unsolvable: the goal "
+                           "atoms (on a b) and (on b a) never hold together"),
+            std::string::npos)
+      << p.message;
+  EXPECT_FALSE(p.statistics.exit_code.has_value());  // no search needed
+
+  FastDownwardOptions unchecked = sas_options();
+  unchecked.pair_check.max_atoms = 0;
+  const PlanResult s = FastDownwardPlanner(unchecked).solve(cycle.domain, cycle.problem);
   ASSERT_EQ(s.status, PlanStatus::Unsolvable) << describe(s);
   EXPECT_EQ(s.statistics.exit_code, 11);
   EXPECT_NE(s.message.find("search proved"), std::string::npos) << s.message;
@@ -326,10 +339,9 @@ TEST_F(SasBackendTest, KeepsItsFilesWithAPddlPlan) {
             foon::pddl::write_sas(foon::pddl::ground(t.domain, t.problem)));
 }
 
-TEST_F(SasBackendTest, TimeoutKillsTheSearch) {
-  ASSERT_TRUE(search_binary_available());
-  // 24 independent switches: blind A* has to look at about 2^24 states.
-  std::string domain =
+/// 24 independent switches to turn on: blind A* has to look at about 2^24 states.
+std::pair<std::string, std::string> switches_task() {
+  const std::string domain =
       "(define (domain switches)\n  (:predicates (on ?s))\n"
       "  (:action turn-on :parameters (?s) :precondition (and) :effect (on ?s)))\n";
   std::string objects, goal;
@@ -339,6 +351,12 @@ TEST_F(SasBackendTest, TimeoutKillsTheSearch) {
   }
   const std::string problem = "(define (problem many) (:domain switches) (:objects" + objects +
                               ") (:init) (:goal (and" + goal + ")))\n";
+  return {domain, problem};
+}
+
+TEST_F(SasBackendTest, TimeoutKillsTheSearch) {
+  ASSERT_TRUE(search_binary_available());
+  const auto [domain, problem] = switches_task();
   const std::string marker_value = "sas-timeout-" + std::to_string(::getpid());
   ScopedEnv marker("FOON_TEST_MARKER", marker_value.c_str());
   FastDownwardOptions options = sas_options();
@@ -376,6 +394,75 @@ TEST_F(SasBackendTest, GroundingCountsTowardsTheTimeLimit) {
             std::string::npos)
       << r.message;
   EXPECT_LT(r.wall_time_s, 2.0);
+}
+
+TEST_F(SasBackendTest, SolveWithinAShorterLimitStopsTheSearchAtIt) {
+  ASSERT_TRUE(search_binary_available());
+  const auto [domain_text, problem_text] = switches_task();
+  const foon::pddl::Domain domain = foon::pddl::parse_domain(domain_text, "domain.pddl");
+  const foon::pddl::Problem problem =
+      foon::pddl::parse_problem(problem_text, domain, "problem.pddl");
+  FastDownwardOptions options = sas_options();
+  options.search = "astar(blind())";
+  options.timeout_s = 120.0;
+  FastDownwardPlanner planner(options);
+  const PlanResult r = planner.solve_within(domain, problem, 1.0);
+  ASSERT_EQ(r.status, PlanStatus::Timeout) << describe(r);
+  EXPECT_NE(r.message.find("time limit of 1 s"), std::string::npos) << r.message;
+  // A longer limit than the planner's own: the planner's applies.
+  options.timeout_s = 1.0;
+  const PlanResult own = FastDownwardPlanner(options).solve_within(domain, problem, 1000.0);
+  ASSERT_EQ(own.status, PlanStatus::Timeout) << describe(own);
+  EXPECT_NE(own.message.find("time limit of 1 s"), std::string::npos) << own.message;
+  // A limit that is not a positive number of seconds is misuse.
+  EXPECT_THROW(planner.solve_within(domain, problem, 0.0), foon::Error);
+  EXPECT_THROW(planner.solve_within(domain, problem, -1.0), foon::Error);
+  EXPECT_THROW(planner.solve_within(domain, problem, std::nan("")), foon::Error);
+}
+
+/// One hand that must hold a cup and a spoon at once: relaxed-reachable, unsolvable.
+Task two_items_in_one_hand() {
+  const std::string domain =
+      "(define (domain one-hand) (:requirements :strips)"
+      " (:predicates (hand-empty) (holding ?x) (on-table ?x))"
+      " (:action pick :parameters (?x) :precondition (and (hand-empty) (on-table ?x))"
+      "  :effect (and (holding ?x) (not (hand-empty)) (not (on-table ?x))))"
+      " (:action put :parameters (?x) :precondition (holding ?x)"
+      "  :effect (and (on-table ?x) (hand-empty) (not (holding ?x)))))";
+  const std::string problem =
+      "(define (problem p) (:domain one-hand) (:objects cup spoon)"
+      " (:init (hand-empty) (on-table cup) (on-table spoon))"
+      " (:goal (and (holding cup) (holding spoon))))";
+  Task t;
+  t.domain = foon::pddl::parse_domain(domain, "domain.pddl");
+  t.problem = foon::pddl::parse_problem(problem, t.domain, "problem.pddl");
+  return t;
+}
+
+TEST_F(SasBackendTest, PairCheckProvesUnsolvableWithoutRunningTheSearch) {
+  ScratchDir scratch("pairs");
+  const fs::path args = scratch.path() / "args";
+  ScopedEnv args_env("FOON_FAKE_ARGS_FILE", args.c_str());
+  const Task t = two_items_in_one_hand();
+  ASSERT_TRUE(foon::pddl::ground(t.domain, t.problem).solvable);
+  FastDownwardOptions options = sas_options();
+  options.search_binary = fake_downward();
+  const PlanResult r = FastDownwardPlanner(options).solve(t.domain, t.problem);
+  ASSERT_EQ(r.status, PlanStatus::Unsolvable) << describe(r);
+  EXPECT_EQ(
+      r.message,
+      "foon's pair-reachability check proved the task unsolvable: the goal atoms (holding "
+      "cup) and (holding spoon) never hold together (pairs of atoms reachable together, h^2)");
+  EXPECT_FALSE(r.statistics.exit_code.has_value());
+  EXPECT_FALSE(fs::exists(args)) << "the search ran";
+
+  // With the check turned off the search is run (the fake says: no plan).
+  options.pair_check.max_atoms = 0;
+  ScopedEnv exit_env("FOON_FAKE_EXIT", "12");
+  const PlanResult searched = FastDownwardPlanner(options).solve(t.domain, t.problem);
+  EXPECT_EQ(searched.status, PlanStatus::Unsolvable) << describe(searched);
+  EXPECT_TRUE(fs::exists(args));
+  EXPECT_EQ(searched.message.find("pair-reachability"), std::string::npos) << searched.message;
 }
 
 TEST_F(SasBackendTest, ConcurrentCallsAreIndependent) {

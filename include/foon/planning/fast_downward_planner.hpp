@@ -6,9 +6,13 @@
 //   binary `downward` on it (stdin), as the driver would after translating.
 //   No Python, no translator: a call costs the search plus a few milliseconds.
 //   A task the grounder proves unsolvable is Unsolvable without running the
-//   search. An alias is turned into the search arguments the driver would
-//   pass (foon/planning/fast_downward_aliases.hpp); portfolios need the
-//   driver, so on this backend they are a PlannerError saying so.
+//   search, and so is one that foon's pair-reachability check (h^2,
+//   foon/pddl/pair_reachability.hpp: two atoms that exclude each other, such
+//   as the one hand holding two items) proves unsolvable: a search would
+//   have to exhaust the state space to say so, which can take hours. An
+//   alias is turned into the search arguments the driver would pass
+//   (foon/planning/fast_downward_aliases.hpp); portfolios need the driver,
+//   so on this backend they are a PlannerError saying so.
 // * Pddl: the driver (`fast-downward.py`) with Fast Downward's own
 //   translator, run on domain.pddl and problem.pddl. The reference backend
 //   (test/planning/backend_equivalence_test.cpp checks that both agree).
@@ -23,7 +27,8 @@
 // that is set (<driver dir>/builds/release/bin/downward); the environment
 // variable FOON_DOWNWARD; next to the driver found as above.
 //
-// The call enforces a wall-clock timeout (foon's grounding included) by
+// The call enforces a wall-clock timeout (timeout_s, or the shorter limit of a
+// solve_within() call; foon's grounding included) by
 // killing the whole process group, reaps the child (no zombies), and removes
 // its temporary directory unless `keep_directory` is set. Exit codes follow
 // Fast Downward's bands: 0-9 plan, 10-19 no plan (proven unsolvable), 20-29
@@ -46,6 +51,7 @@
 #include <vector>
 
 #include "foon/pddl/grounder.hpp"
+#include "foon/pddl/pair_reachability.hpp"
 #include "foon/planning/planner.hpp"
 
 namespace foon {
@@ -82,6 +88,10 @@ struct FastDownwardOptions {
   /// Limits of the grounder (Sas backend); its time limit is at most what is
   /// left of timeout_s.
   pddl::GrounderOptions grounder;
+  /// Limits of the pair-reachability check run before the search (Sas
+  /// backend; max_atoms = 0 turns it off); its time limit is at most what is
+  /// left of the call's.
+  pddl::PairReachabilityOptions pair_check;
   /// Stack size, in bytes, that Fast Downward's processes are given (raised up
   /// to the hard limit; 0 = inherit this process's). Its search builds the
   /// successor generator recursively, one level per precondition: the 8 MiB
@@ -110,6 +120,9 @@ class FastDownwardPlanner : public Planner {
   /// Plans for a model; the Sas backend grounds it directly, the Pddl backend
   /// writes it with foon::pddl::write_domain / write_problem.
   PlanResult solve(const pddl::Domain& domain, const pddl::Problem& problem) override;
+  /// solve() within min(time_limit_s, options().timeout_s) seconds.
+  PlanResult solve_within(const pddl::Domain& domain, const pddl::Problem& problem,
+                          double time_limit_s) override;
   std::string name() const override { return "fast-downward"; }
 
   const FastDownwardOptions& options() const { return options_; }
@@ -136,13 +149,15 @@ class FastDownwardPlanner : public Planner {
 
  private:
   PlanResult solve_text_unreported(const std::string& domain_pddl, const std::string& problem_pddl);
+  PlanResult solve_model(const pddl::Domain& domain, const pddl::Problem& problem,
+                         double timeout_s);
   PlanResult solve_with_driver(const std::string& domain_pddl, const std::string& problem_pddl,
                                const pddl::Domain* domain, const pddl::Problem* problem,
-                               const std::string* parse_error);
+                               const std::string* parse_error, double timeout_s);
   PlanResult solve_with_search_binary(const pddl::Domain* domain, const pddl::Problem* problem,
                                       const std::string* parse_error,
                                       const std::string* domain_text,
-                                      const std::string* problem_text);
+                                      const std::string* problem_text, double timeout_s);
 
   FastDownwardOptions options_;
 };

@@ -66,6 +66,12 @@ class Planner {
                                 const std::string& problem_pddl) = 0;
   /// Plans for a model (written with foon::pddl::write_domain / write_problem).
   virtual PlanResult solve(const pddl::Domain& domain, const pddl::Problem& problem);
+  /// Plans for a model within at most `time_limit_s` seconds of wall clock
+  /// (> 0; the planner's own limit still applies when it is shorter); a call
+  /// that reaches it ends as Timeout. A planner that cannot limit one call
+  /// runs solve() (this default).
+  virtual PlanResult solve_within(const pddl::Domain& domain, const pddl::Problem& problem,
+                                  double time_limit_s);
   /// Short name for logs ("fast-downward").
   virtual std::string name() const = 0;
 };

@@ -61,6 +61,7 @@ HierarchicalPlannerOptions trial_planner_options(const SymbolicTrialOptions& opt
                                                  FaultInjectingExecutor& injecting,
                                                  HierarchicalObserverList& observers) {
   HierarchicalPlannerOptions hierarchical_options;
+  hierarchical_options.micro_timeout_s = options.micro_timeout_s;
   if (options.problem_directory)
     hierarchical_options.problem_directory =
         *options.problem_directory / (options.problem_folder_prefix + std::to_string(seed));
@@ -89,6 +90,7 @@ void record_result(const HierarchicalResult& result, const FaultInjectingExecuto
   trial.macro_plan = result.macro_plan;
   trial.macro_planning_s = result.macro_planning_s;
   trial.repairs = result.repairs;
+  trial.planner_calls = result.planner_calls;
 }
 
 SymbolicTrial run_symbolic_trial(const Scene& scene, const SymbolicTrialOptions& options,

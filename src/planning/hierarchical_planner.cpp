@@ -2,6 +2,7 @@
 #include "foon/planning/hierarchical_planner.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <system_error>
 #include <utility>
 
@@ -164,8 +165,27 @@ const char* to_string(HierarchicalStatus status) {
       return "repairs-exhausted";
     case HierarchicalStatus::PlannerError:
       return "planner-error";
+    case HierarchicalStatus::MicroTimeout:
+      return "micro-timeout";
   }
   return "planner-error";
+}
+
+const char* to_string(PlanningLevel level) {
+  return level == PlanningLevel::Macro ? "macro" : "micro";
+}
+
+std::optional<PlannerCallRecord> slowest_planner_call(const std::vector<PlannerCallRecord>& calls) {
+  std::optional<PlannerCallRecord> slowest;
+  for (const PlannerCallRecord& call : calls)
+    if (!slowest || call.seconds > slowest->seconds) slowest = call;
+  return slowest;
+}
+
+double planner_seconds(const std::vector<PlannerCallRecord>& calls) {
+  double s = 0.0;
+  for (const PlannerCallRecord& call : calls) s += call.seconds;
+  return s;
 }
 
 HierarchicalPlanner::HierarchicalPlanner(Planner& macro_planner, Planner& micro_planner,
@@ -175,6 +195,8 @@ HierarchicalPlanner::HierarchicalPlanner(Planner& macro_planner, Planner& micro_
       micro_planner_(micro_planner),
       builder_(std::move(builder)),
       options_(std::move(options)) {
+  if (!(options_.micro_timeout_s > 0) || !std::isfinite(options_.micro_timeout_s))
+    throw Error("HierarchicalPlannerOptions::micro_timeout_s must be a positive number of seconds");
   micro::check_micro_vocabulary(builder_.domain());
 }
 
@@ -309,6 +331,7 @@ class HierarchicalRun {
   /// Stage 1: the first macro plan.
   bool plan_macro() {
     const PlanResult macro_plan = macro_planner_.solve(macro_.domain, macro_.problem);
+    record_call(PlanningLevel::Macro, std::nullopt, macro_plan);
     result_.macro_planning_s = macro_plan.wall_time_s;
     if (!macro_plan.solved()) {
       result_.reason =
@@ -408,7 +431,9 @@ class HierarchicalRun {
     const std::string suffix = attempt == 0 ? "" : ".repair" + std::to_string(attempt);
     if (options_.problem_directory)
       write_file(work.step_name + suffix + ".pddl", pddl::write_problem(problem));
-    const PlanResult micro_plan = micro_planner_.solve(builder_.domain(), problem);
+    const PlanResult micro_plan =
+        micro_planner_.solve_within(builder_.domain(), problem, options_.micro_timeout_s);
+    record_call(PlanningLevel::Micro, work.k, micro_plan);
     work.record.planning_s += micro_plan.wall_time_s;
     if (attempt > 0) {
       RepairRecord repair{RepairRecord::Level::Micro, work.k, *work.divergence, micro_plan.solved(),
@@ -468,8 +493,10 @@ class HierarchicalRun {
                           const PredicateSet& perceived) {
     result_.reason =
         "no micro plan: " + std::string(to_string(micro_plan.status)) + " " + micro_plan.message;
-    result_.status = planner_failed(micro_plan.status) ? HierarchicalStatus::PlannerError
-                                                       : HierarchicalStatus::MicroUnsolvable;
+    // A micro call that reached its limit is stuck, not failed: like no plan, typed as such.
+    result_.status = micro_plan.status == PlanStatus::Timeout ? HierarchicalStatus::MicroTimeout
+                     : planner_failed(micro_plan.status)      ? HierarchicalStatus::PlannerError
+                                                              : HierarchicalStatus::MicroUnsolvable;
     const MicroWorld& world = builder_.instances().world();
     const PredicateSet at_start = world.completed(work.layout);
     const PredicateSet now = world.completed(perceived);
@@ -644,6 +671,7 @@ class HierarchicalRun {
     pddl::Problem replanned = macro_.problem;
     replanned.init = state;
     const PlanResult again = macro_planner_.solve(macro_domain_, replanned);
+    record_call(PlanningLevel::Macro, k, again);
     result_.macro_planning_s += again.wall_time_s;
     repair.replanned = again.solved();
     result_.repairs.push_back(repair);
@@ -661,6 +689,10 @@ class HierarchicalRun {
     result_.steps.pop_back();  // the step is attempted again under the new plan
     observer_.on_macro_plan(again.steps, again.wall_time_s, k);
     return true;
+  }
+
+  void record_call(PlanningLevel level, std::optional<std::size_t> step, const PlanResult& r) {
+    result_.planner_calls.push_back({level, step, r.wall_time_s, r.status});
   }
 
   /// Drops from the macro `state` the atoms whose grounding perception

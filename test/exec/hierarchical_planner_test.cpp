@@ -6,9 +6,15 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
+#include <limits>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "drinks_world.hpp"
 #include "foon/error.hpp"
@@ -469,6 +475,131 @@ TEST(HierarchicalPlanner, MissingIngredientMakesGoalUnreachable) {
   ASSERT_TRUE(partial_result.success) << partial_result.failure_text();
   EXPECT_EQ(partial_result.macro_plan.size(), 1u);
   EXPECT_TRUE(world.state().count({"in", {"glass", "water"}}));
+}
+
+/// A micro planner whose first calls end as scripted (after `seconds`); the
+/// calls after them go to `inner`. Records the time limit of every call.
+class ScriptedMicroPlanner : public Planner {
+ public:
+  ScriptedMicroPlanner(Planner& inner, std::vector<PlanStatus> first)
+      : inner_(inner), first_(std::move(first)) {}
+  PlanResult solve_text(const std::string& domain, const std::string& problem) override {
+    return inner_.solve_text(domain, problem);
+  }
+  PlanResult solve_within(const pddl::Domain& domain, const pddl::Problem& problem,
+                          double time_limit_s) override {
+    limits.push_back(time_limit_s);
+    if (limits.size() > first_.size()) return inner_.solve_within(domain, problem, time_limit_s);
+    PlanResult r;
+    r.status = first_[limits.size() - 1];
+    r.message = "scripted";
+    r.wall_time_s = 7.5;
+    return r;
+  }
+  std::string name() const override { return "scripted"; }
+  std::vector<double> limits;
+
+ private:
+  Planner& inner_;
+  std::vector<PlanStatus> first_;
+};
+
+/// The syrup recipe on the drinks table with a scripted micro planner.
+HierarchicalResult run_with_micro(ScriptedMicroPlanner& micro, HierarchicalPlannerOptions options) {
+  test::DrinksTable table;
+  const HierarchicalPlanner hierarchical(
+      table.planner, micro, MicroProblemBuilder(test::micro_domain(), table.map), options);
+  return hierarchical.run(table.macro, table.world, table.world);
+}
+
+TEST(HierarchicalPlanner, RecordsEveryPlannerCallAndLimitsEachMicroCall) {
+  test::DrinksTable table;
+  ScriptedMicroPlanner micro(table.planner, {});
+  HierarchicalPlannerOptions options;
+  options.micro_timeout_s = 2.5;
+  const HierarchicalResult result = run_with_micro(micro, options);
+  ASSERT_TRUE(result.success) << result.failure_text();
+  // The first macro plan, then one micro call per macro step.
+  ASSERT_EQ(result.planner_calls.size(), 1 + result.macro_plan.size());
+  EXPECT_EQ(result.planner_calls[0].level, PlanningLevel::Macro);
+  EXPECT_FALSE(result.planner_calls[0].step.has_value());
+  EXPECT_DOUBLE_EQ(result.planner_calls[0].seconds, result.macro_planning_s);
+  for (std::size_t k = 0; k < result.macro_plan.size(); ++k) {
+    const PlannerCallRecord& call = result.planner_calls[k + 1];
+    EXPECT_EQ(call.level, PlanningLevel::Micro);
+    EXPECT_EQ(call.step, k);
+    EXPECT_EQ(call.status, PlanStatus::Solved);
+    EXPECT_DOUBLE_EQ(call.seconds, result.steps[k].planning_s);
+  }
+  EXPECT_EQ(micro.limits, std::vector<double>(result.macro_plan.size(), 2.5));
+  const std::optional<PlannerCallRecord> slowest = slowest_planner_call(result.planner_calls);
+  ASSERT_TRUE(slowest.has_value());
+  double total = 0.0;
+  for (const PlannerCallRecord& call : result.planner_calls) {
+    EXPECT_LE(call.seconds, slowest->seconds);
+    total += call.seconds;
+  }
+  EXPECT_DOUBLE_EQ(planner_seconds(result.planner_calls), total);
+  EXPECT_FALSE(slowest_planner_call({}).has_value());
+  EXPECT_STREQ(to_string(PlanningLevel::Macro), "macro");
+  EXPECT_STREQ(to_string(PlanningLevel::Micro), "micro");
+}
+
+TEST(HierarchicalPlanner, AMicroCallThatTimesOutIsRepairedAsOneWithoutAPlan) {
+  test::DrinksTable table;
+  ScriptedMicroPlanner timing_out(table.planner, {PlanStatus::Timeout});
+  ScriptedMicroPlanner unsolvable(table.planner, {PlanStatus::Unsolvable});
+  const HierarchicalResult timed = run_with_micro(timing_out, {});
+  const HierarchicalResult proved = run_with_micro(unsolvable, {});
+  // The same macro repair follows: the step's operator left out, a macro re-plan.
+  ASSERT_FALSE(timed.repairs.empty());
+  ASSERT_EQ(timed.repairs.size(), proved.repairs.size());
+  for (std::size_t i = 0; i < timed.repairs.size(); ++i) {
+    EXPECT_EQ(timed.repairs[i].level, proved.repairs[i].level);
+    EXPECT_EQ(timed.repairs[i].step, proved.repairs[i].step);
+    EXPECT_EQ(timed.repairs[i].detail, proved.repairs[i].detail);
+    EXPECT_EQ(timed.repairs[i].replanned, proved.repairs[i].replanned);
+  }
+  EXPECT_EQ(timed.repairs[0].level, RepairRecord::Level::Macro);
+  EXPECT_NE(timed.repairs[0].detail.find("left out"), std::string::npos) << timed.repairs[0].detail;
+  EXPECT_EQ(timed.status, proved.status);
+  EXPECT_EQ(timed.success, proved.success);
+  EXPECT_NE(timed.reason.find("no micro plan: timeout scripted"), std::string::npos)
+      << timed.reason;
+  // The calls: the macro plan, the micro call that timed out, the macro re-plan.
+  ASSERT_GE(timed.planner_calls.size(), 3u);
+  EXPECT_EQ(timed.planner_calls[1].level, PlanningLevel::Micro);
+  EXPECT_EQ(timed.planner_calls[1].status, PlanStatus::Timeout);
+  EXPECT_DOUBLE_EQ(timed.planner_calls[1].seconds, 7.5);
+  EXPECT_EQ(timed.planner_calls[2].level, PlanningLevel::Macro);
+  EXPECT_EQ(timed.planner_calls[2].step, 0u);
+  EXPECT_EQ(slowest_planner_call(timed.planner_calls)->status, PlanStatus::Timeout);
+
+  // Without a macro re-plan left the run ends, typed as a time-out.
+  HierarchicalPlannerOptions no_replan;
+  no_replan.max_macro_replans = 0;
+  ScriptedMicroPlanner timing_out_again(table.planner, {PlanStatus::Timeout});
+  const HierarchicalResult ended = run_with_micro(timing_out_again, no_replan);
+  EXPECT_FALSE(ended.success);
+  EXPECT_EQ(ended.status, HierarchicalStatus::MicroTimeout);
+  EXPECT_EQ(ended.failure_kind(), "micro-timeout");
+  EXPECT_EQ(ended.failed_step, 0u);
+  EXPECT_TRUE(ended.repairs.empty());
+  ScriptedMicroPlanner unsolvable_again(table.planner, {PlanStatus::Unsolvable});
+  EXPECT_EQ(run_with_micro(unsolvable_again, no_replan).status,
+            HierarchicalStatus::MicroUnsolvable);
+}
+
+TEST(HierarchicalPlanner, AMicroTimeOutThatIsNotAPositiveNumberIsMisuse) {
+  test::DrinksTable table;
+  for (double bad : {0.0, -1.0, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    HierarchicalPlannerOptions options;
+    options.micro_timeout_s = bad;
+    EXPECT_THROW(HierarchicalPlanner(table.planner, table.planner,
+                                     MicroProblemBuilder(test::micro_domain(), table.map), options),
+                 Error)
+        << bad;
+  }
 }
 
 }  // namespace

@@ -9,35 +9,15 @@
 #include <string>
 #include <vector>
 
-#include "foon/exec/symbolic_trial.hpp"
 #include "foon/pddl/parser.hpp"
 #include "foon/pddl/plan_validator.hpp"
 #include "foon/planning/fast_downward_planner.hpp"
-#include "foon/scene/scene_loader.hpp"
+#include "recipe_trial_problems.hpp"
 
 namespace foon::sim {
 namespace {
 
 namespace fs = std::filesystem;
-const std::string kRoot = FOON_SOURCE_DIR;
-
-/// Runs one symbolic trial and returns the folder with its PDDL.
-fs::path trial_problems(const std::string& recipe, std::uint64_t seed, bool partial,
-                        const fs::path& dir) {
-  SymbolicTrialOptions options;
-  options.recipe_files = {kRoot + "/data/recipes/bloody_mary.txt",
-                          kRoot + "/data/recipes/greek_salad.txt"};
-  options.goal_recipe = kRoot + "/data/recipes/" + recipe + ".txt";
-  options.micro_domain = kRoot + "/pddl/micro_domain.pddl";
-  options.partial = partial;
-  options.planner.validate_plans = true;
-  options.problem_directory = dir;
-  const Scene scene = load_scene_file(kRoot + "/data/scenes/" + recipe + ".yaml");
-  const SymbolicTrial trial = run_symbolic_trial(scene, options, seed);
-  EXPECT_TRUE(trial.success) << recipe << " seed " << seed << ": " << trial.failure.value_or("");
-  return dir / ("seed_" + std::to_string(seed));
-}
-
 PlanResult solve(const pddl::Domain& d, const pddl::Problem& p, FastDownwardOptions::Backend b) {
   FastDownwardOptions options;
   options.backend = b;
@@ -52,14 +32,8 @@ TEST(MicroBackendEquivalence, EveryMicroProblemOfBothRecipesAgrees) {
       fs::temp_directory_path() / ("foon_micro_equivalence_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   std::size_t compared = 0;
-  struct Case {
-    const char* recipe;
-    std::uint64_t seed;
-    bool partial;
-  };
-  for (const Case c : {Case{"bloody_mary", 3, false}, Case{"bloody_mary", 4, true},
-                       Case{"greek_salad", 3, false}, Case{"greek_salad", 4, true}}) {
-    const fs::path problems = trial_problems(c.recipe, c.seed, c.partial, dir / c.recipe);
+  for (const test::RecipeTrial& c : test::kRecipeTrials) {
+    const fs::path problems = test::trial_problems(c, dir / c.recipe);
     const pddl::Domain domain = pddl::parse_domain_file(problems / "micro_domain.pddl");
     for (const auto& entry : fs::directory_iterator(problems)) {
       const std::string name = entry.path().filename().string();

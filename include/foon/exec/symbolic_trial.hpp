@@ -42,6 +42,9 @@ struct SymbolicTrialOptions {
   bool randomize = true;
   bool partial = false;
   FastDownwardOptions planner;
+  /// Wall-clock limit of each micro planner call, seconds
+  /// (HierarchicalPlannerOptions::micro_timeout_s; planner.timeout_s applies too).
+  double micro_timeout_s = kMicroTimeoutDefaultS;
   /// When set, the macro and micro PDDL of each trial go to
   /// <dir>/<problem_folder_prefix><S>/ (HierarchicalPlannerOptions::problem_directory).
   std::optional<std::filesystem::path> problem_directory;
@@ -73,6 +76,8 @@ struct SymbolicTrial {
   std::vector<pddl::PlanStep> macro_plan;
   double macro_planning_s = 0.0;      ///< every macro planner call, wall clock
   std::vector<RepairRecord> repairs;  ///< in order
+  /// Every planner call of the trial (HierarchicalResult::planner_calls), in order.
+  std::vector<PlannerCallRecord> planner_calls;
   std::vector<InjectedFault> faults;  ///< the faults injected, in order
   std::vector<bool> fault_recovered;  ///< per fault: the run got past it
   std::size_t injected() const { return faults.size(); }

@@ -37,6 +37,15 @@
 // with a report naming what no longer holds. Every repair is a RepairRecord
 // in the result.
 //
+// Planner calls: every micro call is limited to options.micro_timeout_s
+// (Planner::solve_within; a micro problem plans in milliseconds, so a call
+// that runs long is stuck, not nearly done). A micro call that reaches the
+// limit is treated as a micro problem without a plan (a macro repair
+// follows), but typed as such: HierarchicalStatus::MicroTimeout when it ends
+// the run, PlanStatus::Timeout in its PlannerCallRecord. Every planner call,
+// macro and micro, is a PlannerCallRecord in the result (level, step,
+// seconds, outcome).
+//
 // The first failure that cannot be repaired ends the run; the result says
 // which macro step, which micro action (if any) and why, as fields (status,
 // failed_step, failed_macro_action, failed_micro_action, skill_failure) and
@@ -202,6 +211,32 @@ class HierarchicalObserverList : public HierarchicalObserver {
   std::vector<HierarchicalObserver*> observers_;
 };
 
+/// Default of HierarchicalPlannerOptions::micro_timeout_s, in seconds: a
+/// micro problem (tens of objects) plans in tens of milliseconds (a planner
+/// call on one: median 62 ms; a whole recipe, its macro and every micro
+/// problem: under 1 s; docs/benchmarks.md).
+inline constexpr double kMicroTimeoutDefaultS = 5.0;
+
+/// The level of the hierarchy a planner call was made for.
+enum class PlanningLevel { Macro, Micro };
+/// "macro", "micro".
+const char* to_string(PlanningLevel level);
+
+/// One planner call of a run.
+struct PlannerCallRecord {
+  PlanningLevel level = PlanningLevel::Micro;
+  /// 0-based macro step the call was made for (micro calls and macro
+  /// re-plans); none for the first macro plan.
+  std::optional<std::size_t> step;
+  double seconds = 0.0;  ///< the call's wall clock (PlanResult::wall_time_s)
+  PlanStatus status = PlanStatus::PlannerError;
+};
+
+/// The call that took longest (the first of equals); none without calls.
+std::optional<PlannerCallRecord> slowest_planner_call(const std::vector<PlannerCallRecord>& calls);
+/// The calls' seconds added up.
+double planner_seconds(const std::vector<PlannerCallRecord>& calls);
+
 /// How a run ended. The printable name (to_string) is the run reports'
 /// `failure_kind` when no skill failed.
 enum class HierarchicalStatus {
@@ -212,11 +247,13 @@ enum class HierarchicalStatus {
                     ///< repairs)
   Diverged,         ///< the world differs from what the micro plan needs and no repair was allowed
   RepairsExhausted,  ///< a step still diverged after options.max_micro_repairs micro repairs
-  PlannerError,  ///< a planner failed (time-out, crash, rejected input) or a plan names an unknown
-                 ///< operator
+  PlannerError,      ///< a planner failed (a macro time-out, crash, rejected input) or a plan names
+                     ///< an unknown operator
+  MicroTimeout,      ///< a step's micro planner call reached options.micro_timeout_s and no macro
+                     ///< re-plan is left
 };
 /// "success", "macro-unsolvable", "micro-unsolvable", "skill-failed",
-/// "diverged", "repairs-exhausted", "planner-error".
+/// "diverged", "repairs-exhausted", "planner-error", "micro-timeout".
 const char* to_string(HierarchicalStatus status);
 
 struct HierarchicalResult {
@@ -233,7 +270,8 @@ struct HierarchicalResult {
   /// micro action failed).
   SkillFailure skill_failure = SkillFailure::None;
   std::string reason;
-  std::vector<RepairRecord> repairs;  ///< in order
+  std::vector<RepairRecord> repairs;             ///< in order
+  std::vector<PlannerCallRecord> planner_calls;  ///< every planner call, in order
   /// Repairs whose re-plan was found.
   std::size_t repaired() const;
   std::size_t micro_length() const;
@@ -262,6 +300,10 @@ struct HierarchicalPlannerOptions {
   std::size_t max_micro_repairs = 3;
   /// Macro re-plans per run (0: a micro problem without a plan ends the run).
   std::size_t max_macro_replans = 2;
+  /// Wall-clock limit of each micro planner call, seconds (> 0, finite; the
+  /// micro planner's own limit applies too when shorter). Reaching it counts
+  /// as "no micro plan" (see above).
+  double micro_timeout_s = kMicroTimeoutDefaultS;
   /// Told of the run's progress; not owned, may be null.
   HierarchicalObserver* observer = nullptr;
 };
@@ -269,7 +311,8 @@ struct HierarchicalPlannerOptions {
 class HierarchicalPlanner {
  public:
   /// The planners must outlive this object. Throws foon::InputError when the
-  /// builder's micro domain lacks a word of foon/planning/micro_vocabulary.hpp.
+  /// builder's micro domain lacks a word of foon/planning/micro_vocabulary.hpp,
+  /// foon::Error when options.micro_timeout_s is not a positive number.
   HierarchicalPlanner(Planner& macro_planner, Planner& micro_planner, MicroProblemBuilder builder,
                       HierarchicalPlannerOptions options = {});
   HierarchicalResult run(const MacroTranslation& macro, Perceiver& perceiver,

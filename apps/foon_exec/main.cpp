@@ -88,7 +88,8 @@
 // regular file (a folder for --out/--keep-pddl) is bad input (2), one that
 // cannot be written a system error (3). Numbers out of their range are bad
 // input (2), named in the option's terms (cli_support.hpp). --timeout limits
-// every planner call (macro and micro) in seconds.
+// every planner call (macro and micro) in seconds; --micro-timeout (default
+// foon::kMicroTimeoutDefaultS) limits each micro call further.
 //
 // Exit codes: 0 success (every trial succeeded), 1 some trial failed (the robot did not make the
 // recipe), 2 bad input (a scene's problems are printed with FILE:LINE:COLUMN; a symbolic link loop
@@ -152,6 +153,8 @@ struct Options {
   double settle_s = 5.0;
   /// --timeout: wall-clock limit of each planner call (s).
   double timeout_s = foon::FastDownwardOptions{}.timeout_s;
+  /// --micro-timeout: wall-clock limit of each micro planner call (s).
+  double micro_timeout_s = foon::kMicroTimeoutDefaultS;
   std::string recipe;
   bool universal = false;  ///< --universal: a recipe file merged with data/recipes
   int trials = 1;
@@ -188,6 +191,7 @@ struct NumberTexts {
   std::string jobs = "1";
   std::string settle_s = "5";
   std::string timeout_s = foon_cli::seconds_text(foon::FastDownwardOptions{}.timeout_s);
+  std::string micro_timeout_s = foon_cli::seconds_text(foon::kMicroTimeoutDefaultS);
 };
 
 /// Reads the numbers into `o`; bad input (foon::InputError) names the option and its range.
@@ -199,6 +203,7 @@ void read_numbers(const NumberTexts& t, bool seed_given, Options& o) {
   o.jobs = foon_cli::parse_count("--jobs", t.jobs, 1);
   o.settle_s = foon_cli::parse_seconds("--settle-s", t.settle_s);
   o.timeout_s = foon_cli::parse_seconds("--timeout", t.timeout_s);
+  o.micro_timeout_s = foon_cli::parse_seconds("--micro-timeout", t.micro_timeout_s);
   const std::uint64_t last_offset = static_cast<std::uint64_t>(o.trials) - 1;
   if (o.seed && *o.seed > std::numeric_limits<std::uint64_t>::max() - last_offset)
     throw foon::InputError("--seed " + std::to_string(*o.seed) + " with --trials " +
@@ -312,6 +317,7 @@ int run_symbolic(const Options& o) {
   s.seed = o.seed.value_or(1);
   s.partial = o.partial;
   s.planner_timeout_s = o.timeout_s;
+  s.micro_timeout_s = o.micro_timeout_s;
   s.keep_pddl_directory = o.keep_pddl;
   s.physics = !o.symbolic;
   s.learn = o.learn;
@@ -440,6 +446,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--timeout", numbers.timeout_s,
                  "wall-clock limit of each planner call (macro and micro), s")
+      ->capture_default_str();
+  app.add_option("--micro-timeout", numbers.micro_timeout_s,
+                 "wall-clock limit of each micro planner call, s (--timeout applies too when "
+                 "shorter); reaching it counts as no micro plan: a macro re-plan follows")
       ->capture_default_str();
   app.add_flag("--perceive", o.perceive,
                "mode: print the perceived predicates of the settled scene");

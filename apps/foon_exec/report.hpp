@@ -18,7 +18,10 @@
 //                "sim_s_mean", "wall_s_mean", "demonstrations_mean",
 //                "knocked_per_100_trials" (simulated robot; null otherwise),
 //                "faults_injected", "faults_recoverable", "faults_recovered", "repairs",
-//                "unchecked_motions", "joint_space_segments" (sums over the trials)}}
+//                "unchecked_motions", "joint_space_segments",
+//                "planner_calls" (sums over the trials),
+//                "slowest_planner_call": the trials' slowest, with its "seed"
+//                added, null without calls}}
 //   TRIAL: {"seed", "success", "macro_length", "micro_length", "planning_s",
 //           "wall_s", "failure": str|null, "failure_kind": str|null (the failed
 //           skill's SkillFailure name, "no-candidate"...; when no skill failed
@@ -29,7 +32,14 @@
 //           "left_out": [str], "repairs": int (re-plans made: micro and macro),
 //           "injected", "recoverable", "recovered": int (--inject faults: made,
 //           recoverable, got past), "faults": [{"kind", "step" (1-based),
-//           "action", "before", "description", "recoverable", "recovered"}]}
+//           "action", "before", "description", "recoverable", "recovered"}],
+//           "planner_calls": int (macro and micro planner calls made),
+//           "planner_s": number (their wall clock added up; unlike
+//           planning_s it keeps the calls of a step attempted again after a
+//           macro repair), "slowest_planner_call": {"level": "macro"|"micro",
+//           "step": int|null (1-based macro step; null: the first macro plan),
+//           "seconds", "outcome": the call's PlanStatus name ("solved",
+//           "unsolvable", "timeout", ...)}|null (no call)}
 //           and, on the simulated robot, "demonstrations",
 //           "exact_matches", "generalized_matches", "sim_s", "knocked"
 //           (objects moved > 2 cm by an action not about them:
@@ -104,6 +114,22 @@ inline nlohmann::json optional_json(const std::optional<double>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
 }
 
+/// The slowest of the trials' "slowest_planner_call" (the first of equals)
+/// with the trial's "seed" added; null when no trial has one.
+inline nlohmann::json slowest_planner_call(const nlohmann::json& trials) {
+  nlohmann::json slowest = nullptr;
+  for (const auto& t : trials) {
+    if (!t.contains("slowest_planner_call") || !t["slowest_planner_call"].is_object()) continue;
+    const nlohmann::json& call = t["slowest_planner_call"];
+    if (!call.contains("seconds") || !call["seconds"].is_number()) continue;
+    if (slowest.is_null() || call["seconds"].get<double>() > slowest["seconds"].get<double>()) {
+      slowest = call;
+      if (t.contains("seed")) slowest["seed"] = t["seed"];
+    }
+  }
+  return slowest;
+}
+
 /// The "summary" object of a report. The micro-plan length is averaged over
 /// the successful trials (a failed trial's plan is cut short), with the sample
 /// standard deviation (0 for one trial); the other means are over all trials.
@@ -148,7 +174,9 @@ inline nlohmann::json summarize(const nlohmann::json& trials, bool partial,
       {"faults_recovered", sum_of(trials, "recovered")},
       {"repairs", sum_of(trials, "repairs")},
       {"unchecked_motions", sum_of(trials, "unchecked_motions")},
-      {"joint_space_segments", sum_of(trials, "joint_space_segments")}};
+      {"joint_space_segments", sum_of(trials, "joint_space_segments")},
+      {"planner_calls", sum_of(trials, "planner_calls")},
+      {"slowest_planner_call", slowest_planner_call(trials)}};
 }
 
 /// A whole report (see the top of this file). `trials` must be in seed order.

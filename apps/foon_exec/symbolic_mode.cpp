@@ -78,6 +78,15 @@ nlohmann::json trial_entry(const foon::sim::SymbolicTrial& trial, const foon::Bu
                       {"recovered", got_past}});
   }
   entry["repairs"] = repairs;
+  entry["planner_calls"] = trial.planner_calls.size();
+  entry["planner_s"] = foon::planner_seconds(trial.planner_calls);
+  entry["slowest_planner_call"] = nullptr;
+  if (const auto slowest = foon::slowest_planner_call(trial.planner_calls))
+    entry["slowest_planner_call"] = {
+        {"level", foon::to_string(slowest->level)},
+        {"step", slowest->step ? nlohmann::json(*slowest->step + 1) : nlohmann::json(nullptr)},
+        {"seconds", slowest->seconds},
+        {"outcome", std::string(foon::to_string(slowest->status))}};
   entry["injected"] = trial.faults.size();
   entry["recoverable"] = recoverable;
   entry["recovered"] = recovered;
@@ -137,6 +146,8 @@ nlohmann::json run_in_workers(const SymbolicModeOptions& options, const fs::path
                 std::to_string(options.seed),
                 "--timeout",
                 foon_cli::seconds_text(options.planner_timeout_s),
+                "--micro-timeout",
+                foon_cli::seconds_text(options.micro_timeout_s),
                 "--trial-indices",
                 std::to_string(k),
                 "--json",
@@ -304,6 +315,7 @@ int run_symbolic_mode(const SymbolicModeOptions& options) {
                   trial_options.recipe_files);
     if (!options.worker && !options.quiet) tell_default_goal(recipe_file);
     trial_options.planner.timeout_s = options.planner_timeout_s;
+    trial_options.micro_timeout_s = options.micro_timeout_s;
     trial_options.partial = options.partial;
     for (const std::string& spec : options.inject)
       trial_options.faults.push_back(foon::parse_fault_spec(spec));

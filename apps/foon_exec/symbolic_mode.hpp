@@ -52,6 +52,7 @@
 // error is printed to stderr.
 #pragma once
 
+#include "foon/planning/hierarchical_planner.hpp"
 #include "foon/skills/tuning.hpp"
 
 #include <cstdint>
@@ -79,6 +80,9 @@ struct SymbolicModeOptions {
   bool json_to_stdout = false;
   /// Wall-clock limit of each planner call, macro and micro (s, > 0).
   double planner_timeout_s = 300.0;
+  /// Wall-clock limit of each micro planner call (s, > 0; --micro-timeout,
+  /// HierarchicalPlannerOptions::micro_timeout_s).
+  double micro_timeout_s = foon::kMicroTimeoutDefaultS;
   /// When not empty, the macro and micro PDDL of each trial are kept under it.
   std::string keep_pddl_directory;
   /// Directory holding data/recipes, data/scenes and pddl/; empty = found from

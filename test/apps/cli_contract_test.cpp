@@ -318,6 +318,16 @@ TEST_F(CliContractTest, FoonExecTimeoutLimitsEachPlannerCall) {
   }
 }
 
+TEST_F(CliContractTest, FoonExecMicroTimeoutTakesAPositiveNumberOfSeconds) {
+  for (const std::string bad : {"0", "-1", "inf", "nan", "2s"}) {
+    const RunResult b = foon_exec("--recipe greek_salad --symbolic --micro-timeout " + bad);
+    EXPECT_EQ(b.exit_code, 2) << bad;
+    EXPECT_NE(b.err.find("--micro-timeout takes a positive number of seconds, not '" + bad + "'"),
+              std::string::npos)
+        << b.err;
+  }
+}
+
 // ---- 15. numbers -----------------------------------------------------------------------
 
 TEST_F(CliContractTest, NumbersOutOfRangeAreBadInputInTheOptionsTerms) {

@@ -90,13 +90,28 @@ TEST(SymbolicMode, WritesJsonReport) {
   ASSERT_EQ(report["trials"].size(), 3u);
   EXPECT_EQ(report["trials"][0]["seed"], 11);
   EXPECT_EQ(report["trials"][2]["seed"], 13);
+  int planner_calls = 0;
   for (const auto& trial : report["trials"]) {
     EXPECT_TRUE(trial["success"].get<bool>());
     EXPECT_GT(trial["macro_length"].get<int>(), 0);
     EXPECT_GT(trial["micro_length"].get<int>(), trial["macro_length"].get<int>());
     EXPECT_GT(trial["planning_s"].get<double>(), 0.0);
     EXPECT_TRUE(trial["failure"].is_null());
+    // One macro call, at least one micro call per macro step; the slowest of them.
+    EXPECT_GT(trial["planner_calls"].get<int>(), trial["macro_length"].get<int>());
+    planner_calls += trial["planner_calls"].get<int>();
+    const nlohmann::json& slowest = trial["slowest_planner_call"];
+    ASSERT_TRUE(slowest.is_object()) << slowest.dump();
+    EXPECT_TRUE(slowest["level"] == "macro" || slowest["level"] == "micro") << slowest.dump();
+    EXPECT_EQ(slowest["level"] == "macro" && slowest["step"].is_null(),
+              !slowest["step"].is_number_unsigned())
+        << slowest.dump();
+    EXPECT_EQ(slowest["outcome"], "solved");
+    EXPECT_GT(slowest["seconds"].get<double>(), 0.0);
+    EXPECT_LE(slowest["seconds"].get<double>(), trial["planner_s"].get<double>());
   }
+  EXPECT_EQ(report["summary"]["planner_calls"], planner_calls);
+  EXPECT_TRUE(report["summary"]["slowest_planner_call"]["seed"].is_number_unsigned());
   EXPECT_DOUBLE_EQ(report["success_rate"].get<double>(), 1.0);
   EXPECT_TRUE(std::filesystem::exists(tmp_dir() / "pddl" / "seed_11" / "micro_domain.pddl"));
 }

@@ -47,8 +47,9 @@
 //           played without a collision check: no candidate passed them) and
 //           "joint_space_segments" (segments played along a path planned in
 //           joint space).
-// Wall-clock fields (planning_s, wall_s and the means over them) differ from
-// run to run; everything else is a function of the recipe, scene and seed.
+// Wall-clock fields (planning_s, wall_s, planner_s, the means over them and
+// slowest_planner_call: which call is slowest too) differ from run to run;
+// everything else is a function of the recipe, scene and seed.
 #pragma once
 
 #include <algorithm>

@@ -214,6 +214,8 @@ nlohmann::json timeless_trials(const nlohmann::json& report) {
   for (auto& t : trials) {
     t.erase("planning_s");
     t.erase("wall_s");
+    t.erase("planner_s");
+    t.erase("slowest_planner_call");  // which call is slowest varies with the wall clock
   }
   return trials;
 }

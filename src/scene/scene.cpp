@@ -582,7 +582,8 @@ void move_base(Scene& s, const Randomization& r, SceneRng& rng) {
   put(Eigen::Vector2d::Zero());  // the written base: valid, as the scene was
 }
 
-/// The extra obstacles, each on a free cell of its category within reach.
+/// The extra obstacles, each on a free cell of its category within reach,
+/// while more than kExtraObstacleFreeCellsKept such cells are free.
 void add_extra_obstacles(Scene& s, const Randomization& r, SceneRng& rng) {
   const Randomization::ExtraObstacles& e = r.extra_obstacles;
   if (e.count_max <= 0) return;
@@ -597,7 +598,7 @@ void add_extra_obstacles(Scene& s, const Randomization& r, SceneRng& rng) {
       if (c.category == model.category && occupied.count(c.name) == 0 && within_reach(s, c) &&
           fits_cell(model, c))
         free.push_back(&c);
-    if (free.empty()) return;
+    if (free.size() <= kExtraObstacleFreeCellsKept) return;
     SceneObject box = model;
     while (s.find_object("extra_obstacle_" + std::to_string(number)) != nullptr) ++number;
     box.name = "extra_obstacle_" + std::to_string(number);

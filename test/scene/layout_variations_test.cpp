@@ -403,16 +403,27 @@ TEST(LayoutVariations, ExtraObstaclesStandOnFreeCellsAsClutter) {
         EXPECT_FALSE(item->container);
       }
       ++counts[extra];
+      // The robot keeps a free small cell within reach to work with.
+      std::set<std::string> taken;
+      for (const SceneObject& o : s.objects)
+        if (!o.cell.empty()) taken.insert(o.cell);
+      std::size_t free_small = 0;
+      for (const Cell& c : s.cells)
+        free_small +=
+            c.category == SizeCategory::Small && !taken.count(c.name) && within_reach(s, c);
+      if (extra > 0) {
+        EXPECT_GE(free_small, kExtraObstacleFreeCellsKept) << name << " seed " << seed;
+      }
     }
     // Bloody Mary's grid has one free small cell (two when an obstacle is
-    // stacked); the Greek salad's none unless an obstacle is stacked: a box
-    // only where a small cell is free.
-    EXPECT_GT(counts[1], 0) << name;
+    // stacked); the Greek salad's none (one when an obstacle is stacked): a
+    // box only where another small cell stays free.
     EXPECT_EQ(counts[1] + counts[2] + counts[0], 100) << name;
     if (name == "bloody_mary") {
-      EXPECT_EQ(counts[0], 0);
-    } else {
+      EXPECT_GT(counts[1], 0);
       EXPECT_GT(counts[0], 0);
+    } else {
+      EXPECT_EQ(counts[0], 100);
     }
   }
 }

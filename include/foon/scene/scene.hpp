@@ -254,6 +254,12 @@ struct Randomization {
 
 /// Draws of a base offset before it is shrunk (randomized(); count, >= 1).
 inline constexpr int kBaseOffsetDraws = 8;
+/// Free cells of its category within reach an extra obstacle leaves (count):
+/// a box goes on a free cell only while more than this many are free, so
+/// the robot keeps a cell to set things down on and to move clutter to (a
+/// grid with none left makes every micro problem that sets something down
+/// unsolvable).
+inline constexpr std::size_t kExtraObstacleFreeCellsKept = 1;
 /// Most extra obstacles a scene may ask for (count; bounds what files ask).
 inline constexpr int kMaxExtraObstacles = 10;
 /// Largest base offset a scene may ask for along x or y (m).

@@ -1,6 +1,7 @@
-// foon_exec --layout-variations in the symbolic world: the micro problems name
-// the extra obstacles the switch adds (and only with it), also when the
-// trials run in --jobs workers.
+// foon_exec --layout-variations in the symbolic world: the switch changes the
+// layout the micro problems are made from (and only with it the layout
+// differs from the scene's own randomization), and --jobs workers make the
+// same trials as one process.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -13,18 +14,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// Whether some file under `dir` contains `text`.
-bool some_file_contains(const fs::path& dir, const std::string& text) {
-  for (const auto& entry : fs::recursive_directory_iterator(dir))
-    if (entry.is_regular_file() && foon::test::slurp(entry.path()).find(text) != std::string::npos)
-      return true;
-  return false;
+/// The first micro problem of trial 21 kept under `dir`.
+std::string first_micro_problem(const fs::path& dir) {
+  return foon::test::slurp(dir / "seed_21" / "step_1_pour_vodka_10.pddl");
 }
 
 // The micro problems are written before the planner runs, so what they name
 // does not depend on how a trial ends (some trials with the variations on
 // run out of planner time: hence the short --timeout, and exit 0 or 1).
-TEST(LayoutVariationsSwitch, MicroProblemsNameTheExtraObstaclesOnlyWithIt) {
+TEST(LayoutVariationsSwitch, ChangesTheLayoutTheMicroProblemsAreMadeFrom) {
   const fs::path dir = fs::temp_directory_path() / ("layout_switch_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -39,9 +37,10 @@ TEST(LayoutVariationsSwitch, MicroProblemsNameTheExtraObstaclesOnlyWithIt) {
   run("--trials 1 --layout-variations", dir / "varied");
   run("--trials 2 --jobs 2 --layout-variations", dir / "workers");
   run("--trials 1", dir / "plain");
-  EXPECT_TRUE(some_file_contains(dir / "varied", "extra_obstacle_1"));
-  EXPECT_TRUE(some_file_contains(dir / "workers", "extra_obstacle_1"));
-  EXPECT_FALSE(some_file_contains(dir / "plain", "extra_obstacle_"));
+  const std::string varied = first_micro_problem(dir / "varied");
+  ASSERT_FALSE(varied.empty());
+  EXPECT_NE(varied, first_micro_problem(dir / "plain"));
+  EXPECT_EQ(varied, first_micro_problem(dir / "workers"));
   fs::remove_all(dir);
 }
 

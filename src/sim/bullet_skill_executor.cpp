@@ -22,6 +22,14 @@
 namespace foon {
 namespace {
 
+/// Whether `name` stands alone on a cell (not stacked, nothing on it), by the
+/// maps of BulletSkillExecutor::occupancy().
+bool alone_on_a_cell(const std::map<std::string, std::vector<std::string>>& on_cell,
+                     const std::map<std::string, std::string>& cell_of, const std::string& name) {
+  const auto cell = cell_of.find(name);
+  return cell != cell_of.end() && on_cell.at(cell->second).size() == 1;
+}
+
 constexpr double kPi = 3.14159265358979323846;
 // The thresholds of the effect checks and of the tracking are skill tuning
 // (foon/skills/tuning.hpp: pour_*, stir_needed_m, target_follow_max_m,
@@ -466,9 +474,7 @@ SkillResult BulletSkillExecutor::clear_the_way(SkillResult failed, const sim::Sk
   // object then goes off the line from the base to where the recipe's actions
   // gather. Moved out of a pick's or a place's way, it could land in that line.
   if (in_the_way.empty() || !world_.object(plan.receiver)) return failed;
-  Occupancy occupied = occupancy();
-  auto& on_cell = occupied.on_cell;
-  const auto& cell_of = occupied.cell_of;
+  const Occupancy occupied = occupancy();
   const Eigen::Vector2d base = robot_.T_world_base().translation().head<2>();
   const Eigen::Vector2d target = world_.T_world_object(plan.receiver).translation().head<2>();
   // Horizontal distance (m) of a point from the segment base-target.
@@ -480,19 +486,17 @@ SkillResult BulletSkillExecutor::clear_the_way(SkillResult failed, const sim::Sk
   };
   for (const std::string& name : in_the_way) {
     const MicroItem* item = micro_world_.find_item(name);
-    const auto cell = cell_of.find(name);
-    if (!item || cell == cell_of.end() || on_cell[cell->second].size() != 1) continue;
+    if (!item || !alone_on_a_cell(occupied.on_cell, occupied.cell_of, name)) continue;
     std::string best;
     double best_m = -1.0;
-    for (const MicroCell& c : micro_world_.cells) {
-      if (c.size != item->size || !on_cell[c.name].empty()) continue;
+    for (const std::string& c : free_cells_for(*item, occupied, "")) {
       const std::optional<Eigen::Isometry3d> T =
-          sim::target_frame(world_, c.name, robot_.T_world_base().translation());
+          sim::target_frame(world_, c, robot_.T_world_base().translation());
       if (!T) continue;
       const double m = off_the_way(T->translation().head<2>());
       if (m > best_m) {
         best_m = m;
-        best = c.name;
+        best = c;
       }
     }
     if (best.empty()) continue;
@@ -554,10 +558,9 @@ std::optional<SkillResult> BulletSkillExecutor::ask_to_work_elsewhere(const pddl
   const std::string object = skills::relocatable_object(action);
   const MicroItem* item = micro_world_.find_item(object);
   const bool held = world_.held_object() == object;
-  const auto cell = occupied.cell_of.find(object);
   // (a receiver only when it stands alone on a cell: not stacked, nothing on it)
   if (item && !asked_to_move_.count(object) &&
-      (held || (cell != occupied.cell_of.end() && occupied.on_cell.at(cell->second).size() == 1))) {
+      (held || alone_on_a_cell(occupied.on_cell, occupied.cell_of, object))) {
     const std::string except = held && action.args.size() > 1 ? action.args[1] : "";
     if (const std::optional<skills::WorkableCell> elsewhere =
             skills::find_workable_cell(action, context, world_query, robot_query, T_world_command_,

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <set>
 
 #include "foon/error.hpp"
@@ -479,11 +480,20 @@ std::vector<std::string> BulletRobot::contacts() const {
 
 namespace {
 
-/// Collects the bodies a test object touches closer than a threshold.
+/// Collects the bodies a test object touches closer than a threshold. The
+/// bodies `skip` says yes to are left out before the narrow phase: the arm's
+/// own links (which overlap at their joints), the held object, the objects
+/// allowed to touch. Their contact points would be computed (a penetration
+/// depth each, the most expensive query Bullet has) only to be dropped.
 struct TouchCollector : btCollisionWorld::ContactResultCallback {
   const btCollisionObject* self = nullptr;
   double below_m = 0.0;
+  std::function<bool(const btCollisionObject*)> skip;
   std::vector<const btCollisionObject*> touched;
+  bool needsCollision(btBroadphaseProxy* proxy) const override {
+    if (skip && skip(static_cast<const btCollisionObject*>(proxy->m_clientObject))) return false;
+    return ContactResultCallback::needsCollision(proxy);
+  }
   btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int, int,
                            const btCollisionObjectWrapper* b, int, int) override {
     if (cp.getDistance() >= below_m) return 0;
@@ -545,16 +555,18 @@ std::vector<std::string> BulletRobot::collisions_at(const Eigen::VectorXd& q_arm
     const bool finger =
         std::find(hand_links_.begin(), hand_links_.end(), link) != hand_links_.end();
     if ((finger && !query.check_fingers) || !multibody_->has_geometry(link)) continue;
+    const std::vector<std::string>& may_touch =
+        finger ? query.fingers_may_touch : query.links_may_touch;
     TouchCollector collector;
     collector.self = &multibody_->collider(link);
     collector.below_m = finger ? 0.0 : query.clearance_m;
     collector.m_closestDistanceThreshold = static_cast<btScalar>(collector.below_m);
+    collector.skip = [&](const btCollisionObject* o) {
+      return ours(o) || o == held_body_ || allowed(o, may_touch);
+    };
     world.contactTest(&multibody_->collider(link), collector);
-    const std::vector<std::string>& may_touch =
-        finger ? query.fingers_may_touch : query.links_may_touch;
     for (const btCollisionObject* o : collector.touched)
-      if (!ours(o) && o != held_body_ && !allowed(o, may_touch))
-        out.push_back(multibody_->bullet_link_name(link) + " touches " + name_of(o));
+      out.push_back(multibody_->bullet_link_name(link) + " touches " + name_of(o));
   }
   if (held_body_) {
     const btTransform T_world_gripper = multibody_->collider(gripper_link_).getWorldTransform();
@@ -565,13 +577,14 @@ std::vector<std::string> BulletRobot::collisions_at(const Eigen::VectorXd& q_arm
     collector.below_m = query.held_clearance_m;
     collector.m_closestDistanceThreshold =
         static_cast<btScalar>(std::max(0.0, query.held_clearance_m));
+    collector.skip = [&](const btCollisionObject* o) {
+      return ours(o) || allowed(o, query.held_may_touch);
+    };
     world.contactTest(held_body_, collector);
     held_body_->setWorldTransform(T_world_held_now);
     const std::string held = name_of(held_body_);
-    for (const btCollisionObject* o : collector.touched) {
-      if (ours(o) || allowed(o, query.held_may_touch)) continue;
+    for (const btCollisionObject* o : collector.touched)
       out.push_back("held " + held + " touches " + name_of(o));
-    }
   }
   // Restore the arm and the fingers exactly.
   for (std::size_t i = 0; i < arm_motors_.size(); ++i) {

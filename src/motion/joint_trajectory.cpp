@@ -12,7 +12,8 @@ namespace foon {
 
 JointTrajectory::JointTrajectory(std::vector<Eigen::VectorXd> waypoints_rad,
                                  const Eigen::VectorXd& velocity_max,
-                                 const Eigen::VectorXd& acceleration_max, double min_duration_s)
+                                 const Eigen::VectorXd& acceleration_max, double min_duration_s,
+                                 double pass_corner_rad)
     : waypoints_(std::move(waypoints_rad)) {
   if (waypoints_.empty()) throw InputError("JointTrajectory: no waypoints");
   const Eigen::Index n = waypoints_.front().size();
@@ -20,33 +21,58 @@ JointTrajectory::JointTrajectory(std::vector<Eigen::VectorXd> waypoints_rad,
     throw InputError("JointTrajectory: the limits need one entry per joint");
   if (!(velocity_max.array() > 0).all() || !(acceleration_max.array() > 0).all())
     throw InputError("JointTrajectory: the limits must be positive");
+  for (const Eigen::VectorXd& w : waypoints_)
+    if (w.size() != n) throw InputError("JointTrajectory: waypoints of different sizes");
+  // Each straight part: its time at full speed (the slowest joint's) and its
+  // direction in velocity-scaled joint space.
+  const std::size_t parts = waypoints_.size() - 1;
+  std::vector<double> cost(parts, 0.0);
+  std::vector<Eigen::VectorXd> direction(parts);
+  for (std::size_t i = 0; i < parts; ++i) {
+    const Eigen::VectorXd scaled = (waypoints_[i + 1] - waypoints_[i]).cwiseQuotient(velocity_max);
+    cost[i] = scaled.cwiseAbs().maxCoeff();
+    direction[i] = scaled.norm() > 1e-12 ? Eigen::VectorXd(scaled.normalized()) : scaled;
+  }
+  const auto corner_at = [&](std::size_t w) {  // waypoint w, between parts w - 1 and w
+    const double c = std::clamp(direction[w - 1].dot(direction[w]), -1.0, 1.0);
+    return direction[w - 1].norm() > 0 && direction[w].norm() > 0 && std::acos(c) > pass_corner_rad;
+  };
   double total = 0.0;
-  for (std::size_t i = 0; i + 1 < waypoints_.size(); ++i) {
-    if (waypoints_[i + 1].size() != n)
-      throw InputError("JointTrajectory: waypoints of different sizes");
-    const Eigen::VectorXd delta = (waypoints_[i + 1] - waypoints_[i]).cwiseAbs();
+  std::size_t first = 0;
+  for (std::size_t w = 1; w <= parts; ++w) {
+    if (w < parts && !corner_at(w)) continue;
     Profile p;
-    double v = std::numeric_limits<double>::infinity(), a = v;
-    for (Eigen::Index j = 0; j < n; ++j) {
-      if (delta[j] < 1e-12) continue;
-      v = std::min(v, velocity_max[j] / delta[j]);
-      a = std::min(a, acceleration_max[j] / delta[j]);
+    p.first = first;
+    p.last = w;
+    p.sigma_at.push_back(0.0);
+    // dsigma/dt <= 1 keeps every joint within its speed; the acceleration
+    // along the piece within each joint's limit on its steepest part.
+    double a = std::numeric_limits<double>::infinity();
+    for (std::size_t i = first; i < w; ++i) {
+      p.sigma_at.push_back(p.sigma_at.back() + cost[i]);
+      if (cost[i] <= 1e-12) continue;
+      for (Eigen::Index j = 0; j < n; ++j) {
+        const double rate = std::abs(waypoints_[i + 1][j] - waypoints_[i][j]) / cost[i];
+        if (rate > 1e-12) a = std::min(a, acceleration_max[j] / rate);
+      }
     }
-    if (std::isfinite(v)) {
-      if (v * v / a <= 1.0) {  // reaches the peak speed: ramp, cruise, ramp
-        p.v = v;
+    p.length = p.sigma_at.back();
+    if (p.length > 1e-12 && std::isfinite(a)) {
+      if (1.0 / a <= p.length) {  // reaches full speed: ramp, cruise, ramp
+        p.v = 1.0;
         p.a = a;
-        p.ramp_s = v / a;
-        p.total_s = 1.0 / v + v / a;
+        p.ramp_s = 1.0 / a;
+        p.total_s = p.length + 1.0 / a;
       } else {  // triangular: up to half way, down again
         p.a = a;
-        p.ramp_s = std::sqrt(1.0 / a);
+        p.ramp_s = std::sqrt(p.length / a);
         p.v = a * p.ramp_s;
         p.total_s = 2.0 * p.ramp_s;
       }
     }
-    profiles_.push_back(p);
-    total += p.total_s;
+    profiles_.push_back(std::move(p));
+    total += profiles_.back().total_s;
+    first = w;
   }
   // Slowed to the minimum duration: time stretched by k (speeds / k, accelerations / k^2).
   if (total > 0 && min_duration_s > total) {
@@ -70,22 +96,34 @@ JointSample JointTrajectory::at(double t_s) const {
   while (i + 1 < segment_end_s_.size() && t_s >= segment_end_s_[i]) ++i;
   const Profile& p = profiles_[i];
   const double t = t_s - (segment_end_s_[i] - p.total_s);
-  double s = 0, ds = 0;
+  double sigma = 0, dsigma = 0;
   if (p.total_s <= 0) {
-    s = 1;
+    sigma = p.length;
   } else if (t < p.ramp_s) {
-    s = 0.5 * p.a * t * t;
-    ds = p.a * t;
+    sigma = 0.5 * p.a * t * t;
+    dsigma = p.a * t;
   } else if (t < p.total_s - p.ramp_s) {
-    s = 0.5 * p.a * p.ramp_s * p.ramp_s + p.v * (t - p.ramp_s);
-    ds = p.v;
+    sigma = 0.5 * p.a * p.ramp_s * p.ramp_s + p.v * (t - p.ramp_s);
+    dsigma = p.v;
   } else {
     const double r = p.total_s - t;
-    s = 1.0 - 0.5 * p.a * r * r;
-    ds = p.a * r;
+    sigma = p.length - 0.5 * p.a * r * r;
+    dsigma = p.a * r;
   }
-  const Eigen::VectorXd delta = waypoints_[i + 1] - waypoints_[i];
-  return {waypoints_[i] + std::clamp(s, 0.0, 1.0) * delta, ds * delta};
+  sigma = std::clamp(sigma, 0.0, p.length);
+  // The straight part of the piece that sigma lies on.
+  const auto above = std::upper_bound(p.sigma_at.begin(), p.sigma_at.end(), sigma);
+  std::size_t k = static_cast<std::size_t>(std::max<std::ptrdiff_t>(
+      0, std::min<std::ptrdiff_t>(above - p.sigma_at.begin() - 1,
+                                  static_cast<std::ptrdiff_t>(p.last - p.first) - 1)));
+  // (a part of zero length is stepped over)
+  while (k + 1 < p.last - p.first && p.sigma_at[k + 1] - p.sigma_at[k] <= 1e-12) ++k;
+  const double part = p.sigma_at[k + 1] - p.sigma_at[k];
+  const Eigen::VectorXd& from = waypoints_[p.first + k];
+  const Eigen::VectorXd delta = waypoints_[p.first + k + 1] - from;
+  if (part <= 1e-12) return {waypoints_[p.first + k + 1], Eigen::VectorXd::Zero(from.size())};
+  const double u = std::clamp((sigma - p.sigma_at[k]) / part, 0.0, 1.0);
+  return {from + u * delta, (dsigma / part) * delta};
 }
 
 }  // namespace foon

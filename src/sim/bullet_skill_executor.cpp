@@ -188,12 +188,19 @@ void BulletSkillExecutor::play_joint_path(const sim::SkillKeypoint& k, double mi
     *options_.trace << "  " << action_text_ << " [" << k.label << "] joint-space path, "
                     << k.joint_path_rad.size() << " waypoints, " << trajectory.duration_s()
                     << " s\n";
+  const Eigen::Isometry3d T_world_end =
+      robot_.T_world_base() * tip_pose(arm, trajectory.waypoints_rad().back());
   for (int s = 1; s <= n; ++s) {
     const JointSample sample = trajectory.at(s * dt);
     q_command_ = sample.q_rad;
     robot_.set_joint_targets(q_command_, sample.qd_rad_s);
     q_previous_ = q_command_;
+    const Eigen::Vector3d p_before = robot_.T_world_tcp().translation();
     step_world(monitor, plan, k.check);
+    if (s * dt >= trajectory.duration_s()) {
+      T_world_command_ = T_world_end;
+      if (settled_on(T_world_end, p_before)) break;  // the settling ends early
+    }
   }
   T_world_command_ = robot_.T_world_base() * tip_pose(arm, q_command_);
   lag_m_ = 0.0;
@@ -283,13 +290,36 @@ void BulletSkillExecutor::step_world(Monitor& monitor, const sim::SkillPlan& pla
   }
 }
 
-void BulletSkillExecutor::hold(double seconds, Monitor& monitor, const sim::SkillPlan& plan,
-                               sim::SegmentCheck check) {
-  const int n = static_cast<int>(std::lround(seconds / sim::BulletWorld::kTimeStep_s));
+void BulletSkillExecutor::hold(double seconds, bool gripper, Monitor& monitor,
+                               const sim::SkillPlan& plan, sim::SegmentCheck check) {
+  const double dt = sim::BulletWorld::kTimeStep_s;
+  const skills::SkillTuning& tuning = options_.skills.tuning;
+  const int n = static_cast<int>(std::lround(seconds / dt));
+  const int at_least = static_cast<int>(std::lround(tuning.gripper_hold_min_s / dt));
+  const int still_needed = std::max(1, static_cast<int>(std::lround(tuning.gripper_still_s / dt)));
+  int still = 0;
   for (int i = 0; i < n; ++i) {
-    track(T_world_command_, sim::BulletWorld::kTimeStep_s);
+    track(T_world_command_, dt);
     step_world(monitor, plan, check);
+    if (!gripper) continue;
+    still = robot_.finger_speed_m_s() < tuning.gripper_still_speed_m_s ? still + 1 : 0;
+    if (i + 1 >= at_least && still >= still_needed) break;
   }
+}
+
+bool BulletSkillExecutor::settled_on(const Eigen::Isometry3d& T_world_goal,
+                                     const Eigen::Vector3d& p_world_tcp_before) const {
+  const skills::SkillTuning& tuning = options_.skills.tuning;
+  const auto off = [&](const Eigen::Isometry3d& T) {
+    const double angle = Eigen::AngleAxisd(T.linear().transpose() * T_world_goal.linear()).angle();
+    return (T.translation() - T_world_goal.translation()).norm() +
+           tuning.track_lag_m_per_rad * angle;
+  };
+  const Eigen::Isometry3d T_world_tcp = robot_.T_world_tcp();
+  const double speed_m_s =
+      (T_world_tcp.translation() - p_world_tcp_before).norm() / sim::BulletWorld::kTimeStep_s;
+  return off(T_world_command_) < tuning.settle_tolerance_m &&
+         off(T_world_tcp) < tuning.settle_tolerance_m && speed_m_s < tuning.settle_speed_m_s;
 }
 
 void BulletSkillExecutor::play_rhythm(const RhythmicSegment& learned, const sim::SkillPlan& plan,
@@ -318,12 +348,13 @@ void BulletSkillExecutor::play_rhythm(const RhythmicSegment& learned, const sim:
 }
 
 void BulletSkillExecutor::trace_segment(
-    const sim::SkillKeypoint& k, double error_m,
+    const sim::SkillKeypoint& k, double error_m, double played_s,
     const std::vector<std::pair<std::string, Eigen::Vector3d>>& axes_before) const {
   if (!options_.trace) return;
   *options_.trace << "  " << action_text_ << " [" << k.label << "] goal "
-                  << k.T_world_tcp.translation().transpose() << ", tcp off by " << error_m << " m, "
-                  << counts_.ik_failures << " IK failures so far, gripper "
+                  << k.T_world_tcp.translation().transpose() << " in " << played_s
+                  << " s simulated (then holds " << k.hold_s << " s), tcp off by " << error_m
+                  << " m, " << counts_.ik_failures << " IK failures so far, gripper "
                   << robot_.gripper_opening_m() << " m\n";
   // An object that tipped (more than 5 deg) in this segment, other than the held one.
   for (const auto& [name, axis] : axes_before) {
@@ -369,6 +400,7 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
     }
     const Eigen::Isometry3d T_world_goal = T_world_target * T_plan_world * k.T_world_tcp;
     const std::size_t ik_failures_before = counts_.ik_failures;
+    const double segment_start_s = simulated_s_;
     std::vector<std::pair<std::string, Eigen::Vector3d>> axes_before;
     if (options_.trace)
       for (const sim::WorldObject& o : world_.objects())
@@ -403,7 +435,10 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
         T_target_tcp.linear() = dmp.orientation().normalized().toRotationMatrix();
         T_target_tcp.translation() = dmp.position_m();
         track(T_world_target * T_target_tcp, dt);
+        const Eigen::Vector3d p_before = robot_.T_world_tcp().translation();
         step_world(monitor, plan, k.check);
+        // The settling after the DMP's duration ends once the arm is there.
+        if (phase_s >= k.duration_s && settled_on(T_world_target * goal, p_before)) break;
       }
     }
     // A planned joint path ends where it was planned to (the segment after it
@@ -411,7 +446,7 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
     const Eigen::Vector3d p_goal =
         k.joint_path_rad.empty() ? T_world_goal.translation() : k.T_world_tcp.translation();
     const double error = (robot_.T_world_tcp().translation() - p_goal).norm();
-    trace_segment(k, error, axes_before);
+    trace_segment(k, error, simulated_s_ - segment_start_s, axes_before);
     if (error > options_.reach_tolerance_m) {
       const bool ik_failed = counts_.ik_failures > ik_failures_before;
       why = (ik_failed ? "IK unreachable: the tcp is " : "blocked: the tcp is ") +
@@ -440,7 +475,7 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
         target_grasped = true;
         break;
     }
-    hold(k.hold_s, monitor, plan, k.check);
+    hold(k.hold_s, k.gripper_after != GripperCommand::None, monitor, plan, k.check);
     if (k.gripper_after == GripperCommand::Close) {
       const sim::GraspResult grasp = robot_.grasp();
       if (!grasp.grasped() || grasp.object_name != plan.target) {

@@ -459,7 +459,21 @@ void add_executor_rows(std::vector<TuningParameter>& table, const SkillTuning& d
         &SkillTuning::track_lag_scale_m},
        {"max_phase_stretch", "1", defaults.max_phase_stretch, 1.0, 20.0,
         "executor: a segment takes at most this many times its duration",
-        &SkillTuning::max_phase_stretch}});
+        &SkillTuning::max_phase_stretch},
+       {"settle_tolerance_m", "m", defaults.settle_tolerance_m, 0.0, 0.05,
+        "executor: a segment's settling ends once the command and the tcp are this near its goal "
+        "...",
+        &SkillTuning::settle_tolerance_m},
+       {"settle_speed_m_s", "m/s", defaults.settle_speed_m_s, 0.0, 1.0,
+        "... and the tcp moves slower than this", &SkillTuning::settle_speed_m_s},
+       {"gripper_still_speed_m_s", "m/s", defaults.gripper_still_speed_m_s, 0.0, 1.0,
+        "executor: a gripper hold ends once the fingers move slower than this ...",
+        &SkillTuning::gripper_still_speed_m_s},
+       {"gripper_still_s", "s", defaults.gripper_still_s, 0.0, 5.0, "... for this long",
+        &SkillTuning::gripper_still_s},
+       {"gripper_hold_min_s", "s", defaults.gripper_hold_min_s, 0.0, 5.0,
+        "executor: a gripper hold lasts at least this long (at most its hold time)",
+        &SkillTuning::gripper_hold_min_s}});
 }
 
 }  // namespace

@@ -48,6 +48,42 @@ TEST(JointTrajectory, AShortMoveIsTriangularAndAMinimumDurationSlowsIt) {
   EXPECT_NEAR(slow.at(2.0).q_rad[0], 0.25, 1e-9);
 }
 
+TEST(JointTrajectory, WaypointsAlongAGentleCurveArePassedWithoutStopping) {
+  // A quarter circle of radius 1 rad in 20 straight pieces (4.5 deg turns):
+  // with corners up to 0.2 rad passed, one profile runs through them all.
+  std::vector<Eigen::VectorXd> arc;
+  for (int k = 0; k <= 20; ++k) {
+    const double a = 0.5 * 3.14159265358979 * k / 20;
+    arc.push_back(v2(std::cos(a), std::sin(a)));
+  }
+  const Eigen::VectorXd vmax = v2(1, 1), amax = v2(4, 4);
+  const JointTrajectory stopping(arc, vmax, amax);
+  const JointTrajectory passing(arc, vmax, amax, 0.0, 0.2);
+  EXPECT_LT(passing.duration_s(), 0.5 * stopping.duration_s());
+  // Half way along, the passing trajectory still moves: at waypoint 10.
+  double slowest_inside = 1e9;
+  for (double t = 0.3; t < passing.duration_s() - 0.3; t += 1e-3)
+    slowest_inside = std::min(slowest_inside, passing.at(t).qd_rad_s.norm());
+  EXPECT_GT(slowest_inside, 0.5);
+  // Within the speed limits (the velocity turns at a waypoint by its corner).
+  const double dt = 1e-3;
+  for (double t = dt; t <= passing.duration_s() + dt; t += dt) {
+    const JointSample now = passing.at(t);
+    for (int j = 0; j < 2; ++j) EXPECT_LE(std::abs(now.qd_rad_s[j]), vmax[j] + 1e-9);
+  }
+  EXPECT_TRUE(passing.at(passing.duration_s()).q_rad.isApprox(arc.back()));
+  EXPECT_NEAR(passing.at(passing.duration_s()).qd_rad_s.norm(), 0.0, 1e-12);
+}
+
+TEST(JointTrajectory, ASharpCornerIsStoppedAtEvenWhenGentleOnesArePassed) {
+  // Out along joint 0 and back along joint 1: a right angle.
+  const JointTrajectory t({v2(0, 0), v2(1, 0), v2(1, 1)}, v2(1, 1), v2(2, 2), 0.0, 0.2);
+  // Two 1 rad moves at 1 rad/s, 2 rad/s^2: 1.5 s each, at rest at the corner.
+  EXPECT_NEAR(t.duration_s(), 3.0, 1e-9);
+  EXPECT_NEAR(t.at(1.5).qd_rad_s.norm(), 0.0, 1e-9);
+  EXPECT_TRUE(t.at(1.5).q_rad.isApprox(v2(1, 0)));
+}
+
 TEST(JointTrajectory, OneWaypointIsAtRestThere) {
   const JointTrajectory t({v2(0.1, 0.2)}, v2(1, 1), v2(1, 1));
   EXPECT_EQ(t.duration_s(), 0.0);

@@ -1,11 +1,16 @@
 // foon::JointTrajectory: a joint-space path through waypoints, timed within
 // per-joint velocity and acceleration limits.
 //
-// Each straight segment between two waypoints is one trapezoidal profile of
-// the path parameter s in [0, 1], shared by every joint (the joints start and
-// stop together, the path stays the straight line): the fastest such profile
-// with |dq_j/dt| <= velocity_max_j and |d2q_j/dt2| <= acceleration_max_j,
-// starting and ending at rest. A segment may be slowed to a minimum duration.
+// The path is cut at its corners: waypoints where its direction (in joint
+// space scaled by the velocity limits) turns by more than `pass_corner_rad`
+// (default 0: every waypoint is a corner). Each piece between corners is one
+// trapezoidal profile of its path parameter, shared by every joint (the
+// joints start and stop together, the path stays the polyline): the fastest
+// such profile with |dq_j/dt| <= velocity_max_j and |d2q_j/dt2| <=
+// acceleration_max_j along each straight part, starting and ending at rest at
+// the corners. The waypoints inside a piece are passed without stopping (the
+// velocity turns there by the corner's angle: meant for dense samples of a
+// smooth path). The whole may be slowed to a minimum duration.
 //
 // Units: radians, seconds. Errors: waypoints of different sizes, limits of the
 // wrong size or not positive throw foon::InputError.
@@ -25,7 +30,8 @@ class JointTrajectory {
  public:
   /// `waypoints_rad`: at least one; each of the limits' size.
   JointTrajectory(std::vector<Eigen::VectorXd> waypoints_rad, const Eigen::VectorXd& velocity_max,
-                  const Eigen::VectorXd& acceleration_max, double min_duration_s = 0.0);
+                  const Eigen::VectorXd& acceleration_max, double min_duration_s = 0.0,
+                  double pass_corner_rad = 0.0);
 
   /// Total duration (s).
   double duration_s() const { return segment_end_s_.empty() ? 0.0 : segment_end_s_.back(); }
@@ -34,13 +40,18 @@ class JointTrajectory {
   const std::vector<Eigen::VectorXd>& waypoints_rad() const { return waypoints_; }
 
  private:
+  /// One piece: waypoints first..last, its parameter sigma in [0, length]
+  /// (seconds at full speed), sigma at each of its waypoints.
   struct Profile {
-    double v = 0, a = 0;             ///< peak ds/dt (1/s), ds/dt^2 (1/s^2)
-    double ramp_s = 0, total_s = 0;  ///< accelerating phase, whole segment
+    std::size_t first = 0, last = 0;
+    std::vector<double> sigma_at;    ///< sigma at waypoints first..last
+    double length = 0;               ///< sigma at the last waypoint
+    double v = 0, a = 0;             ///< peak dsigma/dt (1), dsigma/dt^2 (1/s)
+    double ramp_s = 0, total_s = 0;  ///< accelerating phase, whole piece
   };
   std::vector<Eigen::VectorXd> waypoints_;
   std::vector<Profile> profiles_;
-  std::vector<double> segment_end_s_;
+  std::vector<double> segment_end_s_;  ///< end time of each piece
 };
 
 }  // namespace foon

@@ -206,11 +206,21 @@ class BulletSkillExecutor : public SkillExecutor, public Perceiver {
   void play_rhythm(const RhythmicSegment& learned, const sim::SkillPlan& plan,
                    const Eigen::Isometry3d& T_world_target, const Eigen::Isometry3d& T_target_world,
                    Monitor& monitor);
-  /// Traces the segment's end: how far off the tcp is, what tipped during it.
-  void trace_segment(const sim::SkillKeypoint& k, double error_m,
+  /// Traces the segment's end: how far off the tcp is, how long it took
+  /// (simulated seconds), what tipped during it.
+  void trace_segment(const sim::SkillKeypoint& k, double error_m, double played_s,
                      const std::vector<std::pair<std::string, Eigen::Vector3d>>& axes_before) const;
   void step_world(Monitor& monitor, const sim::SkillPlan& plan, sim::SegmentCheck check);
-  void hold(double seconds, Monitor& monitor, const sim::SkillPlan& plan, sim::SegmentCheck check);
+  /// Holds the command for `seconds`; a hold after a gripper command
+  /// (`gripper`) ends once the fingers have stopped (SkillTuning::gripper_*).
+  void hold(double seconds, bool gripper, Monitor& monitor, const sim::SkillPlan& plan,
+            sim::SegmentCheck check);
+  /// Has the arm settled on `T_world_goal`: the command and the measured tcp
+  /// within settle_tolerance_m of it (orientation counted at
+  /// track_lag_m_per_rad), the tcp slower than settle_speed_m_s since
+  /// `p_world_tcp_before` one step ago?
+  bool settled_on(const Eigen::Isometry3d& T_world_goal,
+                  const Eigen::Vector3d& p_world_tcp_before) const;
   /// Plays a keypoint's planned joint-space path (SkillKeypoint::joint_path_rad)
   /// from the commanded configuration, timed within the joint limits times
   /// SkillTuning::joint_path_speed_fraction and taking at least

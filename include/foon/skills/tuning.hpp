@@ -278,6 +278,14 @@ struct SkillTuning {
                                        ///< this lag, a tenth at three times it (m)
   double max_phase_stretch =
       4.0;  ///< executor: a segment takes at most this many times its duration (1)
+  double settle_tolerance_m = 0.001;  ///< executor: a segment's settling ends once the command and
+                                      ///< the tcp are this near its goal ... (m)
+  double settle_speed_m_s = 0.01;  ///< ... and the tcp moves slower than this (m/s)
+  double gripper_still_speed_m_s =
+      0.002;  ///< executor: a gripper hold ends once the fingers move slower than this ... (m/s)
+  double gripper_still_s = 0.05;  ///< ... for this long (s)
+  double gripper_hold_min_s =
+      0.1;  ///< executor: a gripper hold lasts at least this long (at most its hold time) (s)
 };
 
 /// One tunable number: a field of SkillTuning with its description.

@@ -13,7 +13,7 @@ namespace foon {
 JointTrajectory::JointTrajectory(std::vector<Eigen::VectorXd> waypoints_rad,
                                  const Eigen::VectorXd& velocity_max,
                                  const Eigen::VectorXd& acceleration_max, double min_duration_s,
-                                 double pass_corner_rad)
+                                 std::vector<bool> rest_at)
     : waypoints_(std::move(waypoints_rad)) {
   if (waypoints_.empty()) throw InputError("JointTrajectory: no waypoints");
   const Eigen::Index n = waypoints_.front().size();
@@ -23,24 +23,18 @@ JointTrajectory::JointTrajectory(std::vector<Eigen::VectorXd> waypoints_rad,
     throw InputError("JointTrajectory: the limits must be positive");
   for (const Eigen::VectorXd& w : waypoints_)
     if (w.size() != n) throw InputError("JointTrajectory: waypoints of different sizes");
-  // Each straight part: its time at full speed (the slowest joint's) and its
-  // direction in velocity-scaled joint space.
+  if (!rest_at.empty() && rest_at.size() != waypoints_.size())
+    throw InputError("JointTrajectory: rest_at needs one entry per waypoint");
+  // Each straight part: its time at full speed (the slowest joint's).
   const std::size_t parts = waypoints_.size() - 1;
   std::vector<double> cost(parts, 0.0);
-  std::vector<Eigen::VectorXd> direction(parts);
-  for (std::size_t i = 0; i < parts; ++i) {
-    const Eigen::VectorXd scaled = (waypoints_[i + 1] - waypoints_[i]).cwiseQuotient(velocity_max);
-    cost[i] = scaled.cwiseAbs().maxCoeff();
-    direction[i] = scaled.norm() > 1e-12 ? Eigen::VectorXd(scaled.normalized()) : scaled;
-  }
-  const auto corner_at = [&](std::size_t w) {  // waypoint w, between parts w - 1 and w
-    const double c = std::clamp(direction[w - 1].dot(direction[w]), -1.0, 1.0);
-    return direction[w - 1].norm() > 0 && direction[w].norm() > 0 && std::acos(c) > pass_corner_rad;
-  };
+  for (std::size_t i = 0; i < parts; ++i)
+    cost[i] = (waypoints_[i + 1] - waypoints_[i]).cwiseQuotient(velocity_max).cwiseAbs().maxCoeff();
+  const auto rests_at = [&](std::size_t w) { return rest_at.empty() || rest_at[w]; };
   double total = 0.0;
   std::size_t first = 0;
   for (std::size_t w = 1; w <= parts; ++w) {
-    if (w < parts && !corner_at(w)) continue;
+    if (w < parts && !rests_at(w)) continue;
     Profile p;
     p.first = first;
     p.last = w;

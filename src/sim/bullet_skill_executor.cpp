@@ -175,14 +175,17 @@ void BulletSkillExecutor::play_joint_path(const sim::SkillKeypoint& k, double mi
   // The path starts where the plan expected the arm; from the commanded
   // configuration the arm first joins it (a few hundredths of a radian).
   std::vector<Eigen::VectorXd> path = k.joint_path_rad;
-  if ((path.front() - q_command_).cwiseAbs().maxCoeff() > 1e-9)
+  std::vector<bool> rest = k.joint_path_rest;
+  if ((path.front() - q_command_).cwiseAbs().maxCoeff() > 1e-9) {
     path.insert(path.begin(), q_command_);
+    if (!rest.empty()) rest.insert(rest.begin(), true);
+  }
   const JointTrajectory trajectory(
       std::move(path),
       fraction * arm.velocity_max().cwiseMin(robot_.description().max_joint_speed_rad_s),
       Eigen::VectorXd::Constant(static_cast<Eigen::Index>(arm.dof()),
                                 fraction * robot_.description().max_joint_acceleration_rad_s2),
-      min_duration_s);
+      min_duration_s, std::move(rest));
   const int n = static_cast<int>(std::ceil((trajectory.duration_s() + options_.settle_s) / dt));
   if (options_.trace)
     *options_.trace << "  " << action_text_ << " [" << k.label << "] joint-space path, "
@@ -406,10 +409,14 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
       for (const sim::WorldObject& o : world_.objects())
         axes_before.emplace_back(o.spec.name, world_.T_world_object(o.spec.name).linear().col(2));
     if (!k.joint_path_rad.empty()) {
-      // No faster than the segments it stands for would have been played.
-      double planned_s = k.duration_s;
-      for (std::size_t p = i; p-- > 0 && plan.keypoints[p].passed_by;)
-        planned_s += plan.keypoints[p].duration_s;
+      // A path planned round what blocks the straight one runs no faster
+      // than the segments it stands for would have been played.
+      double planned_s = 0.0;
+      if (k.planned_round) {
+        planned_s = k.duration_s;
+        for (std::size_t p = i; p-- > 0 && plan.keypoints[p].passed_by;)
+          planned_s += plan.keypoints[p].duration_s;
+      }
       play_joint_path(k, planned_s, plan, monitor);
     } else {
       CartesianDmp dmp(ac.segments[i].dmp);
@@ -849,7 +856,7 @@ SkillResult BulletSkillExecutor::run(const pddl::PlanStep& action, const SkillCo
   const std::set<std::string> about = objects_about(*plan);
   if (plan->unchecked) ++counts_.unchecked_plays;
   for (const sim::SkillKeypoint& k : plan->keypoints)
-    if (!k.joint_path_rad.empty()) ++counts_.joint_space_segments;
+    if (!k.joint_path_rad.empty() && k.planned_round) ++counts_.joint_space_segments;
   const bool played = play_watched(*ac, *plan, about, monitor, why);
   // What the arm is pressed against when the motion failed, for a suggestion to clear the way.
   std::vector<std::string> in_the_way;

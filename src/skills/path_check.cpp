@@ -150,17 +150,22 @@ class PlannedPath {
  public:
   /// `plannable[i]`: the segment to pose i is a free-space one; `passable[i]`:
   /// the hand may pass pose i without stopping.
+  /// `plan_round`: a run that cannot go straight is planned round in joint
+  /// space (else the path fails there).
   PlannedPath(const Geometry& g, const std::vector<Eigen::Isometry3d>& poses,
               const PathCollisions& collisions, const std::vector<bool>& plannable,
-              const std::vector<bool>& passable)
-      : g_(g),
+              const std::vector<bool>& passable, bool plan_round)
+      : plan_round_(plan_round),
+        g_(g),
         poses_(poses),
         collisions_(collisions),
         plannable_(plannable),
         passable_(passable),
         along_(g.robot.arm(), along_ik_options(g)),
         paths_(poses.size()),
-        skipped_(poses.size(), false) {}
+        rests_(poses.size()),
+        skipped_(poses.size(), false),
+        round_(poses.size(), false) {}
 
   /// Does the path go through from q at pose i - 1 on (paths() and skipped()
   /// then say which segments were planned in joint space)? Else `verdict`
@@ -180,19 +185,29 @@ class PlannedPath {
     // Straight through the run as far as it goes ...
     const Eigen::VectorXd q_start = q;
     std::vector<Eigen::VectorXd> straight{q};
+    std::vector<bool> rest{true};  // where the straight run comes to rest
     bool went_straight = true;
     for (std::size_t k = i; k <= j && went_straight; ++k) {
       const ArmCollisionQuery query = query_towards(g_, collisions_, k);
       went_straight = follow_straight(g_, along_, poses_[k - 1], poses_[k], k, poses_.size(), q,
                                       &query, verdict, &straight);
+      rest.resize(straight.size(), false);
+      rest.back() = k == j || turns_sharply_at(k);
     }
     std::optional<Eigen::VectorXd> not_again;  // the run's end the straight path reached
     if (went_straight) {
-      if (from(j + 1, q, verdict)) return true;
+      if (from(j + 1, q, verdict)) {
+        // The run is played along its checked samples, in one motion.
+        if (g_.tuning().straight_runs_in_joint_space >= 0.5)
+          keep_run(i, j, std::move(straight), std::move(rest), false);
+        return true;
+      }
+      if (!plan_round_) return false;
       not_again = q;
       q = q_start;  // planned from the run's start to another solution of its end
       straight = {q};
     }
+    if (!plan_round_) return false;
     // ... then planned round, in joint space, to one of a few IK solutions of
     // the run's last pose (the poses between are passed by, not visited).
     const PathVerdict straight_verdict = verdict;
@@ -242,12 +257,10 @@ class PlannedPath {
       path.insert(path.end(), result.waypoints_rad.begin() + 1, result.waypoints_rad.end());
       PathVerdict later;
       if (from(j + 1, goal, later)) {
-        for (std::size_t k = i; k < j; ++k) {
-          paths_[k].clear();
-          skipped_[k] = true;
-        }
-        paths_[j] = shortcut_joint_path(std::move(path), valid_on_the_way,
-                                        tuning.joint_plan_check_step_rad);
+        keep_run(i, j,
+                 shortcut_joint_path(std::move(path), valid_on_the_way,
+                                     tuning.joint_plan_check_step_rad),
+                 {}, true);
         return true;
       }
       failure = "after the joint-space path: " + later.reason;
@@ -257,10 +270,41 @@ class PlannedPath {
   }
 
   std::vector<bool>& skipped() { return skipped_; }
+  std::vector<bool>& planned_round() { return round_; }
+  std::vector<std::vector<bool>>& rests() { return rests_; }
   std::vector<std::vector<Eigen::VectorXd>>& paths() { return paths_; }
 
  private:
   static constexpr int kMaxQueries = 6;
+  /// A segment moving the tcp less than this (m) turns it in place: a rest.
+  static constexpr double kStillM = 1e-3;
+
+  /// The run of poses i..j is played along `path`, at rest where `rest`
+  /// says (empty: at every waypoint; `round`: planned round what blocks the
+  /// straight path), its poses before j passed by.
+  void keep_run(std::size_t i, std::size_t j, std::vector<Eigen::VectorXd> path,
+                std::vector<bool> rest, bool round) {
+    for (std::size_t k = i; k < j; ++k) {
+      paths_[k].clear();
+      rests_[k].clear();
+      skipped_[k] = true;
+      round_[k] = false;
+    }
+    paths_[j] = std::move(path);
+    rests_[j] = std::move(rest);
+    round_[j] = round;
+  }
+
+  /// Does the tcp path turn at pose k (from the segment to it to the one
+  /// after) by more than joint_path_pass_corner_rad, or stand still there?
+  bool turns_sharply_at(std::size_t k) const {
+    if (k + 1 >= poses_.size()) return true;
+    const Eigen::Vector3d in = poses_[k].translation() - poses_[k - 1].translation();
+    const Eigen::Vector3d out = poses_[k + 1].translation() - poses_[k].translation();
+    if (in.norm() < kStillM || out.norm() < kStillM) return true;
+    const double turn = std::acos(std::clamp(in.normalized().dot(out.normalized()), -1.0, 1.0));
+    return turn > g_.tuning().joint_path_pass_corner_rad;
+  }
 
   /// Up to joint_plan_goal_solutions distinct IK solutions of the pose that
   /// are free, nearest to q first.
@@ -312,6 +356,7 @@ class PlannedPath {
     return posture.size() == q.size() ? posture : q;
   }
 
+  bool plan_round_;
   const Geometry& g_;
   const std::vector<Eigen::Isometry3d>& poses_;
   const PathCollisions& collisions_;
@@ -319,7 +364,8 @@ class PlannedPath {
   const std::vector<bool>& passable_;
   IkSolver along_;
   std::vector<std::vector<Eigen::VectorXd>> paths_;
-  std::vector<bool> skipped_;
+  std::vector<std::vector<bool>> rests_;
+  std::vector<bool> skipped_, round_;
   int queries_ = 0;
 };
 
@@ -398,13 +444,15 @@ bool plan_path_planned(const Geometry& g, const Eigen::Isometry3d& now, const Sk
   Eigen::VectorXd q;
   if (!first_configuration(g, poses.front(), q))
     return reject(g, verdict, {"IK finds no solution for the first pose", ""});
-  PlannedPath planned(g, poses, collisions, plannable, passable);
+  PlannedPath planned(g, poses, collisions, plannable, passable, g.options.joint_space_transports);
   PathVerdict why;
   if (!planned.from(1, q, why)) return reject(g, verdict, why);
   if (with_paths)
     for (std::size_t i = 0; i < with_paths->keypoints.size(); ++i) {
       with_paths->keypoints[i].joint_path_rad = std::move(planned.paths()[i + 1]);
       with_paths->keypoints[i].passed_by = planned.skipped()[i + 1];
+      with_paths->keypoints[i].planned_round = planned.planned_round()[i + 1];
+      with_paths->keypoints[i].joint_path_rest = std::move(planned.rests()[i + 1]);
     }
   return true;
 }
@@ -438,8 +486,14 @@ Verdict follow_verdict(const Geometry& g, const Eigen::Isometry3d& now, const Sk
   return Verdict::rejected(verdict.reason, verdict.blocking_object);
 }
 
-void attach_joint_paths(const Geometry& g, const Eigen::Isometry3d& now, SkillPlan& plan) {
-  plan_path_planned(g, now, plan, nullptr, &plan);
+Verdict follow_and_attach_joint_paths(const Geometry& g, const Eigen::Isometry3d& now,
+                                      SkillPlan& plan) {
+  if (!g.options.check_collisions ||
+      (!g.options.joint_space_transports && g.tuning().straight_runs_in_joint_space < 0.5))
+    return follow_verdict(g, now, plan);
+  PathVerdict verdict;
+  if (plan_path_planned(g, now, plan, &verdict, &plan)) return Verdict::feasible();
+  return Verdict::rejected(verdict.reason, verdict.blocking_object);
 }
 
 }  // namespace foon::skills::detail

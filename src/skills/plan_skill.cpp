@@ -86,9 +86,7 @@ class StrategySearch {
     plan->strategy = strategy;
     // The skill's own checks have recorded why its candidates failed; record
     // the verdict on the plan only when they recorded none.
-    const Verdict verdict = detail::follow_verdict(g, now_, *plan);
-    if (verdict.kind == Verdict::Kind::Feasible && options.joint_space_transports)
-      detail::attach_joint_paths(g, now_, *plan);
+    const Verdict verdict = detail::follow_and_attach_joint_paths(g, now_, *plan);
     if (verdict.kind != Verdict::Kind::Feasible && rejected_.size() == rejected_before)
       rejected_.push_back(
           RejectedCandidate{strategy, "the skill's plan", verdict.reason, verdict.blocking_object});

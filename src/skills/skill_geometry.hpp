@@ -167,10 +167,13 @@ bool arm_follows(const Geometry& g, const Eigen::Isometry3d& now, const SkillPla
                  const std::string& candidate = "");
 /// arm_follows as a search verdict (first_feasible), recording nothing itself.
 Verdict follow_verdict(const Geometry& g, const Eigen::Isometry3d& now, const SkillPlan& plan);
-/// With g.options.joint_space_transports: the joint-space paths of the plan's
-/// free-space segments that cannot go straight, on their keypoints
-/// (joint_path_rad); the plan must pass follow_verdict.
-void attach_joint_paths(const Geometry& g, const Eigen::Isometry3d& now, SkillPlan& plan);
+/// follow_verdict, and when it is feasible and collisions are checked, the
+/// joint-space paths of the plan's runs of free-space segments on their last
+/// keypoints (joint_path_rad; the run's other keypoints passed_by): the IK
+/// samples checked along a run that goes straight, or, with
+/// g.options.joint_space_transports, the path planned round what blocks it.
+Verdict follow_and_attach_joint_paths(const Geometry& g, const Eigen::Isometry3d& now,
+                                      SkillPlan& plan);
 
 /// The first candidate plan the arm can follow (first_feasible over
 /// `make(value) -> std::optional<SkillPlan>`); the rejected ones are recorded

@@ -76,6 +76,14 @@ void add_transport_rows(std::vector<TuningParameter>& table, const SkillTuning& 
         "executor: planned joint paths run at this fraction of the joint speed and acceleration "
         "limits",
         &SkillTuning::joint_path_speed_fraction},
+       {"straight_runs_in_joint_space", "1", defaults.straight_runs_in_joint_space, 0.0, 1.0,
+        "1: a run of free-space segments that goes straight is played along its checked IK "
+        "samples in one motion (joint_path_speed_fraction); 0: as DMPs, one per segment",
+        &SkillTuning::straight_runs_in_joint_space},
+       {"joint_path_pass_corner_rad", "rad", defaults.joint_path_pass_corner_rad, 0.0, 1.5,
+        "a run of free-space segments is played in one motion, at rest only where the tcp path "
+        "turns by more than this",
+        &SkillTuning::joint_path_pass_corner_rad},
        {"path_max_joint_jump_rad", "rad", defaults.path_max_joint_jump_rad, 0.01, 1.0,
         "a path sample whose IK solution jumps by more in a joint counts as unreachable",
         &SkillTuning::path_max_joint_jump_rad}});
@@ -462,12 +470,13 @@ void add_executor_rows(std::vector<TuningParameter>& table, const SkillTuning& d
         &SkillTuning::max_phase_stretch},
        {"settle_tolerance_m", "m", defaults.settle_tolerance_m, 0.0, 0.05,
         "executor: a segment's settling ends once the command and the tcp are this near its goal "
-        "...",
+        "... (0: it lasts the executor's settle_s)",
         &SkillTuning::settle_tolerance_m},
        {"settle_speed_m_s", "m/s", defaults.settle_speed_m_s, 0.0, 1.0,
         "... and the tcp moves slower than this", &SkillTuning::settle_speed_m_s},
        {"gripper_still_speed_m_s", "m/s", defaults.gripper_still_speed_m_s, 0.0, 1.0,
-        "executor: a gripper hold ends once the fingers move slower than this ...",
+        "executor: a gripper hold ends once the fingers move slower than this ... (0: it lasts its "
+        "hold time)",
         &SkillTuning::gripper_still_speed_m_s},
        {"gripper_still_s", "s", defaults.gripper_still_s, 0.0, 5.0, "... for this long",
         &SkillTuning::gripper_still_s},

@@ -48,9 +48,9 @@ TEST(JointTrajectory, AShortMoveIsTriangularAndAMinimumDurationSlowsIt) {
   EXPECT_NEAR(slow.at(2.0).q_rad[0], 0.25, 1e-9);
 }
 
-TEST(JointTrajectory, WaypointsAlongAGentleCurveArePassedWithoutStopping) {
-  // A quarter circle of radius 1 rad in 20 straight pieces (4.5 deg turns):
-  // with corners up to 0.2 rad passed, one profile runs through them all.
+TEST(JointTrajectory, WaypointsAlongACurveArePassedWithoutStoppingWhereNoRestIsAsked) {
+  // A quarter circle of radius 1 rad in 20 straight pieces: with no rest
+  // asked between its ends, one profile runs through them all.
   std::vector<Eigen::VectorXd> arc;
   for (int k = 0; k <= 20; ++k) {
     const double a = 0.5 * 3.14159265358979 * k / 20;
@@ -58,7 +58,9 @@ TEST(JointTrajectory, WaypointsAlongAGentleCurveArePassedWithoutStopping) {
   }
   const Eigen::VectorXd vmax = v2(1, 1), amax = v2(4, 4);
   const JointTrajectory stopping(arc, vmax, amax);
-  const JointTrajectory passing(arc, vmax, amax, 0.0, 0.2);
+  std::vector<bool> rest(arc.size(), false);
+  rest.front() = rest.back() = true;
+  const JointTrajectory passing(arc, vmax, amax, 0.0, rest);
   EXPECT_LT(passing.duration_s(), 0.5 * stopping.duration_s());
   // Half way along, the passing trajectory still moves: at waypoint 10.
   double slowest_inside = 1e9;
@@ -75,11 +77,12 @@ TEST(JointTrajectory, WaypointsAlongAGentleCurveArePassedWithoutStopping) {
   EXPECT_NEAR(passing.at(passing.duration_s()).qd_rad_s.norm(), 0.0, 1e-12);
 }
 
-TEST(JointTrajectory, ASharpCornerIsStoppedAtEvenWhenGentleOnesArePassed) {
-  // Out along joint 0 and back along joint 1: a right angle.
-  const JointTrajectory t({v2(0, 0), v2(1, 0), v2(1, 1)}, v2(1, 1), v2(2, 2), 0.0, 0.2);
-  // Two 1 rad moves at 1 rad/s, 2 rad/s^2: 1.5 s each, at rest at the corner.
-  EXPECT_NEAR(t.duration_s(), 3.0, 1e-9);
+TEST(JointTrajectory, ARestAskedAtAWaypointStopsThere) {
+  // Out along joint 0 and on along joint 1, at rest at the corner.
+  const JointTrajectory t({v2(0, 0), v2(1, 0), v2(1, 1), v2(1, 1.5)}, v2(1, 1), v2(2, 2), 0.0,
+                          {true, true, false, true});
+  // 1 rad at 1 rad/s, 2 rad/s^2: 1.5 s; then 1.5 rad passing waypoint 2: 2 s.
+  EXPECT_NEAR(t.duration_s(), 3.5, 1e-9);
   EXPECT_NEAR(t.at(1.5).qd_rad_s.norm(), 0.0, 1e-9);
   EXPECT_TRUE(t.at(1.5).q_rad.isApprox(v2(1, 0)));
 }
@@ -95,6 +98,7 @@ TEST(JointTrajectory, BadInputIsMisuse) {
   EXPECT_THROW(JointTrajectory({v2(0, 0)}, v2(1, 0), v2(1, 1)), InputError);
   EXPECT_THROW(JointTrajectory({v2(0, 0), Eigen::VectorXd::Zero(3)}, v2(1, 1), v2(1, 1)),
                InputError);
+  EXPECT_THROW(JointTrajectory({v2(0, 0), v2(1, 1)}, v2(1, 1), v2(1, 1), 0.0, {true}), InputError);
 }
 
 }  // namespace

@@ -1,9 +1,12 @@
 // plan_skill() over the Bullet world queries: a transport that no straight
 // tcp path clears, however high, is planned round in joint space (the
-// "joint-space" strategy) instead of being played unchecked.
+// "joint-space" strategy) instead of being played unchecked; a straight run
+// of free-space segments is played along its checked samples when asked.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,15 +47,30 @@ class ColumnQuery : public sim::BulletRobotQuery {
   double radius_m_;
 };
 
+/// The Greek salad scene settled, the robot at home with the gripper open.
+struct RobotAtHome {
+  sim::Scene scene = sim::load_scene_file((kRoot / "data/scenes/greek_salad.yaml").string());
+  sim::BulletWorld world{scene};
+  std::optional<sim::BulletRobot> robot_storage;
+  sim::BulletRobot& robot;
+  RobotAtHome() : robot(make_robot()) {
+    robot.set_arm_positions(home_configuration(robot, scene));
+    robot.open_gripper();
+    world.step(300);
+  }
+
+ private:
+  sim::BulletRobot& make_robot() {
+    (void)world.settle(2.0);
+    return robot_storage.emplace(world, sim::resolve_data_path(scene, scene.robot.urdf),
+                                 sim::T_world_robot_base(scene.robot));
+  }
+};
+
 TEST(JointSpaceTransport, AColumnNoTransportHeightClearsIsGoneRoundInJointSpace) {
-  const sim::Scene scene = sim::load_scene_file((kRoot / "data/scenes/greek_salad.yaml").string());
-  sim::BulletWorld world(scene);
-  (void)world.settle(2.0);
-  sim::BulletRobot robot(world, sim::resolve_data_path(scene, scene.robot.urdf),
-                         sim::T_world_robot_base(scene.robot));
-  robot.set_arm_positions(home_configuration(robot, scene));
-  robot.open_gripper();
-  world.step(300);
+  RobotAtHome home;
+  sim::BulletWorld& world = home.world;
+  sim::BulletRobot& robot = home.robot;
 
   // The column stands half way between the tcp and the shaker.
   const Eigen::Vector3d from = robot.T_world_tcp().translation();
@@ -82,6 +100,63 @@ TEST(JointSpaceTransport, AColumnNoTransportHeightClearsIsGoneRoundInJointSpace)
     EXPECT_LT((T_end.translation() - k.T_world_tcp.translation()).norm(), 1e-3) << k.label;
   }
   EXPECT_EQ(planned, 1u);
+}
+
+// With straight_runs_in_joint_space, a pick whose path goes straight plays
+// each run of free-space segments along the IK samples its check found free:
+// the run's last keypoint carries them (nothing planned round), the poses
+// before are passed by, and the arm rests only at the run's ends and sharp turns.
+TEST(JointSpaceTransport, AStraightRunIsPlayedAlongItsCheckedSamplesInOneMotion) {
+  RobotAtHome home;
+  sim::BulletWorld& world = home.world;
+  sim::BulletRobot& robot = home.robot;
+  const sim::BulletWorldQuery world_query(world);
+  const sim::BulletRobotQuery robot_query(robot);
+  skills::SkillPlanOptions options;
+  options.tuning.straight_runs_in_joint_space = 1.0;
+  std::string why;
+  const std::optional<skills::SkillPlan> plan =
+      skills::plan_skill(pddl::PlanStep{"pick-from-cell", {"shaker_salt", "cell_0_6"}}, {},
+                         world_query, robot_query, robot.T_world_tcp(), why, options);
+  ASSERT_TRUE(plan) << why;
+  EXPECT_FALSE(plan->unchecked);
+  std::size_t runs = 0, long_runs = 0;
+  for (std::size_t i = 0; i < plan->keypoints.size(); ++i) {
+    const skills::SkillKeypoint& k = plan->keypoints[i];
+    if (k.passed_by) {
+      EXPECT_TRUE(skills::is_free_space_segment(k.label)) << k.label;
+      ASSERT_LT(i + 1, plan->keypoints.size());
+    }
+    if (k.joint_path_rad.empty()) {
+      EXPECT_FALSE(skills::is_free_space_segment(k.label) && !k.passed_by) << k.label;
+      continue;
+    }
+    ++runs;
+    EXPECT_FALSE(k.planned_round);
+    ASSERT_EQ(k.joint_path_rest.size(), k.joint_path_rad.size());
+    EXPECT_TRUE(k.joint_path_rest.front());
+    EXPECT_TRUE(k.joint_path_rest.back());
+    // Samples every centimetre or so; along a long run most are passed without a rest.
+    const auto rests = std::count(k.joint_path_rest.begin(), k.joint_path_rest.end(), true);
+    if (k.joint_path_rad.size() >= 10) {
+      ++long_runs;
+      EXPECT_LT(2 * rests, static_cast<long>(k.joint_path_rad.size())) << k.label;
+    }
+    const Eigen::Isometry3d T_end =
+        robot.T_world_base() * tip_pose(robot.arm(), k.joint_path_rad.back());
+    EXPECT_LT((T_end.translation() - k.T_world_tcp.translation()).norm(), 1e-3) << k.label;
+  }
+  EXPECT_GE(runs, 1u);
+  EXPECT_GE(long_runs, 1u);
+  // Without the option the same pick is played as DMPs, one per segment.
+  const std::optional<skills::SkillPlan> dmps =
+      skills::plan_skill(pddl::PlanStep{"pick-from-cell", {"shaker_salt", "cell_0_6"}}, {},
+                         world_query, robot_query, robot.T_world_tcp(), why);
+  ASSERT_TRUE(dmps) << why;
+  for (const skills::SkillKeypoint& k : dmps->keypoints) {
+    EXPECT_TRUE(k.joint_path_rad.empty()) << k.label;
+    EXPECT_FALSE(k.passed_by) << k.label;
+  }
 }
 
 }  // namespace

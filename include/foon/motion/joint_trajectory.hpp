@@ -1,19 +1,19 @@
 // foon::JointTrajectory: a joint-space path through waypoints, timed within
 // per-joint velocity and acceleration limits.
 //
-// The path is cut at its corners: waypoints where its direction (in joint
-// space scaled by the velocity limits) turns by more than `pass_corner_rad`
-// (default 0: every waypoint is a corner). Each piece between corners is one
-// trapezoidal profile of its path parameter, shared by every joint (the
+// The path comes to rest at its first and last waypoints and at those
+// `rest_at` marks (empty: at every waypoint). Each piece between two rests is
+// one trapezoidal profile of its path parameter, shared by every joint (the
 // joints start and stop together, the path stays the polyline): the fastest
 // such profile with |dq_j/dt| <= velocity_max_j and |d2q_j/dt2| <=
-// acceleration_max_j along each straight part, starting and ending at rest at
-// the corners. The waypoints inside a piece are passed without stopping (the
-// velocity turns there by the corner's angle: meant for dense samples of a
-// smooth path). The whole may be slowed to a minimum duration.
+// acceleration_max_j along each straight part. The waypoints inside a piece
+// are passed without stopping (the velocity turns there by the polyline's
+// corner: meant for dense samples of a smooth path). The whole may be slowed
+// to a minimum duration.
 //
 // Units: radians, seconds. Errors: waypoints of different sizes, limits of the
-// wrong size or not positive throw foon::InputError.
+// wrong size or not positive, `rest_at` of another size than the waypoints
+// throw foon::InputError.
 #pragma once
 
 #include <vector>
@@ -31,7 +31,7 @@ class JointTrajectory {
   /// `waypoints_rad`: at least one; each of the limits' size.
   JointTrajectory(std::vector<Eigen::VectorXd> waypoints_rad, const Eigen::VectorXd& velocity_max,
                   const Eigen::VectorXd& acceleration_max, double min_duration_s = 0.0,
-                  double pass_corner_rad = 0.0);
+                  std::vector<bool> rest_at = {});
 
   /// Total duration (s).
   double duration_s() const { return segment_end_s_.empty() ? 0.0 : segment_end_s_.back(); }

@@ -221,10 +221,11 @@ class BulletSkillExecutor : public SkillExecutor, public Perceiver {
   /// `p_world_tcp_before` one step ago?
   bool settled_on(const Eigen::Isometry3d& T_world_goal,
                   const Eigen::Vector3d& p_world_tcp_before) const;
-  /// Plays a keypoint's planned joint-space path (SkillKeypoint::joint_path_rad)
+  /// Plays a keypoint's joint-space path (SkillKeypoint::joint_path_rad)
   /// from the commanded configuration, timed within the joint limits times
-  /// SkillTuning::joint_path_speed_fraction and taking at least
-  /// `min_duration_s`, then settles.
+  /// SkillTuning::joint_path_speed_fraction, at rest where
+  /// SkillKeypoint::joint_path_rest says, taking at least `min_duration_s`,
+  /// then settles.
   void play_joint_path(const sim::SkillKeypoint& k, double min_duration_s,
                        const sim::SkillPlan& plan, Monitor& monitor);
   /// Commands the arm towards T_world_tcp for one step; updates lag_m_.

@@ -73,11 +73,18 @@ struct SkillKeypoint {
   double hold_s = 0.0;
   SegmentCheck check = SegmentCheck::None;  ///< during the motion and the hold
   /// Empty: the segment is played as a DMP towards T_world_tcp. Else the
-  /// joint-space path (rad, arm order; from the segment's start to an IK
-  /// solution of T_world_tcp) the plan found free of collisions where the
-  /// straight tcp path was not: the executor plays it timed within the joint
-  /// limits (foon/motion/joint_trajectory.hpp) instead of the DMP.
+  /// joint-space path (rad, arm order; from the start of its run of
+  /// free-space segments to an IK solution of T_world_tcp) the plan checked
+  /// free of collisions: the IK samples along the straight tcp path, or a
+  /// path planned round what blocks it (`planned_round`). The executor plays
+  /// it timed within the joint limits (foon/motion/joint_trajectory.hpp)
+  /// instead of the DMP.
   std::vector<Eigen::VectorXd> joint_path_rad;
+  bool planned_round = false;
+  /// Per waypoint of joint_path_rad, whether the arm comes to rest there
+  /// (empty: at every waypoint): the straight path's samples are passed
+  /// without stopping except where the tcp path turns sharply.
+  std::vector<bool> joint_path_rest;
   /// The joint-space path of a later keypoint of the same run of free-space
   /// segments goes past this pose instead: the executor plays nothing here.
   bool passed_by = false;

@@ -62,8 +62,15 @@ struct SkillTuning {
                                            ///< this beyond its start's and goal's tilts (rad)
   double joint_path_speed_fraction = 0.4;  ///< executor: planned joint paths run at this fraction
                                            ///< of the joint speed and acceleration limits (1)
-  double path_max_joint_jump_rad = 0.08;   ///< a path sample whose IK solution jumps by more in a
-                                           ///< joint counts as unreachable (rad)
+  double straight_runs_in_joint_space =
+      0.0;  ///< 1: a run of free-space segments that goes straight is played along its checked
+            ///< IK samples in one motion (joint_path_speed_fraction); 0: as DMPs, one per
+            ///< segment (1)
+  double joint_path_pass_corner_rad =
+      0.5;  ///< a run of free-space segments is played in one motion, at rest only where
+            ///< the tcp path turns by more than this (rad)
+  double path_max_joint_jump_rad = 0.08;  ///< a path sample whose IK solution jumps by more in a
+                                          ///< joint counts as unreachable (rad)
   double side_grasp_pitch_rad =
       0.52;  ///< side grasps point this far down: the wrist clears the table (rad)
   double long_grasp_roll_rad =
@@ -278,12 +285,13 @@ struct SkillTuning {
                                        ///< this lag, a tenth at three times it (m)
   double max_phase_stretch =
       4.0;  ///< executor: a segment takes at most this many times its duration (1)
-  double settle_tolerance_m = 0.001;  ///< executor: a segment's settling ends once the command and
-                                      ///< the tcp are this near its goal ... (m)
-  double settle_speed_m_s = 0.01;  ///< ... and the tcp moves slower than this (m/s)
-  double gripper_still_speed_m_s =
-      0.002;  ///< executor: a gripper hold ends once the fingers move slower than this ... (m/s)
-  double gripper_still_s = 0.05;  ///< ... for this long (s)
+  double settle_tolerance_m =
+      0.0;  ///< executor: a segment's settling ends once the command and the tcp are this near
+            ///< its goal ... (0: it lasts the executor's settle_s) (m)
+  double settle_speed_m_s = 0.01;        ///< ... and the tcp moves slower than this (m/s)
+  double gripper_still_speed_m_s = 0.0;  ///< executor: a gripper hold ends once the fingers move
+                                         ///< slower than this ... (0: it lasts its hold time) (m/s)
+  double gripper_still_s = 0.05;         ///< ... for this long (s)
   double gripper_hold_min_s =
       0.1;  ///< executor: a gripper hold lasts at least this long (at most its hold time) (s)
 };

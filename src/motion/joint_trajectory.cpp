@@ -106,12 +106,11 @@ JointSample JointTrajectory::at(double t_s) const {
   }
   sigma = std::clamp(sigma, 0.0, p.length);
   // The straight part of the piece that sigma lies on.
-  const auto above = std::upper_bound(p.sigma_at.begin(), p.sigma_at.end(), sigma);
-  std::size_t k = static_cast<std::size_t>(std::max<std::ptrdiff_t>(
-      0, std::min<std::ptrdiff_t>(above - p.sigma_at.begin() - 1,
-                                  static_cast<std::ptrdiff_t>(p.last - p.first) - 1)));
+  const std::size_t parts = p.last - p.first;
+  const auto above = std::upper_bound(p.sigma_at.begin() + 1, p.sigma_at.end() - 1, sigma);
+  std::size_t k = static_cast<std::size_t>(above - p.sigma_at.begin()) - 1;  // in [0, parts - 1]
   // (a part of zero length is stepped over)
-  while (k + 1 < p.last - p.first && p.sigma_at[k + 1] - p.sigma_at[k] <= 1e-12) ++k;
+  while (k + 1 < parts && p.sigma_at[k + 1] - p.sigma_at[k] <= 1e-12) ++k;
   const double part = p.sigma_at[k + 1] - p.sigma_at[k];
   const Eigen::VectorXd& from = waypoints_[p.first + k];
   const Eigen::VectorXd delta = waypoints_[p.first + k + 1] - from;

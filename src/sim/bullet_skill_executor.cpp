@@ -193,14 +193,17 @@ void BulletSkillExecutor::play_joint_path(const sim::SkillKeypoint& k, double mi
                     << " s\n";
   const Eigen::Isometry3d T_world_end =
       robot_.T_world_base() * tip_pose(arm, trajectory.waypoints_rad().back());
+  const bool settles_early = options_.skills.tuning.settle_tolerance_m > 0;
   for (int s = 1; s <= n; ++s) {
     const JointSample sample = trajectory.at(s * dt);
     q_command_ = sample.q_rad;
     robot_.set_joint_targets(q_command_, sample.qd_rad_s);
     q_previous_ = q_command_;
-    const Eigen::Vector3d p_before = robot_.T_world_tcp().translation();
+    const bool settling = settles_early && s * dt >= trajectory.duration_s();
+    const Eigen::Vector3d p_before =
+        settling ? Eigen::Vector3d(robot_.T_world_tcp().translation()) : Eigen::Vector3d::Zero();
     step_world(monitor, plan, k.check);
-    if (s * dt >= trajectory.duration_s()) {
+    if (settling) {
       T_world_command_ = T_world_end;
       if (settled_on(T_world_end, p_before)) break;  // the settling ends early
     }
@@ -301,10 +304,11 @@ void BulletSkillExecutor::hold(double seconds, bool gripper, Monitor& monitor,
   const int at_least = static_cast<int>(std::lround(tuning.gripper_hold_min_s / dt));
   const int still_needed = std::max(1, static_cast<int>(std::lround(tuning.gripper_still_s / dt)));
   int still = 0;
+  const bool ends_early = gripper && tuning.gripper_still_speed_m_s > 0;
   for (int i = 0; i < n; ++i) {
     track(T_world_command_, dt);
     step_world(monitor, plan, check);
-    if (!gripper) continue;
+    if (!ends_early) continue;
     still = robot_.finger_speed_m_s() < tuning.gripper_still_speed_m_s ? still + 1 : 0;
     if (i + 1 >= at_least && still >= still_needed) break;
   }
@@ -373,6 +377,7 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
                                const std::set<std::string>& about, Monitor& monitor,
                                std::string& why) {
   const double dt = sim::BulletWorld::kTimeStep_s;
+  const bool settles_early = options_.skills.tuning.settle_tolerance_m > 0;
   Eigen::Isometry3d T_world_target = plan.T_world_target;
   Eigen::Isometry3d T_target_world = T_world_target.inverse();
   const Eigen::Isometry3d T_plan_world = T_target_world;  // the frame the keypoints were planned in
@@ -442,10 +447,13 @@ bool BulletSkillExecutor::play(const ActionContext& ac, const sim::SkillPlan& pl
         T_target_tcp.linear() = dmp.orientation().normalized().toRotationMatrix();
         T_target_tcp.translation() = dmp.position_m();
         track(T_world_target * T_target_tcp, dt);
-        const Eigen::Vector3d p_before = robot_.T_world_tcp().translation();
+        const bool settling = settles_early && phase_s >= k.duration_s;
+        const Eigen::Vector3d p_before = settling
+                                             ? Eigen::Vector3d(robot_.T_world_tcp().translation())
+                                             : Eigen::Vector3d::Zero();
         step_world(monitor, plan, k.check);
         // The settling after the DMP's duration ends once the arm is there.
-        if (phase_s >= k.duration_s && settled_on(T_world_target * goal, p_before)) break;
+        if (settling && settled_on(T_world_target * goal, p_before)) break;
       }
     }
     // A planned joint path ends where it was planned to (the segment after it

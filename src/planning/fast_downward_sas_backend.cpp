@@ -35,6 +35,7 @@
 #include "foon/error.hpp"
 #include "foon/pddl/grounder.hpp"
 #include "foon/pddl/pair_reachability.hpp"
+#include "foon/pddl/relevance.hpp"
 #include "foon/pddl/sas_writer.hpp"
 #include "foon/pddl/writer.hpp"
 #include "foon/planning/fast_downward_aliases.hpp"
@@ -335,6 +336,7 @@ PlanResult FastDownwardPlanner::solve_with_search_binary(
     return failure(PlanStatus::InputRejected,
                    std::string("foon's grounder rejected the task: ") + e.what());
   }
+  if (options_.prune_irrelevant) pddl::prune_irrelevant(task);
   std::string sas = pddl::write_sas(task);
   std::unordered_set<std::string> operators;
   operators.reserve(task.actions.size());

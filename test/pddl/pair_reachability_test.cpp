@@ -19,6 +19,7 @@
 #include "foon/error.hpp"
 #include "foon/pddl/grounder.hpp"
 #include "foon/pddl/parser.hpp"
+#include "pddl/ground_text.hpp"
 
 namespace {
 
@@ -27,17 +28,8 @@ using namespace foon::pddl;
 
 const fs::path kData = fs::path(FOON_TEST_DATA_DIR);
 
-GroundTask ground_text(const std::string& domain_text, const std::string& problem_text) {
-  const Domain domain = parse_domain(domain_text, "domain.pddl");
-  const Problem problem = parse_problem(problem_text, domain, "problem.pddl");
-  return ground(domain, problem);
-}
-
-GroundTask ground_files(const fs::path& domain_file, const fs::path& problem_file) {
-  const Domain domain = parse_domain_file(domain_file);
-  const Problem problem = parse_problem_file(problem_file, domain);
-  return ground(domain, problem);
-}
+using foon::pddl::test::ground_files;
+using foon::pddl::test::ground_text;
 
 GroundTask sample(const std::string& name) {
   return ground_files(kData / "pddl" / "parser" / (name + "_domain.pddl"),

@@ -60,6 +60,10 @@ namespace foon {
 /// replay costs far less than the search that found the plan).
 inline constexpr bool kValidatePlansByDefault = true;
 
+/// Default of FastDownwardOptions::prune_irrelevant: on (most of a micro
+/// task's pours and sprinkles cannot matter for a pick-and-place goal).
+inline constexpr bool kPruneIrrelevantByDefault = true;
+
 struct FastDownwardOptions {
   enum class Backend {
     Sas,   ///< foon's grounder and SAS writer, then the search binary `downward`
@@ -92,6 +96,10 @@ struct FastDownwardOptions {
   /// backend; max_atoms = 0 turns it off); its time limit is at most what is
   /// left of the call's.
   pddl::PairReachabilityOptions pair_check;
+  /// Leave out the atoms and actions that cannot matter for the goal before
+  /// the search (Sas backend; foon/pddl/relevance.hpp): the same plans
+  /// exist, with the same optimal cost, and the search reads a smaller task.
+  bool prune_irrelevant = kPruneIrrelevantByDefault;
   /// Stack size, in bytes, that Fast Downward's processes are given (raised up
   /// to the hard limit; 0 = inherit this process's). Its search builds the
   /// successor generator recursively, one level per precondition: the 8 MiB

@@ -1,22 +1,25 @@
-// fork/exec with a captured log, a process-group timeout and no zombies.
+// posix_spawn with a captured log, a process-group timeout and no zombies.
 //
-// The child becomes the leader of a new process group (setpgid in both parent
-// and child, so that the group exists before the parent may signal it). Its
+// The child becomes the leader of a new process group before it execs
+// (POSIX_SPAWN_SETPGROUP, so the group exists before the parent may signal it). Its
 // stdout and stderr go to one pipe that the parent drains with poll(). The
 // parent watches for the child's exit with waitid(WNOWAIT) (woken by a pidfd
 // where Linux has one, else polling every 10 ms), which leaves the child a
 // zombie: its pid, and so its process-group id, cannot be reused while
 // the parent sends SIGKILL to the group to remove whatever the child left
-// behind. Only then is the child reaped. From the fork until then the child's
+// behind. Only then is the child reaped. From the spawn until then the child's
 // group is in the termination-cleanup registry (termination_cleanup.hpp), so
-// that a signal to this process kills it too; the fork and the registration
+// that a signal to this process kills it too; the spawn and the registration
 // happen with the termination signals blocked.
 #include "planning/subprocess.hpp"
 
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <spawn.h>
 #include <sys/resource.h>
+#include <sys/socket.h>
+#include <sys/stat.h>
 #include <sys/syscall.h>
 #include <sys/types.h>
 #include <sys/wait.h>
@@ -29,6 +32,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <memory>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
@@ -45,66 +50,85 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-/// Error codes the child reports through the exec-status pipe before _exit.
-enum ChildStep : std::int32_t { kStepChdir = 1, kStepStdin = 2, kStepDup = 3, kStepExec = 4 };
-
-const char* step_name(std::int32_t step) {
-  switch (step) {
-    case kStepChdir:
-      return "chdir";
-    case kStepStdin:
-      return "open stdin";
-    case kStepDup:
-      return "dup2";
-    case kStepExec:
-      return "exec";
-    default:
-      return "start";
-  }
+/// Serializes the stack-limit change around a spawn (the limit is this
+/// process's while the child is made; see spawn_child).
+std::mutex& stack_limit_mutex() {
+  static std::mutex m;
+  return m;
 }
 
-/// Runs in the forked child: async-signal-safe calls only, never returns.
-[[noreturn]] void child_main(char* const* argv, const char* cwd, const char* stdin_path, int out_fd,
-                             int status_fd, std::size_t stack_bytes) {
-  auto fail = [status_fd](std::int32_t step) {
-    const std::int32_t msg[2] = {step, static_cast<std::int32_t>(errno)};
-    ssize_t ignored = ::write(status_fd, msg, sizeof msg);
-    (void)ignored;
-    ::_exit(127);
-  };
-  ::setpgid(0, 0);
-  // Dispositions set to SIG_IGN and the signal mask survive exec: undo them.
-  struct sigaction dfl {};
-  dfl.sa_handler = SIG_DFL;
-  sigemptyset(&dfl.sa_mask);
-  for (int sig : {SIGPIPE, SIGTERM, SIGINT, SIGQUIT, SIGHUP, SIGCHLD, SIGALRM, SIGUSR1, SIGUSR2}) {
-    ::sigaction(sig, &dfl, nullptr);
+/// Signals whose disposition the child gets reset to the default: SIG_IGN
+/// survives exec, and a program such as the search must not start with them
+/// ignored.
+sigset_t signals_reset_in_child() {
+  sigset_t set;
+  sigemptyset(&set);
+  for (int sig : {SIGPIPE, SIGTERM, SIGINT, SIGQUIT, SIGHUP, SIGCHLD, SIGALRM, SIGUSR1, SIGUSR2})
+    sigaddset(&set, sig);
+  return set;
+}
+
+/// posix_spawn's attributes and file actions, destroyed on every way out.
+struct SpawnSetup {
+  SpawnSetup() {
+    attr_ok = ::posix_spawnattr_init(&attr) == 0;
+    actions_ok = ::posix_spawn_file_actions_init(&actions) == 0;
   }
+  ~SpawnSetup() {
+    if (attr_ok) ::posix_spawnattr_destroy(&attr);
+    if (actions_ok) ::posix_spawn_file_actions_destroy(&actions);
+  }
+  SpawnSetup(const SpawnSetup&) = delete;
+  SpawnSetup& operator=(const SpawnSetup&) = delete;
+
+  posix_spawnattr_t attr{};
+  posix_spawn_file_actions_t actions{};
+  bool attr_ok = false;
+  bool actions_ok = false;
+};
+
+/// Starts argv[0] with posix_spawn (on glibc a vfork-like clone: the
+/// parent's memory is neither copied nor write-protected, which fork would
+/// do for the whole simulation): its own process group, no blocked signals,
+/// the usual dispositions, stdin from `in_fd`, stdout and stderr to `out_fd`,
+/// in `cwd` (null: ours). The stack limit is raised towards `stack_bytes` in
+/// this process for the spawn and put back after it (the child keeps it).
+/// Returns 0 and the pid, or the errno of the failed step and its name.
+int spawn_child(char* const* argv, const char* cwd, int in_fd, int out_fd, std::size_t stack_bytes,
+                pid_t& pid, const char*& failed_step) {
+  SpawnSetup setup;
+  failed_step = "spawn setup";
+  if (!setup.attr_ok || !setup.actions_ok) return ENOMEM;
+  const sigset_t defaults = signals_reset_in_child();
   sigset_t none;
   sigemptyset(&none);
-  ::sigprocmask(SIG_SETMASK, &none, nullptr);
+  int rc = ::posix_spawnattr_setflags(
+      &setup.attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+  if (rc == 0) rc = ::posix_spawnattr_setpgroup(&setup.attr, 0);
+  if (rc == 0) rc = ::posix_spawnattr_setsigmask(&setup.attr, &none);
+  if (rc == 0) rc = ::posix_spawnattr_setsigdefault(&setup.attr, &defaults);
+  if (rc == 0 && cwd != nullptr) rc = ::posix_spawn_file_actions_addchdir_np(&setup.actions, cwd);
+  if (rc == 0) rc = ::posix_spawn_file_actions_adddup2(&setup.actions, in_fd, STDIN_FILENO);
+  if (rc == 0) rc = ::posix_spawn_file_actions_adddup2(&setup.actions, out_fd, STDOUT_FILENO);
+  if (rc == 0) rc = ::posix_spawn_file_actions_adddup2(&setup.actions, out_fd, STDERR_FILENO);
+  if (rc != 0) return rc;
 
-  if (stack_bytes > 0) {  // raise the soft limit towards the request, within the hard limit
-    struct rlimit stack {};
-    if (::getrlimit(RLIMIT_STACK, &stack) == 0) {
-      rlim_t wanted = static_cast<rlim_t>(stack_bytes);
-      if (stack.rlim_max != RLIM_INFINITY && wanted > stack.rlim_max) wanted = stack.rlim_max;
-      if (stack.rlim_cur != RLIM_INFINITY && wanted > stack.rlim_cur) {
-        stack.rlim_cur = wanted;
-        ::setrlimit(RLIMIT_STACK, &stack);  // best effort: the old limit stays on failure
-      }
+  std::lock_guard<std::mutex> lock(stack_limit_mutex());
+  struct rlimit before {};
+  bool restore = false;
+  if (stack_bytes > 0 && ::getrlimit(RLIMIT_STACK, &before) == 0) {
+    rlim_t wanted = static_cast<rlim_t>(stack_bytes);
+    if (before.rlim_max != RLIM_INFINITY && wanted > before.rlim_max) wanted = before.rlim_max;
+    if (before.rlim_cur != RLIM_INFINITY && wanted > before.rlim_cur) {
+      struct rlimit raised = before;
+      raised.rlim_cur = wanted;
+      restore = ::setrlimit(RLIMIT_STACK, &raised) == 0;  // best effort: else the old limit
     }
   }
-  if (cwd != nullptr && ::chdir(cwd) != 0) fail(kStepChdir);
-  const int in_fd = ::open(stdin_path, O_RDONLY);
-  if (in_fd < 0) fail(kStepStdin);
-  if (::dup2(in_fd, STDIN_FILENO) < 0) fail(kStepDup);
-  if (::dup2(out_fd, STDOUT_FILENO) < 0 || ::dup2(out_fd, STDERR_FILENO) < 0) fail(kStepDup);
-  if (in_fd > STDERR_FILENO) ::close(in_fd);
-  if (out_fd > STDERR_FILENO) ::close(out_fd);
-  ::execv(argv[0], argv);
-  fail(kStepExec);
-  ::_exit(127);  // not reached
+  failed_step = "exec";
+  rc = ::posix_spawn(&pid, argv[0], &setup.actions, &setup.attr, argv, environ);
+  if (restore) ::setrlimit(RLIMIT_STACK, &before);
+  return rc;
 }
 
 class Fd {
@@ -114,6 +138,16 @@ class Fd {
   ~Fd() { reset(); }
   Fd(const Fd&) = delete;
   Fd& operator=(const Fd&) = delete;
+  Fd(Fd&& other) noexcept : fd_(other.release()) {}
+  Fd& operator=(Fd&& other) noexcept {
+    if (this != &other) reset(other.release());
+    return *this;
+  }
+  int release() {
+    const int fd = fd_;
+    fd_ = -1;
+    return fd;
+  }
   int get() const { return fd_; }
   bool open() const { return fd_ >= 0; }
   void reset(int fd = -1) {
@@ -178,11 +212,37 @@ int open_pidfd(pid_t pid) {
 #endif
 }
 
-/// Waits up to `max_wait_s` for output or for the child's exit. Returns true
-/// once the child has ended (it is left a zombie, not reaped); `lost` is set
-/// when its state cannot be queried at all.
-bool wait_a_little(pid_t pid, const Fd& pidfd, Fd& out_fd, OutputBuffer& out, double max_wait_s,
-                   bool& lost) {
+/// What is left to write to the child's stdin socket (PendingSubprocess).
+struct PendingInput {
+  Fd fd;
+  std::string data;
+  std::size_t sent = 0;
+
+  /// Writes what the socket takes now; closes it (end of file for the
+  /// child) when all is written or the child cannot read any more.
+  void send_some() {
+    while (fd.open() && sent < data.size()) {
+      const ssize_t n =
+          ::send(fd.get(), data.data() + sent, data.size() - sent, MSG_NOSIGNAL | MSG_DONTWAIT);
+      if (n > 0) {
+        sent += static_cast<std::size_t>(n);
+      } else if (n < 0 && errno == EINTR) {
+        continue;
+      } else {
+        if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) return;
+        fd.reset();  // the child closed its end (or ended): its exit will tell
+      }
+    }
+    if (sent >= data.size()) fd.reset();
+  }
+};
+
+/// Waits up to `max_wait_s` for output, for room to write `input` (may be
+/// null) or for the child's exit. Returns true once the child has ended (it
+/// is left a zombie, not reaped); `lost` is set when its state cannot be
+/// queried at all.
+bool wait_a_little(pid_t pid, const Fd& pidfd, Fd& out_fd, OutputBuffer& out, PendingInput* input,
+                   double max_wait_s, bool& lost) {
   siginfo_t info{};
   for (;;) {
     info.si_pid = 0;
@@ -198,12 +258,22 @@ bool wait_a_little(pid_t pid, const Fd& pidfd, Fd& out_fd, OutputBuffer& out, do
   // 10 ms at a time and notice the exit with waitid.
   const double cap_ms = pidfd.open() ? 100.0 : 10.0;
   const int ms = static_cast<int>(std::clamp(max_wait_s * 1000.0, 0.0, cap_ms));
-  pollfd p[2];
+  pollfd p[3];
   nfds_t n = 0;
-  if (out_fd.open()) p[n++] = pollfd{out_fd.get(), POLLIN, 0};
+  int out_at = -1;
+  int in_at = -1;
+  if (out_fd.open()) {
+    out_at = static_cast<int>(n);
+    p[n++] = pollfd{out_fd.get(), POLLIN, 0};
+  }
+  if (input != nullptr && input->fd.open()) {
+    in_at = static_cast<int>(n);
+    p[n++] = pollfd{input->fd.get(), POLLOUT, 0};
+  }
   if (pidfd.open()) p[n++] = pollfd{pidfd.get(), POLLIN, 0};
   const int rc = ::poll(p, n, ms);
-  if (rc > 0 && out_fd.open() && p[0].revents != 0) drain(out_fd, out);
+  if (rc > 0 && out_at >= 0 && p[out_at].revents != 0) drain(out_fd, out);
+  if (rc > 0 && in_at >= 0 && p[in_at].revents != 0) input->send_some();
   return false;
 }
 
@@ -276,22 +346,6 @@ struct Child {
   bool lost = false;
 };
 
-/// Reads the child's status pipe until end of file, which comes at exec
-/// (close-on-exec) or after the child wrote why it could not get there: true
-/// and `msg` (step, errno) in that case.
-bool read_exec_failure(const Fd& status_r, std::int32_t (&msg)[2]) {
-  std::size_t got = 0;
-  while (got < sizeof msg) {
-    const ssize_t n = ::read(status_r.get(), reinterpret_cast<char*>(msg) + got, sizeof msg - got);
-    if (n > 0) {
-      got += static_cast<std::size_t>(n);
-    } else if (n == 0 || errno != EINTR) {
-      break;
-    }
-  }
-  return got == sizeof msg;
-}
-
 /// result.end, exit_code and signal from how the child ended.
 void set_how_it_ended(SubprocessResult& result, bool timed_out, bool lost, int wait_status) {
   if (timed_out) {
@@ -309,81 +363,101 @@ void set_how_it_ended(SubprocessResult& result, bool timed_out, bool lost, int w
   }
 }
 
-}  // namespace
+/// A spawned child until its result is read: the pipes, the pidfd and the
+/// child that is killed and reaped on every way out.
+struct SpawnedChild {
+  SubprocessResult result;  ///< SpawnFailed and why when there is no child
+  std::unique_ptr<Child> child;
+  Fd pidfd;
+  Fd out_r;
+  Fd in_w;  ///< the parent's end of the stdin socket (stdin_socket), else closed
+};
 
-SubprocessResult run_subprocess(const SubprocessRequest& request) {
+/// Starts the request's program: stdin from request.stdin_path, or with
+/// `stdin_socket` from a socket whose other end is `in_w`.
+void spawn(const SubprocessRequest& request, bool stdin_socket, SpawnedChild& s) {
   if (request.argv.empty()) throw std::invalid_argument("run_subprocess: empty argv");
   const auto start = Clock::now();
-  SubprocessResult result;
-
+  SubprocessResult& result = s.result;
   std::vector<std::string> args = request.argv;
   std::vector<char*> argv;
   argv.reserve(args.size() + 1);
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   const std::string cwd = request.working_directory.string();
-  const std::string stdin_path =
-      request.stdin_path.empty() ? "/dev/null" : request.stdin_path.string();
 
   auto spawn_failed = [&](const char* step, int err) {
     result.end = SubprocessResult::End::SpawnFailed;
     result.error_step = step;
     result.error = err;
     result.wall_time_s = seconds_since(start);
-    return result;
   };
+
+  // The working directory and stdin are checked here, so that a failure
+  // names its step (posix_spawn reports only an errno).
+  if (!cwd.empty()) {
+    struct stat st {};
+    if (::stat(cwd.c_str(), &st) != 0) return spawn_failed("chdir", errno);
+    if (!S_ISDIR(st.st_mode)) return spawn_failed("chdir", ENOTDIR);
+  }
+  Fd in_fd;
+  if (stdin_socket) {
+    int sv[2];
+    if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0)
+      return spawn_failed("socketpair", errno);
+    in_fd.reset(sv[0]);
+    s.in_w.reset(sv[1]);
+    ::shutdown(sv[0], SHUT_WR);  // the child only reads
+  } else {
+    std::filesystem::path in_path =
+        request.stdin_path.empty() ? std::filesystem::path("/dev/null") : request.stdin_path;
+    if (in_path.is_relative() && !request.working_directory.empty())
+      in_path = request.working_directory / in_path;
+    in_fd.reset(::open(in_path.c_str(), O_RDONLY | O_CLOEXEC));
+    if (!in_fd.open()) return spawn_failed("open stdin", errno);
+  }
 
   int out_pipe[2];
   if (::pipe2(out_pipe, O_CLOEXEC) != 0) return spawn_failed("pipe", errno);
-  Fd out_r(out_pipe[0]);
+  s.out_r.reset(out_pipe[0]);
   Fd out_w(out_pipe[1]);
-  int status_pipe[2];
-  if (::pipe2(status_pipe, O_CLOEXEC) != 0) return spawn_failed("pipe", errno);
-  Fd status_r(status_pipe[0]);
-  Fd status_w(status_pipe[1]);
 
   pid_t pid = -1;
   int registry_slot = -1;
   {
-    const TerminationSignalsBlocked blocked;  // the child unblocks them in child_main
-    pid = ::fork();
-    if (pid < 0) return spawn_failed("fork", errno);
-    if (pid == 0) {
-      child_main(argv.data(), cwd.empty() ? nullptr : cwd.c_str(), stdin_path.c_str(), out_w.get(),
-                 status_w.get(), request.stack_bytes);
-    }
-    ::setpgid(pid,
-              pid);  // also done by the child; whichever runs first wins, EACCES after exec is fine
+    const TerminationSignalsBlocked blocked;  // the child starts with none blocked
+    const char* step = "";
+    const int err = spawn_child(argv.data(), cwd.empty() ? nullptr : cwd.c_str(), in_fd.get(),
+                                out_w.get(), request.stack_bytes, pid, step);
+    if (err != 0) return spawn_failed(step, err);
     registry_slot = cleanup::add_process_group(pid);
   }
-
   result.pid = static_cast<int>(pid);
-  out_w.reset();
-  status_w.reset();
+  s.child = std::make_unique<Child>(pid, registry_slot);
+  s.pidfd.reset(open_pidfd(pid));
+  ::fcntl(s.out_r.get(), F_SETFL, ::fcntl(s.out_r.get(), F_GETFL) | O_NONBLOCK);
+}
 
-  Child child(pid, registry_slot);
-  const Fd pidfd(open_pidfd(pid));
-
-  std::int32_t msg[2] = {0, 0};
-  const bool exec_failed = read_exec_failure(status_r, msg);
-  status_r.reset();
-  if (exec_failed) {
-    child.kill_and_reap();
-    return spawn_failed(step_name(msg[0]), msg[1]);
-  }
-
-  ::fcntl(out_r.get(), F_SETFL, ::fcntl(out_r.get(), F_GETFL) | O_NONBLOCK);
+/// Waits for the spawned child within `limit_s` from `start` (writing
+/// `input` to its stdin socket, if any), kills what is left of its group and
+/// reaps it.
+SubprocessResult wait_for(SpawnedChild& s, const SubprocessRequest& request, PendingInput* input,
+                          Clock::time_point start, double limit_s) {
+  SubprocessResult result = std::move(s.result);
+  if (result.end == SubprocessResult::End::SpawnFailed && !s.child) return result;
+  Child& child = *s.child;
+  const pid_t pid = child.pid;
+  if (input != nullptr) input->send_some();
   OutputBuffer output(request.max_output_bytes);
-  const double limit = request.timeout_s;
   bool ended = false;
   bool timed_out = false;
   while (!ended) {
-    const double left = limit - seconds_since(start);
+    const double left = limit_s - seconds_since(start);
     if (left <= 0) {
       timed_out = true;
       break;
     }
-    ended = wait_a_little(pid, pidfd, out_r, output, left, child.lost);
+    ended = wait_a_little(pid, s.pidfd, s.out_r, output, input, left, child.lost);
   }
 
   if (timed_out) {
@@ -392,21 +466,75 @@ SubprocessResult run_subprocess(const SubprocessRequest& request) {
     while (!ended) {
       const double left = request.terminate_grace_s - seconds_since(term_sent);
       if (left <= 0) break;
-      ended = wait_a_little(pid, pidfd, out_r, output, left, child.lost);
+      ended = wait_a_little(pid, s.pidfd, s.out_r, output, input, left, child.lost);
     }
   }
   // Whatever is left of the group (the child's leftovers, or the child itself
   // when it ignored SIGTERM) gets SIGKILL while the child's pid is still ours.
   child.kill_and_reap();
   wait_for_group_to_die(pid, 2.0);
-  drain(out_r, output);
-  const bool lost = child.lost;
-  const int wait_status = child.status;
-  out_r.reset();
+  drain(s.out_r, output);
+  s.out_r.reset();
+  s.in_w.reset();
+  if (input != nullptr) input->fd.reset();
 
   result.output = output.take();
   result.wall_time_s = seconds_since(start);
-  set_how_it_ended(result, timed_out, lost, wait_status);
+  set_how_it_ended(result, timed_out, child.lost, child.status);
+  s.child.reset();
+  return result;
+}
+
+}  // namespace
+
+SubprocessResult run_subprocess(const SubprocessRequest& request) {
+  const auto start = Clock::now();
+  SpawnedChild s;
+  spawn(request, false, s);
+  SubprocessResult result = wait_for(s, request, nullptr, start, request.timeout_s);
+  result.wall_time_s = seconds_since(start);
+  return result;
+}
+
+struct PendingSubprocess::State {
+  SubprocessRequest request;
+  SpawnedChild spawned;
+  bool finished = false;
+};
+
+PendingSubprocess::PendingSubprocess(SubprocessRequest request)
+    : state_(std::make_unique<State>()) {
+  state_->request = std::move(request);
+  spawn(state_->request, true, state_->spawned);
+}
+
+PendingSubprocess::~PendingSubprocess() = default;  // Child's destructor kills and reaps
+
+bool PendingSubprocess::started() const { return state_->spawned.child != nullptr; }
+
+int PendingSubprocess::pid() const { return started() ? state_->spawned.child->pid : -1; }
+
+bool PendingSubprocess::waiting() const {
+  if (state_->finished || !started()) return false;
+  siginfo_t info{};
+  const pid_t pid = state_->spawned.child->pid;
+  for (;;) {
+    info.si_pid = 0;
+    if (::waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0)
+      return info.si_pid != pid;
+    if (errno != EINTR) return false;
+  }
+}
+
+SubprocessResult PendingSubprocess::finish(std::string input, double timeout_s) {
+  if (state_->finished) throw std::logic_error("PendingSubprocess::finish called twice");
+  state_->finished = true;
+  const auto start = Clock::now();
+  PendingInput pending;
+  pending.fd = std::move(state_->spawned.in_w);
+  pending.data = std::move(input);
+  SubprocessResult result = wait_for(state_->spawned, state_->request, &pending, start, timeout_s);
+  result.wall_time_s = seconds_since(start);
   return result;
 }
 

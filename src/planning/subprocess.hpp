@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,35 @@ struct SubprocessResult {
 /// While it runs, its group is in the termination-cleanup registry.
 /// Throws only on misuse (empty argv) and std::bad_alloc.
 SubprocessResult run_subprocess(const SubprocessRequest& request);
+
+/// A program started before its input is ready, so that its start-up
+/// (loading, static set-up) overlaps other work: spawned as run_subprocess
+/// does, but reading stdin from a socket (request.stdin_path is ignored) that
+/// finish() writes. The destructor kills its group and reaps it when
+/// finish() was not called. The environment and working directory are the
+/// ones at construction.
+class PendingSubprocess {
+ public:
+  explicit PendingSubprocess(SubprocessRequest request);
+  ~PendingSubprocess();
+  PendingSubprocess(const PendingSubprocess&) = delete;
+  PendingSubprocess& operator=(const PendingSubprocess&) = delete;
+
+  /// Whether the program was started (else finish() returns SpawnFailed).
+  bool started() const;
+  /// Started, not finished, and still running (waiting for its input).
+  bool waiting() const;
+  /// The child's pid (and process group), -1 when it was not started.
+  int pid() const;
+  /// Writes `input` to its stdin, then end of file, and returns as
+  /// run_subprocess does, the time limit `timeout_s` counted from this call.
+  /// Once only (std::logic_error after that).
+  SubprocessResult finish(std::string input, double timeout_s);
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
 
 /// The first executable `name` in $PATH (default "/usr/bin:/bin"); empty when none.
 std::filesystem::path find_executable_in_path(const std::string& name);

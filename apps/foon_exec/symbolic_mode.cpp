@@ -315,6 +315,9 @@ int run_symbolic_mode(const SymbolicModeOptions& options) {
                   trial_options.recipe_files);
     if (!options.worker && !options.quiet) tell_default_goal(recipe_file);
     trial_options.planner.timeout_s = options.planner_timeout_s;
+    // Each trial plans one call after another: the next search starts while
+    // this process executes a step and builds the next micro problem.
+    trial_options.planner.start_search_ahead = true;
     trial_options.micro_timeout_s = options.micro_timeout_s;
     trial_options.partial = options.partial;
     for (const std::string& spec : options.inject)

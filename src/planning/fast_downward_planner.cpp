@@ -43,6 +43,7 @@
 #include "foon/pddl/writer.hpp"
 #include "foon_build_config.hpp"
 #include "planning/fast_downward_run.hpp"
+#include "planning/search_ahead.hpp"
 #include "planning/subprocess.hpp"
 
 namespace foon {
@@ -269,6 +270,7 @@ FastDownwardPlanner::FastDownwardPlanner(FastDownwardOptions options)
                 std::to_string(options_.stack_bytes));
   }
   pddl::validate(options_.pair_check);
+  if (options_.start_search_ahead) ahead_ = std::make_shared<detail::SearchAhead>();
 }
 
 fs::path FastDownwardPlanner::installed_driver() {

@@ -3,7 +3,12 @@
 // binary run there as
 //   <downward> <search arguments> --internal-plan-file sas_plan < output.sas
 // exactly as the driver runs it after its translator. The search arguments
-// are `--search S`, or those of an alias (fast_downward_aliases.hpp).
+// are `--search S`, or those of an alias (fast_downward_aliases.hpp). Before
+// the task is written, the atoms and actions irrelevant to the goal are left
+// out (foon/pddl/relevance.hpp). With start_search_ahead the search is the
+// one started after the previous call (search_ahead.hpp), in its own
+// directory, given the task on stdin through a socket; output.sas is then
+// written only to be kept.
 //
 // Exit codes of the search binary and what they become (same wording as the
 // driver backend, so that both read alike):
@@ -41,6 +46,7 @@
 #include "foon/planning/fast_downward_aliases.hpp"
 #include "foon/planning/fast_downward_planner.hpp"
 #include "planning/fast_downward_run.hpp"
+#include "planning/search_ahead.hpp"
 #include "planning/subprocess.hpp"
 
 namespace foon {
@@ -225,21 +231,27 @@ std::optional<std::vector<std::string>> search_arguments(const FastDownwardOptio
   return std::nullopt;
 }
 
-/// Runs the search binary on work/output.sas within `time_left_s` and reads
-/// its outcome into `result`.
+/// Runs the search binary on the task within `time_left_s` and reads its
+/// outcome into `result`: the spare search started ahead when there is one
+/// (given `sas` on stdin), else a new process reading work/output.sas.
 void run_search_binary(PlanResult& result, const fs::path& binary, const std::string& source,
-                       const std::vector<std::string>& search_args, const fs::path& work,
-                       const FastDownwardOptions& options, double timeout_s, double time_left_s,
+                       const std::vector<std::string>& argv, const fs::path& work,
+                       SpareSearch* spare, std::string sas, const FastDownwardOptions& options,
+                       double timeout_s, double time_left_s,
                        const std::unordered_set<std::string>& operators) {
-  SubprocessRequest request;
-  request.argv.push_back(binary.string());
-  request.argv.insert(request.argv.end(), search_args.begin(), search_args.end());
-  request.argv.insert(request.argv.end(), {"--internal-plan-file", "sas_plan"});
-  request.working_directory = work;
-  request.stdin_path = work / "output.sas";
-  request.timeout_s = std::max(time_left_s, 0.001);
-  request.stack_bytes = options.stack_bytes;
-  const SubprocessResult run = run_subprocess(request);
+  const double limit_s = std::max(time_left_s, 0.001);
+  SubprocessResult run;
+  if (spare != nullptr) {
+    run = spare->process->finish(std::move(sas), limit_s);
+  } else {
+    SubprocessRequest request;
+    request.argv = argv;
+    request.working_directory = work;
+    request.stdin_path = work / "output.sas";
+    request.timeout_s = limit_s;
+    request.stack_bytes = options.stack_bytes;
+    run = run_subprocess(request);
+  }
   result.log = run.output;
   parse_statistics(result.log, result.statistics);
 
@@ -346,25 +358,6 @@ PlanResult FastDownwardPlanner::solve_with_search_binary(
   result.statistics.ground_atoms = static_cast<std::int64_t>(task.atoms.size());
   result.statistics.ground_actions = static_cast<std::int64_t>(task.actions.size());
 
-  std::optional<TemporaryDirectory> work_dir;
-  try {
-    work_dir.emplace("foon-fd-");
-    write_file(work_dir->path() / "output.sas", sas);
-    if (options_.keep_directory) {
-      write_file(work_dir->path() / "domain.pddl",
-                 domain_text ? *domain_text : pddl::write_domain(*domain));
-      write_file(work_dir->path() / "problem.pddl",
-                 problem_text ? *problem_text : pddl::write_problem(*problem));
-    }
-  } catch (const IoError& e) {
-    return failure(PlanStatus::PlannerError,
-                   std::string("cannot prepare the planner's working directory: ") + e.what());
-  }
-  sas.clear();
-  sas.shrink_to_fit();
-  const TemporaryDirectory& work = *work_dir;
-  result.statistics.translate_time_s = elapsed();
-
   std::optional<pddl::PairReachability> pairs;
   if (task.solvable && options_.pair_check.max_atoms > 0) {
     pddl::PairReachabilityOptions limits = options_.pair_check;
@@ -372,24 +365,60 @@ PlanResult FastDownwardPlanner::solve_with_search_binary(
     if (!(limits.max_time_s > 0) || limits.max_time_s > left) limits.max_time_s = left;
     pairs = pddl::check_pair_reachability(task, limits);
   }
+  const bool search =
+      task.solvable && !(pairs && pairs->verdict == pddl::PairReachability::Verdict::Unsolvable);
+
+  // The search's folder: the spare's when one waits (it writes sas_plan
+  // there), else a new one with output.sas for its stdin.
+  std::vector<std::string> argv{binary.string()};
+  argv.insert(argv.end(), search_args.begin(), search_args.end());
+  argv.insert(argv.end(), {"--internal-plan-file", "sas_plan"});
+  std::unique_ptr<SpareSearch> spare;
+  if (search && options_.start_search_ahead && ahead_) spare = ahead_->take(argv);
+  std::optional<TemporaryDirectory> own_dir;
+  try {
+    if (spare == nullptr) own_dir.emplace("foon-fd-");
+    const fs::path& work = spare ? spare->directory->path() : own_dir->path();
+    if (spare == nullptr || options_.keep_directory) write_file(work / "output.sas", sas);
+    if (options_.keep_directory) {
+      write_file(work / "domain.pddl", domain_text ? *domain_text : pddl::write_domain(*domain));
+      write_file(work / "problem.pddl",
+                 problem_text ? *problem_text : pddl::write_problem(*problem));
+    }
+  } catch (const IoError& e) {
+    return failure(PlanStatus::PlannerError,
+                   std::string("cannot prepare the planner's working directory: ") + e.what());
+  }
+  const fs::path work = spare ? spare->directory->path() : own_dir->path();
+  result.statistics.translate_time_s = elapsed();
+
   if (!task.solvable) {
     result.status = PlanStatus::Unsolvable;
     result.message = "foon's grounder proved the task unsolvable: " + task.unsolvable_reason;
     result.log = result.message + "\n";
-  } else if (pairs && pairs->verdict == pddl::PairReachability::Verdict::Unsolvable) {
+  } else if (!search) {
     result.status = PlanStatus::Unsolvable;
     result.message = "foon's pair-reachability check proved the task unsolvable: " + pairs->reason;
     result.log = result.message + "\n";
   } else {
-    run_search_binary(result, binary, source, search_args, work.path(), options_, timeout_s,
-                      timeout_s - elapsed(), operators);
+    run_search_binary(result, binary, source, argv, work, spare.get(), std::move(sas), options_,
+                      timeout_s, timeout_s - elapsed(), operators);
     if (options_.validate_plans) validate_plan_result(result, *domain, *problem);
   }
 
   if (options_.keep_directory) {
-    write_file(work.path() / "planner.log", result.log);
-    keep_files(work.path(), *options_.keep_directory);
+    write_file(work / "planner.log", result.log);
+    keep_files(work, *options_.keep_directory);
     result.kept_directory = *options_.keep_directory;
+  }
+  // The next call's search starts now, after one that answered (a search
+  // that crashed or ran out of time is not started again unasked).
+  if (search && options_.start_search_ahead && ahead_ &&
+      (result.status == PlanStatus::Solved || result.status == PlanStatus::Unsolvable)) {
+    SubprocessRequest next;
+    next.argv = argv;
+    next.stack_bytes = options_.stack_bytes;
+    ahead_->start(std::move(next));
   }
   return finish(std::move(result));
 }

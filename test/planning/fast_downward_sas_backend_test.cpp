@@ -132,6 +132,25 @@ std::vector<pid_t> processes_with_environment(const std::string& entry) {
   return found;
 }
 
+/// Of processes_with_environment(entry), the process-group leaders (a
+/// search the planner started, not what that search started itself).
+std::vector<pid_t> group_leaders_with_environment(const std::string& entry) {
+  std::vector<pid_t> leaders;
+  for (pid_t pid : processes_with_environment(entry)) {
+    std::string line;
+    std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+    if (!std::getline(stat, line)) continue;
+    const std::size_t close = line.rfind(')');
+    if (close == std::string::npos) continue;
+    std::istringstream fields(line.substr(close + 1));
+    char state = '?';
+    long ppid = 0;
+    long pgrp = 0;
+    if (fields >> state >> ppid >> pgrp && pgrp == static_cast<long>(pid)) leaders.push_back(pid);
+  }
+  return leaders;
+}
+
 class SasBackendTest : public ::testing::Test {
  protected:
   SasBackendTest() : tmp_("tmpdir"), tmpdir_env_("TMPDIR", tmp_.path().c_str()) {}
@@ -153,6 +172,97 @@ class SasBackendTest : public ::testing::Test {
   ScratchDir tmp_;
   ScopedEnv tmpdir_env_;
 };
+
+// ---- the search started ahead -------------------------------------------------------
+
+TEST_F(SasBackendTest, TheSearchStartedAheadDoesTheNextCallInTheSameEnvironmentOnly) {
+  ScratchDir scratch("ahead");
+  const fs::path stdin_copy = scratch.path() / "stdin";
+  const std::string marker_value = "sas-ahead-" + std::to_string(::getpid());
+  const std::string marker_entry = "FOON_TEST_MARKER=" + marker_value;
+  ScopedEnv marker("FOON_TEST_MARKER", marker_value.c_str());
+  ScopedEnv stdin_env("FOON_FAKE_STDIN_FILE", stdin_copy.c_str());  // it waits for its task
+  ScopedEnv plan_env("FOON_FAKE_PLAN", "(move a b)\n(move b c)\n; cost = 2 (unit cost)");
+  ScopedEnv pid_env("FOON_FAKE_PRINT_PID", "1");
+  FastDownwardOptions options = sas_options();
+  options.search_binary = fake_downward();
+  options.start_search_ahead = true;
+  const Task t = move_task();
+  {
+    FastDownwardPlanner planner(options);
+    const PlanResult first = planner.solve(t.domain, t.problem);
+    ASSERT_EQ(first.status, PlanStatus::Solved) << describe(first);
+    const std::vector<pid_t> waiting = group_leaders_with_environment(marker_entry);
+    ASSERT_EQ(waiting.size(), 1u) << "one search waits for the next call";
+
+    const PlanResult second = planner.solve(t.domain, t.problem);
+    ASSERT_EQ(second.status, PlanStatus::Solved) << describe(second);
+    EXPECT_NE(second.log.find("fake pid " + std::to_string(waiting.front()) + "\n"),
+              std::string::npos)
+        << "the search started ahead did not do the call: " << second.log;
+    EXPECT_EQ(read_text(stdin_copy),
+              foon::pddl::write_sas(foon::pddl::ground(t.domain, t.problem)));
+    const std::vector<pid_t> waiting_again = group_leaders_with_environment(marker_entry);
+    ASSERT_EQ(waiting_again.size(), 1u);
+
+    // A search started in another environment does not do a call.
+    ScopedEnv changed("FOON_FAKE_OUTPUT", "the environment changed");
+    const PlanResult third = planner.solve(t.domain, t.problem);
+    ASSERT_EQ(third.status, PlanStatus::Solved) << describe(third);
+    EXPECT_NE(third.log.find("the environment changed"), std::string::npos) << third.log;
+    EXPECT_EQ(third.log.find("fake pid " + std::to_string(waiting_again.front()) + "\n"),
+              std::string::npos)
+        << third.log;
+  }
+  EXPECT_EQ(processes_with_environment(marker_entry), std::vector<pid_t>{})
+      << "the planner's destructor leaves no search waiting";
+}
+
+TEST_F(SasBackendTest, NoSearchIsStartedAheadAfterOneThatFailedOrWhenOff) {
+  ScratchDir scratch("ahead-off");
+  const std::string marker_value = "sas-ahead-off-" + std::to_string(::getpid());
+  const std::string marker_entry = "FOON_TEST_MARKER=" + marker_value;
+  ScopedEnv marker("FOON_TEST_MARKER", marker_value.c_str());
+  ScopedEnv stdin_env("FOON_FAKE_STDIN_FILE", (scratch.path() / "stdin").c_str());
+  ScopedEnv plan_env("FOON_FAKE_PLAN", "(move a b)\n(move b c)\n; cost = 2 (unit cost)");
+  FastDownwardOptions options = sas_options();
+  options.search_binary = fake_downward();
+  const Task t = move_task();
+  {
+    FastDownwardPlanner off(options);
+    ASSERT_EQ(off.solve(t.domain, t.problem).status, PlanStatus::Solved);
+    EXPECT_EQ(processes_with_environment(marker_entry), std::vector<pid_t>{});
+  }
+  options.start_search_ahead = true;
+  ScopedEnv crash("FOON_FAKE_EXIT", "32");
+  FastDownwardPlanner planner(options);
+  ASSERT_EQ(planner.solve(t.domain, t.problem).status, PlanStatus::PlannerError);
+  EXPECT_EQ(processes_with_environment(marker_entry), std::vector<pid_t>{});
+}
+
+TEST_F(SasBackendTest, PlansAndKeptFilesAreTheSameWithTheSearchStartedAhead) {
+  ASSERT_TRUE(search_binary_available());
+  ScratchDir scratch("ahead-real");
+  const fs::path gripper = kData / "pddl" / "parser" / "gripper_domain.pddl";
+  const std::vector<Task> tasks = {
+      equivalence_task(kBlocksworld.string(), "blocksworld_sussman"),
+      equivalence_task(gripper.string(), "gripper_2"),
+      equivalence_task(kBlocksworld.string(), "blocksworld_reverse5"),
+      equivalence_task(gripper.string(), "gripper_one_hand_unsolvable"),
+      equivalence_task(kBlocksworld.string(), "blocksworld_mixed6")};
+  FastDownwardOptions ahead_options = sas_options();
+  ahead_options.start_search_ahead = true;
+  ahead_options.keep_directory = scratch.path() / "kept";
+  FastDownwardPlanner ahead(ahead_options);
+  for (const Task& t : tasks) {
+    const PlanResult alone = FastDownwardPlanner(sas_options()).solve(t.domain, t.problem);
+    const PlanResult r = ahead.solve(t.domain, t.problem);
+    EXPECT_EQ(r.status, alone.status) << describe(r);
+    EXPECT_EQ(r.steps, alone.steps);
+    EXPECT_TRUE(fs::exists(scratch.path() / "kept" / "output.sas"));
+    EXPECT_TRUE(fs::exists(scratch.path() / "kept" / "planner.log"));
+  }
+}
 
 // ---- the real search binary ---------------------------------------------------------
 

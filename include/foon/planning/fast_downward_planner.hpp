@@ -45,6 +45,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -55,6 +56,10 @@
 #include "foon/planning/planner.hpp"
 
 namespace foon {
+
+namespace detail {
+class SearchAhead;
+}
 
 /// Default of FastDownwardOptions::validate_plans: on in every build (a
 /// replay costs far less than the search that found the plan).
@@ -100,6 +105,14 @@ struct FastDownwardOptions {
   /// the search (Sas backend; foon/pddl/relevance.hpp): the same plans
   /// exist, with the same optimal cost, and the search reads a smaller task.
   bool prune_irrelevant = kPruneIrrelevantByDefault;
+  /// Sas backend: after a call whose search answered, start the next call's
+  /// search process at once, waiting for its task, so that its start-up
+  /// (about 4 ms, more than a micro task's search) overlaps what the caller
+  /// does in between. A waiting process is used only by a call that would
+  /// start the same search the same way in the same environment (else it is
+  /// stopped and a new one started); the planner's destructor stops it. Off,
+  /// no process outlives a call.
+  bool start_search_ahead = false;
   /// Stack size, in bytes, that Fast Downward's processes are given (raised up
   /// to the hard limit; 0 = inherit this process's). Its search builds the
   /// successor generator recursively, one level per precondition: the 8 MiB
@@ -168,6 +181,8 @@ class FastDownwardPlanner : public Planner {
                                       const std::string* problem_text, double timeout_s);
 
   FastDownwardOptions options_;
+  /// The search started ahead (start_search_ahead); shared by copies.
+  std::shared_ptr<detail::SearchAhead> ahead_;
 };
 
 }  // namespace foon

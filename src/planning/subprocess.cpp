@@ -508,7 +508,14 @@ PendingSubprocess::PendingSubprocess(SubprocessRequest request)
   spawn(state_->request, true, state_->spawned);
 }
 
-PendingSubprocess::~PendingSubprocess() = default;  // Child's destructor kills and reaps
+PendingSubprocess::~PendingSubprocess() {
+  if (!state_ || !state_->spawned.child) return;
+  // As after a run: the group gets SIGKILL, the child is reaped, and what it
+  // started is given a moment to die.
+  const pid_t pid = state_->spawned.child->pid;
+  state_->spawned.child->kill_and_reap();
+  wait_for_group_to_die(pid, 2.0);
+}
 
 bool PendingSubprocess::started() const { return state_->spawned.child != nullptr; }
 

@@ -177,11 +177,10 @@ class SasBackendTest : public ::testing::Test {
 
 TEST_F(SasBackendTest, TheSearchStartedAheadDoesTheNextCallInTheSameEnvironmentOnly) {
   ScratchDir scratch("ahead");
-  const fs::path stdin_copy = scratch.path() / "stdin";
   const std::string marker_value = "sas-ahead-" + std::to_string(::getpid());
   const std::string marker_entry = "FOON_TEST_MARKER=" + marker_value;
   ScopedEnv marker("FOON_TEST_MARKER", marker_value.c_str());
-  ScopedEnv stdin_env("FOON_FAKE_STDIN_FILE", stdin_copy.c_str());  // it waits for its task
+  ScopedEnv stdin_env("FOON_FAKE_STDIN_DIR", scratch.path().c_str());  // it waits for its task
   ScopedEnv plan_env("FOON_FAKE_PLAN", "(move a b)\n(move b c)\n; cost = 2 (unit cost)");
   ScopedEnv pid_env("FOON_FAKE_PRINT_PID", "1");
   FastDownwardOptions options = sas_options();
@@ -200,7 +199,7 @@ TEST_F(SasBackendTest, TheSearchStartedAheadDoesTheNextCallInTheSameEnvironmentO
     EXPECT_NE(second.log.find("fake pid " + std::to_string(waiting.front()) + "\n"),
               std::string::npos)
         << "the search started ahead did not do the call: " << second.log;
-    EXPECT_EQ(read_text(stdin_copy),
+    EXPECT_EQ(read_text(scratch.path() / ("stdin." + std::to_string(waiting.front()))),
               foon::pddl::write_sas(foon::pddl::ground(t.domain, t.problem)));
     const std::vector<pid_t> waiting_again = group_leaders_with_environment(marker_entry);
     ASSERT_EQ(waiting_again.size(), 1u);

@@ -226,6 +226,7 @@ int main(int argc, char** argv) {
         foon::FastDownwardOptions options;
         options.search = search.search;
         options.timeout_s = timeout_s;
+        options.start_search_ahead = true;  // as foon_exec's trials plan (both methods)
         foon::FastDownwardPlanner planner(options);
         foon::HierarchicalPlanner hierarchical(planner, planner, builder);
         foon::SymbolicWorld world(micro, symbolic.world, symbolic.initial_state);

@@ -270,7 +270,10 @@ FastDownwardPlanner::FastDownwardPlanner(FastDownwardOptions options)
                 std::to_string(options_.stack_bytes));
   }
   pddl::validate(options_.pair_check);
-  if (options_.start_search_ahead) ahead_ = std::make_shared<detail::SearchAhead>();
+  if (options_.start_search_ahead) {
+    ahead_ = std::make_shared<detail::SearchAhead>();
+    start_search_ahead_now();  // for the first call
+  }
 }
 
 fs::path FastDownwardPlanner::installed_driver() {

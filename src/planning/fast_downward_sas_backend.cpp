@@ -6,7 +6,8 @@
 // are `--search S`, or those of an alias (fast_downward_aliases.hpp). Before
 // the task is written, the atoms and actions irrelevant to the goal are left
 // out (foon/pddl/relevance.hpp). With start_search_ahead the search is the
-// one started after the previous call (search_ahead.hpp), in its own
+// one started ahead (with the planner, or when the previous call's search
+// began; search_ahead.hpp), in its own
 // directory, given the task on stdin through a socket; output.sas is then
 // written only to be kept.
 //
@@ -296,6 +297,22 @@ void run_search_binary(PlanResult& result, const fs::path& binary, const std::st
 
 }  // namespace
 
+void FastDownwardPlanner::start_search_ahead_now() {
+  if (!ahead_ || options_.backend != FastDownwardOptions::Backend::Sas) return;
+  fs::path binary;
+  if (search_binary_missing(resolved_search_binary(), search_binary_source(options_), binary))
+    return;  // the call will say what is missing
+  std::string why;
+  const std::optional<std::vector<std::string>> args = search_arguments(options_, why);
+  if (!args) return;
+  SubprocessRequest request;
+  request.argv = {binary.string()};
+  request.argv.insert(request.argv.end(), args->begin(), args->end());
+  request.argv.insert(request.argv.end(), {"--internal-plan-file", "sas_plan"});
+  request.stack_bytes = options_.stack_bytes;
+  ahead_->start(std::move(request));
+}
+
 PlanResult FastDownwardPlanner::solve_with_search_binary(
     const pddl::Domain* domain, const pddl::Problem* problem, const std::string* parse_error,
     const std::string* domain_text, const std::string* problem_text, double timeout_s) {
@@ -374,7 +391,15 @@ PlanResult FastDownwardPlanner::solve_with_search_binary(
   argv.insert(argv.end(), search_args.begin(), search_args.end());
   argv.insert(argv.end(), {"--internal-plan-file", "sas_plan"});
   std::unique_ptr<SpareSearch> spare;
-  if (search && options_.start_search_ahead && ahead_) spare = ahead_->take(argv);
+  if (search && options_.start_search_ahead && ahead_) {
+    spare = ahead_->take(argv);
+    // The next call's search starts now, on the other core while this one
+    // searches, so that it is ready however soon the next call comes.
+    SubprocessRequest next;
+    next.argv = argv;
+    next.stack_bytes = options_.stack_bytes;
+    ahead_->start(std::move(next));
+  }
   std::optional<TemporaryDirectory> own_dir;
   try {
     if (spare == nullptr) own_dir.emplace("foon-fd-");
@@ -411,15 +436,11 @@ PlanResult FastDownwardPlanner::solve_with_search_binary(
     keep_files(work, *options_.keep_directory);
     result.kept_directory = *options_.keep_directory;
   }
-  // The next call's search starts now, after one that answered (a search
-  // that crashed or ran out of time is not started again unasked).
-  if (search && options_.start_search_ahead && ahead_ &&
-      (result.status == PlanStatus::Solved || result.status == PlanStatus::Unsolvable)) {
-    SubprocessRequest next;
-    next.argv = argv;
-    next.stack_bytes = options_.stack_bytes;
-    ahead_->start(std::move(next));
-  }
+  // After a search that did not answer (a crash, a time-out) no search
+  // waits: the next call starts its own, so a failure is not repeated unasked.
+  if (search && ahead_ && result.status != PlanStatus::Solved &&
+      result.status != PlanStatus::Unsolvable)
+    ahead_->stop();
   return finish(std::move(result));
 }
 

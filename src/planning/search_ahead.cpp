@@ -51,4 +51,10 @@ void SearchAhead::start(SubprocessRequest request) {
   spare_ = std::move(spare);
 }
 
+void SearchAhead::stop() {
+  std::unique_ptr<SpareSearch> old;
+  const std::lock_guard<std::mutex> lock(mutex_);
+  old = std::move(spare_);
+}
+
 }  // namespace foon::detail

@@ -34,6 +34,8 @@ class SearchAhead {
   /// Starts a spare for `request` (its working directory a new private
   /// one), replacing any; does nothing when it cannot be started.
   void start(SubprocessRequest request);
+  /// Stops the spare, if any.
+  void stop();
 
  private:
   std::mutex mutex_;

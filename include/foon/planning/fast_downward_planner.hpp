@@ -105,13 +105,14 @@ struct FastDownwardOptions {
   /// the search (Sas backend; foon/pddl/relevance.hpp): the same plans
   /// exist, with the same optimal cost, and the search reads a smaller task.
   bool prune_irrelevant = kPruneIrrelevantByDefault;
-  /// Sas backend: after a call whose search answered, start the next call's
-  /// search process at once, waiting for its task, so that its start-up
-  /// (about 4 ms, more than a micro task's search) overlaps what the caller
-  /// does in between. A waiting process is used only by a call that would
-  /// start the same search the same way in the same environment (else it is
-  /// stopped and a new one started); the planner's destructor stops it. Off,
-  /// no process outlives a call.
+  /// Sas backend: keep the next call's search process started, waiting for
+  /// its task, so that its start-up (about 4 ms, more than a micro task's
+  /// search) overlaps other work: one is started with the planner and one
+  /// when a call's search begins (for the call after it). A waiting process
+  /// is used only by a call that would start the same search the same way in
+  /// the same environment (else it is stopped and the call starts its own);
+  /// after a search that crashed or ran out of time none waits; the
+  /// planner's destructor stops it. Off, no process outlives a call.
   bool start_search_ahead = false;
   /// Stack size, in bytes, that Fast Downward's processes are given (raised up
   /// to the hard limit; 0 = inherit this process's). Its search builds the
@@ -169,6 +170,8 @@ class FastDownwardPlanner : public Planner {
   static std::filesystem::path search_binary_for_driver(const std::filesystem::path& driver);
 
  private:
+  /// Starts the search that waits for the next call (start_search_ahead).
+  void start_search_ahead_now();
   PlanResult solve_text_unreported(const std::string& domain_pddl, const std::string& problem_pddl);
   PlanResult solve_model(const pddl::Domain& domain, const pddl::Problem& problem,
                          double timeout_s);

@@ -6,8 +6,8 @@
 // are `--search S`, or those of an alias (fast_downward_aliases.hpp). Before
 // the task is written, the atoms and actions irrelevant to the goal are left
 // out (foon/pddl/relevance.hpp). With start_search_ahead the search is the
-// one started ahead (with the planner, or when the previous call's search
-// began; search_ahead.hpp), in its own
+// one started ahead (with the planner, or after the previous call;
+// search_ahead.hpp), in its own
 // directory, given the task on stdin through a socket; output.sas is then
 // written only to be kept.
 //
@@ -391,15 +391,7 @@ PlanResult FastDownwardPlanner::solve_with_search_binary(
   argv.insert(argv.end(), search_args.begin(), search_args.end());
   argv.insert(argv.end(), {"--internal-plan-file", "sas_plan"});
   std::unique_ptr<SpareSearch> spare;
-  if (search && options_.start_search_ahead && ahead_) {
-    spare = ahead_->take(argv);
-    // The next call's search starts now, on the other core while this one
-    // searches, so that it is ready however soon the next call comes.
-    SubprocessRequest next;
-    next.argv = argv;
-    next.stack_bytes = options_.stack_bytes;
-    ahead_->start(std::move(next));
-  }
+  if (search && options_.start_search_ahead && ahead_) spare = ahead_->take(argv);
   std::optional<TemporaryDirectory> own_dir;
   try {
     if (spare == nullptr) own_dir.emplace("foon-fd-");
@@ -436,11 +428,20 @@ PlanResult FastDownwardPlanner::solve_with_search_binary(
     keep_files(work, *options_.keep_directory);
     result.kept_directory = *options_.keep_directory;
   }
-  // After a search that did not answer (a crash, a time-out) no search
-  // waits: the next call starts its own, so a failure is not repeated unasked.
-  if (search && ahead_ && result.status != PlanStatus::Solved &&
-      result.status != PlanStatus::Unsolvable)
-    ahead_->stop();
+  // The next call's search starts now, after one that answered: started
+  // while this one searched, it took a core from it (measured slower). After
+  // a search that crashed or ran out of time none waits: the next call starts
+  // its own, so a failure is not repeated unasked.
+  if (search && ahead_) {
+    if (result.status == PlanStatus::Solved || result.status == PlanStatus::Unsolvable) {
+      SubprocessRequest next;
+      next.argv = argv;
+      next.stack_bytes = options_.stack_bytes;
+      ahead_->start(std::move(next));
+    } else {
+      ahead_->stop();
+    }
+  }
   return finish(std::move(result));
 }
 

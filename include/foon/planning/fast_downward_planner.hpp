@@ -108,7 +108,7 @@ struct FastDownwardOptions {
   /// Sas backend: keep the next call's search process started, waiting for
   /// its task, so that its start-up (about 4 ms, more than a micro task's
   /// search) overlaps other work: one is started with the planner and one
-  /// when a call's search begins (for the call after it). A waiting process
+  /// after each call whose search answered. A waiting process
   /// is used only by a call that would start the same search the same way in
   /// the same environment (else it is stopped and the call starts its own);
   /// after a search that crashed or ran out of time none waits; the

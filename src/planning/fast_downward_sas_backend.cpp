@@ -232,6 +232,15 @@ std::optional<std::vector<std::string>> search_arguments(const FastDownwardOptio
   return std::nullopt;
 }
 
+/// The search's command line: the binary, its search arguments, the plan file.
+std::vector<std::string> search_argv(const fs::path& binary,
+                                     const std::vector<std::string>& search_args) {
+  std::vector<std::string> argv{binary.string()};
+  argv.insert(argv.end(), search_args.begin(), search_args.end());
+  argv.insert(argv.end(), {"--internal-plan-file", "sas_plan"});
+  return argv;
+}
+
 /// Runs the search binary on the task within `time_left_s` and reads its
 /// outcome into `result`: the spare search started ahead when there is one
 /// (given `sas` on stdin), else a new process reading work/output.sas.
@@ -306,9 +315,7 @@ void FastDownwardPlanner::start_search_ahead_now() {
   const std::optional<std::vector<std::string>> args = search_arguments(options_, why);
   if (!args) return;
   SubprocessRequest request;
-  request.argv = {binary.string()};
-  request.argv.insert(request.argv.end(), args->begin(), args->end());
-  request.argv.insert(request.argv.end(), {"--internal-plan-file", "sas_plan"});
+  request.argv = search_argv(binary, *args);
   request.stack_bytes = options_.stack_bytes;
   ahead_->start(std::move(request));
 }
@@ -387,15 +394,14 @@ PlanResult FastDownwardPlanner::solve_with_search_binary(
 
   // The search's folder: the spare's when one waits (it writes sas_plan
   // there), else a new one with output.sas for its stdin.
-  std::vector<std::string> argv{binary.string()};
-  argv.insert(argv.end(), search_args.begin(), search_args.end());
-  argv.insert(argv.end(), {"--internal-plan-file", "sas_plan"});
+  const std::vector<std::string> argv = search_argv(binary, search_args);
   std::unique_ptr<SpareSearch> spare;
   if (search && options_.start_search_ahead && ahead_) spare = ahead_->take(argv);
   std::optional<TemporaryDirectory> own_dir;
+  fs::path work;
   try {
     if (spare == nullptr) own_dir.emplace("foon-fd-");
-    const fs::path& work = spare ? spare->directory->path() : own_dir->path();
+    work = spare ? spare->directory->path() : own_dir->path();
     if (spare == nullptr || options_.keep_directory) write_file(work / "output.sas", sas);
     if (options_.keep_directory) {
       write_file(work / "domain.pddl", domain_text ? *domain_text : pddl::write_domain(*domain));
@@ -406,7 +412,6 @@ PlanResult FastDownwardPlanner::solve_with_search_binary(
     return failure(PlanStatus::PlannerError,
                    std::string("cannot prepare the planner's working directory: ") + e.what());
   }
-  const fs::path work = spare ? spare->directory->path() : own_dir->path();
   result.statistics.translate_time_s = elapsed();
 
   if (!task.solvable) {

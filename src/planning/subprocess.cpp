@@ -444,7 +444,7 @@ void spawn(const SubprocessRequest& request, bool stdin_socket, SpawnedChild& s)
 SubprocessResult wait_for(SpawnedChild& s, const SubprocessRequest& request, PendingInput* input,
                           Clock::time_point start, double limit_s) {
   SubprocessResult result = std::move(s.result);
-  if (result.end == SubprocessResult::End::SpawnFailed && !s.child) return result;
+  if (!s.child) return result;  // SpawnFailed, and why
   Child& child = *s.child;
   const pid_t pid = child.pid;
   if (input != nullptr) input->send_some();
